@@ -1,0 +1,132 @@
+// Frames per second of the renderer and the video writers on the paper's system: render
+// only, + readback, + PNG sequence, + MP4 encode, at 1280x720 and 1920x1080, with and
+// without 4x MSAA. Frames come from the real simulation (statics, then the dynamics
+// sampled at 30 frames/s from t = 120 s). Prints a table; `--samples DIR` also writes a
+// few PNG frames of each camera preset to look at.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "core/statics.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/gl.hpp"
+#include "render/video_recorder.hpp"
+#include "video/mp4_encoder.hpp"
+#include "video/png_sequence_writer.hpp"
+
+namespace {
+
+using namespace buoysim;
+using Clock = std::chrono::steady_clock;
+
+ModelDef paperModelDef() {
+  ModelDef def;
+  def.line.segments.push_back(SegmentDef{});
+  def.line.clumps.push_back(ClumpDef{});
+  return def;
+}
+
+std::vector<Frame> simulateFrames(const Model& model, const StaticsResult& statics, double start_s, int count) {
+  SimulationDef simulation;
+  simulation.duration_s = start_s + count / 30.0 + 1.0;
+  std::vector<double> times;
+  for (int k = 0; k < count; ++k) times.push_back(start_s + k / 30.0);
+  std::vector<Frame> frames;
+  simulate(model, simulation, statics.state, times, [&](const Frame& f) {
+    frames.push_back(f);
+    return true;
+  });
+  return frames;
+}
+
+enum class Stage { Draw, Readback, Png, Mp4 };
+
+double measure(const Model& model, const Frame& reference, const std::vector<Frame>& frames, int width, int height,
+               int msaa, Stage stage, const std::filesystem::path& scratch) {
+  VideoDef video;
+  video.width = width;
+  video.height = height;
+  video.msaa = msaa;
+  FrameRenderer renderer(model, video, CameraDef{}, "paper", reference);
+  renderer.render(frames.front());  // warm-up: shader compilation on first use
+  const auto start = Clock::now();
+  if (stage == Stage::Draw || stage == Stage::Readback) {
+    for (const Frame& frame : frames) {
+      if (stage == Stage::Draw) {
+        renderer.draw(frame);
+        glFinish();
+      } else {
+        renderer.render(frame);
+      }
+    }
+  } else {
+    RecorderOutputs outputs;
+    if (stage == Stage::Png) outputs.pngDirectory = scratch / "frames";
+    if (stage == Stage::Mp4) outputs.mp4 = scratch / "bench.mp4";
+    VideoRecorder recorder(renderer, outputs);
+    for (const Frame& frame : frames) recorder.addFrame(frame);
+    recorder.finish();
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return static_cast<double>(frames.size()) / seconds;
+}
+
+void writeSamples(const Model& model, const Frame& reference, const std::vector<Frame>& frames,
+                  const std::filesystem::path& directory) {
+  const std::pair<const char*, CameraPreset> presets[] = {
+      {"perspective", CameraPreset::Perspective}, {"side", CameraPreset::Side}, {"follow", CameraPreset::Follow}};
+  for (const auto& [name, preset] : presets) {
+    CameraDef camera;
+    camera.preset = preset;
+    VideoDef video;
+    FrameRenderer renderer(model, video, camera, "Driscoll & Nahon (1996) moored buoy", reference);
+    RecorderOutputs outputs;
+    outputs.pngDirectory = directory / name;
+    VideoRecorder recorder(renderer, outputs);
+    for (std::size_t i = 0; i < frames.size(); i += frames.size() / 3) recorder.addFrame(frames[i]);
+    recorder.finish();
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Model model(paperModelDef());
+  const StaticsResult statics = solveStatics(model);
+  const int frameCount = argc > 2 && std::strcmp(argv[1], "--samples") == 0 ? 30 : 90;
+  const std::vector<Frame> frames = simulateFrames(model, statics, 120.0, frameCount);
+  if (frames.empty()) {
+    fmt::print(stderr, "bench_render: the simulation produced no frames\n");
+    return 1;
+  }
+  const auto scratch = std::filesystem::temp_directory_path() / "buoysim_bench_render";
+  std::filesystem::create_directories(scratch);
+  if (argc > 2 && std::strcmp(argv[1], "--samples") == 0) {
+    writeSamples(model, statics.frame, frames, argv[2]);
+    fmt::print("sample frames written to {}\n", argv[2]);
+    return 0;
+  }
+  // `--only WxH` restricts the table to one size (quicker measurements while tuning).
+  const std::string only = argc > 2 && std::strcmp(argv[1], "--only") == 0 ? argv[2] : "";
+  fmt::print("frames/s over {} frames of the paper scene (t = 120 s on, 30 fps)\n", frames.size());
+  fmt::print("{:>10} {:>5} {:>8} {:>10} {:>8} {:>8}\n", "size", "msaa", "render", "+readback", "+png", "+mp4");
+  for (const auto& [width, height] : {std::pair{1280, 720}, {1920, 1080}}) {
+    if (!only.empty() && only != fmt::format("{}x{}", width, height)) continue;
+    for (const int msaa : {4, 0}) {
+      fmt::print("{:>10} {:>5}", fmt::format("{}x{}", width, height), msaa);
+      for (const Stage stage : {Stage::Draw, Stage::Readback, Stage::Png, Stage::Mp4}) {
+        fmt::print(" {:>8.1f}", measure(model, statics.frame, frames, width, height, msaa, stage, scratch));
+        std::fflush(stdout);
+      }
+      fmt::print("\n");
+    }
+  }
+  std::filesystem::remove_all(scratch);
+  return 0;
+}

@@ -1,0 +1,14 @@
+#version 330 core
+// The side view's cut through the sea: water shaded by depth above the seabed, sand below.
+#include "common.glsl"
+in vec3 worldPosition;
+in vec3 worldNormal;
+in vec4 vertexColour;
+out vec4 fragColour;
+void main() {
+  float depthBelow = surfaceY(worldPosition.x) - worldPosition.y;
+  vec3 water = sectionColour(depthBelow);
+  vec3 sand = kSand * underwaterLight(depth_m) * 0.9;
+  float inSand = step(depth_m, -worldPosition.y);
+  fragColour = vec4(mix(water, sand, inSand), 1.0);
+}

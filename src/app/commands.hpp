@@ -1,0 +1,18 @@
+// The subcommands of the buoysim command line, one file each. Each add* function
+// registers its subcommand with CLI11 and stores the exit code of its run in exitCode.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace buoysim::app {
+
+// Exit codes, documented in the README.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRuntimeFailure = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130;
+
+void addStaticsCommand(CLI::App& app, int& exitCode);
+void addSimulateCommand(CLI::App& app, int& exitCode);
+
+}  // namespace buoysim::app

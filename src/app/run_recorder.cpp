@@ -1,0 +1,141 @@
+#include "run_recorder.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "io/atomic_file.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace buoysim::app {
+
+namespace {
+
+std::vector<CsvColumn> timeseriesColumns(const Model& model, bool elementTensions) {
+  std::vector<CsvColumn> columns{{"time", "s"},          {"buoy_x", "m"},         {"buoy_z_down", "m"},
+                                 {"buoy_draft", "m"},    {"surface_elevation", "m"}, {"top_tension", "N"},
+                                 {"anchor_tension", "N"}};
+  if (elementTensions)
+    for (int e = 0; e < model.elementCount(); ++e) columns.push_back({fmt::format("tension_e{}", e), "N"});
+  return columns;
+}
+
+std::vector<CsvColumn> nodeColumns(const Model& model) {
+  std::vector<CsvColumn> columns{{"time", "s"}};
+  for (int i = 0; i <= model.elementCount(); ++i) {
+    columns.push_back({fmt::format("x_{}", i), "m"});
+    columns.push_back({fmt::format("z_down_{}", i), "m"});
+  }
+  return columns;
+}
+
+}  // namespace
+
+nlohmann::json statisticsJson(const RunningStatistics& statistics) {
+  if (statistics.count() == 0) return {{"samples", 0}};  // no sample in the window: no numbers
+  return {{"samples", statistics.count()},
+          {"mean_N", statistics.mean()},
+          {"max_N", statistics.max()},
+          {"min_N", statistics.min()},
+          {"std_N", statistics.standardDeviation()},
+          {"mean_lbf", toPoundsForce(statistics.mean())},
+          {"max_lbf", toPoundsForce(statistics.max())},
+          {"min_lbf", toPoundsForce(statistics.min())},
+          {"std_lbf", toPoundsForce(statistics.standardDeviation())}};
+}
+
+nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
+  const Frame& frame = statics.frame;
+  return {{"converged", statics.converged},
+          {"iterations", statics.iterations},
+          {"residual_N", statics.residual_N},
+          {"top_tension_N", frame.topTension_N()},
+          {"top_tension_lbf", toPoundsForce(frame.topTension_N())},
+          {"anchor_tension_N", frame.anchorTension_N()},
+          {"anchor_tension_lbf", toPoundsForce(frame.anchorTension_N())},
+          {"buoy_offset_m", frame.nodeX_m.front()},
+          {"buoy_draft_m", frame.buoyDraft_m},
+          {"elements", model.elementCount()}};
+}
+
+RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
+                         const std::filesystem::path& outputDir)
+    : scene_(scene), scenePath_(scenePath), model_(model), outputDir_(outputDir), grid_s_(outputGrid(scene.simulation)) {
+  ensureDirectory(outputDir_);
+  timeseries_ = std::make_unique<CsvWriter>(outputDir_ / "timeseries.csv",
+                                            timeseriesColumns(model, scene.simulation.element_tensions));
+  nodes_ = std::make_unique<CsvWriter>(outputDir_ / "nodes.csv", nodeColumns(model));
+  window_.start_s = scene.simulation.analysis_start_s;
+  window_.end_s = scene.simulation.duration_s;
+}
+
+RunRecorder::~RunRecorder() = default;
+
+void RunRecorder::record(const Frame& frame) {
+  constexpr double kTimeTolerance_s = 1e-9;
+  while (nextGridIndex_ < grid_s_.size() && grid_s_[nextGridIndex_] < frame.time_s - kTimeTolerance_s) ++nextGridIndex_;
+  if (nextGridIndex_ >= grid_s_.size() || std::abs(grid_s_[nextGridIndex_] - frame.time_s) > kTimeTolerance_s) return;
+  ++nextGridIndex_;
+
+  row_ = {frame.time_s,          frame.nodeX_m.front(),  frame.nodeZ_m.front(),   frame.buoyDraft_m,
+          frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()};
+  if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
+  timeseries_->writeRow(row_);
+
+  row_.assign(1, frame.time_s);
+  for (int i = 0; i < frame.nodeCount(); ++i) {
+    row_.push_back(frame.nodeX_m[i]);
+    row_.push_back(frame.nodeZ_m[i]);
+  }
+  nodes_->writeRow(row_);
+
+  if (frame.time_s >= window_.start_s - kTimeTolerance_s) {
+    window_.top_N.add(frame.topTension_N());
+    window_.anchor_N.add(frame.anchorTension_N());
+  }
+  for (int e = 0; e < model_.elementCount(); ++e) {
+    if (model_.law[e] != TensionLaw::Synthetic) continue;
+    const double utilisation = frame.elementTension_N[e] / model_.breakingStrength_N[e];
+    if (utilisation > maxUtilisation_) {
+      maxUtilisation_ = utilisation;
+      maxUtilisationTime_s_ = frame.time_s;
+      maxUtilisationElement_ = e;
+    }
+  }
+}
+
+nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run) {
+  timeseries_->commit();
+  nodes_->commit();
+  const double simulated_s = run.endTime_s;
+  nlohmann::json warnings = nlohmann::json::array();
+  if (maxUtilisation_ > 1.0)
+    warnings.push_back(fmt::format("element {} passed its breaking strength: T/B_s = {:.3f} at t = {:.2f} s",
+                                   maxUtilisationElement_, maxUtilisation_, maxUtilisationTime_s_));
+  if (!statics.converged)
+    warnings.push_back(fmt::format("statics did not converge: residual {:.3g} N", statics.residual_N));
+  nlohmann::json summary = {
+      {"scene", scene_.name},
+      {"scene_file", scenePath_},
+      {"convention", "X horizontal (+ with waves and current), Z positive down from the mean surface"},
+      {"parameters", sceneToJson(scene_)},
+      {"statics", staticsJson(model_, statics)},
+      {"run",
+       {{"status", toString(run.status)},
+        {"failure", run.failure},
+        {"end_time_s", simulated_s},
+        {"integrator", toString(scene_.simulation.integrator.method)},
+        {"accepted_steps", run.integrator.acceptedSteps},
+        {"rejected_steps", run.integrator.rejectedSteps},
+        {"rhs_evaluations", run.integrator.rhsEvaluations},
+        {"wall_time_s", run.wallTime_s},
+        {"real_time_factor", run.wallTime_s > 0.0 ? simulated_s / run.wallTime_s : 0.0}}},
+      {"analysis_window_s", {window_.start_s, std::min(window_.end_s, simulated_s)}},
+      {"top_tension", statisticsJson(window_.top_N)},
+      {"anchor_tension", statisticsJson(window_.anchor_N)},
+      {"max_utilisation", maxUtilisation_},
+      {"warnings", warnings}};
+  writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace buoysim::app

@@ -1,0 +1,65 @@
+// Records a dynamic run into output/<scene>/: timeseries.csv, nodes.csv and, at the end,
+// summary.json, plus the top- and anchor-tension statistics over the analysis window.
+// Frames not on the time-series grid (e.g. extra video frames) are ignored.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/frame.hpp"
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "core/statics.hpp"
+#include "core/statistics.hpp"
+#include "io/csv_writer.hpp"
+#include "scene/scene_def.hpp"
+
+namespace buoysim::app {
+
+struct TensionWindowStatistics {
+  double start_s = 0.0;
+  double end_s = 0.0;
+  RunningStatistics top_N;
+  RunningStatistics anchor_N;
+};
+
+class RunRecorder {
+ public:
+  RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
+              const std::filesystem::path& outputDir);
+  ~RunRecorder();
+
+  // The FrameSink body: writes the frame if it lies on the output grid.
+  void record(const Frame& frame);
+  // Commits the CSVs and writes summary.json; returns the summary.
+  nlohmann::json finish(const StaticsResult& statics, const SimulationResult& run);
+
+  const TensionWindowStatistics& statistics() const { return window_; }
+  double maxUtilisation() const { return maxUtilisation_; }
+  const std::filesystem::path& outputDir() const { return outputDir_; }
+
+ private:
+  const SceneDef& scene_;
+  std::string scenePath_;
+  const Model& model_;
+  std::filesystem::path outputDir_;
+  std::vector<double> grid_s_;
+  size_t nextGridIndex_ = 0;
+  std::unique_ptr<CsvWriter> timeseries_;
+  std::unique_ptr<CsvWriter> nodes_;
+  std::vector<double> row_;
+  TensionWindowStatistics window_;
+  double maxUtilisation_ = 0.0;    // largest T / B_s of any synthetic element at any sample
+  double maxUtilisationTime_s_ = 0.0;
+  int maxUtilisationElement_ = -1;
+};
+
+// JSON of the static equilibrium (shared by `statics` and the run summary).
+nlohmann::json staticsJson(const Model& model, const StaticsResult& statics);
+// mean/max/min/std in N and lbf.
+nlohmann::json statisticsJson(const RunningStatistics& statistics);
+
+}  // namespace buoysim::app

@@ -1,0 +1,25 @@
+#include "scene_options.hpp"
+
+#include "scene/scene_loader.hpp"
+
+namespace buoysim::app {
+
+void addSceneOptions(CLI::App& command, SceneOptions& options) {
+  command.add_option("scene", options.scenePath, "Scene file (YAML), e.g. scenes/paper.yaml")->required();
+  command.add_option("-o,--output", options.outputDir, "Output folder (default: output/<scene name>)");
+  command.add_option("--set", options.overrides,
+                     "Override a scene parameter by its key path, e.g. --set waves.height_m=2 (repeatable)");
+}
+
+SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::string>& extraOverrides) {
+  std::vector<std::string> overrides = options.overrides;
+  overrides.insert(overrides.end(), extraOverrides.begin(), extraOverrides.end());
+  return loadScene(options.scenePath, overrides);
+}
+
+std::filesystem::path outputDirFor(const SceneOptions& options, const SceneDef& scene) {
+  if (!options.outputDir.empty()) return options.outputDir;
+  return std::filesystem::path("output") / scene.name;
+}
+
+}  // namespace buoysim::app

@@ -1,0 +1,27 @@
+// Options every scene command shares: the scene file, --set overrides and the output folder.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene/scene_def.hpp"
+
+namespace buoysim::app {
+
+struct SceneOptions {
+  std::string scenePath;
+  std::vector<std::string> overrides;  // --set key.path=value
+  std::string outputDir;               // -o; default output/<scene name>
+};
+
+void addSceneOptions(CLI::App& command, SceneOptions& options);
+
+// Loads and validates the scene with the overrides (and any extra ones, e.g. from --duration);
+// throws SceneError on bad input.
+SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::string>& extraOverrides = {});
+
+std::filesystem::path outputDirFor(const SceneOptions& options, const SceneDef& scene);
+
+}  // namespace buoysim::app

@@ -1,0 +1,101 @@
+// `buoysim simulate SCENE`: statics, then the dynamic run, into output/<scene>/.
+#include "simulate_command.hpp"
+
+#include <algorithm>
+#include <fmt/core.h>
+
+#include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "app/progress_bar.hpp"
+#include "app/run_recorder.hpp"
+#include "app/scene_options.hpp"
+#include "app/statics_report.hpp"
+
+namespace buoysim::app {
+
+RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
+                              const StaticsResult& statics, const std::filesystem::path& outputDir,
+                              std::span<const double> extraTimes_s, const FrameSink& extraSink) {
+  RunRecorder recorder(scene, scenePath, model, outputDir);
+  const std::vector<double> grid_s = outputGrid(scene.simulation);
+  std::vector<double> times_s;
+  std::merge(grid_s.begin(), grid_s.end(), extraTimes_s.begin(), extraTimes_s.end(), std::back_inserter(times_s));
+  times_s.erase(std::unique(times_s.begin(), times_s.end()), times_s.end());
+
+  ProgressBar progress("simulate", scene.simulation.duration_s, "x real time");
+  size_t nextExtra = 0;
+  const FrameSink sink = [&](const Frame& frame) {
+    recorder.record(frame);
+    bool keepGoing = true;
+    while (extraSink && nextExtra < extraTimes_s.size() && extraTimes_s[nextExtra] <= frame.time_s) {
+      if (extraTimes_s[nextExtra] == frame.time_s) keepGoing = extraSink(frame);
+      ++nextExtra;
+    }
+    progress.update(frame.time_s);
+    return keepGoing && !interruptRequested();
+  };
+  RecordedRun run;
+  run.result = simulate(model, scene.simulation, statics.state, times_s, sink);
+  progress.finish();
+  run.summary = recorder.finish(statics, run.result);
+  return run;
+}
+
+void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir) {
+  const auto& run = summary["run"];
+  fmt::print("run '{}': {} at t = {:.2f} s, {} steps ({} rejected), {:.2f} s wall, {:.0f}x real time ({})\n",
+             scene.name, run["status"].get<std::string>(), run["end_time_s"].get<double>(),
+             run["accepted_steps"].get<long>(), run["rejected_steps"].get<long>(), run["wall_time_s"].get<double>(),
+             run["real_time_factor"].get<double>(), run["integrator"].get<std::string>());
+  if (!run["failure"].get<std::string>().empty()) fmt::print("  FAILED: {}\n", run["failure"].get<std::string>());
+  const auto& window = summary["analysis_window_s"];
+  const auto& top = summary["top_tension"];
+  if (top["samples"].get<long>() > 0) {
+    fmt::print("  top tension over t = {:.0f}-{:.0f} s ({} samples):\n", window[0].get<double>(),
+               window[1].get<double>(), top["samples"].get<long>());
+    fmt::print("              mean        max        min        std\n");
+    fmt::print("    N   {:10.1f} {:10.1f} {:10.1f} {:10.2f}\n", top["mean_N"].get<double>(), top["max_N"].get<double>(),
+               top["min_N"].get<double>(), top["std_N"].get<double>());
+    fmt::print("    lbf {:10.1f} {:10.1f} {:10.1f} {:10.2f}\n", top["mean_lbf"].get<double>(),
+               top["max_lbf"].get<double>(), top["min_lbf"].get<double>(), top["std_lbf"].get<double>());
+  } else {
+    fmt::print("  no samples in the analysis window (t >= {:.0f} s)\n", window[0].get<double>());
+  }
+  fmt::print("  max utilisation T/B_s = {:.3f}\n", summary["max_utilisation"].get<double>());
+  for (const auto& warning : summary["warnings"]) fmt::print("  WARNING: {}\n", warning.get<std::string>());
+  fmt::print("wrote {}/timeseries.csv, nodes.csv, summary.json\n", outputDir.string());
+}
+
+int exitCodeFor(const SimulationResult& result) {
+  switch (result.status) {
+    case RunStatus::Completed: return kExitOk;
+    case RunStatus::Interrupted: return interruptRequested() ? interruptExitCode() : kExitInterrupted;
+    case RunStatus::Failed: return kExitRuntimeFailure;
+  }
+  return kExitRuntimeFailure;
+}
+
+void addSimulateCommand(CLI::App& app, int& exitCode) {
+  auto options = std::make_shared<SceneOptions>();
+  auto duration_s = std::make_shared<double>(0.0);
+  CLI::App* command = app.add_subcommand("simulate", "Solve the statics, run the dynamics and write timeseries.csv, "
+                                                     "nodes.csv and summary.json");
+  addSceneOptions(*command, *options);
+  command->add_option("--duration", *duration_s, "Simulated seconds (overrides simulation.duration_s)")
+      ->check(CLI::PositiveNumber);
+  command->callback([options, duration_s, &exitCode] {
+    std::vector<std::string> extra;
+    if (*duration_s > 0.0) extra.push_back(fmt::format("simulation.duration_s={}", *duration_s));
+    const SceneDef scene = loadSceneWith(*options, extra);
+    const Model model(scene.model);
+    const StaticsResult statics = solveStatics(model);
+    printStatics(scene, model, statics);
+    const std::filesystem::path outputDir = outputDirFor(*options, scene);
+    installInterruptHandlers();
+    const RecordedRun run = simulateAndRecord(scene, options->scenePath, model, statics, outputDir);
+    printRunSummary(scene, run.summary, outputDir);
+    exitCode = exitCodeFor(run.result);
+  });
+}
+
+}  // namespace buoysim::app

@@ -1,0 +1,36 @@
+// `buoysim statics SCENE`: the static equilibrium in the mean current, waves off.
+#include <fmt/core.h>
+
+#include "app/commands.hpp"
+#include "app/run_recorder.hpp"
+#include "app/scene_options.hpp"
+#include "app/statics_report.hpp"
+#include "core/model.hpp"
+#include "core/statics.hpp"
+#include "io/atomic_file.hpp"
+
+namespace buoysim::app {
+
+void addStaticsCommand(CLI::App& app, int& exitCode) {
+  auto options = std::make_shared<SceneOptions>();
+  CLI::App* command = app.add_subcommand("statics", "Solve the static equilibrium (mean current, no waves) and "
+                                                    "write its profile (CSV) and tensions (JSON)");
+  addSceneOptions(*command, *options);
+  command->callback([options, &exitCode] {
+    const SceneDef scene = loadSceneWith(*options);
+    const Model model(scene.model);
+    const StaticsResult statics = solveStatics(model);
+    const std::filesystem::path outputDir = outputDirFor(*options, scene);
+    ensureDirectory(outputDir);
+    writeStaticsProfile(model, statics, outputDir / "statics_profile.csv");
+    nlohmann::json json = {{"scene", scene.name}, {"scene_file", options->scenePath},
+                           {"convention", "X horizontal (+ with the current), Z positive down from the mean surface"},
+                           {"statics", staticsJson(model, statics)}};
+    writeFileAtomically(outputDir / "statics.json", json.dump(2) + "\n");
+    printStatics(scene, model, statics);
+    fmt::print("wrote {}/statics_profile.csv, statics.json\n", outputDir.string());
+    exitCode = statics.converged ? kExitOk : kExitRuntimeFailure;
+  });
+}
+
+}  // namespace buoysim::app

@@ -1,0 +1,35 @@
+#include "statics_report.hpp"
+
+#include <fmt/core.h>
+
+#include "core/statistics.hpp"
+#include "io/csv_writer.hpp"
+
+namespace buoysim::app {
+
+void writeStaticsProfile(const Model& model, const StaticsResult& statics, const std::filesystem::path& path) {
+  CsvWriter csv(path, {{"node", "-"}, {"arc", "m"}, {"x", "m"}, {"z_down", "m"}, {"tension", "N"}, {"strain", "-"}});
+  const Frame& frame = statics.frame;
+  const int n = model.elementCount();
+  for (int i = 0; i <= n; ++i) {
+    const int element = i < n ? i : n - 1;
+    const double row[] = {static_cast<double>(i), model.nodeArc_m[i], frame.nodeX_m[i], frame.nodeZ_m[i],
+                          frame.elementTension_N[element], frame.elementStrain[element]};
+    csv.writeRow(row);
+  }
+  csv.commit();
+}
+
+void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics) {
+  const Frame& frame = statics.frame;
+  fmt::print("statics of '{}': {} elements, current {:.3g} m/s, depth {:.4g} m\n", scene.name, model.elementCount(),
+             model.ocean.currentSpeed_m_s(), model.ocean.depth_m());
+  fmt::print("  {} after {} iterations, residual {:.2e} N\n", statics.converged ? "converged" : "NOT CONVERGED",
+             statics.iterations, statics.residual_N);
+  fmt::print("  top tension     {:10.1f} N  {:8.1f} lbf\n", frame.topTension_N(), toPoundsForce(frame.topTension_N()));
+  fmt::print("  anchor tension  {:10.1f} N  {:8.1f} lbf\n", frame.anchorTension_N(),
+             toPoundsForce(frame.anchorTension_N()));
+  fmt::print("  buoy offset     {:10.2f} m   draft {:.3f} m\n", frame.nodeX_m.front(), frame.buoyDraft_m);
+}
+
+}  // namespace buoysim::app

@@ -1,0 +1,25 @@
+# The simulation core: physics, statics, integrators. No GL, no YAML, no plotting.
+add_library(buoysim_core STATIC
+  model_def.cpp
+  model.cpp
+  ocean.cpp
+  state.cpp
+  tension_law.cpp
+  loading_functions.cpp
+  kinematics.cpp
+  drag.cpp
+  buoy_forces.cpp
+  dynamics.cpp
+  statics.cpp
+  statics_shooting.cpp
+  simulation.cpp
+  statistics.cpp
+  integrator_factory.cpp
+  explicit_rk.cpp
+  cvode_bdf.cpp
+)
+target_include_directories(buoysim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options
+                      SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+                      SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
+                      SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)

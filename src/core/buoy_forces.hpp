@@ -1,0 +1,26 @@
+// The buoy at node 0: linear hydrostatics with a clamped draft and quadratic drag (eq. 25-28).
+#pragma once
+
+#include "kinematics.hpp"
+#include "model.hpp"
+#include "node_forces.hpp"
+
+namespace buoysim {
+
+// Draft s = Z_0 - Z_surface(X_0, t), clamped to [0, H_b] (eq. 26).
+double buoyDraft_m(const Model& model, const Ocean& ocean, double x_m, double z_m, double t_s);
+
+// Weight, buoyancy and drag of a buoy at (x, z) moving at (vx, vz) in water moving at
+// (waterVx, waterVz): the force on node 0 from the buoy itself (eq. 25-28).
+struct BuoyLoad {
+  Vec2 force_N;
+  double draft_m = 0.0;
+};
+BuoyLoad buoyLoad(const Model& model, const Ocean& ocean, double t_s, Vec2 position_m, Vec2 velocity_m_s,
+                  Vec2 waterVelocity_m_s);
+
+// reads: kin (node 0 position/velocity, water velocity there); adds to node 0: buoy weight
+// m_b g, buoyancy -B_Z s and drag. Returns the draft.
+double addBuoyForces(const Model& model, const Ocean& ocean, double t_s, const Kinematics& kin, NodeForces& forces);
+
+}  // namespace buoysim

@@ -1,0 +1,286 @@
+#include "cvode_bdf.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+
+namespace buoysim {
+
+namespace {
+
+// RAII owners of the SUNDIALS objects. Declared in creation order in integrate(), so that
+// they are destroyed in reverse (CVODE memory first, context last), also when unwinding.
+class SundialsContext {
+ public:
+  SundialsContext() {
+    if (SUNContext_Create(nullptr, &context_) != 0 || context_ == nullptr)
+      throw std::runtime_error("CVODE BDF: SUNContext_Create failed");
+  }
+  ~SundialsContext() { SUNContext_Free(&context_); }
+  SundialsContext(const SundialsContext&) = delete;
+  SundialsContext& operator=(const SundialsContext&) = delete;
+  SUNContext get() const { return context_; }
+
+ private:
+  SUNContext context_ = nullptr;
+};
+
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct SolverDeleter {
+  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+};
+struct CvodeDeleter {
+  void operator()(void* memory) const { CVodeFree(&memory); }
+};
+using VectorHandle = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using MatrixHandle = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+using SolverHandle = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
+using CvodeHandle = std::unique_ptr<void, CvodeDeleter>;
+
+// What the C callbacks share with integrate(): the RHS, the first exception it threw (to be
+// rethrown once CVODE has returned) and CVODE's last error message (instead of stderr).
+struct CallbackContext {
+  const RhsFunction* rhs = nullptr;
+  size_t dimension = 0;
+  std::exception_ptr rhsError;
+  std::string lastMessage;
+};
+
+bool allFinite(const double* v, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// CVRhsFn. Return codes: 0 ok; > 0 recoverable (CVODE retries with a smaller step);
+// < 0 unrecoverable (CVODE stops). Non-finite Newton iterates are recoverable: the RHS may
+// throw on them, and they say only that the step was too long.
+int cvodeRhs(sunrealtype t_s, N_Vector y, N_Vector ydot, void* userData) {
+  auto* context = static_cast<CallbackContext*>(userData);
+  const double* yData = N_VGetArrayPointer(y);
+  double* dydt = N_VGetArrayPointer(ydot);
+  const size_t n = context->dimension;
+  if (!allFinite(yData, n)) return 1;
+  try {
+    (*context->rhs)(t_s, std::span<const double>(yData, n), std::span<double>(dydt, n));
+  } catch (...) {
+    if (!context->rhsError) context->rhsError = std::current_exception();
+    return -1;
+  }
+  return allFinite(dydt, n) ? 0 : 1;
+}
+
+void cvodeErrorHandler(int errorCode, const char* module, const char* function, char* message,
+                       void* userData) {
+  if (errorCode == CV_WARNING) return;  // e.g. "t + h = t": the step-size checks report the outcome
+  auto* context = static_cast<CallbackContext*>(userData);
+  context->lastMessage =
+      std::string(module ? module : "") + "::" + (function ? function : "") + ": " + (message ? message : "");
+}
+
+std::string flagName(int flag) {
+  // SUNDIALS 6 returns a malloc'ed string that the caller frees.
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string result = name ? name : ("flag " + std::to_string(flag));
+  std::free(name);
+  return result;
+}
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out << std::setprecision(10) << value;
+  return out.str();
+}
+
+constexpr const char* kPrefix = "CVODE BDF: ";
+
+void checkSetup(int flag, const char* call, const CallbackContext& context) {
+  if (flag >= 0) return;
+  throw std::runtime_error(std::string(kPrefix) + call + " failed with " + flagName(flag) +
+                           (context.lastMessage.empty() ? "" : " (" + context.lastMessage + ")"));
+}
+
+IntegratorStats readStats(void* memory) {
+  long steps = 0, rhsCalls = 0, rhsCallsForJacobian = 0, jacobians = 0, newtonIterations = 0,
+       errorTestFails = 0, solveFails = 0;
+  sunrealtype lastStep_s = 0.0;
+  CVodeGetNumSteps(memory, &steps);
+  CVodeGetNumRhsEvals(memory, &rhsCalls);
+  CVodeGetNumLinRhsEvals(memory, &rhsCallsForJacobian);
+  CVodeGetNumJacEvals(memory, &jacobians);
+  CVodeGetNumNonlinSolvIters(memory, &newtonIterations);  // one linear solve per iteration
+  CVodeGetNumErrTestFails(memory, &errorTestFails);
+  CVodeGetNumStepSolveFails(memory, &solveFails);
+  CVodeGetLastStep(memory, &lastStep_s);
+  IntegratorStats stats;
+  stats.acceptedSteps = steps;
+  stats.rejectedSteps = errorTestFails + solveFails;
+  stats.rhsEvaluations = rhsCalls + rhsCallsForJacobian;
+  stats.jacobianEvaluations = jacobians;
+  stats.linearSolves = newtonIterations;
+  stats.lastStep_s = lastStep_s;
+  return stats;
+}
+
+// Copies CVODE's counters into the integrator's stats however integrate() is left.
+class StatsRecorder {
+ public:
+  StatsRecorder(void* memory, IntegratorStats& stats) : memory_(memory), stats_(stats) {}
+  ~StatsRecorder() { stats_ = readStats(memory_); }
+  StatsRecorder(const StatsRecorder&) = delete;
+  StatsRecorder& operator=(const StatsRecorder&) = delete;
+
+ private:
+  void* memory_;
+  IntegratorStats& stats_;
+};
+
+}  // namespace
+
+CvodeBdf::CvodeBdf(OdeProblem problem, IntegratorSettings settings)
+    : problem_(std::move(problem)), settings_(settings) {
+  const std::string prefix = kPrefix;
+  if (problem_.dimension <= 0) throw std::invalid_argument(prefix + "the problem dimension must be positive");
+  if (!problem_.rhs) throw std::invalid_argument(prefix + "the problem has no right-hand side");
+  if (!(settings_.rtol >= 0.0) || !(settings_.atol >= 0.0) || settings_.rtol + settings_.atol <= 0.0)
+    throw std::invalid_argument(prefix + "rtol and atol must be >= 0 and not both 0");
+  if (!(settings_.minStep_s >= 0.0) || !(settings_.maxStep_s >= 0.0) || !(settings_.initialStep_s >= 0.0))
+    throw std::invalid_argument(prefix + "initialStep_s, minStep_s and maxStep_s must be >= 0");
+  if (!settings_.adaptive)
+    throw std::invalid_argument(prefix + "fixed-step mode (adaptive = false) is not available");
+  if (settings_.maxSteps <= 0) throw std::invalid_argument(prefix + "maxSteps must be positive");
+}
+
+bool CvodeBdf::usesBandSolver() const { return problem_.lowerBandwidth >= 0 && problem_.upperBandwidth >= 0; }
+
+double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<const double> outputTimes_s,
+                           const StepCallback& onStep, const OutputCallback& onOutput) {
+  const std::string prefix = kPrefix;
+  const auto n = static_cast<size_t>(problem_.dimension);
+  if (y0.size() != n)
+    throw std::invalid_argument(prefix + "y0 has " + std::to_string(y0.size()) + " entries, the problem " +
+                                std::to_string(n));
+  if (!std::isfinite(t0_s) || !allFinite(y0.data(), n))
+    throw std::invalid_argument(prefix + "the initial time and state must be finite");
+  for (size_t i = 0; i < outputTimes_s.size(); ++i) {
+    const double tOut = outputTimes_s[i];
+    if (!std::isfinite(tOut) || tOut < t0_s || (i > 0 && tOut < outputTimes_s[i - 1]))
+      throw std::invalid_argument(prefix + "output times must be finite, >= t0 and non-decreasing");
+  }
+  stats_ = IntegratorStats{};
+  if (outputTimes_s.empty()) return t0_s;
+  size_t next = 0;  // the first output not yet reported
+  while (next < outputTimes_s.size() && outputTimes_s[next] == t0_s) {
+    if (onOutput && !onOutput(t0_s, y0)) return t0_s;
+    ++next;
+  }
+  if (next == outputTimes_s.size()) return t0_s;
+  const double tEnd_s = outputTimes_s.back();
+
+  CallbackContext context;
+  context.rhs = &problem_.rhs;
+  context.dimension = n;
+
+  const auto length = static_cast<sunindextype>(n);
+  SundialsContext sundials;
+  VectorHandle y(N_VNew_Serial(length, sundials.get()));
+  VectorHandle yOut(N_VNew_Serial(length, sundials.get()));
+  if (!y || !yOut) throw std::runtime_error(prefix + "N_VNew_Serial failed");
+  double* yData = N_VGetArrayPointer(y.get());
+  double* yOutData = N_VGetArrayPointer(yOut.get());
+  std::copy(y0.begin(), y0.end(), yData);
+
+  MatrixHandle matrix;
+  SolverHandle solver;
+  if (usesBandSolver()) {
+    // CVODE's difference-quotient band Jacobian needs only lower + upper + 1 RHS calls.
+    const auto upper =
+        static_cast<sunindextype>(std::min<size_t>(static_cast<size_t>(problem_.upperBandwidth), n - 1));
+    const auto lower =
+        static_cast<sunindextype>(std::min<size_t>(static_cast<size_t>(problem_.lowerBandwidth), n - 1));
+    matrix.reset(SUNBandMatrix(length, upper, lower, sundials.get()));
+    if (matrix) solver.reset(SUNLinSol_Band(y.get(), matrix.get(), sundials.get()));
+  } else {
+    matrix.reset(SUNDenseMatrix(length, length, sundials.get()));
+    if (matrix) solver.reset(SUNLinSol_Dense(y.get(), matrix.get(), sundials.get()));
+  }
+  if (!matrix || !solver) throw std::runtime_error(prefix + "could not create the linear solver");
+
+  CvodeHandle cvode(CVodeCreate(CV_BDF, sundials.get()));
+  if (!cvode) throw std::runtime_error(prefix + "CVodeCreate failed");
+  void* memory = cvode.get();
+  StatsRecorder recorder(memory, stats_);
+  checkSetup(CVodeSetErrHandlerFn(memory, cvodeErrorHandler, &context), "CVodeSetErrHandlerFn", context);
+  checkSetup(CVodeInit(memory, cvodeRhs, t0_s, y.get()), "CVodeInit", context);
+  checkSetup(CVodeSetUserData(memory, &context), "CVodeSetUserData", context);
+  checkSetup(CVodeSStolerances(memory, settings_.rtol, settings_.atol), "CVodeSStolerances", context);
+  checkSetup(CVodeSetLinearSolver(memory, solver.get(), matrix.get()), "CVodeSetLinearSolver", context);
+  checkSetup(CVodeSetMaxOrd(memory, kMaxOrder), "CVodeSetMaxOrd", context);
+  checkSetup(CVodeSetStopTime(memory, tEnd_s), "CVodeSetStopTime", context);
+  checkSetup(CVodeSetMinStep(memory, settings_.minStep_s), "CVodeSetMinStep", context);
+  if (settings_.maxStep_s > 0.0)
+    checkSetup(CVodeSetMaxStep(memory, settings_.maxStep_s), "CVodeSetMaxStep", context);
+  if (settings_.initialStep_s > 0.0)
+    checkSetup(CVodeSetInitStep(memory, settings_.initialStep_s), "CVodeSetInitStep", context);
+
+  long steps = 0;
+  double t_s = t0_s;
+  while (next < outputTimes_s.size()) {
+    if (steps >= settings_.maxSteps)
+      throw StepSizeError(prefix + "more than maxSteps = " + std::to_string(settings_.maxSteps) +
+                              " steps needed; stopped at t = " + formatNumber(t_s) + " s",
+                          t_s);
+    double tReached_s = t_s;
+    const int flag = CVode(memory, tEnd_s, y.get(), &tReached_s, CV_ONE_STEP);
+    if (context.rhsError) std::rethrow_exception(context.rhsError);
+    if (flag < 0) {
+      sunrealtype tFailed_s = t_s, hLast_s = 0.0;
+      CVodeGetCurrentTime(memory, &tFailed_s);
+      CVodeGetCurrentStep(memory, &hLast_s);
+      throw StepSizeError(prefix + flagName(flag) + " at t = " + formatNumber(tFailed_s) + " s (step " +
+                              formatNumber(hLast_s) + " s)" +
+                              (context.lastMessage.empty() ? "" : ": " + context.lastMessage),
+                          tFailed_s);
+    }
+    ++steps;
+    t_s = tReached_s;
+    if (onStep) onStep(t_s, std::span<const double>(yData, n));
+
+    while (next < outputTimes_s.size() && outputTimes_s[next] <= t_s) {
+      const double tOut_s = outputTimes_s[next];
+      const double* yAtOut = yData;
+      if (tOut_s < t_s) {
+        const int dkyFlag = CVodeGetDky(memory, tOut_s, 0, yOut.get());
+        if (dkyFlag < 0)
+          throw std::runtime_error(prefix + "CVodeGetDky at t = " + formatNumber(tOut_s) + " s failed with " +
+                                   flagName(dkyFlag));
+        yAtOut = yOutData;
+      }
+      if (onOutput && !onOutput(tOut_s, std::span<const double>(yAtOut, n))) return tOut_s;
+      ++next;
+    }
+  }
+  return tEnd_s;
+}
+
+}  // namespace buoysim

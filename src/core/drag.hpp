@@ -1,0 +1,21 @@
+// Hydrodynamic drag on the line: elements (eq. 15-20) and clump weights.
+#pragma once
+
+#include "kinematics.hpp"
+#include "model.hpp"
+#include "node_forces.hpp"
+
+namespace buoysim {
+
+// Drag on one element (N, the whole element): dragFactor = 1/2 rho C_n d, its stretched
+// length, unit vector (tx, tz) and the relative water velocity (vx, vz) at its midpoint.
+Vec2 elementDrag_N(double dragFactor_kg_m2, double length_m, double tx, double tz, double vx, double vz);
+
+// reads: kin (unit vectors, stretched lengths, midpoint relative velocities);
+// adds: half of each element's normal + tangential drag to each of its nodes.
+void addElementDrag(const Model& model, const Kinematics& kin, NodeForces& forces);
+
+// reads: kin (node velocities, water velocity); adds: 1/2 rho C_d A |V| V at clump nodes.
+void addClumpDrag(const Model& model, const Kinematics& kin, NodeForces& forces);
+
+}  // namespace buoysim

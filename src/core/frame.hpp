@@ -1,0 +1,26 @@
+// A snapshot of the system at one output time: what outputs, the renderer and the figures
+// consume. A read-only value type; it holds no reference to the simulation.
+#pragma once
+
+#include <vector>
+
+namespace buoysim {
+
+struct Frame {
+  double time_s = 0.0;
+  // Node positions, node 0 = buoy (bottom of the cylinder) ... node n = anchor. Z down.
+  std::vector<double> nodeX_m;
+  std::vector<double> nodeZ_m;
+  std::vector<double> elementTension_N;  // n entries, element e joins node e and e+1
+  std::vector<double> elementStrain;     // n entries
+  double buoyVelocityX_m_s = 0.0;
+  double buoyVelocityZ_m_s = 0.0;
+  double buoyDraft_m = 0.0;         // s, clamped to [0, H_b]
+  double surfaceElevation_m = 0.0;  // eta at the buoy's X, positive up
+
+  double topTension_N() const { return elementTension_N.empty() ? 0.0 : elementTension_N.front(); }
+  double anchorTension_N() const { return elementTension_N.empty() ? 0.0 : elementTension_N.back(); }
+  int nodeCount() const { return static_cast<int>(nodeX_m.size()); }
+};
+
+}  // namespace buoysim

@@ -1,0 +1,33 @@
+// Stage 1 of the right-hand side: geometry and relative velocities of nodes and elements.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "model.hpp"
+#include "ocean.hpp"
+
+namespace buoysim {
+
+struct Kinematics {
+  // Per node i = 0..n (node n = anchor, at rest).
+  std::vector<double> x_m, z_m, vx_m_s, vz_m_s;
+  std::vector<double> waterVx_m_s, waterVz_m_s;  // U_water at the node (eq. 21)
+  // Per element e = 0..n-1, joining node e to node e+1.
+  std::vector<double> tx, tz;            // unit vector towards the anchor
+  std::vector<double> length_m;          // stretched length L
+  std::vector<double> strain;            // (L - L0) / L0 (eq. 6, 12)
+  std::vector<double> strainRate_1_s;    // t . (v_{e+1} - v_e) / L0 (eq. 14)
+  std::vector<double> relVx_m_s, relVz_m_s;  // water minus rope velocity at the midpoint
+
+  void resize(int elements);
+};
+
+// reads: model geometry, ocean, y (StateLayout); writes: every field of kin.
+void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::span<const double> y,
+                       Kinematics& kin);
+
+// Element strains only (positions from y, anchor fixed): the hysteresis update's input.
+void computeStrains(const Model& model, std::span<const double> y, std::span<double> strain);
+
+}  // namespace buoysim

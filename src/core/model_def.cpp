@@ -1,0 +1,324 @@
+// Validation of the defs: everything a Model needs to be built and a run to make sense,
+// checked once, before any physics runs. Each issue names the YAML key path it concerns
+// so the scene loader can point at the offending line of the file.
+#include "model_def.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+
+#include "ocean.hpp"
+
+namespace buoysim {
+
+namespace {
+
+// A line needs at least one element per piece; beyond this the run would take days
+// and the output gigabytes, so such a number is taken as a typing error.
+constexpr int kMaxElements = 2000;
+
+// Shortest text that reads back as the same double ("80", "0.036", "1e+05").
+std::string number(double value) {
+  std::array<char, 32> text{};
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+  return std::string(text.data(), result.ptr);
+}
+
+// A derived quantity to four significant digits: enough to act on, short to read.
+std::string approx(double value) {
+  std::array<char, 32> text{};
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value,
+                                    std::chars_format::general, 4);
+  return std::string(text.data(), result.ptr);
+}
+
+class IssueList {
+ public:
+  void add(std::string keyPath, std::string message, std::vector<std::string> dependsOn = {}) {
+    issues_.push_back({std::move(keyPath), std::move(message), std::move(dependsOn)});
+  }
+
+  bool finite(const std::string& keyPath, double value) {
+    if (std::isfinite(value)) return true;
+    add(keyPath, "expected a finite number, found " + number(value));
+    return false;
+  }
+
+  // Lengths, masses, densities, periods and the like: a zero would divide or vanish.
+  bool positive(const std::string& keyPath, double value) {
+    if (!finite(keyPath, value)) return false;
+    if (value > 0.0) return true;
+    add(keyPath, "expected a value > 0, found " + number(value));
+    return false;
+  }
+
+  // Coefficients that may be switched off with 0 (drag, added mass, damping).
+  bool nonNegative(const std::string& keyPath, double value) {
+    if (!finite(keyPath, value)) return false;
+    if (value >= 0.0) return true;
+    add(keyPath, "expected a value >= 0, found " + number(value));
+    return false;
+  }
+
+  std::vector<DefIssue> take() { return std::move(issues_); }
+
+ private:
+  std::vector<DefIssue> issues_;
+};
+
+// Returns whether depth and gravity are usable by the wave checks.
+bool validateWater(const WaterDef& water, IssueList& issues) {
+  const bool depthValid = issues.positive("water.depth_m", water.depth_m);
+  issues.positive("water.density_kg_m3", water.density_kg_m3);
+  const bool gravityValid = issues.positive("water.gravity_m_s2", water.gravity_m_s2);
+  return depthValid && gravityValid;
+}
+
+// Airy theory describes a wave only below its breaking height. Miche's limit
+// H/L < tanh(kh)/7 is the deep-water 1/7 reduced by the depth; a wave above it would
+// break, and the linear kinematics would be meaningless.
+void validateWaveBreaking(const ModelDef& def, IssueList& issues) {
+  const WaveDef& waves = def.waves;
+  const WaterDef& water = def.water;
+  const double omega_rad_s = 2.0 * std::numbers::pi / waves.period_s;
+  const double k_rad_m = solveDispersion(omega_rad_s, water.depth_m, water.gravity_m_s2);
+  const double wavelength_m = 2.0 * std::numbers::pi / k_rad_m;
+  const double limit = std::tanh(k_rad_m * water.depth_m) / 7.0;
+  const double steepness = waves.height_m / wavelength_m;
+  if (steepness < limit) return;
+  issues.add("waves.height_m",
+             "a " + number(waves.height_m) + " m wave of period " + number(waves.period_s) +
+                 " s in " + number(water.depth_m) + " m of water would break: H/L = " +
+                 approx(steepness) + " with wavelength L = " + approx(wavelength_m) +
+                 " m, expected H/L < tanh(kh)/7 = " + approx(limit) + " (H < " +
+                 approx(limit * wavelength_m) + " m)",
+             {"waves.period_s", "water.depth_m", "water.gravity_m_s2"});
+}
+
+void validateWaves(const ModelDef& def, bool waterValid, IssueList& issues) {
+  const WaveDef& waves = def.waves;
+  issues.nonNegative("waves.ramp_s", waves.ramp_s);
+  if (waves.type == WaveType::None) {
+    // Kept for a quick switch back to waves; only required to be numbers.
+    issues.finite("waves.height_m", waves.height_m);
+    issues.finite("waves.period_s", waves.period_s);
+    return;
+  }
+  const bool heightValid = issues.positive("waves.height_m", waves.height_m);
+  const bool periodValid = issues.positive("waves.period_s", waves.period_s);
+  if (heightValid && periodValid && waterValid) validateWaveBreaking(def, issues);
+}
+
+void validateBuoy(const BuoyDef& buoy, double density_kg_m3, IssueList& issues) {
+  const bool massValid = issues.positive("buoy.mass_kg", buoy.mass_kg);
+  const bool diameterValid = issues.positive("buoy.diameter_m", buoy.diameter_m);
+  const bool heightValid = issues.positive("buoy.height_m", buoy.height_m);
+  issues.nonNegative("buoy.drag_x", buoy.drag_x);
+  issues.nonNegative("buoy.drag_z", buoy.drag_z);
+  issues.nonNegative("buoy.added_mass_kg", buoy.added_mass_kg);
+  issues.nonNegative("buoy.mast_height_m", buoy.mast_height_m);
+  if (!(massValid && diameterValid && heightValid && density_kg_m3 > 0.0)) return;
+  // The draft is clamped to the cylinder's height (eq. 26): a buoy heavier than the
+  // water it displaces fully submerged has no equilibrium at the surface.
+  const double displaced_kg =
+      density_kg_m3 * std::numbers::pi * buoy.diameter_m * buoy.diameter_m / 4.0 * buoy.height_m;
+  if (buoy.mass_kg < displaced_kg) return;
+  issues.add("buoy.mass_kg", "a buoy of " + number(buoy.mass_kg) +
+                                 " kg sinks: fully submerged it displaces only " +
+                                 approx(displaced_kg) + " kg of water (diameter " +
+                                 number(buoy.diameter_m) + " m, height " +
+                                 number(buoy.height_m) + " m)",
+             {"buoy.diameter_m", "buoy.height_m", "water.density_kg_m3"});
+}
+
+// Returns whether every length is usable, so that line-wide checks can rely on the sum.
+bool validateSegment(const SegmentDef& segment, const std::string& path, IssueList& issues) {
+  const bool lengthValid = issues.positive(path + ".length_m", segment.length_m);
+  issues.positive(path + ".diameter_m", segment.diameter_m);
+  issues.positive(path + ".mass_per_length_kg_m", segment.mass_per_length_kg_m);
+  issues.positive(path + ".specific_gravity", segment.specific_gravity);
+  issues.nonNegative(path + ".drag_normal", segment.drag_normal);
+  issues.nonNegative(path + ".added_mass", segment.added_mass);
+  issues.nonNegative(path + ".damping_Ns", segment.damping_Ns);
+  if (segment.law == TensionLaw::Synthetic) {
+    if (!(std::isfinite(segment.breaking_strength_N) && segment.breaking_strength_N > 0.0))
+      issues.add(path + ".breaking_strength_N",
+                 "a synthetic segment needs a breaking strength > 0, found " +
+                     number(segment.breaking_strength_N));
+  } else if (!(std::isfinite(segment.axial_stiffness_N) && segment.axial_stiffness_N > 0.0)) {
+    issues.add(path + ".axial_stiffness_N",
+               "a chain or wire segment needs an axial stiffness EA > 0, found " +
+                   number(segment.axial_stiffness_N));
+  }
+  return lengthValid;
+}
+
+// Returns whether the clump's position is usable as a node position.
+// lengthPaths: the segments' length keys, which the line's length comes from.
+bool validateClump(const ClumpDef& clump, const std::string& path, double lineLength_m,
+                   bool lineLengthKnown, const std::vector<std::string>& lengthPaths,
+                   IssueList& issues) {
+  issues.positive(path + ".mass_kg", clump.mass_kg);
+  issues.positive(path + ".specific_gravity", clump.specific_gravity);
+  issues.nonNegative(path + ".drag", clump.drag);
+  issues.nonNegative(path + ".area_m2", clump.area_m2);
+  if (!issues.finite(path + ".at_m", clump.at_m)) return false;
+  if (clump.at_m < 0.0) {
+    issues.add(path + ".at_m", "expected an arc length from the buoy >= 0, found " +
+                                   number(clump.at_m));
+    return false;
+  }
+  if (lineLengthKnown && clump.at_m >= lineLength_m) {
+    issues.add(path + ".at_m", "the clump at " + number(clump.at_m) +
+                                   " m is beyond the end of the line, which is " +
+                                   number(lineLength_m) +
+                                   " m long; expected 0 <= at_m < " + number(lineLength_m),
+               lengthPaths);
+    return false;
+  }
+  return true;
+}
+
+// Nodes must fall on every segment joint and clump (MODEL.md), so each piece between
+// them needs at least one element. Points closer than the model's tolerance merge.
+int piecesOfLine(const LineDef& line, double lineLength_m) {
+  std::vector<double> points{0.0, lineLength_m};
+  double arc_m = 0.0;
+  for (const SegmentDef& segment : line.segments) {
+    arc_m += segment.length_m;
+    points.push_back(arc_m);
+  }
+  for (const ClumpDef& clump : line.clumps) points.push_back(clump.at_m);
+  std::sort(points.begin(), points.end());
+  const double tolerance_m = 1e-9 * lineLength_m;
+  const auto last = std::unique(points.begin(), points.end(), [&](double a, double b) {
+    return std::abs(a - b) <= tolerance_m;
+  });
+  return static_cast<int>(last - points.begin()) - 1;
+}
+
+void validateLine(const ModelDef& def, IssueList& issues) {
+  const LineDef& line = def.line;
+  const bool elementsValid = line.elements >= 1 && line.elements <= kMaxElements;
+  if (!elementsValid)
+    issues.add("line.elements", "expected between 1 and " + std::to_string(kMaxElements) +
+                                    " elements, found " + std::to_string(line.elements));
+  if (line.segments.empty()) {
+    issues.add("line.segments", "expected at least one segment, found none");
+    return;
+  }
+  bool lengthsValid = true;
+  double lineLength_m = 0.0;
+  std::vector<std::string> lengthPaths;
+  for (size_t s = 0; s < line.segments.size(); ++s) {
+    const std::string path = "line.segments[" + std::to_string(s) + "]";
+    lengthsValid = validateSegment(line.segments[s], path, issues) && lengthsValid;
+    lineLength_m += line.segments[s].length_m;
+    lengthPaths.push_back(path + ".length_m");
+  }
+  bool clumpsValid = true;
+  std::vector<std::string> breakPaths = lengthPaths;  // what places the joints and clumps
+  for (size_t c = 0; c < line.clumps.size(); ++c) {
+    const std::string path = "line.clumps[" + std::to_string(c) + "]";
+    clumpsValid = validateClump(line.clumps[c], path, lineLength_m, lengthsValid, lengthPaths,
+                                issues) &&
+                  clumpsValid;
+    breakPaths.push_back(path + ".at_m");
+  }
+  if (!lengthsValid) return;
+
+  // The buoy's bottom (node 1) can rise no higher than H_b below the surface while the
+  // buoy still floats; a shorter line holds it under water.
+  const double reach_m = def.water.depth_m - def.buoy.height_m;
+  if (lineLength_m < reach_m) {
+    std::vector<std::string> reachPaths = lengthPaths;
+    reachPaths.insert(reachPaths.end(), {"water.depth_m", "buoy.height_m"});
+    issues.add("line.segments",
+               "the line is " + number(lineLength_m) + " m long (unstretched), shorter than " +
+                   "water.depth_m - buoy.height_m = " + number(def.water.depth_m) + " - " +
+                   number(def.buoy.height_m) + " = " + number(reach_m) +
+                   " m: the buoy could not reach the surface",
+               std::move(reachPaths));
+  }
+  if (!(clumpsValid && elementsValid)) return;
+  const int pieces = piecesOfLine(line, lineLength_m);
+  if (line.elements < pieces)
+    issues.add("line.elements", "segment joints and clumps divide the line into " +
+                                    std::to_string(pieces) + " pieces, each needing an " +
+                                    "element; expected at least " + std::to_string(pieces) +
+                                    " elements, found " + std::to_string(line.elements),
+               std::move(breakPaths));
+}
+
+}  // namespace
+
+std::vector<DefIssue> validateModelDef(const ModelDef& def) {
+  IssueList issues;
+  const bool waterValid = validateWater(def.water, issues);
+  validateWaves(def, waterValid, issues);
+  issues.finite("current.speed_m_s", def.current.speed_m_s);
+  issues.positive("seabed.stiffness_N_m", def.seabed.stiffness_N_m);
+  validateBuoy(def.buoy, def.water.density_kg_m3, issues);
+  validateLine(def, issues);
+  return issues.take();
+}
+
+std::vector<DefIssue> validateSimulationDef(const SimulationDef& def) {
+  IssueList issues;
+  if (issues.positive("simulation.duration_s", def.duration_s)) {
+    const std::string duration = number(def.duration_s);
+    if (issues.finite("simulation.output_dt_s", def.output_dt_s) &&
+        !(def.output_dt_s > 0.0 && def.output_dt_s <= def.duration_s))
+      issues.add("simulation.output_dt_s",
+                 "expected 0 < output_dt_s <= duration_s = " + duration + ", found " +
+                     number(def.output_dt_s),
+                 {"simulation.duration_s"});
+    if (issues.finite("simulation.analysis_start_s", def.analysis_start_s) &&
+        !(def.analysis_start_s >= 0.0 && def.analysis_start_s < def.duration_s))
+      issues.add("simulation.analysis_start_s",
+                 "expected 0 <= analysis_start_s < duration_s = " + duration + ", found " +
+                     number(def.analysis_start_s),
+                 {"simulation.duration_s"});
+  }
+  const IntegratorDef& integrator = def.integrator;
+  issues.positive("simulation.integrator.rtol", integrator.rtol);
+  issues.positive("simulation.integrator.atol", integrator.atol);
+  const bool maxValid = issues.positive("simulation.integrator.max_step_s", integrator.max_step_s);
+  const bool minValid = issues.positive("simulation.integrator.min_step_s", integrator.min_step_s);
+  if (maxValid && minValid && integrator.min_step_s >= integrator.max_step_s)
+    issues.add("simulation.integrator.min_step_s",
+               "expected min_step_s < max_step_s = " + number(integrator.max_step_s) +
+                   ", found " + number(integrator.min_step_s),
+               {"simulation.integrator.max_step_s"});
+  return issues.take();
+}
+
+const char* toString(TensionLaw law) {
+  switch (law) {
+    case TensionLaw::Linear: return "linear";
+    case TensionLaw::Synthetic: return "synthetic";
+  }
+  return "unknown";
+}
+
+const char* toString(IntegratorMethod method) {
+  switch (method) {
+    case IntegratorMethod::Dopri5: return "dopri5";
+    case IntegratorMethod::CashKarp: return "cashkarp";
+    case IntegratorMethod::Bdf2: return "bdf2";
+  }
+  return "unknown";
+}
+
+const char* toString(WaveType type) {
+  switch (type) {
+    case WaveType::None: return "none";
+    case WaveType::Airy: return "airy";
+  }
+  return "unknown";
+}
+
+}  // namespace buoysim

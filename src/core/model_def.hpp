@@ -1,0 +1,132 @@
+// Plain parameter structs ("defs") for the physical model, in SI units.
+// Defaults are the project's choices for the paper's system (MODEL.md, parameter table).
+// A def is only data: it is checked by validateModelDef() and turned into a Model once.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace buoysim {
+
+struct WaterDef {
+  double depth_m = 60.0;          // h: seabed at Z = h (Z positive down)
+  double density_kg_m3 = 1025.0;  // rho_sw
+  double gravity_m_s2 = 9.81;     // g
+};
+
+enum class WaveType { None, Airy };
+
+struct WaveDef {
+  WaveType type = WaveType::Airy;
+  double height_m = 1.0;  // H, crest to trough (the paper's "significant wave height")
+  double period_s = 10.0; // T_w
+  double ramp_s = 20.0;   // amplitude ramped in as 1/2 (1 - cos(pi t / ramp)) for t < ramp; 0 = none
+};
+
+struct CurrentDef {
+  double speed_m_s = 0.30;  // uniform, +X (eq. 21)
+};
+
+struct SeabedDef {
+  double stiffness_N_m = 1.0e5;  // K_F, vertical spring per node below Z = h (eq. 29)
+};
+
+// The buoy: a vertical cylinder whose bottom is node 1 (eq. 25-28).
+struct BuoyDef {
+  double mass_kg = 300.0;         // m_b
+  double diameter_m = 1.0;        // D_b
+  double height_m = 4.0;          // H_b: draft is clamped to [0, H_b]
+  double drag_x = 1.2;            // C_X on the wetted side area D_b * s
+  double drag_z = 1.2;            // C_Z on the waterplane area
+  double added_mass_kg = 0.0;     // paper: none
+  double mast_height_m = 1.5;     // above the cylinder top; drawing only
+};
+
+enum class TensionLaw {
+  Linear,    // chain and wire: T = EA * strain for strain > 0 (eq. 3)
+  Synthetic  // fibre rope: virgin curve, elastic reload line, hysteresis (eq. 4-10)
+};
+
+// One segment of the line, listed from the buoy down to the anchor.
+struct SegmentDef {
+  std::string name;                     // optional, for reports
+  TensionLaw law = TensionLaw::Synthetic;
+  double length_m = 80.0;               // unstretched
+  double diameter_m = 0.036;            // hydrodynamic diameter d
+  double mass_per_length_kg_m = 0.60;   // in air
+  double specific_gravity = 0.89;       // sigma_sw, relative to seawater (< 1 floats)
+  double breaking_strength_N = 1.0e5;   // B_s (Synthetic only)
+  double axial_stiffness_N = 0.0;       // EA (Linear only; required there)
+  double drag_normal = 1.5;             // C_n (eq. 15-18)
+  double added_mass = 1.0;              // C_a, entrained water per unit displaced volume
+  double damping_Ns = 1000.0;           // C_D, internal damping per unit strain rate (eq. 14)
+  bool chain = false;                   // Linear only: the scene called it "chain", not "wire"
+};
+
+// A point mass on the node at arc length at_m from the buoy.
+struct ClumpDef {
+  double at_m = 22.0;            // arc length from the buoy (unstretched)
+  double mass_kg = 54.0;
+  double specific_gravity = 7.66;  // steel in seawater
+  double drag = 1.0;             // C_d, quadratic drag 1/2 rho C_d A |V| V
+  double area_m2 = 0.03;         // A
+};
+
+struct LineDef {
+  int elements = 40;  // n: the line has n elements and n + 1 nodes
+  std::vector<SegmentDef> segments;
+  std::vector<ClumpDef> clumps;
+};
+
+struct ModelDef {
+  WaterDef water;
+  WaveDef waves;
+  CurrentDef current;
+  SeabedDef seabed;
+  BuoyDef buoy;
+  LineDef line;
+};
+
+enum class IntegratorMethod {
+  Dopri5,   // explicit Dormand-Prince 5(4) with dense output: the paper-faithful reference
+  CashKarp, // explicit Cash-Karp 5(4), as in the paper (Numerical Recipes)
+  Bdf2      // CVODE BDF capped at order 2 (A-stable) with a band linear solver: the fast one
+};
+
+struct IntegratorDef {
+  IntegratorMethod method = IntegratorMethod::Bdf2;
+  double rtol = 1.0e-6;
+  double atol = 1.0e-6;
+  double max_step_s = 0.5;     // upper bound on the step
+  double min_step_s = 1.0e-9;  // a step below this stops the run (divergence)
+};
+
+struct SimulationDef {
+  double duration_s = 600.0;
+  double output_dt_s = 0.1;        // samples (and frames) at exact multiples of this
+  double analysis_start_s = 100.0; // statistics over [analysis_start_s, duration_s]
+  bool element_tensions = false;   // also write every element's tension to timeseries.csv
+  IntegratorDef integrator;
+};
+
+// One problem found by validateModelDef: the YAML key path it concerns
+// (e.g. "line.segments[0].length_m") and what is wrong, in words.
+struct DefIssue {
+  std::string keyPath;
+  std::string message;
+  // Other key paths a cross-field check read (e.g. the depth, for "the line is too
+  // short"): a loader that failed to read one of them skips the issue, which would
+  // only describe the default left in its place.
+  std::vector<std::string> dependsOn = {};
+};
+
+// Physical and geometric consistency of a model (positive lengths, rope long enough to
+// reach the surface, clumps on the rope, ...). Empty when the def can be built.
+std::vector<DefIssue> validateModelDef(const ModelDef& def);
+std::vector<DefIssue> validateSimulationDef(const SimulationDef& def);
+
+const char* toString(TensionLaw law);
+const char* toString(IntegratorMethod method);
+const char* toString(WaveType type);
+
+}  // namespace buoysim

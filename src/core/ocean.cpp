@@ -1,0 +1,100 @@
+#include "ocean.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace buoysim {
+
+// eq. 31: omega^2 = g k tanh(k h). Newton from Eckart's explicit approximation, which is
+// within a few percent everywhere, so a handful of iterations reach machine precision.
+double solveDispersion(double omega_rad_s, double depth_m, double gravity_m_s2) {
+  if (omega_rad_s <= 0.0) return 0.0;
+  const double deepK = omega_rad_s * omega_rad_s / gravity_m_s2;
+  double k = deepK / std::sqrt(std::tanh(deepK * depth_m));
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const double th = std::tanh(k * depth_m);
+    const double residual = gravity_m_s2 * k * th - omega_rad_s * omega_rad_s;
+    const double slope = gravity_m_s2 * (th + k * depth_m * (1.0 - th * th));
+    const double step = residual / slope;
+    k -= step;
+    if (std::abs(step) <= 1e-15 * k) break;
+  }
+  return k;
+}
+
+Ocean::Ocean(const WaterDef& water, const WaveDef& waves, const CurrentDef& current)
+    : depth_m_(water.depth_m),
+      density_kg_m3_(water.density_kg_m3),
+      gravity_m_s2_(water.gravity_m_s2),
+      current_m_s_(current.speed_m_s),
+      amplitude_m_(waves.type == WaveType::Airy ? 0.5 * waves.height_m : 0.0),
+      period_s_(waves.period_s),
+      ramp_s_(waves.ramp_s) {
+  if (amplitude_m_ > 0.0) {
+    omega_rad_s_ = 2.0 * std::numbers::pi / period_s_;
+    k_rad_m_ = solveDispersion(omega_rad_s_, depth_m_, gravity_m_s2_);
+    bottomReflection_ = std::exp(-2.0 * k_rad_m_ * depth_m_);
+  }
+}
+
+double Ocean::wavelength_m() const {
+  return k_rad_m_ > 0.0 ? 2.0 * std::numbers::pi / k_rad_m_ : 0.0;
+}
+
+double Ocean::amplitude_m(double t_s) const {
+  if (t_s >= ramp_s_) return amplitude_m_;
+  if (t_s <= 0.0) return 0.0;
+  return amplitude_m_ * 0.5 * (1.0 - std::cos(std::numbers::pi * t_s / ramp_s_));
+}
+
+double Ocean::elevation_m(double x_m, double t_s) const {
+  if (amplitude_m_ == 0.0) return 0.0;
+  return amplitude_m(t_s) * std::cos(k_rad_m_ * x_m - omega_rad_s_ * t_s);
+}
+
+namespace {
+// cosh(k(h - Z)) / sinh(kh) and sinh(k(h - Z)) / sinh(kh), written with decaying
+// exponentials only (no overflow in deep water) and one exp call:
+// e^{-kZ} (1 +- e^{-2k(h-Z)}) / (1 - e^{-2kh}), with bottom = e^{-2kh}.
+struct DepthDecay {
+  double horizontal;
+  double vertical;
+};
+DepthDecay depthDecay(double k, double depth_m, double bottom, double z_m) {
+  const double zClamped = std::clamp(z_m, 0.0, depth_m);
+  if (k * zClamped > 300.0) return {0.0, 0.0};
+  const double decay = std::exp(-k * zClamped);
+  const double reflected = bottom / (decay * decay);   // e^{-2k(h-Z)} <= 1
+  const double scale = decay / (1.0 - bottom);
+  return {scale * (1.0 + reflected), scale * (1.0 - reflected)};
+}
+}  // namespace
+
+// eq. 32 differentiated in time; the sign makes the flow under a crest move with the wave.
+Vec2 Ocean::velocity_m_s(double x_m, double z_m, double t_s) const {
+  if (amplitude_m_ == 0.0) return {current_m_s_, 0.0};
+  const double a = amplitude_m(t_s);
+  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, z_m);
+  const double phase = k_rad_m_ * x_m - omega_rad_s_ * t_s;
+  const double aw = a * omega_rad_s_;
+  return {aw * decay.horizontal * std::cos(phase) + current_m_s_,
+          -aw * decay.vertical * std::sin(phase)};
+}
+
+// eq. 32: particle displacements; zeta at Z = 0 is -eta (Z down).
+Vec2 Ocean::displacement_m(double x_m, double z_m, double t_s) const {
+  if (amplitude_m_ == 0.0) return {0.0, 0.0};
+  const double a = amplitude_m(t_s);
+  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, z_m);
+  const double phase = k_rad_m_ * x_m - omega_rad_s_ * t_s;
+  return {-a * decay.horizontal * std::sin(phase), -a * decay.vertical * std::cos(phase)};
+}
+
+Ocean Ocean::withoutWaves() const {
+  Ocean calm = *this;
+  calm.amplitude_m_ = 0.0;
+  return calm;
+}
+
+}  // namespace buoysim

@@ -1,0 +1,79 @@
+// Generic initial-value-problem integration: the integrators see only f(t, y) and, for
+// the implicit method, the band structure of its Jacobian. They know nothing of ropes.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model_def.hpp"  // IntegratorMethod
+
+namespace buoysim {
+
+// dy/dt = f(t, y). Must not throw for finite y; may throw for non-finite input.
+using RhsFunction = std::function<void(double t_s, std::span<const double> y, std::span<double> dydt)>;
+
+struct OdeProblem {
+  int dimension = 0;
+  RhsFunction rhs;
+  // Half-bandwidths of df/dy (rows i depend on columns i-lower .. i+upper); -1 = dense.
+  int lowerBandwidth = -1;
+  int upperBandwidth = -1;
+};
+
+struct IntegratorSettings {
+  IntegratorMethod method = IntegratorMethod::Dopri5;
+  double rtol = 1e-6;
+  double atol = 1e-6;
+  double initialStep_s = 0.0;  // 0 = chosen by the integrator
+  double maxStep_s = 0.0;      // 0 = unbounded
+  double minStep_s = 1e-12;    // a step size below this throws StepSizeError
+  long maxSteps = 100000000;   // total internal steps before giving up (throws StepSizeError)
+  // false: every step is initialStep_s long (the last one ends at the final output) and
+  // accepted without error control, through the same step code; explicit methods only
+  // (convergence-order tests). Bdf2 rejects it.
+  bool adaptive = true;
+};
+
+struct IntegratorStats {
+  long acceptedSteps = 0;
+  long rejectedSteps = 0;
+  long rhsEvaluations = 0;  // including those for difference-quotient Jacobians
+  long jacobianEvaluations = 0;
+  long linearSolves = 0;
+  double lastStep_s = 0.0;
+};
+
+// The step size collapsed, or too many steps were needed.
+class StepSizeError : public std::runtime_error {
+ public:
+  StepSizeError(const std::string& what, double t_s) : std::runtime_error(what), time_s(t_s) {}
+  double time_s;
+};
+
+// Called after every accepted step with the state at its end (the step's end time).
+// May change the problem's parameters as long as f(t, y) at this point stays the same
+// (the rope's strain memory satisfies that). May throw to stop the integration.
+using StepCallback = std::function<void(double t_s, std::span<const double> y)>;
+// Called at each requested output time with the (dense-output) state there.
+// Return false to stop early (e.g. after an interrupt).
+using OutputCallback = std::function<bool(double t_s, std::span<const double> y)>;
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // Integrate from (t0, y0) through the increasing output times (all >= t0; an output at
+  // t0 is reported from y0). Returns the time reached (the last output time unless stopped).
+  virtual double integrate(double t0_s, std::span<const double> y0,
+                           std::span<const double> outputTimes_s, const StepCallback& onStep,
+                           const OutputCallback& onOutput) = 0;
+  virtual const IntegratorStats& stats() const = 0;
+  virtual const char* name() const = 0;
+};
+
+std::unique_ptr<Integrator> makeIntegrator(const OdeProblem& problem, const IntegratorSettings& settings);
+
+}  // namespace buoysim

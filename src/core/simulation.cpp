@@ -1,0 +1,128 @@
+#include "simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "dynamics.hpp"
+
+namespace buoysim {
+
+namespace {
+
+// Past these the state is not physics any more but a diverging integration.
+constexpr double kAbsurdStrain = 1.0;        // 100 % stretch
+constexpr double kAbsurdSpeed_m_s = 100.0;
+
+class DivergenceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Stops the run with the node or element, the time and the quantity that went wrong.
+void checkState(const Model& model, double t_s, std::span<const double> y, std::span<const double> strain) {
+  static constexpr const char* kQuantity[] = {"X position", "Z position", "X velocity", "Z velocity"};
+  for (int i = 0; i < model.freeNodeCount(); ++i) {
+    for (int c = 0; c < StateLayout::kPerNode; ++c) {
+      const double value = y[StateLayout::kPerNode * i + c];
+      const bool isVelocity = c >= StateLayout::kVX;
+      if (!std::isfinite(value) || (isVelocity && std::abs(value) > kAbsurdSpeed_m_s))
+        throw DivergenceError(fmt::format("diverged at t = {:.6f} s: node {} (arc {:.3f} m from the buoy) has {} {}{}",
+                                          t_s, i, model.nodeArc_m[i], kQuantity[c], value,
+                                          isVelocity ? " m/s" : " m"));
+    }
+  }
+  for (int e = 0; e < model.elementCount(); ++e)
+      if (!(std::abs(strain[e]) <= kAbsurdStrain))
+      throw DivergenceError(fmt::format("diverged at t = {:.6f} s: element {} (nodes {}-{}) has strain {}", t_s, e, e,
+                                        e + 1, strain[e]));
+}
+
+IntegratorSettings settingsFor(const IntegratorDef& def) {
+  IntegratorSettings settings;
+  settings.method = def.method;
+  settings.rtol = def.rtol;
+  settings.atol = def.atol;
+  settings.maxStep_s = def.max_step_s;
+  settings.minStep_s = def.min_step_s;
+  return settings;
+}
+
+}  // namespace
+
+const char* toString(RunStatus status) {
+  switch (status) {
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Interrupted: return "interrupted";
+    case RunStatus::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+std::vector<double> outputGrid(const SimulationDef& simulation) {
+  const long count = std::lround(std::floor(simulation.duration_s / simulation.output_dt_s + 1e-9));
+  std::vector<double> times(static_cast<size_t>(count + 1));
+  for (long k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * simulation.output_dt_s;
+  return times;
+}
+
+Frame makeFrame(const Model& model, const State& state) {
+  Dynamics dynamics(model, model.ocean);
+  return captureFrame(dynamics, state.time_s, state.y, state.maxStrain);
+}
+
+SimulationResult simulate(const Model& model, const SimulationDef& simulation, const State& initial,
+                          std::span<const double> outputTimes_s, const FrameSink& onFrame) {
+  const auto wallStart = std::chrono::steady_clock::now();
+  const int n = model.elementCount();
+  Dynamics dynamics(model, model.ocean);
+  Dynamics frameDynamics(model, model.ocean);
+  std::vector<double> maxStrain = initial.maxStrain;
+  // Outputs inside a step see the memory the step itself was integrated with.
+  std::vector<double> stepMaxStrain = maxStrain;
+  std::vector<double> strain(n, 0.0);
+
+  OdeProblem problem;
+  problem.dimension = model.stateSize();
+  problem.lowerBandwidth = StateLayout::kBandwidth;
+  problem.upperBandwidth = StateLayout::kBandwidth;
+  problem.rhs = [&](double t_s, std::span<const double> y, std::span<double> dydt) {
+    dynamics.derivatives(t_s, y, maxStrain, dydt);
+  };
+  // Hysteresis memory changes on accepted steps only. At the step's end the tension is
+  // unchanged by the update (the elastic line meets the virgin curve at the new maximum).
+  const StepCallback onStep = [&](double t_s, std::span<const double> y) {
+    stepMaxStrain = maxStrain;
+    computeStrains(model, y, strain);
+    checkState(model, t_s, y, strain);
+    for (int e = 0; e < n; ++e) maxStrain[e] = std::max(maxStrain[e], strain[e]);
+  };
+  const OutputCallback onOutput = [&](double t_s, std::span<const double> y) {
+    return onFrame(captureFrame(frameDynamics, t_s, y, stepMaxStrain));
+  };
+
+  std::vector<double> times;
+  for (double t : outputTimes_s)
+    if (t >= initial.time_s && t <= simulation.duration_s + 1e-9) times.push_back(t);
+
+  SimulationResult result;
+  std::unique_ptr<Integrator> integrator = makeIntegrator(problem, settingsFor(simulation.integrator));
+  const double lastTime_s = times.empty() ? initial.time_s : times.back();
+  try {
+    result.endTime_s = integrator->integrate(initial.time_s, initial.y, times, onStep, onOutput);
+    result.status = result.endTime_s < lastTime_s ? RunStatus::Interrupted : RunStatus::Completed;
+  } catch (const DivergenceError& e) {
+    result.status = RunStatus::Failed;
+    result.failure = e.what();
+  } catch (const StepSizeError& e) {
+    result.status = RunStatus::Failed;
+    result.failure = e.what();
+    result.endTime_s = e.time_s;
+  }
+  result.integrator = integrator->stats();
+  result.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  return result;
+}
+
+}  // namespace buoysim

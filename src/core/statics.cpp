@@ -1,0 +1,176 @@
+#include "statics.hpp"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+
+#include "dynamics.hpp"
+#include "statics_shooting.hpp"
+
+namespace buoysim {
+
+namespace {
+
+// The static problem: net nodal forces F(q) of the free-node positions q (2n unknowns,
+// x and z interleaved), zero velocities, calm water, virgin curve (strain memory 0).
+class StaticProblem {
+ public:
+  explicit StaticProblem(const Model& model)
+      : n_(model.elementCount()),
+        dynamics_(model, model.ocean.withoutWaves()),
+        y_(model.stateSize(), 0.0),
+        firstLoading_(model.elementCount(), 0.0) {}
+
+  int unknowns() const { return 2 * n_; }
+
+  // F(q) into force (size 2n); returns the largest |component|.
+  double forces(const Eigen::VectorXd& q, Eigen::VectorXd& force) {
+    for (int i = 0; i < n_; ++i) {
+      y_[StateLayout::kPerNode * i + StateLayout::kX] = q[2 * i];
+      y_[StateLayout::kPerNode * i + StateLayout::kZ] = q[2 * i + 1];
+    }
+    const NodeForces& f = dynamics_.netForces(0.0, y_, firstLoading_);
+    force.resize(2 * n_);
+    for (int i = 0; i < n_; ++i) {
+      force[2 * i] = f.x_N[i];
+      force[2 * i + 1] = f.z_N[i];
+    }
+    return force.lpNorm<Eigen::Infinity>();
+  }
+
+  // dF/dq by forward differences. Node i's force depends only on nodes i-1..i+1, so the
+  // coordinates of every third node are perturbed together: six evaluations in all.
+  Eigen::SparseMatrix<double> jacobian(const Eigen::VectorXd& q, const Eigen::VectorXd& f0) {
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<size_t>(12 * n_));
+    Eigen::VectorXd perturbed = q;
+    Eigen::VectorXd f1;
+    for (int colour = 0; colour < 3; ++colour) {
+      for (int axis = 0; axis < 2; ++axis) {
+        perturbed = q;
+        for (int j = colour; j < n_; j += 3) perturbed[2 * j + axis] += step_m(q[2 * j + axis]);
+        forces(perturbed, f1);
+        for (int j = colour; j < n_; j += 3) {
+          const int column = 2 * j + axis;
+          const double h = perturbed[column] - q[column];
+          for (int i = std::max(0, j - 1); i <= std::min(n_ - 1, j + 1); ++i)
+            for (int r = 0; r < 2; ++r)
+              entries.emplace_back(2 * i + r, column, (f1[2 * i + r] - f0[2 * i + r]) / h);
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> jac(2 * n_, 2 * n_);
+    jac.setFromTriplets(entries.begin(), entries.end());
+    return jac;
+  }
+
+  std::span<const double> state() const { return y_; }
+
+ private:
+  static double step_m(double value) { return 1e-9 * (1.0 + std::abs(value)); }
+
+  int n_;
+  Dynamics dynamics_;
+  std::vector<double> y_;
+  std::vector<double> firstLoading_;
+};
+
+// A straight line from the anchor up to a buoy floating at its free draft: unstrained and
+// inclined when a current will push it sideways; vertical (and slack if the rope is longer
+// than the depth) in still water, where nothing pushes sideways and the line stays in the
+// vertical through the anchor by symmetry.
+Eigen::VectorXd initialGuess(const Model& model) {
+  const int n = model.elementCount();
+  const double freeDraft_m = std::min(model.buoy.height_m, model.buoy.mass_kg * model.ocean.gravity_m_s2() /
+                                                               model.buoy.buoyancyCoeff_N_m);
+  const double totalLength_m = model.nodeArc_m[n];
+  const double rise_m = std::max(model.anchor_m.z - freeDraft_m, 0.0);
+  const bool reaches = totalLength_m > rise_m;
+  const bool stillWater = model.ocean.currentSpeed_m_s() == 0.0;
+  const double offset_m = reaches && !stillWater ? std::sqrt(totalLength_m * totalLength_m - rise_m * rise_m) : 0.0;
+  const double top_z_m = reaches ? freeDraft_m : model.anchor_m.z - totalLength_m;
+  Eigen::VectorXd q(2 * n);
+  for (int i = 0; i < n; ++i) {
+    const double fraction = model.nodeArc_m[i] / totalLength_m;  // 0 at the buoy
+    q[2 * i] = offset_m * (1.0 - fraction);
+    q[2 * i + 1] = top_z_m + (model.anchor_m.z - top_z_m) * fraction;
+  }
+  return q;
+}
+
+}  // namespace
+
+// Pseudo-transient continuation (Kelley & Keyes 1998): each iteration solves
+// (mu I - J) dq = F(q), i.e. an implicit-Euler step of the over-damped motion dq/dtau = F,
+// with mu = 1/dtau. mu shrinks as the residual falls (switched evolution relaxation), so the
+// iteration turns into Newton's method near the solution while slack or folded parts of a
+// buoyant line, where J is singular, are carried along by the regularisation.
+StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) {
+  StaticProblem problem(model);
+  Eigen::VectorXd q = initialGuess(model);
+  // Shooting gives the equilibrium directly when the whole line hangs free of the seabed;
+  // the iteration below then only confirms it (or, with seabed contact, does the work).
+  const bool stillWater = model.ocean.currentSpeed_m_s() == 0.0;
+  const auto solution = stillWater ? stillWaterStaticLine(model) : shootStaticLine(model, q[0], q[1]);
+  if (solution) q = *solution;
+  const bool shot = solution.has_value();
+  Eigen::VectorXd force, trialForce;
+  double residual_N = problem.forces(q, force);
+  double norm_N = force.norm();
+  double mu_N_m = shot ? 1e-3 : 1e2;
+  constexpr double kMaxMove_m = 2.0;  // per node and iteration: keeps early steps physical
+  Eigen::SparseMatrix<double> identity(problem.unknowns(), problem.unknowns());
+  identity.setIdentity();
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+
+  StaticsResult result;
+  int iteration = 0;
+  for (; iteration < settings.maxIterations && residual_N > settings.forceTolerance_N; ++iteration) {
+    const Eigen::SparseMatrix<double> jac = problem.jacobian(q, force);
+    bool accepted = false;
+    for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+      solver.compute(mu_N_m * identity - jac);
+      if (solver.info() == Eigen::Success) {
+        Eigen::VectorXd step = solver.solve(force);
+        const double largestMove_m = step.lpNorm<Eigen::Infinity>();
+        if (largestMove_m > kMaxMove_m) step *= kMaxMove_m / largestMove_m;
+        // Backtrack along the step before shortening the pseudo-time step: near a slack
+        // element's kink a full step can overshoot while the direction is still good.
+        for (double fraction = 1.0; fraction >= 0.125 && !accepted; fraction *= 0.5) {
+          const Eigen::VectorXd trial = q + fraction * step;
+          problem.forces(trial, trialForce);
+          const double trialNorm_N = trialForce.norm();
+          if (!(std::isfinite(trialNorm_N) && trialNorm_N < norm_N)) continue;
+          // Switched evolution relaxation, at least halving the regularisation after a full
+          // step, so that flat directions (weak current, long soft lines) do not crawl.
+          if (fraction == 1.0) mu_N_m *= std::clamp(trialNorm_N / norm_N, 0.1, 0.5);
+          q = trial;
+          force = trialForce;
+          norm_N = trialNorm_N;
+          residual_N = force.lpNorm<Eigen::Infinity>();
+          accepted = true;
+        }
+        if (accepted) continue;
+      }
+      mu_N_m = std::max(4.0 * mu_N_m, 1e-2);
+    }
+    if (!accepted) break;
+  }
+  residual_N = problem.forces(q, force);
+
+  result.converged = residual_N <= settings.forceTolerance_N;
+  result.iterations = iteration;
+  result.residual_N = residual_N;
+  result.state.time_s = 0.0;
+  result.state.y.assign(problem.state().begin(), problem.state().end());
+  // Dynamics starts from this first loading: every element remembers its static strain.
+  Dynamics dynamics(model, model.ocean.withoutWaves());
+  const std::vector<double> firstLoading(model.elementCount(), 0.0);
+  result.frame = captureFrame(dynamics, 0.0, result.state.y, firstLoading);
+  result.state.maxStrain.resize(model.elementCount());
+  for (int e = 0; e < model.elementCount(); ++e) result.state.maxStrain[e] = std::max(0.0, result.frame.elementStrain[e]);
+  return result;
+}
+
+}  // namespace buoysim

@@ -1,0 +1,7 @@
+# Output files: atomic writes, CSV in the project's convention.
+add_library(buoysim_io STATIC
+  atomic_file.cpp
+  csv_writer.cpp
+)
+target_include_directories(buoysim_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(buoysim_io PUBLIC fmt::fmt PRIVATE buoysim_options)

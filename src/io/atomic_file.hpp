@@ -1,0 +1,38 @@
+// A file that appears under its final name only when complete: written to a temporary
+// name in the same directory, flushed, then renamed over the target. If the writer is
+// destroyed (or the process killed) before commit(), no partial file carries the final name.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace buoysim {
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path target);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(std::string_view text);
+  void flush();   // push buffered text to the temporary file (outputs so far survive a crash)
+  void commit();  // flush, close and rename to the target; throws std::runtime_error on failure
+
+  const std::filesystem::path& target() const { return target_; }
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temporary_;
+  std::FILE* file_ = nullptr;
+};
+
+// Writes text to path atomically.
+void writeFileAtomically(const std::filesystem::path& path, std::string_view text);
+
+// Creates the directory (and parents) or throws with a clear message.
+void ensureDirectory(const std::filesystem::path& directory);
+
+}  // namespace buoysim

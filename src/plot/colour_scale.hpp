@@ -1,0 +1,24 @@
+// A continuous colour scale: the viridis-like map loaded into PLplot's colour map 1 and a
+// labelled colour bar. Requires plplotMutex() held.
+#pragma once
+
+#include <string_view>
+
+#include "plot/plot_axes.hpp"
+
+namespace buoysim {
+
+// Loads viridis() into colour map 1 (plcol1(t) then picks viridis(t)).
+void useViridisColourMap(PlotStream& stream);
+
+// Position of value in range as a colour-map coordinate in [0, 1].
+double colourCoordinate(AxisRange range, double value);
+
+// A vertical colour bar for range at the top left of strip (normalised page coordinates),
+// heightFraction of the strip high, with tick labels and label (with units) beside it.
+void drawColourBar(PlotStream& stream, const PageBox& strip, AxisRange range,
+                   std::string_view label, double heightFraction);
+// Width in pixels a colour bar of range needs beside a frame.
+double colourBarWidth_px(const FigureStyle& style, AxisRange range);
+
+}  // namespace buoysim

@@ -1,0 +1,223 @@
+#include "plot/plot_axes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace buoysim {
+namespace {
+
+constexpr double kDigitWidth_em = 0.64;     // DejaVu Sans digits advance 0.636 em
+constexpr double kTickLabelGap_em = 0.6;    // frame to tick labels
+constexpr double kAxisLabelGap_em = 0.7;    // tick labels to the axis label
+constexpr double kOuterGap_em = 0.5;        // axis label to the edge of its region
+
+// Draws tick marks and labels of the current window with the given options.
+void drawBox(PlotStream& stream, const char* xOptions, const TickSpacing& xTicks,
+             const char* yOptions, const TickSpacing& yTicks) {
+  plstream& pls = stream.pls();
+  TickLabelFormat format{xTicks.decimals, yTicks.decimals};
+  pls.slabelfunc(writeTickLabel, &format);
+  pls.box(xOptions, xTicks.step, xTicks.minorPerMajor, yOptions, yTicks.step,
+          yTicks.minorPerMajor);
+  pls.slabelfunc(nullptr, nullptr);
+}
+
+double em(const PlotStream& stream) { return stream.style().fontHeight_px; }
+
+}  // namespace
+
+AxisRange rangeOf(std::initializer_list<std::span<const double>> series) {
+  return rangeOfAll(std::span<const std::span<const double>>(series.begin(), series.size()));
+}
+
+AxisRange rangeOfAll(std::span<const std::span<const double>> series) {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  for (const auto& values : series) {
+    for (double v : values) {
+      if (!std::isfinite(v)) continue;
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+  }
+  if (!(low <= high)) return {0.0, 1.0};
+  if (high - low <= 1e-12 * std::max(1.0, std::abs(high))) {
+    const double half = std::max(0.5, 0.05 * std::abs(high));
+    return {low - half, high + half};
+  }
+  return {low, high};
+}
+
+AxisRange includeValue(AxisRange range, double value) {
+  if (!std::isfinite(value)) return range;
+  if (range.min <= range.max) return {std::min(range.min, value), std::max(range.max, value)};
+  return {std::max(range.min, value), std::min(range.max, value)};
+}
+
+AxisRange padded(AxisRange range, double fraction) {
+  const double pad = fraction * range.span();
+  if (range.min <= range.max) return {range.min - pad, range.max + pad};
+  return {range.min + pad, range.max - pad};
+}
+
+AxisRange reversed(AxisRange range) { return {range.max, range.min}; }
+
+TickSpacing chooseTicks(double span, int targetMajorTicks) {
+  const double raw = std::max(span, 1e-12) / std::max(1, targetMajorTicks);
+  const double exponent = std::floor(std::log10(raw));
+  const double power = std::pow(10.0, exponent);
+  const double fraction = raw / power;
+  TickSpacing ticks;
+  double mantissa = 10.0;
+  if (fraction < 1.5) {
+    mantissa = 1.0;
+  } else if (fraction < 3.5) {
+    mantissa = 2.0;
+    ticks.minorPerMajor = 4;
+  } else if (fraction < 7.5) {
+    mantissa = 5.0;
+  }
+  ticks.step = mantissa * power;
+  const int stepExponent = static_cast<int>(exponent) + (mantissa == 10.0 ? 1 : 0);
+  ticks.decimals = std::max(0, -stepExponent);
+  return ticks;
+}
+
+std::string formatTickLabel(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string label(text);
+  // "-0" and "-0.0" are zero.
+  if (label.front() == '-' && label.find_first_not_of("-0.") == std::string::npos) {
+    label.erase(0, 1);
+  }
+  return label;
+}
+
+void writeTickLabel(PLINT axis, PLFLT value, char* label, PLINT length, PLPointer data) {
+  const auto* format = static_cast<const TickLabelFormat*>(data);
+  const int decimals = axis == PL_X_AXIS ? format->xDecimals : format->yDecimals;
+  const std::string text = formatTickLabel(value, decimals);
+  std::snprintf(label, static_cast<std::size_t>(length), "%s", text.c_str());
+}
+
+double tickLabelWidth_em(AxisRange range, int targetMajorTicks) {
+  const TickSpacing ticks = chooseTicks(range.span(), targetMajorTicks);
+  std::size_t widest = 1;
+  for (double v : {range.low(), range.high()}) {
+    const double onTick = std::round(v / ticks.step) * ticks.step;
+    widest = std::max(widest, formatTickLabel(onTick, ticks.decimals).size());
+  }
+  return kDigitWidth_em * static_cast<double>(widest);
+}
+
+PageBox insetBox(const FigureStyle& style, PageBox region, double left_px, double right_px,
+                 double bottom_px, double top_px) {
+  const double w = style.width_px;
+  const double h = style.height_px;
+  return {region.x0 + left_px / w, region.x1 - right_px / w, region.y0 + bottom_px / h,
+          region.y1 - top_px / h};
+}
+
+AxesMargins axesMargins(const FigureStyle& style, const AxesSpec& spec) {
+  const double e = style.fontHeight_px;
+  AxesMargins margins;
+  const double yTicks = tickLabelWidth_em(spec.y, spec.targetTicksY);
+  margins.left_px = e * (kTickLabelGap_em + yTicks + kAxisLabelGap_em + 1.0 + kOuterGap_em);
+  margins.bottom_px = e * (kTickLabelGap_em + 1.0 + kAxisLabelGap_em + 1.0 + kOuterGap_em);
+  margins.top_px = spec.title.empty() ? e * 0.8 : e * (style.titleScale + 1.4);
+  margins.right_px = e * 1.2;
+  return margins;
+}
+
+double secondAxisMargin_px(const FigureStyle& style, AxisRange secondY, int targetTicksY) {
+  const double e = style.fontHeight_px;
+  return e * (kTickLabelGap_em + tickLabelWidth_em(secondY, targetTicksY) + kAxisLabelGap_em +
+              1.0 + kOuterGap_em);
+}
+
+void beginAxes(PlotStream& stream, const AxesSpec& spec) {
+  plstream& pls = stream.pls();
+  pls.vpor(spec.frame.x0, spec.frame.x1, spec.frame.y0, spec.frame.y1);
+  pls.wind(spec.x.min, spec.x.max, spec.y.min, spec.y.max);
+  pls.col0(colour_slot::kGrid);
+  stream.setLineWidth(1.0);
+  pls.lsty(1);
+  drawBox(stream, "g", chooseTicks(spec.x.span(), spec.targetTicksX), "g",
+          chooseTicks(spec.y.span(), spec.targetTicksY));
+  pls.col0(colour_slot::kInk);
+}
+
+void finishAxes(PlotStream& stream, const AxesSpec& spec) {
+  plstream& pls = stream.pls();
+  const FigureStyle& style = stream.style();
+  pls.vpor(spec.frame.x0, spec.frame.x1, spec.frame.y0, spec.frame.y1);
+  pls.wind(spec.x.min, spec.x.max, spec.y.min, spec.y.max);
+  pls.lsty(1);
+  pls.col0(colour_slot::kInk);
+  stream.setLineWidth(style.axisLineWidth);
+  pls.smaj(0.0, 0.7);
+  pls.smin(0.0, 0.45);
+  const TickSpacing yTicks = chooseTicks(spec.y.span(), spec.targetTicksY);
+  drawBox(stream, "bcnsto", chooseTicks(spec.x.span(), spec.targetTicksX), "bcnstvo", yTicks);
+
+  const double ch = stream.characterHeight_px();
+  const double e = em(stream);
+  if (!spec.xLabel.empty()) {
+    const double centre_px = e * (kTickLabelGap_em + 1.0 + kAxisLabelGap_em + 0.5);
+    pls.mtex("b", centre_px / ch, 0.5, 0.5, plotText(spec.xLabel).c_str());
+  }
+  if (!spec.yLabel.empty()) {
+    const double centre_px = e * (kTickLabelGap_em + tickLabelWidth_em(spec.y, spec.targetTicksY) +
+                                  kAxisLabelGap_em + 0.5);
+    pls.mtex("l", centre_px / ch, 0.5, 0.5, plotText(spec.yLabel).c_str());
+  }
+  if (!spec.title.empty()) {
+    stream.setTextHeight(style.fontHeight_px * style.titleScale);
+    const double centre_px = e * (0.7 + 0.5 * style.titleScale);
+    pls.mtex("t", centre_px / stream.characterHeight_px(), 0.5, 0.5,
+             plotText(spec.title).c_str());
+    stream.setTextHeight(style.fontHeight_px);
+  }
+}
+
+void drawSecondAxis(PlotStream& stream, const AxesSpec& spec, AxisRange secondY,
+                    std::string_view label) {
+  plstream& pls = stream.pls();
+  pls.wind(spec.x.min, spec.x.max, secondY.min, secondY.max);
+  pls.col0(colour_slot::kInk);
+  stream.setLineWidth(stream.style().axisLineWidth);
+  const TickSpacing yTicks = chooseTicks(secondY.span(), spec.targetTicksY);
+  drawBox(stream, "", chooseTicks(spec.x.span(), spec.targetTicksX), "cmstvo", yTicks);
+  const double e = em(stream);
+  const double centre_px = e * (kTickLabelGap_em + tickLabelWidth_em(secondY, spec.targetTicksY) +
+                                kAxisLabelGap_em + 0.5);
+  pls.mtex("r", centre_px / stream.characterHeight_px(), 0.5, 0.5,
+           plotText(label).c_str());
+  pls.wind(spec.x.min, spec.x.max, spec.y.min, spec.y.max);
+}
+
+void drawPageTitle(PlotStream& stream, std::string_view title, double centreY) {
+  plstream& pls = stream.pls();
+  const FigureStyle& style = stream.style();
+  pls.vpor(0.0, 1.0, 0.0, 1.0);
+  pls.wind(0.0, 1.0, 0.0, 1.0);
+  pls.col0(colour_slot::kInk);
+  stream.setTextHeight(style.fontHeight_px * style.titleScale);
+  pls.ptex(0.5, centreY, 1.0, 0.0, 0.5, plotText(title).c_str());
+  stream.setTextHeight(style.fontHeight_px);
+}
+
+std::string plotText(std::string_view text) {
+  std::string escaped;
+  escaped.reserve(text.size());
+  for (char c : text) {
+    escaped += c;
+    if (c == '#') escaped += '#';
+  }
+  return escaped;
+}
+
+}  // namespace buoysim

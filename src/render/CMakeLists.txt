@@ -1,0 +1,29 @@
+# The headless renderer: OSMesa (llvmpipe) OpenGL, GLSL from shaders/, stb_truetype text.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(buoysim_render STATIC
+  camera.cpp
+  colormap.cpp
+  font_atlas.cpp
+  frame_renderer.cpp
+  gl_context.cpp
+  gpu_mesh.cpp
+  hud_overlay.cpp
+  overlay_batch.cpp
+  primitive_meshes.cpp
+  render_target.cpp
+  shader_locator.cpp
+  shader_program.cpp
+  system_mesh.cpp
+  tube_mesh.cpp
+  video_recorder.cpp
+  water_mesh.cpp
+)
+target_include_directories(buoysim_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# The source tree's shaders are the fallback when neither --shader-dir, BUOYSIM_SHADER_DIR
+# nor an installed copy is found.
+target_compile_definitions(buoysim_render PRIVATE BUOYSIM_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+# Only libOSMesa provides GL here: linking libGL as well makes GL calls silently do nothing.
+target_link_libraries(buoysim_render PUBLIC buoysim_core buoysim_video Eigen3::Eigen fmt::fmt
+                      PRIVATE PkgConfig::OSMESA PkgConfig::STB buoysim_options)

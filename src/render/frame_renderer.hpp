@@ -1,0 +1,65 @@
+// Draws Frames of one scene into pictures: sky, the Airy sea surface (or the side view's
+// section), the buoy, rope, clump and anchor, and the overlay. Owns its OpenGL context;
+// one renderer per thread. Deterministic: the same frame gives the same pixels.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/frame.hpp"
+#include "core/model.hpp"
+#include "render/camera.hpp"
+#include "render/colormap.hpp"
+#include "render/hud_overlay.hpp"
+#include "scene/scene_def.hpp"
+#include "video/rgba_image.hpp"
+
+namespace buoysim {
+
+struct RendererOptions {
+  std::filesystem::path shaderDirectory;  // empty: findShaderDirectory's search
+  std::filesystem::path fontDirectory = "/usr/share/fonts/truetype/dejavu";
+};
+
+// The region automatic framing must show for a model at a reference frame (surface,
+// buoy with mast and its wave motion, rope, anchor on the seabed).
+SystemBounds systemBounds(const Model& model, const Frame& reference);
+
+// Width and height made even (yuv420p needs it) and at least 16 pixels.
+int evenPixels(int pixels);
+
+class FrameRenderer {
+ public:
+  // `reference` (normally the static equilibrium) fixes the framing and, unless the video
+  // gives one, the tension scale, for the whole video. Throws RenderError.
+  FrameRenderer(const Model& model, const VideoDef& video, const CameraDef& camera, const std::string& title,
+                const Frame& reference, const RendererOptions& options = {});
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Renders a frame; the picture stays valid until the next call.
+  const RgbaImage& render(const Frame& frame);
+  // Draws without reading the picture back (benchmarks of the GL work alone).
+  void draw(const Frame& frame);
+
+  int width() const;
+  int height() const;
+  int samples() const;
+  const TensionScale& tensionScale() const { return scale_; }
+  CameraView viewOf(const Frame& frame) const;
+  const PixelRect& colourBar() const;
+
+ private:
+  struct Gpu;  // context, programs, meshes: everything that needs GL headers
+  const Model& model_;
+  std::string title_;
+  TensionScale scale_;
+  SystemBounds bounds_;
+  std::unique_ptr<Gpu> gpu_;
+  RgbaImage image_;
+};
+
+}  // namespace buoysim

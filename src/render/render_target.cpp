@@ -1,0 +1,104 @@
+#include "render/render_target.hpp"
+
+#include <fmt/core.h>
+
+#include <cstring>
+
+#include "render/render_error.hpp"
+
+namespace buoysim {
+
+namespace {
+
+GLuint makeRenderbuffer(GLenum format, int samples, int width, int height) {
+  GLuint renderbuffer = 0;
+  glGenRenderbuffers(1, &renderbuffer);
+  glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer);
+  if (samples > 1) {
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  } else {
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+  }
+  return renderbuffer;
+}
+
+void checkComplete(const char* which) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError(fmt::format("{} framebuffer incomplete (status 0x{:04x})", which, status));
+  }
+}
+
+}  // namespace
+
+RenderTarget::RenderTarget(int width_px, int height_px, int samples)
+    : width_(width_px), height_(height_px), samples_(samples > 1 ? samples : 1), bottomUp_(width_px, height_px) {
+  if (width_px <= 0 || height_px <= 0) {
+    throw RenderError(fmt::format("invalid render size {}x{}", width_px, height_px));
+  }
+  GLint maxSamples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  if (samples_ > maxSamples) {
+    throw RenderError(fmt::format("{} MSAA samples requested; this OpenGL offers at most {}", samples_, maxSamples));
+  }
+  glGenFramebuffers(1, &drawFramebuffer_);
+  glBindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
+  drawColour_ = makeRenderbuffer(GL_RGBA8, samples_, width_, height_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColour_);
+  drawDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, samples_, width_, height_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, drawDepth_);
+  checkComplete("draw");
+  if (samples_ > 1) {
+    glGenFramebuffers(1, &resolveFramebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolveFramebuffer_);
+    resolveColour_ = makeRenderbuffer(GL_RGBA8, 1, width_, height_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColour_);
+    checkComplete("resolve");
+  }
+  throwOnGlError("render target creation");
+}
+
+RenderTarget::~RenderTarget() {
+  const GLuint framebuffers[] = {drawFramebuffer_, resolveFramebuffer_};
+  const GLuint renderbuffers[] = {drawColour_, drawDepth_, resolveColour_};
+  glDeleteFramebuffers(2, framebuffers);
+  glDeleteRenderbuffers(3, renderbuffers);
+}
+
+void RenderTarget::bindForBackground() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? resolveFramebuffer_ : drawFramebuffer_);
+  glViewport(0, 0, width_, height_);
+}
+
+void RenderTarget::beginForeground() const {
+  if (samples_ > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFramebuffer_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
+  glViewport(0, 0, width_, height_);
+  glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+void RenderTarget::readInto(RgbaImage& image) {
+  GLuint readFramebuffer = drawFramebuffer_;
+  if (samples_ > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    readFramebuffer = resolveFramebuffer_;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, readFramebuffer);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp_.pixels.data());
+  throwOnGlError("frame readback");
+  if (image.width != width_ || image.height != height_) image = RgbaImage(width_, height_);
+  const std::size_t rowBytes = image.rowBytes();
+  for (int row = 0; row < height_; ++row) {
+    std::memcpy(image.pixels.data() + rowBytes * row, bottomUp_.pixels.data() + rowBytes * (height_ - 1 - row),
+                rowBytes);
+  }
+}
+
+}  // namespace buoysim

@@ -1,0 +1,103 @@
+#include "render/system_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "render/primitive_meshes.hpp"
+#include "render/tube_mesh.hpp"
+
+namespace buoysim {
+
+namespace {
+
+const Eigen::Vector4f kHullYellow(0.96f, 0.74f, 0.10f, 1.0f);
+const Eigen::Vector4f kDarkGrey(0.16f, 0.17f, 0.19f, 1.0f);
+const Eigen::Vector4f kClumpSteel(0.30f, 0.31f, 0.33f, 1.0f);
+const Eigen::Vector4f kAnchorIron(0.22f, 0.20f, 0.19f, 1.0f);
+const Eigen::Vector4f kFoam(0.90f, 0.95f, 0.97f, 1.0f);
+const Eigen::Vector4f kLightOn(1.00f, 0.93f, 0.45f, 1.0f);
+const Eigen::Vector4f kLightOff(0.45f, 0.42f, 0.30f, 1.0f);
+constexpr int kTubeSides = 12;
+constexpr int kHullSides = 40;
+// Drawn rope width in pixels of a 720-line picture (resolution independent in the frame).
+constexpr float kRopeRadiusPixels720 = 2.2f;
+
+}  // namespace
+
+Eigen::Vector3f nodePosition(const Frame& frame, int node) {
+  const auto i = static_cast<std::size_t>(node);
+  return {static_cast<float>(frame.nodeX_m[i]), static_cast<float>(-frame.nodeZ_m[i]), 0.0f};
+}
+
+Eigen::Vector3f buoyCentre(const Model& model, const Frame& frame) {
+  return nodePosition(frame, 0) + Eigen::Vector3f(0.0f, 0.5f * static_cast<float>(model.buoy.height_m), 0.0f);
+}
+
+double nodeTension_N(const Frame& frame, int node) {
+  const auto& tension = frame.elementTension_N;
+  const int elements = static_cast<int>(tension.size());
+  if (elements == 0) return 0.0;
+  const int above = std::clamp(node - 1, 0, elements - 1), below = std::clamp(node, 0, elements - 1);
+  return 0.5 * (tension[static_cast<std::size_t>(above)] + tension[static_cast<std::size_t>(below)]);
+}
+
+SystemLook systemLookFor(const Model& model, float metresPerPixel, int height_px, double time_s) {
+  SystemLook look;
+  double ropeDiameter_m = 0.0;
+  for (const double d : model.diameter_m) ropeDiameter_m = std::max(ropeDiameter_m, d);
+  const float metresPerPixel720 = metresPerPixel * static_cast<float>(height_px) / 720.0f;
+  look.ropeRadius_m = std::max(0.5f * static_cast<float>(ropeDiameter_m), kRopeRadiusPixels720 * metresPerPixel720);
+  look.clumpRadius_m = 2.6f * look.ropeRadius_m;
+  look.anchorHalfWidth_m = std::max(0.6f, 4.0f * look.ropeRadius_m);
+  look.lightOn = std::fmod(std::max(time_s, 0.0), 4.0) < 0.5;
+  return look;
+}
+
+void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScale& scale, const SystemLook& look,
+                       MeshData& solids, MeshData& glowing) {
+  solids.clear();
+  glowing.clear();
+  const int nodes = frame.nodeCount();
+  if (nodes < 2) return;
+  const auto& buoy = model.buoy;
+  const auto radius_m = static_cast<float>(0.5 * buoy.diameter_m);
+  const auto height_m = static_cast<float>(buoy.height_m);
+  const Eigen::Vector3f bottom = nodePosition(frame, 0);
+  appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, solids);
+  // A collar of foam where the hull pierces the surface marks the waterline.
+  const float waterline_m = static_cast<float>(frame.surfaceElevation_m);
+  if (waterline_m > bottom.y() && waterline_m < bottom.y() + height_m) {
+    appendRing({bottom.x(), waterline_m + 0.02f, bottom.z()}, radius_m, 1.3f * radius_m + look.ropeRadius_m, kHullSides,
+               kFoam, solids);
+  }
+  const Eigen::Vector3f top = bottom + Eigen::Vector3f(0.0f, height_m, 0.0f);
+  const auto mast_m = static_cast<float>(buoy.mastHeight_m);
+  if (mast_m > 0.0f) {
+    const float mastRadius_m = std::max(0.06f * radius_m, 0.5f * look.ropeRadius_m);
+    appendCylinder(top, mastRadius_m, mast_m, 12, kDarkGrey, solids);
+    const float lampRadius_m = std::max(0.12f * radius_m, 1.2f * look.ropeRadius_m);
+    const Eigen::Vector3f lamp = top + Eigen::Vector3f(0.0f, mast_m + lampRadius_m, 0.0f);
+    appendSphere(lamp, lampRadius_m, 16, look.lightOn ? kLightOn : kLightOff, glowing);
+  }
+
+  std::vector<Eigen::Vector3f> centres;
+  std::vector<Eigen::Vector4f> colours;
+  for (int i = 0; i < nodes; ++i) {
+    centres.push_back(nodePosition(frame, i));
+    const Eigen::Vector3f c = scale.colour(nodeTension_N(frame, i));
+    colours.emplace_back(c.x(), c.y(), c.z(), 1.0f);
+  }
+  appendTube(centres, colours, look.ropeRadius_m, kTubeSides, solids);
+
+  for (int i = 0; i < nodes && i < static_cast<int>(model.clumpNetWeight_N.size()); ++i) {
+    if (model.clumpNetWeight_N[static_cast<std::size_t>(i)] != 0.0) {
+      appendSphere(centres[static_cast<std::size_t>(i)], look.clumpRadius_m, 20, kClumpSteel, solids);
+    }
+  }
+  const Eigen::Vector3f anchor = centres.back();
+  const float half = look.anchorHalfWidth_m;
+  appendBox(anchor + Eigen::Vector3f(0.0f, 0.35f * half, 0.0f), {half, 0.35f * half, 0.7f * half}, kAnchorIron, solids);
+}
+
+}  // namespace buoysim

@@ -1,0 +1,36 @@
+// The moored system of one Frame as meshes in the world frame: buoy hull and mast, rope
+// tube coloured by tension, clump weights and the anchor block (lit), and the buoy's
+// light (self-luminous). Physics positions are (X, Z down); here y = -Z.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/frame.hpp"
+#include "core/model.hpp"
+#include "render/colormap.hpp"
+#include "render/mesh_data.hpp"
+
+namespace buoysim {
+
+// World position of node i of a frame.
+Eigen::Vector3f nodePosition(const Frame& frame, int node);
+// Centre of the buoy's cylinder (node 0 is the middle of its bottom).
+Eigen::Vector3f buoyCentre(const Model& model, const Frame& frame);
+// Tension drawn at each node: the mean of the elements meeting there.
+double nodeTension_N(const Frame& frame, int node);
+
+struct SystemLook {
+  float ropeRadius_m = 0.2f;  // drawn radius: thicker than the real rope so that it reads
+  float clumpRadius_m = 0.5f;
+  float anchorHalfWidth_m = 0.8f;
+  bool lightOn = true;        // the buoy's flashing light
+};
+
+// A look whose rope is a few pixels wide (metresPerPixel at the rope, in a picture of
+// height_px lines), and whose light flashes (0.5 s every 4 s of simulated time, like a mark).
+SystemLook systemLookFor(const Model& model, float metresPerPixel, int height_px, double time_s);
+
+void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScale& scale, const SystemLook& look,
+                       MeshData& solids, MeshData& glowing);
+
+}  // namespace buoysim

@@ -1,0 +1,70 @@
+#include "render/video_recorder.hpp"
+
+#include <cmath>
+#include <system_error>
+
+namespace buoysim {
+
+std::vector<double> videoFrameTimes(const VideoDef& video, double simulationDuration_s) {
+  std::vector<double> times_s;
+  if (!(video.fps > 0.0)) return times_s;
+  const double end_s = video.duration_s < 0.0 ? simulationDuration_s
+                                              : std::min(video.start_s + video.duration_s, simulationDuration_s);
+  // Frame k shows t = start + k / fps and lasts 1 / fps, so the video lasts exactly its
+  // window; the tolerance keeps a frame that rounding would drop.
+  const auto count = static_cast<long>(std::floor((end_s - video.start_s) * video.fps + 1e-6));
+  for (long k = 0; k < count; ++k) times_s.push_back(video.start_s + static_cast<double>(k) / video.fps);
+  return times_s;
+}
+
+RecorderOutputs recorderOutputsFor(const SceneDef& scene, const std::filesystem::path& outputDirectory) {
+  RecorderOutputs outputs;
+  if (scene.video.mp4) outputs.mp4 = outputDirectory / (scene.name + ".mp4");
+  if (scene.video.png) outputs.pngDirectory = outputDirectory / "frames";
+  outputs.mp4Settings.fps = scene.video.fps;
+  outputs.mp4Settings.crf = scene.video.crf;
+  outputs.mp4Settings.preset = scene.video.preset;
+  return outputs;
+}
+
+VideoRecorder::VideoRecorder(FrameRenderer& renderer, const RecorderOutputs& outputs,
+                             std::function<bool()> stopRequested, std::function<void(int)> onFrame)
+    : renderer_(renderer),
+      stopRequested_(std::move(stopRequested)),
+      onFrame_(std::move(onFrame)),
+      start_(std::chrono::steady_clock::now()) {
+  if (!outputs.mp4.empty()) {
+    std::filesystem::create_directories(outputs.mp4.parent_path().empty() ? "." : outputs.mp4.parent_path());
+    Mp4Settings settings = outputs.mp4Settings;
+    settings.width = renderer.width();
+    settings.height = renderer.height();
+    mp4_ = std::make_unique<Mp4Encoder>(outputs.mp4, settings);
+  }
+  if (!outputs.pngDirectory.empty()) {
+    png_ = std::make_unique<PngSequenceWriter>(outputs.pngDirectory, outputs.pngThreads);
+  }
+}
+
+bool VideoRecorder::addFrame(const Frame& frame) {
+  const RgbaImage& image = renderer_.render(frame);
+  if (png_) png_->write(image);
+  if (mp4_) mp4_->write(image);
+  ++summary_.frames;
+  if (onFrame_) onFrame_(summary_.frames);
+  if (stopRequested_ && stopRequested_()) {
+    summary_.interrupted = true;
+    return false;
+  }
+  return true;
+}
+
+RecordingSummary VideoRecorder::finish() {
+  if (finished_) return summary_;
+  finished_ = true;
+  if (mp4_) mp4_->finish();
+  if (png_) png_->finish();
+  summary_.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return summary_;
+}
+
+}  // namespace buoysim

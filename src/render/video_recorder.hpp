@@ -1,0 +1,65 @@
+// The frame loop of `render` and `run`: each Frame is rendered once and handed to the
+// MP4 encoder and/or the PNG sequence. A stop request (Ctrl-C) is honoured after the
+// current frame has been written, and finish() then still closes a valid, shorter MP4.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/frame.hpp"
+#include "render/frame_renderer.hpp"
+#include "scene/scene_def.hpp"
+#include "video/mp4_encoder.hpp"
+#include "video/png_sequence_writer.hpp"
+
+namespace buoysim {
+
+// The exact times of a scene's video frames: start + k / fps for as many frames as fit the
+// video's duration (a negative duration runs to the end of the simulation), clipped to the
+// simulated interval.
+std::vector<double> videoFrameTimes(const VideoDef& video, double simulationDuration_s);
+
+struct RecorderOutputs {
+  std::filesystem::path mp4;           // empty: no MP4
+  std::filesystem::path pngDirectory;  // empty: no PNG sequence
+  Mp4Settings mp4Settings;             // size is taken from the renderer
+  int pngThreads = 2;
+};
+
+// output/<scene>/<scene>.mp4 and output/<scene>/frames/, as the scene's video block asks.
+RecorderOutputs recorderOutputsFor(const SceneDef& scene, const std::filesystem::path& outputDirectory);
+
+struct RecordingSummary {
+  int frames = 0;
+  bool interrupted = false;
+  double wallTime_s = 0.0;
+  double framesPerSecond() const { return wallTime_s > 0.0 ? frames / wallTime_s : 0.0; }
+};
+
+class VideoRecorder {
+ public:
+  // stopRequested is polled after each frame (e.g. the app's SIGINT flag); onFrame reports
+  // the number of frames written so far (a progress bar).
+  VideoRecorder(FrameRenderer& renderer, const RecorderOutputs& outputs, std::function<bool()> stopRequested = {},
+                std::function<void(int)> onFrame = {});
+
+  // Renders and writes one frame; false when the loop should stop (a stop was requested).
+  bool addFrame(const Frame& frame);
+  // Drains the encoders and closes the files; idempotent.
+  RecordingSummary finish();
+
+ private:
+  FrameRenderer& renderer_;
+  std::unique_ptr<Mp4Encoder> mp4_;
+  std::unique_ptr<PngSequenceWriter> png_;
+  std::function<bool()> stopRequested_;
+  std::function<void(int)> onFrame_;
+  RecordingSummary summary_;
+  std::chrono::steady_clock::time_point start_;
+  bool finished_ = false;
+};
+
+}  // namespace buoysim

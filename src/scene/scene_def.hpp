@@ -1,0 +1,49 @@
+// Everything a scene file says: the physical model, the run, and how to draw it.
+#pragma once
+
+#include <string>
+
+#include "core/model_def.hpp"
+
+namespace buoysim {
+
+struct VideoDef {
+  double start_s = 120.0;     // first frame time (simulated)
+  double duration_s = 60.0;   // negative = to the end of the simulation
+  double fps = 30.0;          // frames per simulated second, independent of the solver step
+  int width = 1280;           // pixels (made even for yuv420p)
+  int height = 720;
+  int msaa = 4;               // samples; 0 or 1 = off
+  bool mp4 = true;            // write <name>.mp4
+  bool png = false;           // write frames/frame_000001.png ...
+  int crf = 20;               // x264 constant rate factor (0 lossless .. 51)
+  std::string preset = "veryfast";  // x264 preset
+  std::string title;          // overlay title; empty = the scene's name
+  double tension_min_N = 0.0;  // colour bar bottom, N
+  double tension_max_N = 0.0;  // colour bar top, N; <= tension_min_N = automatic (0 to ~1.5 x static maximum)
+};
+
+enum class CameraPreset { Perspective, Side, Follow };
+
+struct CameraDef {
+  CameraPreset preset = CameraPreset::Perspective;
+  double azimuth_deg = -60.0;   // around the vertical axis; 0 = the paper's side view (X to the right),
+                                // positive swings the camera towards +X (counter-clockwise from above)
+  double elevation_deg = 15.0;  // above the horizon
+  double distance_m = 0.0;      // 0 = frame the whole system automatically
+  double fov_deg = 40.0;        // vertical field of view (perspective)
+  double target_x_m = 0.0;      // look-at point (X, depth Z down) when not automatic
+  double target_z_m = 0.0;
+  bool auto_target = true;      // frame surface, buoy, rope and anchor
+};
+
+struct SceneDef {
+  std::string name = "scene";  // output/<name>/ by default
+  std::string description;
+  ModelDef model;
+  SimulationDef simulation;
+  VideoDef video;
+  CameraDef camera;
+};
+
+}  // namespace buoysim

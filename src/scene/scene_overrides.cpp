@@ -1,0 +1,95 @@
+#include "scene/scene_overrides.hpp"
+
+#include <span>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "scene/key_path.hpp"
+#include "scene/suggest.hpp"
+#include "scene/tree_reader.hpp"
+
+namespace buoysim {
+
+namespace {
+
+// Follows the path's steps through the field tables to the member it names, then
+// reads the value into it with the file's reader.
+class OverrideWalk {
+ public:
+  OverrideWalk(TreeReader& reader, ReadLog& log, YAML::Node value)
+      : reader_(reader), log_(log), value_(std::move(value)) {}
+
+  template <class T>
+  void apply(T&& target, std::span<const PathStep> rest, const std::string& path) {
+    using Member = std::remove_cvref_t<T>;
+    if (rest.empty()) {
+      if constexpr (SceneList<Member>) log_.forget(path);  // the file's entries are gone
+      reader_.read(value_, YAML::Mark::null_mark(), std::forward<T>(target), path, Fill::Update);
+      return;
+    }
+    const PathStep& step = rest.front();
+    if constexpr (SceneRecord<Member>) {
+      if (step.index) return fail(fmt::format("{} is a mapping, not a list: [{}] does not apply", path, *step.index));
+      bool found = false;
+      describe(target, [&](std::string_view key, auto&& member, Need need = kOptional) {
+        if (key != step.key) return;
+        found = true;
+        const std::string memberPath = childKey(path, key);
+        if (need.kind == Need::NotUsed)
+          return fail(fmt::format("key '{}' does not apply {}: {}", key, placeOf(path), need.why));
+        apply(std::forward<decltype(member)>(member), rest.subspan(1), memberPath);
+      });
+      if (!found) unknownKey(step.key, keysOf<Member>(), path);
+    } else if constexpr (SceneList<Member>) {
+      if (!step.index)
+        return fail(fmt::format("{} is a list: choose an entry with [i], e.g. {}[0]", path, path));
+      if (*step.index >= target.size())
+        return fail(fmt::format("index {} is out of range: {} has {} {}", *step.index, path, target.size(),
+                                target.size() == 1 ? "entry" : "entries"));
+      apply(target[*step.index], rest.subspan(1), childIndex(path, *step.index));
+    } else {
+      fail(fmt::format("{} is a single value: it has no {}", path,
+                       step.index ? fmt::format("entry [{}]", *step.index) : fmt::format("key '{}'", step.key)));
+    }
+  }
+
+ private:
+  void fail(std::string message) { log_.error(reader_.source().at(YAML::Mark::null_mark()), std::move(message)); }
+
+  void unknownKey(const std::string& key, const std::vector<std::string_view>& known, const std::string& path) {
+    if (auto suggestion = closestMatch(key, known))
+      fail(fmt::format("unknown key '{}' {} (did you mean '{}'?)", key, placeOf(path), *suggestion));
+    else
+      fail(fmt::format("unknown key '{}' {} (expected one of: {})", key, placeOf(path), joinWords(known)));
+  }
+
+  TreeReader& reader_;
+  ReadLog& log_;
+  YAML::Node value_;
+};
+
+}  // namespace
+
+void applyOverride(std::string_view argument, SceneDef& scene, ReadLog& log) {
+  TreeReader reader(NodeSource::argument(fmt::format("--set {}", argument)), log);
+  const SourceLocation at = reader.source().at(YAML::Mark::null_mark());
+  const std::size_t equals = argument.find('=');
+  if (equals == std::string_view::npos)
+    return log.error(at, "expected key.path=value, e.g. --set waves.height_m=2");
+  std::string problem;
+  const auto steps = parsePath(argument.substr(0, equals), problem);
+  if (!steps) return log.error(at, fmt::format("malformed key path: {}", problem));
+  YAML::Node value;
+  try {
+    value = YAML::Load(std::string(argument.substr(equals + 1)));
+  } catch (const YAML::Exception& error) {
+    return log.error(at, fmt::format("the value is not valid YAML: {}", error.msg));
+  }
+  OverrideWalk(reader, log, value).apply(scene, *steps, "");
+}
+
+}  // namespace buoysim

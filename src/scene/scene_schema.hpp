@@ -1,0 +1,292 @@
+// The scene file's format: one field table per section, giving each key, the def member
+// it sets and whether it must be written. The loader, the --set overrides and the JSON
+// writer all walk these tables, so each key is spelt in exactly one place. The key paths
+// are the public contract of scene files and summary.json (documented in scenes/README.md).
+#pragma once
+
+#include <array>
+#include <concepts>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "scene/scene_def.hpp"
+
+namespace buoysim {
+
+struct Need {
+  enum Kind {
+    Optional,  // the def's default applies when the key is absent
+    Required,  // the key must be written
+    NotUsed    // meaningless for this record (EA of a synthetic rope): writing it is an error
+  };
+  Kind kind = Optional;
+  std::string_view why = {};  // for NotUsed: why the key does not apply
+};
+inline constexpr Need kOptional{};
+inline constexpr Need kRequired{Need::Required};
+
+// A segment's 'type' as written. Chain and wire share the linear law (eq. 3); the word is
+// kept (SegmentDef::chain) so that reports and drawings can tell them apart.
+enum class SegmentType { Synthetic, Chain, Wire };
+
+// The words a scene uses for enum values.
+inline const char* sceneWord(WaveType type) { return toString(type); }
+inline const char* sceneWord(IntegratorMethod method) { return toString(method); }
+constexpr const char* sceneWord(SegmentType type) {
+  switch (type) {
+    case SegmentType::Synthetic: return "synthetic";
+    case SegmentType::Chain: return "chain";
+    case SegmentType::Wire: return "wire";
+  }
+  return "unknown";
+}
+constexpr const char* sceneWord(CameraPreset preset) {
+  switch (preset) {
+    case CameraPreset::Perspective: return "perspective";
+    case CameraPreset::Side: return "side";
+    case CameraPreset::Follow: return "follow";
+  }
+  return "unknown";
+}
+
+// The values a scene may name, in the order messages list them.
+template <class E>
+struct EnumValues;
+template <>
+struct EnumValues<WaveType> {
+  static constexpr std::array values{WaveType::Airy, WaveType::None};
+};
+template <>
+struct EnumValues<SegmentType> {
+  static constexpr std::array values{SegmentType::Synthetic, SegmentType::Chain, SegmentType::Wire};
+};
+template <>
+struct EnumValues<IntegratorMethod> {
+  static constexpr std::array values{IntegratorMethod::Dopri5, IntegratorMethod::CashKarp,
+                                     IntegratorMethod::Bdf2};
+};
+template <>
+struct EnumValues<CameraPreset> {
+  static constexpr std::array values{CameraPreset::Perspective, CameraPreset::Side,
+                                     CameraPreset::Follow};
+};
+
+template <class E>
+concept SceneEnum = requires { EnumValues<E>::values; };
+
+template <SceneEnum E>
+std::vector<std::string_view> enumWords() {
+  std::vector<std::string_view> words;
+  for (E value : EnumValues<E>::values) words.emplace_back(sceneWord(value));
+  return words;
+}
+
+// The segment's 'type' key sets two members (law and chain); this reference reads and
+// writes them as one value. Segment is SegmentDef or const SegmentDef.
+template <class Segment>
+struct SegmentTypeRef {
+  using value_type = SegmentType;
+  Segment& segment;
+
+  SegmentType get() const {
+    if (segment.law == TensionLaw::Synthetic) return SegmentType::Synthetic;
+    return segment.chain ? SegmentType::Chain : SegmentType::Wire;
+  }
+  void set(SegmentType type) const
+    requires(!std::is_const_v<Segment>)
+  {
+    segment.law = type == SegmentType::Synthetic ? TensionLaw::Synthetic : TensionLaw::Linear;
+    segment.chain = type == SegmentType::Chain;
+  }
+};
+
+// A stand-in for a def member that is read and written through get() and set().
+template <class T>
+concept FieldProxy = requires(const T& proxy) {
+  typename T::value_type;
+  proxy.get();
+};
+
+// S is the record type, const or not, so one table serves reading and writing.
+template <class S, class Record>
+concept RecordOf = std::same_as<std::remove_const_t<S>, Record>;
+
+// --- The field tables: field(key, member[, need]) once per key, in documentation order.
+
+template <class S, class Field>
+  requires RecordOf<S, WaterDef>
+void describe(S& water, Field&& field) {
+  field("depth_m", water.depth_m);
+  field("density_kg_m3", water.density_kg_m3);
+  field("gravity_m_s2", water.gravity_m_s2);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, WaveDef>
+void describe(S& waves, Field&& field) {
+  field("type", waves.type);
+  field("height_m", waves.height_m);
+  field("period_s", waves.period_s);
+  field("ramp_s", waves.ramp_s);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, CurrentDef>
+void describe(S& current, Field&& field) {
+  field("speed_m_s", current.speed_m_s);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, SeabedDef>
+void describe(S& seabed, Field&& field) {
+  field("stiffness_N_m", seabed.stiffness_N_m);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, BuoyDef>
+void describe(S& buoy, Field&& field) {
+  field("mass_kg", buoy.mass_kg);
+  field("diameter_m", buoy.diameter_m);
+  field("height_m", buoy.height_m);
+  field("drag_x", buoy.drag_x);
+  field("drag_z", buoy.drag_z);
+  field("added_mass_kg", buoy.added_mass_kg);
+  field("mast_height_m", buoy.mast_height_m);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, SegmentDef>
+void describe(S& segment, Field&& field) {
+  field("name", segment.name);
+  field("type", SegmentTypeRef<S>{segment}, kRequired);
+  // Read after 'type', so a reader has already set the law when it gets here.
+  const bool linear = segment.law == TensionLaw::Linear;
+  field("length_m", segment.length_m, kRequired);
+  field("diameter_m", segment.diameter_m);
+  field("mass_per_length_kg_m", segment.mass_per_length_kg_m);
+  field("specific_gravity", segment.specific_gravity);
+  field("breaking_strength_N", segment.breaking_strength_N,
+        linear ? Need{Need::NotUsed, "B_s is for synthetic segments; chain and wire use axial_stiffness_N"}
+               : kOptional);
+  field("axial_stiffness_N", segment.axial_stiffness_N,
+        linear ? kRequired
+               : Need{Need::NotUsed, "EA is for chain and wire segments; a synthetic rope's "
+                                     "stiffness follows from breaking_strength_N"});
+  field("drag_normal", segment.drag_normal);
+  field("added_mass", segment.added_mass);
+  field("damping_Ns", segment.damping_Ns);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, ClumpDef>
+void describe(S& clump, Field&& field) {
+  field("at_m", clump.at_m, kRequired);
+  field("mass_kg", clump.mass_kg, kRequired);
+  field("specific_gravity", clump.specific_gravity);
+  field("drag", clump.drag);
+  field("area_m2", clump.area_m2);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, LineDef>
+void describe(S& line, Field&& field) {
+  field("elements", line.elements);
+  field("segments", line.segments, kRequired);
+  field("clumps", line.clumps);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, IntegratorDef>
+void describe(S& integrator, Field&& field) {
+  field("method", integrator.method);
+  field("rtol", integrator.rtol);
+  field("atol", integrator.atol);
+  field("max_step_s", integrator.max_step_s);
+  field("min_step_s", integrator.min_step_s);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, SimulationDef>
+void describe(S& simulation, Field&& field) {
+  field("duration_s", simulation.duration_s);
+  field("output_dt_s", simulation.output_dt_s);
+  field("analysis_start_s", simulation.analysis_start_s);
+  field("element_tensions", simulation.element_tensions);
+  field("integrator", simulation.integrator);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, VideoDef>
+void describe(S& video, Field&& field) {
+  field("start_s", video.start_s);
+  field("duration_s", video.duration_s);
+  field("fps", video.fps);
+  field("width", video.width);
+  field("height", video.height);
+  field("msaa", video.msaa);
+  field("mp4", video.mp4);
+  field("png", video.png);
+  field("crf", video.crf);
+  field("preset", video.preset);
+  field("title", video.title);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, CameraDef>
+void describe(S& camera, Field&& field) {
+  field("preset", camera.preset);
+  field("azimuth_deg", camera.azimuth_deg);
+  field("elevation_deg", camera.elevation_deg);
+  field("distance_m", camera.distance_m);
+  field("fov_deg", camera.fov_deg);
+  field("target_x_m", camera.target_x_m);
+  field("target_z_m", camera.target_z_m);
+  field("auto_target", camera.auto_target);
+}
+
+// The whole file. The model's sections sit at the top level, beside the run's.
+template <class S, class Field>
+  requires RecordOf<S, SceneDef>
+void describe(S& scene, Field&& field) {
+  field("name", scene.name, kRequired);
+  field("description", scene.description);
+  field("water", scene.model.water);
+  field("waves", scene.model.waves);
+  field("current", scene.model.current);
+  field("seabed", scene.model.seabed);
+  field("buoy", scene.model.buoy);
+  field("line", scene.model.line, kRequired);
+  field("simulation", scene.simulation);
+  field("video", scene.video);
+  field("camera", scene.camera);
+}
+
+// --- What kind of thing a member is, for the code that walks the tables.
+
+struct IgnoreFields {
+  template <class T>
+  void operator()(std::string_view, T&&, Need = kOptional) const {}
+};
+
+template <class T>
+concept SceneRecord = requires(T& record) { describe(record, IgnoreFields{}); };
+
+template <class T>
+struct IsRecordList : std::false_type {};
+template <class Record>
+struct IsRecordList<std::vector<Record>> : std::bool_constant<SceneRecord<Record>> {};
+template <class T>
+concept SceneList = IsRecordList<std::remove_const_t<T>>::value;
+
+// The keys a record accepts, in table order.
+template <SceneRecord Record>
+std::vector<std::string_view> keysOf() {
+  Record record{};
+  std::vector<std::string_view> keys;
+  describe(record, [&keys](std::string_view key, auto&&, Need = kOptional) { keys.push_back(key); });
+  return keys;
+}
+
+}  // namespace buoysim

@@ -1,0 +1,105 @@
+#include "scene/scene_validation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <iterator>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "scene/suggest.hpp"
+
+namespace buoysim {
+
+namespace {
+
+// x264's speed presets, fastest first.
+constexpr std::array<std::string_view, 10> kX264Presets{"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                                        "medium",    "slow",      "slower",   "veryslow", "placebo"};
+
+// Sizes OSMesa renders (its viewport limit is 16384) and that are more than a thumbnail.
+constexpr int kMinPixels = 16;
+constexpr int kMaxPixels = 16384;
+
+class SceneIssues {
+ public:
+  void add(std::string keyPath, std::string message) { issues_.push_back({std::move(keyPath), std::move(message)}); }
+  void append(std::vector<DefIssue> more) {
+    issues_.insert(issues_.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
+
+  // value within [low, high], both finite.
+  void within(const std::string& keyPath, double value, double low, double high) {
+    if (std::isfinite(value) && value >= low && value <= high) return;
+    add(keyPath, fmt::format("expected a value from {} to {}, found {}", low, high, value));
+  }
+  void finite(const std::string& keyPath, double value) {
+    if (!std::isfinite(value)) add(keyPath, fmt::format("expected a finite number, found {}", value));
+  }
+
+  std::vector<DefIssue> take() { return std::move(issues_); }
+
+ private:
+  std::vector<DefIssue> issues_;
+};
+
+// The name becomes the directory output/<name>/: one path component, portable characters.
+void validateName(const std::string& name, SceneIssues& issues) {
+  const bool portable = std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+  });
+  if (name.empty() || !portable || name.front() == '.')
+    issues.add("name", fmt::format("expected a name of letters, digits, '_', '-' and '.' not starting with '.' "
+                                   "(it names the output directory), found '{}'",
+                                   name));
+}
+
+void validateVideo(const VideoDef& video, SceneIssues& issues) {
+  if (!(std::isfinite(video.start_s) && video.start_s >= 0.0))
+    issues.add("video.start_s", fmt::format("expected a time >= 0, found {}", video.start_s));
+  if (!std::isfinite(video.duration_s) || video.duration_s == 0.0)
+    issues.add("video.duration_s",
+               fmt::format("expected a duration > 0, or < 0 for the rest of the run, found {}", video.duration_s));
+  if (!(std::isfinite(video.fps) && video.fps > 0.0 && video.fps <= 240.0))
+    issues.add("video.fps", fmt::format("expected 0 < fps <= 240, found {}", video.fps));
+  issues.within("video.width", video.width, kMinPixels, kMaxPixels);
+  issues.within("video.height", video.height, kMinPixels, kMaxPixels);
+  // llvmpipe resolves multisampling up to 4 samples (PLATFORM.md).
+  if (video.msaa != 0 && video.msaa != 1 && video.msaa != 2 && video.msaa != 4)
+    issues.add("video.msaa", fmt::format("expected 0, 1 (off), 2 or 4 samples, found {}", video.msaa));
+  issues.within("video.crf", video.crf, 0, 51);
+  if (std::find(kX264Presets.begin(), kX264Presets.end(), video.preset) == kX264Presets.end()) {
+    std::string message = fmt::format("expected one of {}, found '{}'", joinWords(kX264Presets), video.preset);
+    if (auto suggestion = closestMatch(video.preset, kX264Presets))
+      message += fmt::format(" (did you mean '{}'?)", *suggestion);
+    issues.add("video.preset", std::move(message));
+  }
+}
+
+void validateCamera(const CameraDef& camera, SceneIssues& issues) {
+  issues.finite("camera.azimuth_deg", camera.azimuth_deg);
+  issues.within("camera.elevation_deg", camera.elevation_deg, -90.0, 90.0);
+  if (!(std::isfinite(camera.distance_m) && camera.distance_m >= 0.0))
+    issues.add("camera.distance_m",
+               fmt::format("expected a distance >= 0 (0 = automatic), found {}", camera.distance_m));
+  if (!(std::isfinite(camera.fov_deg) && camera.fov_deg > 0.0 && camera.fov_deg < 180.0))
+    issues.add("camera.fov_deg", fmt::format("expected 0 < fov_deg < 180, found {}", camera.fov_deg));
+  issues.finite("camera.target_x_m", camera.target_x_m);
+  issues.finite("camera.target_z_m", camera.target_z_m);
+}
+
+}  // namespace
+
+std::vector<DefIssue> validateSceneDef(const SceneDef& scene) {
+  SceneIssues issues;
+  validateName(scene.name, issues);
+  issues.append(validateModelDef(scene.model));
+  issues.append(validateSimulationDef(scene.simulation));
+  validateVideo(scene.video, issues);
+  validateCamera(scene.camera, issues);
+  return issues.take();
+}
+
+}  // namespace buoysim

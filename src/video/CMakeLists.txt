@@ -1,0 +1,11 @@
+# Video output: PNG sequences (stb_image_write, worker threads) and H.264 MP4 (FFmpeg).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(buoysim_video STATIC
+  mp4_encoder.cpp
+  png_sequence_writer.cpp
+)
+target_include_directories(buoysim_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(buoysim_video PUBLIC fmt::fmt Threads::Threads
+                      PRIVATE PkgConfig::FFMPEG PkgConfig::STB buoysim_options)

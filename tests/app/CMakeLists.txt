@@ -1,0 +1,2 @@
+buoysim_add_test(test_simulate test_simulate.cpp)
+target_link_libraries(test_simulate PRIVATE buoysim_app)

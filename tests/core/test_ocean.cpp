@@ -1,0 +1,105 @@
+// Airy waves (eq. 31-32): dispersion limits, phase of elevation and particle velocity.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/ocean.hpp"
+
+namespace buoysim {
+namespace {
+
+constexpr double kG = 9.81;
+
+TEST(Dispersion, DeepWaterLimitIsOmegaSquaredOverG) {
+  const double omega = 2.0 * std::numbers::pi / 4.0;  // 4 s waves, L ~ 25 m, in 500 m of water
+  EXPECT_NEAR(solveDispersion(omega, 500.0, kG), omega * omega / kG, 1e-12);
+}
+
+TEST(Dispersion, ShallowWaterLimitIsOmegaOverSqrtGh) {
+  const double omega = 2.0 * std::numbers::pi / 200.0;  // 200 s waves in 5 m: kh ~ 0.02
+  const double depth = 5.0;
+  const double shallowK = omega / std::sqrt(kG * depth);
+  const double k = solveDispersion(omega, depth, kG);
+  // Next term of the expansion: k = k0 (1 + (k0 h)^2 / 6 + ...).
+  EXPECT_NEAR(k, shallowK * (1.0 + std::pow(shallowK * depth, 2) / 6.0), 1e-6 * shallowK);
+}
+
+TEST(Dispersion, SatisfiesTheRelationAtIntermediateDepth) {
+  const double omega = 2.0 * std::numbers::pi / 10.0;
+  const double k = solveDispersion(omega, 60.0, kG);
+  EXPECT_NEAR(kG * k * std::tanh(k * 60.0), omega * omega, 1e-12);
+  EXPECT_GT(k, omega * omega / kG);  // finite depth shortens the wave
+}
+
+Ocean paperOcean(double ramp_s = 0.0) {
+  WaveDef waves;
+  waves.height_m = 1.0;
+  waves.period_s = 10.0;
+  waves.ramp_s = ramp_s;
+  CurrentDef current;
+  current.speed_m_s = 0.0;
+  return Ocean(WaterDef{}, waves, current);
+}
+
+TEST(AiryWave, FlowUnderACrestMovesWithTheWave) {
+  const Ocean ocean = paperOcean();
+  const double t = 3.0;
+  const double crestX = ocean.angularFrequency_rad_s() * t / ocean.waveNumber_rad_m();  // phase 0
+  EXPECT_NEAR(ocean.elevation_m(crestX, t), 0.5, 1e-12);
+  EXPECT_GT(ocean.velocity_m_s(crestX, 0.0, t).x, 0.0);
+  const double troughX = crestX + 0.5 * ocean.wavelength_m();
+  EXPECT_NEAR(ocean.elevation_m(troughX, t), -0.5, 1e-12);
+  EXPECT_LT(ocean.velocity_m_s(troughX, 0.0, t).x, 0.0);
+}
+
+TEST(AiryWave, SurfaceVerticalVelocityIsTheRateOfElevation) {
+  const Ocean ocean = paperOcean();
+  const double x = 17.0, t = 4.2, dt = 1e-5;
+  const double rising_m_s = (ocean.elevation_m(x, t + dt) - ocean.elevation_m(x, t - dt)) / (2 * dt);
+  EXPECT_NEAR(-ocean.velocity_m_s(x, 0.0, t).z, rising_m_s, 1e-8);  // Z is down
+}
+
+TEST(AiryWave, VelocityIsTheRateOfParticleDisplacement) {
+  const Ocean ocean = paperOcean();
+  const double x = -30.0, z = 12.0, t = 7.7, dt = 1e-5;
+  const Vec2 before = ocean.displacement_m(x, z, t - dt);
+  const Vec2 after = ocean.displacement_m(x, z, t + dt);
+  const Vec2 velocity = ocean.velocity_m_s(x, z, t);
+  EXPECT_NEAR(velocity.x, (after.x - before.x) / (2 * dt), 1e-8);
+  EXPECT_NEAR(velocity.z, (after.z - before.z) / (2 * dt), 1e-8);
+  // At the surface the vertical displacement is minus the elevation (Z down).
+  EXPECT_NEAR(ocean.displacement_m(x, 0.0, t).z, -ocean.elevation_m(x, t), 1e-12);
+}
+
+TEST(AiryWave, MotionDecaysWithDepthAndVerticalMotionVanishesAtTheSeabed) {
+  const Ocean ocean = paperOcean();
+  const double x = 5.0, t = 1.3;
+  EXPECT_LT(std::abs(ocean.displacement_m(x, 30.0, t).x), std::abs(ocean.displacement_m(x, 0.0, t).x));
+  EXPECT_NEAR(ocean.displacement_m(x, 60.0, t).z, 0.0, 1e-12);
+  EXPECT_NEAR(ocean.velocity_m_s(x, 60.0, t).z, 0.0, 1e-12);
+  // Above the mean level the kinematics are those at Z = 0 (no extrapolation).
+  EXPECT_EQ(ocean.velocity_m_s(x, -0.3, t).x, ocean.velocity_m_s(x, 0.0, t).x);
+}
+
+TEST(AiryWave, RampStartsFromCalmAndReachesFullAmplitude) {
+  const Ocean ocean = paperOcean(20.0);
+  EXPECT_EQ(ocean.amplitude_m(0.0), 0.0);
+  EXPECT_NEAR(ocean.amplitude_m(10.0), 0.25, 1e-12);
+  EXPECT_EQ(ocean.amplitude_m(20.0), 0.5);
+  EXPECT_EQ(ocean.amplitude_m(300.0), 0.5);
+}
+
+TEST(AiryWave, CurrentIsUniformAndCalmOceanHasOnlyCurrent) {
+  WaveDef waves;
+  CurrentDef current;
+  current.speed_m_s = 0.7;
+  const Ocean calm = Ocean(WaterDef{}, waves, current).withoutWaves();
+  const Vec2 v = calm.velocity_m_s(3.0, 40.0, 99.0);
+  EXPECT_EQ(v.x, 0.7);
+  EXPECT_EQ(v.z, 0.0);
+  EXPECT_EQ(calm.elevation_m(3.0, 99.0), 0.0);
+}
+
+}  // namespace
+}  // namespace buoysim

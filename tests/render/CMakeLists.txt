@@ -1,0 +1,20 @@
+# Renderer and video tests: pixels of a known scene, determinism, MP4 read back with FFmpeg.
+pkg_check_modules(RENDER_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+pkg_check_modules(RENDER_TEST_STB REQUIRED IMPORTED_TARGET stb)
+
+buoysim_add_test(test_render
+  test_camera.cpp
+  test_colormap.cpp
+  test_frame_renderer.cpp
+  test_shader_errors.cpp
+)
+target_link_libraries(test_render PRIVATE buoysim_render)
+
+buoysim_add_test(test_video
+  mp4_probe.cpp
+  test_mp4_encoder.cpp
+  test_png_sequence.cpp
+  test_video_recorder.cpp
+)
+target_link_libraries(test_video PRIVATE buoysim_render buoysim_video PkgConfig::RENDER_TEST_FFMPEG
+                      PkgConfig::RENDER_TEST_STB)

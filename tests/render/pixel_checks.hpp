@@ -1,0 +1,31 @@
+// Pixel helpers for the renderer's tests.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "video/rgba_image.hpp"
+
+namespace buoysim::test {
+
+struct Rgb {
+  double r, g, b;
+  double luminance() const { return 0.2126 * r + 0.7152 * g + 0.0722 * b; }
+};
+
+inline Rgb pixelAt(const RgbaImage& image, double x, double y) {
+  const int px = std::clamp(static_cast<int>(std::lround(x)), 0, image.width - 1);
+  const int py = std::clamp(static_cast<int>(std::lround(y)), 0, image.height - 1);
+  const std::uint8_t* p = image.pixel(px, py);
+  return {static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2])};
+}
+
+inline double distance(const Rgb& a, const Rgb& b) {
+  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+}
+
+inline Rgb toRgb(const Eigen::Vector3f& unit) { return {255.0 * unit.x(), 255.0 * unit.y(), 255.0 * unit.z()}; }
+
+}  // namespace buoysim::test

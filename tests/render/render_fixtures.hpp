@@ -1,0 +1,60 @@
+// A known scene for the renderer's tests: the paper's system (as scenes/paper.yaml) and a
+// hand-made Frame of it whose geometry is known exactly, so that the tests do not depend
+// on the solver.
+#pragma once
+
+#include <cmath>
+
+#include "core/frame.hpp"
+#include "core/model.hpp"
+#include "scene/scene_def.hpp"
+
+namespace buoysim::test {
+
+inline ModelDef paperModelDef() {
+  ModelDef def;
+  def.line.elements = 40;
+  def.line.segments.push_back(SegmentDef{});  // 80 m synthetic rope, the project's defaults
+  def.line.clumps.push_back(ClumpDef{});      // 54 kg, 22 m below the buoy
+  return def;
+}
+
+// A catenary-like profile from the buoy at x = 55 m down to the anchor at (0, h), the buoy
+// floating with a 0.45 m draft on the wave, tension growing linearly from the buoy down.
+inline Frame syntheticFrame(const Model& model, double time_s, double topTension_N = 600.0,
+                            double bottomTension_N = 700.0) {
+  Frame frame;
+  frame.time_s = time_s;
+  const int elements = model.elementCount();
+  const double buoyX_m = 55.0, draft_m = 0.45;
+  const double eta_m = model.ocean.elevation_m(buoyX_m, time_s);
+  const double buoyZ_m = draft_m - eta_m;
+  const double depth_m = model.ocean.depth_m();
+  for (int i = 0; i <= elements; ++i) {
+    const double s = static_cast<double>(i) / elements;  // 0 at the buoy, 1 at the anchor
+    frame.nodeX_m.push_back(buoyX_m * (1.0 - s));
+    frame.nodeZ_m.push_back(buoyZ_m + (depth_m - buoyZ_m) * std::pow(s, 0.7));
+  }
+  for (int e = 0; e < elements; ++e) {
+    const double s = (e + 0.5) / elements;
+    frame.elementTension_N.push_back(topTension_N + (bottomTension_N - topTension_N) * s);
+    frame.elementStrain.push_back(0.01);
+  }
+  frame.buoyDraft_m = draft_m;
+  frame.surfaceElevation_m = eta_m;
+  return frame;
+}
+
+// The video block of a small, fast test render.
+inline VideoDef testVideo(int width = 640, int height = 360, int msaa = 4) {
+  VideoDef video;
+  video.width = width;
+  video.height = height;
+  video.msaa = msaa;
+  video.fps = 10.0;
+  video.tension_min_N = 0.0;
+  video.tension_max_N = 1000.0;
+  return video;
+}
+
+}  // namespace buoysim::test

@@ -1,0 +1,137 @@
+// Pixels of a known scene: sky above and water below the horizon, the buoy and the rope
+// where their projections say, the colour bar, determinism, and the colour map's direction.
+#include <gtest/gtest.h>
+
+#include "pixel_checks.hpp"
+#include "render/colormap.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/system_mesh.hpp"
+#include "render_fixtures.hpp"
+
+namespace buoysim {
+namespace {
+
+using test::distance;
+using test::pixelAt;
+using test::Rgb;
+
+CameraDef cameraWith(CameraPreset preset) {
+  CameraDef camera;
+  camera.preset = preset;
+  return camera;
+}
+
+class FrameRendererTest : public ::testing::Test {
+ protected:
+  Model model{test::paperModelDef()};
+  Frame frame = test::syntheticFrame(model, 130.0);
+};
+
+TEST_F(FrameRendererTest, SkyAboveAndWaterBelowTheHorizon) {
+  FrameRenderer renderer(model, test::testVideo(), cameraWith(CameraPreset::Perspective), "test", frame);
+  const RgbaImage& image = renderer.render(frame);
+  const CameraView view = renderer.viewOf(frame);
+  const double horizon_px = 0.5 * (1.0 - view.horizonNdcY()) * image.height;
+  ASSERT_GT(horizon_px, 20.0);
+  ASSERT_LT(horizon_px, image.height - 20.0);
+  // A column clear of the overlay's panels and of the rope.
+  for (const double x : {0.08 * image.width, 0.62 * image.width}) {
+    const Rgb sky = pixelAt(image, x, horizon_px - 8.0);
+    const Rgb water = pixelAt(image, x, horizon_px + 0.25 * (image.height - horizon_px));
+    EXPECT_GT(sky.b, 170.0) << "x " << x;
+    EXPECT_GE(sky.b, sky.r) << "x " << x;
+    EXPECT_LT(water.luminance(), sky.luminance() - 40.0) << "x " << x;
+    EXPECT_GT(water.b, water.r) << "x " << x;  // the sea is blue-green
+    EXPECT_GT(water.g, water.r) << "x " << x;
+  }
+}
+
+TEST_F(FrameRendererTest, BuoyIsWhereItsProjectionSays) {
+  FrameRenderer renderer(model, test::testVideo(), cameraWith(CameraPreset::Follow), "test", frame);
+  const RgbaImage& image = renderer.render(frame);
+  const CameraView view = renderer.viewOf(frame);
+  // Half-way up the part of the hull above the water, facing the camera.
+  const double emerged_m = model.buoy.height_m - frame.buoyDraft_m;
+  const Eigen::Vector3f onHull =
+      nodePosition(frame, 0) + Eigen::Vector3f(0.0f, static_cast<float>(frame.buoyDraft_m + 0.5 * emerged_m), 0.0f);
+  const Eigen::Vector2f at = view.toPixel(onHull, image.width, image.height);
+  const Rgb hull = pixelAt(image, at.x(), at.y());
+  EXPECT_GT(hull.r, 150.0);  // yellow
+  EXPECT_GT(hull.g, 90.0);
+  EXPECT_LT(hull.b, 0.6 * hull.r);
+  // Beside it, sky or sea, not yellow.
+  const float hullWidth_px = (view.toPixel(onHull + Eigen::Vector3f(0.5f, 0.0f, 0.0f), image.width, image.height) -
+                              view.toPixel(onHull, image.width, image.height))
+                                 .norm();
+  const Rgb beside = pixelAt(image, at.x() + 4.0 * hullWidth_px, at.y());
+  EXPECT_GT(beside.b, beside.r);
+}
+
+// Rope pixels along the projected rope path, in the side view: each sampled element
+// midpoint is much closer to its colour-map colour than the water next to it is.
+TEST_F(FrameRendererTest, RopeIsDrawnAlongItsProjectedPath) {
+  const Frame bright = test::syntheticFrame(model, 130.0, 900.0, 900.0);
+  FrameRenderer renderer(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Side), "test", bright);
+  const RgbaImage& image = renderer.render(bright);
+  const CameraView view = renderer.viewOf(bright);
+  const Rgb expected = test::toRgb(renderer.tensionScale().colour(900.0));
+  int matches = 0, samples = 0;
+  for (int e = 2; e < bright.nodeCount() - 3; ++e) {
+    if (e >= 9 && e <= 12) continue;  // the clump sits on node 11
+    const Eigen::Vector3f middle = 0.5f * (nodePosition(bright, e) + nodePosition(bright, e + 1));
+    const Eigen::Vector2f at = view.toPixel(middle, image.width, image.height);
+    const Rgb rope = pixelAt(image, at.x(), at.y());
+    const Rgb water = pixelAt(image, at.x() + 14.0, at.y());
+    ++samples;
+    if (distance(rope, expected) < 0.6 * distance(water, expected) && distance(rope, water) > 80.0) ++matches;
+  }
+  EXPECT_GE(matches, samples * 9 / 10) << matches << " of " << samples;
+}
+
+TEST_F(FrameRendererTest, ColourBarShowsTheMapFromLowToHigh) {
+  FrameRenderer renderer(model, test::testVideo(), cameraWith(CameraPreset::Perspective), "test", frame);
+  const RgbaImage& image = renderer.render(frame);
+  const PixelRect& bar = renderer.colourBar();
+  const double x = 0.5 * (bar.x0 + bar.x1);
+  for (const double s : {0.05, 0.5, 0.95}) {
+    const double y = bar.y1 - s * (bar.y1 - bar.y0);
+    EXPECT_LT(distance(pixelAt(image, x, y), test::toRgb(viridis(s))), 30.0) << "at s = " << s;
+  }
+}
+
+TEST_F(FrameRendererTest, SameFrameGivesIdenticalPixels) {
+  FrameRenderer first(model, test::testVideo(), cameraWith(CameraPreset::Perspective), "test", frame);
+  const RgbaImage a = first.render(frame);
+  FrameRenderer second(model, test::testVideo(), cameraWith(CameraPreset::Perspective), "test", frame);
+  const RgbaImage b = second.render(frame);
+  EXPECT_TRUE(a.pixels == b.pixels);
+  EXPECT_TRUE(first.render(frame).pixels == a.pixels);
+}
+
+// Viridis brightens from dark purple to yellow: a higher tension must give a brighter,
+// greener rope at the same place.
+TEST_F(FrameRendererTest, HigherTensionMovesTheRopeUpTheColourMap) {
+  const Frame low = test::syntheticFrame(model, 130.0, 150.0, 150.0);
+  const Frame high = test::syntheticFrame(model, 130.0, 850.0, 850.0);
+  FrameRenderer renderer(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Side), "test", low);
+  const RgbaImage lowImage = renderer.render(low);
+  const RgbaImage highImage = renderer.render(high);
+  const CameraView view = renderer.viewOf(low);
+  for (const int e : {4, 20, 30}) {
+    const Eigen::Vector3f middle = 0.5f * (nodePosition(low, e) + nodePosition(low, e + 1));
+    const Eigen::Vector2f at = view.toPixel(middle, lowImage.width, lowImage.height);
+    const Rgb lowRope = pixelAt(lowImage, at.x(), at.y()), highRope = pixelAt(highImage, at.x(), at.y());
+    EXPECT_GT(highRope.luminance(), lowRope.luminance() + 40.0) << "element " << e;
+    EXPECT_GT(highRope.g, lowRope.g + 40.0) << "element " << e;
+  }
+}
+
+TEST_F(FrameRendererTest, OddSizesAreMadeEven) {
+  FrameRenderer renderer(model, test::testVideo(321, 241, 0), cameraWith(CameraPreset::Side), "test", frame);
+  EXPECT_EQ(renderer.width(), 320);
+  EXPECT_EQ(renderer.height(), 240);
+  EXPECT_EQ(renderer.render(frame).pixels.size(), 320u * 240u * 4u);
+}
+
+}  // namespace
+}  // namespace buoysim

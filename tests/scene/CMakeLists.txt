@@ -1,0 +1,2 @@
+buoysim_add_test(test_scene_loader test_scene_loader.cpp)
+target_link_libraries(test_scene_loader PRIVATE buoysim_scene)
