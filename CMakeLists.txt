@@ -40,6 +40,7 @@ add_subdirectory(src/scene)
 add_subdirectory(src/io)
 add_subdirectory(src/video)
 add_subdirectory(src/render)
+add_subdirectory(src/plot)
 add_subdirectory(src/app)
 
 if(BUOYSIM_TESTS)

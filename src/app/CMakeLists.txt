@@ -2,6 +2,7 @@
 add_library(buoysim_app STATIC
   interrupt.cpp
   progress_bar.cpp
+  render_command.cpp
   run_recorder.cpp
   scene_options.cpp
   simulate_command.cpp
@@ -9,7 +10,7 @@ add_library(buoysim_app STATIC
   statics_report.cpp
 )
 target_include_directories(buoysim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io CLI11::CLI11 fmt::fmt
+target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PRIVATE buoysim_options)
 
 add_executable(buoysim main.cpp)

@@ -14,5 +14,6 @@ inline constexpr int kExitInterrupted = 130;
 
 void addStaticsCommand(CLI::App& app, int& exitCode);
 void addSimulateCommand(CLI::App& app, int& exitCode);
+void addRenderCommands(CLI::App& app, int& exitCode);  // render and run
 
 }  // namespace buoysim::app

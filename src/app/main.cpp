@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   int exitCode = kExitOk;
   addStaticsCommand(app, exitCode);
   addSimulateCommand(app, exitCode);
+  addRenderCommands(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,7 +19,7 @@ void useViridisColourMap(PlotStream& stream) {
   std::array<PLFLT, kColourMapStops> position{}, r{}, g{}, b{};
   for (int i = 0; i < kColourMapStops; ++i) {
     const double t = static_cast<double>(i) / (kColourMapStops - 1);
-    const Rgb c = viridis(t);
+    const Rgb c = viridisRgb(t);
     position[static_cast<std::size_t>(i)] = t;
     r[static_cast<std::size_t>(i)] = c.r / 255.0;
     g[static_cast<std::size_t>(i)] = c.g / 255.0;

@@ -8,7 +8,7 @@
 
 namespace buoysim {
 
-// Loads viridis() into colour map 1 (plcol1(t) then picks viridis(t)).
+// Loads viridisRgb() into colour map 1 (plcol1(t) then picks viridisRgb(t)).
 void useViridisColourMap(PlotStream& stream);
 
 // Position of value in range as a colour-map coordinate in [0, 1].

@@ -43,17 +43,17 @@ int familySlot(std::size_t index) {
 
 }  // namespace palette
 
-Rgb viridis(double t) {
+Rgb viridisRgb(double t) {
   // Samples of matplotlib's viridis at t = 0, 1/8, ..., 1, interpolated linearly in sRGB.
   static constexpr std::array<Rgb, 9> kStops = {{
       {68, 1, 84},
-      {71, 45, 123},
+      {72, 36, 117},
       {59, 82, 139},
       {44, 114, 142},
       {33, 145, 140},
-      {39, 173, 129},
-      {92, 200, 99},
-      {170, 220, 50},
+      {40, 174, 128},
+      {94, 201, 98},
+      {173, 220, 48},
       {253, 231, 37},
   }};
   const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);

@@ -64,7 +64,8 @@ Rgb family(std::size_t index);
 int familySlot(std::size_t index);
 }  // namespace palette
 
-// A viridis-like perceptually uniform colour map; t is clamped to [0, 1].
-Rgb viridis(double t);
+// A viridis-like perceptually uniform colour map; t is clamped to [0, 1]. The same samples
+// as render/colormap.hpp's viridis(), which this library cannot link (it carries OpenGL).
+Rgb viridisRgb(double t);
 
 }  // namespace buoysim

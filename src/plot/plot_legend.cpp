@@ -103,11 +103,11 @@ void drawLegend(PlotStream& stream, const PageBox& frame, std::span<const Legend
   for (const auto& t : texts) textPointers.push_back(t.c_str());
   for (const auto& s : symbols) symbolPointers.push_back(s.c_str());
 
-  const double frameWidth_px = (box.x1 - box.x0) * style.width_px;
-  const double frameHeight_px = (box.y1 - box.y0) * style.height_px;
-  const double sampleWidth = kSampleWidth_em * style.fontHeight_px / frameWidth_px;
-  const double gapX = 0.6 * style.fontHeight_px / frameWidth_px;
-  const double gapY = 0.6 * style.fontHeight_px / frameHeight_px;
+  const double boxWidth_px = (box.x1 - box.x0) * style.width_px;
+  const double boxHeight_px = (box.y1 - box.y0) * style.height_px;
+  const double sampleWidth = kSampleWidth_em * style.fontHeight_px / boxWidth_px;
+  const double gapX = 0.55 * style.fontHeight_px / boxWidth_px;
+  const double gapY = 0.6 * style.fontHeight_px / boxHeight_px;
 
   PLINT position = PL_POSITION_VIEWPORT;
   PLINT rows = n;
@@ -117,12 +117,12 @@ void drawLegend(PlotStream& stream, const PageBox& frame, std::span<const Legend
   switch (placement) {
     case LegendPlacement::OutsideRight:
       position |= PL_POSITION_INSIDE | PL_POSITION_LEFT | PL_POSITION_TOP;
-      x = 1.0 * style.fontHeight_px / frameWidth_px;
+      x = 2.0 * gapX;
       y = 0.0;
       break;
     case LegendPlacement::OutsideRightBottom:
       position |= PL_POSITION_INSIDE | PL_POSITION_LEFT | PL_POSITION_BOTTOM;
-      x = 1.0 * style.fontHeight_px / frameWidth_px;
+      x = 2.0 * gapX;
       y = 0.0;
       break;
     case LegendPlacement::TopRow:

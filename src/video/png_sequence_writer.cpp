@@ -30,6 +30,10 @@ PngSequenceWriter::PngSequenceWriter(std::filesystem::path directory, int thread
   std::error_code error;
   std::filesystem::create_directories(directory_, error);
   if (error) throw std::runtime_error(fmt::format("cannot create '{}': {}", directory_.string(), error.message()));
+  // stb tries all five PNG row filters per row by default; the "sub" filter alone halves
+  // the time on rendered frames and gives the smallest files of the five (measured, 720p).
+  // Set before the workers start, and the same for every writer, so there is no race.
+  stbi_write_force_png_filter = 1;
   for (int i = 0; i < std::max(1, threads); ++i) workers_.emplace_back([this] { work(); });
 }
 

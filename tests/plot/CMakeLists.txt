@@ -6,5 +6,6 @@ buoysim_add_test(plot_tests
   test_sensitivity_figure.cpp
   test_comparison_table.cpp
   test_report_panels.cpp
+  test_concurrent_figures.cpp
 )
 target_link_libraries(plot_tests PRIVATE buoysim_plot)

@@ -8,7 +8,7 @@ buoysim_add_test(test_render
   test_frame_renderer.cpp
   test_shader_errors.cpp
 )
-target_link_libraries(test_render PRIVATE buoysim_render)
+target_link_libraries(test_render PRIVATE buoysim_render PkgConfig::RENDER_TEST_STB)
 
 buoysim_add_test(test_video
   mp4_probe.cpp

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <stb_image_write.h>
+#include <string>
 
 #include "video/rgba_image.hpp"
 
@@ -27,5 +30,13 @@ inline double distance(const Rgb& a, const Rgb& b) {
 }
 
 inline Rgb toRgb(const Eigen::Vector3f& unit) { return {255.0 * unit.x(), 255.0 * unit.y(), 255.0 * unit.z()}; }
+
+// Saves a test's picture under the temporary directory and returns its path, for the
+// failure message: a failing pixel test is diagnosed by looking at the frame.
+inline std::string savedForInspection(const RgbaImage& image, const std::string& name) {
+  const auto path = std::filesystem::temp_directory_path() / ("buoysim_test_" + name + ".png");
+  stbi_write_png(path.c_str(), image.width, image.height, 4, image.pixels.data(), static_cast<int>(image.rowBytes()));
+  return path.string();
+}
 
 }  // namespace buoysim::test

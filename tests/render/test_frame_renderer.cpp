@@ -38,7 +38,7 @@ TEST_F(FrameRendererTest, SkyAboveAndWaterBelowTheHorizon) {
   for (const double x : {0.08 * image.width, 0.62 * image.width}) {
     const Rgb sky = pixelAt(image, x, horizon_px - 8.0);
     const Rgb water = pixelAt(image, x, horizon_px + 0.25 * (image.height - horizon_px));
-    EXPECT_GT(sky.b, 170.0) << "x " << x;
+    EXPECT_GT(sky.b, 170.0) << "x " << x << " in " << test::savedForInspection(image, "sky_water");
     EXPECT_GE(sky.b, sky.r) << "x " << x;
     EXPECT_LT(water.luminance(), sky.luminance() - 40.0) << "x " << x;
     EXPECT_GT(water.b, water.r) << "x " << x;  // the sea is blue-green
@@ -83,9 +83,11 @@ TEST_F(FrameRendererTest, RopeIsDrawnAlongItsProjectedPath) {
     const Rgb rope = pixelAt(image, at.x(), at.y());
     const Rgb water = pixelAt(image, at.x() + 14.0, at.y());
     ++samples;
+    if (e == 20) std::printf("rope %g %g %g water %g %g %g expected %g %g %g at %g %g\n", rope.r, rope.g, rope.b, water.r, water.g, water.b, expected.r, expected.g, expected.b, at.x(), at.y());
     if (distance(rope, expected) < 0.6 * distance(water, expected) && distance(rope, water) > 80.0) ++matches;
   }
-  EXPECT_GE(matches, samples * 9 / 10) << matches << " of " << samples;
+  EXPECT_GE(matches, samples * 9 / 10) << matches << " of " << samples << " in "
+                                       << test::savedForInspection(image, "rope_path");
 }
 
 TEST_F(FrameRendererTest, ColourBarShowsTheMapFromLowToHigh) {
@@ -121,7 +123,9 @@ TEST_F(FrameRendererTest, HigherTensionMovesTheRopeUpTheColourMap) {
     const Eigen::Vector3f middle = 0.5f * (nodePosition(low, e) + nodePosition(low, e + 1));
     const Eigen::Vector2f at = view.toPixel(middle, lowImage.width, lowImage.height);
     const Rgb lowRope = pixelAt(lowImage, at.x(), at.y()), highRope = pixelAt(highImage, at.x(), at.y());
-    EXPECT_GT(highRope.luminance(), lowRope.luminance() + 40.0) << "element " << e;
+    EXPECT_GT(highRope.luminance(), lowRope.luminance() + 40.0)
+        << "element " << e << " in " << test::savedForInspection(lowImage, "tension_low") << " and "
+        << test::savedForInspection(highImage, "tension_high");
     EXPECT_GT(highRope.g, lowRope.g + 40.0) << "element " << e;
   }
 }

@@ -1,0 +1,96 @@
+// Simulation speed and accuracy: real-time factor (simulated s / wall s, one core) of the
+// paper's scenes per integrator, each against the same run at a 100x tighter tolerance, and
+// how the cost grows with the number of elements. Prints numbers; asserts nothing.
+//
+//   build/bench_simulation [scene.yaml ...]     (default: the three Table 1 scenes)
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "core/statics.hpp"
+#include "core/statistics.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace {
+
+using namespace buoysim;
+
+struct Measured {
+  RunningStatistics top_N;
+  double wall_s = 0.0;
+  long steps = 0;
+  double simulated_s = 0.0;
+};
+
+Measured run(const SceneDef& scene) {
+  const Model model(scene.model);
+  const StaticsResult statics = solveStatics(model);
+  Measured measured;
+  const std::vector<double> times = outputGrid(scene.simulation);
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationResult result = simulate(model, scene.simulation, statics.state, times, [&](const Frame& frame) {
+    if (frame.time_s >= scene.simulation.analysis_start_s - 1e-9) measured.top_N.add(frame.topTension_N());
+    return true;
+  });
+  measured.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  measured.steps = result.integrator.acceptedSteps;
+  measured.simulated_s = result.endTime_s;
+  return measured;
+}
+
+double relative(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
+
+void compare(const std::string& path, const char* method, double rtol) {
+  const std::string m = fmt::format("simulation.integrator.method={}", method);
+  const SceneDef loose = loadScene(path, {m, fmt::format("simulation.integrator.rtol={}", rtol),
+                                          fmt::format("simulation.integrator.atol={}", rtol)});
+  const SceneDef tight = loadScene(path, {m, fmt::format("simulation.integrator.rtol={}", rtol / 100),
+                                          fmt::format("simulation.integrator.atol={}", rtol / 100)});
+  const Measured a = run(loose);
+  const Measured b = run(tight);
+  const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
+                                 relative(a.top_N.min(), b.top_N.min()),
+                                 relative(a.top_N.standardDeviation(), b.top_N.standardDeviation())});
+  fmt::print("{:<28} {:<7} rtol {:7.0e}  RTF {:7.0f}  steps {:7d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
+             "  worst stat diff vs 100x tighter {:.4f} %  (tight RTF {:.0f})\n",
+             path, method, rtol, a.simulated_s / a.wall_s, a.steps, toPoundsForce(a.top_N.mean()),
+             toPoundsForce(a.top_N.max()), toPoundsForce(a.top_N.min()), toPoundsForce(a.top_N.standardDeviation()),
+             100.0 * worst, b.simulated_s / b.wall_s);
+}
+
+void scaling(const std::string& path) {
+  fmt::print("\ncost against the number of elements ({}, 120 s simulated):\n", path);
+  for (int n : {10, 20, 40, 80, 160}) {
+    for (const char* method : {"bdf2", "dopri5"}) {
+      const double rtol = std::string(method) == "bdf2" ? 1e-6 : 1e-8;
+      const SceneDef scene = loadScene(path, {fmt::format("line.elements={}", n), "simulation.duration_s=120",
+                                              "simulation.analysis_start_s=20",
+                                              fmt::format("simulation.integrator.method={}", method),
+                                              fmt::format("simulation.integrator.rtol={}", rtol),
+                                              fmt::format("simulation.integrator.atol={}", rtol)});
+      const Measured m = run(scene);
+      fmt::print("  n {:4d}  {:<7} RTF {:8.1f}  steps {:7d}  mean top tension {:7.2f} lbf\n", n, method,
+                 m.simulated_s / m.wall_s, m.steps, toPoundsForce(m.top_N.mean()));
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> scenes;
+  for (int i = 1; i < argc; ++i) scenes.emplace_back(argv[i]);
+  if (scenes.empty()) scenes = {"scenes/table1_h1_u015.yaml", "scenes/table1_h1_u030.yaml", "scenes/table1_h2_u030.yaml"};
+  fmt::print("real-time factor and accuracy (statistics of the top tension over the analysis window):\n");
+  for (const std::string& path : scenes) {
+    compare(path, "bdf2", 1e-6);
+    compare(path, "dopri5", 1e-8);
+  }
+  scaling(scenes.front());
+  return 0;
+}

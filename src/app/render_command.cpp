@@ -1,0 +1,161 @@
+// `buoysim render SCENE`: statics, then the dynamics in memory, drawing the scene's video
+// window into output/<scene>/<scene>.mp4 (and frames/ on request).
+// `buoysim run SCENE`: the same, while also writing everything `simulate` writes.
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "app/progress_bar.hpp"
+#include "app/scene_options.hpp"
+#include "app/simulate_command.hpp"
+#include "app/statics_report.hpp"
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "core/statics.hpp"
+#include "io/atomic_file.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/video_recorder.hpp"
+
+namespace buoysim::app {
+
+namespace {
+
+// Command-line shortcuts for the scene's video:/camera: keys; each becomes a --set
+// override, so it is validated exactly like the file.
+struct VideoOptions {
+  double start_s = -1.0;
+  double duration_s = 0.0;
+  double fps = 0.0;
+  int width = 0;
+  int height = 0;
+  int msaa = -1;
+  bool png = false;
+  bool noMp4 = false;
+  bool whole = false;
+  std::string camera;
+  std::string shaderDir;
+
+  std::vector<std::string> overrides() const {
+    std::vector<std::string> result;
+    if (whole) result.insert(result.end(), {"video.start_s=0", "video.duration_s=-1"});
+    if (start_s >= 0.0) result.push_back(fmt::format("video.start_s={}", start_s));
+    if (duration_s != 0.0) result.push_back(fmt::format("video.duration_s={}", duration_s));
+    if (fps > 0.0) result.push_back(fmt::format("video.fps={}", fps));
+    if (width > 0) result.push_back(fmt::format("video.width={}", width));
+    if (height > 0) result.push_back(fmt::format("video.height={}", height));
+    if (msaa >= 0) result.push_back(fmt::format("video.msaa={}", msaa));
+    if (png) result.push_back("video.png=true");
+    if (noMp4) result.push_back("video.mp4=false");
+    if (!camera.empty()) result.push_back("camera.preset=" + camera);
+    return result;
+  }
+};
+
+void addVideoOptions(CLI::App& command, VideoOptions& options) {
+  command.add_option("--video-start", options.start_s, "First frame's simulated time, s (video.start_s)");
+  command.add_option("--video-duration", options.duration_s, "Video length, simulated s; -1 = to the end");
+  command.add_flag("--whole", options.whole, "Render the whole simulation (from t = 0 to the end)");
+  command.add_option("--fps", options.fps, "Frames per simulated second (video.fps)");
+  command.add_option("--width", options.width, "Picture width, pixels (made even)");
+  command.add_option("--height", options.height, "Picture height, pixels (made even)");
+  command.add_option("--msaa", options.msaa, "Anti-aliasing samples: 0 = off, up to 4");
+  command.add_flag("--png", options.png, "Also write the PNG sequence frames/frame_000001.png ...");
+  command.add_flag("--no-mp4", options.noMp4, "Do not write the MP4");
+  command.add_option("--camera", options.camera, "Camera preset: perspective, side or follow");
+  command.add_option("--shader-dir", options.shaderDir, "GLSL directory (default: $BUOYSIM_SHADER_DIR or the built-in)");
+}
+
+void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const FrameRenderer& renderer,
+                       const RecordingSummary& summary) {
+  fmt::print("rendered {} frames ({}x{}, {}x MSAA, {:g} fps = {:.1f} s of video) in {:.1f} s: {:.1f} frames/s\n",
+             summary.frames, renderer.width(), renderer.height(), renderer.samples(), scene.video.fps,
+             summary.frames / scene.video.fps, summary.wallTime_s, summary.framesPerSecond());
+  if (summary.interrupted) fmt::print("  interrupted: the video stops early but is complete and playable\n");
+  if (!outputs.mp4.empty()) fmt::print("wrote {}\n", outputs.mp4.string());
+  if (!outputs.pngDirectory.empty()) fmt::print("wrote {}/frame_*.png\n", outputs.pngDirectory.string());
+}
+
+// The shared body of `render` (record = false) and `run` (record = true).
+int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptions,
+                const std::vector<std::string>& extraOverrides, bool record) {
+  std::vector<std::string> overrides = videoOptions.overrides();
+  overrides.insert(overrides.end(), extraOverrides.begin(), extraOverrides.end());
+  const SceneDef scene = loadSceneWith(sceneOptions, overrides);
+  const Model model(scene.model);
+  const StaticsResult statics = solveStatics(model);
+  if (record) printStatics(scene, model, statics);
+  const std::vector<double> times_s = videoFrameTimes(scene.video, scene.simulation.duration_s);
+  if (times_s.empty()) {
+    fmt::print(stderr, "buoysim: error: the video window (start {} s, duration {} s) holds no frame of the {} s run\n",
+               scene.video.start_s, scene.video.duration_s, scene.simulation.duration_s);
+    return kExitBadInput;
+  }
+  const std::filesystem::path outputDir = outputDirFor(sceneOptions, scene);
+  ensureDirectory(outputDir);
+
+  RendererOptions rendererOptions;
+  rendererOptions.shaderDirectory = videoOptions.shaderDir;
+  const std::string title = scene.video.title.empty() ? scene.name : scene.video.title;
+  FrameRenderer renderer(model, scene.video, scene.camera, title, statics.frame, rendererOptions);
+  const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
+
+  installInterruptHandlers();
+  // `run` shows the simulation's progress bar; `render` its own, in frames.
+  std::unique_ptr<ProgressBar> progress;
+  if (!record) progress = std::make_unique<ProgressBar>("render", static_cast<double>(times_s.size()), "frames/s");
+  VideoRecorder recorder(renderer, outputs, interruptRequested, [&progress](int frames) {
+    if (progress) progress->update(frames);
+  });
+  const FrameSink drawFrame = [&recorder](const Frame& frame) { return recorder.addFrame(frame); };
+
+  SimulationResult result;
+  if (record) {
+    const RecordedRun run =
+        simulateAndRecord(scene, sceneOptions.scenePath, model, statics, outputDir, times_s, drawFrame);
+    result = run.result;
+    printRunSummary(scene, run.summary, outputDir);
+  } else {
+    SimulationDef simulation = scene.simulation;
+    simulation.duration_s = times_s.back();  // nothing after the last frame is needed
+    result = simulate(model, simulation, statics.state, times_s, drawFrame);
+    if (result.status == RunStatus::Failed) fmt::print(stderr, "buoysim: simulation failed: {}\n", result.failure);
+  }
+  const RecordingSummary summary = recorder.finish();
+  if (progress) progress->finish();
+  printVideoSummary(scene, outputs, renderer, summary);
+  return exitCodeFor(result);
+}
+
+void addSceneRenderCommand(CLI::App& app, int& exitCode, const char* name, const char* help, bool record) {
+  auto sceneOptions = std::make_shared<SceneOptions>();
+  auto videoOptions = std::make_shared<VideoOptions>();
+  auto duration_s = std::make_shared<double>(0.0);
+  CLI::App* command = app.add_subcommand(name, help);
+  addSceneOptions(*command, *sceneOptions);
+  addVideoOptions(*command, *videoOptions);
+  if (record) {
+    command->add_option("--duration", *duration_s, "Simulated seconds (overrides simulation.duration_s)")
+        ->check(CLI::PositiveNumber);
+  }
+  command->callback([sceneOptions, videoOptions, duration_s, record, &exitCode] {
+    std::vector<std::string> extra;
+    if (*duration_s > 0.0) extra.push_back(fmt::format("simulation.duration_s={}", *duration_s));
+    exitCode = renderScene(*sceneOptions, *videoOptions, extra, record);
+  });
+}
+
+}  // namespace
+
+void addRenderCommands(CLI::App& app, int& exitCode) {
+  addSceneRenderCommand(app, exitCode, "render",
+                        "Simulate in memory and render the scene's video window to <name>.mp4 (and PNG frames)", false);
+  addSceneRenderCommand(app, exitCode, "run",
+                        "Simulate, write what `simulate` writes, and render the video window", true);
+}
+
+}  // namespace buoysim::app
