@@ -41,6 +41,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/video)
 add_subdirectory(src/render)
 add_subdirectory(src/plot)
+add_subdirectory(src/analysis)
 add_subdirectory(src/app)
 
 if(BUOYSIM_TESTS)

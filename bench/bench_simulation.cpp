@@ -2,7 +2,8 @@
 // paper's scenes per integrator, each against the same run at a 100x tighter tolerance, and
 // how the cost grows with the number of elements. Prints numbers; asserts nothing.
 //
-//   build/bench_simulation [scene.yaml ...]     (default: the three Table 1 scenes)
+//   build/bench_simulation [--quick] [--tol RTOL ATOL] [scene.yaml ...]
+//   (default: the three Table 1 scenes, BDF2 at 7e-6 (the scenes' default) and 1e-6, Dopri5 at 1e-8)
 #include <fmt/core.h>
 
 #include <chrono>
@@ -24,6 +25,7 @@ struct Measured {
   RunningStatistics top_N;
   double wall_s = 0.0;
   long steps = 0;
+  long rhsEvaluations = 0;
   double simulated_s = 0.0;
 };
 
@@ -39,26 +41,27 @@ Measured run(const SceneDef& scene) {
   });
   measured.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   measured.steps = result.integrator.acceptedSteps;
+  measured.rhsEvaluations = result.integrator.rhsEvaluations;
   measured.simulated_s = result.endTime_s;
   return measured;
 }
 
 double relative(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
 
-void compare(const std::string& path, const char* method, double rtol) {
+void compare(const std::string& path, const char* method, double rtol, double atol) {
   const std::string m = fmt::format("simulation.integrator.method={}", method);
   const SceneDef loose = loadScene(path, {m, fmt::format("simulation.integrator.rtol={}", rtol),
-                                          fmt::format("simulation.integrator.atol={}", rtol)});
+                                          fmt::format("simulation.integrator.atol={}", atol)});
   const SceneDef tight = loadScene(path, {m, fmt::format("simulation.integrator.rtol={}", rtol / 100),
-                                          fmt::format("simulation.integrator.atol={}", rtol / 100)});
+                                          fmt::format("simulation.integrator.atol={}", atol / 100)});
   const Measured a = run(loose);
   const Measured b = run(tight);
   const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
                                  relative(a.top_N.min(), b.top_N.min()),
                                  relative(a.top_N.standardDeviation(), b.top_N.standardDeviation())});
-  fmt::print("{:<28} {:<7} rtol {:7.0e}  RTF {:7.0f}  steps {:7d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
+  fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f}  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
              "  worst stat diff vs 100x tighter {:.4f} %  (tight RTF {:.0f})\n",
-             path, method, rtol, a.simulated_s / a.wall_s, a.steps, toPoundsForce(a.top_N.mean()),
+             path, method, rtol, atol, a.simulated_s / a.wall_s, a.steps, a.rhsEvaluations, toPoundsForce(a.top_N.mean()),
              toPoundsForce(a.top_N.max()), toPoundsForce(a.top_N.min()), toPoundsForce(a.top_N.standardDeviation()),
              100.0 * worst, b.simulated_s / b.wall_s);
 }
@@ -83,14 +86,27 @@ void scaling(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --quick: only the accuracy table (no element scaling); --tol R A: one BDF2 tolerance pair.
   std::vector<std::string> scenes;
-  for (int i = 1; i < argc; ++i) scenes.emplace_back(argv[i]);
+  bool quick = false;
+  std::vector<std::pair<double, double>> bdf2Tolerances{{7e-6, 7e-6}, {1e-6, 1e-6}};
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    if (argument == "--quick") {
+      quick = true;
+    } else if (argument == "--tol" && i + 2 < argc) {
+      bdf2Tolerances = {{std::stod(argv[i + 1]), std::stod(argv[i + 2])}};
+      i += 2;
+    } else {
+      scenes.push_back(argument);
+    }
+  }
   if (scenes.empty()) scenes = {"scenes/table1_h1_u015.yaml", "scenes/table1_h1_u030.yaml", "scenes/table1_h2_u030.yaml"};
   fmt::print("real-time factor and accuracy (statistics of the top tension over the analysis window):\n");
   for (const std::string& path : scenes) {
-    compare(path, "bdf2", 1e-6);
-    compare(path, "dopri5", 1e-8);
+    for (const auto& [rtol, atol] : bdf2Tolerances) compare(path, "bdf2", rtol, atol);
+    compare(path, "dopri5", 1e-8, 1e-8);
   }
-  scaling(scenes.front());
+  if (!quick) scaling(scenes.front());
   return 0;
 }

@@ -54,8 +54,8 @@ simulation:
   element_tensions: false
   integrator:
     method: bdf2
-    rtol: 1.0e-6
-    atol: 1.0e-6
+    rtol: 7.0e-6
+    atol: 7.0e-6
     max_step_s: 0.5
     min_step_s: 1.0e-9
 

@@ -23,4 +23,4 @@ simulation:
   duration_s: 600
   output_dt_s: 0.1           # 10 Hz samples
   analysis_start_s: 100
-  integrator: {method: bdf2, rtol: 1.0e-6, atol: 1.0e-6}
+  integrator: {method: bdf2, rtol: 7.0e-6, atol: 7.0e-6}

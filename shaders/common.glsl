@@ -48,8 +48,9 @@ vec3 sectionColour(float depthBelow_m) {
 
 // Diffuse + ambient + a little specular light on a surface at p with normal n.
 vec3 shade(vec3 albedo, vec3 p, vec3 n, float shininess) {
+  // The side view is a diagram: its colours stay true at depth (only a light tint).
   float depthBelow = surfaceY(p.x) - p.y;
-  vec3 light = depthBelow > 0.0 ? underwaterLight(depthBelow) : vec3(1.0);
+  vec3 light = depthBelow > 0.0 && sideView == 0 ? underwaterLight(depthBelow) : vec3(1.0);
   vec3 toEye = sideView == 1 ? vec3(0.0, 0.0, 1.0) : normalize(eyePosition_m - p);
   float diffuse = max(dot(n, sunDirection), 0.0);
   float sky = 0.5 + 0.5 * n.y;  // hemispherical sky light

@@ -8,7 +8,7 @@ out vec4 fragColour;
 void main() {
   float depthBelow = surfaceY(worldPosition.x) - worldPosition.y;
   vec3 water = sectionColour(depthBelow);
-  vec3 sand = kSand * underwaterLight(depth_m) * 0.9;
+  vec3 sand = mix(kSand, sectionColour(depth_m), 0.3);
   float inSand = step(depth_m, -worldPosition.y);
   fragColour = vec4(mix(water, sand, inSand), 1.0);
 }

@@ -1,16 +1,24 @@
 # The command line: one file per subcommand, on top of the libraries.
 add_library(buoysim_app STATIC
+  figures_command.cpp
   interrupt.cpp
+  paper_figures.cpp
+  paper_reference.cpp
+  parallel_runs.cpp
   progress_bar.cpp
   render_command.cpp
+  run_figures.cpp
   run_recorder.cpp
   scene_options.cpp
   simulate_command.cpp
   statics_command.cpp
   statics_report.cpp
+  sweep_command.cpp
+  sweep_file.cpp
+  sweep_runner.cpp
 )
 target_include_directories(buoysim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render CLI11::CLI11 fmt::fmt
+target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_analysis CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PRIVATE buoysim_options)
 
 add_executable(buoysim main.cpp)

@@ -15,5 +15,7 @@ inline constexpr int kExitInterrupted = 130;
 void addStaticsCommand(CLI::App& app, int& exitCode);
 void addSimulateCommand(CLI::App& app, int& exitCode);
 void addRenderCommands(CLI::App& app, int& exitCode);  // render and run
+void addFiguresCommand(CLI::App& app, int& exitCode);
+void addSweepCommand(CLI::App& app, int& exitCode);
 
 }  // namespace buoysim::app

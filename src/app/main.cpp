@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   addStaticsCommand(app, exitCode);
   addSimulateCommand(app, exitCode);
   addRenderCommands(app, exitCode);
+  addFiguresCommand(app, exitCode);
+  addSweepCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

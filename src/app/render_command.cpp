@@ -72,9 +72,10 @@ void addVideoOptions(CLI::App& command, VideoOptions& options) {
 
 void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const FrameRenderer& renderer,
                        const RecordingSummary& summary) {
-  fmt::print("rendered {} frames ({}x{}, {}x MSAA, {:g} fps = {:.1f} s of video) in {:.1f} s: {:.1f} frames/s\n",
+  fmt::print("rendered {} frames ({}x{}, {}x MSAA, {:g} fps = {:.1f} s of video): {:.1f} s drawing and encoding "
+             "({:.1f} frames/s), {:.1f} s wall with the simulation\n",
              summary.frames, renderer.width(), renderer.height(), renderer.samples(), scene.video.fps,
-             summary.frames / scene.video.fps, summary.wallTime_s, summary.framesPerSecond());
+             summary.frames / scene.video.fps, summary.renderTime_s, summary.framesPerSecond(), summary.wallTime_s);
   if (summary.interrupted) fmt::print("  interrupted: the video stops early but is complete and playable\n");
   if (!outputs.mp4.empty()) fmt::print("wrote {}\n", outputs.mp4.string());
   if (!outputs.pngDirectory.empty()) fmt::print("wrote {}/frame_*.png\n", outputs.pngDirectory.string());

@@ -17,6 +17,7 @@ add_library(buoysim_core STATIC
   integrator_factory.cpp
   explicit_rk.cpp
   cvode_bdf.cpp
+  kinematic_block_solver.cpp
 )
 target_include_directories(buoysim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options

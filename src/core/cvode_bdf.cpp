@@ -8,7 +8,10 @@
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "kinematic_block_solver.hpp"
+
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -62,6 +65,8 @@ using CvodeHandle = std::unique_ptr<void, CvodeDeleter>;
 struct CallbackContext {
   const RhsFunction* rhs = nullptr;
   size_t dimension = 0;
+  int kinematicBlockSize = 0;  // k of OdeProblem::kinematicBlockSize
+  long jacobianRhsCalls = 0;
   std::exception_ptr rhsError;
   std::string lastMessage;
 };
@@ -88,6 +93,54 @@ int cvodeRhs(sunrealtype t_s, N_Vector y, N_Vector ydot, void* userData) {
     return -1;
   }
   return allFinite(dydt, n) ? 0 : 1;
+}
+
+// CVLsJacFn for a second-order block chain: dq/dt = v gives exact unit entries; the rows of
+// dv/dt by forward differences, perturbing one component of every third block at once
+// (a block couples only to its neighbours): 3 * 2k RHS calls for the whole band.
+int kinematicJacobian(sunrealtype t_s, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* userData, N_Vector tmp1,
+                      N_Vector tmp2, N_Vector) {
+  auto* context = static_cast<CallbackContext*>(userData);
+  const int k = context->kinematicBlockSize;
+  const int width = 2 * k;
+  const int n = static_cast<int>(context->dimension);
+  const int blocks = n / width;
+  const double* yData = N_VGetArrayPointer(y);
+  const double* f0 = N_VGetArrayPointer(fy);
+  double* perturbed = N_VGetArrayPointer(tmp1);
+  double* f1 = N_VGetArrayPointer(tmp2);
+  SUNMatZero(jacobian);
+  for (int i = 0; i < blocks; ++i)
+    for (int c = 0; c < k; ++c) SM_ELEMENT_B(jacobian, width * i + c, width * i + k + c) = 1.0;
+  const double root = std::sqrt(std::numeric_limits<double>::epsilon());
+  for (int colour = 0; colour < 3; ++colour) {
+    for (int component = 0; component < width; ++component) {
+      std::copy(yData, yData + n, perturbed);
+      for (int j = colour; j < blocks; j += 3) {
+        const int column = width * j + component;
+        perturbed[column] += root * std::max(std::abs(yData[column]), 1e-3);
+      }
+      try {
+        (*context->rhs)(t_s, std::span<const double>(perturbed, static_cast<size_t>(n)),
+                        std::span<double>(f1, static_cast<size_t>(n)));
+      } catch (...) {
+        if (!context->rhsError) context->rhsError = std::current_exception();
+        return -1;
+      }
+      ++context->jacobianRhsCalls;
+      if (!allFinite(f1, static_cast<size_t>(n))) return 1;
+      for (int j = colour; j < blocks; j += 3) {
+        const int column = width * j + component;
+        const double increment = perturbed[column] - yData[column];
+        for (int i = std::max(0, j - 1); i <= std::min(blocks - 1, j + 1); ++i)
+          for (int r = k; r < width; ++r) {
+            const int row = width * i + r;
+            SM_ELEMENT_B(jacobian, row, column) = (f1[row] - f0[row]) / increment;
+          }
+      }
+    }
+  }
+  return 0;
 }
 
 void cvodeErrorHandler(int errorCode, const char* module, const char* function, char* message,
@@ -145,13 +198,18 @@ IntegratorStats readStats(void* memory) {
 // Copies CVODE's counters into the integrator's stats however integrate() is left.
 class StatsRecorder {
  public:
-  StatsRecorder(void* memory, IntegratorStats& stats) : memory_(memory), stats_(stats) {}
-  ~StatsRecorder() { stats_ = readStats(memory_); }
+  StatsRecorder(void* memory, const CallbackContext& context, IntegratorStats& stats)
+      : memory_(memory), context_(context), stats_(stats) {}
+  ~StatsRecorder() {
+    stats_ = readStats(memory_);
+    stats_.rhsEvaluations += context_.jacobianRhsCalls;  // our own Jacobian's, unseen by CVODE
+  }
   StatsRecorder(const StatsRecorder&) = delete;
   StatsRecorder& operator=(const StatsRecorder&) = delete;
 
  private:
   void* memory_;
+  const CallbackContext& context_;
   IntegratorStats& stats_;
 };
 
@@ -212,7 +270,16 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
 
   MatrixHandle matrix;
   SolverHandle solver;
-  if (usesBandSolver()) {
+  const bool kinematic = usesBandSolver() && problem_.kinematicBlockSize > 0;
+  context.kinematicBlockSize = problem_.kinematicBlockSize;
+  if (kinematic) {
+    const auto bandwidth = static_cast<sunindextype>(std::min<size_t>(2 * 2 * problem_.kinematicBlockSize - 1, n - 1));
+    matrix.reset(SUNBandMatrix(length, bandwidth, bandwidth, sundials.get()));
+    const int blockWidth = 2 * problem_.kinematicBlockSize;
+    if (matrix)
+      solver.reset(makeKinematicBlockSolver(static_cast<int>(n) / blockWidth, problem_.kinematicBlockSize,
+                                            sundials.get()));
+  } else if (usesBandSolver()) {
     // CVODE's difference-quotient band Jacobian needs only lower + upper + 1 RHS calls.
     const auto upper =
         static_cast<sunindextype>(std::min<size_t>(static_cast<size_t>(problem_.upperBandwidth), n - 1));
@@ -229,12 +296,13 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
   CvodeHandle cvode(CVodeCreate(CV_BDF, sundials.get()));
   if (!cvode) throw std::runtime_error(prefix + "CVodeCreate failed");
   void* memory = cvode.get();
-  StatsRecorder recorder(memory, stats_);
+  StatsRecorder recorder(memory, context, stats_);
   checkSetup(CVodeSetErrHandlerFn(memory, cvodeErrorHandler, &context), "CVodeSetErrHandlerFn", context);
   checkSetup(CVodeInit(memory, cvodeRhs, t0_s, y.get()), "CVodeInit", context);
   checkSetup(CVodeSetUserData(memory, &context), "CVodeSetUserData", context);
   checkSetup(CVodeSStolerances(memory, settings_.rtol, settings_.atol), "CVodeSStolerances", context);
   checkSetup(CVodeSetLinearSolver(memory, solver.get(), matrix.get()), "CVodeSetLinearSolver", context);
+  if (kinematic) checkSetup(CVodeSetJacFn(memory, kinematicJacobian), "CVodeSetJacFn", context);
   checkSetup(CVodeSetMaxOrd(memory, kMaxOrder), "CVodeSetMaxOrd", context);
   checkSetup(CVodeSetStopTime(memory, tEnd_s), "CVodeSetStopTime", context);
   checkSetup(CVodeSetMinStep(memory, settings_.minStep_s), "CVodeSetMinStep", context);

@@ -22,6 +22,12 @@ struct OdeProblem {
   // Half-bandwidths of df/dy (rows i depend on columns i-lower .. i+upper); -1 = dense.
   int lowerBandwidth = -1;
   int upperBandwidth = -1;
+  // Optional structure of a second-order system: y is a sequence of blocks of 2k entries,
+  // [q (k), v (k)], with dq/dt = v exactly and each block's dv/dt depending only on its own
+  // and its two neighbouring blocks. 0 = no such structure. With it, the implicit method
+  // solves its Newton systems on the k-by-k block-tridiagonal reduced matrix instead of the
+  // band matrix, and forms the Jacobian with 3 * 2k difference quotients.
+  int kinematicBlockSize = 0;
 };
 
 struct IntegratorSettings {

@@ -87,6 +87,7 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   problem.dimension = model.stateSize();
   problem.lowerBandwidth = StateLayout::kBandwidth;
   problem.upperBandwidth = StateLayout::kBandwidth;
+  problem.kinematicBlockSize = StateLayout::kPerNode / 2;  // [X, Z, dX/dt, dZ/dt] per node
   problem.rhs = [&](double t_s, std::span<const double> y, std::span<double> dydt) {
     dynamics.derivatives(t_s, y, maxStrain, dydt);
   };

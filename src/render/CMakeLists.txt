@@ -27,3 +27,7 @@ target_compile_definitions(buoysim_render PRIVATE BUOYSIM_SOURCE_SHADER_DIR="${P
 # Only libOSMesa provides GL here: linking libGL as well makes GL calls silently do nothing.
 target_link_libraries(buoysim_render PUBLIC buoysim_core buoysim_video Eigen3::Eigen fmt::fmt
                       PRIVATE PkgConfig::OSMESA PkgConfig::STB buoysim_options)
+
+# Installed next to the executable's prefix, where findShaderDirectory looks
+# (<prefix>/bin/buoysim -> <prefix>/share/buoysim/shaders).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION share/buoysim/shaders)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <tuple>
 
 #include "render/gl.hpp"
 #include "render/gl_context.hpp"
@@ -23,6 +24,7 @@ constexpr int kFontUnit = 0;
 constexpr int kSurfaceUnit = 1;
 // Sun high behind the default camera's left shoulder: the buoy and rope are front-lit.
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.35f, 0.80f, 0.50f).normalized();
+const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view's water line
 constexpr float kVisibility_m = 170.0f;  // clear ocean water, so the whole line stays visible
 
 struct SkyVertex {
@@ -68,6 +70,7 @@ struct FrameRenderer::Gpu {
         skyMesh(sizeof(SkyVertex), {{2, offsetof(SkyVertex, ndc)}, {3, offsetof(SkyVertex, direction)}}),
         seaMesh(GpuMesh::forMeshVertices()),
         solidMesh(GpuMesh::forMeshVertices()),
+        ropeMesh(GpuMesh::forMeshVertices()),
         glowMesh(GpuMesh::forMeshVertices()),
         hud(target.width(), target.height(), scale, options.fontDirectory),
         waterMesh(model.ocean, bounds),
@@ -80,7 +83,11 @@ struct FrameRenderer::Gpu {
     glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     throwOnGlError("renderer set-up");
   }
-  ~Gpu() { glDeleteTextures(1, &surfaceTexture); }
+  // The members' GL objects are deleted after this body, in this context.
+  ~Gpu() {
+    context.makeCurrent();
+    glDeleteTextures(1, &surfaceTexture);
+  }
 
   // A screen-space grid from skyBottom (NDC) to the top; each vertex carries its view ray.
   void buildSky(const CameraView& view, float skyBottom) {
@@ -122,13 +129,14 @@ struct FrameRenderer::Gpu {
   std::filesystem::path shaderDirectory;
   ShaderProgram sky, water, section, object, overlay;
   RenderTarget target;
-  GpuMesh skyMesh, seaMesh, solidMesh, glowMesh;
+  GpuMesh skyMesh, seaMesh, solidMesh, ropeMesh, glowMesh;
   OverlayBatch overlayBatch;
   HudOverlay hud;
   WaterMesh waterMesh;
   CameraRig rig;
   GLuint surfaceTexture = 0;
-  MeshData seaData, solidData, glowData;  // scratch, reused every frame
+  MeshData seaData;  // scratch, reused every frame
+  SystemMeshes system;
   std::vector<float> elevation_m;
 };
 
@@ -157,6 +165,7 @@ CameraView FrameRenderer::viewOf(const Frame& frame) const { return gpu_->rig.vi
 
 void FrameRenderer::draw(const Frame& frame) {
   Gpu& g = *gpu_;
+  g.context.makeCurrent();
   const CameraView view = viewOf(frame);
   const double depth_m = model_.ocean.depth_m();
 
@@ -199,18 +208,26 @@ void FrameRenderer::draw(const Frame& frame) {
   const Eigen::Vector3f ropeMiddle = nodePosition(frame, frame.nodeCount() / 2);
   const SystemLook look =
       systemLookFor(model_, view.metresPerPixel(ropeMiddle, g.target.height()), g.target.height(), frame.time_s);
-  buildSystemMeshes(model_, frame, scale_, look, g.solidData, g.glowData);
+  buildSystemMeshes(model_, frame, scale_, look, g.system);
+  if (view.orthographic) {
+    const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
+    const float lineThickness_m = 2.0f * view.metresPerPixel(ropeMiddle, g.target.height());
+    g.waterMesh.appendSurfaceLine(frame.time_s, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m,
+                                  lineThickness_m, -2.0f, kSurfaceLine, g.system.glowing);
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   g.setShared(g.object, view, depth_m);
-  g.object.set("emission", 0.0f);
-  g.object.set("shininess", 40.0f);
-  g.solidMesh.upload(g.solidData);
-  g.solidMesh.draw();
-  g.object.set("emission", 1.0f);
-  g.object.set("shininess", 0.0f);
-  g.glowMesh.upload(g.glowData);
-  g.glowMesh.draw();
+  // (mesh, emission, shininess): lit solids; the rope mostly in its map colour; the lamp.
+  const std::tuple<GpuMesh&, const MeshData&, float, float> layers[] = {
+      {g.solidMesh, g.system.solids, 0.0f, 40.0f}, {g.ropeMesh, g.system.rope, 0.6f, 0.0f},
+      {g.glowMesh, g.system.glowing, 1.0f, 0.0f}};
+  for (const auto& [mesh, data, emission, shininess] : layers) {
+    g.object.set("emission", emission);
+    g.object.set("shininess", shininess);
+    mesh.upload(data);
+    mesh.draw();
+  }
 
   // Overlay.
   glDisable(GL_DEPTH_TEST);
@@ -221,7 +238,8 @@ void FrameRenderer::draw(const Frame& frame) {
                              model_.ocean.waveHeight_m(),
                              model_.ocean.wavePeriod_s(),
                              model_.ocean.currentSpeed_m_s(),
-                             frame.topTension_N()};
+                             frame.topTension_N(),
+                             view.orthographic ? view.metresPerPixel(ropeMiddle, g.target.height()) : 0.0};
   g.hud.build(readings, g.overlayBatch);
   g.overlay.use();
   g.overlay.set("viewport_px", Eigen::Vector2f(static_cast<float>(g.target.width()), static_cast<float>(g.target.height())));
@@ -233,7 +251,7 @@ void FrameRenderer::draw(const Frame& frame) {
 }
 
 const RgbaImage& FrameRenderer::render(const Frame& frame) {
-  draw(frame);
+  draw(frame);  // makes the context current
   gpu_->target.readInto(image_);
   return image_;
 }

@@ -32,9 +32,11 @@ GlContext::GlContext() {
   if (context_ == nullptr) {
     throw RenderError("OSMesa could not create an OpenGL 3.3 core context (is libOSMesa's llvmpipe available?)");
   }
-  if (!OSMesaMakeCurrent(context_, clientPixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+  try {
+    makeCurrent();
+  } catch (...) {
     OSMesaDestroyContext(context_);
-    throw RenderError("OSMesaMakeCurrent failed");
+    throw;
   }
   const auto glString = [](GLenum name) {
     const auto* text = reinterpret_cast<const char*>(glGetString(name));
@@ -47,5 +49,12 @@ GlContext::GlContext() {
 }
 
 GlContext::~GlContext() { OSMesaDestroyContext(context_); }
+
+void GlContext::makeCurrent() {
+  if (OSMesaGetCurrentContext() == context_) return;
+  if (!OSMesaMakeCurrent(context_, clientPixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    throw RenderError("OSMesaMakeCurrent failed");
+  }
+}
 
 }  // namespace buoysim

@@ -18,6 +18,9 @@ class GlContext {
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
 
+  // Makes this context the calling thread's current one (several renderers may coexist).
+  void makeCurrent();
+
   const std::string& version() const { return version_; }    // e.g. "4.5 (Core Profile) Mesa 22.3.6"
   const std::string& renderer() const { return renderer_; }  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
   int maxSamples() const { return maxSamples_; }

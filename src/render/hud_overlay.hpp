@@ -19,6 +19,7 @@ struct HudReadings {
   double wavePeriod_s = 0.0;
   double current_m_s = 0.0;
   double topTension_N = 0.0;
+  double metresPerPixel = 0.0;  // > 0: draw a scale bar (the side view, where the scale is uniform)
 };
 
 struct PixelRect {
@@ -37,6 +38,7 @@ class HudOverlay {
   const PixelRect& colourBar() const { return colourBar_; }
 
  private:
+  void buildScaleBar(double metresPerPixel, OverlayBatch& batch) const;
   float textWithShadow(int face, float x_px, float baseline_px, const std::string& text, OverlayBatch& batch) const;
 
   int width_px_;

@@ -55,8 +55,11 @@ SystemLook systemLookFor(const Model& model, float metresPerPixel, int height_px
 }
 
 void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScale& scale, const SystemLook& look,
-                       MeshData& solids, MeshData& glowing) {
+                       SystemMeshes& meshes) {
+  MeshData& solids = meshes.solids;
+  MeshData& glowing = meshes.glowing;
   solids.clear();
+  meshes.rope.clear();
   glowing.clear();
   const int nodes = frame.nodeCount();
   if (nodes < 2) return;
@@ -88,7 +91,7 @@ void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScal
     const Eigen::Vector3f c = scale.colour(nodeTension_N(frame, i));
     colours.emplace_back(c.x(), c.y(), c.z(), 1.0f);
   }
-  appendTube(centres, colours, look.ropeRadius_m, kTubeSides, solids);
+  appendTube(centres, colours, look.ropeRadius_m, kTubeSides, meshes.rope);
 
   for (int i = 0; i < nodes && i < static_cast<int>(model.clumpNetWeight_N.size()); ++i) {
     if (model.clumpNetWeight_N[static_cast<std::size_t>(i)] != 0.0) {

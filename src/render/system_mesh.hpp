@@ -1,6 +1,7 @@
-// The moored system of one Frame as meshes in the world frame: buoy hull and mast, rope
-// tube coloured by tension, clump weights and the anchor block (lit), and the buoy's
-// light (self-luminous). Physics positions are (X, Z down); here y = -Z.
+// The moored system of one Frame as meshes in the world frame: buoy hull and mast, clump
+// weights and the anchor block (lit), the rope tube coloured by tension (mostly its own
+// colour, so that it can be read against the colour bar) and the buoy's light
+// (self-luminous). Physics positions are (X, Z down); here y = -Z.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,7 +31,13 @@ struct SystemLook {
 // height_px lines), and whose light flashes (0.5 s every 4 s of simulated time, like a mark).
 SystemLook systemLookFor(const Model& model, float metresPerPixel, int height_px, double time_s);
 
+struct SystemMeshes {
+  MeshData solids;
+  MeshData rope;
+  MeshData glowing;
+};
+
 void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScale& scale, const SystemLook& look,
-                       MeshData& solids, MeshData& glowing);
+                       SystemMeshes& meshes);
 
 }  // namespace buoysim

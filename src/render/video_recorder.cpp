@@ -46,10 +46,12 @@ VideoRecorder::VideoRecorder(FrameRenderer& renderer, const RecorderOutputs& out
 }
 
 bool VideoRecorder::addFrame(const Frame& frame) {
+  const auto begin = std::chrono::steady_clock::now();
   const RgbaImage& image = renderer_.render(frame);
   if (png_) png_->write(image);
   if (mp4_) mp4_->write(image);
   ++summary_.frames;
+  summary_.renderTime_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   if (onFrame_) onFrame_(summary_.frames);
   if (stopRequested_ && stopRequested_()) {
     summary_.interrupted = true;
@@ -61,9 +63,12 @@ bool VideoRecorder::addFrame(const Frame& frame) {
 RecordingSummary VideoRecorder::finish() {
   if (finished_) return summary_;
   finished_ = true;
+  const auto begin = std::chrono::steady_clock::now();
   if (mp4_) mp4_->finish();
   if (png_) png_->finish();
-  summary_.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const auto end = std::chrono::steady_clock::now();
+  summary_.renderTime_s += std::chrono::duration<double>(end - begin).count();
+  summary_.wallTime_s = std::chrono::duration<double>(end - start_).count();
   return summary_;
 }
 

@@ -35,8 +35,9 @@ RecorderOutputs recorderOutputsFor(const SceneDef& scene, const std::filesystem:
 struct RecordingSummary {
   int frames = 0;
   bool interrupted = false;
-  double wallTime_s = 0.0;
-  double framesPerSecond() const { return wallTime_s > 0.0 ? frames / wallTime_s : 0.0; }
+  double wallTime_s = 0.0;   // from the recorder's creation to finish(), simulation included
+  double renderTime_s = 0.0;  // spent drawing, reading back and encoding (and draining at the end)
+  double framesPerSecond() const { return renderTime_s > 0.0 ? frames / renderTime_s : 0.0; }
 };
 
 class VideoRecorder {

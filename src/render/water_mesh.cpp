@@ -80,6 +80,20 @@ void WaterMesh::buildSection(double t_s, double xMin_m, double xMax_m, float beh
   }
 }
 
+void WaterMesh::appendSurfaceLine(double t_s, double xMin_m, double xMax_m, float thickness_m, float front_m,
+                                  const Eigen::Vector4f& colour, MeshData& mesh) const {
+  constexpr int kSegments = 160;
+  const std::uint32_t first = mesh.nextIndex();
+  const Eigen::Vector3f towardsViewer = Eigen::Vector3f::UnitZ();
+  for (int i = 0; i <= kSegments; ++i) {
+    const Eigen::Vector2d p = surfacePoint(xMin_m + (xMax_m - xMin_m) * i / kSegments, t_s, 1.0);
+    const auto x = static_cast<float>(p.x()), y = static_cast<float>(p.y());
+    mesh.addVertex({x, y - 0.5f * thickness_m, front_m}, towardsViewer, colour);
+    mesh.addVertex({x, y + 0.5f * thickness_m, front_m}, towardsViewer, colour);
+  }
+  for (std::uint32_t i = 0; i < kSegments; ++i) mesh.addQuad(first + 2 * i, first + 2 * i + 2, first + 2 * i + 3, first + 2 * i + 1);
+}
+
 void WaterMesh::build(double t_s, MeshData& mesh) const {
   mesh.clear();
   const std::size_t columns = columnX_m_.size(), rows = rowZ_m_.size();

@@ -23,6 +23,11 @@ class WaterMesh {
   // The side view's cut through the sea at z = behind_m: from the displaced surface down
   // below the seabed (the section shader colours water and sand), over [xMin, xMax].
   void buildSection(double t_s, double xMin_m, double xMax_m, float behind_m, MeshData& mesh) const;
+  // The side view's water line: a ribbon thickness_m tall centred on the displaced surface,
+  // at z = front_m. Drawn anti-aliased over the single-sampled section, it is the crisp
+  // boundary between sea and sky.
+  void appendSurfaceLine(double t_s, double xMin_m, double xMax_m, float thickness_m, float front_m,
+                         const Eigen::Vector4f& colour, MeshData& mesh) const;
   // The Eulerian elevation eta(x, t) at `elevationSampleCount` points over
   // [sampledRange first, second]: the waterline every object shader tests against.
   void sampleElevation(double t_s, std::vector<float>& elevation_m) const;

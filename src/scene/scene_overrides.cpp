@@ -20,15 +20,17 @@ namespace {
 // reads the value into it with the file's reader.
 class OverrideWalk {
  public:
-  OverrideWalk(TreeReader& reader, ReadLog& log, YAML::Node value)
-      : reader_(reader), log_(log), value_(std::move(value)) {}
+  // Problems with the path are reported at keyMark (where the path was written, if the
+  // reader's source has positions); problems with the value at the value.
+  OverrideWalk(TreeReader& reader, ReadLog& log, YAML::Node value, YAML::Mark keyMark)
+      : reader_(reader), log_(log), value_(std::move(value)), keyMark_(keyMark) {}
 
   template <class T>
   void apply(T&& target, std::span<const PathStep> rest, const std::string& path) {
     using Member = std::remove_cvref_t<T>;
     if (rest.empty()) {
       if constexpr (SceneList<Member>) log_.forget(path);  // the file's entries are gone
-      reader_.read(value_, YAML::Mark::null_mark(), std::forward<T>(target), path, Fill::Update);
+      reader_.read(value_, keyMark_, std::forward<T>(target), path, Fill::Update);
       return;
     }
     const PathStep& step = rest.front();
@@ -58,7 +60,7 @@ class OverrideWalk {
   }
 
  private:
-  void fail(std::string message) { log_.error(reader_.source().at(YAML::Mark::null_mark()), std::move(message)); }
+  void fail(std::string message) { log_.error(reader_.source().at(keyMark_), std::move(message)); }
 
   void unknownKey(const std::string& key, const std::vector<std::string_view>& known, const std::string& path) {
     if (auto suggestion = closestMatch(key, known))
@@ -70,6 +72,7 @@ class OverrideWalk {
   TreeReader& reader_;
   ReadLog& log_;
   YAML::Node value_;
+  YAML::Mark keyMark_;
 };
 
 }  // namespace
@@ -89,7 +92,17 @@ void applyOverride(std::string_view argument, SceneDef& scene, ReadLog& log) {
   } catch (const YAML::Exception& error) {
     return log.error(at, fmt::format("the value is not valid YAML: {}", error.msg));
   }
-  OverrideWalk(reader, log, value).apply(scene, *steps, "");
+  OverrideWalk(reader, log, value, YAML::Mark::null_mark()).apply(scene, *steps, "");
+}
+
+void applyOverrideNode(std::string_view keyPath, const YAML::Mark& keyMark, const YAML::Node& value,
+                       const std::string& sourcePath, SceneDef& scene, ReadLog& log) {
+  TreeReader reader(NodeSource::file(sourcePath), log);
+  const SourceLocation at = reader.source().at(keyMark);
+  std::string problem;
+  const auto steps = parsePath(keyPath, problem);
+  if (!steps) return log.error(at, fmt::format("malformed key path '{}': {}", keyPath, problem));
+  OverrideWalk(reader, log, value, keyMark).apply(scene, *steps, "");
 }
 
 }  // namespace buoysim

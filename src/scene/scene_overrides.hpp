@@ -4,7 +4,10 @@
 // A leaf takes the value; a list is replaced whole; a section is updated key by key.
 #pragma once
 
+#include <string>
 #include <string_view>
+
+#include <yaml-cpp/yaml.h>
 
 #include "scene/read_log.hpp"
 #include "scene/scene_def.hpp"
@@ -13,5 +16,11 @@ namespace buoysim {
 
 // Problems go to log, located at "--set <argument>".
 void applyOverride(std::string_view argument, SceneDef& scene, ReadLog& log);
+
+// The same for a key path and value written in another YAML file (a sweep file's
+// `set:` and `vary:`): problems with the path are located at keyMark, problems with the
+// value at the value's own line and column in sourcePath.
+void applyOverrideNode(std::string_view keyPath, const YAML::Mark& keyMark, const YAML::Node& value,
+                       const std::string& sourcePath, SceneDef& scene, ReadLog& log);
 
 }  // namespace buoysim

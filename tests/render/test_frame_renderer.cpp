@@ -35,7 +35,7 @@ TEST_F(FrameRendererTest, SkyAboveAndWaterBelowTheHorizon) {
   ASSERT_GT(horizon_px, 20.0);
   ASSERT_LT(horizon_px, image.height - 20.0);
   // A column clear of the overlay's panels and of the rope.
-  for (const double x : {0.08 * image.width, 0.62 * image.width}) {
+  for (const double x : {0.30 * image.width, 0.75 * image.width}) {
     const Rgb sky = pixelAt(image, x, horizon_px - 8.0);
     const Rgb water = pixelAt(image, x, horizon_px + 0.25 * (image.height - horizon_px));
     EXPECT_GT(sky.b, 170.0) << "x " << x << " in " << test::savedForInspection(image, "sky_water");
@@ -83,7 +83,6 @@ TEST_F(FrameRendererTest, RopeIsDrawnAlongItsProjectedPath) {
     const Rgb rope = pixelAt(image, at.x(), at.y());
     const Rgb water = pixelAt(image, at.x() + 14.0, at.y());
     ++samples;
-    if (e == 20) std::printf("rope %g %g %g water %g %g %g expected %g %g %g at %g %g\n", rope.r, rope.g, rope.b, water.r, water.g, water.b, expected.r, expected.g, expected.b, at.x(), at.y());
     if (distance(rope, expected) < 0.6 * distance(water, expected) && distance(rope, water) > 80.0) ++matches;
   }
   EXPECT_GE(matches, samples * 9 / 10) << matches << " of " << samples << " in "

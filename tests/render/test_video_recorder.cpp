@@ -28,7 +28,9 @@ TEST(VideoFrameTimes, ExactTimesInsideTheWindow) {
 class VideoRecorderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory = std::filesystem::temp_directory_path() / "buoysim_test_recorder";
+    // One directory per test: ctest may run them in parallel.
+    directory = std::filesystem::temp_directory_path() /
+                (std::string("buoysim_test_recorder_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(directory);
   }
   Model model{test::paperModelDef()};

@@ -1,0 +1,100 @@
+// `buoysim figures SCENE [-o DIR] [--set ...]`: runs the scene and writes its figures into
+// <output>/figures/. `buoysim figures --paper [-o DIR]`: the paper's figures and tables.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <memory>
+
+#include "analysis/run_analysis.hpp"
+#include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "app/paper_figures.hpp"
+#include "app/run_figures.hpp"
+#include "app/scene_options.hpp"
+#include "app/simulate_command.hpp"
+#include "app/statics_report.hpp"
+#include "core/model.hpp"
+#include "core/statics.hpp"
+
+namespace buoysim::app {
+
+namespace {
+
+struct FiguresOptions {
+  SceneOptions scene;
+  bool paper = false;
+  std::string scenesDir = "scenes";
+  unsigned threads = 0;
+};
+
+void printWritten(const std::vector<std::filesystem::path>& files) {
+  for (const std::filesystem::path& file : files) fmt::print("wrote {}\n", file.string());
+}
+
+int sceneFigures(const SceneOptions& options) {
+  const SceneDef scene = loadSceneWith(options);
+  const Model model(scene.model);
+  const StaticsResult statics = solveStatics(model);
+  printStatics(scene, model, statics);
+  if (!statics.converged) return kExitRuntimeFailure;
+  const std::filesystem::path outputDir = outputDirFor(options, scene);
+  installInterruptHandlers();
+  // Every frame of the output grid feeds the analysis as well as the recorder.
+  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves));
+  const std::vector<double> grid_s = outputGrid(scene.simulation);
+  const RecordedRun run = simulateAndRecord(scene, options.scenePath, model, statics, outputDir, grid_s,
+                                            [&analysis](const Frame& frame) { return analysis(frame); });
+  printRunSummary(scene, run.summary, outputDir);
+  if (run.result.status != RunStatus::Completed) return exitCodeFor(run.result);
+  if (analysis.windowSampleCount() == 0) {
+    fmt::print(stderr, "buoysim: error: no samples in the analysis window (t >= {} s): no figures\n",
+               scene.simulation.analysis_start_s);
+    return kExitBadInput;
+  }
+  printWritten(writeRunFigures(scene, model, analysis, outputDir / "figures"));
+  return kExitOk;
+}
+
+int paperFigures(const FiguresOptions& options) {
+  PaperFiguresOptions paper;
+  paper.scenesDir = options.scenesDir;
+  paper.outputDir = options.scene.outputDir.empty() ? std::filesystem::path("output") / "paper_figures"
+                                                    : std::filesystem::path(options.scene.outputDir);
+  paper.threads = options.threads;
+  paper.overrides = options.scene.overrides;
+  installInterruptHandlers();
+  const auto start = std::chrono::steady_clock::now();
+  const PaperFiguresResult result = writePaperFigures(paper);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  printWritten(result.images);
+  printWritten(result.tables);
+  fmt::print("figures --paper: {} runs ({} failed) in {:.1f} s wall\n", result.runCount, result.failedRuns, wall_s);
+  if (interruptRequested()) return interruptExitCode();
+  return result.failedRuns == 0 ? kExitOk : kExitRuntimeFailure;
+}
+
+}  // namespace
+
+void addFiguresCommand(CLI::App& app, int& exitCode) {
+  auto options = std::make_shared<FiguresOptions>();
+  CLI::App* command = app.add_subcommand("figures", "Run a scene and write its figures (profile, tension "
+                                                    "profile, time series, range graph), or with --paper the "
+                                                    "paper's Fig. 6-8 and Tables 1-2");
+  command->add_option("scene", options->scene.scenePath, "Scene file (YAML), e.g. scenes/paper.yaml");
+  command->add_option("-o,--output", options->scene.outputDir,
+                      "Output folder (default: output/<scene name>, or output/paper_figures)");
+  command->add_option("--set", options->scene.overrides,
+                      "Override a scene parameter by its key path (repeatable; with --paper, of every scene)");
+  command->add_flag("--paper", options->paper, "Regenerate the paper's figures and tables in one command");
+  command->add_option("--scenes", options->scenesDir, "With --paper: the folder of the paper's sweep files and "
+                                                      "scenes (default: scenes)");
+  command->add_option("--threads", options->threads, "With --paper: runs at once (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  command->callback([options, &exitCode] {
+    if (options->paper == !options->scene.scenePath.empty())
+      throw CLI::ValidationError("figures", "give either a scene file or --paper");
+    exitCode = options->paper ? paperFigures(*options) : sceneFigures(options->scene);
+  });
+}
+
+}  // namespace buoysim::app

@@ -1,0 +1,33 @@
+// `buoysim figures --paper`: the paper's figures and tables regenerated in one command.
+// Runs the sweeps of Fig. 6, 7 and 8 and the three Table 1 scenes together on a thread
+// pool, then writes into the output folder:
+//   fig6_profiles     rope profiles for currents 0.15-1.5 m/s at H = 1 m (Fig. 6)
+//   fig7_current      top tension statistics against current, H = 1 m (Fig. 7)
+//   fig8_waveheight   top tension statistics against wave height, U = 1 m/s (Fig. 8)
+//   table1, table2    ours against the paper's Tables 1 and 2 (.md and .csv)
+// and each run's outputs under <sweep>/runs/<id>/ and table1/<scene>/.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace buoysim::app {
+
+struct PaperFiguresOptions {
+  std::filesystem::path scenesDir = "scenes";  // holds the sweep files and Table 1 scenes
+  std::filesystem::path outputDir = "output/paper_figures";
+  unsigned threads = 0;                        // 0: all cores
+  std::vector<std::string> overrides;          // --set, applied to every scene
+};
+
+struct PaperFiguresResult {
+  std::vector<std::filesystem::path> images;
+  std::vector<std::filesystem::path> tables;  // the comparison tables (Markdown, CSV)
+  std::size_t runCount = 0;
+  std::size_t failedRuns = 0;
+};
+
+PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options);
+
+}  // namespace buoysim::app

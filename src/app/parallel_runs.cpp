@@ -1,0 +1,94 @@
+#include "app/parallel_runs.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "app/interrupt.hpp"
+#include "app/progress_bar.hpp"
+#include "app/run_recorder.hpp"
+#include "core/model.hpp"
+#include "core/statics.hpp"
+
+namespace buoysim::app {
+
+namespace {
+
+RunOutcome executeRun(const RunJob& job) {
+  RunOutcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  const SceneDef& scene = *job.scene;
+  const Model model(scene.model);
+  const StaticsResult statics = solveStatics(model);
+  if (!statics.converged) {
+    outcome.failure = "the static equilibrium did not converge";
+    return outcome;
+  }
+  RunRecorder recorder(scene, job.scenePath, model, job.outputDir);
+  auto analysis = std::make_shared<RunAnalysis>(analysisWindowFor(scene.simulation, scene.model.waves));
+  const FrameSink sink = [&](const Frame& frame) {
+    recorder.record(frame);
+    analysis->add(frame);
+    return !interruptRequested();
+  };
+  const SimulationResult result = simulate(model, scene.simulation, statics.state, outputGrid(scene.simulation), sink);
+  recorder.finish(statics, result);
+  outcome.status = result.status;
+  outcome.failure = result.failure;
+  outcome.top_N = recorder.statistics().top_N;
+  outcome.anchor_N = recorder.statistics().anchor_N;
+  outcome.maxUtilisation = recorder.maxUtilisation();
+  outcome.analysis = std::move(analysis);
+  outcome.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+}  // namespace
+
+unsigned defaultThreadCount() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores == 0 ? 1 : cores;
+}
+
+std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned threads,
+                                      const std::string& progressLabel) {
+  std::vector<RunOutcome> outcomes(jobs.size());
+  if (jobs.empty()) return outcomes;
+  const unsigned workers = std::min<unsigned>(threads == 0 ? defaultThreadCount() : threads,
+                                              static_cast<unsigned>(jobs.size()));
+  std::atomic<std::size_t> next{0};
+  std::mutex progressMutex;
+  std::size_t finished = 0;
+  ProgressBar progress(progressLabel, static_cast<double>(jobs.size()), "runs/s");
+
+  const auto work = [&] {
+    for (std::size_t index = next.fetch_add(1); index < jobs.size(); index = next.fetch_add(1)) {
+      RunOutcome& outcome = outcomes[index];
+      if (interruptRequested()) {
+        outcome.status = RunStatus::Interrupted;
+        outcome.failure = "interrupted before it started";
+      } else {
+        // One bad run (a throwing statics or writer) must not take the sweep down with it.
+        try {
+          outcome = executeRun(jobs[index]);
+        } catch (const std::exception& error) {
+          outcome.status = RunStatus::Failed;
+          outcome.failure = error.what();
+        }
+      }
+      const std::lock_guard lock(progressMutex);
+      progress.update(static_cast<double>(++finished));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();  // the calling thread is one of the workers
+  for (std::thread& thread : pool) thread.join();
+  progress.finish();
+  return outcomes;
+}
+
+}  // namespace buoysim::app
