@@ -14,6 +14,7 @@ add_library(buoysim_core STATIC
   statics_shooting.cpp
   simulation.cpp
   statistics.cpp
+  ode.cpp
   integrator_factory.cpp
   explicit_rk.cpp
   cvode_bdf.cpp

@@ -235,16 +235,7 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
                            const StepCallback& onStep, const OutputCallback& onOutput) {
   const std::string prefix = kPrefix;
   const auto n = static_cast<size_t>(problem_.dimension);
-  if (y0.size() != n)
-    throw std::invalid_argument(prefix + "y0 has " + std::to_string(y0.size()) + " entries, the problem " +
-                                std::to_string(n));
-  if (!std::isfinite(t0_s) || !allFinite(y0.data(), n))
-    throw std::invalid_argument(prefix + "the initial time and state must be finite");
-  for (size_t i = 0; i < outputTimes_s.size(); ++i) {
-    const double tOut = outputTimes_s[i];
-    if (!std::isfinite(tOut) || tOut < t0_s || (i > 0 && tOut < outputTimes_s[i - 1]))
-      throw std::invalid_argument(prefix + "output times must be finite, >= t0 and non-decreasing");
-  }
+  checkIntegrateArguments(prefix, problem_.dimension, t0_s, y0, outputTimes_s);
   stats_ = IntegratorStats{};
   if (outputTimes_s.empty()) return t0_s;
   size_t next = 0;  // the first output not yet reported

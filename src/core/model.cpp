@@ -15,23 +15,6 @@ std::string joinIssues(const std::vector<DefIssue>& issues) {
   return text;
 }
 
-// Arc lengths (from the buoy) where a node must fall: segment joints and clumps.
-std::vector<double> breakpoints_m(const LineDef& line) {
-  std::vector<double> points{0.0};
-  double arc_m = 0.0;
-  for (const SegmentDef& segment : line.segments) {
-    arc_m += segment.length_m;
-    points.push_back(arc_m);
-  }
-  for (const ClumpDef& clump : line.clumps) points.push_back(clump.at_m);
-  std::sort(points.begin(), points.end());
-  const double tolerance_m = 1e-9 * arc_m;
-  points.erase(std::unique(points.begin(), points.end(),
-                           [&](double a, double b) { return std::abs(a - b) <= tolerance_m; }),
-               points.end());
-  return points;
-}
-
 // Elements per piece between breakpoints: at least one each, the rest in proportion to
 // length (largest remainder), so elements are as even as the breakpoints allow.
 std::vector<int> elementsPerPiece(const std::vector<double>& pieceLengths_m, int elements) {
@@ -98,7 +81,7 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
   anchor_m = {0.0, def.water.depth_m};
 
   // Discretise: nodes on every breakpoint, elements even within each piece.
-  const std::vector<double> breaks_m = breakpoints_m(def.line);
+  const std::vector<double> breaks_m = lineBreakpoints_m(def.line);
   std::vector<double> pieceLengths_m;
   for (size_t p = 0; p + 1 < breaks_m.size(); ++p) pieceLengths_m.push_back(breaks_m[p + 1] - breaks_m[p]);
   const std::vector<int> counts = elementsPerPiece(pieceLengths_m, def.line.elements);

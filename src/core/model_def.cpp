@@ -183,22 +183,8 @@ bool validateClump(const ClumpDef& clump, const std::string& path, double lineLe
 }
 
 // Nodes must fall on every segment joint and clump (MODEL.md), so each piece between
-// them needs at least one element. Points closer than the model's tolerance merge.
-int piecesOfLine(const LineDef& line, double lineLength_m) {
-  std::vector<double> points{0.0, lineLength_m};
-  double arc_m = 0.0;
-  for (const SegmentDef& segment : line.segments) {
-    arc_m += segment.length_m;
-    points.push_back(arc_m);
-  }
-  for (const ClumpDef& clump : line.clumps) points.push_back(clump.at_m);
-  std::sort(points.begin(), points.end());
-  const double tolerance_m = 1e-9 * lineLength_m;
-  const auto last = std::unique(points.begin(), points.end(), [&](double a, double b) {
-    return std::abs(a - b) <= tolerance_m;
-  });
-  return static_cast<int>(last - points.begin()) - 1;
-}
+// them needs at least one element.
+int piecesOfLine(const LineDef& line) { return static_cast<int>(lineBreakpoints_m(line).size()) - 1; }
 
 void validateLine(const ModelDef& def, IssueList& issues) {
   const LineDef& line = def.line;
@@ -244,7 +230,7 @@ void validateLine(const ModelDef& def, IssueList& issues) {
                std::move(reachPaths));
   }
   if (!(clumpsValid && elementsValid)) return;
-  const int pieces = piecesOfLine(line, lineLength_m);
+  const int pieces = piecesOfLine(line);
   if (line.elements < pieces)
     issues.add("line.elements", "segment joints and clumps divide the line into " +
                                     std::to_string(pieces) + " pieces, each needing an " +
@@ -319,6 +305,22 @@ const char* toString(WaveType type) {
     case WaveType::Airy: return "airy";
   }
   return "unknown";
+}
+
+std::vector<double> lineBreakpoints_m(const LineDef& line) {
+  std::vector<double> points{0.0};
+  double arc_m = 0.0;
+  for (const SegmentDef& segment : line.segments) {
+    arc_m += segment.length_m;
+    points.push_back(arc_m);
+  }
+  for (const ClumpDef& clump : line.clumps) points.push_back(clump.at_m);
+  std::sort(points.begin(), points.end());
+  const double tolerance_m = 1e-9 * arc_m;
+  points.erase(std::unique(points.begin(), points.end(),
+                           [&](double a, double b) { return std::abs(a - b) <= tolerance_m; }),
+               points.end());
+  return points;
 }
 
 }  // namespace buoysim

@@ -125,6 +125,10 @@ struct DefIssue {
 std::vector<DefIssue> validateModelDef(const ModelDef& def);
 std::vector<DefIssue> validateSimulationDef(const SimulationDef& def);
 
+// Arc lengths from the buoy (unstretched) where a node must fall: the buoy, every segment
+// joint, every clump and the anchor, sorted, with points closer than 1e-9 of the line merged.
+std::vector<double> lineBreakpoints_m(const LineDef& line);
+
 const char* toString(TensionLaw law);
 const char* toString(IntegratorMethod method);
 const char* toString(WaveType type);

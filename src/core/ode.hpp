@@ -80,6 +80,11 @@ class Integrator {
   virtual const char* name() const = 0;
 };
 
+// Checks integrate()'s arguments (y0's size, finite start, increasing output times >= t0);
+// throws std::invalid_argument with `prefix` (the integrator's name) on the message.
+void checkIntegrateArguments(const std::string& prefix, int dimension, double t0_s, std::span<const double> y0,
+                             std::span<const double> outputTimes_s);
+
 std::unique_ptr<Integrator> makeIntegrator(const OdeProblem& problem, const IntegratorSettings& settings);
 
 }  // namespace buoysim

@@ -1,8 +1,10 @@
 #include "render/frame_renderer.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <tuple>
 
 #include "render/gl.hpp"
@@ -26,6 +28,28 @@ constexpr int kSurfaceUnit = 1;
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.35f, 0.80f, 0.50f).normalized();
 const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view's water line
 constexpr float kVisibility_m = 170.0f;  // clear ocean water, so the whole line stays visible
+
+// The pixels covered by meshes' vertices (plus a margin for the anti-aliased edges), or
+// the whole picture if a vertex lies behind the camera.
+PixelBox coveredPixels(std::initializer_list<const MeshData*> meshes, const CameraView& view, int width, int height) {
+  constexpr float kMargin_px = 3.0f;
+  Eigen::Vector2f low(1e9f, 1e9f), high(-1e9f, -1e9f);
+  for (const MeshData* mesh : meshes) {
+    for (const MeshVertex& v : mesh->vertices) {
+      const Eigen::Vector3f p(v.position[0], v.position[1], v.position[2]);
+      if ((view.clipFromWorld * p.homogeneous()).w() <= 0.0f) return {0, 0, width, height};
+      const Eigen::Vector2f pixel = view.toPixel(p, width, height);
+      low = low.cwiseMin(pixel);
+      high = high.cwiseMax(pixel);
+    }
+  }
+  if (low.x() > high.x()) return {};
+  const auto h = static_cast<float>(height);
+  const auto clampTo = [](float value, int limit) { return std::clamp(static_cast<int>(value), 0, limit); };
+  // Pixel rows run down from the top; GL's from the bottom.
+  return {clampTo(std::floor(low.x() - kMargin_px), width), clampTo(std::floor(h - high.y() - kMargin_px), height),
+          clampTo(std::ceil(high.x() + kMargin_px), width), clampTo(std::ceil(h - low.y() + kMargin_px), height)};
+}
 
 struct SkyVertex {
   float ndc[2];
@@ -72,6 +96,7 @@ struct FrameRenderer::Gpu {
         solidMesh(GpuMesh::forMeshVertices()),
         ropeMesh(GpuMesh::forMeshVertices()),
         glowMesh(GpuMesh::forMeshVertices()),
+        lineMesh(GpuMesh::forMeshVertices()),
         hud(target.width(), target.height(), scale, options.fontDirectory),
         waterMesh(model.ocean, bounds),
         rig(camera, bounds, target.width(), target.height(), model.buoy.height_m) {
@@ -129,13 +154,13 @@ struct FrameRenderer::Gpu {
   std::filesystem::path shaderDirectory;
   ShaderProgram sky, water, section, object, overlay;
   RenderTarget target;
-  GpuMesh skyMesh, seaMesh, solidMesh, ropeMesh, glowMesh;
+  GpuMesh skyMesh, seaMesh, solidMesh, ropeMesh, glowMesh, lineMesh;
   OverlayBatch overlayBatch;
   HudOverlay hud;
   WaterMesh waterMesh;
   CameraRig rig;
   GLuint surfaceTexture = 0;
-  MeshData seaData;  // scratch, reused every frame
+  MeshData seaData, surfaceLine;  // scratch, reused every frame
   SystemMeshes system;
   std::vector<float> elevation_m;
 };
@@ -203,25 +228,30 @@ void FrameRenderer::draw(const Frame& frame) {
   g.seaMesh.upload(g.seaData);
   g.seaMesh.draw();
 
-  // Foreground, anti-aliased: buoy, rope, clump, anchor.
-  g.target.beginForeground();
+  // Foreground, anti-aliased: buoy, rope, clump, anchor (and the side view's water line).
   const Eigen::Vector3f ropeMiddle = nodePosition(frame, frame.nodeCount() / 2);
   const SystemLook look =
       systemLookFor(model_, view.metresPerPixel(ropeMiddle, g.target.height()), g.target.height(), frame.time_s);
   buildSystemMeshes(model_, frame, scale_, look, g.system);
+  g.surfaceLine.clear();
   if (view.orthographic) {
     const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
     const float lineThickness_m = 2.0f * view.metresPerPixel(ropeMiddle, g.target.height());
     g.waterMesh.appendSurfaceLine(frame.time_s, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m,
-                                  lineThickness_m, -2.0f, kSurfaceLine, g.system.glowing);
+                                  lineThickness_m, -2.0f, kSurfaceLine, g.surfaceLine);
   }
+  const int width = g.target.width(), height = g.target.height();
+  const PixelBox regions[] = {
+      coveredPixels({&g.system.solids, &g.system.rope, &g.system.glowing}, view, width, height),
+      coveredPixels({&g.surfaceLine}, view, width, height)};
+  g.target.beginForeground(regions);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   g.setShared(g.object, view, depth_m);
   // (mesh, emission, shininess): lit solids; the rope mostly in its map colour; the lamp.
   const std::tuple<GpuMesh&, const MeshData&, float, float> layers[] = {
       {g.solidMesh, g.system.solids, 0.0f, 40.0f}, {g.ropeMesh, g.system.rope, 0.6f, 0.0f},
-      {g.glowMesh, g.system.glowing, 1.0f, 0.0f}};
+      {g.glowMesh, g.system.glowing, 1.0f, 0.0f}, {g.lineMesh, g.surfaceLine, 1.0f, 0.0f}};
   for (const auto& [mesh, data, emission, shininess] : layers) {
     g.object.set("emission", emission);
     g.object.set("shininess", shininess);
@@ -229,7 +259,9 @@ void FrameRenderer::draw(const Frame& frame) {
     mesh.draw();
   }
 
-  // Overlay.
+  g.target.endForeground(regions);
+
+  // Overlay, single-sampled: glyphs come anti-aliased from the atlas.
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -70,26 +70,38 @@ void RenderTarget::bindForBackground() const {
   glViewport(0, 0, width_, height_);
 }
 
-void RenderTarget::beginForeground() const {
+void RenderTarget::beginForeground(std::span<const PixelBox> regions) const {
   if (samples_ > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFramebuffer_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    copyRegions(resolveFramebuffer_, drawFramebuffer_, regions);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
+    glEnable(GL_SCISSOR_TEST);
+    for (const PixelBox& box : regions) {
+      glScissor(box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
+      glClear(GL_DEPTH_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
+    glClear(GL_DEPTH_BUFFER_BIT);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
   glViewport(0, 0, width_, height_);
-  glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+void RenderTarget::endForeground(std::span<const PixelBox> regions) const {
+  if (samples_ > 1) copyRegions(drawFramebuffer_, resolveFramebuffer_, regions);
+  bindForBackground();
+}
+
+void RenderTarget::copyRegions(GLuint from, GLuint to, std::span<const PixelBox> regions) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  for (const PixelBox& box : regions) {
+    glBlitFramebuffer(box.x0, box.y0, box.x1, box.y1, box.x0, box.y0, box.x1, box.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
 }
 
 void RenderTarget::readInto(RgbaImage& image) {
-  GLuint readFramebuffer = drawFramebuffer_;
-  if (samples_ > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    readFramebuffer = resolveFramebuffer_;
-  }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, readFramebuffer);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 1 ? resolveFramebuffer_ : drawFramebuffer_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp_.pixels.data());
   throwOnGlError("frame readback");

@@ -1,14 +1,23 @@
 // Where a frame is drawn: a framebuffer object with a colour and a depth renderbuffer,
 // multisampled when asked, resolved into a single-sample one and read back to the CPU.
 // With MSAA the full-screen background (sky and sea, smooth and nearly edge-free) is drawn
-// single-sampled first and copied into every sample: on llvmpipe multisampled fragment
-// work costs several times the single-sampled, and the background is most of the pixels.
+// single-sampled, and only the regions holding foreground objects are copied into the
+// multisampled buffer, drawn anti-aliased and resolved back: on llvmpipe multisampled work
+// (fragments, copies, resolve) costs several times the single-sampled, and the objects
+// cover a small part of the picture. The overlay is drawn single-sampled at the end.
 #pragma once
+
+#include <span>
 
 #include "render/gl.hpp"
 #include "video/rgba_image.hpp"
 
 namespace buoysim {
+
+// A rectangle of pixels in GL's convention: from the bottom-left corner, x1 and y1 excluded.
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
 
 class RenderTarget {
  public:
@@ -22,15 +31,21 @@ class RenderTarget {
   int height() const { return height_; }
   int samples() const { return samples_; }
 
-  // Binds the target for the background (single-sampled when MSAA is on).
+  // Binds the single-sampled picture: for the background and, after endForeground, the overlay.
   void bindForBackground() const;
-  // Copies the background into the multisampled buffer (nothing without MSAA), clears the
-  // depth and binds the target for the anti-aliased foreground.
-  void beginForeground() const;
-  // Resolves the samples and copies the picture into `image` (rows flipped to top-down).
+  // Copies the background's `regions` into the multisampled buffer, clears their depth and
+  // binds it for the anti-aliased foreground (without MSAA: clears the depth only).
+  void beginForeground(std::span<const PixelBox> regions) const;
+  // Resolves the regions back into the picture and binds it (for the overlay).
+  void endForeground(std::span<const PixelBox> regions) const;
+  // Copies the picture into `image` (rows flipped to top-down).
   void readInto(RgbaImage& image);
 
  private:
+  // Copies the colour of `regions` between framebuffers (replicating into, or resolving
+  // from, the samples).
+  void copyRegions(GLuint from, GLuint to, std::span<const PixelBox> regions) const;
+
   int width_;
   int height_;
   int samples_;

@@ -67,13 +67,19 @@ ModelDef undampedWire() {
   return def;
 }
 
+// The equations of motion with the strain memory frozen (the lines here never pass it).
+OdeProblem frozenMemoryProblem(Dynamics& dynamics, const std::vector<double>& maxStrain) {
+  OdeProblem problem;
+  problem.dimension = dynamics.model().stateSize();
+  problem.rhs = [&dynamics, &maxStrain](double t, std::span<const double> y, std::span<double> dydt) {
+    dynamics.derivatives(t, y, maxStrain, dydt);
+  };
+  return problem;
+}
+
 std::vector<double> energyHistory(const Model& model, const State& start, double duration_s, double rtol) {
   Dynamics dynamics(model, model.ocean);
-  OdeProblem problem{model.stateSize(),
-                     [&](double t, std::span<const double> y, std::span<double> dydt) {
-                       dynamics.derivatives(t, y, start.maxStrain, dydt);
-                     },
-                     -1, -1};
+  const OdeProblem problem = frozenMemoryProblem(dynamics, start.maxStrain);
   IntegratorSettings settings;
   settings.method = IntegratorMethod::Dopri5;
   settings.rtol = rtol;
@@ -139,11 +145,7 @@ TEST(BuoyHeave, NaturalPeriodIsTwoPiSqrtMassOverBZ) {
     start.y[L::kPerNode * i + L::kZ] = top + (model.anchor_m.z - top) * model.nodeArc_m[i] / model.nodeArc_m.back();
   }
   Dynamics dynamics(model, model.ocean);
-  OdeProblem problem{model.stateSize(),
-                     [&](double t, std::span<const double> y, std::span<double> dydt) {
-                       dynamics.derivatives(t, y, start.maxStrain, dydt);
-                     },
-                     -1, -1};
+  const OdeProblem problem = frozenMemoryProblem(dynamics, start.maxStrain);
   IntegratorSettings settings;
   settings.rtol = 1e-10;
   settings.atol = 1e-10;
