@@ -66,7 +66,7 @@ std::string windowText(const SceneDef& scene) {
 FigureFiles writeProfiles(const PaperSweep& sweep, const std::filesystem::path& directory) {
   const SceneDef& first = sweep.def.runs.front().scene;
   ProfileFamilyFigure figure;
-  figure.title = fmt::format("Fig. 6: mean rope profiles for a range of currents, H = {:g} m, {}; mean over t = {:g}-{:g} s",
+  figure.title = fmt::format("Fig. 6: mean rope profiles, H = {:g} m, {}; mean over t = {:g}-{:g} s",
                              first.model.waves.height_m, wavesText(first), first.simulation.analysis_start_s,
                              first.simulation.duration_s);
   figure.waterDepth_m = first.model.water.depth_m;

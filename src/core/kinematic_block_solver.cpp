@@ -1,6 +1,7 @@
 #include "kinematic_block_solver.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/StdVector>
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_band.h>
 
@@ -12,38 +13,44 @@ namespace buoysim {
 
 namespace {
 
-constexpr int kMaxHalf = 3;  // up to 3-D nodes
-using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxHalf, kMaxHalf>;
-using BlockVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxHalf, 1>;
-
+// K = k, the coordinates per node (2 here; 1 and 3 for other chains), as a template
+// parameter so the blocks are fixed-size Eigen matrices.
+template <int K>
 struct Content {
+  using Block = Eigen::Matrix<double, K, K>;
+  using BlockVector = Eigen::Matrix<double, K, 1>;
+  static constexpr int half = K;
   int blocks = 0;
-  int half = 0;  // k
   double gamma = 0.0;
   // Factorisation of the reduced matrix S: inverse pivots D_i^-1, multipliers L_i = S_{i,i-1}
   // D_{i-1}^-1, and the super-diagonal blocks S_{i,i+1}; plus M_vq for the right-hand side.
-  std::vector<Block> pivotInverse, lower, upper;
-  std::vector<Block> mvqDiag, mvqLower, mvqUpper;  // M_vq(i, i), (i, i-1), (i, i+1)
-  std::vector<BlockVector> work;
+  std::vector<Block, Eigen::aligned_allocator<Block>> pivotInverse, lower, upper;
+  std::vector<Block, Eigen::aligned_allocator<Block>> mvqDiag, mvqLower, mvqUpper;  // M_vq(i, i), (i, i-1), (i, i+1)
+  std::vector<BlockVector, Eigen::aligned_allocator<BlockVector>> work;
   long lastFlag = 0;
 };
 
-Content* content(SUNLinearSolver solver) { return static_cast<Content*>(solver->content); }
+template <int K>
+Content<K>* content(SUNLinearSolver solver) {
+  return static_cast<Content<K>*>(solver->content);
+}
 
 // Element (row, column) of block-pair (i, j): q part (part 0) or v part (part 1).
-double element(SUNMatrix a, const Content& c, int i, int rowPart, int r, int j, int columnPart, int col) {
-  const sunindextype row = static_cast<sunindextype>(2 * c.half * i + c.half * rowPart + r);
-  const sunindextype column = static_cast<sunindextype>(2 * c.half * j + c.half * columnPart + col);
+template <int K>
+double element(SUNMatrix a, int i, int rowPart, int r, int j, int columnPart, int col) {
+  const auto row = static_cast<sunindextype>(2 * K * i + K * rowPart + r);
+  const auto column = static_cast<sunindextype>(2 * K * j + K * columnPart + col);
   return SM_ELEMENT_B(a, row, column);
 }
 
-Block reducedBlock(SUNMatrix a, const Content& c, int i, int j, Block& mvq) {
-  Block s(c.half, c.half);
-  mvq.resize(c.half, c.half);
-  for (int r = 0; r < c.half; ++r)
-    for (int col = 0; col < c.half; ++col) {
-      mvq(r, col) = element(a, c, i, 1, r, j, 0, col);
-      s(r, col) = element(a, c, i, 1, r, j, 1, col) + c.gamma * mvq(r, col);
+template <int K>
+typename Content<K>::Block reducedBlock(SUNMatrix a, const Content<K>& c, int i, int j,
+                                        typename Content<K>::Block& mvq) {
+  typename Content<K>::Block s;
+  for (int r = 0; r < K; ++r)
+    for (int col = 0; col < K; ++col) {
+      mvq(r, col) = element<K>(a, i, 1, r, j, 0, col);
+      s(r, col) = element<K>(a, i, 1, r, j, 1, col) + c.gamma * mvq(r, col);
     }
   return s;
 }
@@ -51,12 +58,16 @@ Block reducedBlock(SUNMatrix a, const Content& c, int i, int j, Block& mvq) {
 SUNLinearSolver_Type getType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 SUNLinearSolver_ID getId(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
 int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
-sunindextype lastFlag(SUNLinearSolver solver) { return content(solver)->lastFlag; }
+template <int K>
+sunindextype lastFlag(SUNLinearSolver solver) {
+  return content<K>(solver)->lastFlag;
+}
 
+template <int K>
 int setup(SUNLinearSolver solver, SUNMatrix a) {
-  Content& c = *content(solver);
-  c.gamma = -element(a, c, 0, 0, 0, 0, 1, 0);  // M(q0, v0) = -gamma * 1
-  Block unused;
+  Content<K>& c = *content<K>(solver);
+  using Block = typename Content<K>::Block;
+  c.gamma = -element<K>(a, 0, 0, 0, 0, 1, 0);  // M(q0, v0) = -gamma * 1
   for (int i = 0; i < c.blocks; ++i) {
     Block diagonal = reducedBlock(a, c, i, i, c.mvqDiag[i]);
     if (i > 0) {
@@ -64,25 +75,27 @@ int setup(SUNLinearSolver solver, SUNMatrix a) {
       c.lower[i] = subDiagonal * c.pivotInverse[i - 1];
       diagonal -= c.lower[i] * c.upper[i - 1];
     }
-    c.upper[i] = i + 1 < c.blocks ? reducedBlock(a, c, i, i + 1, c.mvqUpper[i]) : Block::Zero(c.half, c.half);
-    const Eigen::FullPivLU<Block> lu(diagonal);
-    if (!lu.isInvertible()) {
+    c.upper[i] = i + 1 < c.blocks ? reducedBlock(a, c, i, i + 1, c.mvqUpper[i]) : Block::Zero();
+    bool invertible = false;
+    double determinant = 0.0;
+    diagonal.computeInverseAndDetWithCheck(c.pivotInverse[i], determinant, invertible, 0.0);
+    if (!invertible || !std::isfinite(determinant)) {
       c.lastFlag = i + 1;
       return SUNLS_LUFACT_FAIL;  // recoverable: CVODE retries with a smaller step
     }
-    c.pivotInverse[i] = lu.inverse();
   }
   c.lastFlag = 0;
   return SUNLS_SUCCESS;
 }
 
+template <int K>
 int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-  Content& c = *content(solver);
+  Content<K>& c = *content<K>(solver);
+  using BlockVector = typename Content<K>::BlockVector;
   const double* rhs = N_VGetArrayPointer(b);
   double* out = N_VGetArrayPointer(x);
-  const int k = c.half;
-  auto qPart = [&](const double* v, int i) { return Eigen::Map<const BlockVector>(v + 2 * k * i, k); };
-  auto vPart = [&](const double* v, int i) { return Eigen::Map<const BlockVector>(v + 2 * k * i + k, k); };
+  auto qPart = [&](const double* v, int i) { return Eigen::Map<const BlockVector>(v + 2 * K * i); };
+  auto vPart = [&](const double* v, int i) { return Eigen::Map<const BlockVector>(v + 2 * K * i + K); };
   // Forward: y_i = r_i - L_i y_{i-1}, with r_i = b_v - M_vq b_q over the block's neighbours.
   for (int i = 0; i < c.blocks; ++i) {
     BlockVector r = vPart(rhs, i) - c.mvqDiag[i] * qPart(rhs, i);
@@ -97,46 +110,56 @@ int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype
     c.work[i] = c.pivotInverse[i] * y;
   }
   for (int i = 0; i < c.blocks; ++i) {
-    Eigen::Map<BlockVector> q(out + 2 * k * i, k), v(out + 2 * k * i + k, k);
+    Eigen::Map<BlockVector> q(out + 2 * K * i), v(out + 2 * K * i + K);
     v = c.work[i];
     q = qPart(rhs, i) + c.gamma * c.work[i];
   }
   return SUNLS_SUCCESS;
 }
 
+template <int K>
 int freeSolver(SUNLinearSolver solver) {
   if (solver == nullptr) return SUNLS_SUCCESS;
-  delete content(solver);
+  delete content<K>(solver);
   solver->content = nullptr;
   SUNLinSolFreeEmpty(solver);
   return SUNLS_SUCCESS;
 }
 
-}  // namespace
-
-SUNLinearSolver makeKinematicBlockSolver(int blocks, int blockHalf, SUNContext context) {
-  if (blocks < 1 || blockHalf < 1 || blockHalf > kMaxHalf) return nullptr;
+template <int K>
+SUNLinearSolver makeSolver(int blocks, SUNContext context) {
   SUNLinearSolver solver = SUNLinSolNewEmpty(context);
   if (solver == nullptr) return nullptr;
-  auto* c = new (std::nothrow) Content;
+  auto* c = new (std::nothrow) Content<K>;
   if (c == nullptr) {
     SUNLinSolFreeEmpty(solver);
     return nullptr;
   }
   c->blocks = blocks;
-  c->half = blockHalf;
   for (auto* blocksOf : {&c->pivotInverse, &c->lower, &c->upper, &c->mvqDiag, &c->mvqLower, &c->mvqUpper})
-    blocksOf->assign(blocks, Block::Zero(blockHalf, blockHalf));
-  c->work.assign(blocks, BlockVector::Zero(blockHalf));
+    blocksOf->assign(blocks, Content<K>::Block::Zero());
+  c->work.assign(blocks, Content<K>::BlockVector::Zero());
   solver->content = c;
   solver->ops->gettype = getType;
   solver->ops->getid = getId;
   solver->ops->initialize = initialize;
-  solver->ops->setup = setup;
-  solver->ops->solve = solve;
-  solver->ops->lastflag = lastFlag;
-  solver->ops->free = freeSolver;
+  solver->ops->setup = setup<K>;
+  solver->ops->solve = solve<K>;
+  solver->ops->lastflag = lastFlag<K>;
+  solver->ops->free = freeSolver<K>;
   return solver;
+}
+
+}  // namespace
+
+SUNLinearSolver makeKinematicBlockSolver(int blocks, int blockHalf, SUNContext context) {
+  if (blocks < 1) return nullptr;
+  switch (blockHalf) {
+    case 1: return makeSolver<1>(blocks, context);
+    case 2: return makeSolver<2>(blocks, context);
+    case 3: return makeSolver<3>(blocks, context);
+    default: return nullptr;
+  }
 }
 
 }  // namespace buoysim

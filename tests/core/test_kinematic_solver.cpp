@@ -72,7 +72,7 @@ TEST(KinematicBlockSolver, AgreesWithTheBandSolverAndTheReference) {
   const double bandError = maxDifference(band, reference);
   EXPECT_LT(blockError, 2.0 * bandError);
   EXPECT_LT(maxDifference(block, band), 0.2 * bandError);
-  EXPECT_NEAR(static_cast<double>(blockSteps), static_cast<double>(bandSteps), 0.05 * bandSteps);
+  EXPECT_NEAR(static_cast<double>(blockSteps), static_cast<double>(bandSteps), 0.05 * static_cast<double>(bandSteps));
 }
 
 TEST(KinematicBlockSolver, ErrorFallsWithTheTolerance) {
