@@ -12,6 +12,7 @@ option(BUOYSIM_WERROR "Treat warnings as errors" OFF)
 option(BUOYSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BUOYSIM_TESTS "Build the tests" ON)
 option(BUOYSIM_BENCH "Build the benchmarks" ON)
+option(BUOYSIM_FUZZ "Build the libFuzzer target of the scene loader (clang only; scripts/fuzz.sh)" OFF)
 
 # Warnings and sanitizers for the project's own targets only.
 add_library(buoysim_options INTERFACE)
@@ -23,6 +24,17 @@ endif()
 if(BUOYSIM_SANITIZE)
   target_compile_options(buoysim_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
+  target_link_options(buoysim_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(BUOYSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BUOYSIM_FUZZ needs clang with libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++ "
+                        "(scripts/fuzz.sh does)")
+  endif()
+  # Coverage feedback for libFuzzer in every project target; the fuzz target links the driver.
+  target_compile_options(buoysim_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(buoysim_options INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -49,6 +61,9 @@ if(BUOYSIM_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(BUOYSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(BUOYSIM_BENCH)
   find_package(benchmark REQUIRED)

@@ -54,7 +54,8 @@ double measure(const Model& model, const Frame& reference, const std::vector<Fra
   video.height = height;
   video.msaa = msaa;
   FrameRenderer renderer(model, video, CameraDef{}, "paper", reference);
-  renderer.render(frames.front());  // warm-up: shader compilation on first use
+  // Warm-up: llvmpipe compiles shader variants on first use.
+  for (std::size_t i = 0; i < 3 && i < frames.size(); ++i) renderer.render(frames[i]);
   const auto start = Clock::now();
   if (stage == Stage::Draw || stage == Stage::Readback) {
     for (const Frame& frame : frames) {

@@ -70,6 +70,7 @@ video:
   png: false
   crf: 20
   preset: veryfast
+  title: "Driscoll & Nahon (1996): moored navigation buoy"
 
 camera:
   preset: perspective

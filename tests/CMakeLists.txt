@@ -7,6 +7,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(scene)
+add_subdirectory(io)
 add_subdirectory(app)
 add_subdirectory(render)
 add_subdirectory(plot)

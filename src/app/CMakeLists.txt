@@ -1,7 +1,9 @@
 # The command line: one file per subcommand, on top of the libraries.
 add_library(buoysim_app STATIC
+  check_command.cpp
   figures_command.cpp
   interrupt.cpp
+  output_folder.cpp
   paper_figures.cpp
   paper_reference.cpp
   parallel_runs.cpp
@@ -9,6 +11,7 @@ add_library(buoysim_app STATIC
   render_command.cpp
   run_figures.cpp
   run_recorder.cpp
+  scene_parameters.cpp
   scene_options.cpp
   simulate_command.cpp
   statics_command.cpp

@@ -2,10 +2,26 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include "app/commands.hpp"
+#include "app/usage_error.hpp"
 #include "scene/scene_loader.hpp"
+
+namespace {
+
+// A report piped into a full disk (or /dev/full) must not end in exit code 0.
+int checkedStdout(int exitCode) {
+  if (std::fflush(stdout) == 0 && std::ferror(stdout) == 0) return exitCode;
+  const int error = errno;
+  fmt::print(stderr, "buoysim: error: cannot write to the standard output: {}\n", std::strerror(error));
+  return exitCode == buoysim::app::kExitOk ? buoysim::app::kExitRuntimeFailure : exitCode;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace buoysim::app;
@@ -13,6 +29,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "buoysim 0.1.0");
   int exitCode = kExitOk;
+  addCheckCommand(app, exitCode);
   addStaticsCommand(app, exitCode);
   addSimulateCommand(app, exitCode);
   addRenderCommands(app, exitCode);
@@ -22,13 +39,19 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
+    return checkedStdout(code == 0 ? kExitOk : kExitBadInput);
   } catch (const buoysim::SceneError& e) {
     fmt::print(stderr, "{}\n", e.what());
-    return kExitBadInput;
+    return checkedStdout(kExitBadInput);
+  } catch (const UsageError& e) {
+    fmt::print(stderr, "buoysim: error: {}\n", e.what());
+    return checkedStdout(kExitBadInput);
   } catch (const std::exception& e) {
     fmt::print(stderr, "buoysim: error: {}\n", e.what());
-    return kExitRuntimeFailure;
+    return checkedStdout(kExitRuntimeFailure);
+  } catch (...) {
+    fmt::print(stderr, "buoysim: error: an unknown exception ended the run\n");
+    return checkedStdout(kExitRuntimeFailure);
   }
-  return exitCode;
+  return checkedStdout(exitCode);
 }

@@ -3,6 +3,7 @@
 // `buoysim run SCENE`: the same, while also writing everything `simulate` writes.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -11,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/progress_bar.hpp"
+#include "app/run_figures.hpp"
 #include "app/scene_options.hpp"
 #include "app/simulate_command.hpp"
 #include "app/statics_report.hpp"
@@ -116,10 +118,22 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
 
   SimulationResult result;
   if (record) {
+    // `run` also feeds every sample of the output grid to the run's analysis, for its figures.
+    RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves));
+    const std::vector<double> grid_s = outputGrid(scene.simulation);
+    std::vector<double> allTimes_s;
+    std::merge(grid_s.begin(), grid_s.end(), times_s.begin(), times_s.end(), std::back_inserter(allTimes_s));
+    allTimes_s.erase(std::unique(allTimes_s.begin(), allTimes_s.end()), allTimes_s.end());
+    const FrameSink analyse = [&analysis](const Frame& frame) { return analysis(frame); };
+    const FrameSink sinks = [analyseOnGrid = atTimes(grid_s, analyse), drawOnFrames = atTimes(times_s, drawFrame)](
+                                const Frame& frame) { return analyseOnGrid(frame) && drawOnFrames(frame); };
     const RecordedRun run =
-        simulateAndRecord(scene, sceneOptions.scenePath, model, statics, outputDir, times_s, drawFrame);
+        simulateAndRecord(scene, sceneOptions.scenePath, model, statics, outputDir, allTimes_s, sinks);
     result = run.result;
     printRunSummary(scene, run.summary, outputDir);
+    if (result.status == RunStatus::Completed && analysis.windowSampleCount() > 0)
+      for (const std::filesystem::path& file : writeRunFigures(scene, model, analysis, outputDir / "figures"))
+        fmt::print("wrote {}\n", file.string());
   } else {
     SimulationDef simulation = scene.simulation;
     simulation.duration_s = times_s.back();  // nothing after the last frame is needed

@@ -9,6 +9,12 @@ void addSceneOptions(CLI::App& command, SceneOptions& options) {
   command.add_option("-o,--output", options.outputDir, "Output folder (default: output/<scene name>)");
   command.add_option("--set", options.overrides,
                      "Override a scene parameter by its key path, e.g. --set waves.height_m=2 (repeatable)");
+  addForceOption(command, options.force);
+}
+
+void addForceOption(CLI::App& command, bool& force) {
+  command.add_flag("--force", force,
+                   "Write into an output folder that already holds a run's outputs, replacing them");
 }
 
 SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::string>& extraOverrides) {

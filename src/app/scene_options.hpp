@@ -14,9 +14,15 @@ struct SceneOptions {
   std::string scenePath;
   std::vector<std::string> overrides;  // --set key.path=value
   std::string outputDir;               // -o; default output/<scene name>
+  bool force = false;                  // --force: replace the outputs of an earlier run
 };
 
+// The scene, --set, -o and --force.
 void addSceneOptions(CLI::App& command, SceneOptions& options);
+
+// --force alone, for commands with options of their own (figures, sweep); pass the flag
+// to claimOutputDir (app/output_folder.hpp).
+void addForceOption(CLI::App& command, bool& force);
 
 // Loads and validates the scene with the overrides (and any extra ones, e.g. from --duration);
 // throws SceneError on bad input.

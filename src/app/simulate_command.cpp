@@ -2,10 +2,13 @@
 #include "simulate_command.hpp"
 
 #include <algorithm>
+#include <exception>
+#include <stdexcept>
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "app/output_folder.hpp"
 #include "app/progress_bar.hpp"
 #include "app/run_recorder.hpp"
 #include "app/scene_options.hpp"
@@ -24,18 +27,37 @@ RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePat
 
   ProgressBar progress("simulate", scene.simulation.duration_s, "x real time");
   size_t nextExtra = 0;
+  double lastFrame_s = 0.0;
+  // An error of the sink (a file that cannot be written, an encoder) stops the run and is
+  // rethrown below; anything else thrown from inside simulate() is the numerics failing.
+  std::exception_ptr sinkError;
   const FrameSink sink = [&](const Frame& frame) {
-    recorder.record(frame);
-    bool keepGoing = true;
-    while (extraSink && nextExtra < extraTimes_s.size() && extraTimes_s[nextExtra] <= frame.time_s) {
-      if (extraTimes_s[nextExtra] == frame.time_s) keepGoing = extraSink(frame);
-      ++nextExtra;
+    try {
+      recorder.record(frame);
+      lastFrame_s = frame.time_s;
+      bool keepGoing = true;
+      while (extraSink && nextExtra < extraTimes_s.size() && extraTimes_s[nextExtra] <= frame.time_s) {
+        if (extraTimes_s[nextExtra] == frame.time_s) keepGoing = extraSink(frame);
+        ++nextExtra;
+      }
+      progress.update(frame.time_s);
+      return !pollInterrupt() && keepGoing;
+    } catch (...) {
+      sinkError = std::current_exception();
+      return false;
     }
-    progress.update(frame.time_s);
-    return keepGoing && !interruptRequested();
   };
   RecordedRun run;
-  run.result = simulate(model, scene.simulation, statics.state, times_s, sink);
+  try {
+    run.result = simulate(model, scene.simulation, statics.state, times_s, sink);
+  } catch (const std::exception& error) {
+    if (sinkError) std::rethrow_exception(sinkError);
+    // The frames so far are valid; the run is reported failed, as a divergence is.
+    run.result.status = RunStatus::Failed;
+    run.result.failure = error.what();
+    run.result.endTime_s = lastFrame_s;
+  }
+  if (sinkError) std::rethrow_exception(sinkError);
   progress.finish();
   run.summary = recorder.finish(statics, run.result);
   return run;
@@ -47,7 +69,13 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
              scene.name, run["status"].get<std::string>(), run["end_time_s"].get<double>(),
              run["accepted_steps"].get<long>(), run["rejected_steps"].get<long>(), run["wall_time_s"].get<double>(),
              run["real_time_factor"].get<double>(), run["integrator"].get<std::string>());
-  if (!run["failure"].get<std::string>().empty()) fmt::print("  FAILED: {}\n", run["failure"].get<std::string>());
+  // Why a run stopped goes to stderr too, where pipelines and logs look for it.
+  const std::string status = run["status"].get<std::string>();
+  if (status == toString(RunStatus::Failed))
+    fmt::print(stderr, "buoysim: error: the run failed: {}\n", run["failure"].get<std::string>());
+  if (status == toString(RunStatus::Interrupted))
+    fmt::print(stderr, "buoysim: interrupted at t = {:.2f} s; the outputs so far are complete and the summary says "
+               "'interrupted'\n", run["end_time_s"].get<double>());
   const auto& window = summary["analysis_window_s"];
   const auto& top = summary["top_tension"];
   if (top["samples"].get<long>() > 0) {
@@ -87,10 +115,17 @@ void addSimulateCommand(CLI::App& app, int& exitCode) {
     std::vector<std::string> extra;
     if (*duration_s > 0.0) extra.push_back(fmt::format("simulation.duration_s={}", *duration_s));
     const SceneDef scene = loadSceneWith(*options, extra);
+    const std::filesystem::path outputDir = outputDirFor(*options, scene);
+    claimOutputDir(outputDir, options->force);
     const Model model(scene.model);
     const StaticsResult statics = solveStatics(model);
     printStatics(scene, model, statics);
-    const std::filesystem::path outputDir = outputDirFor(*options, scene);
+    // The dynamics start from the equilibrium; from anything else they describe a transient
+    // of the solver, not the mooring.
+    if (!statics.converged)
+      throw std::runtime_error(fmt::format("the static equilibrium did not converge after {} iterations (residual {}): "
+                                           "no dynamic run",
+                                           statics.iterations, residualText(statics.residual_N)));
     installInterruptHandlers();
     const RecordedRun run = simulateAndRecord(scene, options->scenePath, model, statics, outputDir);
     printRunSummary(scene, run.summary, outputDir);

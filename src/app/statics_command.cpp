@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
+#include "app/output_folder.hpp"
 #include "app/run_recorder.hpp"
 #include "app/scene_options.hpp"
 #include "app/statics_report.hpp"
@@ -18,10 +19,10 @@ void addStaticsCommand(CLI::App& app, int& exitCode) {
   addSceneOptions(*command, *options);
   command->callback([options, &exitCode] {
     const SceneDef scene = loadSceneWith(*options);
+    const std::filesystem::path outputDir = outputDirFor(*options, scene);
+    claimOutputDir(outputDir, options->force);
     const Model model(scene.model);
     const StaticsResult statics = solveStatics(model);
-    const std::filesystem::path outputDir = outputDirFor(*options, scene);
-    ensureDirectory(outputDir);
     writeStaticsProfile(model, statics, outputDir / "statics_profile.csv");
     nlohmann::json json = {{"scene", scene.name}, {"scene_file", options->scenePath},
                            {"convention", "X horizontal (+ with the current), Z positive down from the mean surface"},

@@ -1,5 +1,6 @@
 #include "statics_report.hpp"
 
+#include <cmath>
 #include <fmt/core.h>
 
 #include "core/statistics.hpp"
@@ -20,12 +21,17 @@ void writeStaticsProfile(const Model& model, const StaticsResult& statics, const
   csv.commit();
 }
 
+std::string residualText(double residual_N) {
+  // A diverged solve leaves NaN or infinity, which a report should say in words.
+  return std::isfinite(residual_N) ? fmt::format("{:.2e} N", residual_N) : std::string("not finite");
+}
+
 void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics) {
   const Frame& frame = statics.frame;
   fmt::print("statics of '{}': {} elements, current {:.3g} m/s, depth {:.4g} m\n", scene.name, model.elementCount(),
              model.ocean.currentSpeed_m_s(), model.ocean.depth_m());
-  fmt::print("  {} after {} iterations, residual {:.2e} N\n", statics.converged ? "converged" : "NOT CONVERGED",
-             statics.iterations, statics.residual_N);
+  fmt::print("  {} after {} iterations, residual {}\n", statics.converged ? "converged" : "NOT CONVERGED",
+             statics.iterations, residualText(statics.residual_N));
   fmt::print("  top tension     {:10.1f} N  {:8.1f} lbf\n", frame.topTension_N(), toPoundsForce(frame.topTension_N()));
   fmt::print("  anchor tension  {:10.1f} N  {:8.1f} lbf\n", frame.anchorTension_N(),
              toPoundsForce(frame.anchorTension_N()));

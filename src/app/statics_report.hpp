@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "core/model.hpp"
 #include "core/statics.hpp"
@@ -12,6 +13,9 @@ namespace buoysim::app {
 // One row per node: arc length, position, and the tension/strain of the element below it
 // (the anchor row repeats the last element's).
 void writeStaticsProfile(const Model& model, const StaticsResult& statics, const std::filesystem::path& path);
+
+// "1.23e-07 N", or "not finite" for a solve that diverged.
+std::string residualText(double residual_N);
 
 void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics);
 

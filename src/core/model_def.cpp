@@ -85,6 +85,14 @@ void validateWaveBreaking(const ModelDef& def, IssueList& issues) {
   const WaterDef& water = def.water;
   const double omega_rad_s = 2.0 * std::numbers::pi / waves.period_s;
   const double k_rad_m = solveDispersion(omega_rad_s, water.depth_m, water.gravity_m_s2);
+  // Periods so long or short that omega^2 / g under- or overflows have no wavelength.
+  if (!(std::isfinite(k_rad_m) && k_rad_m > 0.0)) {
+    issues.add("waves.period_s",
+               "a period of " + number(waves.period_s) + " s in " + number(water.depth_m) +
+                   " m of water gives no finite wavelength (the dispersion relation has no usable solution)",
+               {"water.depth_m", "water.gravity_m_s2"});
+    return;
+  }
   const double wavelength_m = 2.0 * std::numbers::pi / k_rad_m;
   const double limit = std::tanh(k_rad_m * water.depth_m) / 7.0;
   const double steepness = waves.height_m / wavelength_m;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <memory>
 #include <stdexcept>
 
 #include "dynamics.hpp"
@@ -17,7 +18,8 @@ constexpr double kAbsurdSpeed_m_s = 100.0;
 
 class DivergenceError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  DivergenceError(const std::string& message, double t_s) : std::runtime_error(message), time_s(t_s) {}
+  double time_s;  // the accepted step's end where the state was found diverged
 };
 
 // Stops the run with the node or element, the time and the quantity that went wrong.
@@ -30,13 +32,15 @@ void checkState(const Model& model, double t_s, std::span<const double> y, std::
       if (!std::isfinite(value) || (isVelocity && std::abs(value) > kAbsurdSpeed_m_s))
         throw DivergenceError(fmt::format("diverged at t = {:.6f} s: node {} (arc {:.3f} m from the buoy) has {} {}{}",
                                           t_s, i, model.nodeArc_m[i], kQuantity[c], value,
-                                          isVelocity ? " m/s" : " m"));
+                                          isVelocity ? " m/s" : " m"),
+                              t_s);
     }
   }
   for (int e = 0; e < model.elementCount(); ++e)
       if (!(std::abs(strain[e]) <= kAbsurdStrain))
       throw DivergenceError(fmt::format("diverged at t = {:.6f} s: element {} (nodes {}-{}) has strain {}", t_s, e, e,
-                                        e + 1, strain[e]));
+                                        e + 1, strain[e]),
+                            t_s);
 }
 
 IntegratorSettings settingsFor(const IntegratorDef& def) {
@@ -65,6 +69,21 @@ std::vector<double> outputGrid(const SimulationDef& simulation) {
   std::vector<double> times(static_cast<size_t>(count + 1));
   for (long k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * simulation.output_dt_s;
   return times;
+}
+
+FrameSink atTimes(std::vector<double> times_s, FrameSink sink) {
+  struct Cursor {
+    std::vector<double> times_s;
+    size_t next = 0;
+  };
+  auto cursor = std::make_shared<Cursor>(Cursor{std::move(times_s), 0});
+  return [cursor, sink = std::move(sink)](const Frame& frame) {
+    std::vector<double>& times = cursor->times_s;
+    while (cursor->next < times.size() && times[cursor->next] < frame.time_s) ++cursor->next;
+    if (cursor->next >= times.size() || times[cursor->next] != frame.time_s) return true;
+    ++cursor->next;
+    return sink(frame);
+  };
 }
 
 Frame makeFrame(const Model& model, const State& state) {
@@ -116,6 +135,7 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   } catch (const DivergenceError& e) {
     result.status = RunStatus::Failed;
     result.failure = e.what();
+    result.endTime_s = e.time_s;
   } catch (const StepSizeError& e) {
     result.status = RunStatus::Failed;
     result.failure = e.what();

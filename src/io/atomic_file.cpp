@@ -1,7 +1,9 @@
 #include "atomic_file.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <stdexcept>
 #include <system_error>
@@ -10,16 +12,37 @@
 namespace buoysim {
 
 namespace {
-std::runtime_error ioError(const std::string& action, const std::filesystem::path& path, int error) {
-  return std::runtime_error(fmt::format("cannot {} '{}': {}", action, path.string(), std::strerror(error)));
+
+// Messages name the file the user asked for; the temporary name only says where the bytes were.
+std::runtime_error writeError(const std::filesystem::path& target, const std::filesystem::path& temporary, int error) {
+  return std::runtime_error(fmt::format("cannot write '{}': {} (while writing its temporary file '{}')",
+                                        target.string(), std::strerror(error), temporary.string()));
 }
+
+// Unique per process and writer: two writers of one target in one process (threads of a
+// sweep) never share a temporary file.
+std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
+  static std::atomic<unsigned long> writers{0};
+  std::filesystem::path temporary = target;
+  temporary += fmt::format(".tmp-{}-{}", static_cast<long>(::getpid()), writers.fetch_add(1));
+  return temporary;
+}
+
+// The rename itself must reach the disk for the new name to survive a power cut.
+void syncDirectoryOf(const std::filesystem::path& target) {
+  const std::filesystem::path directory = target.has_parent_path() ? target.parent_path() : ".";
+  const int descriptor = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (descriptor < 0) return;  // the file is complete and renamed; only durability is lost
+  ::fsync(descriptor);
+  ::close(descriptor);
+}
+
 }  // namespace
 
-AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
-  temporary_ = target_;
-  temporary_ += fmt::format(".tmp-{}", static_cast<long>(::getpid()));
-  file_ = std::fopen(temporary_.c_str(), "wb");
-  if (file_ == nullptr) throw ioError("create", temporary_, errno);
+AtomicFile::AtomicFile(std::filesystem::path target)
+    : target_(std::move(target)), temporary_(temporaryNameFor(target_)) {
+  file_ = std::fopen(temporary_.c_str(), "wbx");  // x: never reuse an existing file
+  if (file_ == nullptr) throw writeError(target_, temporary_, errno);
 }
 
 AtomicFile::~AtomicFile() {
@@ -32,25 +55,36 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::write(std::string_view text) {
   if (text.empty()) return;
-  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) throw ioError("write", temporary_, errno);
+  if (file_ == nullptr) throw std::logic_error(fmt::format("'{}' was written after commit()", target_.string()));
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) throw writeError(target_, temporary_, errno);
 }
 
 void AtomicFile::flush() {
-  if (std::fflush(file_) != 0) throw ioError("write", temporary_, errno);
+  if (file_ == nullptr) return;
+  if (std::fflush(file_) != 0) throw writeError(target_, temporary_, errno);
 }
 
 void AtomicFile::commit() {
+  if (file_ == nullptr) throw std::logic_error(fmt::format("'{}' was committed twice", target_.string()));
   flush();
-  if (::fsync(::fileno(file_)) != 0) throw ioError("write", temporary_, errno);
+  // A full disk may only show here, when the file system allocates the blocks.
+  if (::fsync(::fileno(file_)) != 0) throw writeError(target_, temporary_, errno);
   const int closed = std::fclose(file_);
   file_ = nullptr;
-  if (closed != 0) throw ioError("write", temporary_, errno);
   std::error_code error;
+  if (closed != 0) {
+    const int closeError = errno;
+    std::filesystem::remove(temporary_, error);
+    throw writeError(target_, temporary_, closeError);
+  }
   std::filesystem::rename(temporary_, target_, error);
   if (error) {
-    std::filesystem::remove(temporary_, error);
-    throw std::runtime_error(fmt::format("cannot rename '{}' to '{}'", temporary_.string(), target_.string()));
+    std::error_code ignored;
+    std::filesystem::remove(temporary_, ignored);
+    throw std::runtime_error(fmt::format("cannot write '{}': renaming its temporary file '{}' failed: {}",
+                                         target_.string(), temporary_.string(), error.message()));
   }
+  syncDirectoryOf(target_);
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view text) {
@@ -63,8 +97,8 @@ void ensureDirectory(const std::filesystem::path& directory) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error || !std::filesystem::is_directory(directory))
-    throw std::runtime_error(fmt::format("cannot create output directory '{}': {}", directory.string(),
-                                         error ? error.message() : "not a directory"));
+    throw std::runtime_error(fmt::format("cannot create the output folder '{}': {}", directory.string(),
+                                         error ? error.message() : "a file of that name is in the way"));
 }
 
 }  // namespace buoysim

@@ -1,6 +1,10 @@
 // A file that appears under its final name only when complete: written to a temporary
-// name in the same directory, flushed, then renamed over the target. If the writer is
-// destroyed (or the process killed) before commit(), no partial file carries the final name.
+// name in the same directory (<target>.tmp-<pid>-<n>), flushed and synced, then renamed over
+// the target, so an older file of that name stays whole until the new one replaces it. If
+// the writer is destroyed before commit(), its temporary file is removed; if the process is
+// killed, the temporary file stays behind, but no partial file carries the final name.
+// Errors (a full disk, a folder that cannot be written) throw std::runtime_error naming
+// the target.
 #pragma once
 
 #include <cstdio>
@@ -19,7 +23,7 @@ class AtomicFile {
 
   void write(std::string_view text);
   void flush();   // push buffered text to the temporary file (outputs so far survive a crash)
-  void commit();  // flush, close and rename to the target; throws std::runtime_error on failure
+  void commit();  // flush, sync, close and rename to the target; throws std::runtime_error on failure
 
   const std::filesystem::path& target() const { return target_; }
 

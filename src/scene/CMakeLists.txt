@@ -9,6 +9,7 @@ add_library(buoysim_scene STATIC
   scene_overrides.cpp
   scene_validation.cpp
   scene_json.cpp
+  yaml_documents.cpp
   scene_loader.cpp
 )
 target_include_directories(buoysim_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)

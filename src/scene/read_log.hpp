@@ -26,6 +26,9 @@ class ReadLog {
   // Whether keyPath, or a section containing it, failed to read.
   bool failedAt(std::string_view keyPath) const;
 
+  // Every key path read, with where it was written (the file or a --set argument).
+  const std::map<std::string, SourceLocation, std::less<>>& origins() const { return origins_; }
+
   bool empty() const { return diagnostics_.empty(); }
   // File positions in order of line and column, then everything without a position.
   std::vector<Diagnostic> sortedDiagnostics() const;

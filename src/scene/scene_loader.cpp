@@ -6,15 +6,19 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <utility>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "scene/read_log.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/scene_validation.hpp"
 #include "scene/tree_reader.hpp"
+#include "scene/utf8.hpp"
+#include "scene/yaml_documents.hpp"
 
 namespace buoysim {
 
@@ -35,32 +39,91 @@ std::string readSceneText(const std::string& path) {
   return text.str();
 }
 
+// YAML is text; a byte that is not (a control character, broken UTF-8) means a binary or
+// corrupted file, which is better said plainly than as the YAML parser's confusion.
+void checkIsText(const std::string& text, const NodeSource& source) {
+  int line = 1, column = 1;
+  for (std::size_t at = 0; at < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[at]);
+    const std::size_t length = utf8SequenceLength(text, at);
+    const bool control = (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F;
+    if (length == 0 || control)
+      failWith({source.name(), line, column},
+               fmt::format("byte 0x{:02x} is not text: a scene file is UTF-8 text without control characters", c));
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    at += length;
+  }
+}
+
+// yaml-cpp says only "illegal map value" or the like when a tab indents a line.
+std::string tabHint(const std::string& text, const YAML::Mark& mark) {
+  if (mark.is_null()) return "";
+  std::size_t begin = 0;
+  for (int line = 0; line < mark.line && begin != std::string::npos; ++line) {
+    begin = text.find('\n', begin);
+    if (begin != std::string::npos) ++begin;
+  }
+  if (begin == std::string::npos) return "";
+  const std::size_t indentEnd = text.find_first_not_of(" \t", begin);
+  const std::string_view indent(text.data() + begin, (indentEnd == std::string::npos ? text.size() : indentEnd) - begin);
+  return indent.find('\t') == std::string_view::npos ? "" : " (a tab indents this line: YAML indents with spaces only)";
+}
+
+// The 1-based line and column of the first character that is not blank, a comment or a
+// document marker: what a file that parsed to nothing nonetheless holds.
+std::optional<std::pair<int, int>> firstContent(const std::string& text) {
+  std::istringstream lines(text);
+  int number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    const std::size_t at = line.find_first_not_of(" \t\r");
+    if (at == std::string::npos || line[at] == '#' || line.starts_with("---") || line.starts_with("...")) continue;
+    return std::pair{number, static_cast<int>(at) + 1};
+  }
+  return std::nullopt;
+}
+
 // The file's single YAML document; syntax errors at yaml-cpp's position.
 YAML::Node parseDocument(const std::string& text, const NodeSource& source) {
-  std::vector<YAML::Node> documents;
+  checkIsText(text, source);
+  YamlDocuments documents;
   try {
-    documents = YAML::LoadAll(text);
+    documents = readYamlDocuments(text);
+  } catch (const YAML::DeepRecursion& error) {
+    failWith(source.at(error.mark),
+             fmt::format("invalid YAML: nested deeper than {} levels", error.depth() - 1));
   } catch (const YAML::Exception& error) {
-    failWith(source.at(error.mark), fmt::format("invalid YAML: {}", error.msg));
+    failWith(source.at(error.mark), fmt::format("invalid YAML: {}{}", error.msg, tabHint(text, error.mark)));
   }
-  if (documents.empty() || documents.front().IsNull())
+  if (documents.count == 0 || documents.first.IsNull()) {
+    if (const auto content = firstContent(text))
+      failWith({source.name(), content->first, content->second},
+               "invalid YAML: no value can be read here (a stray ',', ']' or '}'?)");
     failWith({source.name()}, "the file is empty; a scene needs at least 'name' and 'line'");
-  if (documents.size() > 1)
-    failWith({source.name()}, fmt::format("the file holds {} YAML documents; a scene is one", documents.size()));
-  if (!documents.front().IsMap())
-    failWith(source.at(documents.front().Mark()),
-             fmt::format("expected a mapping of keys ('name', 'line', ...), found {}", describeNode(documents.front())));
-  return documents.front();
+  }
+  if (documents.count > 1)
+    failWith({source.name()}, fmt::format("the file holds {} YAML documents; a scene is one", documents.count));
+  if (!documents.first.IsMap())
+    failWith(source.at(documents.first.Mark()),
+             fmt::format("expected a mapping of keys ('name', 'line', ...), found {}", describeNode(documents.first)));
+  return documents.first;
 }
 
 }  // namespace
 
-SceneDef loadScene(const std::string& path, const std::vector<std::string>& overrides) {
-  const NodeSource source = NodeSource::file(path);
-  const YAML::Node root = parseDocument(readSceneText(path), source);
+LoadedScene parseScene(const std::string& text, const std::string& sourceName,
+                       const std::vector<std::string>& overrides) {
+  const NodeSource source = NodeSource::file(sourceName);
+  const YAML::Node root = parseDocument(text, source);
 
   ReadLog log;
-  SceneDef scene;
+  LoadedScene loaded;
+  SceneDef& scene = loaded.scene;
   TreeReader(source, log).read(root, root.Mark(), scene, "");
   for (const std::string& argument : overrides) applyOverride(argument, scene, log);
 
@@ -71,10 +134,19 @@ SceneDef loadScene(const std::string& path, const std::vector<std::string>& over
         std::any_of(issue.dependsOn.begin(), issue.dependsOn.end(),
                     [&log](const std::string& input) { return log.failedAt(input); }))
       continue;
-    log.error(log.locate(issue.keyPath, path), fmt::format("{}: {}", issue.keyPath, issue.message));
+    log.error(log.locate(issue.keyPath, sourceName), fmt::format("{}: {}", issue.keyPath, issue.message));
   }
   if (!log.empty()) throw SceneError(log.sortedDiagnostics());
-  return scene;
+  loaded.origins = log.origins();
+  return loaded;
+}
+
+LoadedScene loadSceneDetailed(const std::string& path, const std::vector<std::string>& overrides) {
+  return parseScene(readSceneText(path), path, overrides);
+}
+
+SceneDef loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+  return loadSceneDetailed(path, overrides).scene;
 }
 
 }  // namespace buoysim

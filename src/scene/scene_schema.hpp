@@ -6,6 +6,7 @@
 
 #include <array>
 #include <concepts>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -288,5 +289,43 @@ std::vector<std::string_view> keysOf() {
   describe(record, [&keys](std::string_view key, auto&&, Need = kOptional) { keys.push_back(key); });
   return keys;
 }
+
+// --- Units, for `buoysim check`. A key names its unit by its suffix (depth_m,
+// stiffness_N_m); the keys without one are listed with theirs. An empty unit marks a
+// word, switch or text; "-" a dimensionless number.
+
+struct KeyUnit {
+  std::string_view key;  // a suffix in kUnitSuffixes, a whole key in kUnitsOfPlainKeys
+  std::string_view unit;
+};
+
+// Longest first, so that "_kg_m3" wins over "_m3" and "_m_s" over "_s".
+inline constexpr std::array kUnitSuffixes{
+    KeyUnit{"_kg_m3", "kg/m^3"}, KeyUnit{"_m_s2", "m/s^2"}, KeyUnit{"_kg_m", "kg/m"}, KeyUnit{"_m_s", "m/s"},
+    KeyUnit{"_N_m", "N/m"},      KeyUnit{"_deg", "deg"},    KeyUnit{"_Ns", "N s"},    KeyUnit{"_m2", "m^2"},
+    KeyUnit{"_kg", "kg"},        KeyUnit{"_N", "N"},        KeyUnit{"_m", "m"},       KeyUnit{"_s", "s"},
+};
+
+inline constexpr std::array kUnitsOfPlainKeys{
+    KeyUnit{"name", ""},          KeyUnit{"description", ""},      KeyUnit{"type", ""},
+    KeyUnit{"method", ""},        KeyUnit{"preset", ""},           KeyUnit{"title", ""},
+    KeyUnit{"element_tensions", ""}, KeyUnit{"mp4", ""},           KeyUnit{"png", ""},
+    KeyUnit{"auto_target", ""},   KeyUnit{"drag_x", "-"},          KeyUnit{"drag_z", "-"},
+    KeyUnit{"specific_gravity", "-"}, KeyUnit{"drag_normal", "-"}, KeyUnit{"added_mass", "-"},
+    KeyUnit{"drag", "-"},         KeyUnit{"rtol", "-"},            KeyUnit{"atol", "m, m/s"},
+    KeyUnit{"elements", "count"}, KeyUnit{"fps", "1/s"},           KeyUnit{"width", "px"},
+    KeyUnit{"height", "px"},      KeyUnit{"msaa", "samples"},      KeyUnit{"crf", "-"},
+};
+
+// The unit of a leaf key (its last path step); nothing for a key neither list knows.
+constexpr std::optional<std::string_view> unitOfKey(std::string_view key) {
+  for (const KeyUnit& plain : kUnitsOfPlainKeys)
+    if (plain.key == key) return plain.unit;
+  for (const KeyUnit& suffix : kUnitSuffixes)
+    if (key.size() > suffix.key.size() && key.ends_with(suffix.key)) return suffix.unit;
+  return std::nullopt;
+}
+static_assert(unitOfKey("density_kg_m3") == "kg/m^3" && unitOfKey("speed_m_s") == "m/s" &&
+              unitOfKey("mass_per_length_kg_m") == "kg/m" && unitOfKey("length_m") == "m");
 
 }  // namespace buoysim

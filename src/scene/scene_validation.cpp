@@ -23,9 +23,16 @@ constexpr std::array<std::string_view, 10> kX264Presets{"ultrafast", "superfast"
 constexpr int kMinPixels = 16;
 constexpr int kMaxPixels = 16384;
 
+// Beyond these a run's outputs would fill a disk (nodes.csv holds ~1 kB per sample) or the
+// frame list alone would exhaust memory: such a number is a typing error, not a plan.
+constexpr double kMaxOutputSamples = 1.0e7;
+constexpr double kMaxVideoFrames = 1.0e7;
+
 class SceneIssues {
  public:
-  void add(std::string keyPath, std::string message) { issues_.push_back({std::move(keyPath), std::move(message)}); }
+  void add(std::string keyPath, std::string message, std::vector<std::string> dependsOn = {}) {
+    issues_.push_back({std::move(keyPath), std::move(message), std::move(dependsOn)});
+  }
   void append(std::vector<DefIssue> more) {
     issues_.insert(issues_.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
@@ -90,6 +97,31 @@ void validateCamera(const CameraDef& camera, SceneIssues& issues) {
   issues.finite("camera.target_z_m", camera.target_z_m);
 }
 
+// Only once the simulation's own checks pass: the counts divide by its times.
+void validateRunSize(const SceneDef& scene, SceneIssues& issues) {
+  const SimulationDef& simulation = scene.simulation;
+  if (!(std::isfinite(simulation.duration_s) && simulation.duration_s > 0.0 && std::isfinite(simulation.output_dt_s) &&
+        simulation.output_dt_s > 0.0))
+    return;
+  const double samples = simulation.duration_s / simulation.output_dt_s + 1.0;
+  if (!(samples <= kMaxOutputSamples))
+    issues.add("simulation.output_dt_s",
+               fmt::format("duration_s / output_dt_s = {:.4g} output samples; expected at most {:.0e}", samples,
+                           kMaxOutputSamples),
+               {"simulation.duration_s"});
+  const VideoDef& video = scene.video;
+  if (!(std::isfinite(video.start_s) && std::isfinite(video.duration_s) && std::isfinite(video.fps) && video.fps > 0.0))
+    return;
+  const double window_s = video.duration_s < 0.0 ? simulation.duration_s - video.start_s
+                                                 : std::min(video.duration_s, simulation.duration_s - video.start_s);
+  const double frames = std::max(window_s, 0.0) * video.fps;
+  if (!(frames <= kMaxVideoFrames))
+    issues.add("video.duration_s",
+               fmt::format("the video window holds {:.4g} frames at {} fps; expected at most {:.0e}", frames, video.fps,
+                           kMaxVideoFrames),
+               {"video.start_s", "video.fps", "simulation.duration_s"});
+}
+
 }  // namespace
 
 std::vector<DefIssue> validateSceneDef(const SceneDef& scene) {
@@ -99,6 +131,7 @@ std::vector<DefIssue> validateSceneDef(const SceneDef& scene) {
   issues.append(validateSimulationDef(scene.simulation));
   validateVideo(scene.video, issues);
   validateCamera(scene.camera, issues);
+  validateRunSize(scene, issues);
   return issues.take();
 }
 

@@ -1,0 +1,2 @@
+buoysim_add_test(test_atomic_file test_atomic_file.cpp)
+target_link_libraries(test_atomic_file PRIVATE buoysim_io)

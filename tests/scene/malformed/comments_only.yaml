@@ -1,0 +1,2 @@
+# a scene with nothing in it
+# name: paper

@@ -1,0 +1,5 @@
+name: malformed
+line:
+  segments:
+    - {type: synthetic, length_m: 80}
+buoy: {mass_kg: 1.0e308}

@@ -1,0 +1,5 @@
+name: malformed
+line:
+  segments:
+    - {type: synthetic, length_m: 80}
+water: {depth_m: 1e308}

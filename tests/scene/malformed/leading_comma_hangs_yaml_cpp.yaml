@@ -1,0 +1,3 @@
+,ame: 
+line:
+   lengt

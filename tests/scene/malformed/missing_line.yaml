@@ -1,0 +1,2 @@
+name: malformed
+water: {depth_m: 60}

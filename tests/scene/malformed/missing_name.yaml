@@ -1,0 +1,3 @@
+line:
+  segments:
+    - {type: synthetic, length_m: 80}

@@ -1,0 +1,4 @@
+name: malformed
+line:
+  segments:
+    - {length_m: 80}

@@ -1,0 +1,4 @@
+name: malformed
+line:
+  segments:
+    - {type: synthtic, length_m: 80}

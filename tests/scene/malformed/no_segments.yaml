@@ -1,0 +1,3 @@
+name: malformed
+line:
+  segments: []

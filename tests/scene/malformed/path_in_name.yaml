@@ -1,0 +1,4 @@
+name: ../../etc/evil
+line:
+  segments:
+    - {type: synthetic, length_m: 80}

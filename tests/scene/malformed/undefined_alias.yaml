@@ -1,0 +1,5 @@
+name: malformed
+water: *shallow
+line:
+  segments:
+    - {type: synthetic, length_m: 80}

@@ -1,0 +1,4 @@
+name: malformed
+line:
+  segments:
+    - {type: wire, length_m: 80}
