@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The README's first command: install the packages, build, and run the default scene.
+# The README's first command: install the packages, build, and run the default scene:
+# statics, 600 s of dynamics, a 60 s video of the steady state and the run's figures, all
+# into output/paper/ (replacing an earlier run's outputs there).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
-build/buoysim simulate scenes/paper.yaml
+build/buoysim run scenes/paper.yaml --force

@@ -8,6 +8,7 @@
 #include "analysis/run_analysis.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "app/output_folder.hpp"
 #include "app/paper_figures.hpp"
 #include "app/run_figures.hpp"
 #include "app/scene_options.hpp"
@@ -38,6 +39,7 @@ int sceneFigures(const SceneOptions& options) {
   printStatics(scene, model, statics);
   if (!statics.converged) return kExitRuntimeFailure;
   const std::filesystem::path outputDir = outputDirFor(options, scene);
+  claimOutputDir(outputDir, options.force);
   installInterruptHandlers();
   // Every frame of the output grid feeds the analysis as well as the recorder.
   RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves));
@@ -61,6 +63,7 @@ int paperFigures(const FiguresOptions& options) {
   paper.outputDir = options.scene.outputDir.empty() ? std::filesystem::path("output") / "paper_figures"
                                                     : std::filesystem::path(options.scene.outputDir);
   paper.threads = options.threads;
+  claimOutputDir(paper.outputDir, options.scene.force);
   paper.overrides = options.scene.overrides;
   installInterruptHandlers();
   const auto start = std::chrono::steady_clock::now();
@@ -85,6 +88,7 @@ void addFiguresCommand(CLI::App& app, int& exitCode) {
                       "Output folder (default: output/<scene name>, or output/paper_figures)");
   command->add_option("--set", options->scene.overrides,
                       "Override a scene parameter by its key path (repeatable; with --paper, of every scene)");
+  addForceOption(*command, options->scene.force);
   command->add_flag("--paper", options->paper, "Regenerate the paper's figures and tables in one command");
   command->add_option("--scenes", options->scenesDir, "With --paper: the folder of the paper's sweep files and "
                                                       "scenes (default: scenes)");

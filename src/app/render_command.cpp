@@ -11,6 +11,7 @@
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "app/output_folder.hpp"
 #include "app/progress_bar.hpp"
 #include "app/run_figures.hpp"
 #include "app/scene_options.hpp"
@@ -99,7 +100,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
     return kExitBadInput;
   }
   const std::filesystem::path outputDir = outputDirFor(sceneOptions, scene);
-  ensureDirectory(outputDir);
+  claimOutputDir(outputDir, sceneOptions.force);
 
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;

@@ -7,6 +7,8 @@
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "app/output_folder.hpp"
+#include "app/scene_options.hpp"
 #include "app/sweep_runner.hpp"
 
 namespace buoysim::app {
@@ -20,6 +22,7 @@ struct SweepOptions {
   std::string shard = "1/1";
   unsigned threads = 0;
   std::vector<std::string> mergeDirs;
+  bool force = false;
 };
 
 int runSweepCommand(const SweepOptions& options) {
@@ -27,6 +30,7 @@ int runSweepCommand(const SweepOptions& options) {
   const SweepDef sweep = loadSweep(options.sweepPath, options.overrides);
   const std::filesystem::path outputDir =
       options.outputDir.empty() ? std::filesystem::path("output") / sweep.name : std::filesystem::path(options.outputDir);
+  claimOutputDir(outputDir, options.force);
   installInterruptHandlers();
   const SweepResult result = runSweep(sweep, outputDir, shard, options.threads);
   std::size_t failed = 0;
@@ -46,6 +50,7 @@ int runSweepCommand(const SweepOptions& options) {
 
 int mergeCommand(const SweepOptions& options) {
   std::vector<std::filesystem::path> directories(options.mergeDirs.begin(), options.mergeDirs.end());
+  if (!options.outputDir.empty()) claimOutputDir(options.outputDir, options.force);
   const std::filesystem::path table = mergeSweepShards(directories, options.outputDir);
   fmt::print("merged {} shard folders\nwrote {}\n", directories.size(), table.string());
   return kExitOk;
@@ -63,6 +68,7 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
                       "Override a parameter of the sweep's scene, e.g. --set simulation.duration_s=300 (repeatable)");
   command->add_option("--shard", options->shard, "Run only slice i of N (1-based): runs with index = i-1 (mod N)");
   command->add_option("--threads", options->threads, "Runs at once (default: all cores)")->check(CLI::PositiveNumber);
+  addForceOption(*command, options->force);
   command->add_option("--merge", options->mergeDirs, "Combine the output folders of shards into one sweep.csv")
       ->expected(1, -1);
   command->callback([options, &exitCode] {
