@@ -25,7 +25,10 @@ sanitized_tests=(test_ocean test_tension_law test_loading_functions test_statics
 sanitizer_job() {
   # No -Werror here: GCC's warnings under -fsanitize include false positives in the standard
   # library (-Wmaybe-uninitialized in <regex>); job 1 holds the code to -Werror.
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DBUOYSIM_SANITIZE=ON -DBUOYSIM_BENCH=OFF
+  # -O1 -g1: instrumented code compiles in about half the time of -O3 and still runs the
+  # suite in minutes; -g1 keeps function names and lines in the reports.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DCMAKE_C_FLAGS_DEBUG="-O1 -g1" \
+    -DBUOYSIM_SANITIZE=ON -DBUOYSIM_BENCH=OFF
   cmake --build build-asan -j "$(nproc)" --target buoysim "${sanitized_tests[@]}"
   # Suites not built here register as <name>_NOT_BUILT; they run in the first job.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -238,12 +238,9 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
   checkIntegrateArguments(prefix, problem_.dimension, t0_s, y0, outputTimes_s);
   stats_ = IntegratorStats{};
   if (outputTimes_s.empty()) return t0_s;
-  size_t next = 0;  // the first output not yet reported
-  while (next < outputTimes_s.size() && outputTimes_s[next] == t0_s) {
-    if (onOutput && !onOutput(t0_s, y0)) return t0_s;
-    ++next;
-  }
-  if (next == outputTimes_s.size()) return t0_s;
+  const std::optional<size_t> firstPending = reportOutputsAtStart(t0_s, y0, outputTimes_s, onOutput);
+  if (!firstPending || *firstPending == outputTimes_s.size()) return t0_s;
+  size_t next = *firstPending;  // the first output not yet reported
   const double tEnd_s = outputTimes_s.back();
 
   CallbackContext context;

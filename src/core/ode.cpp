@@ -19,4 +19,14 @@ void checkIntegrateArguments(const std::string& prefix, int dimension, double t0
   }
 }
 
+std::optional<size_t> reportOutputsAtStart(double t0_s, std::span<const double> y0,
+                                           std::span<const double> outputTimes_s, const OutputCallback& onOutput) {
+  size_t next = 0;
+  while (next < outputTimes_s.size() && outputTimes_s[next] == t0_s) {
+    if (onOutput && !onOutput(t0_s, y0)) return std::nullopt;
+    ++next;
+  }
+  return next;
+}
+
 }  // namespace buoysim

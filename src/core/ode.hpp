@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -84,6 +85,11 @@ class Integrator {
 // throws std::invalid_argument with `prefix` (the integrator's name) on the message.
 void checkIntegrateArguments(const std::string& prefix, int dimension, double t0_s, std::span<const double> y0,
                              std::span<const double> outputTimes_s);
+
+// Reports the outputs at t0 from y0 itself. Returns the index of the first output still to
+// come, or nothing if onOutput asked to stop.
+std::optional<size_t> reportOutputsAtStart(double t0_s, std::span<const double> y0,
+                                           std::span<const double> outputTimes_s, const OutputCallback& onOutput);
 
 std::unique_ptr<Integrator> makeIntegrator(const OdeProblem& problem, const IntegratorSettings& settings);
 

@@ -12,7 +12,7 @@ namespace {
 // Counts a document's events; a document of a single null is empty, as a trailing '---' leaves.
 class EventCounter : public YAML::EventHandler {
  public:
-  void OnDocumentStart(const YAML::Mark&) override { events_ = 0; }
+  void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {
     ++events_;
