@@ -112,7 +112,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   // `run` shows the simulation's progress bar; `render` its own, in frames.
   std::unique_ptr<ProgressBar> progress;
   if (!record) progress = std::make_unique<ProgressBar>("render", static_cast<double>(times_s.size()), "frames/s");
-  VideoRecorder recorder(renderer, outputs, interruptRequested, [&progress](int frames) {
+  VideoRecorder recorder(renderer, outputs, pollInterrupt, [&progress](int frames) {
     if (progress) progress->update(frames);
   });
   const FrameSink drawFrame = [&recorder](const Frame& frame) { return recorder.addFrame(frame); };
