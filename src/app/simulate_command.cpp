@@ -26,7 +26,8 @@ RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePat
   times_s.erase(std::unique(times_s.begin(), times_s.end()), times_s.end());
 
   ProgressBar progress("simulate", scene.simulation.duration_s, "x real time");
-  size_t nextExtra = 0;
+  const FrameSink extra =
+      extraSink ? atTimes(std::vector<double>(extraTimes_s.begin(), extraTimes_s.end()), extraSink) : FrameSink{};
   double lastFrame_s = 0.0;
   // An error of the sink (a file that cannot be written, an encoder) stops the run and is
   // rethrown below; anything else thrown from inside simulate() is the numerics failing.
@@ -35,11 +36,7 @@ RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePat
     try {
       recorder.record(frame);
       lastFrame_s = frame.time_s;
-      bool keepGoing = true;
-      while (extraSink && nextExtra < extraTimes_s.size() && extraTimes_s[nextExtra] <= frame.time_s) {
-        if (extraTimes_s[nextExtra] == frame.time_s) keepGoing = extraSink(frame);
-        ++nextExtra;
-      }
+      const bool keepGoing = !extra || extra(frame);
       progress.update(frame.time_s);
       return !pollInterrupt() && keepGoing;
     } catch (...) {

@@ -94,6 +94,15 @@ std::filesystem::path freshTestDirectory(const std::string& tag) {
   return directory;
 }
 
+std::vector<std::string> simulatePaperInto(const std::filesystem::path& outputDir, double duration_s,
+                                           const std::vector<std::string>& extraArguments) {
+  std::vector<std::string> arguments{buoysimExecutable(), "simulate",  "scenes/paper.yaml",
+                                     "-o",                outputDir.string(), "--duration",
+                                     std::to_string(duration_s), "--set", "simulation.analysis_start_s=0"};
+  arguments.insert(arguments.end(), extraArguments.begin(), extraArguments.end());
+  return arguments;
+}
+
 std::string readFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;

@@ -30,6 +30,11 @@ ProcessResult runProcess(const std::vector<std::string>& arguments, const Proces
 // The buoysim binary of this build.
 std::string buoysimExecutable();
 
+// `buoysim simulate scenes/paper.yaml -o outputDir --duration duration_s` with the analysis
+// window from 0, followed by the extra arguments.
+std::vector<std::string> simulatePaperInto(const std::filesystem::path& outputDir, double duration_s,
+                                           const std::vector<std::string>& extraArguments = {});
+
 // A fresh, empty directory under the system temp folder, named after the running test.
 std::filesystem::path freshTestDirectory(const std::string& tag = "");
 

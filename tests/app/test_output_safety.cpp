@@ -21,10 +21,7 @@ using test::runProcess;
 
 // A short dynamic run of the paper's scene into outputDir, with extra arguments.
 std::vector<std::string> simulateInto(const fs::path& outputDir, std::vector<std::string> extra = {}) {
-  std::vector<std::string> arguments{buoysimExecutable(), "simulate", "scenes/paper.yaml", "-o", outputDir.string(),
-                                     "--duration", "2", "--set", "simulation.analysis_start_s=0"};
-  arguments.insert(arguments.end(), extra.begin(), extra.end());
-  return arguments;
+  return test::simulatePaperInto(outputDir, 2.0, extra);
 }
 
 std::vector<std::string> entriesOf(const fs::path& directory) {

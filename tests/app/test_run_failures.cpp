@@ -22,10 +22,9 @@ using test::readFile;
 using test::runProcess;
 
 std::vector<std::string> simulateInto(const fs::path& outputDir, const std::vector<std::string>& sets) {
-  std::vector<std::string> arguments{buoysimExecutable(), "simulate", "scenes/paper.yaml", "-o", outputDir.string(),
-                                     "--duration", "5", "--set", "simulation.analysis_start_s=0"};
-  for (const std::string& set : sets) arguments.insert(arguments.end(), {"--set", set});
-  return arguments;
+  std::vector<std::string> extra;
+  for (const std::string& set : sets) extra.insert(extra.end(), {"--set", set});
+  return test::simulatePaperInto(outputDir, 5.0, extra);
 }
 
 // The data rows of a CSV in the project's convention, after checking its shape: a header,
