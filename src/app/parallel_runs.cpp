@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <numeric>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -48,6 +50,21 @@ RunOutcome executeRun(const RunJob& job) {
 
 }  // namespace
 
+double estimatedRunCost(const SceneDef& scene) {
+  const double waveHeight_m = scene.model.waves.height_m;
+  return scene.simulation.duration_s * std::pow(static_cast<double>(scene.model.line.elements), 1.4) *
+         (1.0 + 0.5 * waveHeight_m * waveHeight_m);
+}
+
+std::vector<std::size_t> startOrder(const std::vector<RunJob>& jobs) {
+  std::vector<double> cost(jobs.size());
+  for (std::size_t j = 0; j < jobs.size(); ++j) cost[j] = estimatedRunCost(*jobs[j].scene);
+  std::vector<std::size_t> order(jobs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  return order;
+}
+
 unsigned defaultThreadCount() {
   const unsigned cores = std::thread::hardware_concurrency();
   return cores == 0 ? 1 : cores;
@@ -59,13 +76,15 @@ std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned 
   if (jobs.empty()) return outcomes;
   const unsigned workers = std::min<unsigned>(threads == 0 ? defaultThreadCount() : threads,
                                               static_cast<unsigned>(jobs.size()));
+  const std::vector<std::size_t> order = startOrder(jobs);
   std::atomic<std::size_t> next{0};
   std::mutex progressMutex;
   std::size_t finished = 0;
   ProgressBar progress(progressLabel, static_cast<double>(jobs.size()), "runs/s");
 
   const auto work = [&] {
-    for (std::size_t index = next.fetch_add(1); index < jobs.size(); index = next.fetch_add(1)) {
+    for (std::size_t position = next.fetch_add(1); position < jobs.size(); position = next.fetch_add(1)) {
+      const std::size_t index = order[position];
       RunOutcome& outcome = outcomes[index];
       if (interruptRequested()) {
         outcome.status = RunStatus::Interrupted;

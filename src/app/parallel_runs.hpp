@@ -2,6 +2,8 @@
 // progress bar over runs. Each run solves its statics, simulates and records its outputs
 // (timeseries.csv, nodes.csv, summary.json) into its own folder, and keeps a RunAnalysis
 // for figures. Results come back in the order of the jobs, whatever the thread timing.
+// Runs are started costliest first (by estimatedRunCost), so that the last run to finish is
+// a short one and the threads finish together (longest-processing-time-first scheduling).
 // Safe because the Model is const and simulate() keeps all mutable state per call.
 #pragma once
 
@@ -40,5 +42,15 @@ std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned 
                                       const std::string& progressLabel);
 
 unsigned defaultThreadCount();
+
+// A relative estimate of a run's wall time, for the start order only: duration x
+// elements^1.4 x (1 + H^2 / 2 m^2). The exponent is the measured growth of bdf2's cost
+// with the element count; the wave term fits the paper's system, where 3 m waves cost
+// 4-5x what 0.5 m waves do (steps follow the buoy's accelerations).
+double estimatedRunCost(const SceneDef& scene);
+
+// The order in which to start jobs: by estimatedRunCost, costliest first; ties keep the
+// jobs' order.
+std::vector<std::size_t> startOrder(const std::vector<RunJob>& jobs);
 
 }  // namespace buoysim::app

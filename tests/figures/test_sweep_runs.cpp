@@ -62,6 +62,22 @@ TEST(SweepRuns, ShardSyntax) {
   for (const char* bad : {"0/2", "3/2", "1", "a/2", "1/0", "1/2x"}) EXPECT_THROW(parseShard(bad), std::invalid_argument) << bad;
 }
 
+// Costliest first, so that two threads finish together: the 1.5 m wave runs (indices 1 and
+// 3 of smallSweep's grid) start before the 0.5 m ones, and equal estimates keep their order.
+TEST(SweepRuns, RunsStartCostliestFirst) {
+  const auto dir = scratchDir("order");
+  const SweepDef sweep = smallSweep(dir);
+  std::vector<RunJob> jobs;
+  for (const SweepRun& run : sweep.runs) jobs.push_back({&run.scene, sweep.scenePath, dir / run.id});
+  EXPECT_EQ(startOrder(jobs), (std::vector<std::size_t>{1, 3, 0, 2}));
+  SceneDef longer = sweep.runs[0].scene;
+  longer.simulation.duration_s *= 10.0;
+  EXPECT_GT(estimatedRunCost(longer), estimatedRunCost(sweep.runs[3].scene));
+  longer = sweep.runs[0].scene;
+  longer.model.line.elements *= 2;
+  EXPECT_GT(estimatedRunCost(longer), estimatedRunCost(sweep.runs[0].scene));
+}
+
 // The claim the thread pool rests on: one const Model, simulated in two threads at once,
 // gives exactly the frames of a serial run.
 TEST(CoreThreadSafety, ConcurrentRunsOfOneModelMatchASerialRun) {
