@@ -1,6 +1,7 @@
 // Frames per second of the renderer and the video writers on the paper's system: render
 // only, + readback, + PNG sequence, + MP4 encode, at 1280x720 and 1920x1080, with and
-// without 4x MSAA. Frames come from the real simulation (statics, then the dynamics
+// without 4x MSAA, for the plain layout and the report layout (3-D view plus PLplot
+// panels; "render" is not separable there and shows "-"). Frames come from the real simulation (statics, then the dynamics
 // sampled at 30 frames/s from t = 120 s). Prints a table; `--samples DIR` also writes a
 // few PNG frames of each camera preset to look at.
 #include <fmt/core.h>
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "render/frame_renderer.hpp"
 #include "render/gl.hpp"
 #include "render/video_recorder.hpp"
+#include "report/report_compositor.hpp"
 #include "video/mp4_encoder.hpp"
 #include "video/png_sequence_writer.hpp"
 
@@ -47,32 +50,40 @@ std::vector<Frame> simulateFrames(const Model& model, const StaticsResult& stati
 
 enum class Stage { Draw, Readback, Png, Mp4 };
 
-double measure(const Model& model, const Frame& reference, const std::vector<Frame>& frames, int width, int height,
-               int msaa, Stage stage, const std::filesystem::path& scratch) {
-  VideoDef video;
-  video.width = width;
-  video.height = height;
-  video.msaa = msaa;
-  FrameRenderer renderer(model, video, CameraDef{}, "paper", reference);
+std::unique_ptr<FramePainter> makePainter(const Model& model, const Frame& reference, const std::vector<Frame>& frames,
+                                          const VideoDef& video) {
+  if (video.layout == VideoLayout::Plain)
+    return std::make_unique<FrameRenderer>(model, video, CameraDef{}, "paper", reference);
+  ReportPreview preview;
+  for (const Frame& frame : frames) preview.add(frame);
+  return std::make_unique<ReportCompositor>(model, video, CameraDef{}, "paper", reference, std::move(preview));
+}
+
+double measure(const Model& model, const Frame& reference, const std::vector<Frame>& frames, const VideoDef& video,
+               Stage stage, const std::filesystem::path& scratch) {
+  const std::unique_ptr<FramePainter> painter = makePainter(model, reference, frames, video);
+  auto* renderer = dynamic_cast<FrameRenderer*>(painter.get());
+  if (stage == Stage::Draw && renderer == nullptr) return -1.0;  // not separable
   // Warm-up: llvmpipe compiles shader variants on first use.
-  for (std::size_t i = 0; i < 3 && i < frames.size(); ++i) renderer.render(frames[i]);
+  for (std::size_t i = 0; i < 3 && i < frames.size(); ++i) painter->render(frames[i]);
   const auto start = Clock::now();
   if (stage == Stage::Draw || stage == Stage::Readback) {
     for (const Frame& frame : frames) {
       if (stage == Stage::Draw) {
-        renderer.draw(frame);
+        renderer->draw(frame);
         glFinish();
       } else {
-        renderer.render(frame);
+        painter->render(frame);
       }
     }
   } else {
     RecorderOutputs outputs;
     if (stage == Stage::Png) outputs.pngDirectory = scratch / "frames";
     if (stage == Stage::Mp4) outputs.mp4 = scratch / "bench.mp4";
-    VideoRecorder recorder(renderer, outputs);
+    VideoRecorder recorder(*painter, outputs);
     for (const Frame& frame : frames) recorder.addFrame(frame);
     recorder.finish();
+    std::filesystem::remove_all(scratch / "frames");
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return static_cast<double>(frames.size()) / seconds;
@@ -116,13 +127,24 @@ int main(int argc, char** argv) {
   // `--only WxH` restricts the table to one size (quicker measurements while tuning).
   const std::string only = argc > 2 && std::strcmp(argv[1], "--only") == 0 ? argv[2] : "";
   fmt::print("frames/s over {} frames of the paper scene (t = 120 s on, 30 fps)\n", frames.size());
-  fmt::print("{:>10} {:>5} {:>8} {:>10} {:>8} {:>8}\n", "size", "msaa", "render", "+readback", "+png", "+mp4");
+  fmt::print("{:>10} {:>7} {:>5} {:>8} {:>10} {:>8} {:>8}\n", "size", "layout", "msaa", "render", "+readback", "+png",
+             "+mp4");
   for (const auto& [width, height] : {std::pair{1280, 720}, {1920, 1080}}) {
     if (!only.empty() && only != fmt::format("{}x{}", width, height)) continue;
-    for (const int msaa : {4, 0}) {
-      fmt::print("{:>10} {:>5}", fmt::format("{}x{}", width, height), msaa);
+    for (const auto& [layout, msaa] : {std::pair{VideoLayout::Plain, 4}, {VideoLayout::Plain, 0}, {VideoLayout::Report, 4}}) {
+      VideoDef video;
+      video.width = width;
+      video.height = height;
+      video.msaa = msaa;
+      video.layout = layout;
+      fmt::print("{:>10} {:>7} {:>5}", fmt::format("{}x{}", width, height),
+                 layout == VideoLayout::Plain ? "plain" : "report", msaa);
       for (const Stage stage : {Stage::Draw, Stage::Readback, Stage::Png, Stage::Mp4}) {
-        fmt::print(" {:>8.1f}", measure(model, statics.frame, frames, width, height, msaa, stage, scratch));
+        const double framesPerSecond = measure(model, statics.frame, frames, video, stage, scratch);
+        if (framesPerSecond < 0.0)
+          fmt::print(" {:>8}", "-");
+        else
+          fmt::print(" {:>8.1f}", framesPerSecond);
         std::fflush(stdout);
       }
       fmt::print("\n");

@@ -185,13 +185,14 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
     table1.push_back({&paper, loadScene((options.scenesDir / paper.scene).string(), options.overrides), {}});
 
   // One pool over every run, so that the cores stay busy across the sweeps' boundaries.
+  // The runs keep their analyses (Fig. 6 draws their mean profiles): 21 runs, a few MB.
   std::vector<RunJob> jobs;
   for (const PaperSweep& sweep : sweeps)
     for (const SweepRun& run : sweep.def.runs)
-      jobs.push_back({&run.scene, sweep.def.scenePath, options.outputDir / sweep.def.name / "runs" / run.id});
+      jobs.push_back({&run.scene, sweep.def.scenePath, options.outputDir / sweep.def.name / "runs" / run.id, true});
   for (const Table1Run& run : table1)
     jobs.push_back({&run.scene, (options.scenesDir / run.reference->scene).string(),
-                    options.outputDir / "table1" / run.scene.name});
+                    options.outputDir / "table1" / run.scene.name, true});
   std::vector<RunOutcome> outcomes = runInParallel(jobs, options.threads, "paper runs");
 
   PaperFiguresResult result;

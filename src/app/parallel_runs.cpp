@@ -30,10 +30,12 @@ RunOutcome executeRun(const RunJob& job) {
     return outcome;
   }
   RunRecorder recorder(scene, job.scenePath, model, job.outputDir);
-  auto analysis = std::make_shared<RunAnalysis>(analysisWindowFor(scene.simulation, scene.model.waves));
+  std::shared_ptr<RunAnalysis> analysis;
+  if (job.keepAnalysis)
+    analysis = std::make_shared<RunAnalysis>(analysisWindowFor(scene.simulation, scene.model.waves));
   const FrameSink sink = [&](const Frame& frame) {
     recorder.record(frame);
-    analysis->add(frame);
+    if (analysis) analysis->add(frame);
     return !interruptRequested();
   };
   const SimulationResult result = simulate(model, scene.simulation, statics.state, outputGrid(scene.simulation), sink);

@@ -1,7 +1,8 @@
 // Many independent runs on a pool of std::threads, one run per thread at a time, with a
 // progress bar over runs. Each run solves its statics, simulates and records its outputs
-// (timeseries.csv, nodes.csv, summary.json) into its own folder, and keeps a RunAnalysis
-// for figures. Results come back in the order of the jobs, whatever the thread timing.
+// (timeseries.csv, nodes.csv, summary.json) into its own folder and, when its job asks,
+// keeps a RunAnalysis for figures. Results come back in the order of the jobs, whatever the
+// thread timing.
 // Runs are started costliest first (by estimatedRunCost), so that the last run to finish is
 // a short one and the threads finish together (longest-processing-time-first scheduling).
 // Safe because the Model is const and simulate() keeps all mutable state per call.
@@ -24,6 +25,10 @@ struct RunJob {
   const SceneDef* scene = nullptr;      // outlives the pool
   std::string scenePath;                // for the summary
   std::filesystem::path outputDir;
+  // Keep the run's RunAnalysis in its outcome, for figures: whole-run traces, three doubles
+  // per sample (150-300 kB for 600 s at 0.1 s). Off for sweeps, whose memory must not grow
+  // with the run count.
+  bool keepAnalysis = false;
 };
 
 struct RunOutcome {
@@ -33,7 +38,7 @@ struct RunOutcome {
   RunningStatistics anchor_N;
   double maxUtilisation = 0.0;          // largest T / B_s of any element at any sample
   double wallTime_s = 0.0;
-  std::shared_ptr<const RunAnalysis> analysis;  // null if the run could not start
+  std::shared_ptr<const RunAnalysis> analysis;  // null unless the job kept it and the run started
 };
 
 // threads = 0: all cores. Polls the interrupt flag; runs not started after an interrupt

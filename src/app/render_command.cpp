@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@
 #include "io/atomic_file.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/video_recorder.hpp"
+#include "report/report_compositor.hpp"
+#include "report/report_preview.hpp"
 
 namespace buoysim::app {
 
@@ -41,6 +44,7 @@ struct VideoOptions {
   bool noMp4 = false;
   bool whole = false;
   std::string camera;
+  std::string layout;
   std::string shaderDir;
 
   std::vector<std::string> overrides() const {
@@ -55,6 +59,7 @@ struct VideoOptions {
     if (png) result.push_back("video.png=true");
     if (noMp4) result.push_back("video.mp4=false");
     if (!camera.empty()) result.push_back("camera.preset=" + camera);
+    if (!layout.empty()) result.push_back("video.layout=" + layout);
     return result;
   }
 };
@@ -70,15 +75,48 @@ void addVideoOptions(CLI::App& command, VideoOptions& options) {
   command.add_flag("--png", options.png, "Also write the PNG sequence frames/frame_000001.png ...");
   command.add_flag("--no-mp4", options.noMp4, "Do not write the MP4");
   command.add_option("--camera", options.camera, "Camera preset: perspective, side or follow");
+  command.add_option("--layout", options.layout,
+                     "Frame layout: plain (the 3-D view) or report (live profile and tension panels beside it)");
   command.add_option("--shader-dir", options.shaderDir, "GLSL directory (default: $BUOYSIM_SHADER_DIR or the built-in)");
 }
 
-void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const FrameRenderer& renderer,
+// What draws the frames: the 3-D view alone, or (video.layout: report) the compositor with
+// its panels, after the preview pass that fixes their trace and axes.
+struct Painter {
+  std::unique_ptr<FramePainter> painter;
+  const FrameRenderer* view = nullptr;  // the 3-D part, for the summary
+};
+
+Painter makePainter(const SceneDef& scene, const Model& model, const StaticsResult& statics,
+                    const std::vector<double>& times_s, const RendererOptions& options) {
+  const std::string title = scene.video.title.empty() ? scene.name : scene.video.title;
+  Painter result;
+  if (scene.video.layout == VideoLayout::Report) {
+    ReportPreview preview =
+        previewReport(model, scene.simulation, statics.state, times_s, [] { return !interruptRequested(); });
+    auto compositor = std::make_unique<ReportCompositor>(model, scene.video, scene.camera, title, statics.frame,
+                                                         std::move(preview), options);
+    result.view = &compositor->view();
+    result.painter = std::move(compositor);
+  } else {
+    auto renderer = std::make_unique<FrameRenderer>(model, scene.video, scene.camera, title, statics.frame, options);
+    result.view = renderer.get();
+    result.painter = std::move(renderer);
+  }
+  return result;
+}
+
+void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const Painter& painter,
                        const RecordingSummary& summary) {
-  fmt::print("rendered {} frames ({}x{}, {}x MSAA, {:g} fps = {:.1f} s of video): {:.1f} s drawing and encoding "
+  const std::string layout =
+      scene.video.layout == VideoLayout::Report
+          ? fmt::format(", report layout: 3-D view {}x{} + panels", painter.view->width(), painter.view->height())
+          : std::string();
+  fmt::print("rendered {} frames ({}x{}{}, {}x MSAA, {:g} fps = {:.1f} s of video): {:.1f} s drawing and encoding "
              "({:.1f} frames/s), {:.1f} s wall with the simulation\n",
-             summary.frames, renderer.width(), renderer.height(), renderer.samples(), scene.video.fps,
-             summary.frames / scene.video.fps, summary.renderTime_s, summary.framesPerSecond(), summary.wallTime_s);
+             summary.frames, painter.painter->width(), painter.painter->height(), layout, painter.view->samples(),
+             scene.video.fps, summary.frames / scene.video.fps, summary.renderTime_s, summary.framesPerSecond(),
+             summary.wallTime_s);
   if (summary.interrupted) fmt::print("  interrupted: the video stops early but is complete and playable\n");
   if (!outputs.mp4.empty()) fmt::print("wrote {}\n", outputs.mp4.string());
   if (!outputs.pngDirectory.empty()) fmt::print("wrote {}/frame_*.png\n", outputs.pngDirectory.string());
@@ -102,17 +140,18 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   const std::filesystem::path outputDir = outputDirFor(sceneOptions, scene);
   claimOutputDir(outputDir, sceneOptions.force);
 
+  installInterruptHandlers();
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;
-  const std::string title = scene.video.title.empty() ? scene.name : scene.video.title;
-  FrameRenderer renderer(model, scene.video, scene.camera, title, statics.frame, rendererOptions);
+  const Painter painter = makePainter(scene, model, statics, times_s, rendererOptions);
   const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
 
-  installInterruptHandlers();
   // `run` shows the simulation's progress bar; `render` its own, in frames.
   std::unique_ptr<ProgressBar> progress;
   if (!record) progress = std::make_unique<ProgressBar>("render", static_cast<double>(times_s.size()), "frames/s");
-  VideoRecorder recorder(renderer, outputs, pollInterrupt, [&progress](int frames) {
+  // One poll per frame: `run`'s recorder of the outputs already polls once per sample.
+  const std::function<bool()> stopRequested = record ? std::function<bool()>(interruptRequested) : pollInterrupt;
+  VideoRecorder recorder(*painter.painter, outputs, stopRequested, [&progress](int frames) {
     if (progress) progress->update(frames);
   });
   const FrameSink drawFrame = [&recorder](const Frame& frame) { return recorder.addFrame(frame); };
@@ -143,7 +182,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   }
   const RecordingSummary summary = recorder.finish();
   if (progress) progress->finish();
-  printVideoSummary(scene, outputs, renderer, summary);
+  printVideoSummary(scene, outputs, painter, summary);
   return exitCodeFor(result);
 }
 

@@ -28,13 +28,6 @@ std::string runConditions(const SceneDef& scene) {
   return fmt::format("{}, U = {:.2f} m/s, {} elements", waves, model.current.speed_m_s, model.line.elements);
 }
 
-std::vector<std::size_t> clumpNodes(const Model& model) {
-  std::vector<std::size_t> nodes;
-  for (std::size_t i = 0; i < model.clumpNetWeight_N.size(); ++i)
-    if (model.clumpNetWeight_N[i] != 0.0 || model.clumpDragFactor_kg_m[i] != 0.0) nodes.push_back(i);
-  return nodes;
-}
-
 ProfileSeries meanProfileSeries(std::string label, const Model& model, const RunAnalysis& analysis,
                                 bool withEnvelope) {
   ProfileSeries series;
@@ -42,7 +35,7 @@ ProfileSeries meanProfileSeries(std::string label, const Model& model, const Run
   series.x_m = analysis.meanNodeX_m();
   series.z_down_m = analysis.meanNodeZ_m();
   if (withEnvelope && !analysis.envelope().empty()) series.envelope = analysis.envelope();
-  series.clumpNodes = clumpNodes(model);
+  series.clumpNodes = model.clumpNodes();
   return series;
 }
 
@@ -68,7 +61,7 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   coloured.x_m = analysis.meanNodeX_m();
   coloured.z_down_m = analysis.meanNodeZ_m();
   coloured.elementTension_N = analysis.elementMeanTension_N();
-  coloured.clumpNodes = clumpNodes(model);
+  coloured.clumpNodes = model.clumpNodes();
   append(images, writeTensionProfileFigure({directory, "tension_profile", {}}, coloured));
 
   TensionTimeSeriesFigure series;
@@ -89,7 +82,7 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   range.minTension_N = analysis.elementMinTension_N();
   range.meanTension_N = analysis.elementMeanTension_N();
   range.maxTension_N = analysis.elementMaxTension_N();
-  for (std::size_t node : clumpNodes(model)) range.clumpArcLength_m.push_back(model.nodeArc_m[node]);
+  for (std::size_t node : model.clumpNodes()) range.clumpArcLength_m.push_back(model.nodeArc_m[node]);
   append(images, writeTensionRangeFigure({directory, "tension_range", {}}, range));
   return images;
 }

@@ -18,9 +18,6 @@ namespace buoysim::app {
 // The conditions of a run for titles: "H = 1 m, T = 10 s, U = 0.30 m/s, 40 elements".
 std::string runConditions(const SceneDef& scene);
 
-// Nodes carrying a clump mass.
-std::vector<std::size_t> clumpNodes(const Model& model);
-
 // The run's mean profile as one series of a profile figure, with its envelope if asked.
 ProfileSeries meanProfileSeries(std::string label, const Model& model, const RunAnalysis& analysis,
                                 bool withEnvelope);

@@ -93,7 +93,9 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
 
 int exitCodeFor(const SimulationResult& result) {
   switch (result.status) {
-    case RunStatus::Completed: return kExitOk;
+    // A signal during the last sample or frame: the outputs are whole, but the caller
+    // (a shell loop, a job array) asked to stop and must see it.
+    case RunStatus::Completed: return interruptRequested() ? interruptExitCode() : kExitOk;
     case RunStatus::Interrupted: return interruptRequested() ? interruptExitCode() : kExitInterrupted;
     case RunStatus::Failed: return kExitRuntimeFailure;
   }

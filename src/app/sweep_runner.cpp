@@ -102,7 +102,8 @@ SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputD
     if (!shard.contains(run.index)) continue;
     result.runs.push_back(&run);
     indices.push_back(run.index);
-    jobs.push_back({&run.scene, sweep.scenePath, outputDir / "runs" / run.id});
+    // The table needs the statistics only; analyses would grow the memory with every run.
+    jobs.push_back({&run.scene, sweep.scenePath, outputDir / "runs" / run.id, /*keepAnalysis=*/false});
   }
   const std::string label =
       shard.count > 1 ? fmt::format("sweep {} ({}/{})", sweep.name, shard.index + 1, shard.count) : "sweep " + sweep.name;

@@ -29,7 +29,7 @@ Shard parseShard(const std::string& text);
 
 struct SweepResult {
   std::vector<const SweepRun*> runs;  // the shard's runs, in index order
-  std::vector<RunOutcome> outcomes;   // one per run
+  std::vector<RunOutcome> outcomes;   // one per run, without its RunAnalysis
   std::filesystem::path table;        // sweep.csv
 };
 

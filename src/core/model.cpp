@@ -134,4 +134,11 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
   }
 }
 
+std::vector<std::size_t> Model::clumpNodes() const {
+  std::vector<std::size_t> nodes;
+  for (std::size_t i = 0; i < clumpNetWeight_N.size(); ++i)
+    if (clumpNetWeight_N[i] != 0.0 || clumpDragFactor_kg_m[i] != 0.0) nodes.push_back(i);
+  return nodes;
+}
+
 }  // namespace buoysim

@@ -6,6 +6,7 @@
 // (the paper's node 1), node n the anchor fixed at (0, h). Free nodes: 0..n-1.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,6 +68,9 @@ struct Model {
   std::vector<double> clumpNetWeight_N;    // (1 - 1/sigma) m g, +Z down; 0 without clump
   std::vector<double> clumpDragFactor_kg_m;  // 1/2 rho C_d A; 0 without clump
   std::vector<double> nodeArc_m;           // unstretched arc length from the buoy
+
+  // The nodes that carry a clump weight, in order down the line (for drawings).
+  std::vector<std::size_t> clumpNodes() const;
 };
 
 }  // namespace buoysim

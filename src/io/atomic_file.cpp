@@ -19,15 +19,6 @@ std::runtime_error writeError(const std::filesystem::path& target, const std::fi
                                         target.string(), std::strerror(error), temporary.string()));
 }
 
-// Unique per process and writer: two writers of one target in one process (threads of a
-// sweep) never share a temporary file.
-std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
-  static std::atomic<unsigned long> writers{0};
-  std::filesystem::path temporary = target;
-  temporary += fmt::format(".tmp-{}-{}", static_cast<long>(::getpid()), writers.fetch_add(1));
-  return temporary;
-}
-
 // The rename itself must reach the disk for the new name to survive a power cut.
 void syncDirectoryOf(const std::filesystem::path& target) {
   const std::filesystem::path directory = target.has_parent_path() ? target.parent_path() : ".";
@@ -37,7 +28,41 @@ void syncDirectoryOf(const std::filesystem::path& target) {
   ::close(descriptor);
 }
 
+// Renames the complete, synced temporary file over target and makes the rename durable.
+void renameIntoPlace(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+  std::error_code error;
+  std::filesystem::rename(temporary, target, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw std::runtime_error(fmt::format("cannot write '{}': renaming its temporary file '{}' failed: {}",
+                                         target.string(), temporary.string(), error.message()));
+  }
+  syncDirectoryOf(target);
+}
+
 }  // namespace
+
+// Unique per process and writer: two writers of one target in one process (threads of a
+// sweep) never share a temporary file.
+std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
+  static std::atomic<unsigned long> writers{0};
+  std::filesystem::path temporary = target;
+  temporary += fmt::format(".tmp-{}-{}", static_cast<long>(::getpid()), writers.fetch_add(1));
+  return temporary;
+}
+
+void commitTemporaryFile(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+  const int descriptor = ::open(temporary.c_str(), O_WRONLY | O_CLOEXEC);
+  const int syncError = descriptor < 0 ? errno : (::fsync(descriptor) == 0 ? 0 : errno);
+  if (descriptor >= 0) ::close(descriptor);
+  if (syncError != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw writeError(target, temporary, syncError);
+  }
+  renameIntoPlace(temporary, target);
+}
 
 AtomicFile::AtomicFile(std::filesystem::path target)
     : target_(std::move(target)), temporary_(temporaryNameFor(target_)) {
@@ -77,14 +102,7 @@ void AtomicFile::commit() {
     std::filesystem::remove(temporary_, error);
     throw writeError(target_, temporary_, closeError);
   }
-  std::filesystem::rename(temporary_, target_, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary_, ignored);
-    throw std::runtime_error(fmt::format("cannot write '{}': renaming its temporary file '{}' failed: {}",
-                                         target_.string(), temporary_.string(), error.message()));
-  }
-  syncDirectoryOf(target_);
+  renameIntoPlace(temporary_, target_);
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view text) {

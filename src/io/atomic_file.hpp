@@ -33,6 +33,14 @@ class AtomicFile {
   std::FILE* file_ = nullptr;
 };
 
+// For files another library writes by name (FFmpeg's MP4, stb's PNG): write to
+// temporaryNameFor(target) — <target>.tmp-<pid>-<n>, unique per process and call — then
+// commitTemporaryFile() syncs it, renames it over target and syncs the directory, as
+// AtomicFile::commit() does. On failure it removes the temporary file and throws
+// std::runtime_error naming the target.
+std::filesystem::path temporaryNameFor(const std::filesystem::path& target);
+void commitTemporaryFile(const std::filesystem::path& temporary, const std::filesystem::path& target);
+
 // Writes text to path atomically.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view text);
 

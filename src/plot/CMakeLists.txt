@@ -23,4 +23,4 @@ add_library(buoysim_plot STATIC
 )
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_plot PUBLIC buoysim_io PkgConfig::PLPLOT Threads::Threads
-                      PRIVATE buoysim_options)
+                      PRIVATE buoysim_colour buoysim_options)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "colour/viridis.hpp"
 #include "plot/figure_style.hpp"
 
 namespace buoysim {
@@ -19,11 +20,11 @@ void useViridisColourMap(PlotStream& stream) {
   std::array<PLFLT, kColourMapStops> position{}, r{}, g{}, b{};
   for (int i = 0; i < kColourMapStops; ++i) {
     const double t = static_cast<double>(i) / (kColourMapStops - 1);
-    const Rgb c = viridisRgb(t);
+    const Rgb255 c = viridisRgb255(t);
     position[static_cast<std::size_t>(i)] = t;
-    r[static_cast<std::size_t>(i)] = c.r / 255.0;
-    g[static_cast<std::size_t>(i)] = c.g / 255.0;
-    b[static_cast<std::size_t>(i)] = c.b / 255.0;
+    r[static_cast<std::size_t>(i)] = c[0] / 255.0;
+    g[static_cast<std::size_t>(i)] = c[1] / 255.0;
+    b[static_cast<std::size_t>(i)] = c[2] / 255.0;
   }
   stream.pls().scmap1n(256);
   stream.pls().scmap1l(true, kColourMapStops, position.data(), r.data(), g.data(), b.data(),

@@ -1,5 +1,5 @@
-// A continuous colour scale: the viridis-like map loaded into PLplot's colour map 1 and a
-// labelled colour bar. Requires plplotMutex() held.
+// A continuous colour scale: viridis (colour/viridis.hpp) loaded into PLplot's colour map 1
+// and a labelled colour bar. Requires plplotMutex() held.
 #pragma once
 
 #include <string_view>
@@ -8,7 +8,7 @@
 
 namespace buoysim {
 
-// Loads viridisRgb() into colour map 1 (plcol1(t) then picks viridisRgb(t)).
+// Loads viridisRgb255() into colour map 1 (plcol1(t) then picks viridisRgb255(t)).
 void useViridisColourMap(PlotStream& stream);
 
 // Position of value in range as a colour-map coordinate in [0, 1].

@@ -43,29 +43,4 @@ int familySlot(std::size_t index) {
 
 }  // namespace palette
 
-Rgb viridisRgb(double t) {
-  // Samples of matplotlib's viridis at t = 0, 1/8, ..., 1, interpolated linearly in sRGB.
-  static constexpr std::array<Rgb, 9> kStops = {{
-      {68, 1, 84},
-      {72, 36, 117},
-      {59, 82, 139},
-      {44, 114, 142},
-      {33, 145, 140},
-      {40, 174, 128},
-      {94, 201, 98},
-      {173, 220, 48},
-      {253, 231, 37},
-  }};
-  const double clamped = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
-  const double position = clamped * static_cast<double>(kStops.size() - 1);
-  const std::size_t lower = std::min(static_cast<std::size_t>(position), kStops.size() - 2);
-  const double f = position - static_cast<double>(lower);
-  const auto mix = [f](int a, int b) {
-    return static_cast<int>(std::lround(a + (b - a) * f));
-  };
-  const Rgb& a = kStops[lower];
-  const Rgb& b = kStops[lower + 1];
-  return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b)};
-}
-
 }  // namespace buoysim

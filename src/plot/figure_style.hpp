@@ -1,6 +1,6 @@
 // The house style of every figure: page size, font, line widths and colours.
 // White background, near-black axes, DejaVu Sans, the Okabe-Ito colour-blind-safe
-// palette for families of runs and a viridis-like map for continuous quantities.
+// palette for families of runs; continuous quantities use viridis (plot/colour_scale.hpp).
 #pragma once
 
 #include <cstddef>
@@ -63,9 +63,5 @@ Rgb family(std::size_t index);
 // Colour-map slot of family member index.
 int familySlot(std::size_t index);
 }  // namespace palette
-
-// A viridis-like perceptually uniform colour map; t is clamped to [0, 1]. The same samples
-// as render/colormap.hpp's viridis(), which this library cannot link (it carries OpenGL).
-Rgb viridisRgb(double t);
 
 }  // namespace buoysim

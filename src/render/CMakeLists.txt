@@ -26,7 +26,7 @@ target_include_directories(buoysim_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(buoysim_render PRIVATE BUOYSIM_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 # Only libOSMesa provides GL here: linking libGL as well makes GL calls silently do nothing.
 target_link_libraries(buoysim_render PUBLIC buoysim_core buoysim_video Eigen3::Eigen fmt::fmt
-                      PRIVATE PkgConfig::OSMESA PkgConfig::STB buoysim_options)
+                      PRIVATE buoysim_colour PkgConfig::OSMESA PkgConfig::STB buoysim_options)
 
 # Installed next to the executable's prefix, where findShaderDirectory looks
 # (<prefix>/bin/buoysim -> <prefix>/share/buoysim/shaders).

@@ -1,23 +1,13 @@
 #include "render/colormap.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+
+#include "colour/viridis.hpp"
 
 namespace buoysim {
 
 namespace {
-
-// matplotlib's viridis sampled at s = 0, 1/8, ..., 1.
-constexpr std::array<std::array<float, 3>, 9> kViridis = {{{0.267004f, 0.004874f, 0.329415f},
-                                                           {0.282623f, 0.140926f, 0.457517f},
-                                                           {0.229739f, 0.322361f, 0.545706f},
-                                                           {0.172719f, 0.448791f, 0.557885f},
-                                                           {0.127568f, 0.566949f, 0.550556f},
-                                                           {0.157851f, 0.683765f, 0.501686f},
-                                                           {0.369214f, 0.788888f, 0.382914f},
-                                                           {0.678489f, 0.863742f, 0.189503f},
-                                                           {0.993248f, 0.906157f, 0.143936f}}};
 
 double niceStep(double range, int targetCount) {
   const double raw = range / std::max(targetCount, 1);
@@ -31,12 +21,8 @@ double niceStep(double range, int targetCount) {
 }  // namespace
 
 Eigen::Vector3f viridis(double s) {
-  const double position = std::clamp(s, 0.0, 1.0) * static_cast<double>(kViridis.size() - 1);
-  const auto lower = std::min(static_cast<std::size_t>(position), kViridis.size() - 2);
-  const auto fraction = static_cast<float>(position - static_cast<double>(lower));
-  const auto& a = kViridis[lower];
-  const auto& b = kViridis[lower + 1];
-  return {a[0] + fraction * (b[0] - a[0]), a[1] + fraction * (b[1] - a[1]), a[2] + fraction * (b[2] - a[2])};
+  const RgbUnit c = viridisRgbUnit(s);
+  return {c[0], c[1], c[2]};
 }
 
 double TensionScale::normalised(double tension_N) const {

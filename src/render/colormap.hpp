@@ -7,7 +7,7 @@
 
 namespace buoysim {
 
-// Viridis at s in [0, 1] (clamped), sRGB components in [0, 1].
+// Viridis (colour/viridis.hpp) at s in [0, 1] (clamped), sRGB components in [0, 1].
 Eigen::Vector3f viridis(double s);
 
 struct TensionScale {

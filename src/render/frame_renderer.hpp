@@ -12,6 +12,7 @@
 #include "core/model.hpp"
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
+#include "render/frame_painter.hpp"
 #include "render/hud_overlay.hpp"
 #include "scene/scene_def.hpp"
 #include "video/rgba_image.hpp"
@@ -30,23 +31,23 @@ SystemBounds systemBounds(const Model& model, const Frame& reference);
 // Width and height made even (yuv420p needs it) and at least 16 pixels.
 int evenPixels(int pixels);
 
-class FrameRenderer {
+class FrameRenderer final : public FramePainter {
  public:
   // `reference` (normally the static equilibrium) fixes the framing and, unless the video
   // gives one, the tension scale, for the whole video. Throws RenderError.
   FrameRenderer(const Model& model, const VideoDef& video, const CameraDef& camera, const std::string& title,
                 const Frame& reference, const RendererOptions& options = {});
-  ~FrameRenderer();
+  ~FrameRenderer() override;
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   // Renders a frame; the picture stays valid until the next call.
-  const RgbaImage& render(const Frame& frame);
+  const RgbaImage& render(const Frame& frame) override;
   // Draws without reading the picture back (benchmarks of the GL work alone).
   void draw(const Frame& frame);
 
-  int width() const;
-  int height() const;
+  int width() const override;
+  int height() const override;
   int samples() const;
   const TensionScale& tensionScale() const { return scale_; }
   CameraView viewOf(const Frame& frame) const;

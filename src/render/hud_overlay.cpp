@@ -61,7 +61,9 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
   const float leftWidth = std::max(font_.measure_px(kTitle, readings.title), font_.measure_px(kBody, seaState));
   const float titleBaseline = margin + pad + font_.ascent_px(kTitle);
   const float stateBaseline = titleBaseline + font_.lineHeight_px(kBody) + 6.0f * u;
-  batch.addRectangle({margin, margin}, {margin + leftWidth + 2.0f * pad, stateBaseline + pad + 5.0f * u}, kPanel);
+  const float leftRight = margin + leftWidth + 2.0f * pad;
+  const float leftBottom = stateBaseline + pad + 5.0f * u;
+  batch.addRectangle({margin, margin}, {leftRight, leftBottom}, kPanel);
   textWithShadow(kTitle, margin + pad, titleBaseline, readings.title, batch);
   textWithShadow(kBody, margin + pad, stateBaseline, seaState, batch);
 
@@ -71,9 +73,12 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
   const float rightWidth = std::max(font_.measure_px(kBodyBold, time), font_.measure_px(kBody, tension));
   const auto w = static_cast<float>(width_px_);
   const float rightX = w - margin - pad - rightWidth;
-  const float timeBaseline = margin + pad + font_.ascent_px(kBodyBold);
+  // In a narrow view (the report layout's) the two boxes would overlap: this one then
+  // goes below the title's.
+  const float rightTop = rightX - pad < leftRight + 0.5f * margin ? leftBottom + 0.5f * margin : margin;
+  const float timeBaseline = rightTop + pad + font_.ascent_px(kBodyBold);
   const float tensionBaseline = timeBaseline + font_.lineHeight_px(kBody) + 4.0f * u;
-  batch.addRectangle({rightX - pad, margin}, {w - margin, tensionBaseline + pad + 5.0f * u}, kPanel);
+  batch.addRectangle({rightX - pad, rightTop}, {w - margin, tensionBaseline + pad + 5.0f * u}, kPanel);
   textWithShadow(kBodyBold, rightX, timeBaseline, time, batch);
   textWithShadow(kBody, rightX, tensionBaseline, tension, batch);
 

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <vector>
@@ -70,6 +71,22 @@ std::string mapLog(const std::string& log, const ExpandedSource& source) {
   return mapped;
 }
 
+// The info log of a shader or program object whose `status` (GL_COMPILE_STATUS or
+// GL_LINK_STATUS) is not GL_TRUE, or nothing if it is. The getters are the object kind's pair:
+// glGetShaderiv and glGetShaderInfoLog, or glGetProgramiv and glGetProgramInfoLog.
+template <typename GetParameter, typename GetInfoLog>
+std::optional<std::string> failureLog(GLuint object, GLenum status, GetParameter getParameter,
+                                      GetInfoLog getInfoLog) {
+  GLint ok = GL_FALSE;
+  getParameter(object, status, &ok);
+  if (ok == GL_TRUE) return std::nullopt;
+  GLint length = 0;
+  getParameter(object, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+  getInfoLog(object, length, nullptr, log.data());
+  return std::string(log.c_str());  // up to the terminating NUL
+}
+
 GLuint compile(GLenum stage, const std::filesystem::path& path) {
   ExpandedSource source;
   expandInto(source, path, 0);
@@ -77,15 +94,9 @@ GLuint compile(GLenum stage, const std::filesystem::path& path) {
   const char* text = source.text.c_str();
   glShaderSource(shader, 1, &text, nullptr);
   glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, log.data());
+  if (const auto log = failureLog(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog)) {
     glDeleteShader(shader);
-    throw RenderError(fmt::format("shader compilation failed:\n{}", mapLog(log.c_str(), source)));
+    throw RenderError(fmt::format("shader compilation failed:\n{}", mapLog(*log, source)));
   }
   return shader;
 }
@@ -108,16 +119,10 @@ ShaderProgram::ShaderProgram(const std::filesystem::path& directory, const std::
   glLinkProgram(program_);
   glDeleteShader(vertex);
   glDeleteShader(fragment);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    GLint length = 0;
-    glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetProgramInfoLog(program_, length, nullptr, log.data());
+  if (const auto log = failureLog(program_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog)) {
     glDeleteProgram(program_);
     throw RenderError(fmt::format("shader program {} + {} in {} failed to link:\n{}", vertexFile, fragmentFile,
-                                  directory.string(), log.c_str()));
+                                  directory.string(), *log));
   }
 }
 

@@ -27,17 +27,17 @@ RecorderOutputs recorderOutputsFor(const SceneDef& scene, const std::filesystem:
   return outputs;
 }
 
-VideoRecorder::VideoRecorder(FrameRenderer& renderer, const RecorderOutputs& outputs,
+VideoRecorder::VideoRecorder(FramePainter& painter, const RecorderOutputs& outputs,
                              std::function<bool()> stopRequested, std::function<void(int)> onFrame)
-    : renderer_(renderer),
+    : painter_(painter),
       stopRequested_(std::move(stopRequested)),
       onFrame_(std::move(onFrame)),
       start_(std::chrono::steady_clock::now()) {
   if (!outputs.mp4.empty()) {
     std::filesystem::create_directories(outputs.mp4.parent_path().empty() ? "." : outputs.mp4.parent_path());
     Mp4Settings settings = outputs.mp4Settings;
-    settings.width = renderer.width();
-    settings.height = renderer.height();
+    settings.width = painter.width();
+    settings.height = painter.height();
     mp4_ = std::make_unique<Mp4Encoder>(outputs.mp4, settings);
   }
   if (!outputs.pngDirectory.empty()) {
@@ -47,7 +47,7 @@ VideoRecorder::VideoRecorder(FrameRenderer& renderer, const RecorderOutputs& out
 
 bool VideoRecorder::addFrame(const Frame& frame) {
   const auto begin = std::chrono::steady_clock::now();
-  const RgbaImage& image = renderer_.render(frame);
+  const RgbaImage& image = painter_.render(frame);
   if (png_) png_->write(image);
   if (mp4_) mp4_->write(image);
   ++summary_.frames;

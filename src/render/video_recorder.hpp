@@ -1,4 +1,4 @@
-// The frame loop of `render` and `run`: each Frame is rendered once and handed to the
+// The frame loop of `render` and `run`: each Frame is painted once and handed to the
 // MP4 encoder and/or the PNG sequence. A stop request (Ctrl-C) is honoured after the
 // current frame has been written, and finish() then still closes a valid, shorter MP4.
 #pragma once
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/frame.hpp"
-#include "render/frame_renderer.hpp"
+#include "render/frame_painter.hpp"
 #include "scene/scene_def.hpp"
 #include "video/mp4_encoder.hpp"
 #include "video/png_sequence_writer.hpp"
@@ -25,7 +25,7 @@ std::vector<double> videoFrameTimes(const VideoDef& video, double simulationDura
 struct RecorderOutputs {
   std::filesystem::path mp4;           // empty: no MP4
   std::filesystem::path pngDirectory;  // empty: no PNG sequence
-  Mp4Settings mp4Settings;             // size is taken from the renderer
+  Mp4Settings mp4Settings;             // size is taken from the painter
   int pngThreads = 2;
 };
 
@@ -44,7 +44,7 @@ class VideoRecorder {
  public:
   // stopRequested is polled after each frame (e.g. the app's SIGINT flag); onFrame reports
   // the number of frames written so far (a progress bar).
-  VideoRecorder(FrameRenderer& renderer, const RecorderOutputs& outputs, std::function<bool()> stopRequested = {},
+  VideoRecorder(FramePainter& painter, const RecorderOutputs& outputs, std::function<bool()> stopRequested = {},
                 std::function<void(int)> onFrame = {});
 
   // Renders and writes one frame; false when the loop should stop (a stop was requested).
@@ -53,7 +53,7 @@ class VideoRecorder {
   RecordingSummary finish();
 
  private:
-  FrameRenderer& renderer_;
+  FramePainter& painter_;
   std::unique_ptr<Mp4Encoder> mp4_;
   std::unique_ptr<PngSequenceWriter> png_;
   std::function<bool()> stopRequested_;

@@ -7,6 +7,11 @@
 
 namespace buoysim {
 
+// What a video frame shows: the 3-D view alone, or the 3-D view with live report panels
+// (the rope profile over its envelope so far, the top-tension trace with a cursor) in a
+// strip on the right.
+enum class VideoLayout { Plain, Report };
+
 struct VideoDef {
   double start_s = 120.0;     // first frame time (simulated)
   double duration_s = 60.0;   // negative = to the end of the simulation
@@ -21,6 +26,8 @@ struct VideoDef {
   std::string title;          // overlay title; empty = the scene's name
   double tension_min_N = 0.0;  // colour bar bottom, N
   double tension_max_N = 0.0;  // colour bar top, N; <= tension_min_N = automatic (0 to ~1.5 x static maximum)
+  VideoLayout layout = VideoLayout::Plain;
+  double panel_fraction = 0.4;  // report layout: the share of the width given to the panels
 };
 
 enum class CameraPreset { Perspective, Side, Follow };

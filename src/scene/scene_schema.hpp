@@ -52,6 +52,14 @@ constexpr const char* sceneWord(CameraPreset preset) {
   return "unknown";
 }
 
+constexpr const char* sceneWord(VideoLayout layout) {
+  switch (layout) {
+    case VideoLayout::Plain: return "plain";
+    case VideoLayout::Report: return "report";
+  }
+  return "unknown";
+}
+
 // The values a scene may name, in the order messages list them.
 template <class E>
 struct EnumValues;
@@ -72,6 +80,11 @@ template <>
 struct EnumValues<CameraPreset> {
   static constexpr std::array values{CameraPreset::Perspective, CameraPreset::Side,
                                      CameraPreset::Follow};
+};
+
+template <>
+struct EnumValues<VideoLayout> {
+  static constexpr std::array values{VideoLayout::Plain, VideoLayout::Report};
 };
 
 template <class E>
@@ -232,6 +245,10 @@ void describe(S& video, Field&& field) {
   field("crf", video.crf);
   field("preset", video.preset);
   field("title", video.title);
+  field("tension_min_N", video.tension_min_N);
+  field("tension_max_N", video.tension_max_N);
+  field("layout", video.layout);
+  field("panel_fraction", video.panel_fraction);
 }
 
 template <class S, class Field>
@@ -315,6 +332,7 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"drag", "-"},         KeyUnit{"rtol", "-"},            KeyUnit{"atol", "m, m/s"},
     KeyUnit{"elements", "count"}, KeyUnit{"fps", "1/s"},           KeyUnit{"width", "px"},
     KeyUnit{"height", "px"},      KeyUnit{"msaa", "samples"},      KeyUnit{"crf", "-"},
+    KeyUnit{"layout", ""},        KeyUnit{"panel_fraction", "-"},
 };
 
 // The unit of a leaf key (its last path step); nothing for a key neither list knows.

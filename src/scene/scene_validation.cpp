@@ -22,6 +22,8 @@ constexpr std::array<std::string_view, 10> kX264Presets{"ultrafast", "superfast"
 // Sizes OSMesa renders (its viewport limit is 16384) and that are more than a thumbnail.
 constexpr int kMinPixels = 16;
 constexpr int kMaxPixels = 16384;
+// The report layout's panels, its 3-D view and its height: below this the text no longer fits.
+constexpr int kMinReportPart_px = 160;
 
 // Beyond these a run's outputs would fill a disk (nodes.csv holds ~1 kB per sample) or the
 // frame list alone would exhaust memory: such a number is a typing error, not a plan.
@@ -82,6 +84,26 @@ void validateVideo(const VideoDef& video, SceneIssues& issues) {
     if (auto suggestion = closestMatch(video.preset, kX264Presets))
       message += fmt::format(" (did you mean '{}'?)", *suggestion);
     issues.add("video.preset", std::move(message));
+  }
+  // Both 0: automatic. One set alone would be silently ignored, so that is an error.
+  if (!(std::isfinite(video.tension_min_N) && video.tension_min_N >= 0.0))
+    issues.add("video.tension_min_N", fmt::format("expected a tension >= 0, found {}", video.tension_min_N));
+  else if (!(std::isfinite(video.tension_max_N) &&
+             (video.tension_max_N > video.tension_min_N || (video.tension_max_N == 0.0 && video.tension_min_N == 0.0))))
+    issues.add("video.tension_max_N",
+               fmt::format("expected tension_max_N > tension_min_N = {} (both 0 = automatic), found {}",
+                           video.tension_min_N, video.tension_max_N),
+               {"video.tension_min_N"});
+  issues.within("video.panel_fraction", video.panel_fraction, 0.2, 0.7);
+  if (video.layout == VideoLayout::Report && std::isfinite(video.panel_fraction)) {
+    const double panels_px = video.width * video.panel_fraction;
+    const double view_px = video.width - panels_px;
+    if (panels_px < kMinReportPart_px || view_px < kMinReportPart_px || video.height < kMinReportPart_px)
+      issues.add("video.width",
+                 fmt::format("the report layout needs at least {} px for the panels, for the 3-D view and in height; "
+                             "found {:.0f} px of panels and {:.0f} px of view ({} x {}, panel_fraction {})",
+                             kMinReportPart_px, panels_px, view_px, video.width, video.height, video.panel_fraction),
+                 {"video.panel_fraction", "video.height", "video.layout"});
   }
 }
 

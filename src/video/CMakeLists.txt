@@ -7,5 +7,5 @@ add_library(buoysim_video STATIC
   png_sequence_writer.cpp
 )
 target_include_directories(buoysim_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_video PUBLIC fmt::fmt Threads::Threads
+target_link_libraries(buoysim_video PUBLIC fmt::fmt Threads::Threads buoysim_io
                       PRIVATE PkgConfig::FFMPEG PkgConfig::STB buoysim_options)

@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include "io/atomic_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -82,7 +84,7 @@ Mp4Encoder::Mp4Encoder(std::filesystem::path target, const Mp4Settings& settings
   if (!(settings.fps > 0.0)) throw std::runtime_error("MP4 encoder: the frame rate must be positive");
   m.width = settings.width;
   m.height = settings.height;
-  m.partial = target_.string() + ".part";
+  m.partial = temporaryNameFor(target_);
 
   av_log_set_level(AV_LOG_ERROR);  // x264 and the muxer report their settings at info level
   check(avformat_alloc_output_context2(&m.format, nullptr, "mp4", m.partial.c_str()), "avformat_alloc_output_context2");
@@ -175,11 +177,7 @@ void Mp4Encoder::finish() {
   m.drain();
   check(av_write_trailer(m.format), "av_write_trailer");
   check(avio_closep(&m.format->pb), "closing the output file");
-  std::error_code error;
-  std::filesystem::rename(m.partial, target_, error);
-  if (error) {
-    throw std::runtime_error(fmt::format("MP4 encoder: cannot rename '{}': {}", m.partial.string(), error.message()));
-  }
+  commitTemporaryFile(m.partial, target_);
 }
 
 }  // namespace buoysim

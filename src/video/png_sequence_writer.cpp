@@ -1,6 +1,8 @@
 #include "video/png_sequence_writer.hpp"
 
 #include <fmt/core.h>
+
+#include "io/atomic_file.hpp"
 #include <stb_image_write.h>
 
 #include <algorithm>
@@ -79,15 +81,17 @@ void PngSequenceWriter::work() {
     changed_.notify_all();
 
     const auto target = directory_ / fileName(job.number);
-    const auto partial = std::filesystem::path(target.string() + ".part");
+    const std::filesystem::path partial = temporaryNameFor(target);
     const std::vector<std::uint8_t> rgb = toRgb(job.image);
     std::string failure;
     if (stbi_write_png(partial.c_str(), job.image.width, job.image.height, 3, rgb.data(), job.image.width * 3) == 0) {
       failure = fmt::format("cannot write PNG '{}'", partial.string());
     } else {
-      std::error_code error;
-      std::filesystem::rename(partial, target, error);
-      if (error) failure = fmt::format("cannot rename '{}': {}", partial.string(), error.message());
+      try {
+        commitTemporaryFile(partial, target);
+      } catch (const std::exception& error) {
+        failure = error.what();
+      }
     }
 
     lock.lock();

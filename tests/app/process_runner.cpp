@@ -68,9 +68,13 @@ ProcessResult runProcess(const std::vector<std::string>& arguments, const Proces
     childFailure("execve");
   }
   int status = 0;
-  while (::waitpid(child, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+  rusage usage{};
+  // wait4, not getrusage(RUSAGE_CHILDREN): the latter's ru_maxrss is the largest of all
+  // children so far, the former's this child's.
+  while (::wait4(child, &status, 0, &usage) < 0)
+    if (errno != EINTR) throw std::runtime_error(std::string("wait4: ") + std::strerror(errno));
   ProcessResult result;
+  result.peakRss_kB = usage.ru_maxrss;
   if (WIFEXITED(status)) result.exitCode = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   if (!options.stdoutTo) result.out = readFile(outPath);

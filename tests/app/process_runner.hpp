@@ -23,6 +23,7 @@ struct ProcessResult {
   int signal = 0;      // when a signal ended it
   std::string out;     // standard output (empty when redirected)
   std::string err;     // standard error
+  long peakRss_kB = 0; // the child's largest resident set (wait4's ru_maxrss), this child alone
 };
 
 ProcessResult runProcess(const std::vector<std::string>& arguments, const ProcessOptions& options = {});

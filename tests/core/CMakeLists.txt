@@ -8,7 +8,9 @@ buoysim_add_test(test_statics test_statics.cpp)
 target_link_libraries(test_statics PRIVATE buoysim_core)
 buoysim_add_test(test_dynamics test_dynamics.cpp)
 target_link_libraries(test_dynamics PRIVATE buoysim_core)
-buoysim_add_test(test_integrators test_integrators.cpp)
+# Explicit Runge-Kutta specifics, and every method through makeIntegrator; one executable,
+# so that scripts/ci.sh's sanitized list (test_integrators) covers both.
+buoysim_add_test(test_integrators test_explicit_rk.cpp test_integrators.cpp)
 target_link_libraries(test_integrators PRIVATE buoysim_core)
 buoysim_add_test(test_catenary test_catenary.cpp)
 target_link_libraries(test_catenary PRIVATE buoysim_core buoysim_scene)

@@ -46,7 +46,7 @@ TEST(RunFigures, EveryFigureIsWrittenAndItsCsvHoldsThePlottedData) {
   EXPECT_EQ(profile.numericColumn("z_down_m"), analysis.meanNodeZ_m());
   EXPECT_EQ(profile.numericColumn("x_min_m"), analysis.envelope().xMin_m);
   EXPECT_EQ(profile.numericColumn("z_max_down_m"), analysis.envelope().zMax_down_m);
-  EXPECT_EQ(profile.numericColumn("clump")[clumpNodes(model).front()], 1.0);
+  EXPECT_EQ(profile.numericColumn("clump")[model.clumpNodes().front()], 1.0);
 
   const CsvTable coloured = CsvTable::read(dir / "figures" / "tension_profile.csv");
   EXPECT_EQ(coloured.numericColumn("tension_kN"), inKilonewtons(analysis.elementMeanTension_N()));

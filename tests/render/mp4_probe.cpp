@@ -1,5 +1,7 @@
 #include "mp4_probe.hpp"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <vector>
 
@@ -85,6 +87,19 @@ Mp4Facts probeMp4(const std::filesystem::path& file) {
   avformat_close_input(&format);
   facts.moovBeforeMdat = moovFirst(file);
   return facts;
+}
+
+void expectOurMp4(const Mp4Facts& facts, const ExpectedMp4& expected) {
+  ASSERT_TRUE(facts.opened);
+  EXPECT_EQ(facts.codec, "h264");
+  EXPECT_EQ(facts.pixelFormat, "yuv420p");
+  EXPECT_EQ(facts.width, expected.width);
+  EXPECT_EQ(facts.height, expected.height);
+  EXPECT_EQ(facts.decodedFrames, expected.frames);
+  EXPECT_NEAR(facts.streamDuration_s, expected.frames / expected.fps, expected.durationTolerance_s);
+  EXPECT_NEAR(facts.containerDuration_s, expected.frames / expected.fps, 0.5 / expected.fps);
+  EXPECT_TRUE(facts.bt709);
+  EXPECT_TRUE(facts.moovBeforeMdat);
 }
 
 }  // namespace buoysim::test

@@ -42,19 +42,11 @@ TEST(Mp4Encoder, FramesDurationAndSizeReadBack) {
   EXPECT_FALSE(std::filesystem::exists(path)) << "the final name appears only when complete";
   encoder.finish();
   ASSERT_TRUE(std::filesystem::exists(path));
-  EXPECT_FALSE(std::filesystem::exists(path.string() + ".part"));
+  for (const auto& entry : std::filesystem::directory_iterator(path.parent_path()))
+    EXPECT_EQ(entry.path().filename().string().rfind("frames.mp4.", 0), std::string::npos)
+        << "left behind: " << entry.path();
 
-  const test::Mp4Facts facts = test::probeMp4(path);
-  ASSERT_TRUE(facts.opened);
-  EXPECT_EQ(facts.codec, "h264");
-  EXPECT_EQ(facts.pixelFormat, "yuv420p");
-  EXPECT_EQ(facts.width, kWidth);
-  EXPECT_EQ(facts.height, kHeight);
-  EXPECT_EQ(facts.decodedFrames, kFrames);
-  EXPECT_NEAR(facts.streamDuration_s, kFrames / kFps, 1e-6);
-  EXPECT_NEAR(facts.containerDuration_s, kFrames / kFps, 0.5 / kFps);
-  EXPECT_TRUE(facts.bt709);
-  EXPECT_TRUE(facts.moovBeforeMdat);
+  test::expectOurMp4(test::probeMp4(path), {kWidth, kHeight, kFrames, kFps});
 }
 
 TEST(Mp4Encoder, NonIntegerFrameRateKeepsTheDuration) {

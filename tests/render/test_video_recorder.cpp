@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "mp4_probe.hpp"
+#include "render/frame_renderer.hpp"
 #include "render/video_recorder.hpp"
 #include "render_fixtures.hpp"
 

@@ -1,0 +1,75 @@
+#include "report/report_compositor.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <span>
+#include <utility>
+
+namespace buoysim {
+
+namespace {
+
+VideoDef viewPart(const VideoDef& video, const ReportSplit& split) {
+  VideoDef view = video;
+  view.width = split.view_px;
+  view.height = split.height_px;
+  return view;
+}
+
+ReportPanelsDef panelsDef(const ReportSplit& split, const Model& model, const ReportPreview& preview) {
+  ReportPanelsDef def;
+  def.width_px = split.panels_px;
+  def.height_px = split.height_px;
+  def.arrangement = PanelArrangement::Stacked;
+  def.waterDepth_m = model.ocean.depth_m();
+  if (!preview.empty()) {
+    def.x_m = preview.x_m();
+    def.tension_kN = preview.tension_kN();
+    def.time_s = AxisRange{preview.time_s().front(), preview.time_s().back()};
+  }
+  return def;
+}
+
+}  // namespace
+
+ReportSplit reportSplit(const VideoDef& video) {
+  ReportSplit split;
+  const int width_px = evenPixels(video.width);
+  split.height_px = evenPixels(video.height);
+  split.panels_px = evenPixels(static_cast<int>(std::lround(width_px * video.panel_fraction)));
+  split.view_px = width_px - split.panels_px;
+  return split;
+}
+
+ReportCompositor::ReportCompositor(const Model& model, const VideoDef& video, const CameraDef& camera,
+                                   const std::string& title, const Frame& reference, ReportPreview preview,
+                                   const RendererOptions& options)
+    : split_(reportSplit(video)),
+      view_(model, viewPart(video, split_), camera, title, reference, options),
+      preview_(std::move(preview)),
+      panels_(panelsDef(split_, model, preview_)),
+      clumpNodes_(model.clumpNodes()),
+      image_(split_.view_px + split_.panels_px, split_.height_px) {}
+
+const RgbaImage& ReportCompositor::render(const Frame& frame) {
+  const RgbaImage& view = view_.render(frame);
+  for (int row = 0; row < image_.height; ++row)
+    std::memcpy(image_.pixels.data() + row * image_.rowBytes(), view.pixels.data() + row * view.rowBytes(),
+                view.rowBytes());
+
+  envelope_.include(frame.nodeX_m, frame.nodeZ_m);
+  ReportPanelFrame panelFrame;
+  panelFrame.time_s = frame.time_s;
+  panelFrame.nodeX_m = frame.nodeX_m;
+  panelFrame.nodeZ_down_m = frame.nodeZ_m;
+  panelFrame.envelopeSoFar = &envelope_;
+  panelFrame.clumpNodes = clumpNodes_;
+  panelFrame.traceTime_s = preview_.time_s();
+  panelFrame.traceTopTension_N = preview_.topTension_N();
+  const std::size_t viewBytes = view.rowBytes();
+  panels_.draw(panelFrame, std::span<std::uint8_t>(image_.pixels).subspan(viewBytes),
+               static_cast<int>(image_.rowBytes()), PixelLayout::Rgba8);
+  return image_;
+}
+
+}  // namespace buoysim

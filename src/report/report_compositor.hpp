@@ -1,0 +1,61 @@
+// The report layout of a video frame (video.layout: report): the 3-D view on the left and,
+// in a strip on the right, live PLplot panels (plot/report_panels.hpp) — the rope profile
+// now over the envelope of the profiles drawn so far, and the top-tension trace of the
+// whole video window with a cursor at the frame's time, the part still to come muted.
+// The trace and the panels' axes come from a first pass (report_preview.hpp), so nothing
+// in the panels rescales while the video plays.
+//
+// One compositor per thread: it owns an OpenGL context (FrameRenderer) and a PLplot
+// stream (ReportPanels draws under plplotMutex()).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model.hpp"
+#include "plot/profile_envelope.hpp"
+#include "plot/report_panels.hpp"
+#include "render/frame_painter.hpp"
+#include "render/frame_renderer.hpp"
+#include "report/report_preview.hpp"
+#include "scene/scene_def.hpp"
+
+namespace buoysim {
+
+// How the frame's width is shared: panels of panel_fraction of the width (even, so that
+// both parts suit yuv420p), the 3-D view the rest.
+struct ReportSplit {
+  int view_px = 0;
+  int panels_px = 0;
+  int height_px = 0;
+};
+ReportSplit reportSplit(const VideoDef& video);
+
+class ReportCompositor final : public FramePainter {
+ public:
+  // As FrameRenderer's, plus the preview of the video window. Throws RenderError (the 3-D
+  // view) or std::invalid_argument / std::runtime_error (the panels).
+  ReportCompositor(const Model& model, const VideoDef& video, const CameraDef& camera, const std::string& title,
+                   const Frame& reference, ReportPreview preview, const RendererOptions& options = {});
+
+  // The 3-D view of frame with the panels beside it; widens the envelope so far by frame.
+  const RgbaImage& render(const Frame& frame) override;
+  int width() const override { return image_.width; }
+  int height() const override { return image_.height; }
+
+  const FrameRenderer& view() const { return view_; }
+  const ReportSplit& split() const { return split_; }
+
+ private:
+  ReportSplit split_;
+  FrameRenderer view_;
+  ReportPreview preview_;
+  ReportPanels panels_;
+  ProfileEnvelope envelope_;
+  std::vector<std::size_t> clumpNodes_;
+  RgbaImage image_;
+};
+
+}  // namespace buoysim

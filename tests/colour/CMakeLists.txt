@@ -1,0 +1,2 @@
+buoysim_add_test(test_viridis test_viridis.cpp)
+target_link_libraries(test_viridis PRIVATE buoysim_colour)

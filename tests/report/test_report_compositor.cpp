@@ -1,0 +1,153 @@
+// The report layout: the frame is split as asked, its left part is exactly the plain 3-D
+// view at the split width, the panels fill the right strip and follow the frame, and the
+// preview pass fixes axes that hold every sample.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "core/statics.hpp"
+#include "plot/units.hpp"
+#include "render/frame_renderer.hpp"
+#include "render_fixtures.hpp"
+#include "report/report_compositor.hpp"
+#include "report/report_preview.hpp"
+
+namespace buoysim {
+namespace {
+
+using test::paperModelDef;
+using test::syntheticFrame;
+using test::testVideo;
+
+VideoDef reportVideo() {
+  VideoDef video = testVideo(800, 400);
+  video.layout = VideoLayout::Report;
+  video.panel_fraction = 0.4;
+  return video;
+}
+
+ReportPreview previewOf(const Model& model, int frames) {
+  ReportPreview preview;
+  for (int k = 0; k < frames; ++k) preview.add(syntheticFrame(model, 120.0 + k, 500.0 + 40.0 * k));
+  return preview;
+}
+
+// Pixels of image in columns [x0, x1) and rows [y0, y1) that differ between a and b.
+int differingPixels(const RgbaImage& a, const RgbaImage& b, int x0, int x1, int y0, int y1) {
+  int count = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      if (!std::equal(a.pixel(x, y), a.pixel(x, y) + 4, b.pixel(x, y))) ++count;
+  return count;
+}
+
+TEST(ReportSplit, SharesTheWidthInEvenParts) {
+  VideoDef video = reportVideo();
+  ReportSplit split = reportSplit(video);
+  EXPECT_EQ(split.panels_px, 320);
+  EXPECT_EQ(split.view_px, 480);
+  EXPECT_EQ(split.height_px, 400);
+  video.width = 1281;  // made even first, as the renderer does
+  video.height = 721;
+  video.panel_fraction = 0.33;
+  split = reportSplit(video);
+  EXPECT_EQ(split.view_px + split.panels_px, 1280);
+  EXPECT_EQ(split.panels_px % 2, 0);
+  EXPECT_NEAR(split.panels_px, 0.33 * 1280, 2.0);
+  EXPECT_EQ(split.height_px, 720);
+}
+
+TEST(ReportCompositor, LeftPartIsThePlainViewAtTheSplitWidth) {
+  const Model model(paperModelDef());
+  const Frame reference = syntheticFrame(model, 0.0);
+  const VideoDef video = reportVideo();
+  ReportCompositor compositor(model, video, CameraDef{}, "report", reference, previewOf(model, 10));
+  ASSERT_EQ(compositor.width(), 800);
+  ASSERT_EQ(compositor.height(), 400);
+  VideoDef plain = video;
+  plain.layout = VideoLayout::Plain;
+  plain.width = compositor.split().view_px;
+  FrameRenderer renderer(model, plain, CameraDef{}, "report", reference);
+  const Frame frame = syntheticFrame(model, 124.0, 660.0);
+  const RgbaImage& composite = compositor.render(frame);
+  const RgbaImage& alone = renderer.render(frame);
+  ASSERT_EQ(alone.width, compositor.split().view_px);
+  for (int y = 0; y < alone.height; ++y)
+    ASSERT_TRUE(std::equal(alone.pixel(0, y), alone.pixel(0, y) + alone.rowBytes(), composite.pixel(0, y)))
+        << "row " << y;
+}
+
+TEST(ReportCompositor, PanelsFillTheStripAndFollowTheFrame) {
+  const Model model(paperModelDef());
+  const Frame reference = syntheticFrame(model, 0.0);
+  const VideoDef video = reportVideo();
+  ReportCompositor compositor(model, video, CameraDef{}, "report", reference, previewOf(model, 10));
+  const int x0 = compositor.split().view_px, x1 = compositor.width(), h = compositor.height();
+  const RgbaImage early = compositor.render(syntheticFrame(model, 121.0, 540.0));
+
+  // The strip is a white page with dark ink (frames, text) on it, and opaque.
+  int white = 0, ink = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const std::uint8_t* p = early.pixel(x, y);
+      EXPECT_EQ(p[3], 255) << x << "," << y;
+      if (p[0] == 255 && p[1] == 255 && p[2] == 255) ++white;
+      if (p[0] < 80 && p[1] < 80 && p[2] < 80) ++ink;
+    }
+  const int stripPixels = (x1 - x0) * h;
+  EXPECT_GT(white, stripPixels / 2);
+  EXPECT_GT(ink, stripPixels / 200);
+
+  // A later frame moves the trace's cursor (the lower 40 %) and the profile (the upper
+  // 60 %); the same frame drawn by a fresh compositor gives the same pixels.
+  const RgbaImage late = compositor.render(syntheticFrame(model, 128.0, 820.0));
+  EXPECT_GT(differingPixels(early, late, x0, x1, static_cast<int>(0.6 * h), h), 200);
+  EXPECT_GT(differingPixels(early, late, x0, x1, 0, static_cast<int>(0.6 * h)), 50);
+  ReportCompositor fresh(model, video, CameraDef{}, "report", reference, previewOf(model, 10));
+  EXPECT_EQ(differingPixels(early, fresh.render(syntheticFrame(model, 121.0, 540.0)), 0, x1, 0, h), 0);
+}
+
+TEST(ReportPreview, AxesHoldEverySampleOfTheWindow) {
+  const Model model(paperModelDef());
+  const ReportPreview preview = previewOf(model, 10);
+  ASSERT_EQ(preview.time_s().size(), 10u);
+  EXPECT_DOUBLE_EQ(preview.time_s().front(), 120.0);
+  const auto [low, high] = std::minmax_element(preview.topTension_N().begin(), preview.topTension_N().end());
+  const double low_kN = kilonewtonsFromNewtons(*low), high_kN = kilonewtonsFromNewtons(*high);
+  const AxisRange tension = preview.tension_kN();
+  EXPECT_NEAR(tension.low(), low_kN - 0.1 * (high_kN - low_kN), 1e-12);  // 10 % either side
+  EXPECT_NEAR(tension.high(), high_kN + 0.1 * (high_kN - low_kN), 1e-12);
+  const AxisRange x = preview.x_m();
+  EXPECT_DOUBLE_EQ(x.low(), 0.0);    // the anchor
+  EXPECT_DOUBLE_EQ(x.high(), 55.0);  // the synthetic buoy
+}
+
+TEST(ReportPreview, FirstPassFollowsTheSimulationAndStopsWhenAsked) {
+  ModelDef def = paperModelDef();
+  def.line.elements = 12;
+  const Model model(def);
+  const StaticsResult statics = solveStatics(model);
+  ASSERT_TRUE(statics.converged);
+  SimulationDef simulation;
+  const std::vector<double> times_s = {10.0, 10.5, 11.0, 11.5};
+  const ReportPreview preview = previewReport(model, simulation, statics.state, times_s, {});
+  ASSERT_EQ(preview.time_s(), times_s);
+  // The trace is the simulation's own top tension at those times.
+  std::vector<double> direct_N;
+  SimulationDef shorter = simulation;
+  shorter.duration_s = times_s.back();
+  simulate(model, shorter, statics.state, times_s, [&](const Frame& frame) {
+    direct_N.push_back(frame.topTension_N());
+    return true;
+  });
+  EXPECT_EQ(preview.topTension_N(), direct_N);
+  int asked = 0;
+  const ReportPreview stopped = previewReport(model, simulation, statics.state, times_s, [&] { return ++asked < 2; });
+  EXPECT_EQ(stopped.time_s().size(), 2u);
+}
+
+}  // namespace
+}  // namespace buoysim

@@ -1,0 +1,8 @@
+name: malformed
+line:
+  segments:
+    - {type: synthetic, length_m: 80}
+video:
+  layout: report
+  width: 320
+  height: 240
