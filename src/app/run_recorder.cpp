@@ -48,6 +48,7 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
   return {{"converged", statics.converged},
           {"iterations", statics.iterations},
           {"residual_N", statics.residual_N},
+          {"tolerance_N", statics.tolerance_N},
           {"top_tension_N", frame.topTension_N()},
           {"top_tension_lbf", toPoundsForce(frame.topTension_N())},
           {"anchor_tension_N", frame.anchorTension_N()},

@@ -122,9 +122,9 @@ void addSimulateCommand(CLI::App& app, int& exitCode) {
     // The dynamics start from the equilibrium; from anything else they describe a transient
     // of the solver, not the mooring.
     if (!statics.converged)
-      throw std::runtime_error(fmt::format("the static equilibrium did not converge after {} iterations (residual {}): "
-                                           "no dynamic run",
-                                           statics.iterations, residualText(statics.residual_N)));
+      throw std::runtime_error(fmt::format("the static equilibrium did not converge after {} iterations (residual {}, "
+                                           "tolerance {:.2e} N): no dynamic run",
+                                           statics.iterations, residualText(statics.residual_N), statics.tolerance_N));
     installInterruptHandlers();
     const RecordedRun run = simulateAndRecord(scene, options->scenePath, model, statics, outputDir);
     printRunSummary(scene, run.summary, outputDir);

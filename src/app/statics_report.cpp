@@ -30,8 +30,9 @@ void printStatics(const SceneDef& scene, const Model& model, const StaticsResult
   const Frame& frame = statics.frame;
   fmt::print("statics of '{}': {} elements, current {:.3g} m/s, depth {:.4g} m\n", scene.name, model.elementCount(),
              model.ocean.currentSpeed_m_s(), model.ocean.depth_m());
-  fmt::print("  {} after {} iterations, residual {}\n", statics.converged ? "converged" : "NOT CONVERGED",
-             statics.iterations, residualText(statics.residual_N));
+  fmt::print("  {} after {} iterations, residual {} (tolerance {:.2e} N)\n",
+             statics.converged ? "converged" : "NOT CONVERGED", statics.iterations, residualText(statics.residual_N),
+             statics.tolerance_N);
   fmt::print("  top tension     {:10.1f} N  {:8.1f} lbf\n", frame.topTension_N(), toPoundsForce(frame.topTension_N()));
   fmt::print("  anchor tension  {:10.1f} N  {:8.1f} lbf\n", frame.anchorTension_N(),
              toPoundsForce(frame.anchorTension_N()));

@@ -101,6 +101,13 @@ Eigen::VectorXd initialGuess(const Model& model) {
 
 }  // namespace
 
+double staticForceScale_N(const Model& model) {
+  double scale_N = model.buoy.buoyancyCoeff_N_m * model.buoy.height_m;
+  for (double weight_N : model.netWeight_N) scale_N += std::abs(weight_N);
+  for (double weight_N : model.clumpNetWeight_N) scale_N += std::abs(weight_N);
+  return scale_N;
+}
+
 // Pseudo-transient continuation (Kelley & Keyes 1998): each iteration solves
 // (mu I - J) dq = F(q), i.e. an implicit-Euler step of the over-damped motion dq/dtau = F,
 // with mu = 1/dtau. mu shrinks as the residual falls (switched evolution relaxation), so the
@@ -125,8 +132,9 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
 
   StaticsResult result;
+  result.tolerance_N = std::max(settings.forceTolerance_N, settings.relativeForceTolerance * staticForceScale_N(model));
   int iteration = 0;
-  for (; iteration < settings.maxIterations && residual_N > settings.forceTolerance_N; ++iteration) {
+  for (; iteration < settings.maxIterations && residual_N > result.tolerance_N; ++iteration) {
     const Eigen::SparseMatrix<double> jac = problem.jacobian(q, force);
     bool accepted = false;
     for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
@@ -159,7 +167,7 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   }
   residual_N = problem.forces(q, force);
 
-  result.converged = residual_N <= settings.forceTolerance_N;
+  result.converged = residual_N <= result.tolerance_N;
   result.iterations = iteration;
   result.residual_N = residual_N;
   result.state.time_s = 0.0;

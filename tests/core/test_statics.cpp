@@ -19,13 +19,51 @@ TEST_P(PaperStatics, ConvergesBelowTolerance) {
   const Model model(paperModelDef(GetParam()));
   const StaticsResult statics = solveStatics(model);
   EXPECT_TRUE(statics.converged) << "residual " << statics.residual_N << " N";
-  EXPECT_LT(statics.residual_N, StaticsSettings{}.forceTolerance_N);
+  EXPECT_LE(statics.residual_N, statics.tolerance_N);
+  EXPECT_EQ(statics.tolerance_N, StaticsSettings{}.forceTolerance_N);  // the paper's system: the absolute floor
   EXPECT_GT(statics.frame.buoyDraft_m, 0.0);
   EXPECT_LT(statics.frame.buoyDraft_m, model.buoy.height_m);
   for (double tension : statics.frame.elementTension_N) EXPECT_GE(tension, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Currents, PaperStatics, ::testing::Values(0.0, 0.15, 0.30, 1.0, 3.0));
+
+// A large buoy on heavy chain in a strong current carries ~1e6 N: its tolerance is relative
+// to the forces balanced, and at that tolerance the buoy's vertical balance (eq. 25) holds
+// to the same relative precision.
+TEST(Statics, HeavySystemConvergesToARelativeTolerance) {
+  ModelDef def = paperModelDef(2.0, 0.0);
+  def.water.depth_m = 100.0;
+  def.buoy.diameter_m = 8.0;
+  def.buoy.height_m = 10.0;
+  def.buoy.mass_kg = 1.2e5;
+  SegmentDef chain;
+  chain.law = TensionLaw::Linear;
+  chain.chain = true;
+  chain.length_m = 160.0;
+  chain.diameter_m = 0.15;
+  chain.mass_per_length_kg_m = 250.0;
+  chain.specific_gravity = 7.8;
+  chain.axial_stiffness_N = 5.0e8;
+  chain.drag_normal = 0.0;  // the current loads the buoy alone: the balance below is exact
+  def.line.segments = {chain};
+  def.line.clumps.clear();
+  const Model model(def);
+  const StaticsResult statics = solveStatics(model);
+  ASSERT_TRUE(statics.converged) << "residual " << statics.residual_N << " N, tolerance " << statics.tolerance_N;
+  const StaticsSettings settings;
+  EXPECT_GT(statics.tolerance_N, settings.forceTolerance_N);
+  EXPECT_DOUBLE_EQ(statics.tolerance_N, settings.relativeForceTolerance * staticForceScale_N(model));
+  EXPECT_GT(statics.frame.topTension_N(), 1.0e5);
+  // Buoyancy of the draft = buoy weight + half the top element's net weight (lumped on the
+  // buoy's node) + the top element's vertical pull.
+  const double dx = statics.frame.nodeX_m[1] - statics.frame.nodeX_m[0];
+  const double dz = statics.frame.nodeZ_m[1] - statics.frame.nodeZ_m[0];
+  const double pullDown_N = statics.frame.topTension_N() * dz / std::hypot(dx, dz);
+  const double buoyancy_N = model.buoy.buoyancyCoeff_N_m * statics.frame.buoyDraft_m;
+  const double weight_N = def.buoy.mass_kg * def.water.gravity_m_s2;
+  EXPECT_NEAR(buoyancy_N, weight_N + 0.5 * model.netWeight_N[0] + pullDown_N, 1e-9 * buoyancy_N);
+}
 
 TEST(PaperStatics, TopTensionsMatchTheProjectsReferenceValues) {
   // MODEL.md: with the chosen parameters the static top tension is about 102, 121, 172,
