@@ -1,9 +1,12 @@
-// `buoysim render` stopped by SIGINT or SIGTERM part-way through its video, through the
-// real binary: the MP4 under its final name must be a complete file of exactly the frames
-// drawn before the stop, read back and decoded with libavformat/libavcodec.
+// `buoysim render` and `buoysim run` stopped by SIGINT or SIGTERM part-way through their
+// video, through the real binary: the MP4 under its final name must be a complete file of
+// exactly the frames drawn before the stop, read back and decoded with libavformat/libavcodec;
+// `run` also leaves its CSVs and a summary marked interrupted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -78,6 +81,29 @@ TEST(InterruptedRender, UninterruptedRenderOfTheSameVideoHasEveryFrame) {
   EXPECT_NE(result.out.find("rendered 30 frames (320x180"), std::string::npos) << result.out;
   EXPECT_EQ(result.out.find(kInterruptedLine), std::string::npos) << result.out;
   expectOnlyAnMp4Of(out, kAllFrames);
+}
+
+// `run` polls once per delivered sample: the time-series grid (every 0.1 s) merged with the
+// frame times (every 0.04 s). The 10th sample is t = 0.3 s (0, 0.04, 0.08, 0.1, 0.12, 0.16,
+// 0.2, 0.24, 0.28, 0.3), a grid time after the 8th frame (t = 0.28 s).
+TEST(InterruptedRun, SigintKeepsTheFramesCsvsAndAnInterruptedSummary) {
+  const fs::path out = test::freshTestDirectory() / "run";
+  std::vector<std::string> arguments = renderInto(out);
+  arguments[1] = "run";
+  test::ProcessOptions options;
+  options.environment = {"BUOYSIM_TEST_RAISE_SIGNAL_AFTER_FRAMES=10", "BUOYSIM_TEST_RAISE_SIGNAL=INT"};
+  const test::ProcessResult result = test::runProcess(arguments, options);
+  EXPECT_EQ(result.signal, 0) << "killed instead of stopping";
+  EXPECT_EQ(result.exitCode, 130) << result.err;
+  EXPECT_NE(result.out.find("rendered 8 frames (320x180"), std::string::npos) << result.out;
+  test::expectOurMp4(test::probeMp4(out / "paper.mp4"), {kWidth, kHeight, 8, kFps, 1e-9});
+  const nlohmann::json summary = nlohmann::json::parse(test::readFile(out / "summary.json"));
+  EXPECT_EQ(summary["run"]["status"], "interrupted");
+  EXPECT_NEAR(summary["run"]["end_time_s"].get<double>(), 0.3, 1e-12);
+  EXPECT_EQ(summary["top_tension"]["samples"], 4);  // t = 0, 0.1, 0.2, 0.3
+  const std::string timeseries = test::readFile(out / "timeseries.csv");
+  EXPECT_EQ(std::count(timeseries.begin(), timeseries.end(), '\n'), 2 + 4);  // header, units, 4 rows
+  EXPECT_FALSE(fs::exists(out / "figures")) << "no figures of an interrupted run";
 }
 
 }  // namespace
