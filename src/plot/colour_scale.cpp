@@ -41,8 +41,9 @@ double colourBarWidth_px(const FigureStyle& style, AxisRange range) {
   return style.fontHeight_px * (1.0 + kBarWidth_em + 0.6 + tickLabelWidth_em(range, 6) + 2.2);
 }
 
-void drawColourBar(PlotStream& stream, const PageBox& strip, AxisRange range,
+void drawColourBar(PlotStream& stream, const PageBox& strip, AxisRange requestedRange,
                    std::string_view label, double heightFraction) {
+  const AxisRange range = drawableRange(requestedRange);
   plstream& pls = stream.pls();
   const FigureStyle& style = stream.style();
   pls.vpor(strip.x0, strip.x1, strip.y0, strip.y1);

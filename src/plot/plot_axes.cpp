@@ -32,6 +32,20 @@ AxisRange rangeOf(std::initializer_list<std::span<const double>> series) {
   return rangeOfAll(std::span<const std::span<const double>>(series.begin(), series.size()));
 }
 
+namespace {
+
+// A span this small against the values cannot be ticked or drawn.
+bool degenerate(double low, double high) {
+  return high - low <= 1e-9 * std::max({1.0, std::abs(low), std::abs(high)});
+}
+
+AxisRange widenedAround(double value) {
+  const double half = std::max(0.5, 0.05 * std::abs(value));
+  return {value - half, value + half};
+}
+
+}  // namespace
+
 AxisRange rangeOfAll(std::span<const std::span<const double>> series) {
   double low = std::numeric_limits<double>::infinity();
   double high = -low;
@@ -43,11 +57,15 @@ AxisRange rangeOfAll(std::span<const std::span<const double>> series) {
     }
   }
   if (!(low <= high)) return {0.0, 1.0};
-  if (high - low <= 1e-12 * std::max(1.0, std::abs(high))) {
-    const double half = std::max(0.5, 0.05 * std::abs(high));
-    return {low - half, high + half};
-  }
+  if (degenerate(low, high)) return widenedAround(high);
   return {low, high};
+}
+
+AxisRange drawableRange(AxisRange range) {
+  if (!std::isfinite(range.min) || !std::isfinite(range.max)) return {0.0, 1.0};
+  if (!degenerate(range.low(), range.high())) return range;
+  const AxisRange widened = widenedAround(range.high());
+  return range.min <= range.max ? widened : reversed(widened);
 }
 
 AxisRange includeValue(AxisRange range, double value) {
@@ -140,28 +158,29 @@ double secondAxisMargin_px(const FigureStyle& style, AxisRange secondY, int targ
 
 void beginAxes(PlotStream& stream, const AxesSpec& spec) {
   plstream& pls = stream.pls();
+  const AxisRange x = drawableRange(spec.x), y = drawableRange(spec.y);
   pls.vpor(spec.frame.x0, spec.frame.x1, spec.frame.y0, spec.frame.y1);
-  pls.wind(spec.x.min, spec.x.max, spec.y.min, spec.y.max);
+  pls.wind(x.min, x.max, y.min, y.max);
   pls.col0(colour_slot::kGrid);
   stream.setLineWidth(1.0);
   pls.lsty(1);
-  drawBox(stream, "g", chooseTicks(spec.x.span(), spec.targetTicksX), "g",
-          chooseTicks(spec.y.span(), spec.targetTicksY));
+  drawBox(stream, "g", chooseTicks(x.span(), spec.targetTicksX), "g", chooseTicks(y.span(), spec.targetTicksY));
   pls.col0(colour_slot::kInk);
 }
 
 void finishAxes(PlotStream& stream, const AxesSpec& spec) {
   plstream& pls = stream.pls();
   const FigureStyle& style = stream.style();
+  const AxisRange x = drawableRange(spec.x), y = drawableRange(spec.y);
   pls.vpor(spec.frame.x0, spec.frame.x1, spec.frame.y0, spec.frame.y1);
-  pls.wind(spec.x.min, spec.x.max, spec.y.min, spec.y.max);
+  pls.wind(x.min, x.max, y.min, y.max);
   pls.lsty(1);
   pls.col0(colour_slot::kInk);
   stream.setLineWidth(style.axisLineWidth);
   pls.smaj(0.0, 0.7);
   pls.smin(0.0, 0.45);
-  const TickSpacing yTicks = chooseTicks(spec.y.span(), spec.targetTicksY);
-  drawBox(stream, "bcnsto", chooseTicks(spec.x.span(), spec.targetTicksX), "bcnstvo", yTicks);
+  const TickSpacing yTicks = chooseTicks(y.span(), spec.targetTicksY);
+  drawBox(stream, "bcnsto", chooseTicks(x.span(), spec.targetTicksX), "bcnstvo", yTicks);
 
   const double ch = stream.characterHeight_px();
   const double e = em(stream);
@@ -186,17 +205,18 @@ void finishAxes(PlotStream& stream, const AxesSpec& spec) {
 void drawSecondAxis(PlotStream& stream, const AxesSpec& spec, AxisRange secondY,
                     std::string_view label) {
   plstream& pls = stream.pls();
-  pls.wind(spec.x.min, spec.x.max, secondY.min, secondY.max);
+  const AxisRange x = drawableRange(spec.x), y = drawableRange(spec.y), second = drawableRange(secondY);
+  pls.wind(x.min, x.max, second.min, second.max);
   pls.col0(colour_slot::kInk);
   stream.setLineWidth(stream.style().axisLineWidth);
-  const TickSpacing yTicks = chooseTicks(secondY.span(), spec.targetTicksY);
-  drawBox(stream, "", chooseTicks(spec.x.span(), spec.targetTicksX), "cmstvo", yTicks);
+  const TickSpacing yTicks = chooseTicks(second.span(), spec.targetTicksY);
+  drawBox(stream, "", chooseTicks(x.span(), spec.targetTicksX), "cmstvo", yTicks);
   const double e = em(stream);
-  const double centre_px = e * (kTickLabelGap_em + tickLabelWidth_em(secondY, spec.targetTicksY) +
+  const double centre_px = e * (kTickLabelGap_em + tickLabelWidth_em(second, spec.targetTicksY) +
                                 kAxisLabelGap_em + 0.5);
   pls.mtex("r", centre_px / stream.characterHeight_px(), 0.5, 0.5,
            plotText(label).c_str());
-  pls.wind(spec.x.min, spec.x.max, spec.y.min, spec.y.max);
+  pls.wind(x.min, x.max, y.min, y.max);
 }
 
 void drawPageTitle(PlotStream& stream, std::string_view title, double centreY) {

@@ -30,6 +30,11 @@ AxisRange includeValue(AxisRange range, double value);
 // Widens [low, high] by fraction of its span at each end; keeps the direction.
 AxisRange padded(AxisRange range, double fraction);
 AxisRange reversed(AxisRange range);
+// range made safe for a PLplot window: PLplot ends the process on a window of no width
+// (plwind) or a tick step too small for its values (pldtik), so a degenerate range is
+// widened as rangeOfAll does (keeping its direction) and a non-finite one becomes 0..1.
+// Every window the axes functions set passes through it.
+AxisRange drawableRange(AxisRange range);
 
 struct TickSpacing {
   double step = 1.0;

@@ -25,7 +25,9 @@ ReportPanelsDef panelsDef(const ReportSplit& split, const Model& model, const Re
   if (!preview.empty()) {
     def.x_m = preview.x_m();
     def.tension_kN = preview.tension_kN();
-    def.time_s = AxisRange{preview.time_s().front(), preview.time_s().back()};
+    // One frame has no time span: the trace panel then fits its own (drawableRange).
+    if (preview.time_s().back() > preview.time_s().front())
+      def.time_s = AxisRange{preview.time_s().front(), preview.time_s().back()};
   }
   return def;
 }

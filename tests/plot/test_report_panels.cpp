@@ -2,9 +2,12 @@
 
 #include <cairo.h>
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
+#include "plot/plot_axes.hpp"
 #include "plot/report_panels.hpp"
 #include "synthetic_data.hpp"
 
@@ -147,6 +150,50 @@ TEST(ReportPanels, SideBySideAndRejectsSmallBuffers) {
   std::vector<std::uint8_t> rgba(static_cast<std::size_t>(1280) * 4 * 400, 0);
   panels.draw(frameAt(run, 3, envelope), rgba, 1280 * 4, PixelLayout::Rgba8);
   EXPECT_EQ(rgba[3], 255);  // opaque
+}
+
+// PLplot ends the whole process on a window of no width: a video of one frame asks for a
+// time axis from t to t, and a constant trace for a tension axis of no height. The panels
+// must still draw (the axes widen such ranges), not take the process down.
+TEST(ReportPanels, DegenerateAxesAreWidenedNotFatal) {
+  const SyntheticRun run = makeRun();
+  ReportPanelsDef def = panelsDef();
+  def.time_s = AxisRange{300.0, 300.0};
+  def.tension_kN = AxisRange{0.589, 0.589};
+  ReportPanels panels(def);
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(kStride) * kHeight, kSentinel);
+  ProfileEnvelope envelope;
+  ReportPanelFrame frame = frameAt(run, 0, envelope);
+  const double time_s[] = {300.0};
+  const double tension_N[] = {589.0};
+  frame.time_s = 300.0;
+  frame.traceTime_s = time_s;
+  frame.traceTopTension_N = tension_N;
+  panels.draw(frame, rgba, kStride, PixelLayout::Rgba8);
+  const int profileBottom = static_cast<int>(0.6 * kHeight);
+  EXPECT_GT(countPixels(rgba, 0, kWidth, profileBottom, kHeight, [](const std::uint8_t* p) {
+              return p[0] < 80 && p[1] < 80 && p[2] < 80;
+            }),
+            500u)
+      << "the trace panel's frame, ticks and labels are drawn";
+}
+
+TEST(DrawableRange, WidensDegenerateRangesKeepingTheirDirection) {
+  const AxisRange point = drawableRange({300.0, 300.0});
+  EXPECT_LT(point.min, 300.0);
+  EXPECT_GT(point.max, 300.0);
+  EXPECT_GE(point.span(), 1.0);
+  const AxisRange downward = drawableRange({60.0, 60.0 - 1e-13});  // depth axes run downward
+  EXPECT_GT(downward.min, downward.max);
+  EXPECT_GT(downward.span(), 1.0);
+  const AxisRange infinite = drawableRange({0.0, std::numeric_limits<double>::infinity()});
+  EXPECT_EQ(infinite.min, 0.0);
+  EXPECT_EQ(infinite.max, 1.0);
+  const AxisRange fine = drawableRange({1.0, 1.001});  // narrow but drawable: kept
+  EXPECT_EQ(fine.min, 1.0);
+  EXPECT_EQ(fine.max, 1.001);
+  const AxisRange nan = drawableRange({std::nan(""), 2.0});
+  EXPECT_EQ(nan.span(), 1.0);
 }
 
 }  // namespace

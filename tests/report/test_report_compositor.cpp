@@ -110,6 +110,16 @@ TEST(ReportCompositor, PanelsFillTheStripAndFollowTheFrame) {
   EXPECT_EQ(differingPixels(early, fresh.render(syntheticFrame(model, 121.0, 540.0)), 0, x1, 0, h), 0);
 }
 
+// A video of one frame (a still for a report) has no time span for the trace's axis.
+TEST(ReportCompositor, OneFrameVideoDraws) {
+  const Model model(paperModelDef());
+  const Frame reference = syntheticFrame(model, 0.0);
+  ReportCompositor compositor(model, reportVideo(), CameraDef{}, "report", reference, previewOf(model, 1));
+  const RgbaImage& image = compositor.render(syntheticFrame(model, 120.0, 500.0));
+  EXPECT_EQ(image.width, 800);
+  EXPECT_EQ(image.pixel(image.width - 1, 0)[3], 255);
+}
+
 TEST(ReportPreview, AxesHoldEverySampleOfTheWindow) {
   const Model model(paperModelDef());
   const ReportPreview preview = previewOf(model, 10);
