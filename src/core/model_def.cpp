@@ -19,6 +19,7 @@ namespace {
 // A line needs at least one element per piece; beyond this the run would take days
 // and the output gigabytes, so such a number is taken as a typing error.
 constexpr int kMaxElements = 2000;
+constexpr double kMaxScope = 100.0;  // line length / water depth
 
 // Shortest text that reads back as the same double ("80", "0.036", "1e+05").
 std::string number(double value) {
@@ -236,6 +237,17 @@ void validateLine(const ModelDef& def, IssueList& issues) {
                    number(def.buoy.height_m) + " = " + number(reach_m) +
                    " m: the buoy could not reach the surface",
                std::move(reachPaths));
+  }
+  // A mooring's scope (line length over depth) is rarely above 10; far beyond it the number
+  // is a typing error, and element lengths would overflow the arithmetic.
+  if (!(lineLength_m <= kMaxScope * def.water.depth_m)) {
+    std::vector<std::string> scopePaths = lengthPaths;
+    scopePaths.push_back("water.depth_m");
+    issues.add("line.segments",
+               "the line is " + number(lineLength_m) + " m long (unstretched) in " + number(def.water.depth_m) +
+                   " m of water; expected at most " + number(kMaxScope) + " x water.depth_m = " +
+                   number(kMaxScope * def.water.depth_m) + " m",
+               std::move(scopePaths));
   }
   if (!(clumpsValid && elementsValid)) return;
   const int pieces = piecesOfLine(line);
