@@ -175,9 +175,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
       for (const std::filesystem::path& file : writeRunFigures(scene, model, analysis, outputDir / "figures"))
         fmt::print("wrote {}\n", file.string());
   } else {
-    SimulationDef simulation = scene.simulation;
-    simulation.duration_s = times_s.back();  // nothing after the last frame is needed
-    result = simulate(model, simulation, statics.state, times_s, drawFrame);
+    result = simulateThroughLastOutput(model, scene.simulation, statics.state, times_s, drawFrame);
     if (result.status == RunStatus::Failed) fmt::print(stderr, "buoysim: simulation failed: {}\n", result.failure);
   }
   const RecordingSummary summary = recorder.finish();

@@ -1,5 +1,6 @@
 #include "simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -144,6 +145,13 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   result.integrator = integrator->stats();
   result.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return result;
+}
+
+SimulationResult simulateThroughLastOutput(const Model& model, const SimulationDef& simulation, const State& initial,
+                                           std::span<const double> outputTimes_s, const FrameSink& onFrame) {
+  SimulationDef shortened = simulation;
+  if (!outputTimes_s.empty()) shortened.duration_s = std::min(simulation.duration_s, outputTimes_s.back());
+  return simulate(model, shortened, initial, outputTimes_s, onFrame);
 }
 
 }  // namespace buoysim

@@ -43,6 +43,11 @@ std::vector<double> outputGrid(const SimulationDef& simulation);
 SimulationResult simulate(const Model& model, const SimulationDef& simulation, const State& initial,
                           std::span<const double> outputTimes_s, const FrameSink& onFrame);
 
+// simulate() stopped at the last output time instead of simulation.duration_s: for callers
+// that want frames only (a video window), nothing after the last one is integrated.
+SimulationResult simulateThroughLastOutput(const Model& model, const SimulationDef& simulation, const State& initial,
+                                           std::span<const double> outputTimes_s, const FrameSink& onFrame);
+
 // The frame of a state: positions, tensions, strains, draft, surface elevation.
 Frame makeFrame(const Model& model, const State& state);
 

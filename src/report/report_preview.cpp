@@ -43,9 +43,7 @@ ReportPreview previewReport(const Model& model, const SimulationDef& simulation,
                             const std::vector<double>& frameTimes_s, const std::function<bool()>& keepGoing) {
   ReportPreview preview;
   if (frameTimes_s.empty()) return preview;
-  SimulationDef window = simulation;
-  window.duration_s = frameTimes_s.back();  // nothing after the last frame is needed
-  simulate(model, window, start, frameTimes_s, [&](const Frame& frame) {
+  simulateThroughLastOutput(model, simulation, start, frameTimes_s, [&](const Frame& frame) {
     preview.add(frame);
     return !keepGoing || keepGoing();
   });
