@@ -1,7 +1,17 @@
+# Computations on plain numbers (spans in, values out) that depend on nothing else in the
+# project, so that plot/ can draw their results without a cycle (buoysim_analysis below
+# links plot for ProfileEnvelope). The watch circle of a buoy track.
+add_library(buoysim_analysis_base STATIC
+  watch_circle.cpp
+)
+target_include_directories(buoysim_analysis_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(buoysim_analysis_base PRIVATE buoysim_options)
+
 # Accumulators over a run's frames for figures and sweeps: statistics per element, mean
 # profile, envelope and tension traces. Plain data in, plain data out (no plotting).
 add_library(buoysim_analysis STATIC
   run_analysis.cpp
 )
 target_include_directories(buoysim_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_analysis PUBLIC buoysim_core buoysim_plot PRIVATE buoysim_options)
+target_link_libraries(buoysim_analysis PUBLIC buoysim_analysis_base buoysim_core buoysim_plot
+                      PRIVATE buoysim_options)

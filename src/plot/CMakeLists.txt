@@ -20,7 +20,8 @@ add_library(buoysim_plot STATIC
   sensitivity_figure.cpp
   comparison_table.cpp
   report_panels.cpp
+  watch_circle_figure.cpp
 )
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_plot PUBLIC buoysim_io PkgConfig::PLPLOT Threads::Threads
+target_link_libraries(buoysim_plot PUBLIC buoysim_io buoysim_analysis_base PkgConfig::PLPLOT Threads::Threads
                       PRIVATE buoysim_colour buoysim_options)

@@ -7,5 +7,7 @@ buoysim_add_test(plot_tests
   test_comparison_table.cpp
   test_report_panels.cpp
   test_concurrent_figures.cpp
+  test_watch_circle_figure.cpp
 )
-target_link_libraries(plot_tests PRIVATE buoysim_plot)
+pkg_check_modules(PLOT_TEST_STB REQUIRED IMPORTED_TARGET stb)  # reads figures' pixels back
+target_link_libraries(plot_tests PRIVATE buoysim_plot PkgConfig::PLOT_TEST_STB)

@@ -1,0 +1,309 @@
+#include "plot/watch_circle_figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "plot/plot_legend.hpp"
+#include "plot/plot_primitives.hpp"
+
+namespace buoysim {
+namespace {
+
+// On the page the horizontal axis is east (Y) and the vertical axis north (X): every
+// point below is passed as (east, north).
+constexpr int kTrackSlot = colour_slot::kFamilyFirst;  // blue
+constexpr std::size_t kWaveColour = 1;                  // family orange
+constexpr std::size_t kCurrentColour = 2;               // family bluish green
+constexpr int kMeanSlot = colour_slot::kFamilyFirst + 3;  // reddish purple
+constexpr double kTrackWidth = 0.4;   // of the style's line width: a dense track stays legible
+constexpr double kCircleWidth = 0.8;
+constexpr int kCircleSegments = 360;
+constexpr int kTicks = 7;             // the same on both axes, so equal spans get equal steps
+constexpr double kCompassExtent = 1.55;  // the compass window, in arrow lengths
+constexpr double kCurrentArrowLength = 0.72;  // shorter than the waves' when both point alike
+
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+// Into [0, 360), as the bearing of a direction is written.
+double normalisedDegrees(double degrees) {
+  const double wrapped = std::fmod(degrees, 360.0);
+  const double positive = wrapped < 0.0 ? wrapped + 360.0 : wrapped;
+  return positive >= 360.0 ? 0.0 : positive;
+}
+
+std::string degreesText(double degrees) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", normalisedDegrees(degrees));
+  std::string label(text);
+  if (label.ends_with(".0")) label.resize(label.size() - 2);
+  if (label == "360") label = "0";  // 359.95 and up
+  return label + "°";
+}
+
+// Three significant figures for a few metres, whole metres beyond 100.
+std::string metresText(double metres) {
+  const double size = std::abs(metres);
+  const int decimals = size >= 100.0 ? 0 : size >= 10.0 ? 1 : 2;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f m", decimals, metres);
+  return text;
+}
+
+struct Polyline {
+  std::vector<double> east_m, north_m;
+};
+
+Polyline circleAbout(double north_m, double east_m, double radius_m) {
+  Polyline circle;
+  for (int k = 0; k <= kCircleSegments; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / kCircleSegments;
+    circle.east_m.push_back(east_m + radius_m * std::sin(angle));
+    circle.north_m.push_back(north_m + radius_m * std::cos(angle));
+  }
+  return circle;
+}
+
+void validate(const WatchCircleFigure& figure) {
+  const std::size_t n = figure.time_s.size();
+  if (n == 0 || figure.x_m.size() != n || figure.y_m.size() != n) {
+    throw std::invalid_argument("watch circle figure: need >= 1 time and one x and y per time");
+  }
+  if (figure.circle.samples != static_cast<long long>(n)) {
+    throw std::invalid_argument("watch circle figure: the circle was computed from " +
+                                std::to_string(figure.circle.samples) + " samples, the track has " +
+                                std::to_string(n));
+  }
+  if (!std::isfinite(figure.anchorX_m) || !std::isfinite(figure.anchorY_m)) {
+    throw std::invalid_argument("watch circle figure: the anchor position is not finite");
+  }
+  for (const std::optional<double>& direction : {figure.waveDirection_deg, figure.currentDirection_deg}) {
+    if (direction && !std::isfinite(*direction)) {
+      throw std::invalid_argument("watch circle figure: a direction is not finite");
+    }
+  }
+}
+
+CsvTable trackTable(const WatchCircleFigure& figure) {
+  CsvTable table({{"time_s", "s"}, {"x_north_m", "m"}, {"y_east_m", "m"}});
+  for (std::size_t i = 0; i < figure.time_s.size(); ++i) {
+    const double row[] = {figure.time_s[i], figure.x_m[i], figure.y_m[i]};
+    table.addNumericRow(row);
+  }
+  return table;
+}
+
+std::string optionalCell(const std::optional<double>& direction_deg) {
+  return direction_deg ? CsvTable::formatNumber(normalisedDegrees(*direction_deg)) : std::string();
+}
+
+CsvTable summaryTable(const WatchCircleFigure& figure) {
+  CsvTable table({{"anchor_x_north_m", "m"},
+                  {"anchor_y_east_m", "m"},
+                  {"max_distance_m", "m"},
+                  {"max_distance_time_s", "s"},
+                  {"mean_x_north_m", "m"},
+                  {"mean_y_east_m", "m"},
+                  {"mean_offset_m", "m"},
+                  {"mean_bearing_deg", "deg"},
+                  {"radius95_m", "m"},
+                  {"samples", "-"},
+                  {"wave_towards_deg", "deg"},
+                  {"current_towards_deg", "deg"}});
+  const WatchCircle& c = figure.circle;
+  std::vector<std::string> cells;
+  for (double value : {figure.anchorX_m, figure.anchorY_m, c.maxDistance_m, c.maxDistanceTime_s,
+                       c.meanX_m, c.meanY_m, c.meanOffset_m, c.meanBearing_deg, c.radius95_m}) {
+    cells.push_back(CsvTable::formatNumber(value));
+  }
+  cells.push_back(std::to_string(c.samples));
+  cells.push_back(optionalCell(figure.waveDirection_deg));
+  cells.push_back(optionalCell(figure.currentDirection_deg));
+  table.addRow(std::move(cells));
+  return table;
+}
+
+std::vector<LegendEntry> legendOf(const WatchCircleFigure& figure, const FigureStyle& style) {
+  const WatchCircle& c = figure.circle;
+  std::vector<LegendEntry> entries = {
+      symbolEntry("Anchor", colour_slot::kInk, marker::kSquare),
+      lineEntry("Buoy track", kTrackSlot, kTrackWidth * style.lineWidth),
+      symbolEntry("Mean position", kMeanSlot, marker::kCircle),
+      lineEntry("95 % of the track: R95 " + metresText(c.radius95_m), kMeanSlot,
+                kCircleWidth * style.lineWidth),
+      lineEntry("Farthest from the anchor: " + metresText(c.maxDistance_m), colour_slot::kInk,
+                kCircleWidth * style.lineWidth, line_style::kLongDash)};
+  if (figure.waveDirection_deg) {
+    entries.push_back(lineEntry("Waves → " + degreesText(*figure.waveDirection_deg), palette::familySlot(kWaveColour),
+                                style.lineWidth));
+  }
+  if (figure.currentDirection_deg) {
+    entries.push_back(lineEntry("Current → " + degreesText(*figure.currentDirection_deg) +
+                                    " (surface)",
+                                palette::familySlot(kCurrentColour), style.lineWidth));
+  }
+  return entries;
+}
+
+std::string titleOf(const WatchCircleFigure& figure) {
+  const std::string view = "Watch circle seen from above, north (+X) up, east (+Y) right";
+  return figure.sceneName.empty() ? view : view + ": " + figure.sceneName;
+}
+
+std::string numbersOf(const WatchCircle& c) {
+  char time[32];
+  std::snprintf(time, sizeof time, "%.1f s", c.maxDistanceTime_s);
+  return "Max. distance " + metresText(c.maxDistance_m) + " at t = " + time + "   ·   mean offset " +
+         metresText(c.meanOffset_m) + " at bearing " + degreesText(c.meanBearing_deg) +
+         "   ·   R95 " + metresText(c.radius95_m) + "   ·   " + std::to_string(c.samples) +
+         " samples";
+}
+
+// range widened about its centre to span (a wider range is kept).
+AxisRange centredWith(AxisRange range, double span) {
+  if (range.span() >= span) return range;
+  const double centre = 0.5 * (range.low() + range.high());
+  return {centre - 0.5 * span, centre + 0.5 * span};
+}
+
+// The shorter range padded so that a metre takes as many pixels across as up.
+void equaliseScales(const FigureStyle& style, AxesSpec& spec) {
+  const double width_px = (spec.frame.x1 - spec.frame.x0) * style.width_px;
+  const double height_px = (spec.frame.y1 - spec.frame.y0) * style.height_px;
+  const double metresPerPixel = std::max(spec.x.span() / width_px, spec.y.span() / height_px);
+  spec.x = centredWith(spec.x, metresPerPixel * width_px);
+  spec.y = centredWith(spec.y, metresPerPixel * height_px);
+}
+
+struct PlanLayout {
+  AxesSpec axes;
+  std::optional<PageBox> compass;  // beside the frame, below the legend; none without arrows
+  double titleCentreY = 1.0;  // page coordinates of the two title lines
+  double numbersCentreY = 1.0;
+};
+
+PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure, double legend_px) {
+  const WatchCircle& c = figure.circle;
+  // Everything drawn: the track, the circle about the anchor (which holds the track) and
+  // the one about the mean.
+  const double east[] = {figure.anchorY_m - c.maxDistance_m, figure.anchorY_m + c.maxDistance_m,
+                         c.meanY_m - c.radius95_m, c.meanY_m + c.radius95_m};
+  const double north[] = {figure.anchorX_m - c.maxDistance_m, figure.anchorX_m + c.maxDistance_m,
+                          c.meanX_m - c.radius95_m, c.meanX_m + c.radius95_m};
+  const AxisRange dataEast = padded(rangeOf({east, figure.y_m}), 0.06);
+  const AxisRange dataNorth = padded(rangeOf({north, figure.x_m}), 0.06);
+
+  const double e = style.fontHeight_px;
+  PlanLayout layout;
+  layout.titleCentreY = 1.0 - e * (0.7 + 0.5 * style.titleScale) / style.height_px;
+  layout.numbersCentreY = 1.0 - e * (0.7 + style.titleScale + 0.6 + 0.5) / style.height_px;
+  const double top_px = e * (0.7 + style.titleScale + 0.6 + 1.0 + 1.1);
+
+  AxesSpec& spec = layout.axes;
+  spec.xLabel = "Y (east) [m]";
+  spec.yLabel = "X (north) [m]";
+  spec.targetTicksX = kTicks;
+  spec.targetTicksY = kTicks;
+  spec.x = dataEast;
+  spec.y = dataNorth;
+  // Twice: the left margin follows the tick labels of the equalised range.
+  for (int pass = 0; pass < 2; ++pass) {
+    const AxesMargins margins = axesMargins(style, spec);
+    PageBox frame = insetBox(style, {}, margins.left_px, margins.right_px + legend_px,
+                             margins.bottom_px, top_px);
+    // A square frame, top left: the circle about the anchor fills it.
+    const double side_px = std::min((frame.x1 - frame.x0) * style.width_px,
+                                    (frame.y1 - frame.y0) * style.height_px);
+    frame.x1 = frame.x0 + side_px / style.width_px;
+    frame.y0 = frame.y1 - side_px / style.height_px;
+    spec.frame = frame;
+    spec.x = dataEast;
+    spec.y = dataNorth;
+    equaliseScales(style, spec);
+  }
+
+  if (figure.waveDirection_deg || figure.currentDirection_deg) {
+    const double left_px = spec.frame.x1 * style.width_px + 1.1 * e;  // the legend's indent
+    const double frameHeight_px = (spec.frame.y1 - spec.frame.y0) * style.height_px;
+    const double side_px =
+        std::max(0.0, std::min(style.width_px - left_px - e, 0.42 * frameHeight_px));
+    layout.compass = PageBox{left_px / style.width_px, (left_px + side_px) / style.width_px,
+                      spec.frame.y0, spec.frame.y0 + side_px / style.height_px};
+  }
+  return layout;
+}
+
+// An arrow from the compass centre towards bearing_deg (0 north, 90 east).
+void drawArrow(PlotStream& stream, double bearing_deg, double length, std::size_t colour,
+               double width_px) {
+  const double east = std::sin(radians(bearing_deg));
+  const double north = std::cos(radians(bearing_deg));
+  const double head = 0.26, halfWidth = 0.11;
+  const double baseEast = (length - head) * east, baseNorth = (length - head) * north;
+  drawSegment(stream, 0.0, 0.0, baseEast, baseNorth, palette::familySlot(colour), width_px);
+  const double headEast[] = {length * east, baseEast + halfWidth * north, baseEast - halfWidth * north};
+  const double headNorth[] = {length * north, baseNorth - halfWidth * east, baseNorth + halfWidth * east};
+  fillPolygon(stream, headEast, headNorth, palette::family(colour), 1.0);
+}
+
+// Where the waves and the surface current go, on a compass with north up.
+void drawCompass(PlotStream& stream, const PageBox& box, const WatchCircleFigure& figure) {
+  plstream& pls = stream.pls();
+  const FigureStyle& style = stream.style();
+  pls.vpor(box.x0, box.x1, box.y0, box.y1);
+  pls.wind(-kCompassExtent, kCompassExtent, -kCompassExtent, kCompassExtent);
+  const Polyline ring = circleAbout(0.0, 0.0, 1.0);
+  drawPolyline(stream, ring.east_m, ring.north_m, colour_slot::kMuted, 1.0);
+  drawSegment(stream, 0.0, -1.0, 0.0, 1.0, colour_slot::kGrid, 1.0);
+  drawSegment(stream, -1.0, 0.0, 1.0, 0.0, colour_slot::kGrid, 1.0);
+  pls.col0(colour_slot::kInk);
+  pls.ptex(0.0, 1.25, 1.0, 0.0, 0.5, "N (+X)");
+  pls.ptex(1.08, 0.12, 1.0, 0.0, 0.0, "E");
+  if (figure.waveDirection_deg) {
+    drawArrow(stream, *figure.waveDirection_deg, 1.0, kWaveColour, style.lineWidth);
+  }
+  if (figure.currentDirection_deg) {
+    drawArrow(stream, *figure.currentDirection_deg, kCurrentArrowLength, kCurrentColour,
+              style.lineWidth);
+  }
+  pls.col0(colour_slot::kInk);
+  pls.mtex("b", 1.2, 0.5, 0.5, "Going towards, seen from above");
+}
+
+void draw(PlotStream& stream, const WatchCircleFigure& figure) {
+  const FigureStyle& style = stream.style();
+  const WatchCircle& c = figure.circle;
+  const std::vector<LegendEntry> legend = legendOf(figure, style);
+  const PlanLayout layout = planLayout(style, figure, legendWidth_px(style, legend));
+  const AxesSpec& spec = layout.axes;
+
+  beginAxes(stream, spec);
+  const Polyline farthest = circleAbout(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m);
+  drawPolyline(stream, farthest.east_m, farthest.north_m, colour_slot::kInk,
+               kCircleWidth * style.lineWidth, line_style::kLongDash);
+  drawPolyline(stream, figure.y_m, figure.x_m, kTrackSlot, kTrackWidth * style.lineWidth);
+  const Polyline watch = circleAbout(c.meanX_m, c.meanY_m, c.radius95_m);
+  drawPolyline(stream, watch.east_m, watch.north_m, kMeanSlot, kCircleWidth * style.lineWidth);
+  const double anchorEast[] = {figure.anchorY_m}, anchorNorth[] = {figure.anchorX_m};
+  drawMarkers(stream, anchorEast, anchorNorth, marker::kSquare, colour_slot::kInk);
+  const double meanEast[] = {c.meanY_m}, meanNorth[] = {c.meanX_m};
+  drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot);
+  finishAxes(stream, spec);
+
+  drawLegend(stream, spec.frame, legend, LegendPlacement::OutsideRight);
+  if (layout.compass) drawCompass(stream, *layout.compass, figure);
+  drawPageTitle(stream, titleOf(figure), layout.titleCentreY);
+  stream.pls().ptex(0.5, layout.numbersCentreY, 1.0, 0.0, 0.5, plotText(numbersOf(c)).c_str());
+}
+
+}  // namespace
+
+FigureFiles writeWatchCircleFigure(const FigureOutput& output, const WatchCircleFigure& figure) {
+  validate(figure);
+  const NamedTable tables[] = {{"", trackTable(figure)}, {"summary", summaryTable(figure)}};
+  return writeFigure(output, [&figure](PlotStream& stream) { draw(stream, figure); }, tables);
+}
+
+}  // namespace buoysim

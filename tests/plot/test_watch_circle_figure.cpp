@@ -1,0 +1,327 @@
+// The watch-circle figure: its files and tables, and its pixels read back: the circle is
+// round (one metre as long across as up), north is up and east right, and the arrows
+// point where the water goes.
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <deque>
+#include <numbers>
+#include <optional>
+
+#include "analysis/watch_circle.hpp"
+#include "file_checks.hpp"
+#include "plot/csv_table.hpp"
+#include "plot/figure_style.hpp"
+#include "plot/watch_circle_figure.hpp"
+#include "synthetic_data.hpp"
+
+namespace buoysim {
+namespace {
+
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+WatchCircleFigure withCircle(WatchCircleFigure figure) {
+  figure.circle = computeWatchCircle(figure.time_s, figure.x_m, figure.y_m, figure.anchorX_m,
+                                     figure.anchorY_m);
+  return figure;
+}
+
+// A plausible track, not physics: pushed ~45 m downstream by a current towards 60°,
+// surging along the waves (towards 0°, period 10 s) and wandering slowly; 10 Hz, 100-600 s.
+WatchCircleFigure driftingBuoy() {
+  WatchCircleFigure figure;
+  figure.sceneName = "paper_3d";
+  figure.anchorX_m = 0.0;
+  figure.anchorY_m = 0.0;
+  for (int k = 0; k <= 5000; ++k) {
+    const double t = 100.0 + 0.1 * k;
+    const double along = 45.0 + 2.5 * std::sin(0.021 * t) + 0.8 * std::sin(0.13 * t + 1.0);
+    const double across = 3.0 * std::sin(0.017 * t + 0.4) + 1.2 * std::cos(0.071 * t);
+    const double surge = 1.5 * std::sin(2.0 * std::numbers::pi * t / 10.0);
+    figure.time_s.push_back(t);
+    figure.x_m.push_back(along * std::cos(radians(60.0)) - across * std::sin(radians(60.0)) + surge);
+    figure.y_m.push_back(along * std::sin(radians(60.0)) + across * std::cos(radians(60.0)));
+  }
+  figure.waveDirection_deg = 0.0;
+  figure.currentDirection_deg = 60.0;
+  return withCircle(std::move(figure));
+}
+
+// A buoy going round a circle of radius_m about a centre offset_m from the anchor.
+WatchCircleFigure circlingBuoy(double offset_m, double bearing_deg, double radius_m) {
+  WatchCircleFigure figure;
+  figure.sceneName = "circle";
+  figure.anchorX_m = 10.0;
+  figure.anchorY_m = -5.0;
+  const double centreX = figure.anchorX_m + offset_m * std::cos(radians(bearing_deg));
+  const double centreY = figure.anchorY_m + offset_m * std::sin(radians(bearing_deg));
+  for (int k = 0; k < 720; ++k) {
+    const double phase = 2.0 * std::numbers::pi * k / 720.0;
+    figure.time_s.push_back(0.5 * k);
+    figure.x_m.push_back(centreX + radius_m * std::cos(phase));
+    figure.y_m.push_back(centreY + radius_m * std::sin(phase));
+  }
+  return withCircle(std::move(figure));
+}
+
+// A buoy surging ±amplitude_m along a line through a centre offset_m from the anchor.
+WatchCircleFigure surgingBuoy(double offset_m, double bearing_deg, double amplitude_m) {
+  WatchCircleFigure figure;
+  figure.sceneName = "surge";
+  for (int k = 0; k < 400; ++k) {
+    const double along = offset_m + amplitude_m * std::sin(2.0 * std::numbers::pi * k / 100.0);
+    figure.time_s.push_back(0.1 * k);
+    figure.x_m.push_back(along * std::cos(radians(bearing_deg)));
+    figure.y_m.push_back(along * std::sin(radians(bearing_deg)));
+  }
+  return withCircle(std::move(figure));
+}
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+};
+
+Image readPng(const std::filesystem::path& path) {
+  Image image;
+  int channels = 0;
+  unsigned char* pixels = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+  if (pixels == nullptr) return image;
+  image.rgb.assign(pixels, pixels + 3 * image.width * image.height);
+  stbi_image_free(pixels);
+  return image;
+}
+
+template <typename Predicate>
+std::vector<bool> maskWhere(const Image& image, Predicate pixelMatches) {
+  std::vector<bool> mask(static_cast<std::size_t>(image.width * image.height));
+  for (std::size_t p = 0; p < mask.size(); ++p) {
+    const unsigned char* c = &image.rgb[3 * p];
+    mask[p] = pixelMatches(int{c[0]}, int{c[1]}, int{c[2]});
+  }
+  return mask;
+}
+
+// Pixels within a small distance of the colour (anti-aliased edges are left out).
+std::vector<bool> maskOf(const Image& image, const Rgb& colour, int tolerance = 60) {
+  return maskWhere(image, [&colour, tolerance](int r, int g, int b) {
+    return std::abs(r - colour.r) + std::abs(g - colour.g) + std::abs(b - colour.b) < tolerance;
+  });
+}
+
+// The thin blue track, however faint its anti-aliasing makes it: blue well above red and
+// above green (white, greys, ink, purple, orange and green are not).
+std::vector<bool> trackMask(const Image& image) {
+  return maskWhere(image, [](int r, int g, int b) { return b - r > 40 && b > g + 10; });
+}
+
+struct Box {
+  int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+  std::size_t pixels = 0;
+  int width() const { return x1 - x0 + 1; }
+  int height() const { return y1 - y0 + 1; }
+};
+
+// The bounding box of the largest 8-connected set of masked pixels.
+Box largestComponent(const Image& image, std::vector<bool> mask) {
+  Box best;
+  for (int start = 0; start < image.width * image.height; ++start) {
+    if (!mask[static_cast<std::size_t>(start)]) continue;
+    Box box{start % image.width, start % image.width, start / image.width, start / image.width, 0};
+    std::deque<int> queue = {start};
+    mask[static_cast<std::size_t>(start)] = false;
+    while (!queue.empty()) {
+      const int p = queue.front();
+      queue.pop_front();
+      const int x = p % image.width, y = p / image.width;
+      box = {std::min(box.x0, x), std::max(box.x1, x), std::min(box.y0, y), std::max(box.y1, y),
+             box.pixels + 1};
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= image.width || ny >= image.height) continue;
+          const auto q = static_cast<std::size_t>(ny * image.width + nx);
+          if (!mask[q]) continue;
+          mask[q] = false;
+          queue.push_back(static_cast<int>(q));
+        }
+      }
+    }
+    if (box.pixels > best.pixels) best = box;
+  }
+  return best;
+}
+
+struct Centroid {
+  double x = 0.0, row = 0.0;  // row grows downward
+  std::size_t pixels = 0;
+};
+
+// Of the pixels masked in a and not in b.
+Centroid centroidOfDifference(const Image& image, const std::vector<bool>& a,
+                              const std::vector<bool>& b) {
+  Centroid c;
+  for (std::size_t p = 0; p < a.size(); ++p) {
+    if (!a[p] || b[p]) continue;
+    c.x += static_cast<double>(p % static_cast<std::size_t>(image.width));
+    c.row += static_cast<double>(p / static_cast<std::size_t>(image.width));
+    ++c.pixels;
+  }
+  if (c.pixels > 0) {
+    c.x /= static_cast<double>(c.pixels);
+    c.row /= static_cast<double>(c.pixels);
+  }
+  return c;
+}
+
+Image drawnPng(const std::string& testName, const WatchCircleFigure& figure,
+               FigureStyle style = {}) {
+  FigureOutput output = test::figureOutput(testName, kWatchCircleFigureName, {PlotDevice::Png});
+  output.style = style;
+  return readPng(writeWatchCircleFigure(output, figure).images.at(0));
+}
+
+constexpr Rgb kMeanColour = {204, 121, 167};  // palette::family(3), the circle about the mean
+
+// Also the sample to look at: <tmp>/buoysim_watch_circle/watch_circle.png.
+TEST(WatchCircleFigure, WritesImagesTrackAndSummary) {
+  const WatchCircleFigure figure = driftingBuoy();
+  FigureOutput output;
+  output.directory = std::filesystem::temp_directory_path() / "buoysim_watch_circle";
+  output.name = kWatchCircleFigureName;
+  std::filesystem::remove_all(output.directory);
+  const FigureFiles files = writeWatchCircleFigure(output, figure);
+  std::cout << "watch circle figure: " << files.images.at(0).string() << "\n";
+
+  ASSERT_EQ(files.images.size(), 2u);
+  test::expectPng(files.images[0]);
+  test::expectSvg(files.images[1]);
+  test::expectNoTemporaries(output.directory);
+  const Image png = readPng(files.images[0]);
+  EXPECT_EQ(png.width, output.style.width_px);
+  EXPECT_EQ(png.height, output.style.height_px);
+
+  ASSERT_EQ(files.tables.size(), 2u);
+  const CsvTable track = CsvTable::read(files.tables[0]);
+  EXPECT_EQ(files.tables[0].filename(), "watch_circle.csv");
+  ASSERT_EQ(track.rowCount(), figure.time_s.size());
+  EXPECT_EQ(track.columns()[track.columnIndex("x_north_m")].unit, "m");
+  for (std::size_t i = 0; i < track.rowCount(); i += 250) {
+    EXPECT_EQ(track.number(i, track.columnIndex("time_s")), figure.time_s[i]);
+    EXPECT_EQ(track.number(i, track.columnIndex("x_north_m")), figure.x_m[i]);
+    EXPECT_EQ(track.number(i, track.columnIndex("y_east_m")), figure.y_m[i]);
+  }
+
+  const CsvTable summary = CsvTable::read(files.tables[1]);
+  EXPECT_EQ(files.tables[1].filename(), "watch_circle_summary.csv");
+  ASSERT_EQ(summary.rowCount(), 1u);
+  const WatchCircle& c = figure.circle;
+  EXPECT_EQ(summary.number(0, summary.columnIndex("max_distance_m")), c.maxDistance_m);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("max_distance_time_s")), c.maxDistanceTime_s);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("mean_x_north_m")), c.meanX_m);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("mean_y_east_m")), c.meanY_m);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("mean_offset_m")), c.meanOffset_m);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("mean_bearing_deg")), c.meanBearing_deg);
+  EXPECT_EQ(summary.columns()[summary.columnIndex("mean_bearing_deg")].unit, "deg");
+  EXPECT_EQ(summary.number(0, summary.columnIndex("radius95_m")), c.radius95_m);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("samples")), c.samples);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("wave_towards_deg")), 0.0);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("current_towards_deg")), 60.0);
+  // The synthetic buoy sits about 45 m towards the current.
+  EXPECT_NEAR(c.meanBearing_deg, 60.0, 5.0);
+  EXPECT_NEAR(c.meanOffset_m, 45.0, 3.0);
+}
+
+TEST(WatchCircleFigure, WithoutWavesOrCurrentTheDirectionCellsAreEmpty) {
+  const WatchCircleFigure figure = circlingBuoy(0.0, 0.0, 8.0);  // round the anchor
+  const FigureFiles files =
+      writeWatchCircleFigure(test::figureOutput("watch_circle_calm", "watch_circle"), figure);
+  test::expectPng(files.images.at(0));
+  test::expectSvg(files.images.at(1));
+  const CsvTable summary = CsvTable::read(files.tables.at(1));
+  EXPECT_TRUE(std::isnan(summary.number(0, summary.columnIndex("wave_towards_deg"))));
+  EXPECT_TRUE(std::isnan(summary.number(0, summary.columnIndex("current_towards_deg"))));
+  EXPECT_EQ(summary.number(0, summary.columnIndex("mean_bearing_deg")), 0.0);
+}
+
+// One metre as many pixels across as up: the circle about the mean has a square bounding
+// box, on the default page, a squarer one and a wide one.
+TEST(WatchCircleFigure, CircleIsRoundOnThePage) {
+  const WatchCircleFigure figure = circlingBuoy(25.0, 130.0, 18.0);
+  for (const FigureStyle& style : {FigureStyle{}, FigureStyle::scaledTo(1200, 1000),
+                                   FigureStyle::scaledTo(1800, 700)}) {
+    const Image png = drawnPng("watch_circle_round_" + std::to_string(style.width_px) + "x" +
+                                   std::to_string(style.height_px),
+                               figure, style);
+    ASSERT_EQ(png.width, style.width_px);
+    const Box ring = largestComponent(png, maskOf(png, kMeanColour));
+    EXPECT_GT(ring.width(), style.height_px / 8) << style.width_px << "x" << style.height_px;
+    EXPECT_LE(std::abs(ring.width() - ring.height()), 3)
+        << ring.width() << " x " << ring.height() << " px on a " << style.width_px << "x"
+        << style.height_px << " page";
+  }
+}
+
+// North (+X) up, east (+Y) right: a track north of the anchor is drawn above one east of it.
+TEST(WatchCircleFigure, NorthIsUpAndEastIsRight) {
+  const Image north = drawnPng("watch_circle_north", surgingBuoy(30.0, 0.0, 6.0));
+  const Image east = drawnPng("watch_circle_east", surgingBuoy(30.0, 90.0, 6.0));
+  const std::vector<bool> northMask = trackMask(north), eastMask = trackMask(east);
+  const Centroid n = centroidOfDifference(north, northMask, eastMask);
+  const Centroid e = centroidOfDifference(east, eastMask, northMask);
+  ASSERT_GT(n.pixels, 100u);
+  ASSERT_GT(e.pixels, 100u);
+  // Both tracks reach 36 m from the anchor, which the circle through their far ends centres.
+  EXPECT_GT(e.x - n.x, 100.0) << "the east track is to the right";
+  EXPECT_GT(e.row - n.row, 100.0) << "the north track is higher";
+}
+
+// The arrows say where the water goes to: waves towards 0° point up, towards 90° right;
+// a current towards 180° points down, towards 270° left.
+TEST(WatchCircleFigure, ArrowsPointWhereTheWaterGoes) {
+  WatchCircleFigure first = circlingBuoy(20.0, 45.0, 5.0);
+  first.waveDirection_deg = 0.0;
+  first.currentDirection_deg = 180.0;
+  WatchCircleFigure second = first;
+  second.waveDirection_deg = 90.0;
+  second.currentDirection_deg = -90.0;  // 270°
+  const Image a = drawnPng("watch_circle_arrows_a", first);
+  const Image b = drawnPng("watch_circle_arrows_b", second);
+  for (const auto& [colour, name, sign] :
+       {std::tuple{palette::family(1), "waves", 1.0}, std::tuple{palette::family(2), "current", -1.0}}) {
+    const std::vector<bool> maskA = maskOf(a, colour, 40), maskB = maskOf(b, colour, 40);
+    const Centroid onlyA = centroidOfDifference(a, maskA, maskB);
+    const Centroid onlyB = centroidOfDifference(b, maskB, maskA);
+    ASSERT_GT(onlyA.pixels, 50u) << name;
+    ASSERT_GT(onlyB.pixels, 50u) << name;
+    // waves: A above the centre, B right of it; current: A below, B left.
+    EXPECT_GT(sign * (onlyB.x - onlyA.x), 20.0) << name;
+    EXPECT_GT(sign * (onlyB.row - onlyA.row), 20.0) << name;
+    EXPECT_NEAR(std::abs(onlyB.x - onlyA.x), std::abs(onlyB.row - onlyA.row), 6.0)
+        << name << ": the two arrows are at right angles and of one length";
+  }
+}
+
+TEST(WatchCircleFigure, RejectsInconsistentInput) {
+  const FigureOutput output = test::figureOutput("watch_circle_bad", "watch_circle");
+  WatchCircleFigure ragged = circlingBuoy(10.0, 0.0, 2.0);
+  ragged.y_m.pop_back();
+  EXPECT_THROW(writeWatchCircleFigure(output, ragged), std::invalid_argument);
+  WatchCircleFigure stale = circlingBuoy(10.0, 0.0, 2.0);
+  stale.time_s.pop_back();
+  stale.x_m.pop_back();
+  stale.y_m.pop_back();
+  EXPECT_THROW(writeWatchCircleFigure(output, stale), std::invalid_argument);
+  WatchCircleFigure empty;
+  EXPECT_THROW(writeWatchCircleFigure(output, empty), std::invalid_argument);
+  WatchCircleFigure badDirection = circlingBuoy(10.0, 0.0, 2.0);
+  badDirection.currentDirection_deg = std::nan("");
+  EXPECT_THROW(writeWatchCircleFigure(output, badDirection), std::invalid_argument);
+  EXPECT_TRUE(std::filesystem::is_empty(output.directory)) << "nothing written for bad input";
+}
+
+}  // namespace
+}  // namespace buoysim
