@@ -22,7 +22,8 @@ constexpr double kTrackWidth = 0.4;   // of the style's line width: a dense trac
 constexpr double kCircleWidth = 0.8;
 constexpr int kCircleSegments = 360;
 constexpr int kTicks = 7;             // the same on both axes, so equal spans get equal steps
-constexpr double kCompassExtent = 1.55;  // the compass window, in arrow lengths
+constexpr double kCompassExtent = 1.55;  // the compass window about its centre, in arrow lengths
+constexpr double kCompassLabel_em = 4.0;  // room right of the window for "E (+Y)"
 constexpr double kCurrentArrowLength = 0.72;  // shorter than the waves' when both point alike
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
@@ -131,10 +132,10 @@ std::vector<LegendEntry> legendOf(const WatchCircleFigure& figure, const FigureS
       symbolEntry("Anchor", colour_slot::kInk, marker::kSquare),
       lineEntry("Buoy track", kTrackSlot, kTrackWidth * style.lineWidth),
       symbolEntry("Mean position", kMeanSlot, marker::kCircle),
-      lineEntry("95 % of the track: R95 " + metresText(c.radius95_m), kMeanSlot,
+      lineEntry("R95 = " + metresText(c.radius95_m) + ": holds 95 % of the samples", kMeanSlot,
                 kCircleWidth * style.lineWidth),
-      lineEntry("Farthest from the anchor: " + metresText(c.maxDistance_m), colour_slot::kInk,
-                kCircleWidth * style.lineWidth, line_style::kLongDash)};
+      lineEntry("Max. distance from the anchor, " + metresText(c.maxDistance_m),
+                colour_slot::kInk, kCircleWidth * style.lineWidth, line_style::kLongDash)};
   if (figure.waveDirection_deg) {
     entries.push_back(lineEntry("Waves → " + degreesText(*figure.waveDirection_deg), palette::familySlot(kWaveColour),
                                 style.lineWidth));
@@ -148,8 +149,8 @@ std::vector<LegendEntry> legendOf(const WatchCircleFigure& figure, const FigureS
 }
 
 std::string titleOf(const WatchCircleFigure& figure) {
-  const std::string view = "Watch circle seen from above, north (+X) up, east (+Y) right";
-  return figure.sceneName.empty() ? view : view + ": " + figure.sceneName;
+  const std::string of = figure.sceneName.empty() ? "" : " of " + figure.sceneName;
+  return "Watch circle" + of + ", seen from above (north +X up, east +Y right)";
 }
 
 std::string numbersOf(const WatchCircle& c) {
@@ -157,8 +158,8 @@ std::string numbersOf(const WatchCircle& c) {
   std::snprintf(time, sizeof time, "%.1f s", c.maxDistanceTime_s);
   return "Max. distance " + metresText(c.maxDistance_m) + " at t = " + time + "   ·   mean offset " +
          metresText(c.meanOffset_m) + " at bearing " + degreesText(c.meanBearing_deg) +
-         "   ·   R95 " + metresText(c.radius95_m) + "   ·   " + std::to_string(c.samples) +
-         " samples";
+         "   ·   R95 = " + metresText(c.radius95_m) + "   ·   " + std::to_string(c.samples) +
+         (c.samples == 1 ? " sample" : " samples");
 }
 
 // range widened about its centre to span (a wider range is kept).
@@ -180,6 +181,7 @@ void equaliseScales(const FigureStyle& style, AxesSpec& spec) {
 struct PlanLayout {
   AxesSpec axes;
   std::optional<PageBox> compass;  // beside the frame, below the legend; none without arrows
+                                   // (a square window with room for a label on its right)
   double titleCentreY = 1.0;  // page coordinates of the two title lines
   double numbersCentreY = 1.0;
 };
@@ -227,9 +229,10 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
   if (figure.waveDirection_deg || figure.currentDirection_deg) {
     const double left_px = spec.frame.x1 * style.width_px + 1.1 * e;  // the legend's indent
     const double frameHeight_px = (spec.frame.y1 - spec.frame.y0) * style.height_px;
+    const double label_px = kCompassLabel_em * e;
     const double side_px =
-        std::max(0.0, std::min(style.width_px - left_px - e, 0.42 * frameHeight_px));
-    layout.compass = PageBox{left_px / style.width_px, (left_px + side_px) / style.width_px,
+        std::max(0.0, std::min(style.width_px - left_px - label_px - e, 0.42 * frameHeight_px));
+    layout.compass = PageBox{left_px / style.width_px, (left_px + side_px + label_px) / style.width_px,
                       spec.frame.y0, spec.frame.y0 + side_px / style.height_px};
   }
   return layout;
@@ -253,14 +256,17 @@ void drawCompass(PlotStream& stream, const PageBox& box, const WatchCircleFigure
   plstream& pls = stream.pls();
   const FigureStyle& style = stream.style();
   pls.vpor(box.x0, box.x1, box.y0, box.y1);
-  pls.wind(-kCompassExtent, kCompassExtent, -kCompassExtent, kCompassExtent);
+  // One unit as long across as up: the label room extends the window to the right.
+  const double units_per_px = 2.0 * kCompassExtent / ((box.y1 - box.y0) * style.height_px);
+  const double right = -kCompassExtent + (box.x1 - box.x0) * style.width_px * units_per_px;
+  pls.wind(-kCompassExtent, right, -kCompassExtent, kCompassExtent);
   const Polyline ring = circleAbout(0.0, 0.0, 1.0);
   drawPolyline(stream, ring.east_m, ring.north_m, colour_slot::kMuted, 1.0);
   drawSegment(stream, 0.0, -1.0, 0.0, 1.0, colour_slot::kGrid, 1.0);
   drawSegment(stream, -1.0, 0.0, 1.0, 0.0, colour_slot::kGrid, 1.0);
   pls.col0(colour_slot::kInk);
   pls.ptex(0.0, 1.25, 1.0, 0.0, 0.5, "N (+X)");
-  pls.ptex(1.08, 0.12, 1.0, 0.0, 0.0, "E");
+  pls.ptex(1.08, 0.0, 1.0, 0.0, 0.0, "E (+Y)");
   if (figure.waveDirection_deg) {
     drawArrow(stream, *figure.waveDirection_deg, 1.0, kWaveColour, style.lineWidth);
   }
@@ -269,7 +275,10 @@ void drawCompass(PlotStream& stream, const PageBox& box, const WatchCircleFigure
               style.lineWidth);
   }
   pls.col0(colour_slot::kInk);
-  pls.mtex("b", 1.2, 0.5, 0.5, "Going towards, seen from above");
+  const char* heading = !figure.currentDirection_deg ? "Waves go towards"
+                        : !figure.waveDirection_deg ? "Current goes towards"
+                                                    : "Waves and current go towards";
+  pls.mtex("t", 0.8, 0.0, 0.0, heading);
 }
 
 void draw(PlotStream& stream, const WatchCircleFigure& figure) {

@@ -247,6 +247,25 @@ TEST(WatchCircleFigure, WithoutWavesOrCurrentTheDirectionCellsAreEmpty) {
   EXPECT_EQ(summary.number(0, summary.columnIndex("mean_bearing_deg")), 0.0);
 }
 
+// PLplot ends the process on a window of no width: a buoy that never leaves its anchor
+// (circles of radius 0) must still give a figure.
+TEST(WatchCircleFigure, OneSampleOnTheAnchorStillDraws) {
+  WatchCircleFigure figure;
+  figure.time_s = {100.0};
+  figure.x_m = {3.0};
+  figure.y_m = {4.0};
+  figure.anchorX_m = 3.0;
+  figure.anchorY_m = 4.0;
+  figure.currentDirection_deg = 400.0;  // 40°
+  figure = withCircle(std::move(figure));
+  const FigureFiles files =
+      writeWatchCircleFigure(test::figureOutput("watch_circle_still", "watch_circle"), figure);
+  test::expectPng(files.images.at(0));
+  const CsvTable summary = CsvTable::read(files.tables.at(1));
+  EXPECT_EQ(summary.number(0, summary.columnIndex("max_distance_m")), 0.0);
+  EXPECT_EQ(summary.number(0, summary.columnIndex("current_towards_deg")), 40.0);
+}
+
 // One metre as many pixels across as up: the circle about the mean has a square bounding
 // box, on the default page, a squarer one and a wide one.
 TEST(WatchCircleFigure, CircleIsRoundOnThePage) {
