@@ -33,8 +33,8 @@ void validate(std::span<const double> time_s, std::span<const double> x_m,
                                   " has a non-finite time or position");
     }
     if (i > 0 && !(time_s[i] > time_s[i - 1])) {
-      throw std::invalid_argument("watch circle: times must increase (sample " +
-                                  std::to_string(i) + ")");
+      throw std::invalid_argument("watch circle: times must increase (sample " + std::to_string(i) +
+                                  ")");
     }
   }
 }
@@ -81,9 +81,8 @@ WatchCircle computeWatchCircle(std::span<const double> time_s, std::span<const d
   const double dx = circle.meanX_m - anchorX_m;
   const double dy = circle.meanY_m - anchorY_m;
   circle.meanOffset_m = std::hypot(dx, dy);
-  circle.meanBearing_deg = circle.meanOffset_m > kRoundOffOffset * circle.maxDistance_m
-                               ? bearing_deg(dx, dy)
-                               : 0.0;
+  circle.meanBearing_deg =
+      circle.meanOffset_m > kRoundOffOffset * circle.maxDistance_m ? bearing_deg(dx, dy) : 0.0;
 
   std::vector<double> fromMean_m(time_s.size());
   for (std::size_t i = 0; i < time_s.size(); ++i) {

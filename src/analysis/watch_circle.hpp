@@ -16,10 +16,10 @@ struct WatchCircle {
   double maxDistanceTime_s = 0.0;  // the first sample at that distance
   double meanX_m = 0.0;            // mean position (arithmetic mean of the samples)
   double meanY_m = 0.0;
-  double meanOffset_m = 0.0;       // distance of the mean position from the anchor
-  double meanBearing_deg = 0.0;    // of the mean position from the anchor, from +X towards +Y,
-                                   // in [0, 360); 0 when the offset is 0 (see below)
-  double radius95_m = 0.0;         // about the mean position, holding 95 % of the samples
+  double meanOffset_m = 0.0;     // distance of the mean position from the anchor
+  double meanBearing_deg = 0.0;  // of the mean position from the anchor, from +X towards +Y,
+                                 // in [0, 360); 0 when the offset is 0 (see below)
+  double radius95_m = 0.0;       // about the mean position, holding 95 % of the samples
   int samples = 0;
 };
 

@@ -14,15 +14,15 @@ namespace {
 
 // On the page the horizontal axis is east (Y) and the vertical axis north (X): every
 // point below is passed as (east, north).
-constexpr int kTrackSlot = colour_slot::kFamilyFirst;  // blue
-constexpr std::size_t kWaveColour = 1;                  // family orange
-constexpr std::size_t kCurrentColour = 2;               // family bluish green
+constexpr int kTrackSlot = colour_slot::kFamilyFirst;     // blue
+constexpr std::size_t kWaveColour = 1;                    // family orange
+constexpr std::size_t kCurrentColour = 2;                 // family bluish green
 constexpr int kMeanSlot = colour_slot::kFamilyFirst + 3;  // reddish purple
-constexpr double kTrackWidth = 0.4;   // of the style's line width: a dense track stays legible
+constexpr double kTrackWidth = 0.4;  // of the style's line width: a dense track stays legible
 constexpr double kCircleWidth = 0.8;
 constexpr int kCircleSegments = 360;
-constexpr int kTicks = 7;             // the same on both axes, so equal spans get equal steps
-constexpr double kCompassExtent = 1.55;  // the compass window about its centre, in arrow lengths
+constexpr int kTicks = 7;                 // the same on both axes, so equal spans get equal steps
+constexpr double kCompassExtent = 1.55;   // the compass window about its centre, in arrow lengths
 constexpr double kCompassLabel_em = 4.0;  // room right of the window for "E (+Y)"
 constexpr double kCurrentArrowLength = 0.72;  // shorter than the waves' when both point alike
 
@@ -80,7 +80,8 @@ void validate(const WatchCircleFigure& figure) {
   if (!std::isfinite(figure.anchorX_m) || !std::isfinite(figure.anchorY_m)) {
     throw std::invalid_argument("watch circle figure: the anchor position is not finite");
   }
-  for (const std::optional<double>& direction : {figure.waveDirection_deg, figure.currentDirection_deg}) {
+  for (const std::optional<double>& direction :
+       {figure.waveDirection_deg, figure.currentDirection_deg}) {
     if (direction && !std::isfinite(*direction)) {
       throw std::invalid_argument("watch circle figure: a direction is not finite");
     }
@@ -134,16 +135,16 @@ std::vector<LegendEntry> legendOf(const WatchCircleFigure& figure, const FigureS
       symbolEntry("Mean position", kMeanSlot, marker::kCircle),
       lineEntry("R95 = " + metresText(c.radius95_m) + ": holds 95 % of the samples", kMeanSlot,
                 kCircleWidth * style.lineWidth),
-      lineEntry("Max. distance from the anchor, " + metresText(c.maxDistance_m),
-                colour_slot::kInk, kCircleWidth * style.lineWidth, line_style::kLongDash)};
+      lineEntry("Max. distance from the anchor, " + metresText(c.maxDistance_m), colour_slot::kInk,
+                kCircleWidth * style.lineWidth, line_style::kLongDash)};
   if (figure.waveDirection_deg) {
-    entries.push_back(lineEntry("Waves → " + degreesText(*figure.waveDirection_deg), palette::familySlot(kWaveColour),
-                                style.lineWidth));
+    entries.push_back(lineEntry("Waves → " + degreesText(*figure.waveDirection_deg),
+                                palette::familySlot(kWaveColour), style.lineWidth));
   }
   if (figure.currentDirection_deg) {
-    entries.push_back(lineEntry("Current → " + degreesText(*figure.currentDirection_deg) +
-                                    " (surface)",
-                                palette::familySlot(kCurrentColour), style.lineWidth));
+    entries.push_back(
+        lineEntry("Current → " + degreesText(*figure.currentDirection_deg) + " (surface)",
+                  palette::familySlot(kCurrentColour), style.lineWidth));
   }
   return entries;
 }
@@ -156,10 +157,10 @@ std::string titleOf(const WatchCircleFigure& figure) {
 std::string numbersOf(const WatchCircle& c) {
   char time[32];
   std::snprintf(time, sizeof time, "%.1f s", c.maxDistanceTime_s);
-  return "Max. distance " + metresText(c.maxDistance_m) + " at t = " + time + "   ·   mean offset " +
-         metresText(c.meanOffset_m) + " at bearing " + degreesText(c.meanBearing_deg) +
-         "   ·   R95 = " + metresText(c.radius95_m) + "   ·   " + std::to_string(c.samples) +
-         (c.samples == 1 ? " sample" : " samples");
+  return "Max. distance " + metresText(c.maxDistance_m) + " at t = " + time +
+         "   ·   mean offset " + metresText(c.meanOffset_m) + " at bearing " +
+         degreesText(c.meanBearing_deg) + "   ·   R95 = " + metresText(c.radius95_m) + "   ·   " +
+         std::to_string(c.samples) + (c.samples == 1 ? " sample" : " samples");
 }
 
 // range widened about its centre to span (a wider range is kept).
@@ -182,7 +183,7 @@ struct PlanLayout {
   AxesSpec axes;
   std::optional<PageBox> compass;  // beside the frame, below the legend; none without arrows
                                    // (a square window with room for a label on its right)
-  double titleCentreY = 1.0;  // page coordinates of the two title lines
+  double titleCentreY = 1.0;       // page coordinates of the two title lines
   double numbersCentreY = 1.0;
 };
 
@@ -216,8 +217,8 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
     PageBox frame = insetBox(style, {}, margins.left_px, margins.right_px + legend_px,
                              margins.bottom_px, top_px);
     // A square frame, top left: the circle about the anchor fills it.
-    const double side_px = std::min((frame.x1 - frame.x0) * style.width_px,
-                                    (frame.y1 - frame.y0) * style.height_px);
+    const double side_px =
+        std::min((frame.x1 - frame.x0) * style.width_px, (frame.y1 - frame.y0) * style.height_px);
     frame.x1 = frame.x0 + side_px / style.width_px;
     frame.y0 = frame.y1 - side_px / style.height_px;
     spec.frame = frame;
@@ -232,8 +233,9 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
     const double label_px = kCompassLabel_em * e;
     const double side_px =
         std::max(0.0, std::min(style.width_px - left_px - label_px - e, 0.42 * frameHeight_px));
-    layout.compass = PageBox{left_px / style.width_px, (left_px + side_px + label_px) / style.width_px,
-                      spec.frame.y0, spec.frame.y0 + side_px / style.height_px};
+    layout.compass =
+        PageBox{left_px / style.width_px, (left_px + side_px + label_px) / style.width_px,
+                spec.frame.y0, spec.frame.y0 + side_px / style.height_px};
   }
   return layout;
 }
@@ -246,8 +248,10 @@ void drawArrow(PlotStream& stream, double bearing_deg, double length, std::size_
   const double head = 0.26, halfWidth = 0.11;
   const double baseEast = (length - head) * east, baseNorth = (length - head) * north;
   drawSegment(stream, 0.0, 0.0, baseEast, baseNorth, palette::familySlot(colour), width_px);
-  const double headEast[] = {length * east, baseEast + halfWidth * north, baseEast - halfWidth * north};
-  const double headNorth[] = {length * north, baseNorth - halfWidth * east, baseNorth + halfWidth * east};
+  const double headEast[] = {length * east, baseEast + halfWidth * north,
+                             baseEast - halfWidth * north};
+  const double headNorth[] = {length * north, baseNorth - halfWidth * east,
+                              baseNorth + halfWidth * east};
   fillPolygon(stream, headEast, headNorth, palette::family(colour), 1.0);
 }
 
@@ -276,8 +280,8 @@ void drawCompass(PlotStream& stream, const PageBox& box, const WatchCircleFigure
   }
   pls.col0(colour_slot::kInk);
   const char* heading = !figure.currentDirection_deg ? "Waves go towards"
-                        : !figure.waveDirection_deg ? "Current goes towards"
-                                                    : "Waves and current go towards";
+                        : !figure.waveDirection_deg  ? "Current goes towards"
+                                                     : "Waves and current go towards";
   pls.mtex("t", 0.8, 0.0, 0.0, heading);
 }
 
@@ -312,7 +316,8 @@ void draw(PlotStream& stream, const WatchCircleFigure& figure) {
 FigureFiles writeWatchCircleFigure(const FigureOutput& output, const WatchCircleFigure& figure) {
   validate(figure);
   const NamedTable tables[] = {{"", trackTable(figure)}, {"summary", summaryTable(figure)}};
-  return writeFigure(output, [&figure](PlotStream& stream) { draw(stream, figure); }, tables);
+  return writeFigure(
+      output, [&figure](PlotStream& stream) { draw(stream, figure); }, tables);
 }
 
 }  // namespace buoysim

@@ -17,13 +17,13 @@ namespace buoysim {
 inline constexpr const char* kWatchCircleFigureName = "watch_circle";
 
 struct WatchCircleFigure {
-  std::string sceneName;        // in the title; may be empty
-  std::vector<double> time_s;   // the track over the analysis window
-  std::vector<double> x_m;      // +X north
-  std::vector<double> y_m;      // +Y east
+  std::string sceneName;       // in the title; may be empty
+  std::vector<double> time_s;  // the track over the analysis window
+  std::vector<double> x_m;     // +X north
+  std::vector<double> y_m;     // +Y east
   double anchorX_m = 0.0;
   double anchorY_m = 0.0;
-  WatchCircle circle;           // computeWatchCircle of this track and anchor
+  WatchCircle circle;  // computeWatchCircle of this track and anchor
   // Directions the water goes towards, from +X towards +Y (MODEL.md "Three dimensions").
   std::optional<double> waveDirection_deg;     // none: no waves
   std::optional<double> currentDirection_deg;  // at the surface; none: no current

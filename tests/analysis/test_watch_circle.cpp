@@ -30,7 +30,7 @@ struct CircleCase {
   double bearing_deg = 130.0;  // of the centre from the anchor, +X towards +Y
   double radius_m = 12.0;
   int samples = 7200;
-  int farthestSample = 1800;   // the sample on the far side, in the centre's direction
+  int farthestSample = 1800;  // the sample on the far side, in the centre's direction
 };
 
 // Uniform motion round the circle, one sample every 0.1 s from t = 100 s.
@@ -131,9 +131,14 @@ TEST(WatchCircle, BearingIsFromNorthTowardsEastInEachQuadrant) {
   const double atan43 = std::atan2(4.0, 3.0) * 180.0 / std::numbers::pi;  // 53.13°
   const struct {
     double x, y, bearing;
-  } cases[] = {{3, 4, atan43},        {-3, 4, 180.0 - atan43}, {-3, -4, 180.0 + atan43},
-               {3, -4, 360.0 - atan43}, {5, 0, 0.0},            {0, 5, 90.0},
-               {-5, 0, 180.0},        {0, -5, 270.0}};
+  } cases[] = {{3, 4, atan43},
+               {-3, 4, 180.0 - atan43},
+               {-3, -4, 180.0 + atan43},
+               {3, -4, 360.0 - atan43},
+               {5, 0, 0.0},
+               {0, 5, 90.0},
+               {-5, 0, 180.0},
+               {0, -5, 270.0}};
   for (const auto& c : cases) {
     Track track;
     // A pair about the offset point, so the mean is the point and not a sample.

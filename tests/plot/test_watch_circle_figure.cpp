@@ -24,8 +24,8 @@ namespace {
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 WatchCircleFigure withCircle(WatchCircleFigure figure) {
-  figure.circle = computeWatchCircle(figure.time_s, figure.x_m, figure.y_m, figure.anchorX_m,
-                                     figure.anchorY_m);
+  figure.circle =
+      computeWatchCircle(figure.time_s, figure.x_m, figure.y_m, figure.anchorX_m, figure.anchorY_m);
   return figure;
 }
 
@@ -42,7 +42,8 @@ WatchCircleFigure driftingBuoy() {
     const double across = 3.0 * std::sin(0.017 * t + 0.4) + 1.2 * std::cos(0.071 * t);
     const double surge = 1.5 * std::sin(2.0 * std::numbers::pi * t / 10.0);
     figure.time_s.push_back(t);
-    figure.x_m.push_back(along * std::cos(radians(60.0)) - across * std::sin(radians(60.0)) + surge);
+    figure.x_m.push_back(along * std::cos(radians(60.0)) - across * std::sin(radians(60.0)) +
+                         surge);
     figure.y_m.push_back(along * std::sin(radians(60.0)) + across * std::cos(radians(60.0)));
   }
   figure.waveDirection_deg = 0.0;
@@ -270,8 +271,8 @@ TEST(WatchCircleFigure, OneSampleOnTheAnchorStillDraws) {
 // box, on the default page, a squarer one and a wide one.
 TEST(WatchCircleFigure, CircleIsRoundOnThePage) {
   const WatchCircleFigure figure = circlingBuoy(25.0, 130.0, 18.0);
-  for (const FigureStyle& style : {FigureStyle{}, FigureStyle::scaledTo(1200, 1000),
-                                   FigureStyle::scaledTo(1800, 700)}) {
+  for (const FigureStyle& style :
+       {FigureStyle{}, FigureStyle::scaledTo(1200, 1000), FigureStyle::scaledTo(1800, 700)}) {
     const Image png = drawnPng("watch_circle_round_" + std::to_string(style.width_px) + "x" +
                                    std::to_string(style.height_px),
                                figure, style);
@@ -309,8 +310,8 @@ TEST(WatchCircleFigure, ArrowsPointWhereTheWaterGoes) {
   second.currentDirection_deg = -90.0;  // 270°
   const Image a = drawnPng("watch_circle_arrows_a", first);
   const Image b = drawnPng("watch_circle_arrows_b", second);
-  for (const auto& [colour, name, sign] :
-       {std::tuple{palette::family(1), "waves", 1.0}, std::tuple{palette::family(2), "current", -1.0}}) {
+  for (const auto& [colour, name, sign] : {std::tuple{palette::family(1), "waves", 1.0},
+                                           std::tuple{palette::family(2), "current", -1.0}}) {
     const std::vector<bool> maskA = maskOf(a, colour, 40), maskB = maskOf(b, colour, 40);
     const Centroid onlyA = centroidOfDifference(a, maskA, maskB);
     const Centroid onlyB = centroidOfDifference(b, maskB, maskA);
