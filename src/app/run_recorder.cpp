@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "analysis/watch_circle.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -11,7 +12,7 @@ namespace buoysim::app {
 namespace {
 
 std::vector<CsvColumn> timeseriesColumns(const Model& model, bool elementTensions) {
-  std::vector<CsvColumn> columns{{"time", "s"},          {"buoy_x", "m"},         {"buoy_z_down", "m"},
+  std::vector<CsvColumn> columns{{"time", "s"},          {"buoy_x", "m"},         {"buoy_y", "m"},    {"buoy_z_down", "m"},
                                  {"buoy_draft", "m"},    {"surface_elevation", "m"}, {"top_tension", "N"},
                                  {"anchor_tension", "N"}};
   if (elementTensions)
@@ -23,12 +24,27 @@ std::vector<CsvColumn> nodeColumns(const Model& model) {
   std::vector<CsvColumn> columns{{"time", "s"}};
   for (int i = 0; i <= model.elementCount(); ++i) {
     columns.push_back({fmt::format("x_{}", i), "m"});
+    columns.push_back({fmt::format("y_{}", i), "m"});
     columns.push_back({fmt::format("z_down_{}", i), "m"});
   }
   return columns;
 }
 
 }  // namespace
+
+nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window) {
+  if (window.time_s.empty()) return {{"samples", 0}};
+  const WatchCircle circle =
+      computeWatchCircle(window.time_s, window.buoyX_m, window.buoyY_m, model.anchor_m.x(), model.anchor_m.y());
+  return {{"samples", circle.samples},
+          {"max_distance_m", circle.maxDistance_m},
+          {"max_distance_time_s", circle.maxDistanceTime_s},
+          {"mean_x_m", circle.meanX_m},
+          {"mean_y_m", circle.meanY_m},
+          {"mean_offset_m", circle.meanOffset_m},
+          {"mean_bearing_deg", circle.meanBearing_deg},
+          {"radius95_m", circle.radius95_m}};
+}
 
 nlohmann::json statisticsJson(const RunningStatistics& statistics) {
   if (statistics.count() == 0) return {{"samples", 0}};  // no sample in the window: no numbers
@@ -53,7 +69,12 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
           {"top_tension_lbf", toPoundsForce(frame.topTension_N())},
           {"anchor_tension_N", frame.anchorTension_N()},
           {"anchor_tension_lbf", toPoundsForce(frame.anchorTension_N())},
-          {"buoy_offset_m", frame.nodeX_m.front()},
+          {"buoy_offset_m", horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(),
+                                             frame.nodeY_m.front() - model.anchor_m.y()).distance_m},
+          {"buoy_bearing_deg", horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(),
+                                                frame.nodeY_m.front() - model.anchor_m.y()).bearing_deg},
+          {"buoy_x_m", frame.nodeX_m.front()},
+          {"buoy_y_m", frame.nodeY_m.front()},
           {"buoy_draft_m", frame.buoyDraft_m},
           {"elements", model.elementCount()}};
 }
@@ -77,14 +98,15 @@ void RunRecorder::record(const Frame& frame) {
   if (nextGridIndex_ >= grid_s_.size() || std::abs(grid_s_[nextGridIndex_] - frame.time_s) > kTimeTolerance_s) return;
   ++nextGridIndex_;
 
-  row_ = {frame.time_s,          frame.nodeX_m.front(),  frame.nodeZ_m.front(),   frame.buoyDraft_m,
-          frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()};
+  row_ = {frame.time_s,       frame.nodeX_m.front(),    frame.nodeY_m.front(), frame.nodeZ_m.front(),
+          frame.buoyDraft_m,  frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()};
   if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
   timeseries_->writeRow(row_);
 
   row_.assign(1, frame.time_s);
   for (int i = 0; i < frame.nodeCount(); ++i) {
     row_.push_back(frame.nodeX_m[i]);
+    row_.push_back(frame.nodeY_m[i]);
     row_.push_back(frame.nodeZ_m[i]);
   }
   nodes_->writeRow(row_);
@@ -92,6 +114,9 @@ void RunRecorder::record(const Frame& frame) {
   if (frame.time_s >= window_.start_s - kTimeTolerance_s) {
     window_.top_N.add(frame.topTension_N());
     window_.anchor_N.add(frame.anchorTension_N());
+    window_.time_s.push_back(frame.time_s);
+    window_.buoyX_m.push_back(frame.nodeX_m.front());
+    window_.buoyY_m.push_back(frame.nodeY_m.front());
   }
   for (int e = 0; e < model_.elementCount(); ++e) {
     if (model_.law[e] != TensionLaw::Synthetic) continue;
@@ -117,7 +142,8 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
   nlohmann::json summary = {
       {"scene", scene_.name},
       {"scene_file", scenePath_},
-      {"convention", "X horizontal (+ with waves and current), Z positive down from the mean surface"},
+      {"convention", "X, Y horizontal (X north, Y east: +Y is 90 deg clockwise from +X seen from above), Z positive "
+                     "down from the mean surface; directions from +X towards +Y, where the water goes to"},
       {"parameters", sceneToJson(scene_)},
       {"statics", staticsJson(model_, statics)},
       {"run",
@@ -133,6 +159,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
       {"analysis_window_s", {window_.start_s, std::min(window_.end_s, simulated_s)}},
       {"top_tension", statisticsJson(window_.top_N)},
       {"anchor_tension", statisticsJson(window_.anchor_N)},
+      {"watch_circle", watchCircleJson(model_, window_)},
       {"max_utilisation", maxUtilisation_},
       {"warnings", warnings}};
   writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");

@@ -24,6 +24,8 @@ struct TensionWindowStatistics {
   double end_s = 0.0;
   RunningStatistics top_N;
   RunningStatistics anchor_N;
+  // The buoy's horizontal track over the window, for the watch circle.
+  std::vector<double> time_s, buoyX_m, buoyY_m;
 };
 
 class RunRecorder {
@@ -59,6 +61,9 @@ class RunRecorder {
 
 // JSON of the static equilibrium (shared by `statics` and the run summary).
 nlohmann::json staticsJson(const Model& model, const StaticsResult& statics);
+// The buoy's watch circle over the window: largest distance from the anchor, mean offset
+// (distance, bearing) and the radius about the mean position holding 95 % of the samples.
+nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window);
 // mean/max/min/std in N and lbf.
 nlohmann::json statisticsJson(const RunningStatistics& statistics);
 

@@ -9,12 +9,12 @@
 namespace buoysim::app {
 
 void writeStaticsProfile(const Model& model, const StaticsResult& statics, const std::filesystem::path& path) {
-  CsvWriter csv(path, {{"node", "-"}, {"arc", "m"}, {"x", "m"}, {"z_down", "m"}, {"tension", "N"}, {"strain", "-"}});
+  CsvWriter csv(path, {{"node", "-"}, {"arc", "m"}, {"x", "m"}, {"y", "m"}, {"z_down", "m"}, {"tension", "N"}, {"strain", "-"}});
   const Frame& frame = statics.frame;
   const int n = model.elementCount();
   for (int i = 0; i <= n; ++i) {
     const int element = i < n ? i : n - 1;
-    const double row[] = {static_cast<double>(i), model.nodeArc_m[i], frame.nodeX_m[i], frame.nodeZ_m[i],
+    const double row[] = {static_cast<double>(i), model.nodeArc_m[i], frame.nodeX_m[i], frame.nodeY_m[i], frame.nodeZ_m[i],
                           frame.elementTension_N[element], frame.elementStrain[element]};
     csv.writeRow(row);
   }
@@ -28,15 +28,20 @@ std::string residualText(double residual_N) {
 
 void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics) {
   const Frame& frame = statics.frame;
-  fmt::print("statics of '{}': {} elements, current {:.3g} m/s, depth {:.4g} m\n", scene.name, model.elementCount(),
-             model.ocean.currentSpeed_m_s(), model.ocean.depth_m());
+  const CurrentProfile& current = model.ocean.current();
+  fmt::print("statics of '{}': {} elements, current {:.3g} m/s towards {:.1f} deg ({} profile), depth {:.4g} m\n",
+             scene.name, model.elementCount(), current.surfaceSpeed_m_s(), current.surfaceDirection_deg(),
+             toString(current.type()), model.ocean.depth_m());
   fmt::print("  {} after {} iterations, residual {} (tolerance {:.2e} N)\n",
              statics.converged ? "converged" : "NOT CONVERGED", statics.iterations, residualText(statics.residual_N),
              statics.tolerance_N);
   fmt::print("  top tension     {:10.1f} N  {:8.1f} lbf\n", frame.topTension_N(), toPoundsForce(frame.topTension_N()));
   fmt::print("  anchor tension  {:10.1f} N  {:8.1f} lbf\n", frame.anchorTension_N(),
              toPoundsForce(frame.anchorTension_N()));
-  fmt::print("  buoy offset     {:10.2f} m   draft {:.3f} m\n", frame.nodeX_m.front(), frame.buoyDraft_m);
+  const HorizontalOffset offset = horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(),
+                                                   frame.nodeY_m.front() - model.anchor_m.y());
+  fmt::print("  buoy offset     {:10.2f} m   bearing {:.1f} deg   draft {:.3f} m\n", offset.distance_m,
+             offset.bearing_deg, frame.buoyDraft_m);
 }
 
 }  // namespace buoysim::app

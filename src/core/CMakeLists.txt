@@ -3,6 +3,7 @@ add_library(buoysim_core STATIC
   model_def.cpp
   model.cpp
   ocean.cpp
+  current_profile.cpp
   state.cpp
   tension_law.cpp
   loading_functions.cpp
@@ -12,6 +13,7 @@ add_library(buoysim_core STATIC
   dynamics.cpp
   statics.cpp
   statics_shooting.cpp
+  static_coordinates.cpp
   simulation.cpp
   statistics.cpp
   ode.cpp

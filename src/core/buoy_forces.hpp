@@ -7,17 +7,17 @@
 
 namespace buoysim {
 
-// Draft s = Z_0 - Z_surface(X_0, t), clamped to [0, H_b] (eq. 26).
-double buoyDraft_m(const Model& model, const Ocean& ocean, double x_m, double z_m, double t_s);
+// Draft s = Z_0 - Z_surface(X_0, Y_0, t), clamped to [0, H_b] (eq. 26).
+double buoyDraft_m(const Model& model, const Ocean& ocean, const Vec3& position_m, double t_s);
 
-// Weight, buoyancy and drag of a buoy at (x, z) moving at (vx, vz) in water moving at
-// (waterVx, waterVz): the force on node 0 from the buoy itself (eq. 25-28).
+// Weight, buoyancy and drag of a buoy at `position` moving at `velocity` in water moving at
+// `waterVelocity`: the force on node 0 from the buoy itself (eq. 25-28).
 struct BuoyLoad {
-  Vec2 force_N;
+  Vec3 force_N = Vec3::Zero();
   double draft_m = 0.0;
 };
-BuoyLoad buoyLoad(const Model& model, const Ocean& ocean, double t_s, Vec2 position_m, Vec2 velocity_m_s,
-                  Vec2 waterVelocity_m_s);
+BuoyLoad buoyLoad(const Model& model, const Ocean& ocean, double t_s, const Vec3& position_m,
+                  const Vec3& velocity_m_s, const Vec3& waterVelocity_m_s);
 
 // reads: kin (node 0 position/velocity, water velocity there); adds to node 0: buoy weight
 // m_b g, buoyancy -B_Z s and drag. Returns the draft.

@@ -66,6 +66,7 @@ struct CallbackContext {
   const RhsFunction* rhs = nullptr;
   size_t dimension = 0;
   int kinematicBlockSize = 0;  // k of OdeProblem::kinematicBlockSize
+  const ErrorMeasure* errorMeasure = nullptr;
   long jacobianRhsCalls = 0;
   std::exception_ptr rhsError;
   std::string lastMessage;
@@ -143,6 +144,36 @@ int kinematicJacobian(sunrealtype t_s, N_Vector y, N_Vector fy, SUNMatrix jacobi
   return 0;
 }
 
+// CVODE measures errors with the vectors' weighted RMS norm, sqrt(1/N sum (v w)^2) over the
+// N components. The problem's ErrorMeasure divides by its G groups instead, so the vectors'
+// norm operation is replaced (clones of y inherit it). That operation takes no user data:
+// integrate() names the measure of the integration running on this thread.
+thread_local const ErrorMeasure* tRunningErrorMeasure = nullptr;
+
+sunrealtype groupedWrmsNorm(N_Vector v, N_Vector w) {
+  return tRunningErrorMeasure->weightedNorm(N_VGetArrayPointer(v), N_VGetArrayPointer(w));
+}
+
+class RunningErrorMeasure {
+ public:
+  explicit RunningErrorMeasure(const ErrorMeasure& measure) : previous_(tRunningErrorMeasure) {
+    tRunningErrorMeasure = &measure;
+  }
+  ~RunningErrorMeasure() { tRunningErrorMeasure = previous_; }
+  RunningErrorMeasure(const RunningErrorMeasure&) = delete;
+  RunningErrorMeasure& operator=(const RunningErrorMeasure&) = delete;
+
+ private:
+  const ErrorMeasure* previous_;
+};
+
+// CVEwtFn: the error weights of the problem's ErrorMeasure.
+int errorWeights(N_Vector y, N_Vector ewt, void* userData) {
+  const auto* context = static_cast<const CallbackContext*>(userData);
+  context->errorMeasure->weights(N_VGetArrayPointer(y), N_VGetArrayPointer(ewt));
+  return 0;
+}
+
 void cvodeErrorHandler(int errorCode, const char* module, const char* function, char* message,
                        void* userData) {
   if (errorCode == CV_WARNING) return;  // e.g. "t + h = t": the step-size checks report the outcome
@@ -166,6 +197,10 @@ std::string formatNumber(double value) {
 }
 
 constexpr const char* kPrefix = "CVODE BDF: ";
+// A run whose steps stay below kCollapseFactor x the minimum step for kCollapseSteps steps
+// in a row is stopped as collapsed.
+constexpr double kCollapseFactor = 1000.0;
+constexpr long kCollapseSteps = 1000;
 
 void checkSetup(int flag, const char* call, const CallbackContext& context) {
   if (flag >= 0) return;
@@ -246,12 +281,16 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
   CallbackContext context;
   context.rhs = &problem_.rhs;
   context.dimension = n;
+  const ErrorMeasure errorMeasure(problem_.errorGroupOf, problem_.dimension, settings_.rtol, settings_.atol);
+  context.errorMeasure = &errorMeasure;
 
   const auto length = static_cast<sunindextype>(n);
   SundialsContext sundials;
   VectorHandle y(N_VNew_Serial(length, sundials.get()));
   VectorHandle yOut(N_VNew_Serial(length, sundials.get()));
   if (!y || !yOut) throw std::runtime_error(prefix + "N_VNew_Serial failed");
+  const RunningErrorMeasure runningMeasure(errorMeasure);
+  y->ops->nvwrmsnorm = groupedWrmsNorm;  // before CVodeInit, which clones y
   double* yData = N_VGetArrayPointer(y.get());
   double* yOutData = N_VGetArrayPointer(yOut.get());
   std::copy(y0.begin(), y0.end(), yData);
@@ -288,7 +327,7 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
   checkSetup(CVodeSetErrHandlerFn(memory, cvodeErrorHandler, &context), "CVodeSetErrHandlerFn", context);
   checkSetup(CVodeInit(memory, cvodeRhs, t0_s, y.get()), "CVodeInit", context);
   checkSetup(CVodeSetUserData(memory, &context), "CVodeSetUserData", context);
-  checkSetup(CVodeSStolerances(memory, settings_.rtol, settings_.atol), "CVodeSStolerances", context);
+  checkSetup(CVodeWFtolerances(memory, errorWeights), "CVodeWFtolerances", context);
   checkSetup(CVodeSetLinearSolver(memory, solver.get(), matrix.get()), "CVodeSetLinearSolver", context);
   if (kinematic) checkSetup(CVodeSetJacFn(memory, kinematicJacobian), "CVodeSetJacFn", context);
   checkSetup(CVodeSetMaxOrd(memory, kMaxOrder), "CVodeSetMaxOrd", context);
@@ -300,6 +339,7 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
     checkSetup(CVodeSetInitStep(memory, settings_.initialStep_s), "CVodeSetInitStep", context);
 
   long steps = 0;
+  long stepsNearFloor = 0;
   double t_s = t0_s;
   while (next < outputTimes_s.size()) {
     if (steps >= settings_.maxSteps)
@@ -320,6 +360,18 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
     }
     ++steps;
     t_s = tReached_s;
+    // Steps that succeed at the floor make no progress a user would wait for (an 80 m line
+    // steps at 1e-2 to 1e-1 s): a run that stays there has collapsed as surely as one that
+    // CVODE stops, and would otherwise crawl for hours.
+    sunrealtype lastStep_s = 0.0;
+    CVodeGetLastStep(memory, &lastStep_s);
+    stepsNearFloor = lastStep_s < kCollapseFactor * settings_.minStep_s ? stepsNearFloor + 1 : 0;
+    if (stepsNearFloor > kCollapseSteps)
+      throw StepSizeError(prefix + "the step size collapsed: " + std::to_string(kCollapseSteps) +
+                              " steps in a row shorter than " + formatNumber(kCollapseFactor) + " x min_step_s = " +
+                              formatNumber(kCollapseFactor * settings_.minStep_s) + " s, at t = " + formatNumber(t_s) +
+                              " s (step " + formatNumber(lastStep_s) + " s)",
+                          t_s);
     if (onStep) onStep(t_s, std::span<const double>(yData, n));
 
     while (next < outputTimes_s.size() && outputTimes_s[next] <= t_s) {

@@ -6,28 +6,35 @@
 
 namespace buoysim {
 
-Vec2 elementDrag_N(double dragFactor_kg_m2, double length_m, double tx, double tz, double vx, double vz) {
-  const double speedSquared = vx * vx + vz * vz;
-  if (speedSquared == 0.0 || dragFactor_kg_m2 == 0.0) return {};
-  const double along = vx * tx + vz * tz;  // V . t
-  const double normalX = vx - along * tx;  // V's part normal to the element
-  const double normalZ = vz - along * tz;
-  const double normalSpeed = std::sqrt(normalX * normalX + normalZ * normalZ);
+namespace {
+
+// Sums written out as ((x + y) + z), the order of the 2-D model when y is 0.
+double dot(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+
+}  // namespace
+
+// eq. 15-18 in 3-D: V_t = (V.t) t, V_n = V - V_t; theta is the angle between t and the
+// line of V, folded into [0, pi/2]. D_p acts along V_n, D_q along sign(V.t) t. In a vertical
+// plane this is the 2-D rule.
+Vec3 elementDrag_N(double dragFactor_kg_m2, double length_m, const Vec3& t, const Vec3& v) {
+  const double speedSquared = dot(v, v);
+  if (speedSquared == 0.0 || dragFactor_kg_m2 == 0.0) return Vec3::Zero();
+  const double along = dot(v, t);      // V . t
+  const Vec3 normal = v - along * t;   // V's part normal to the element
+  const double normalSpeed = std::sqrt(dot(normal, normal));
   const double alongSpeed = std::abs(along);
   const double speed = std::sqrt(speedSquared);
   // Drag per unit length times the stretched length L (eq. 15-18).
   const double scale_N = dragFactor_kg_m2 * speedSquared * length_m;
-  Vec2 drag;
+  Vec3 drag = Vec3::Zero();
   if (normalSpeed > 0.0) {  // D_p towards V's normal part
     const double normal_N = scale_N * normalLoading(alongSpeed / speed, normalSpeed / speed) / normalSpeed;
-    drag.x += normal_N * normalX;
-    drag.z += normal_N * normalZ;
+    drag += normal_N * normal;
   }
   if (alongSpeed > 0.0) {  // D_q along the element, towards V's tangential part
     const double theta = std::atan2(normalSpeed, alongSpeed);
     const double tangential_N = scale_N * tangentialLoading(theta) * (along > 0.0 ? 1.0 : -1.0);
-    drag.x += tangential_N * tx;
-    drag.z += tangential_N * tz;
+    drag += tangential_N * t;
   }
   return drag;
 }
@@ -35,10 +42,10 @@ Vec2 elementDrag_N(double dragFactor_kg_m2, double length_m, double tx, double t
 void addElementDrag(const Model& model, const Kinematics& kin, NodeForces& forces) {
   const int n = model.elementCount();
   for (int e = 0; e < n; ++e) {
-    const Vec2 drag = elementDrag_N(model.dragFactor_kg_m2[e], kin.length_m[e], kin.tx[e], kin.tz[e],
-                                    kin.relVx_m_s[e], kin.relVz_m_s[e]);
-    forces.add(e, 0.5 * drag.x, 0.5 * drag.z);  // eq. 19-20: half to each node
-    forces.add(e + 1, 0.5 * drag.x, 0.5 * drag.z);
+    const Vec3 halfDrag_N =
+        0.5 * elementDrag_N(model.dragFactor_kg_m2[e], kin.length_m[e], kin.tangent[e], kin.relativeVelocity_m_s[e]);
+    forces.add(e, halfDrag_N);  // eq. 19-20: half to each node
+    forces.add(e + 1, halfDrag_N);
   }
 }
 
@@ -47,10 +54,9 @@ void addClumpDrag(const Model& model, const Kinematics& kin, NodeForces& forces)
   for (int i = 0; i < n; ++i) {
     const double factor = model.clumpDragFactor_kg_m[i];
     if (factor == 0.0) continue;
-    const double vx = kin.waterVx_m_s[i] - kin.vx_m_s[i];
-    const double vz = kin.waterVz_m_s[i] - kin.vz_m_s[i];
-    const double speed = std::sqrt(vx * vx + vz * vz);
-    forces.add(i, factor * speed * vx, factor * speed * vz);
+    const Vec3 v = kin.waterVelocity_m_s[i] - kin.velocity_m_s[i];
+    const double speed = std::sqrt(dot(v, v));
+    forces.add(i, factor * speed * v);
   }
 }
 

@@ -1,4 +1,5 @@
-// Hydrodynamic drag on the line: elements (eq. 15-20) and clump weights.
+// Hydrodynamic drag on the line: elements (eq. 15-20, in 3-D as MODEL.md generalises them)
+// and clump weights.
 #pragma once
 
 #include "kinematics.hpp"
@@ -8,8 +9,8 @@
 namespace buoysim {
 
 // Drag on one element (N, the whole element): dragFactor = 1/2 rho C_n d, its stretched
-// length, unit vector (tx, tz) and the relative water velocity (vx, vz) at its midpoint.
-Vec2 elementDrag_N(double dragFactor_kg_m2, double length_m, double tx, double tz, double vx, double vz);
+// length, unit vector t and the relative water velocity v at its midpoint.
+Vec3 elementDrag_N(double dragFactor_kg_m2, double length_m, const Vec3& t, const Vec3& v);
 
 // reads: kin (unit vectors, stretched lengths, midpoint relative velocities);
 // adds: half of each element's normal + tangential drag to each of its nodes.

@@ -1,5 +1,7 @@
 #include "dynamics.hpp"
 
+#include <algorithm>
+
 #include "buoy_forces.hpp"
 #include "drag.hpp"
 #include "state.hpp"
@@ -20,18 +22,28 @@ void computeTensions(const Model& model, const Kinematics& kin, std::span<const 
 void addTensions(const Kinematics& kin, std::span<const double> tension_N, NodeForces& forces) {
   const int n = static_cast<int>(tension_N.size());
   for (int e = 0; e < n; ++e) {
-    const double fx = tension_N[e] * kin.tx[e];
-    const double fz = tension_N[e] * kin.tz[e];
-    forces.add(e, fx, fz);
-    forces.add(e + 1, -fx, -fz);
+    const Vec3 f_N = tension_N[e] * kin.tangent[e];
+    forces.add(e, f_N);
+    forces.add(e + 1, -f_N);
   }
 }
 
 void addSeabedContact(const Model& model, const Kinematics& kin, NodeForces& forces) {
-  const double depth_m = model.anchor_m.z;
+  const double depth_m = model.anchor_m.z();
   const int n = model.elementCount();
-  for (int i = 0; i < n; ++i)
-    if (kin.z_m[i] > depth_m) forces.z_N[i] -= model.seabedStiffness_N_m * (kin.z_m[i] - depth_m);
+  for (int i = 0; i < n; ++i) {
+    const double penetration_m = kin.position_m[i].z() - depth_m;
+    if (!(penetration_m > 0.0)) continue;
+    const double normal_N = model.seabedStiffness_N_m * penetration_m;
+    Vec3& force_N = forces.force_N[i];
+    force_N.z() -= normal_N;
+    if (model.seabedFriction == 0.0) continue;
+    const Vec3& v = kin.velocity_m_s[i];
+    const double slidingSpeed_m_s = std::max(horizontalLength(v), model.seabedFrictionVelocity_m_s);
+    const double factor = model.seabedFriction * normal_N / slidingSpeed_m_s;
+    force_N.x() -= factor * v.x();
+    force_N.y() -= factor * v.y();
+  }
 }
 
 Dynamics::Dynamics(const Model& model, const Ocean& ocean) : model_(model), ocean_(ocean) {
@@ -39,19 +51,18 @@ Dynamics::Dynamics(const Model& model, const Ocean& ocean) : model_(model), ocea
   kin_.resize(n);
   forces_.resize(n + 1);
   tension_N_.assign(n, 0.0);
-  weight_N_.assign(n + 1, 0.0);
+  weight_N_.assign(n + 1, Vec3::Zero());
   for (int e = 0; e < n; ++e) {
-    weight_N_[e] += 0.5 * model.netWeight_N[e];
-    weight_N_[e + 1] += 0.5 * model.netWeight_N[e];
+    weight_N_[e].z() += 0.5 * model.netWeight_N[e];
+    weight_N_[e + 1].z() += 0.5 * model.netWeight_N[e];
   }
-  for (int i = 0; i <= n; ++i) weight_N_[i] += model.clumpNetWeight_N[i];
+  for (int i = 0; i <= n; ++i) weight_N_[i].z() += model.clumpNetWeight_N[i];
 }
 
 const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std::span<const double> maxStrain) {
   computeKinematics(model_, ocean_, t_s, y, kin_);
   computeTensions(model_, kin_, maxStrain, tension_N_);
-  std::fill(forces_.x_N.begin(), forces_.x_N.end(), 0.0);
-  std::copy(weight_N_.begin(), weight_N_.end(), forces_.z_N.begin());
+  std::copy(weight_N_.begin(), weight_N_.end(), forces_.force_N.begin());
   addTensions(kin_, tension_N_, forces_);
   addElementDrag(model_, kin_, forces_);
   addClumpDrag(model_, kin_, forces_);
@@ -65,29 +76,33 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
   const Kinematics& kin = dynamics.kinematics();
   Frame frame;
   frame.time_s = t_s;
-  frame.nodeX_m = kin.x_m;
-  frame.nodeZ_m = kin.z_m;
+  const int nodes = static_cast<int>(kin.position_m.size());
+  frame.nodeX_m.resize(nodes);
+  frame.nodeY_m.resize(nodes);
+  frame.nodeZ_m.resize(nodes);
+  for (int i = 0; i < nodes; ++i) {
+    frame.nodeX_m[i] = kin.position_m[i].x();
+    frame.nodeY_m[i] = kin.position_m[i].y();
+    frame.nodeZ_m[i] = kin.position_m[i].z();
+  }
   frame.elementTension_N.assign(dynamics.tension_N().begin(), dynamics.tension_N().end());
   frame.elementStrain = kin.strain;
-  frame.buoyVelocityX_m_s = kin.vx_m_s[0];
-  frame.buoyVelocityZ_m_s = kin.vz_m_s[0];
+  frame.buoyVelocityX_m_s = kin.velocity_m_s[0].x();
+  frame.buoyVelocityY_m_s = kin.velocity_m_s[0].y();
+  frame.buoyVelocityZ_m_s = kin.velocity_m_s[0].z();
   frame.buoyDraft_m = dynamics.buoyDraft_m();
-  frame.surfaceElevation_m = dynamics.ocean().elevation_m(kin.x_m[0], t_s);
+  frame.surfaceElevation_m = dynamics.ocean().elevation_m(kin.position_m[0].x(), kin.position_m[0].y(), t_s);
   return frame;
 }
 
 void Dynamics::derivatives(double t_s, std::span<const double> y, std::span<const double> maxStrain,
                            std::span<double> dydt) {
   const NodeForces& forces = netForces(t_s, y, maxStrain);
-  using L = StateLayout;
   const int n = model_.elementCount();
   for (int i = 0; i < n; ++i) {
-    double* rate = &dydt[L::kPerNode * i];
     const double inverseMass = 1.0 / model_.nodeMass_kg[i];
-    rate[L::kX] = kin_.vx_m_s[i];
-    rate[L::kZ] = kin_.vz_m_s[i];
-    rate[L::kVX] = forces.x_N[i] * inverseMass;
-    rate[L::kVZ] = forces.z_N[i] * inverseMass;
+    StateLayout::setPosition(dydt, i, kin_.velocity_m_s[i]);  // d(position)/dt = velocity
+    StateLayout::setVelocity(dydt, i, forces.force_N[i] * inverseMass);
   }
 }
 

@@ -38,7 +38,7 @@ class Dynamics {
   Kinematics kin_;
   NodeForces forces_;
   std::vector<double> tension_N_;
-  std::vector<double> weight_N_;  // constant (W - B) per node, +Z down (eq. 22-24)
+  std::vector<Vec3> weight_N_;  // constant (W - B) per node, +Z down (eq. 22-24)
   double draft_m_ = 0.0;
 };
 
@@ -52,7 +52,8 @@ void computeTensions(const Model& model, const Kinematics& kin, std::span<const 
 // Adds each element's tension to its nodes: pulls node e towards e+1 and back (eq. 1-2).
 void addTensions(const Kinematics& kin, std::span<const double> tension_N, NodeForces& forces);
 
-// seabed: a node below Z = h is pushed up by K_F (Z - h) (eq. 29).
+// seabed: a node below Z = h is pushed up by N = K_F (Z - h) (eq. 29) and, with friction
+// mu > 0, held back by -mu N v_h / max(|v_h|, v_c) (Coulomb, regularised below v_c).
 void addSeabedContact(const Model& model, const Kinematics& kin, NodeForces& forces);
 
 }  // namespace buoysim

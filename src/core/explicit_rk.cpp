@@ -126,19 +126,23 @@ StepControllerDef cashKarpController() {
 
 // All per-run arrays, allocated once per integrate(): the RHS runs millions of times.
 struct ExplicitRungeKutta::Workspace {
-  Workspace(int n, int slots) : storage(static_cast<size_t>(n) * (slots + 4)) {
+  Workspace(int n, int slots, ErrorMeasure errorMeasure)
+      : storage(static_cast<size_t>(n) * (slots + 5)), measure(std::move(errorMeasure)) {
     for (int i = 0; i < slots; ++i) k[i] = storage.data() + static_cast<size_t>(n) * i;
     y = storage.data() + static_cast<size_t>(n) * slots;
     yNew = y + n;
     yStage = yNew + n;
     yOut = yStage + n;
+    error = yOut + n;
   }
   std::vector<double> storage;
+  ErrorMeasure measure;
   std::array<double*, kMaxRkStages + 1> k{};  // stage derivatives; pointers rotate between steps
   double* y = nullptr;                        // state at the step's start
   double* yNew = nullptr;                     // state at its end
   double* yStage = nullptr;                   // stage input (also the initial-step probe)
   double* yOut = nullptr;                     // dense output
+  double* error = nullptr;                    // local error estimate (and other measured vectors)
 };
 
 ExplicitRungeKutta::ExplicitRungeKutta(OdeProblem problem, IntegratorSettings settings,
@@ -195,17 +199,13 @@ double ExplicitRungeKutta::attemptStep(Workspace& ws, double t_s, double h_s) {
   // Scaled RMS norm of the local error estimate h sum (b - bHat) k (HNW II.4).
   std::array<double, kMaxRkStages> e{};
   for (int j = 0; j < s; ++j) e[j] = h_s * (tableau_.b[j] - tableau_.bHat[j]);
-  double sum = 0.0;
   for (int m = 0; m < n; ++m) {
     double err = 0.0;
     for (int j = 0; j < s; ++j)
       if (e[j] != 0.0) err += e[j] * ws.k[j][m];
-    const double scale = settings_.atol + settings_.rtol * std::max(std::abs(ws.y[m]), std::abs(ws.yNew[m]));
-    const double r = err / scale;
-    sum += r * r;
+    ws.error[m] = err;
   }
-  const double norm = std::sqrt(sum / n);
-  return std::isfinite(norm) ? norm : std::numeric_limits<double>::infinity();
+  return ws.measure.norm(ws.error, ws.y, ws.yNew);
 }
 
 void ExplicitRungeKutta::evaluateDense(const Workspace& ws, double h_s, double theta, double* yOut) const {
@@ -230,12 +230,8 @@ void ExplicitRungeKutta::evaluateDense(const Workspace& ws, double h_s, double t
 double ExplicitRungeKutta::initialStep(Workspace& ws, double t0_s, double tEnd_s) {
   const int n = problem_.dimension;
   auto scaledNorm = [&](auto value) {
-    double sum = 0.0;
-    for (int m = 0; m < n; ++m) {
-      const double r = value(m) / (settings_.atol + settings_.rtol * std::abs(ws.y[m]));
-      sum += r * r;
-    }
-    return std::sqrt(sum / n);
+    for (int m = 0; m < n; ++m) ws.error[m] = value(m);
+    return ws.measure.norm(ws.error, ws.y);
   };
   const double* f0 = ws.k[0];
   const double d0 = scaledNorm([&](int m) { return ws.y[m]; });
@@ -279,7 +275,7 @@ double ExplicitRungeKutta::integrate(double t0_s, std::span<const double> y0,
   size_t next = *firstPending;  // the first output not yet reported
   const double tEnd_s = outputTimes_s.back();
 
-  Workspace ws(n, tableau_.denseTerms());
+  Workspace ws(n, tableau_.denseTerms(), ErrorMeasure(problem_.errorGroupOf, n, settings_.rtol, settings_.atol));
   std::copy(y0.begin(), y0.end(), ws.y);
   rhs(t0_s, ws.y, ws.k[0]);
 

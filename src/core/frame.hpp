@@ -8,15 +8,18 @@ namespace buoysim {
 
 struct Frame {
   double time_s = 0.0;
-  // Node positions, node 0 = buoy (bottom of the cylinder) ... node n = anchor. Z down.
+  // Node positions, node 0 = buoy (bottom of the cylinder) ... node n = anchor. X, Y
+  // horizontal, Z down (MODEL.md, "Three dimensions").
   std::vector<double> nodeX_m;
+  std::vector<double> nodeY_m;
   std::vector<double> nodeZ_m;
   std::vector<double> elementTension_N;  // n entries, element e joins node e and e+1
   std::vector<double> elementStrain;     // n entries
   double buoyVelocityX_m_s = 0.0;
+  double buoyVelocityY_m_s = 0.0;
   double buoyVelocityZ_m_s = 0.0;
   double buoyDraft_m = 0.0;         // s, clamped to [0, H_b]
-  double surfaceElevation_m = 0.0;  // eta at the buoy's X, positive up
+  double surfaceElevation_m = 0.0;  // eta at the buoy's (X, Y), positive up
 
   double topTension_N() const { return elementTension_N.empty() ? 0.0 : elementTension_N.front(); }
   double anchorTension_N() const { return elementTension_N.empty() ? 0.0 : elementTension_N.back(); }

@@ -55,6 +55,38 @@ typename Content<K>::Block reducedBlock(SUNMatrix a, const Content<K>& c, int i,
   return s;
 }
 
+// Inverts a pivot block; false if it is singular or not finite. A 3-by-3 block [X, Y, Z] is
+// inverted through the Schur complement of its (X, Z) part: a block that does not couple Y
+// to X and Z then gives exactly the 2-by-2 inverse of the vertical plane and 1 / M_YY, so a
+// line that stays in the X-Z plane is solved exactly as the 2-D chain was.
+template <int K>
+bool invertBlock(const Eigen::Matrix<double, K, K>& block, Eigen::Matrix<double, K, K>& inverse) {
+  bool invertible = false;
+  double determinant = 0.0;
+  if constexpr (K == 3) {
+    Eigen::Matrix2d plane, planeInverse;
+    plane << block(0, 0), block(0, 2), block(2, 0), block(2, 2);
+    plane.computeInverseAndDetWithCheck(planeInverse, determinant, invertible, 0.0);
+    if (!invertible || !std::isfinite(determinant)) return false;
+    const Eigen::Vector2d toY(block(0, 1), block(2, 1));    // the plane's rows, Y column
+    const Eigen::RowVector2d fromY(block(1, 0), block(1, 2));  // the Y row, the plane's columns
+    const Eigen::Vector2d planeInverseToY = planeInverse * toY;
+    const Eigen::RowVector2d fromYPlaneInverse = fromY * planeInverse;
+    const double schur = block(1, 1) - fromY * planeInverseToY;
+    if (!(schur != 0.0 && std::isfinite(schur))) return false;
+    const Eigen::Matrix2d planePart = planeInverse + (planeInverseToY / schur) * fromYPlaneInverse;
+    const Eigen::Vector2d yColumn = -planeInverseToY / schur;
+    const Eigen::RowVector2d yRow = -fromYPlaneInverse / schur;
+    inverse << planePart(0, 0), yColumn(0), planePart(0, 1),  //
+        yRow(0), 1.0 / schur, yRow(1),                         //
+        planePart(1, 0), yColumn(1), planePart(1, 1);
+    return inverse.allFinite();
+  } else {
+    block.computeInverseAndDetWithCheck(inverse, determinant, invertible, 0.0);
+    return invertible && std::isfinite(determinant);
+  }
+}
+
 SUNLinearSolver_Type getType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 SUNLinearSolver_ID getId(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
 int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
@@ -76,10 +108,7 @@ int setup(SUNLinearSolver solver, SUNMatrix a) {
       diagonal -= c.lower[i] * c.upper[i - 1];
     }
     c.upper[i] = i + 1 < c.blocks ? reducedBlock(a, c, i, i + 1, c.mvqUpper[i]) : Block::Zero();
-    bool invertible = false;
-    double determinant = 0.0;
-    diagonal.computeInverseAndDetWithCheck(c.pivotInverse[i], determinant, invertible, 0.0);
-    if (!invertible || !std::isfinite(determinant)) {
+    if (!invertBlock<K>(diagonal, c.pivotInverse[i])) {
       c.lastFlag = i + 1;
       return SUNLS_LUFACT_FAIL;  // recoverable: CVODE retries with a smaller step
     }

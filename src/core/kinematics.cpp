@@ -6,64 +6,54 @@
 
 namespace buoysim {
 
+namespace {
+
+// Stretched length |d|, summed as (dx^2 + dy^2) + dz^2 everywhere, so that the strain of
+// the hysteresis update is that of the right-hand side to the last bit.
+double elementLength(const Vec3& d) { return std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z()); }
+
+}  // namespace
+
 void Kinematics::resize(int elements) {
-  for (auto* nodeField : {&x_m, &z_m, &vx_m_s, &vz_m_s, &waterVx_m_s, &waterVz_m_s})
-    nodeField->assign(elements + 1, 0.0);
-  for (auto* elementField : {&tx, &tz, &length_m, &strain, &strainRate_1_s, &relVx_m_s, &relVz_m_s})
-    elementField->assign(elements, 0.0);
+  for (auto* nodeField : {&position_m, &velocity_m_s, &waterVelocity_m_s}) nodeField->assign(elements + 1, Vec3::Zero());
+  for (auto* elementField : {&tangent, &relativeVelocity_m_s}) elementField->assign(elements, Vec3::Zero());
+  for (auto* elementField : {&length_m, &strain, &strainRate_1_s}) elementField->assign(elements, 0.0);
 }
 
 void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::span<const double> y,
                        Kinematics& kin) {
   const int n = model.elementCount();
-  using L = StateLayout;
   for (int i = 0; i < n; ++i) {
-    const double* node = &y[L::kPerNode * i];
-    kin.x_m[i] = node[L::kX];
-    kin.z_m[i] = node[L::kZ];
-    kin.vx_m_s[i] = node[L::kVX];
-    kin.vz_m_s[i] = node[L::kVZ];
+    kin.position_m[i] = StateLayout::position(y, i);
+    kin.velocity_m_s[i] = StateLayout::velocity(y, i);
   }
-  kin.x_m[n] = model.anchor_m.x;
-  kin.z_m[n] = model.anchor_m.z;
-  kin.vx_m_s[n] = 0.0;
-  kin.vz_m_s[n] = 0.0;
+  kin.position_m[n] = model.anchor_m;
+  kin.velocity_m_s[n] = Vec3::Zero();
 
-  for (int i = 0; i <= n; ++i) {
-    const Vec2 water = ocean.velocity_m_s(kin.x_m[i], kin.z_m[i], t_s);
-    kin.waterVx_m_s[i] = water.x;
-    kin.waterVz_m_s[i] = water.z;
-  }
+  for (int i = 0; i <= n; ++i) kin.waterVelocity_m_s[i] = ocean.velocity_m_s(kin.position_m[i], t_s);
 
   for (int e = 0; e < n; ++e) {
-    const double dx = kin.x_m[e + 1] - kin.x_m[e];
-    const double dz = kin.z_m[e + 1] - kin.z_m[e];
-    const double length = std::sqrt(dx * dx + dz * dz);
+    const Vec3 d = kin.position_m[e + 1] - kin.position_m[e];
+    const double length = elementLength(d);
     const double inverseLength = length > 0.0 ? 1.0 / length : 0.0;
     const double restLength = model.restLength_m[e];
-    kin.tx[e] = dx * inverseLength;
-    kin.tz[e] = dz * inverseLength;
+    const Vec3 t = d * inverseLength;
+    kin.tangent[e] = t;
     kin.length_m[e] = length;
     kin.strain[e] = (length - restLength) / restLength;
-    const double dvx = kin.vx_m_s[e + 1] - kin.vx_m_s[e];
-    const double dvz = kin.vz_m_s[e + 1] - kin.vz_m_s[e];
-    kin.strainRate_1_s[e] = (kin.tx[e] * dvx + kin.tz[e] * dvz) / restLength;
+    const Vec3 dv = kin.velocity_m_s[e + 1] - kin.velocity_m_s[e];
+    kin.strainRate_1_s[e] = (t.x() * dv.x() + t.y() * dv.y() + t.z() * dv.z()) / restLength;
     // eq. 21 at both ends, averaged: the relative velocity at the element's midpoint.
-    kin.relVx_m_s[e] = 0.5 * (kin.waterVx_m_s[e] - kin.vx_m_s[e] + kin.waterVx_m_s[e + 1] - kin.vx_m_s[e + 1]);
-    kin.relVz_m_s[e] = 0.5 * (kin.waterVz_m_s[e] - kin.vz_m_s[e] + kin.waterVz_m_s[e + 1] - kin.vz_m_s[e + 1]);
+    kin.relativeVelocity_m_s[e] = 0.5 * (kin.waterVelocity_m_s[e] - kin.velocity_m_s[e] + kin.waterVelocity_m_s[e + 1] -
+                                         kin.velocity_m_s[e + 1]);
   }
 }
 
 void computeStrains(const Model& model, std::span<const double> y, std::span<double> strain) {
-  using L = StateLayout;
   const int n = model.elementCount();
   for (int e = 0; e < n; ++e) {
-    const double* upper = &y[L::kPerNode * e];
-    const double lowerX = e + 1 < n ? y[L::kPerNode * (e + 1) + L::kX] : model.anchor_m.x;
-    const double lowerZ = e + 1 < n ? y[L::kPerNode * (e + 1) + L::kZ] : model.anchor_m.z;
-    const double dx = lowerX - upper[L::kX];
-    const double dz = lowerZ - upper[L::kZ];
-    const double length = std::sqrt(dx * dx + dz * dz);  // as computeKinematics, to the last bit
+    const Vec3 lower = e + 1 < n ? StateLayout::position(y, e + 1) : model.anchor_m;
+    const double length = elementLength(lower - StateLayout::position(y, e));
     strain[e] = (length - model.restLength_m[e]) / model.restLength_m[e];
   }
 }

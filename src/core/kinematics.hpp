@@ -11,14 +11,14 @@ namespace buoysim {
 
 struct Kinematics {
   // Per node i = 0..n (node n = anchor, at rest).
-  std::vector<double> x_m, z_m, vx_m_s, vz_m_s;
-  std::vector<double> waterVx_m_s, waterVz_m_s;  // U_water at the node (eq. 21)
+  std::vector<Vec3> position_m, velocity_m_s;
+  std::vector<Vec3> waterVelocity_m_s;  // U_water at the node (eq. 21)
   // Per element e = 0..n-1, joining node e to node e+1.
-  std::vector<double> tx, tz;            // unit vector towards the anchor
+  std::vector<Vec3> tangent;             // unit vector towards the anchor
   std::vector<double> length_m;          // stretched length L
   std::vector<double> strain;            // (L - L0) / L0 (eq. 6, 12)
   std::vector<double> strainRate_1_s;    // t . (v_{e+1} - v_e) / L0 (eq. 14)
-  std::vector<double> relVx_m_s, relVz_m_s;  // water minus rope velocity at the midpoint
+  std::vector<Vec3> relativeVelocity_m_s;  // water minus rope velocity at the midpoint
 
   void resize(int elements);
 };

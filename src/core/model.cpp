@@ -78,7 +78,9 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
   buoy.dragX = def.buoy.drag_x;
   buoy.dragZ = def.buoy.drag_z;
   seabedStiffness_N_m = def.seabed.stiffness_N_m;
-  anchor_m = {0.0, def.water.depth_m};
+  seabedFriction = def.seabed.friction;
+  seabedFrictionVelocity_m_s = def.seabed.friction_velocity_m_s;
+  anchor_m = {0.0, 0.0, def.water.depth_m};
 
   // Discretise: nodes on every breakpoint, elements even within each piece.
   const std::vector<double> breaks_m = lineBreakpoints_m(def.line);

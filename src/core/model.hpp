@@ -3,7 +3,7 @@
 // from a validated ModelDef; never changed afterwards (the mutable part is State).
 //
 // Numbering: element e (0-based, e = 0..n-1) joins node e to node e+1. Node 0 is the buoy
-// (the paper's node 1), node n the anchor fixed at (0, h). Free nodes: 0..n-1.
+// (the paper's node 1), node n the anchor fixed at (0, 0, h). Free nodes: 0..n-1.
 #pragma once
 
 #include <cstddef>
@@ -45,11 +45,13 @@ struct Model {
   Ocean ocean;
   BuoyModel buoy;
   double seabedStiffness_N_m = 0.0;
-  Vec2 anchor_m;  // (0, h)
+  double seabedFriction = 0.0;              // mu; 0 = no friction
+  double seabedFrictionVelocity_m_s = 0.01; // v_c of the regularised friction
+  Vec3 anchor_m = Vec3::Zero();             // (0, 0, h)
 
   int elementCount() const { return static_cast<int>(restLength_m.size()); }
   int freeNodeCount() const { return elementCount(); }
-  int stateSize() const { return 4 * elementCount(); }
+  int stateSize() const { return 6 * elementCount(); }  // StateLayout::kPerNode per free node
 
   // Per element, e = 0..n-1.
   std::vector<double> restLength_m;      // L0

@@ -121,6 +121,49 @@ void validateWaves(const ModelDef& def, bool waterValid, IssueList& issues) {
   if (heightValid && periodValid && waterValid) validateWaveBreaking(def, issues);
 }
 
+// A tabulated profile: rows at increasing depths inside the water, speeds >= 0.
+void validateCurrentTable(const ModelDef& def, bool waterValid, IssueList& issues) {
+  const std::vector<CurrentRowDef>& rows = def.current.table;
+  if (rows.empty()) {
+    issues.add("current.table", "a 'table' current profile needs at least one row (depth_m, speed_m_s, direction_deg)");
+    return;
+  }
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const std::string path = "current.table[" + std::to_string(r) + "]";
+    issues.nonNegative(path + ".speed_m_s", rows[r].speed_m_s);
+    issues.finite(path + ".direction_deg", rows[r].direction_deg);
+    if (!issues.finite(path + ".depth_m", rows[r].depth_m)) continue;
+    if (waterValid && !(rows[r].depth_m >= 0.0 && rows[r].depth_m <= def.water.depth_m))
+      issues.add(path + ".depth_m",
+                 "expected a depth between 0 (the mean surface) and water.depth_m = " + number(def.water.depth_m) +
+                     " m, found " + number(rows[r].depth_m),
+                 {"water.depth_m"});
+    if (r > 0 && std::isfinite(rows[r - 1].depth_m) && !(rows[r].depth_m > rows[r - 1].depth_m))
+      issues.add(path + ".depth_m",
+                 "expected depths increasing down the table: " + number(rows[r].depth_m) + " m follows " +
+                     number(rows[r - 1].depth_m) + " m",
+                 {"current.table[" + std::to_string(r - 1) + "].depth_m"});
+  }
+}
+
+void validateCurrent(const ModelDef& def, bool waterValid, IssueList& issues) {
+  const CurrentDef& current = def.current;
+  switch (current.profile) {
+    case CurrentProfileType::Uniform:
+      issues.finite("current.speed_m_s", current.speed_m_s);
+      issues.finite("current.direction_deg", current.direction_deg);
+      break;
+    case CurrentProfileType::Power:
+      issues.nonNegative("current.speed_m_s", current.speed_m_s);
+      issues.finite("current.direction_deg", current.direction_deg);
+      issues.positive("current.power_exponent", current.power_exponent);
+      break;
+    case CurrentProfileType::Table:
+      validateCurrentTable(def, waterValid, issues);
+      break;
+  }
+}
+
 void validateBuoy(const BuoyDef& buoy, double density_kg_m3, IssueList& issues) {
   const bool massValid = issues.positive("buoy.mass_kg", buoy.mass_kg);
   const bool diameterValid = issues.positive("buoy.diameter_m", buoy.diameter_m);
@@ -265,8 +308,11 @@ std::vector<DefIssue> validateModelDef(const ModelDef& def) {
   IssueList issues;
   const bool waterValid = validateWater(def.water, issues);
   validateWaves(def, waterValid, issues);
-  issues.finite("current.speed_m_s", def.current.speed_m_s);
+  issues.finite("waves.direction_deg", def.waves.direction_deg);
+  validateCurrent(def, waterValid, issues);
   issues.positive("seabed.stiffness_N_m", def.seabed.stiffness_N_m);
+  issues.nonNegative("seabed.friction", def.seabed.friction);
+  issues.positive("seabed.friction_velocity_m_s", def.seabed.friction_velocity_m_s);
   validateBuoy(def.buoy, def.water.density_kg_m3, issues);
   validateLine(def, issues);
   return issues.take();
@@ -323,6 +369,15 @@ const char* toString(WaveType type) {
   switch (type) {
     case WaveType::None: return "none";
     case WaveType::Airy: return "airy";
+  }
+  return "unknown";
+}
+
+const char* toString(CurrentProfileType type) {
+  switch (type) {
+    case CurrentProfileType::Uniform: return "uniform";
+    case CurrentProfileType::Power: return "power";
+    case CurrentProfileType::Table: return "table";
   }
   return "unknown";
 }

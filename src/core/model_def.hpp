@@ -21,14 +21,34 @@ struct WaveDef {
   double height_m = 1.0;  // H, crest to trough (the paper's "significant wave height")
   double period_s = 10.0; // T_w
   double ramp_s = 20.0;   // amplitude ramped in as 1/2 (1 - cos(pi t / ramp)) for t < ramp; 0 = none
+  double direction_deg = 0.0;  // theta_w: the waves travel TOWARDS it, from +X towards +Y
+};
+
+enum class CurrentProfileType {
+  Uniform,  // speed_m_s towards direction_deg at every depth (the paper's current, eq. 21)
+  Power,    // U(Z) = speed_m_s ((h - Z) / h)^(1 / power_exponent): speed_m_s at the surface
+  Table     // rows of (depth, speed, direction), linear in depth, constant beyond the ends
+};
+
+// One row of a tabulated current profile.
+struct CurrentRowDef {
+  double depth_m = 0.0;        // Z, positive down from the mean surface
+  double speed_m_s = 0.0;      // >= 0
+  double direction_deg = 0.0;  // where the water goes TO, from +X towards +Y
 };
 
 struct CurrentDef {
-  double speed_m_s = 0.30;  // uniform, +X (eq. 21)
+  CurrentProfileType profile = CurrentProfileType::Uniform;
+  double speed_m_s = 0.30;     // Uniform: everywhere; Power: at the surface
+  double direction_deg = 0.0;  // theta_c (Uniform, Power): the water flows TOWARDS it
+  double power_exponent = 7.0; // p of the power law (tidal channels: 7)
+  std::vector<CurrentRowDef> table;  // Table: depths increasing from 0 to h
 };
 
 struct SeabedDef {
   double stiffness_N_m = 1.0e5;  // K_F, vertical spring per node below Z = h (eq. 29)
+  double friction = 0.0;         // mu, Coulomb friction against the normal force K_F (Z - h); 0 = off
+  double friction_velocity_m_s = 0.01;  // v_c: below it the friction grows linearly with speed
 };
 
 // The buoy: a vertical cylinder whose bottom is node 1 (eq. 25-28).
@@ -132,5 +152,6 @@ std::vector<double> lineBreakpoints_m(const LineDef& line);
 const char* toString(TensionLaw law);
 const char* toString(IntegratorMethod method);
 const char* toString(WaveType type);
+const char* toString(CurrentProfileType type);
 
 }  // namespace buoysim

@@ -27,7 +27,9 @@ Ocean::Ocean(const WaterDef& water, const WaveDef& waves, const CurrentDef& curr
     : depth_m_(water.depth_m),
       density_kg_m3_(water.density_kg_m3),
       gravity_m_s2_(water.gravity_m_s2),
-      current_m_s_(current.speed_m_s),
+      current_(current, water.depth_m),
+      direction_rad_(waves.direction_deg * std::numbers::pi / 180.0),
+      heading_(horizontalHeading(direction_rad_)),
       amplitude_m_(waves.type == WaveType::Airy ? 0.5 * waves.height_m : 0.0),
       period_s_(waves.period_s),
       ramp_s_(waves.ramp_s) {
@@ -48,9 +50,9 @@ double Ocean::amplitude_m(double t_s) const {
   return amplitude_m_ * 0.5 * (1.0 - std::cos(std::numbers::pi * t_s / ramp_s_));
 }
 
-double Ocean::elevation_m(double x_m, double t_s) const {
+double Ocean::elevation_m(double x_m, double y_m, double t_s) const {
   if (amplitude_m_ == 0.0) return 0.0;
-  return amplitude_m(t_s) * std::cos(k_rad_m_ * x_m - omega_rad_s_ * t_s);
+  return amplitude_m(t_s) * std::cos(phase_rad(x_m, y_m, t_s));
 }
 
 namespace {
@@ -71,24 +73,34 @@ DepthDecay depthDecay(double k, double depth_m, double bottom, double z_m) {
 }
 }  // namespace
 
+// psi = k (X cos theta_w + Y sin theta_w) - omega t. For theta_w = 0 this is k X - omega t
+// to the last bit (cos 0 = 1, sin 0 = 0).
+double Ocean::phase_rad(double x_m, double y_m, double t_s) const {
+  return k_rad_m_ * (x_m * heading_.x() + y_m * heading_.y()) - omega_rad_s_ * t_s;
+}
+
 // eq. 32 differentiated in time; the sign makes the flow under a crest move with the wave.
-Vec2 Ocean::velocity_m_s(double x_m, double z_m, double t_s) const {
-  if (amplitude_m_ == 0.0) return {current_m_s_, 0.0};
+// The horizontal particle velocity points along the wave's heading.
+Vec3 Ocean::velocity_m_s(const Vec3& position_m, double t_s) const {
+  const Vec3 current_m_s = current_.velocity_m_s(position_m.z());
+  if (amplitude_m_ == 0.0) return current_m_s;
   const double a = amplitude_m(t_s);
-  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, z_m);
-  const double phase = k_rad_m_ * x_m - omega_rad_s_ * t_s;
+  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, position_m.z());
+  const double phase = phase_rad(position_m.x(), position_m.y(), t_s);
   const double aw = a * omega_rad_s_;
-  return {aw * decay.horizontal * std::cos(phase) + current_m_s_,
+  const double horizontal_m_s = aw * decay.horizontal * std::cos(phase);
+  return {horizontal_m_s * heading_.x() + current_m_s.x(), horizontal_m_s * heading_.y() + current_m_s.y(),
           -aw * decay.vertical * std::sin(phase)};
 }
 
 // eq. 32: particle displacements; zeta at Z = 0 is -eta (Z down).
-Vec2 Ocean::displacement_m(double x_m, double z_m, double t_s) const {
-  if (amplitude_m_ == 0.0) return {0.0, 0.0};
+Vec3 Ocean::displacement_m(const Vec3& position_m, double t_s) const {
+  if (amplitude_m_ == 0.0) return Vec3::Zero();
   const double a = amplitude_m(t_s);
-  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, z_m);
-  const double phase = k_rad_m_ * x_m - omega_rad_s_ * t_s;
-  return {-a * decay.horizontal * std::sin(phase), -a * decay.vertical * std::cos(phase)};
+  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, position_m.z());
+  const double phase = phase_rad(position_m.x(), position_m.y(), t_s);
+  const double xi_m = -a * decay.horizontal * std::sin(phase);
+  return {xi_m * heading_.x(), xi_m * heading_.y(), -a * decay.vertical * std::cos(phase)};
 }
 
 Ocean Ocean::withoutWaves() const {

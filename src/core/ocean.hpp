@@ -1,16 +1,14 @@
-// The water: regular Airy waves in finite depth plus a uniform current (eq. 31-32).
-// Frame: X horizontal (+ in the direction of wave travel), Z positive DOWN from the mean
-// free surface. The renderer draws the same field, so the picture matches the physics.
+// The water: regular Airy waves in finite depth travelling towards theta_w, plus a current
+// that may vary with depth (eq. 31-32, MODEL.md "Three dimensions"). Frame: X, Y horizontal,
+// Z positive DOWN from the mean free surface. The renderer draws the same field, so the
+// picture matches the physics.
 #pragma once
 
+#include "current_profile.hpp"
 #include "model_def.hpp"
+#include "vec3.hpp"
 
 namespace buoysim {
-
-struct Vec2 {
-  double x = 0.0;
-  double z = 0.0;  // positive down
-};
 
 // Wave number k of a wave of angular frequency omega in depth h: the root of
 // omega^2 = g k tanh(k h), by Newton's method from a deep/shallow blend.
@@ -24,36 +22,43 @@ class Ocean {
   double depth_m() const { return depth_m_; }
   double density_kg_m3() const { return density_kg_m3_; }
   double gravity_m_s2() const { return gravity_m_s2_; }
-  double currentSpeed_m_s() const { return current_m_s_; }
+  const CurrentProfile& current() const { return current_; }
   double waveHeight_m() const { return 2.0 * amplitude_m_; }
   double wavePeriod_s() const { return period_s_; }
   double waveNumber_rad_m() const { return k_rad_m_; }
   double angularFrequency_rad_s() const { return omega_rad_s_; }
   double wavelength_m() const;
   bool hasWaves() const { return amplitude_m_ > 0.0; }
+  // theta_w, where the waves travel TO (rad, from +X towards +Y), and its unit vector.
+  double waveDirection_rad() const { return direction_rad_; }
+  const Vec3& waveHeading() const { return heading_; }
 
   // Amplitude a(t) including the start-up ramp; H/2 after the ramp.
   double amplitude_m(double t_s) const;
 
-  // Surface elevation eta (positive UP, metres above the mean level) at X, t.
-  double elevation_m(double x_m, double t_s) const;
+  // Surface elevation eta (positive UP, metres above the mean level) at (X, Y), t.
+  double elevation_m(double x_m, double y_m, double t_s) const;
   // Z of the free surface (positive down) = -elevation.
-  double surfaceZ_m(double x_m, double t_s) const { return -elevation_m(x_m, t_s); }
+  double surfaceZ_m(double x_m, double y_m, double t_s) const { return -elevation_m(x_m, y_m, t_s); }
 
-  // Water velocity (waves + current) at (X, Z); kinematics evaluated at max(Z, 0).
-  Vec2 velocity_m_s(double x_m, double z_m, double t_s) const;
+  // Water velocity (waves + current) at a point; kinematics evaluated at max(Z, 0).
+  Vec3 velocity_m_s(const Vec3& position_m, double t_s) const;
 
-  // Water particle displacement (xi, zeta) about its mean position (X, Z), Z down.
-  Vec2 displacement_m(double x_m, double z_m, double t_s) const;
+  // Water particle displacement about its mean position, Z down.
+  Vec3 displacement_m(const Vec3& position_m, double t_s) const;
 
   // The same field without waves: what statics uses.
   Ocean withoutWaves() const;
 
  private:
+  double phase_rad(double x_m, double y_m, double t_s) const;
+
   double depth_m_ = 60.0;
   double density_kg_m3_ = 1025.0;
   double gravity_m_s2_ = 9.81;
-  double current_m_s_ = 0.0;
+  CurrentProfile current_;
+  double direction_rad_ = 0.0;
+  Vec3 heading_ = Vec3::UnitX();
   double amplitude_m_ = 0.0;  // H/2
   double period_s_ = 10.0;
   double ramp_s_ = 0.0;

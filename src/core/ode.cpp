@@ -1,6 +1,8 @@
 #include "ode.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace buoysim {
 
@@ -27,6 +29,64 @@ std::optional<size_t> reportOutputsAtStart(double t0_s, std::span<const double> 
     ++next;
   }
   return next;
+}
+
+}  // namespace buoysim
+
+namespace buoysim {
+
+ErrorMeasure::ErrorMeasure(std::vector<int> groupOf, int dimension, double rtol, double atol)
+    : groupOf_(std::move(groupOf)), dimension_(dimension), groupCount_(0), rtol_(rtol), atol_(atol) {
+  if (groupOf_.empty()) {
+    groupOf_.resize(static_cast<size_t>(dimension));
+    for (int m = 0; m < dimension; ++m) groupOf_[m] = m;
+  }
+  if (groupOf_.size() != static_cast<size_t>(dimension))
+    throw std::invalid_argument("error groups: " + std::to_string(groupOf_.size()) + " entries for " +
+                                std::to_string(dimension) + " components");
+  for (int g : groupOf_) {
+    if (g < 0) throw std::invalid_argument("error groups: a negative group number");
+    groupCount_ = std::max(groupCount_, g + 1);
+  }
+  errorSquares_.resize(groupCount_);
+  valueSquaresA_.resize(groupCount_);
+  valueSquaresB_.resize(groupCount_);
+}
+
+double ErrorMeasure::norm(const double* error, const double* a, const double* b) const {
+  std::fill(errorSquares_.begin(), errorSquares_.end(), 0.0);
+  std::fill(valueSquaresA_.begin(), valueSquaresA_.end(), 0.0);
+  std::fill(valueSquaresB_.begin(), valueSquaresB_.end(), 0.0);
+  for (int m = 0; m < dimension_; ++m) {
+    const int g = groupOf_[m];
+    errorSquares_[g] += error[m] * error[m];
+    valueSquaresA_[g] += a[m] * a[m];
+    valueSquaresB_[g] += b[m] * b[m];
+  }
+  double sum = 0.0;
+  for (int g = 0; g < groupCount_; ++g) {
+    const double scale = atol_ + rtol_ * std::sqrt(std::max(valueSquaresA_[g], valueSquaresB_[g]));
+    const double r = std::sqrt(errorSquares_[g]) / scale;
+    sum += r * r;
+  }
+  const double result = std::sqrt(sum / groupCount_);
+  return std::isfinite(result) ? result : std::numeric_limits<double>::infinity();
+}
+
+void ErrorMeasure::weights(const double* y, double* w) const {
+  std::fill(valueSquaresA_.begin(), valueSquaresA_.end(), 0.0);
+  for (int m = 0; m < dimension_; ++m) valueSquaresA_[groupOf_[m]] += y[m] * y[m];
+  for (int m = 0; m < dimension_; ++m) w[m] = 1.0 / (atol_ + rtol_ * std::sqrt(valueSquaresA_[groupOf_[m]]));
+}
+
+double ErrorMeasure::weightedNorm(const double* v, const double* w) const {
+  // sum_g |e_g|^2 w_g^2 = sum_m (v_m w_m)^2, as the weights are equal within a group.
+  double sum = 0.0;
+  for (int m = 0; m < dimension_; ++m) {
+    const double p = v[m] * w[m];
+    sum += p * p;
+  }
+  return std::sqrt(sum / groupCount_);
 }
 
 }  // namespace buoysim

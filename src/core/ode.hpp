@@ -29,6 +29,38 @@ struct OdeProblem {
   // solves its Newton systems on the k-by-k block-tridiagonal reduced matrix instead of the
   // band matrix, and forms the Jacobian with 3 * 2k difference quotients.
   int kinematicBlockSize = 0;
+  // How the step control measures errors (ErrorGroups); empty = component by component.
+  std::vector<int> errorGroupOf;
+};
+
+// The integrators' error measure. Components fall into groups (group g = errorGroupOf[m] of
+// component m; groups numbered 0..G-1); a group's error is the Euclidean norm of its
+// components' errors, scaled by atol + rtol x the Euclidean norm of its values, and the
+// measure is the RMS of the scaled group errors over the G groups. One group per component
+// is the usual component-wise weighted RMS norm. Grouping the horizontal components of a
+// vector makes the measure invariant under rotations about the vertical, and blind to
+// horizontal components that stay exactly zero: a 2-D problem embedded in 3-D is then
+// stepped exactly as in 2-D.
+class ErrorMeasure {
+ public:
+  ErrorMeasure(std::vector<int> groupOf, int dimension, double rtol, double atol);
+
+  int groupCount() const { return groupCount_; }
+  // sqrt(1/G sum_g (|e_g| / (atol + rtol max(|a_g|, |b_g|)))^2); infinity if not finite.
+  double norm(const double* error, const double* a, const double* b) const;
+  // The same measure with b = a.
+  double norm(const double* error, const double* a) const { return norm(error, a, a); }
+  // CVODE's form of the measure: per-component weights w = 1 / (atol + rtol |y_g|) and the
+  // weighted norm sqrt(1/G sum_m (v_m w_m)^2) of a vector v with them.
+  void weights(const double* y, double* w) const;
+  double weightedNorm(const double* v, const double* w) const;
+
+ private:
+  std::vector<int> groupOf_;
+  int dimension_;
+  int groupCount_;
+  double rtol_, atol_;
+  mutable std::vector<double> errorSquares_, valueSquaresA_, valueSquaresB_;
 };
 
 struct IntegratorSettings {

@@ -25,7 +25,8 @@ class DivergenceError : public std::runtime_error {
 
 // Stops the run with the node or element, the time and the quantity that went wrong.
 void checkState(const Model& model, double t_s, std::span<const double> y, std::span<const double> strain) {
-  static constexpr const char* kQuantity[] = {"X position", "Z position", "X velocity", "Z velocity"};
+  static constexpr const char* kQuantity[] = {"X position", "Y position", "Z position",
+                                              "X velocity", "Y velocity", "Z velocity"};
   for (int i = 0; i < model.freeNodeCount(); ++i) {
     for (int c = 0; c < StateLayout::kPerNode; ++c) {
       const double value = y[StateLayout::kPerNode * i + c];
@@ -42,6 +43,22 @@ void checkState(const Model& model, double t_s, std::span<const double> y, std::
       throw DivergenceError(fmt::format("diverged at t = {:.6f} s: element {} (nodes {}-{}) has strain {}", t_s, e, e,
                                         e + 1, strain[e]),
                             t_s);
+}
+
+// The step control measures each node's horizontal position and velocity as vectors (and
+// its Z apart): invariant under rotations about the vertical, and a scene whose Y stays 0 is
+// stepped exactly as the 2-D model was (ErrorMeasure).
+std::vector<int> stateErrorGroups(const Model& model) {
+  using L = StateLayout;
+  std::vector<int> groupOf(static_cast<size_t>(model.stateSize()));
+  for (int i = 0; i < model.freeNodeCount(); ++i) {
+    int* node = &groupOf[L::kPerNode * i];
+    node[L::kX] = node[L::kY] = 4 * i;
+    node[L::kZ] = 4 * i + 1;
+    node[L::kVX] = node[L::kVY] = 4 * i + 2;
+    node[L::kVZ] = 4 * i + 3;
+  }
+  return groupOf;
 }
 
 IntegratorSettings settingsFor(const IntegratorDef& def) {
@@ -107,7 +124,8 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   problem.dimension = model.stateSize();
   problem.lowerBandwidth = StateLayout::kBandwidth;
   problem.upperBandwidth = StateLayout::kBandwidth;
-  problem.kinematicBlockSize = StateLayout::kPerNode / 2;  // [X, Z, dX/dt, dZ/dt] per node
+  problem.kinematicBlockSize = StateLayout::kPerNode / 2;  // [X, Y, Z, dX/dt, dY/dt, dZ/dt] per node
+  problem.errorGroupOf = stateErrorGroups(model);
   problem.rhs = [&](double t_s, std::span<const double> y, std::span<double> dydt) {
     dynamics.derivatives(t_s, y, maxStrain, dydt);
   };

@@ -4,63 +4,67 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dynamics.hpp"
+#include "state.hpp"
 #include "statics_shooting.hpp"
 
 namespace buoysim {
 
 namespace {
 
-// The static problem: net nodal forces F(q) of the free-node positions q (2n unknowns,
-// x and z interleaved), zero velocities, calm water, virgin curve (strain memory 0).
+// The static problem: net nodal forces F(q) of the free-node coordinates q (perNode() per
+// node, StaticCoordinates), zero velocities, calm water, virgin curve (strain memory 0).
 class StaticProblem {
  public:
-  explicit StaticProblem(const Model& model)
+  StaticProblem(const Model& model, const StaticCoordinates& coordinates)
       : n_(model.elementCount()),
+        coordinates_(coordinates),
         dynamics_(model, model.ocean.withoutWaves()),
         y_(model.stateSize(), 0.0),
         firstLoading_(model.elementCount(), 0.0) {}
 
-  int unknowns() const { return 2 * n_; }
+  int perNode() const { return coordinates_.perNode(); }
+  int unknowns() const { return perNode() * n_; }
 
-  // F(q) into force (size 2n); returns the largest |component|.
+  // F(q) in the coordinates into force; returns the largest |component| of the full 3-D
+  // net forces (what "converged" means, whatever the coordinates).
   double forces(const Eigen::VectorXd& q, Eigen::VectorXd& force) {
-    for (int i = 0; i < n_; ++i) {
-      y_[StateLayout::kPerNode * i + StateLayout::kX] = q[2 * i];
-      y_[StateLayout::kPerNode * i + StateLayout::kZ] = q[2 * i + 1];
-    }
+    const int k = perNode();
+    for (int i = 0; i < n_; ++i) StateLayout::setPosition(y_, i, coordinates_.position(q.data() + k * i));
     const NodeForces& f = dynamics_.netForces(0.0, y_, firstLoading_);
-    force.resize(2 * n_);
+    force.resize(unknowns());
+    double largest_N = 0.0;
     for (int i = 0; i < n_; ++i) {
-      force[2 * i] = f.x_N[i];
-      force[2 * i + 1] = f.z_N[i];
+      coordinates_.project(f.force_N[i], force.data() + k * i);
+      largest_N = std::max(largest_N, f.force_N[i].lpNorm<Eigen::Infinity>());
     }
-    return force.lpNorm<Eigen::Infinity>();
+    return std::isfinite(force.sum()) ? largest_N : std::numeric_limits<double>::infinity();
   }
 
   // dF/dq by forward differences. Node i's force depends only on nodes i-1..i+1, so the
-  // coordinates of every third node are perturbed together: six evaluations in all.
+  // coordinates of every third node are perturbed together: 3 x perNode evaluations in all.
   Eigen::SparseMatrix<double> jacobian(const Eigen::VectorXd& q, const Eigen::VectorXd& f0) {
+    const int k = perNode();
     std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(static_cast<size_t>(12 * n_));
+    entries.reserve(static_cast<size_t>(3 * k * k * n_));
     Eigen::VectorXd perturbed = q;
     Eigen::VectorXd f1;
     for (int colour = 0; colour < 3; ++colour) {
-      for (int axis = 0; axis < 2; ++axis) {
+      for (int axis = 0; axis < k; ++axis) {
         perturbed = q;
-        for (int j = colour; j < n_; j += 3) perturbed[2 * j + axis] += step_m(q[2 * j + axis]);
+        for (int j = colour; j < n_; j += 3) perturbed[k * j + axis] += step_m(q[k * j + axis]);
         forces(perturbed, f1);
         for (int j = colour; j < n_; j += 3) {
-          const int column = 2 * j + axis;
+          const int column = k * j + axis;
           const double h = perturbed[column] - q[column];
           for (int i = std::max(0, j - 1); i <= std::min(n_ - 1, j + 1); ++i)
-            for (int r = 0; r < 2; ++r)
-              entries.emplace_back(2 * i + r, column, (f1[2 * i + r] - f0[2 * i + r]) / h);
+            for (int r = 0; r < k; ++r) entries.emplace_back(k * i + r, column, (f1[k * i + r] - f0[k * i + r]) / h);
         }
       }
     }
-    Eigen::SparseMatrix<double> jac(2 * n_, 2 * n_);
+    Eigen::SparseMatrix<double> jac(unknowns(), unknowns());
     jac.setFromTriplets(entries.begin(), entries.end());
     return jac;
   }
@@ -71,30 +75,42 @@ class StaticProblem {
   static double step_m(double value) { return 1e-9 * (1.0 + std::abs(value)); }
 
   int n_;
+  StaticCoordinates coordinates_;
   Dynamics dynamics_;
   std::vector<double> y_;
   std::vector<double> firstLoading_;
 };
 
 // A straight line from the anchor up to a buoy floating at its free draft: unstrained and
-// inclined when a current will push it sideways; vertical (and slack if the rope is longer
-// than the depth) in still water, where nothing pushes sideways and the line stays in the
-// vertical through the anchor by symmetry.
-Eigen::VectorXd initialGuess(const Model& model) {
+// inclined along the plane's heading when a current will push it sideways; vertical (and
+// slack if the rope is longer than the depth) in still water, where nothing pushes sideways
+// and the line stays in the vertical through the anchor by symmetry. For a 3-D solve the
+// line leans along the surface current.
+Eigen::VectorXd initialGuess(const Model& model, const StaticCoordinates& coordinates) {
   const int n = model.elementCount();
+  const int k = coordinates.perNode();
   const double freeDraft_m = std::min(model.buoy.height_m, model.buoy.mass_kg * model.ocean.gravity_m_s2() /
                                                                model.buoy.buoyancyCoeff_N_m);
   const double totalLength_m = model.nodeArc_m[n];
-  const double rise_m = std::max(model.anchor_m.z - freeDraft_m, 0.0);
+  const double rise_m = std::max(model.anchor_m.z() - freeDraft_m, 0.0);
   const bool reaches = totalLength_m > rise_m;
-  const bool stillWater = model.ocean.currentSpeed_m_s() == 0.0;
+  const CurrentProfile& current = model.ocean.current();
+  const bool stillWater = current.isCalm();
   const double offset_m = reaches && !stillWater ? std::sqrt(totalLength_m * totalLength_m - rise_m * rise_m) : 0.0;
-  const double top_z_m = reaches ? freeDraft_m : model.anchor_m.z - totalLength_m;
-  Eigen::VectorXd q(2 * n);
+  // Downstream: along the depth-averaged flow (in the plane, along or against its heading).
+  Vec3 meanFlow = Vec3::Zero();
+  for (int sample = 0; sample <= 20; ++sample) meanFlow += current.velocity_m_s(model.anchor_m.z() * sample / 20.0);
+  const Vec3 downstream =
+      coordinates.planar ? (meanFlow.dot(coordinates.heading) < 0.0 ? -1.0 : 1.0) * coordinates.heading
+      : horizontalLength(meanFlow) > 0.0 ? Vec3(meanFlow / horizontalLength(meanFlow))
+                                          : Vec3(Vec3::UnitX());
+  const double top_z_m = reaches ? freeDraft_m : model.anchor_m.z() - totalLength_m;
+  Eigen::VectorXd q(k * n);
   for (int i = 0; i < n; ++i) {
     const double fraction = model.nodeArc_m[i] / totalLength_m;  // 0 at the buoy
-    q[2 * i] = offset_m * (1.0 - fraction);
-    q[2 * i + 1] = top_z_m + (model.anchor_m.z - top_z_m) * fraction;
+    const Vec3 point = offset_m * (1.0 - fraction) * downstream +
+                       Vec3(0.0, 0.0, top_z_m + (model.anchor_m.z() - top_z_m) * fraction);
+    coordinates.project(point, q.data() + k * i);
   }
   return q;
 }
@@ -114,12 +130,14 @@ double staticForceScale_N(const Model& model) {
 // iteration turns into Newton's method near the solution while slack or folded parts of a
 // buoyant line, where J is singular, are carried along by the regularisation.
 StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) {
-  StaticProblem problem(model);
-  Eigen::VectorXd q = initialGuess(model);
+  const StaticCoordinates coordinates = staticCoordinatesFor(model);
+  StaticProblem problem(model, coordinates);
+  Eigen::VectorXd q = initialGuess(model, coordinates);
   // Shooting gives the equilibrium directly when the whole line hangs free of the seabed;
   // the iteration below then only confirms it (or, with seabed contact, does the work).
-  const bool stillWater = model.ocean.currentSpeed_m_s() == 0.0;
-  const auto solution = stillWater ? stillWaterStaticLine(model) : shootStaticLine(model, q[0], q[1]);
+  const bool stillWater = model.ocean.current().isCalm();
+  const auto solution = stillWater ? stillWaterStaticLine(model, coordinates)
+                                   : shootStaticLine(model, coordinates, q.head(coordinates.perNode()));
   if (solution) q = *solution;
   const bool shot = solution.has_value();
   Eigen::VectorXd force, trialForce;
@@ -147,7 +165,7 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
         // element's kink a full step can overshoot while the direction is still good.
         for (double fraction = 1.0; fraction >= 0.125 && !accepted; fraction *= 0.5) {
           const Eigen::VectorXd trial = q + fraction * step;
-          problem.forces(trial, trialForce);
+          const double trialResidual_N = problem.forces(trial, trialForce);
           const double trialNorm_N = trialForce.norm();
           if (!(std::isfinite(trialNorm_N) && trialNorm_N < norm_N)) continue;
           // Switched evolution relaxation, at least halving the regularisation after a full
@@ -156,7 +174,7 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
           q = trial;
           force = trialForce;
           norm_N = trialNorm_N;
-          residual_N = force.lpNorm<Eigen::Infinity>();
+          residual_N = trialResidual_N;
           accepted = true;
         }
         if (accepted) continue;

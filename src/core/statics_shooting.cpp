@@ -1,7 +1,10 @@
 #include "statics_shooting.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "buoy_forces.hpp"
 #include "drag.hpp"
@@ -11,40 +14,49 @@ namespace buoysim {
 
 namespace {
 
-// Marches from the buoy at top_m to the end of the line; q receives the node positions.
+// Marches from the buoy at top_m to the end of the line; positions receives the nodes.
 // Node e's balance: F_e = F_{e-1} - (external force on node e), F_e = T_e t_e of element e.
-Vec2 march(const Model& model, const Ocean& calm, Vec2 top_m, Eigen::VectorXd& q) {
+// The current may change with depth: an element's drag takes the mean of the water velocity
+// at its two ends, the lower one found with the element's direction.
+Vec3 march(const Model& model, const Ocean& calm, const Vec3& top_m, std::vector<Vec3>& positions) {
   const int n = model.elementCount();
-  const double current_m_s = calm.currentSpeed_m_s();
-  Vec2 position = top_m;
-  Vec2 tensionAbove{0.0, 0.0};  // F_{e-1}
-  Vec2 halfDragAbove{0.0, 0.0};
-  q.resize(2 * n);
+  const CurrentProfile& current = calm.current();
+  const Vec3 nan = Vec3::Constant(NAN);
+  Vec3 position = top_m;
+  Vec3 water_m_s = current.velocity_m_s(position.z());
+  Vec3 tensionAbove = Vec3::Zero();  // F_{e-1}
+  Vec3 halfDragAbove = Vec3::Zero();
+  positions.resize(n);
   for (int e = 0; e < n; ++e) {
-    q[2 * e] = position.x;
-    q[2 * e + 1] = position.z;
-    Vec2 known{halfDragAbove.x, model.clumpNetWeight_N[e] + 0.5 * model.netWeight_N[e]};
-    if (e > 0) known.z += 0.5 * model.netWeight_N[e - 1];
-    known.x += model.clumpDragFactor_kg_m[e] * current_m_s * std::abs(current_m_s);
-    if (e == 0) {
-      const BuoyLoad buoy = buoyLoad(model, calm, 0.0, position, {0.0, 0.0}, {current_m_s, 0.0});
-      known.x += buoy.force_N.x;
-      known.z += buoy.force_N.z;
-    }
+    positions[e] = position;
+    Vec3 known = halfDragAbove;
+    known.z() = known.z() + model.clumpNetWeight_N[e] + 0.5 * model.netWeight_N[e];
+    if (e > 0) known.z() += 0.5 * model.netWeight_N[e - 1];
+    known += (model.clumpDragFactor_kg_m[e] * water_m_s) * horizontalLength(water_m_s);
+    if (e == 0) known += buoyLoad(model, calm, 0.0, position, Vec3::Zero(), water_m_s).force_N;
     const ElementLaw law{model.law[e], model.breakingStrength_N[e], model.axialStiffness_N[e]};
-    Vec2 halfDrag{0.0, 0.0};
-    Vec2 force, direction;
+    Vec3 halfDrag = Vec3::Zero();
+    Vec3 force, direction, lowerWater_m_s = water_m_s;
     double length_m = model.restLength_m[e];
-    for (int iteration = 0; iteration < 8; ++iteration) {  // the element's drag depends on its direction
-      force = {tensionAbove.x - known.x - halfDrag.x, tensionAbove.z - known.z - halfDrag.z};
-      const double tension_N = std::hypot(force.x, force.z);
-      if (!(tension_N > 0.0)) return {NAN, NAN};
-      direction = {force.x / tension_N, force.z / tension_N};
+    // The element's drag depends on its direction (and, in a sheared current, on the depth of
+    // its lower end): a fixed point, 8 rounds in a uniform current, to convergence otherwise.
+    const bool uniform = current.type() == CurrentProfileType::Uniform;
+    for (int iteration = 0; iteration < (uniform ? 8 : 60); ++iteration) {
+      const Vec3 previousDrag = halfDrag;
+      force = tensionAbove - known - halfDrag;
+      // hypot(hypot(x, 0), z) = hypot(x, z): in a vertical plane along +X the 2-D arithmetic.
+      const double tension_N = std::hypot(std::hypot(force.x(), force.y()), force.z());
+      if (!(tension_N > 0.0)) return nan;
+      direction = force / tension_N;
       length_m = model.restLength_m[e] * (1.0 + firstLoadingStrain(law, tension_N));
-      const Vec2 drag = elementDrag_N(model.dragFactor_kg_m2[e], length_m, direction.x, direction.z, current_m_s, 0.0);
-      halfDrag = {0.5 * drag.x, 0.5 * drag.z};
+      if (!uniform)
+        lowerWater_m_s = current.velocity_m_s(position.z() + length_m * direction.z());
+      const Vec3 drag = elementDrag_N(model.dragFactor_kg_m2[e], length_m, direction, 0.5 * (water_m_s + lowerWater_m_s));
+      halfDrag = 0.5 * drag;
+      if (!uniform && iteration >= 8 && (halfDrag - previousDrag).norm() <= 1e-15 * (1.0 + tension_N)) break;
     }
-    position = {position.x + length_m * direction.x, position.z + length_m * direction.z};
+    position += length_m * direction;
+    water_m_s = lowerWater_m_s;
     tensionAbove = force;
     halfDragAbove = halfDrag;
   }
@@ -53,50 +65,77 @@ Vec2 march(const Model& model, const Ocean& calm, Vec2 top_m, Eigen::VectorXd& q
 
 }  // namespace
 
-std::optional<Eigen::VectorXd> shootStaticLine(const Model& model, double guessX_m, double guessZ_m) {
+namespace {
+
+// Newton's method on the buoy's K coordinates (K = 2 in a plane, 3 in 3-D): fixed-size
+// Eigen types, so that the planar solve is the 2-D model's to the last bit.
+template <int K>
+std::optional<Eigen::VectorXd> shootWith(const Model& model, const StaticCoordinates& coordinates,
+                                         const Eigen::VectorXd& guessTop) {
+  using Vector = Eigen::Matrix<double, K, 1>;
+  using Matrix = Eigen::Matrix<double, K, K>;
   const Ocean calm = model.ocean.withoutWaves();
-  const double tolerance_m = 1e-10 * (1.0 + model.anchor_m.z);
-  Eigen::VectorXd q;
-  Eigen::Vector2d top(guessX_m, guessZ_m);
-  auto miss = [&](const Eigen::Vector2d& p) {
-    const Vec2 end = march(model, calm, {p[0], p[1]}, q);
-    return Eigen::Vector2d(end.x - model.anchor_m.x, end.z - model.anchor_m.z);
+  const int n = model.elementCount();
+  const double tolerance_m = 1e-10 * (1.0 + model.anchor_m.z());
+  std::vector<Vec3> positions;
+  Vector top = guessTop.head<K>();
+  auto miss = [&](const Vector& p) {
+    std::array<double, 3> buffer{};  // coordinates.perNode() <= 3 entries
+    std::copy(p.data(), p.data() + K, buffer.data());
+    const Vec3 end = march(model, calm, coordinates.position(buffer.data()), positions);
+    coordinates.project(end - model.anchor_m, buffer.data());
+    return Vector(Eigen::Map<const Vector>(buffer.data()));
   };
-  Eigen::Vector2d residual = miss(top);
+  auto lineOf = [&](const Vector& p) {
+    miss(p);  // positions hold the line of this top
+    Eigen::VectorXd q(K * n);
+    for (int i = 0; i < n; ++i) coordinates.project(positions[i], q.data() + K * i);
+    return q;
+  };
+  // In a sheared current the end point is smooth only to about 1e-6 m (the drag's fixed
+  // point, the power law's infinite slope at the seabed): a shot that stalls that close is
+  // still the best start the iteration on node positions can have.
+  const double closeEnough_m = 1e-4 * (1.0 + model.anchor_m.z());
+  Vector residual = miss(top);
   for (int iteration = 0; iteration < 100; ++iteration) {
     if (!residual.allFinite()) return std::nullopt;
-    if (residual.norm() < tolerance_m) {
-      miss(top);  // q holds the positions of this top
-      return q;
-    }
-    Eigen::Matrix2d jacobian;
-    for (int c = 0; c < 2; ++c) {
-      Eigen::Vector2d perturbed = top;
+    if (residual.norm() < tolerance_m) return lineOf(top);
+    Matrix jacobian;
+    for (int c = 0; c < K; ++c) {
+      Vector perturbed = top;
       perturbed[c] += 1e-7 * (1.0 + std::abs(top[c]));
       jacobian.col(c) = (miss(perturbed) - residual) / (perturbed[c] - top[c]);
     }
-    const Eigen::Vector2d step = -jacobian.fullPivLu().solve(residual);
+    const Vector step = -jacobian.fullPivLu().solve(residual);
     if (!step.allFinite()) return std::nullopt;
     bool improved = false;
     for (double fraction = 1.0; fraction > 1e-3 && !improved; fraction *= 0.5) {
-      const Eigen::Vector2d trial = top + fraction * step;
-      const Eigen::Vector2d trialResidual = miss(trial);
+      const Vector trial = top + fraction * step;
+      const Vector trialResidual = miss(trial);
       if (trialResidual.allFinite() && trialResidual.norm() < residual.norm()) {
         top = trial;
         residual = trialResidual;
         improved = true;
       }
     }
-    if (!improved) return std::nullopt;
+    if (!improved) break;
   }
+  if (residual.allFinite() && residual.norm() < closeEnough_m) return lineOf(top);
   return std::nullopt;
 }
 
-std::optional<Eigen::VectorXd> stillWaterStaticLine(const Model& model) {
+}  // namespace
+
+std::optional<Eigen::VectorXd> shootStaticLine(const Model& model, const StaticCoordinates& coordinates,
+                                               const Eigen::VectorXd& guessTop) {
+  return coordinates.planar ? shootWith<2>(model, coordinates, guessTop) : shootWith<3>(model, coordinates, guessTop);
+}
+
+std::optional<Eigen::VectorXd> stillWaterStaticLine(const Model& model, const StaticCoordinates& coordinates) {
   const Ocean calm = model.ocean.withoutWaves();
   const int n = model.elementCount();
-  Eigen::VectorXd q;
-  auto endMiss_m = [&](double topZ_m) { return march(model, calm, {0.0, topZ_m}, q).z - model.anchor_m.z; };
+  std::vector<Vec3> line;
+  auto endMiss_m = [&](double topZ_m) { return march(model, calm, {0.0, 0.0, topZ_m}, line).z() - model.anchor_m.z(); };
   double shallow_m = 0.0, deep_m = model.buoy.height_m;
   const double shallowMiss = endMiss_m(shallow_m), deepMiss = endMiss_m(deep_m);
   if (!std::isfinite(shallowMiss) || !std::isfinite(deepMiss) || (shallowMiss > 0.0) == (deepMiss > 0.0))
@@ -111,17 +150,19 @@ std::optional<Eigen::VectorXd> stillWaterStaticLine(const Model& model) {
   // rest of the line onto the anchor then shortens (slackens) the element that turns over.
   const double top_m = endMiss_m(shallow_m) > 0.0 ? shallow_m : deep_m;
   const double miss_m = endMiss_m(top_m);
-  Eigen::VectorXd positions = q;
   // The fold's tip: the last element that points down right after one that points up.
   int tip = -1;
   for (int e = 1; e < n; ++e) {
-    const double zNext = e + 1 < n ? positions[2 * (e + 1) + 1] : model.anchor_m.z + miss_m;
-    const bool up = positions[2 * e + 1] < positions[2 * (e - 1) + 1];
-    if (up && zNext > positions[2 * e + 1]) tip = e;
+    const double zNext = e + 1 < n ? line[e + 1].z() : model.anchor_m.z() + miss_m;
+    const bool up = line[e].z() < line[e - 1].z();
+    if (up && zNext > line[e].z()) tip = e;
   }
   if (tip < 0 || miss_m > model.restLength_m[tip]) return std::nullopt;
-  for (int i = tip + 1; i < n; ++i) positions[2 * i + 1] -= miss_m;
-  return positions;
+  for (int i = tip + 1; i < n; ++i) line[i].z() -= miss_m;
+  const int k = coordinates.perNode();
+  Eigen::VectorXd q(k * n);
+  for (int i = 0; i < n; ++i) coordinates.project(line[i], q.data() + k * i);
+  return q;
 }
 
 }  // namespace buoysim

@@ -63,8 +63,8 @@ int evenPixels(int pixels) { return std::max(16, pixels - pixels % 2); }
 SystemBounds systemBounds(const Model& model, const Frame& reference) {
   SystemBounds bounds;
   const double radius_m = 0.5 * model.buoy.diameter_m;
-  bounds.xMin_m = model.anchor_m.x;
-  bounds.xMax_m = model.anchor_m.x;
+  bounds.xMin_m = model.anchor_m.x();
+  bounds.xMax_m = model.anchor_m.x();
   for (const double x : reference.nodeX_m) {
     bounds.xMin_m = std::min(bounds.xMin_m, x - radius_m);
     bounds.xMax_m = std::max(bounds.xMax_m, x + radius_m);
@@ -269,7 +269,7 @@ void FrameRenderer::draw(const Frame& frame) {
                              frame.time_s,
                              model_.ocean.waveHeight_m(),
                              model_.ocean.wavePeriod_s(),
-                             model_.ocean.currentSpeed_m_s(),
+                             model_.ocean.current().surfaceSpeed_m_s(),
                              frame.topTension_N(),
                              view.orthographic ? view.metresPerPixel(ropeMiddle, g.target.height()) : 0.0};
   g.hud.build(readings, g.overlayBatch);

@@ -54,8 +54,8 @@ WaterMesh::WaterMesh(const Ocean& ocean, const SystemBounds& bounds) : ocean_(oc
 }
 
 Eigen::Vector2d WaterMesh::surfacePoint(double x0_m, double t_s, double waveWeight) const {
-  const Vec2 displacement = ocean_.displacement_m(x0_m, 0.0, t_s);  // zeta is positive down
-  return {x0_m + waveWeight * displacement.x, -waveWeight * displacement.z};
+  const Vec3 displacement = ocean_.displacement_m(Vec3(x0_m, 0.0, 0.0), t_s);  // zeta is positive down
+  return {x0_m + waveWeight * displacement.x(), -waveWeight * displacement.z()};
 }
 
 void WaterMesh::buildSection(double t_s, double xMin_m, double xMax_m, float behind_m, MeshData& mesh) const {
@@ -126,7 +126,7 @@ void WaterMesh::sampleElevation(double t_s, std::vector<float>& elevation_m) con
   elevation_m.resize(kElevationSamples);
   for (int i = 0; i < kElevationSamples; ++i) {
     const double x = sampledXMin_m_ + (sampledXMax_m_ - sampledXMin_m_) * i / (kElevationSamples - 1);
-    elevation_m[static_cast<std::size_t>(i)] = static_cast<float>(ocean_.elevation_m(x, t_s));
+    elevation_m[static_cast<std::size_t>(i)] = static_cast<float>(ocean_.elevation_m(x, 0.0, t_s));
   }
 }
 

@@ -35,6 +35,7 @@ enum class SegmentType { Synthetic, Chain, Wire };
 // The words a scene uses for enum values.
 inline const char* sceneWord(WaveType type) { return toString(type); }
 inline const char* sceneWord(IntegratorMethod method) { return toString(method); }
+inline const char* sceneWord(CurrentProfileType type) { return toString(type); }
 constexpr const char* sceneWord(SegmentType type) {
   switch (type) {
     case SegmentType::Synthetic: return "synthetic";
@@ -66,6 +67,11 @@ struct EnumValues;
 template <>
 struct EnumValues<WaveType> {
   static constexpr std::array values{WaveType::Airy, WaveType::None};
+};
+template <>
+struct EnumValues<CurrentProfileType> {
+  static constexpr std::array values{CurrentProfileType::Uniform, CurrentProfileType::Power,
+                                     CurrentProfileType::Table};
 };
 template <>
 struct EnumValues<SegmentType> {
@@ -144,18 +150,40 @@ void describe(S& waves, Field&& field) {
   field("height_m", waves.height_m);
   field("period_s", waves.period_s);
   field("ramp_s", waves.ramp_s);
+  field("direction_deg", waves.direction_deg);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, CurrentRowDef>
+void describe(S& row, Field&& field) {
+  field("depth_m", row.depth_m, kRequired);
+  field("speed_m_s", row.speed_m_s, kRequired);
+  field("direction_deg", row.direction_deg, kRequired);
 }
 
 template <class S, class Field>
   requires RecordOf<S, CurrentDef>
 void describe(S& current, Field&& field) {
-  field("speed_m_s", current.speed_m_s);
+  field("profile", current.profile);
+  // Read after 'profile', so a reader knows which keys apply when it gets here.
+  const bool table = current.profile == CurrentProfileType::Table;
+  constexpr std::string_view kTableOwn = "a 'table' profile takes speed and direction from its rows";
+  field("speed_m_s", current.speed_m_s, table ? Need{Need::NotUsed, kTableOwn} : kOptional);
+  field("direction_deg", current.direction_deg, table ? Need{Need::NotUsed, kTableOwn} : kOptional);
+  field("power_exponent", current.power_exponent,
+        current.profile == CurrentProfileType::Power
+            ? kOptional
+            : Need{Need::NotUsed, "power_exponent is for 'profile: power'"});
+  field("table", current.table,
+        table ? kRequired : Need{Need::NotUsed, "table is for 'profile: table'"});
 }
 
 template <class S, class Field>
   requires RecordOf<S, SeabedDef>
 void describe(S& seabed, Field&& field) {
   field("stiffness_N_m", seabed.stiffness_N_m);
+  field("friction", seabed.friction);
+  field("friction_velocity_m_s", seabed.friction_velocity_m_s);
 }
 
 template <class S, class Field>
@@ -332,7 +360,8 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"drag", "-"},         KeyUnit{"rtol", "-"},            KeyUnit{"atol", "m, m/s"},
     KeyUnit{"elements", "count"}, KeyUnit{"fps", "1/s"},           KeyUnit{"width", "px"},
     KeyUnit{"height", "px"},      KeyUnit{"msaa", "samples"},      KeyUnit{"crf", "-"},
-    KeyUnit{"layout", ""},        KeyUnit{"panel_fraction", "-"},
+    KeyUnit{"layout", ""},        KeyUnit{"panel_fraction", "-"},  KeyUnit{"profile", ""},
+    KeyUnit{"power_exponent", "-"}, KeyUnit{"friction", "-"},
 };
 
 // The unit of a leaf key (its last path step); nothing for a key neither list knows.

@@ -55,8 +55,8 @@ TEST(Simulate, TimeseriesHasHeaderUnitsAndEvenlySpacedRows) {
   std::string header, units, line;
   std::getline(in, header);
   std::getline(in, units);
-  EXPECT_EQ(header, "time,buoy_x,buoy_z_down,buoy_draft,surface_elevation,top_tension,anchor_tension");
-  EXPECT_EQ(units, "s,m,m,m,m,N,N");
+  EXPECT_EQ(header, "time,buoy_x,buoy_y,buoy_z_down,buoy_draft,surface_elevation,top_tension,anchor_tension");
+  EXPECT_EQ(units, "s,m,m,m,m,m,N,N");
   int rows = 0;
   double lastTime = -1.0;
   while (std::getline(in, line)) {

@@ -100,8 +100,8 @@ TEST(SweepLoad, FourHundredShortRunsCompleteEveryOutputWithFlatMemory) {
   EXPECT_EQ(runFolders, kRuns);
   for (std::size_t r = 0; r < kRuns && problems.size() < 20; ++r) {
     const fs::path run = out / "runs" / sweep.cell(r, 1);
-    for (const std::string& problem : {timeGridProblem(run / "timeseries.csv", 7),
-                                       timeGridProblem(run / "nodes.csv", 1 + 2 * (kElements + 1))})
+    for (const std::string& problem : {timeGridProblem(run / "timeseries.csv", 8),
+                                       timeGridProblem(run / "nodes.csv", 1 + 3 * (kElements + 1))})
       if (!problem.empty()) problems.push_back(problem);
     const nlohmann::json summary = nlohmann::json::parse(readFile(run / "summary.json"));
     if (summary["run"]["status"] != "completed" || summary["run"]["end_time_s"] != kDuration_s ||

@@ -23,8 +23,8 @@ using L = StateLayout;
 double mechanicalEnergy_J(const Model& model, std::span<const double> y) {
   const int n = model.elementCount();
   const double g = model.ocean.gravity_m_s2();
-  auto x = [&](int i) { return i < n ? y[L::kPerNode * i + L::kX] : model.anchor_m.x; };
-  auto z = [&](int i) { return i < n ? y[L::kPerNode * i + L::kZ] : model.anchor_m.z; };
+  auto x = [&](int i) { return i < n ? y[L::kPerNode * i + L::kX] : model.anchor_m.x(); };
+  auto z = [&](int i) { return i < n ? y[L::kPerNode * i + L::kZ] : model.anchor_m.z(); };
   double energy = 0.0;
   for (int i = 0; i < n; ++i) {
     const double vx = y[L::kPerNode * i + L::kVX], vz = y[L::kPerNode * i + L::kVZ];
@@ -33,7 +33,7 @@ double mechanicalEnergy_J(const Model& model, std::span<const double> y) {
     if (i > 0) weight_N += 0.5 * model.netWeight_N[i - 1];
     weight_N += 0.5 * model.netWeight_N[i];
     energy -= weight_N * z(i);  // weight acts in +Z
-    if (z(i) > model.anchor_m.z) energy += 0.5 * model.seabedStiffness_N_m * std::pow(z(i) - model.anchor_m.z, 2);
+    if (z(i) > model.anchor_m.z()) energy += 0.5 * model.seabedStiffness_N_m * std::pow(z(i) - model.anchor_m.z(), 2);
   }
   energy -= model.buoy.mass_kg * g * z(0);
   const double draft = std::clamp(z(0), 0.0, model.buoy.height_m);
@@ -142,7 +142,7 @@ TEST(BuoyHeave, NaturalPeriodIsTwoPiSqrtMassOverBZ) {
   start.maxStrain.assign(model.elementCount(), 0.0);
   const double top = equilibriumDraft - 0.2;
   for (int i = 0; i < model.freeNodeCount(); ++i) {
-    start.y[L::kPerNode * i + L::kZ] = top + (model.anchor_m.z - top) * model.nodeArc_m[i] / model.nodeArc_m.back();
+    start.y[L::kPerNode * i + L::kZ] = top + (model.anchor_m.z() - top) * model.nodeArc_m[i] / model.nodeArc_m.back();
   }
   Dynamics dynamics(model, model.ocean);
   const OdeProblem problem = frozenMemoryProblem(dynamics, start.maxStrain);

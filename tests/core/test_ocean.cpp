@@ -46,40 +46,40 @@ TEST(AiryWave, FlowUnderACrestMovesWithTheWave) {
   const Ocean ocean = paperOcean();
   const double t = 3.0;
   const double crestX = ocean.angularFrequency_rad_s() * t / ocean.waveNumber_rad_m();  // phase 0
-  EXPECT_NEAR(ocean.elevation_m(crestX, t), 0.5, 1e-12);
-  EXPECT_GT(ocean.velocity_m_s(crestX, 0.0, t).x, 0.0);
+  EXPECT_NEAR(ocean.elevation_m(crestX, 0.0, t), 0.5, 1e-12);
+  EXPECT_GT(ocean.velocity_m_s(Vec3(crestX, 0.0, 0.0), t).x(), 0.0);
   const double troughX = crestX + 0.5 * ocean.wavelength_m();
-  EXPECT_NEAR(ocean.elevation_m(troughX, t), -0.5, 1e-12);
-  EXPECT_LT(ocean.velocity_m_s(troughX, 0.0, t).x, 0.0);
+  EXPECT_NEAR(ocean.elevation_m(troughX, 0.0, t), -0.5, 1e-12);
+  EXPECT_LT(ocean.velocity_m_s(Vec3(troughX, 0.0, 0.0), t).x(), 0.0);
 }
 
 TEST(AiryWave, SurfaceVerticalVelocityIsTheRateOfElevation) {
   const Ocean ocean = paperOcean();
   const double x = 17.0, t = 4.2, dt = 1e-5;
-  const double rising_m_s = (ocean.elevation_m(x, t + dt) - ocean.elevation_m(x, t - dt)) / (2 * dt);
-  EXPECT_NEAR(-ocean.velocity_m_s(x, 0.0, t).z, rising_m_s, 1e-8);  // Z is down
+  const double rising_m_s = (ocean.elevation_m(x, 0.0, t + dt) - ocean.elevation_m(x, 0.0, t - dt)) / (2 * dt);
+  EXPECT_NEAR(-ocean.velocity_m_s(Vec3(x, 0.0, 0.0), t).z(), rising_m_s, 1e-8);  // Z is down
 }
 
 TEST(AiryWave, VelocityIsTheRateOfParticleDisplacement) {
   const Ocean ocean = paperOcean();
   const double x = -30.0, z = 12.0, t = 7.7, dt = 1e-5;
-  const Vec2 before = ocean.displacement_m(x, z, t - dt);
-  const Vec2 after = ocean.displacement_m(x, z, t + dt);
-  const Vec2 velocity = ocean.velocity_m_s(x, z, t);
-  EXPECT_NEAR(velocity.x, (after.x - before.x) / (2 * dt), 1e-8);
-  EXPECT_NEAR(velocity.z, (after.z - before.z) / (2 * dt), 1e-8);
+  const Vec3 before = ocean.displacement_m(Vec3(x, 0.0, z), t - dt);
+  const Vec3 after = ocean.displacement_m(Vec3(x, 0.0, z), t + dt);
+  const Vec3 velocity = ocean.velocity_m_s(Vec3(x, 0.0, z), t);
+  EXPECT_NEAR(velocity.x(), (after.x() - before.x()) / (2 * dt), 1e-8);
+  EXPECT_NEAR(velocity.z(), (after.z() - before.z()) / (2 * dt), 1e-8);
   // At the surface the vertical displacement is minus the elevation (Z down).
-  EXPECT_NEAR(ocean.displacement_m(x, 0.0, t).z, -ocean.elevation_m(x, t), 1e-12);
+  EXPECT_NEAR(ocean.displacement_m(Vec3(x, 0.0, 0.0), t).z(), -ocean.elevation_m(x, 0.0, t), 1e-12);
 }
 
 TEST(AiryWave, MotionDecaysWithDepthAndVerticalMotionVanishesAtTheSeabed) {
   const Ocean ocean = paperOcean();
   const double x = 5.0, t = 1.3;
-  EXPECT_LT(std::abs(ocean.displacement_m(x, 30.0, t).x), std::abs(ocean.displacement_m(x, 0.0, t).x));
-  EXPECT_NEAR(ocean.displacement_m(x, 60.0, t).z, 0.0, 1e-12);
-  EXPECT_NEAR(ocean.velocity_m_s(x, 60.0, t).z, 0.0, 1e-12);
+  EXPECT_LT(std::abs(ocean.displacement_m(Vec3(x, 0.0, 30.0), t).x()), std::abs(ocean.displacement_m(Vec3(x, 0.0, 0.0), t).x()));
+  EXPECT_NEAR(ocean.displacement_m(Vec3(x, 0.0, 60.0), t).z(), 0.0, 1e-12);
+  EXPECT_NEAR(ocean.velocity_m_s(Vec3(x, 0.0, 60.0), t).z(), 0.0, 1e-12);
   // Above the mean level the kinematics are those at Z = 0 (no extrapolation).
-  EXPECT_EQ(ocean.velocity_m_s(x, -0.3, t).x, ocean.velocity_m_s(x, 0.0, t).x);
+  EXPECT_EQ(ocean.velocity_m_s(Vec3(x, 0.0, -0.3), t).x(), ocean.velocity_m_s(Vec3(x, 0.0, 0.0), t).x());
 }
 
 TEST(AiryWave, RampStartsFromCalmAndReachesFullAmplitude) {
@@ -95,10 +95,10 @@ TEST(AiryWave, CurrentIsUniformAndCalmOceanHasOnlyCurrent) {
   CurrentDef current;
   current.speed_m_s = 0.7;
   const Ocean calm = Ocean(WaterDef{}, waves, current).withoutWaves();
-  const Vec2 v = calm.velocity_m_s(3.0, 40.0, 99.0);
-  EXPECT_EQ(v.x, 0.7);
-  EXPECT_EQ(v.z, 0.0);
-  EXPECT_EQ(calm.elevation_m(3.0, 99.0), 0.0);
+  const Vec3 v = calm.velocity_m_s(Vec3(3.0, 0.0, 40.0), 99.0);
+  EXPECT_EQ(v.x(), 0.7);
+  EXPECT_EQ(v.z(), 0.0);
+  EXPECT_EQ(calm.elevation_m(3.0, 0.0, 99.0), 0.0);
 }
 
 }  // namespace

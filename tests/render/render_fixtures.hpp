@@ -27,7 +27,7 @@ inline Frame syntheticFrame(const Model& model, double time_s, double topTension
   frame.time_s = time_s;
   const int elements = model.elementCount();
   const double buoyX_m = 55.0, draft_m = 0.45;
-  const double eta_m = model.ocean.elevation_m(buoyX_m, time_s);
+  const double eta_m = model.ocean.elevation_m(buoyX_m, 0.0, time_s);
   const double buoyZ_m = draft_m - eta_m;
   const double depth_m = model.ocean.depth_m();
   for (int i = 0; i <= elements; ++i) {

@@ -28,7 +28,7 @@ TEST_F(WaterMeshTest, SurfaceFollowsTheOceansElevationNearTheSystem) {
       if (x < bounds.xMin_m || x > bounds.xMax_m) continue;
       // Lagrangian particles against the Eulerian elevation: equal to second order, k a^2.
       const double a = 0.5 * model.ocean.waveHeight_m();
-      EXPECT_NEAR(v.position[1], model.ocean.elevation_m(x, t_s), 2.0 * model.ocean.waveNumber_rad_m() * a * a + 1e-3);
+      EXPECT_NEAR(v.position[1], model.ocean.elevation_m(x, 0.0, t_s), 2.0 * model.ocean.waveNumber_rad_m() * a * a + 1e-3);
       ++checked;
     }
     EXPECT_GT(checked, 50);
@@ -44,7 +44,7 @@ TEST_F(WaterMeshTest, WaterlineSamplesAreTheOceansElevation) {
   EXPECT_GE(x1, bounds.xMax_m);
   for (const int i : {0, 100, 511, WaterMesh::kElevationSamples - 1}) {
     const double x = x0 + (x1 - x0) * i / (WaterMesh::kElevationSamples - 1);
-    EXPECT_NEAR(elevation_m[static_cast<std::size_t>(i)], model.ocean.elevation_m(x, 42.0), 1e-6);
+    EXPECT_NEAR(elevation_m[static_cast<std::size_t>(i)], model.ocean.elevation_m(x, 0.0, 42.0), 1e-6);
   }
 }
 
