@@ -45,8 +45,12 @@ struct Mp4Encoder::Impl {
   int height = 0;
   int frames = 0;
   bool finished = false;
+  bool committed = false;  // renamed to the target by finish()
 
+  // Also when the constructor throws half-way: whatever was opened is closed, and a
+  // temporary file that never became the target is removed.
   ~Impl() {
+    if (!committed) discard();
     av_packet_free(&packet);
     av_frame_free(&frame);
     sws_freeContext(scaler);
@@ -55,6 +59,13 @@ struct Mp4Encoder::Impl {
       if (format->pb != nullptr) avio_closep(&format->pb);
       avformat_free_context(format);
     }
+  }
+
+  // Closes the temporary file without a trailer and removes it.
+  void discard() {
+    if (format != nullptr && format->pb != nullptr) avio_closep(&format->pb);
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
   }
 
   // Moves every packet the encoder has ready into the file.
@@ -141,13 +152,7 @@ Mp4Encoder::Mp4Encoder(std::filesystem::path target, const Mp4Settings& settings
   check(av_frame_get_buffer(m.frame, 0), "av_frame_get_buffer");
 }
 
-Mp4Encoder::~Mp4Encoder() {
-  try {
-    finish();
-  } catch (const std::exception&) {
-    // Destruction must not throw; the partial file then stays under its temporary name.
-  }
-}
+Mp4Encoder::~Mp4Encoder() = default;
 
 int Mp4Encoder::framesWritten() const { return impl_->frames; }
 
@@ -172,12 +177,18 @@ void Mp4Encoder::finish() {
   Impl& m = *impl_;
   if (m.finished) return;
   m.finished = true;
-  // A null frame flushes the look-ahead and B-frames still held by x264.
-  check(avcodec_send_frame(m.codec, nullptr), "flushing the encoder");
-  m.drain();
-  check(av_write_trailer(m.format), "av_write_trailer");
-  check(avio_closep(&m.format->pb), "closing the output file");
-  commitTemporaryFile(m.partial, target_);
+  try {
+    // A null frame flushes the look-ahead and B-frames still held by x264.
+    check(avcodec_send_frame(m.codec, nullptr), "flushing the encoder");
+    m.drain();
+    check(av_write_trailer(m.format), "av_write_trailer");
+    check(avio_closep(&m.format->pb), "closing the output file");
+  } catch (...) {
+    m.discard();  // a full disk at the trailer: no temporary file stays behind either
+    throw;
+  }
+  commitTemporaryFile(m.partial, target_);  // removes the temporary file itself on failure
+  m.committed = true;
 }
 
 }  // namespace buoysim

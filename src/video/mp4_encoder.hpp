@@ -1,7 +1,9 @@
 // An H.264 MP4 written with FFmpeg (libx264): yuv420p, BT.709 colour tagged in the stream
 // and converted accordingly, moov atom up front (faststart). The file is written under a
 // temporary name and renamed when finish() has drained the encoder and written the
-// trailer, so a file under the final name is always playable.
+// trailer, so a file under the final name is always playable. Only finish() commits: an
+// encoder that fails, or is destroyed without finish() (the run failed elsewhere), removes
+// its temporary file and leaves nothing under the final name.
 #pragma once
 
 #include <filesystem>
@@ -24,14 +26,16 @@ struct Mp4Settings {
 class Mp4Encoder {
  public:
   Mp4Encoder(std::filesystem::path target, const Mp4Settings& settings);  // throws std::runtime_error
-  // Finishes the file if finish() was not called (an error elsewhere still leaves a valid
-  // MP4 of the frames so far).
+  // Without finish(), discards the frames and removes the temporary file: a run that
+  // failed (a full disk, a CSV that could not be written) must not leave a video that looks
+  // like its result. An interrupted run calls finish() and keeps a shorter, valid MP4.
   ~Mp4Encoder();
   Mp4Encoder(const Mp4Encoder&) = delete;
   Mp4Encoder& operator=(const Mp4Encoder&) = delete;
 
   void write(const RgbaImage& image);  // the next frame; its size must match the settings
-  void finish();                       // drain, trailer, close, rename; idempotent
+  // Drain, trailer, close, rename; idempotent. On failure the temporary file is removed.
+  void finish();
   int framesWritten() const;
   const std::filesystem::path& target() const { return target_; }
 

@@ -81,14 +81,20 @@ void PngSequenceWriter::work() {
     changed_.notify_all();
 
     const auto target = directory_ / fileName(job.number);
-    const std::filesystem::path partial = temporaryNameFor(target);
     const std::vector<std::uint8_t> rgb = toRgb(job.image);
     std::string failure;
-    if (stbi_write_png(partial.c_str(), job.image.width, job.image.height, 3, rgb.data(), job.image.width * 3) == 0) {
-      failure = fmt::format("cannot write PNG '{}'", partial.string());
+    // Encoded in memory and written by AtomicFile: stbi_write_png ignores fwrite's result,
+    // so a full disk would let a truncated PNG through under its final name.
+    std::string png;
+    const auto append = [](void* context, void* data, int size) {
+      static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+    };
+    if (stbi_write_png_to_func(append, &png, job.image.width, job.image.height, 3, rgb.data(), job.image.width * 3) ==
+        0) {
+      failure = fmt::format("cannot encode PNG '{}'", target.string());
     } else {
       try {
-        commitTemporaryFile(partial, target);
+        writeFileAtomically(target, png);
       } catch (const std::exception& error) {
         failure = error.what();
       }

@@ -2,7 +2,13 @@
 // right size, H.264 yuv420p tagged BT.709, moov first; invalid sizes are refused.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
+#include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
 
 #include "mp4_probe.hpp"
 #include "video/mp4_encoder.hpp"
@@ -10,11 +16,21 @@
 namespace buoysim {
 namespace {
 
+// The temporary files of one target, <target>.tmp-<pid>-<n>.
+std::vector<std::filesystem::path> temporariesOf(const std::filesystem::path& target) {
+  std::vector<std::filesystem::path> found;
+  for (const auto& entry : std::filesystem::directory_iterator(target.parent_path()))
+    if (entry.path().filename().string().rfind(target.filename().string() + ".tmp-", 0) == 0) found.push_back(entry);
+  return found;
+}
+
+// The path, and any temporary file an earlier (killed) test run left for it, removed.
 std::filesystem::path scratch(const std::string& name) {
   const auto directory = std::filesystem::temp_directory_path() / "buoysim_test_video";
   std::filesystem::create_directories(directory);
   const auto path = directory / name;
   std::filesystem::remove(path);
+  for (const auto& temporary : temporariesOf(path)) std::filesystem::remove(temporary);
   return path;
 }
 
@@ -59,13 +75,46 @@ TEST(Mp4Encoder, NonIntegerFrameRateKeepsTheDuration) {
   EXPECT_NEAR(facts.streamDuration_s, 30 / 29.97, 1e-3);
 }
 
-TEST(Mp4Encoder, DestructorFinishesAValidFile) {
+// Without finish() the encoder belongs to a run that failed: its video is not committed.
+TEST(Mp4Encoder, DestroyedWithoutFinishLeavesNoFile) {
   const auto path = scratch("unfinished.mp4");
   {
     Mp4Encoder encoder(path, {160, 90, 10.0, 23, "ultrafast", 1});
     for (int i = 0; i < 7; ++i) encoder.write(testImage(160, 90, i));
+    EXPECT_EQ(temporariesOf(path).size(), 1u) << "the frames go to a temporary file";
   }
-  EXPECT_EQ(test::probeMp4(path).decodedFrames, 7);
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_TRUE(temporariesOf(path).empty());
+}
+
+// A file-size limit fails the writes with EFBIG as a full disk fails them with ENOSPC.
+// In a child process, so that the limit binds nothing else; it reports by its exit status.
+TEST(Mp4Encoder, FullDiskIsAnErrorAndLeavesNoFile) {
+  const auto path = scratch("full.mp4");
+  const pid_t child = ::fork();
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{4096, RLIM_INFINITY};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    int code = 1;  // no error: the limit did not bind
+    try {
+      Mp4Encoder encoder(path, {320, 180, 10.0, 0, "ultrafast", 1});  // CRF 0: lossless, large frames
+      for (int i = 0; i < 30; ++i) encoder.write(testImage(320, 180, i));
+      encoder.finish();
+    } catch (const std::runtime_error& error) {
+      code = std::string(error.what()).rfind("MP4 encoder: ", 0) == 0 ||
+                     std::string(error.what()).rfind("cannot write '" + path.string() + "'", 0) == 0
+                 ? 0
+                 : 2;
+    }
+    ::_exit(code);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: no error; 2: an error that names neither the encoder nor the file";
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_TRUE(temporariesOf(path).empty()) << "the failed encoder left its temporary file";
 }
 
 TEST(Mp4Encoder, OddSizeAndWrongFramesAreRefused) {
