@@ -15,6 +15,7 @@ add_library(buoysim_app STATIC
   scene_options.cpp
   simulate_command.cpp
   statics_command.cpp
+  statics_gate.cpp
   statics_report.cpp
   sweep_command.cpp
   sweep_file.cpp

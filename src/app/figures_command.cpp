@@ -13,6 +13,7 @@
 #include "app/run_figures.hpp"
 #include "app/scene_options.hpp"
 #include "app/simulate_command.hpp"
+#include "app/statics_gate.hpp"
 #include "app/statics_report.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
@@ -37,7 +38,7 @@ int sceneFigures(const SceneOptions& options) {
   const Model model(scene.model);
   const StaticsResult statics = solveStatics(model);
   printStatics(scene, model, statics);
-  if (!statics.converged) return kExitRuntimeFailure;
+  requireStartableStatics(model, statics);
   const std::filesystem::path outputDir = outputDirFor(options, scene);
   claimOutputDir(outputDir, options.force);
   installInterruptHandlers();

@@ -12,6 +12,7 @@
 #include "app/interrupt.hpp"
 #include "app/progress_bar.hpp"
 #include "app/run_recorder.hpp"
+#include "app/statics_gate.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
 
@@ -25,8 +26,8 @@ RunOutcome executeRun(const RunJob& job) {
   const SceneDef& scene = *job.scene;
   const Model model(scene.model);
   const StaticsResult statics = solveStatics(model);
-  if (!statics.converged) {
-    outcome.failure = "the static equilibrium did not converge";
+  if (const auto refusal = staticsRefusal(model, statics)) {
+    outcome.failure = *refusal;
     return outcome;
   }
   RunRecorder recorder(scene, job.scenePath, model, job.outputDir);

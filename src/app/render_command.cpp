@@ -17,6 +17,7 @@
 #include "app/run_figures.hpp"
 #include "app/scene_options.hpp"
 #include "app/simulate_command.hpp"
+#include "app/statics_gate.hpp"
 #include "app/statics_report.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
@@ -131,6 +132,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   const Model model(scene.model);
   const StaticsResult statics = solveStatics(model);
   if (record) printStatics(scene, model, statics);
+  requireStartableStatics(model, statics);
   const std::vector<double> times_s = videoFrameTimes(scene.video, scene.simulation.duration_s);
   if (times_s.empty()) {
     fmt::print(stderr, "buoysim: error: the video window (start {} s, duration {} s) holds no frame of the {} s run\n",

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "app/statics_gate.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -55,7 +56,8 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
           {"anchor_tension_lbf", toPoundsForce(frame.anchorTension_N())},
           {"buoy_offset_m", frame.nodeX_m.front()},
           {"buoy_draft_m", frame.buoyDraft_m},
-          {"elements", model.elementCount()}};
+          {"elements", model.elementCount()},
+          {"problem", staticsProblemJson(staticsProblem(model, statics))}};
 }
 
 RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,

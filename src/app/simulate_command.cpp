@@ -12,6 +12,7 @@
 #include "app/progress_bar.hpp"
 #include "app/run_recorder.hpp"
 #include "app/scene_options.hpp"
+#include "app/statics_gate.hpp"
 #include "app/statics_report.hpp"
 
 namespace buoysim::app {
@@ -119,12 +120,7 @@ void addSimulateCommand(CLI::App& app, int& exitCode) {
     const Model model(scene.model);
     const StaticsResult statics = solveStatics(model);
     printStatics(scene, model, statics);
-    // The dynamics start from the equilibrium; from anything else they describe a transient
-    // of the solver, not the mooring.
-    if (!statics.converged)
-      throw std::runtime_error(fmt::format("the static equilibrium did not converge after {} iterations (residual {}, "
-                                           "tolerance {:.2e} N): no dynamic run",
-                                           statics.iterations, residualText(statics.residual_N), statics.tolerance_N));
+    requireStartableStatics(model, statics);
     installInterruptHandlers();
     const RecordedRun run = simulateAndRecord(scene, options->scenePath, model, statics, outputDir);
     printRunSummary(scene, run.summary, outputDir);

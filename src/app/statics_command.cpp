@@ -1,10 +1,13 @@
 // `buoysim statics SCENE`: the static equilibrium in the mean current, waves off.
 #include <fmt/core.h>
 
+#include <stdexcept>
+
 #include "app/commands.hpp"
 #include "app/output_folder.hpp"
 #include "app/run_recorder.hpp"
 #include "app/scene_options.hpp"
+#include "app/statics_gate.hpp"
 #include "app/statics_report.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
@@ -30,6 +33,8 @@ void addStaticsCommand(CLI::App& app, int& exitCode) {
     writeFileAtomically(outputDir / "statics.json", json.dump(2) + "\n");
     printStatics(scene, model, statics);
     fmt::print("wrote {}/statics_profile.csv, statics.json\n", outputDir.string());
+    // The files say what the solver found; an equilibrium the line cannot carry is still a failure.
+    if (const auto problem = staticsProblem(model, statics)) throw std::runtime_error(problem->message);
     exitCode = statics.converged ? kExitOk : kExitRuntimeFailure;
   });
 }

@@ -12,6 +12,7 @@ add_library(buoysim_core STATIC
   dynamics.cpp
   statics.cpp
   statics_shooting.cpp
+  statics_validity.cpp
   simulation.cpp
   statistics.cpp
   ode.cpp

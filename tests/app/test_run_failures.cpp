@@ -1,8 +1,10 @@
 // Runs that do not complete: a diverging state, a collapsing step size, SIGINT and SIGTERM.
 // Each stops with a message saying where and when, keeps the samples written so far as
-// valid CSV, marks summary.json and exits non-zero.
+// valid CSV, marks summary.json and exits non-zero. And runs that never start: a static
+// equilibrium the rope cannot carry stops with a message naming the element, exit 1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -59,8 +61,11 @@ nlohmann::json summaryOf(const fs::path& dir) { return nlohmann::json::parse(rea
 
 TEST(Divergence, AbsurdStateStopsWithTheElementTimeAndQuantity) {
   const fs::path out = test::freshTestDirectory() / "run";
-  // A 30 m/s current stretches the rope past 100 % within the first step.
-  const auto result = runProcess(simulateInto(out, {"current.speed_m_s=30"}));
+  // Tolerances of 100 m and m/s let BDF2 take steps that follow nothing: within seconds an
+  // element is stretched past 100 %. (A current strong enough to do that is refused by the
+  // statics now, before any dynamics: see StaticsStrength.)
+  const auto result =
+      runProcess(simulateInto(out, {"simulation.integrator.rtol=100", "simulation.integrator.atol=100"}));
   EXPECT_EQ(result.exitCode, 1);
   const std::regex message(R"(buoysim: error: the run failed: diverged at t = [0-9.]+ s: element [0-9]+ \(nodes [0-9]+-[0-9]+\) has strain [0-9.e+]+)");
   EXPECT_TRUE(std::regex_search(result.err, message)) << result.err;
@@ -97,6 +102,58 @@ TEST(Divergence, ImplicitStepCollapseKeepsTheSamplesWrittenSoFar) {
   ASSERT_GE(rows.size(), 2u);
   EXPECT_LE(rows.back().front(), summary["run"]["end_time_s"].get<double>());
   EXPECT_EQ(validCsvRows(out / "nodes.csv").size(), rows.size());
+}
+
+// The issue's case: in a 50 m/s current the statics converge with the buoy 1418 m away on
+// an 80 m rope, at 81 x its breaking strength. No dynamics start from there; the files of a
+// run are not written, and `statics` reports the same problem, in statics.json too.
+constexpr const char* kFiftyMetresPerSecond =
+    "buoysim: error: statics: element 39 (nodes 39-40) would carry 8.13e+06 N = 81.3 x its breaking strength "
+    "B_s = 1e+05 N in the current of 50 m/s; no equilibrium within the rope's strength\n";
+
+TEST(StaticsStrength, SimulateStopsAfterAStaticsPastTheBreakingStrength) {
+  const fs::path out = test::freshTestDirectory() / "run";
+  const auto result = runProcess(simulateInto(out, {"current.speed_m_s=50"}));
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_NE(result.err.find(kFiftyMetresPerSecond), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(out / "summary.json")) << "a dynamic run started";
+}
+
+TEST(StaticsStrength, RenderRefusesItBeforeWritingAnything) {
+  const fs::path out = test::freshTestDirectory() / "render";
+  const auto result = runProcess({buoysimExecutable(), "render", "scenes/paper.yaml", "-o", out.string(), "--set",
+                                  "current.speed_m_s=50"});
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_NE(result.err.find(kFiftyMetresPerSecond), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(StaticsStrength, StaticsReportsItInStaticsJsonAndFails) {
+  const fs::path out = test::freshTestDirectory() / "statics";
+  const auto result = runProcess({buoysimExecutable(), "statics", "scenes/paper.yaml", "-o", out.string(), "--set",
+                                  "current.speed_m_s=50"});
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_NE(result.err.find(kFiftyMetresPerSecond), std::string::npos) << result.err;
+  const std::string profile = readFile(out / "statics_profile.csv");
+  EXPECT_EQ(std::count(profile.begin(), profile.end(), '\n'), 2 + 41) << "what the solver found is still written";
+  const nlohmann::json statics = nlohmann::json::parse(readFile(out / "statics.json"))["statics"];
+  EXPECT_EQ(statics["converged"], true);
+  const nlohmann::json& problem = statics["problem"];
+  ASSERT_TRUE(problem.is_object()) << statics.dump(2);
+  EXPECT_EQ(problem["kind"], "past_breaking_strength");
+  EXPECT_EQ(problem["element"], 39);
+  EXPECT_EQ(problem["nodes"], nlohmann::json::array({39, 40}));
+  EXPECT_EQ(problem["breaking_strength_N"], 1.0e5);
+  EXPECT_NEAR(problem["utilisation"].get<double>(), 81.3, 0.1);
+  EXPECT_EQ(problem["message"].get<std::string>() + "\n", std::string(kFiftyMetresPerSecond).substr(16));
+}
+
+TEST(StaticsStrength, SoundStaticsSayNoProblem) {
+  const fs::path out = test::freshTestDirectory() / "statics";
+  const auto result = runProcess({buoysimExecutable(), "statics", "scenes/paper.yaml", "-o", out.string()});
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_TRUE(nlohmann::json::parse(readFile(out / "statics.json"))["statics"]["problem"].is_null());
 }
 
 // The test hook raises the signal after the 5th frame, at t = 0.4 s: that frame is
