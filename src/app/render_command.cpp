@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/duration_option.hpp"
 #include "app/interrupt.hpp"
 #include "app/output_folder.hpp"
 #include "app/progress_bar.hpp"
@@ -124,11 +125,9 @@ void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, co
 }
 
 // The shared body of `render` (record = false) and `run` (record = true).
-int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptions,
-                const std::vector<std::string>& extraOverrides, bool record) {
-  std::vector<std::string> overrides = videoOptions.overrides();
-  overrides.insert(overrides.end(), extraOverrides.begin(), extraOverrides.end());
-  const SceneDef scene = loadSceneWith(sceneOptions, overrides);
+int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptions, double duration_s, bool record) {
+  const RunScene loaded = loadRunScene(sceneOptions, videoOptions.overrides(), duration_s, true);
+  const SceneDef& scene = loaded.scene;
   const Model model(scene.model);
   const StaticsResult statics = solveStatics(model);
   if (record) printStatics(scene, model, statics);
@@ -170,7 +169,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
     const FrameSink sinks = [analyseOnGrid = atTimes(grid_s, analyse), drawOnFrames = atTimes(times_s, drawFrame)](
                                 const Frame& frame) { return analyseOnGrid(frame) && drawOnFrames(frame); };
     const RecordedRun run =
-        simulateAndRecord(scene, sceneOptions.scenePath, model, statics, outputDir, allTimes_s, sinks);
+        simulateAndRecord(scene, sceneOptions.scenePath, model, statics, outputDir, allTimes_s, sinks, loaded.adjustments);
     result = run.result;
     printRunSummary(scene, run.summary, outputDir);
     if (result.status == RunStatus::Completed && analysis.windowSampleCount() > 0)
@@ -193,14 +192,9 @@ void addSceneRenderCommand(CLI::App& app, int& exitCode, const char* name, const
   CLI::App* command = app.add_subcommand(name, help);
   addSceneOptions(*command, *sceneOptions);
   addVideoOptions(*command, *videoOptions);
-  if (record) {
-    command->add_option("--duration", *duration_s, "Simulated seconds (overrides simulation.duration_s)")
-        ->check(CLI::PositiveNumber);
-  }
+  if (record) addDurationOption(*command, *duration_s);
   command->callback([sceneOptions, videoOptions, duration_s, record, &exitCode] {
-    std::vector<std::string> extra;
-    if (*duration_s > 0.0) extra.push_back(fmt::format("simulation.duration_s={}", *duration_s));
-    exitCode = renderScene(*sceneOptions, *videoOptions, extra, record);
+    exitCode = renderScene(*sceneOptions, *videoOptions, *duration_s, record);
   });
 }
 

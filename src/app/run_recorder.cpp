@@ -106,7 +106,8 @@ void RunRecorder::record(const Frame& frame) {
   }
 }
 
-nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run) {
+nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run,
+                                   std::span<const WindowAdjustment> adjustments) {
   timeseries_->commit();
   nodes_->commit();
   const double simulated_s = run.endTime_s;
@@ -137,6 +138,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
       {"anchor_tension", statisticsJson(window_.anchor_N)},
       {"max_utilisation", maxUtilisation_},
       {"warnings", warnings}};
+  addAdjustmentsTo(summary, adjustments);
   writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
   return summary;
 }

@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "app/duration_option.hpp"
 #include "core/frame.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
@@ -34,8 +36,9 @@ class RunRecorder {
 
   // The FrameSink body: writes the frame if it lies on the output grid.
   void record(const Frame& frame);
-  // Commits the CSVs and writes summary.json; returns the summary.
-  nlohmann::json finish(const StaticsResult& statics, const SimulationResult& run);
+  // Commits the CSVs and writes summary.json (with the windows --duration moved); returns the summary.
+  nlohmann::json finish(const StaticsResult& statics, const SimulationResult& run,
+                        std::span<const WindowAdjustment> adjustments = {});
 
   const TensionWindowStatistics& statistics() const { return window_; }
   double maxUtilisation() const { return maxUtilisation_; }

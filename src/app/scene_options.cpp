@@ -17,10 +17,11 @@ void addForceOption(CLI::App& command, bool& force) {
                    "Write into an output folder that already holds a run's outputs, replacing them");
 }
 
-SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::string>& extraOverrides) {
+SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::string>& extraOverrides,
+                       const SceneAdjustment& adjust) {
   std::vector<std::string> overrides = options.overrides;
   overrides.insert(overrides.end(), extraOverrides.begin(), extraOverrides.end());
-  return loadScene(options.scenePath, overrides);
+  return loadScene(options.scenePath, overrides, adjust);
 }
 
 std::filesystem::path outputDirFor(const SceneOptions& options, const SceneDef& scene) {

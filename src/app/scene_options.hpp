@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene/scene_def.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace buoysim::app {
 
@@ -24,9 +25,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& options);
 // to claimOutputDir (app/output_folder.hpp).
 void addForceOption(CLI::App& command, bool& force);
 
-// Loads and validates the scene with the overrides (and any extra ones, e.g. from --duration);
-// throws SceneError on bad input.
-SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::string>& extraOverrides = {});
+// Loads and validates the scene with the overrides, any extra ones (e.g. the video options)
+// and the adjustment (app/duration_option); throws SceneError on bad input.
+SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::string>& extraOverrides = {},
+                       const SceneAdjustment& adjust = {});
 
 std::filesystem::path outputDirFor(const SceneOptions& options, const SceneDef& scene);
 

@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
+#include "app/duration_option.hpp"
 #include "app/interrupt.hpp"
 #include "app/output_folder.hpp"
 #include "app/progress_bar.hpp"
@@ -19,7 +20,8 @@ namespace buoysim::app {
 
 RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
                               const StaticsResult& statics, const std::filesystem::path& outputDir,
-                              std::span<const double> extraTimes_s, const FrameSink& extraSink) {
+                              std::span<const double> extraTimes_s, const FrameSink& extraSink,
+                              std::span<const WindowAdjustment> adjustments) {
   RunRecorder recorder(scene, scenePath, model, outputDir);
   const std::vector<double> grid_s = outputGrid(scene.simulation);
   std::vector<double> times_s;
@@ -57,7 +59,7 @@ RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePat
   }
   if (sinkError) std::rethrow_exception(sinkError);
   progress.finish();
-  run.summary = recorder.finish(statics, run.result);
+  run.summary = recorder.finish(statics, run.result, adjustments);
   return run;
 }
 
@@ -109,12 +111,10 @@ void addSimulateCommand(CLI::App& app, int& exitCode) {
   CLI::App* command = app.add_subcommand("simulate", "Solve the statics, run the dynamics and write timeseries.csv, "
                                                      "nodes.csv and summary.json");
   addSceneOptions(*command, *options);
-  command->add_option("--duration", *duration_s, "Simulated seconds (overrides simulation.duration_s)")
-      ->check(CLI::PositiveNumber);
+  addDurationOption(*command, *duration_s);
   command->callback([options, duration_s, &exitCode] {
-    std::vector<std::string> extra;
-    if (*duration_s > 0.0) extra.push_back(fmt::format("simulation.duration_s={}", *duration_s));
-    const SceneDef scene = loadSceneWith(*options, extra);
+    const RunScene run = loadRunScene(*options, {}, *duration_s, false);
+    const SceneDef& scene = run.scene;
     const std::filesystem::path outputDir = outputDirFor(*options, scene);
     claimOutputDir(outputDir, options->force);
     const Model model(scene.model);
@@ -122,9 +122,10 @@ void addSimulateCommand(CLI::App& app, int& exitCode) {
     printStatics(scene, model, statics);
     requireStartableStatics(model, statics);
     installInterruptHandlers();
-    const RecordedRun run = simulateAndRecord(scene, options->scenePath, model, statics, outputDir);
-    printRunSummary(scene, run.summary, outputDir);
-    exitCode = exitCodeFor(run.result);
+    const RecordedRun recorded =
+        simulateAndRecord(scene, options->scenePath, model, statics, outputDir, {}, {}, run.adjustments);
+    printRunSummary(scene, recorded.summary, outputDir);
+    exitCode = exitCodeFor(recorded.result);
   });
 }
 

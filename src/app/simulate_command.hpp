@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "app/duration_option.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
@@ -21,10 +22,12 @@ struct RecordedRun {
 
 // Simulates from the static equilibrium, writing timeseries.csv, nodes.csv and summary.json
 // into outputDir. extraTimes_s (sorted) are delivered to extraSink as well, merged in time
-// order with the output grid (a time on both goes to both). Polls the interrupt flag.
+// order with the output grid (a time on both goes to both). The windows --duration moved go
+// into the summary. Polls the interrupt flag.
 RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
                               const StaticsResult& statics, const std::filesystem::path& outputDir,
-                              std::span<const double> extraTimes_s = {}, const FrameSink& extraSink = {});
+                              std::span<const double> extraTimes_s = {}, const FrameSink& extraSink = {},
+                              std::span<const WindowAdjustment> adjustments = {});
 
 // The one-screen summary on stdout.
 void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir);

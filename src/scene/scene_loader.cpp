@@ -117,7 +117,7 @@ YAML::Node parseDocument(const std::string& text, const NodeSource& source) {
 }  // namespace
 
 LoadedScene parseScene(const std::string& text, const std::string& sourceName,
-                       const std::vector<std::string>& overrides) {
+                       const std::vector<std::string>& overrides, const SceneAdjustment& adjust) {
   const NodeSource source = NodeSource::file(sourceName);
   const YAML::Node root = parseDocument(text, source);
 
@@ -126,6 +126,7 @@ LoadedScene parseScene(const std::string& text, const std::string& sourceName,
   SceneDef& scene = loaded.scene;
   TreeReader(source, log).read(root, root.Mark(), scene, "");
   for (const std::string& argument : overrides) applyOverride(argument, scene, log);
+  if (adjust) adjust(scene, log.origins());
 
   // A value that failed to read kept its default, which says nothing about the file: an
   // issue about it, or computed from it, would only describe that default.
@@ -141,12 +142,13 @@ LoadedScene parseScene(const std::string& text, const std::string& sourceName,
   return loaded;
 }
 
-LoadedScene loadSceneDetailed(const std::string& path, const std::vector<std::string>& overrides) {
-  return parseScene(readSceneText(path), path, overrides);
+LoadedScene loadSceneDetailed(const std::string& path, const std::vector<std::string>& overrides,
+                              const SceneAdjustment& adjust) {
+  return parseScene(readSceneText(path), path, overrides, adjust);
 }
 
-SceneDef loadScene(const std::string& path, const std::vector<std::string>& overrides) {
-  return loadSceneDetailed(path, overrides).scene;
+SceneDef loadScene(const std::string& path, const std::vector<std::string>& overrides, const SceneAdjustment& adjust) {
+  return loadSceneDetailed(path, overrides, adjust).scene;
 }
 
 }  // namespace buoysim

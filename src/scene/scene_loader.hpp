@@ -21,13 +21,20 @@
 
 namespace buoysim {
 
-// Reads, applies the overrides ("key.path=value", in order) and validates; throws
-// SceneError listing every problem. The file name appears in messages as given.
-SceneDef loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
-
 // Where each key path's value was written: a file position or a --set argument. A leaf
 // key path absent from it kept its default.
 using ValueOrigins = std::map<std::string, SourceLocation, std::less<>>;
+
+// A front end's last word on a scene, after the overrides and before validation, knowing
+// where each value came from: e.g. `--duration` moves an analysis window the file placed
+// past the new end, unless the command line placed it. What it changes is validated like
+// the file; an issue about such a value points where the value was written.
+using SceneAdjustment = std::function<void(SceneDef& scene, const ValueOrigins& origins)>;
+
+// Reads, applies the overrides ("key.path=value", in order), then the adjustment, and
+// validates; throws SceneError listing every problem. The file name appears in messages as given.
+SceneDef loadScene(const std::string& path, const std::vector<std::string>& overrides = {},
+                   const SceneAdjustment& adjust = {});
 
 struct LoadedScene {
   SceneDef scene;
@@ -35,11 +42,12 @@ struct LoadedScene {
 };
 
 // loadScene, also telling where every value came from (`buoysim check`).
-LoadedScene loadSceneDetailed(const std::string& path, const std::vector<std::string>& overrides = {});
+LoadedScene loadSceneDetailed(const std::string& path, const std::vector<std::string>& overrides = {},
+                              const SceneAdjustment& adjust = {});
 
 // The same for scene text already in memory; sourceName stands for the file in messages.
 LoadedScene parseScene(const std::string& text, const std::string& sourceName,
-                       const std::vector<std::string>& overrides = {});
+                       const std::vector<std::string>& overrides = {}, const SceneAdjustment& adjust = {});
 
 // Every parameter after defaults, under the same keys as the scene file (summary.json,
 // `buoysim check`). Enum values are the words a scene file uses.
