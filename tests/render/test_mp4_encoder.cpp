@@ -2,14 +2,11 @@
 // right size, H.264 yuv420p tagged BT.709, moov first; invalid sizes are refused.
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <filesystem>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
+#include "file_size_limit.hpp"
 #include "mp4_probe.hpp"
 #include "video/mp4_encoder.hpp"
 
@@ -87,32 +84,14 @@ TEST(Mp4Encoder, DestroyedWithoutFinishLeavesNoFile) {
   EXPECT_TRUE(temporariesOf(path).empty());
 }
 
-// A file-size limit fails the writes with EFBIG as a full disk fails them with ENOSPC.
-// In a child process, so that the limit binds nothing else; it reports by its exit status.
 TEST(Mp4Encoder, FullDiskIsAnErrorAndLeavesNoFile) {
   const auto path = scratch("full.mp4");
-  const pid_t child = ::fork();
-  if (child == 0) {
-    std::signal(SIGXFSZ, SIG_IGN);
-    const rlimit limit{4096, RLIM_INFINITY};
-    ::setrlimit(RLIMIT_FSIZE, &limit);
-    int code = 1;  // no error: the limit did not bind
-    try {
-      Mp4Encoder encoder(path, {320, 180, 10.0, 0, "ultrafast", 1});  // CRF 0: lossless, large frames
-      for (int i = 0; i < 30; ++i) encoder.write(testImage(320, 180, i));
-      encoder.finish();
-    } catch (const std::runtime_error& error) {
-      code = std::string(error.what()).rfind("MP4 encoder: ", 0) == 0 ||
-                     std::string(error.what()).rfind("cannot write '" + path.string() + "'", 0) == 0
-                 ? 0
-                 : 2;
-    }
-    ::_exit(code);
-  }
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: no error; 2: an error that names neither the encoder nor the file";
+  const std::string outcome = test::outcomeUnderFileSizeLimit(4096, "File too large", [&] {
+    Mp4Encoder encoder(path, {320, 180, 10.0, 0, "ultrafast", 1});  // CRF 0: lossless, large frames
+    for (int i = 0; i < 30; ++i) encoder.write(testImage(320, 180, i));
+    encoder.finish();
+  });
+  EXPECT_EQ(outcome, "the expected error");
   EXPECT_FALSE(std::filesystem::exists(path));
   EXPECT_TRUE(temporariesOf(path).empty()) << "the failed encoder left its temporary file";
 }

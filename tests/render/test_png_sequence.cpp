@@ -2,14 +2,11 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
-#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "file_size_limit.hpp"
 #include "video/png_sequence_writer.hpp"
 
 namespace buoysim {
@@ -53,38 +50,25 @@ TEST(PngSequence, NumberedFilesHoldTheExactPixels) {
   }
 }
 
-// A file-size limit fails the writes with EFBIG as a full disk fails them with ENOSPC. In
-// a child process, so that the limit binds nothing else; it reports by its exit status.
+// stbi_write_png ignored a failed write: a full disk left a truncated frame under its name.
 TEST(PngSequence, FullDiskIsAnErrorAndLeavesNoTruncatedFrame) {
   const auto directory = std::filesystem::temp_directory_path() / "buoysim_test_png_full";
   std::filesystem::remove_all(directory);
-  const pid_t child = ::fork();
-  if (child == 0) {
-    std::signal(SIGXFSZ, SIG_IGN);
-    const rlimit limit{1024, RLIM_INFINITY};
-    ::setrlimit(RLIMIT_FSIZE, &limit);
-    int code = 1;  // no error: the limit did not bind
-    try {
-      PngSequenceWriter writer(directory, 1);
-      RgbaImage image(64, 48);
-      std::uint32_t noise = 2463534242u;  // xorshift32: a picture that deflates badly, ~9 kB of PNG
-      for (std::uint8_t& value : image.pixels) {
-        noise ^= noise << 13;
-        noise ^= noise >> 17;
-        noise ^= noise << 5;
-        value = static_cast<std::uint8_t>(noise >> 24);
-      }
-      writer.write(image);
-      writer.finish();
-    } catch (const std::runtime_error& error) {
-      code = std::string(error.what()).find("frame_000001.png': File too large") != std::string::npos ? 0 : 2;
+  const std::string expected = "frame_000001.png': File too large";
+  const std::string outcome = test::outcomeUnderFileSizeLimit(1024, expected, [&] {
+    PngSequenceWriter writer(directory, 1);
+    RgbaImage image(64, 48);
+    std::uint32_t noise = 2463534242u;  // xorshift32: a picture that deflates badly, ~9 kB of PNG
+    for (std::uint8_t& value : image.pixels) {
+      noise ^= noise << 13;
+      noise ^= noise >> 17;
+      noise ^= noise << 5;
+      value = static_cast<std::uint8_t>(noise >> 24);
     }
-    ::_exit(code);
-  }
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: no error; 2: an error that does not name the frame and the cause";
+    writer.write(image);
+    writer.finish();
+  });
+  EXPECT_EQ(outcome, "the expected error");
   EXPECT_TRUE(std::filesystem::is_empty(directory)) << "a truncated frame or its temporary file was left";
   std::filesystem::remove_all(directory);
 }
