@@ -1,6 +1,7 @@
 # The command line: one file per subcommand, on top of the libraries.
 add_library(buoysim_app STATIC
   check_command.cpp
+  duration_option.cpp
   figures_command.cpp
   interrupt.cpp
   output_folder.cpp
@@ -15,6 +16,7 @@ add_library(buoysim_app STATIC
   scene_options.cpp
   simulate_command.cpp
   statics_command.cpp
+  statics_gate.cpp
   statics_report.cpp
   sweep_command.cpp
   sweep_file.cpp

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "analysis/watch_circle.hpp"
+#include "app/statics_gate.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -76,7 +77,8 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
           {"buoy_x_m", frame.nodeX_m.front()},
           {"buoy_y_m", frame.nodeY_m.front()},
           {"buoy_draft_m", frame.buoyDraft_m},
-          {"elements", model.elementCount()}};
+          {"elements", model.elementCount()},
+          {"problem", staticsProblemJson(staticsProblem(model, statics))}};
 }
 
 RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
@@ -129,7 +131,8 @@ void RunRecorder::record(const Frame& frame) {
   }
 }
 
-nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run) {
+nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run,
+                                   std::span<const WindowAdjustment> adjustments) {
   timeseries_->commit();
   nodes_->commit();
   const double simulated_s = run.endTime_s;
@@ -162,6 +165,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
       {"watch_circle", watchCircleJson(model_, window_)},
       {"max_utilisation", maxUtilisation_},
       {"warnings", warnings}};
+  addAdjustmentsTo(summary, adjustments);
   writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
   return summary;
 }

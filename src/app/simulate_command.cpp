@@ -7,18 +7,21 @@
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
+#include "app/duration_option.hpp"
 #include "app/interrupt.hpp"
 #include "app/output_folder.hpp"
 #include "app/progress_bar.hpp"
 #include "app/run_recorder.hpp"
 #include "app/scene_options.hpp"
+#include "app/statics_gate.hpp"
 #include "app/statics_report.hpp"
 
 namespace buoysim::app {
 
 RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
                               const StaticsResult& statics, const std::filesystem::path& outputDir,
-                              std::span<const double> extraTimes_s, const FrameSink& extraSink) {
+                              std::span<const double> extraTimes_s, const FrameSink& extraSink,
+                              std::span<const WindowAdjustment> adjustments) {
   RunRecorder recorder(scene, scenePath, model, outputDir);
   const std::vector<double> grid_s = outputGrid(scene.simulation);
   std::vector<double> times_s;
@@ -56,7 +59,7 @@ RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePat
   }
   if (sinkError) std::rethrow_exception(sinkError);
   progress.finish();
-  run.summary = recorder.finish(statics, run.result);
+  run.summary = recorder.finish(statics, run.result, adjustments);
   return run;
 }
 
@@ -108,27 +111,21 @@ void addSimulateCommand(CLI::App& app, int& exitCode) {
   CLI::App* command = app.add_subcommand("simulate", "Solve the statics, run the dynamics and write timeseries.csv, "
                                                      "nodes.csv and summary.json");
   addSceneOptions(*command, *options);
-  command->add_option("--duration", *duration_s, "Simulated seconds (overrides simulation.duration_s)")
-      ->check(CLI::PositiveNumber);
+  addDurationOption(*command, *duration_s);
   command->callback([options, duration_s, &exitCode] {
-    std::vector<std::string> extra;
-    if (*duration_s > 0.0) extra.push_back(fmt::format("simulation.duration_s={}", *duration_s));
-    const SceneDef scene = loadSceneWith(*options, extra);
+    const RunScene run = loadRunScene(*options, {}, *duration_s, false);
+    const SceneDef& scene = run.scene;
     const std::filesystem::path outputDir = outputDirFor(*options, scene);
     claimOutputDir(outputDir, options->force);
     const Model model(scene.model);
     const StaticsResult statics = solveStatics(model);
     printStatics(scene, model, statics);
-    // The dynamics start from the equilibrium; from anything else they describe a transient
-    // of the solver, not the mooring.
-    if (!statics.converged)
-      throw std::runtime_error(fmt::format("the static equilibrium did not converge after {} iterations (residual {}, "
-                                           "tolerance {:.2e} N): no dynamic run",
-                                           statics.iterations, residualText(statics.residual_N), statics.tolerance_N));
+    requireStartableStatics(model, statics);
     installInterruptHandlers();
-    const RecordedRun run = simulateAndRecord(scene, options->scenePath, model, statics, outputDir);
-    printRunSummary(scene, run.summary, outputDir);
-    exitCode = exitCodeFor(run.result);
+    const RecordedRun recorded =
+        simulateAndRecord(scene, options->scenePath, model, statics, outputDir, {}, {}, run.adjustments);
+    printRunSummary(scene, recorded.summary, outputDir);
+    exitCode = exitCodeFor(recorded.result);
   });
 }
 

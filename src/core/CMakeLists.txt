@@ -14,6 +14,7 @@ add_library(buoysim_core STATIC
   statics.cpp
   statics_shooting.cpp
   static_coordinates.cpp
+  statics_validity.cpp
   simulation.cpp
   statistics.cpp
   ode.cpp

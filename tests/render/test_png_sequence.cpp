@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
+#include "file_size_limit.hpp"
 #include "video/png_sequence_writer.hpp"
 
 namespace buoysim {
@@ -45,6 +48,29 @@ TEST(PngSequence, NumberedFilesHoldTheExactPixels) {
   for (const auto& entry : std::filesystem::directory_iterator(directory)) {
     EXPECT_EQ(entry.path().extension(), ".png") << "no temporary file is left behind";
   }
+}
+
+// stbi_write_png ignored a failed write: a full disk left a truncated frame under its name.
+TEST(PngSequence, FullDiskIsAnErrorAndLeavesNoTruncatedFrame) {
+  const auto directory = std::filesystem::temp_directory_path() / "buoysim_test_png_full";
+  std::filesystem::remove_all(directory);
+  const std::string expected = "frame_000001.png': File too large";
+  const std::string outcome = test::outcomeUnderFileSizeLimit(1024, expected, [&] {
+    PngSequenceWriter writer(directory, 1);
+    RgbaImage image(64, 48);
+    std::uint32_t noise = 2463534242u;  // xorshift32: a picture that deflates badly, ~9 kB of PNG
+    for (std::uint8_t& value : image.pixels) {
+      noise ^= noise << 13;
+      noise ^= noise >> 17;
+      noise ^= noise << 5;
+      value = static_cast<std::uint8_t>(noise >> 24);
+    }
+    writer.write(image);
+    writer.finish();
+  });
+  EXPECT_EQ(outcome, "the expected error");
+  EXPECT_TRUE(std::filesystem::is_empty(directory)) << "a truncated frame or its temporary file was left";
+  std::filesystem::remove_all(directory);
 }
 
 TEST(PngSequence, UnwritableDirectoryIsAnError) {
