@@ -103,3 +103,60 @@ TEST(AiryWave, CurrentIsUniformAndCalmOceanHasOnlyCurrent) {
 
 }  // namespace
 }  // namespace buoysim
+
+namespace buoysim {
+namespace {
+
+TEST(AiryWave, TravelsTowardsItsDirection) {
+  WaveDef waves;
+  waves.ramp_s = 0.0;
+  waves.direction_deg = 60.0;
+  CurrentDef still;
+  still.speed_m_s = 0.0;
+  const Ocean ocean(WaterDef{}, waves, still);
+  const Vec3 heading(std::cos(std::numbers::pi / 3), std::sin(std::numbers::pi / 3), 0.0);
+  const double t = 2.0;
+  const double crest_m = ocean.angularFrequency_rad_s() * t / ocean.waveNumber_rad_m();  // along the heading
+  const Vec3 crest = crest_m * heading;
+  EXPECT_NEAR(ocean.elevation_m(crest.x(), crest.y(), t), 0.5, 1e-12);
+  // Along the crest line (perpendicular to the heading) the elevation is the same.
+  const Vec3 along = crest + 37.0 * Vec3(-heading.y(), heading.x(), 0.0);
+  EXPECT_NEAR(ocean.elevation_m(along.x(), along.y(), t), 0.5, 1e-12);
+  // Under the crest the flow runs with the wave.
+  const Vec3 flow = ocean.velocity_m_s(crest, t);
+  EXPECT_GT(flow.dot(heading), 0.0);
+  EXPECT_NEAR(flow.x() * heading.y() - flow.y() * heading.x(), 0.0, 1e-12);
+}
+
+TEST(CurrentProfile, PowerLawFallsToZeroAtTheSeabed) {
+  CurrentDef def;
+  def.profile = CurrentProfileType::Power;
+  def.speed_m_s = 0.8;
+  def.direction_deg = 90.0;
+  const CurrentProfile profile(def, 60.0);
+  EXPECT_NEAR(profile.speed_m_s(0.0), 0.8, 1e-15);
+  EXPECT_NEAR(profile.speed_m_s(30.0), 0.8 * std::pow(0.5, 1.0 / 7.0), 1e-15);
+  EXPECT_EQ(profile.speed_m_s(60.0), 0.0);
+  EXPECT_NEAR(profile.speed_m_s(-1.0), 0.8, 1e-15);  // above the mean level: the surface value
+  EXPECT_NEAR(profile.velocity_m_s(10.0).y(), profile.speed_m_s(10.0), 1e-15);
+  EXPECT_TRUE(profile.hasOneDirection());
+}
+
+TEST(CurrentProfile, TableInterpolatesInDepthAndTurnsTheShortWay) {
+  CurrentDef def;
+  def.profile = CurrentProfileType::Table;
+  def.table = {{10.0, 1.0, 350.0}, {30.0, 0.5, 10.0}};
+  const CurrentProfile profile(def, 60.0);
+  EXPECT_FALSE(profile.hasOneDirection());
+  const Vec3 middle = profile.velocity_m_s(20.0);  // speed 0.75 towards 0 deg, not 180
+  EXPECT_NEAR(middle.x(), 0.75, 1e-12);
+  EXPECT_NEAR(middle.y(), 0.0, 1e-12);
+  const Vec3 above = profile.velocity_m_s(0.0), below = profile.velocity_m_s(55.0);  // held beyond the ends
+  EXPECT_NEAR(above.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(std::atan2(above.y(), above.x()) * 180.0 / std::numbers::pi, -10.0, 1e-9);
+  EXPECT_NEAR(below.norm(), 0.5, 1e-12);
+  EXPECT_NEAR(std::atan2(below.y(), below.x()) * 180.0 / std::numbers::pi, 10.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace buoysim
