@@ -3,7 +3,8 @@
 // how the cost grows with the number of elements. Prints numbers; asserts nothing.
 //
 //   build/bench_simulation [--quick] [--tol RTOL ATOL] [scene.yaml ...]
-//   (default: the three Table 1 scenes, BDF2 at 7e-6 (the scenes' default) and 1e-6, Dopri5 at 1e-8)
+//   (default: the paper, Table 1, crossing and twisted scenes, BDF2 at 7e-6 (the scenes' default)
+//   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene)
 #include <fmt/core.h>
 
 #include <chrono>
@@ -101,7 +102,11 @@ int main(int argc, char** argv) {
       scenes.push_back(argument);
     }
   }
-  if (scenes.empty()) scenes = {"scenes/table1_h1_u015.yaml", "scenes/table1_h1_u030.yaml", "scenes/table1_h2_u030.yaml"};
+  // The 2-D-along-X scenes (the paper's and Table 1's) beside the 3-D ones (waves and current
+  // crossing; a current turning with depth).
+  if (scenes.empty())
+    scenes = {"scenes/paper.yaml",    "scenes/table1_h1_u015.yaml", "scenes/table1_h1_u030.yaml",
+              "scenes/table1_h2_u030.yaml", "scenes/crossing.yaml", "scenes/twisted.yaml"};
   fmt::print("real-time factor and accuracy (statistics of the top tension over the analysis window):\n");
   for (const std::string& path : scenes) {
     for (const auto& [rtol, atol] : bdf2Tolerances) compare(path, "bdf2", rtol, atol);
