@@ -264,3 +264,91 @@ TEST(SeabedFriction, OpposesSlidingWithMuTimesTheNormalForce) {
 
 }  // namespace
 }  // namespace buoysim
+
+namespace buoysim {
+namespace {
+
+// A chain lying on the seabed, held by a buoy in a current along +X, then pushed sideways
+// by the same current turned to +Y: friction holds the grounded chain back. At rest each
+// grounded node's friction balances the rest of its load (the pull of its neighbours and
+// its drag), which friction can do only up to mu N: the chain settles where the pull no
+// longer exceeds mu N, short of where the frictionless chain goes.
+struct DraggedChain {
+  double groundedShiftY_m = 0.0;  // largest sideways move of a node that ends on the seabed
+  double worstPullOverCapacity = 0.0;  // max over grounded nodes at the end of |F_h without friction| / (mu N)
+  int grounded = 0;
+};
+
+DraggedChain dragChainSideways(double friction) {
+  ModelDef def;
+  def.water.depth_m = 20.0;
+  def.waves.type = WaveType::None;
+  def.waves.height_m = 0.0;
+  def.current.speed_m_s = 0.5;
+  def.seabed.friction = friction;
+  SegmentDef chain;
+  chain.name = "chain";
+  chain.law = TensionLaw::Linear;
+  chain.chain = true;
+  chain.length_m = 50.0;
+  chain.diameter_m = 0.05;
+  chain.mass_per_length_kg_m = 10.0;
+  chain.specific_gravity = 7.8;
+  chain.axial_stiffness_N = 1.0e7;
+  chain.drag_normal = 1.2;
+  chain.damping_Ns = 2.0e4;
+  def.line.elements = 25;
+  def.line.segments = {chain};
+  const Model along(def);
+  const StaticsResult statics = solveStatics(along);
+  EXPECT_TRUE(statics.converged);
+  def.current.direction_deg = 90.0;
+  const Model sideways(def);
+  SimulationDef simulation;
+  simulation.duration_s = 300.0;
+  simulation.output_dt_s = 1.0;
+  simulation.analysis_start_s = 0.0;
+  const Frame& first = statics.frame;
+  Frame last;
+  const std::vector<double> endOnly = {300.0};
+  const SimulationResult result =
+      simulate(sideways, simulation, statics.state, endOnly, [&](const Frame& frame) {
+        last = frame;
+        return true;
+      });
+  EXPECT_EQ(result.status, RunStatus::Completed) << result.failure;
+  DraggedChain outcome;
+  // The end state's loads with friction off: what friction has to hold.
+  ModelDef frictionless = def;
+  frictionless.seabed.friction = 0.0;
+  const Model loads(frictionless);
+  Dynamics dynamics(loads, loads.ocean);
+  std::vector<double> y(static_cast<size_t>(loads.stateSize()), 0.0);
+  for (int i = 0; i < loads.freeNodeCount(); ++i)
+    StateLayout::setPosition(y, i, {last.nodeX_m[i], last.nodeY_m[i], last.nodeZ_m[i]});
+  const NodeForces& forces = dynamics.netForces(300.0, y, std::vector<double>(loads.elementCount(), 1.0));
+  for (int i = 1; i < loads.freeNodeCount(); ++i) {
+    const double penetration_m = last.nodeZ_m[i] - def.water.depth_m;
+    if (penetration_m <= 0.0) continue;
+    ++outcome.grounded;
+    outcome.groundedShiftY_m = std::max(outcome.groundedShiftY_m, std::abs(last.nodeY_m[i] - first.nodeY_m[i]));
+    const double capacity_N = friction * loads.seabedStiffness_N_m * penetration_m;
+    if (friction > 0.0)
+      outcome.worstPullOverCapacity =
+          std::max(outcome.worstPullOverCapacity, horizontalLength(forces.force_N[i]) / capacity_N);
+  }
+  return outcome;
+}
+
+TEST(SeabedFriction, ChainDraggedSidewaysSettlesWhereFrictionHoldsIt) {
+  const DraggedChain held = dragChainSideways(0.8);
+  const DraggedChain free = dragChainSideways(0.0);
+  ASSERT_GE(held.grounded, 5);
+  ASSERT_GE(free.grounded, 1);
+  EXPECT_LT(held.groundedShiftY_m, 0.5 * free.groundedShiftY_m) << held.groundedShiftY_m << " vs " << free.groundedShiftY_m;
+  // At rest the pull on every grounded node is within what friction can hold.
+  EXPECT_LE(held.worstPullOverCapacity, 1.0);
+}
+
+}  // namespace
+}  // namespace buoysim
