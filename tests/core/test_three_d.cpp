@@ -352,3 +352,27 @@ TEST(SeabedFriction, ChainDraggedSidewaysSettlesWhereFrictionHoldsIt) {
 
 }  // namespace
 }  // namespace buoysim
+
+namespace buoysim {
+namespace {
+
+// The slack, positively buoyant rope in weak and strong sheared currents, in a plane (a
+// power law towards 45 deg) and twisted (a table turning 90 deg): the statics converge.
+TEST(Statics3d, ConvergeForTheBuoyantRopeInWeakAndStrongShearedCurrents) {
+  for (const double speed_m_s : {0.02, 0.05, 0.15, 0.5, 1.5}) {
+    ModelDef power = testing::paperModelDef(speed_m_s);
+    power.current.profile = CurrentProfileType::Power;
+    power.current.direction_deg = 45.0;
+    ModelDef twisted = testing::paperModelDef();
+    twisted.current.profile = CurrentProfileType::Table;
+    twisted.current.table = {{0.0, speed_m_s, 0.0}, {60.0, speed_m_s, 90.0}};
+    for (const ModelDef& def : {power, twisted}) {
+      const StaticsResult statics = solveStatics(Model(def));
+      EXPECT_TRUE(statics.converged) << toString(def.current.profile) << " at " << speed_m_s << " m/s: residual "
+                                     << statics.residual_N;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace buoysim
