@@ -76,7 +76,8 @@ double ErrorMeasure::norm(const double* error, const double* a, const double* b)
 void ErrorMeasure::weights(const double* y, double* w) const {
   std::fill(valueSquaresA_.begin(), valueSquaresA_.end(), 0.0);
   for (int m = 0; m < dimension_; ++m) valueSquaresA_[groupOf_[m]] += y[m] * y[m];
-  for (int m = 0; m < dimension_; ++m) w[m] = 1.0 / (atol_ + rtol_ * std::sqrt(valueSquaresA_[groupOf_[m]]));
+  for (int g = 0; g < groupCount_; ++g) valueSquaresA_[g] = 1.0 / (atol_ + rtol_ * std::sqrt(valueSquaresA_[g]));
+  for (int m = 0; m < dimension_; ++m) w[m] = valueSquaresA_[groupOf_[m]];
 }
 
 double ErrorMeasure::weightedNorm(const double* v, const double* w) const {
