@@ -1,14 +1,17 @@
 # Computations on plain numbers (spans in, values out) that depend on nothing else in the
 # project, so that plot/ can draw their results without a cycle (buoysim_analysis below
-# links plot for ProfileEnvelope). The watch circle of a buoy track.
+# links plot for ProfileEnvelope). The watch circle of a buoy track; the vertical plane the
+# profiles are drawn in.
 add_library(buoysim_analysis_base STATIC
+  profile_plane.cpp
   watch_circle.cpp
 )
 target_include_directories(buoysim_analysis_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_analysis_base PRIVATE buoysim_options)
 
 # Accumulators over a run's frames for figures and sweeps: statistics per element, mean
-# profile, envelope and tension traces. Plain data in, plain data out (no plotting).
+# profile (in its plane), buoy track, envelope and tension traces. Plain data in, plain data
+# out (no plotting).
 add_library(buoysim_analysis STATIC
   run_analysis.cpp
 )

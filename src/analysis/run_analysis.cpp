@@ -1,6 +1,8 @@
 #include "analysis/run_analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <span>
 #include <stdexcept>
 
 namespace buoysim {
@@ -35,7 +37,17 @@ AnalysisWindow analysisWindowFor(const SimulationDef& simulation, const WaveDef&
   return window;
 }
 
-RunAnalysis::RunAnalysis(AnalysisWindow window) : window_(window) {
+MooringSite mooringSiteOf(const Model& model) {
+  MooringSite site;
+  site.anchorX_m = model.anchor_m.x();
+  site.anchorY_m = model.anchor_m.y();
+  site.waterDepth_m = model.ocean.depth_m();
+  const CurrentProfile& current = model.ocean.current();
+  if (current.surfaceSpeed_m_s() > 0.0) site.fallbackDirection_deg = current.surfaceDirection_deg();
+  return site;
+}
+
+RunAnalysis::RunAnalysis(AnalysisWindow window, MooringSite site) : window_(window), site_(site) {
   if (!(window.start_s <= window.end_s))
     throw std::invalid_argument("RunAnalysis: the analysis window must start before it ends");
 }
@@ -53,9 +65,12 @@ void RunAnalysis::add(const Frame& frame) {
 
   const std::size_t elements = frame.elementTension_N.size();
   const std::size_t nodes = frame.nodeX_m.size();
+  if (nodes == 0 || frame.nodeY_m.size() != nodes || frame.nodeZ_m.size() != nodes)
+    throw std::invalid_argument("RunAnalysis: a frame needs one X, Y and Z per node");
   if (windowSamples_ == 0) {
     elementTension_.assign(elements, RunningStatistics{});
     sumNodeX_m_.assign(nodes, 0.0);
+    sumNodeY_m_.assign(nodes, 0.0);
     sumNodeZ_m_.assign(nodes, 0.0);
   } else if (elements != elementTension_.size() || nodes != sumNodeX_m_.size()) {
     throw std::invalid_argument("RunAnalysis: a frame with another number of nodes or elements");
@@ -63,12 +78,20 @@ void RunAnalysis::add(const Frame& frame) {
   for (std::size_t e = 0; e < elements; ++e) elementTension_[e].add(frame.elementTension_N[e]);
   for (std::size_t i = 0; i < nodes; ++i) {
     sumNodeX_m_[i] += frame.nodeX_m[i];
+    sumNodeY_m_[i] += frame.nodeY_m[i];
     sumNodeZ_m_[i] += frame.nodeZ_m[i];
   }
   topStatistics_.add(frame.topTension_N());
   anchorStatistics_.add(frame.anchorTension_N());
   ++windowSamples_;
-  if (within(frame.time_s, window_.envelopeStart_s, window_.end_s)) envelope_.include(frame.nodeX_m, frame.nodeZ_m);
+  trackTime_s_.push_back(frame.time_s);
+  trackX_m_.push_back(frame.nodeX_m.front());
+  trackY_m_.push_back(frame.nodeY_m.front());
+  if (within(frame.time_s, window_.envelopeStart_s, window_.end_s)) {
+    envelopeX_m_.insert(envelopeX_m_.end(), frame.nodeX_m.begin(), frame.nodeX_m.end());
+    envelopeY_m_.insert(envelopeY_m_.end(), frame.nodeY_m.begin(), frame.nodeY_m.end());
+    envelopeZ_m_.insert(envelopeZ_m_.end(), frame.nodeZ_m.begin(), frame.nodeZ_m.end());
+  }
 }
 
 std::vector<double> RunAnalysis::elementMinTension_N() const {
@@ -90,6 +113,46 @@ std::vector<double> RunAnalysis::elementMaxTension_N() const {
 }
 
 std::vector<double> RunAnalysis::meanNodeX_m() const { return meanOf(sumNodeX_m_, windowSamples_); }
+std::vector<double> RunAnalysis::meanNodeY_m() const { return meanOf(sumNodeY_m_, windowSamples_); }
 std::vector<double> RunAnalysis::meanNodeZ_m() const { return meanOf(sumNodeZ_m_, windowSamples_); }
+
+PlaneProfile RunAnalysis::planeProfile() const {
+  PlaneProfile profile;
+  const std::vector<double> x = meanNodeX_m();
+  const std::vector<double> y = meanNodeY_m();
+  profile.plane = x.empty() ? profilePlaneThrough(site_, site_.anchorX_m, site_.anchorY_m)
+                            : profilePlaneThrough(site_, x.front(), y.front());
+  PlaneCoordinates mean = planeCoordinates(profile.plane, x, y);
+  profile.along_m = std::move(mean.along_m);
+  profile.offPlane_m = std::move(mean.offPlane_m);
+  profile.z_down_m = meanNodeZ_m();
+  double maxAbsOffPlane_m = 0.0;
+  for (double off_m : profile.offPlane_m) maxAbsOffPlane_m = std::max(maxAbsOffPlane_m, std::abs(off_m));
+  profile.maxAbsOffPlaneMean_m = maxAbsOffPlane_m;
+
+  const std::size_t nodes = sumNodeX_m_.size();
+  for (std::size_t first = 0; nodes > 0 && first < envelopeX_m_.size(); first += nodes) {
+    const PlaneCoordinates frame = planeCoordinates(profile.plane, std::span(envelopeX_m_).subspan(first, nodes),
+                                                    std::span(envelopeY_m_).subspan(first, nodes));
+    profile.envelope.include(frame.along_m, std::span(envelopeZ_m_).subspan(first, nodes));
+    profile.planEnvelope.include(frame.along_m, frame.offPlane_m);
+    for (double off_m : frame.offPlane_m) maxAbsOffPlane_m = std::max(maxAbsOffPlane_m, std::abs(off_m));
+  }
+  profile.maxAbsOffPlane_m = maxAbsOffPlane_m;
+  profile.offPlaneThreshold_m = offPlaneThreshold_m(site_.waterDepth_m);
+  profile.leavesPlane = leavesPlane(maxAbsOffPlane_m, site_.waterDepth_m);
+  return profile;
+}
+
+PlanOutline sweptPlanOutline(const PlaneProfile& profile) {
+  PlanOutline outline;
+  // One metre the same both ways: the plan is drawn on equal axes.
+  const EnvelopeOutline band = envelopeOutline(profile.planEnvelope, 1.0);
+  for (std::size_t k = 0; k < band.x_m.size(); ++k) {
+    outline.x_m.push_back(profile.plane.x_m(band.x_m[k], band.z_down_m[k]));
+    outline.y_m.push_back(profile.plane.y_m(band.x_m[k], band.z_down_m[k]));
+  }
+  return outline;
+}
 
 }  // namespace buoysim

@@ -1,13 +1,17 @@
 // What the figures of one run need, accumulated frame by frame (a FrameSink): tension
 // statistics per element over the analysis window (the range graph), the time-averaged
-// node positions (the mean profile), the envelope of the profiles over the last wave
-// period of the window, and the top and anchor tension traces of the whole run.
+// node positions (the mean profile), the buoy's track (the watch circle), the envelope of
+// the profiles over the last wave period of the window, and the top and anchor tension
+// traces of the whole run. The profiles are drawn in the vertical plane through the anchor
+// and the buoy's mean position (analysis/profile_plane.hpp): planeProfile().
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
+#include "analysis/profile_plane.hpp"
 #include "core/frame.hpp"
+#include "core/model.hpp"
 #include "core/model_def.hpp"
 #include "core/statistics.hpp"
 #include "plot/profile_envelope.hpp"
@@ -25,9 +29,37 @@ struct AnalysisWindow {
 // shorter than a period.
 AnalysisWindow analysisWindowFor(const SimulationDef& simulation, const WaveDef& waves);
 
+// The model's anchor and water depth, and the surface current's direction (none when the
+// surface is still) for a buoy on the anchor's vertical.
+MooringSite mooringSiteOf(const Model& model);
+
+// The mean line as the profile figures draw it: in the plane's coordinates (s, Z), with the
+// envelope in the same coordinates, and how far the line strays from that plane.
+struct PlaneProfile {
+  ProfilePlane plane;
+  std::vector<double> along_m;     // s of each node of the mean profile (node 0 = buoy)
+  std::vector<double> offPlane_m;  // + to the right of the plane's heading
+  std::vector<double> z_down_m;
+  ProfileEnvelope envelope;        // extremes of (s, Z) per node over the envelope window
+  // The same window seen from above: its x fields hold s, its z fields the off-plane distance.
+  ProfileEnvelope planEnvelope;
+  double maxAbsOffPlaneMean_m = 0.0;  // over the mean profile
+  double maxAbsOffPlane_m = 0.0;   // over the mean profile and every frame of the envelope
+  double offPlaneThreshold_m = 0.0;
+  bool leavesPlane = false;        // maxAbsOffPlane_m > offPlaneThreshold_m
+};
+
+// The closed outline of the band the line sweeps over the envelope window, seen from above
+// (planEnvelope's outline in X, Y); empty without an envelope.
+struct PlanOutline {
+  std::vector<double> x_m;
+  std::vector<double> y_m;
+};
+PlanOutline sweptPlanOutline(const PlaneProfile& profile);
+
 class RunAnalysis {
  public:
-  explicit RunAnalysis(AnalysisWindow window);
+  RunAnalysis(AnalysisWindow window, MooringSite site);
 
   // FrameSink-compatible: accumulates the frame and asks for more.
   bool operator()(const Frame& frame);
@@ -51,11 +83,22 @@ class RunAnalysis {
 
   // Time-averaged node positions (node 0 = buoy, Z down); empty before the window.
   std::vector<double> meanNodeX_m() const;
+  std::vector<double> meanNodeY_m() const;
   std::vector<double> meanNodeZ_m() const;
-  const ProfileEnvelope& envelope() const { return envelope_; }
+
+  // The buoy's horizontal track (node 0) over the window, one entry per window sample.
+  const std::vector<double>& trackTime_s() const { return trackTime_s_; }
+  const std::vector<double>& trackX_m() const { return trackX_m_; }
+  const std::vector<double>& trackY_m() const { return trackY_m_; }
+
+  const MooringSite& site() const { return site_; }
+  // The plane through the anchor and the buoy's mean position (+X, or the site's fallback,
+  // before the window) and the mean line and envelope in it; empty profiles before the window.
+  PlaneProfile planeProfile() const;
 
  private:
   AnalysisWindow window_;
+  MooringSite site_;
   std::vector<double> time_s_;
   std::vector<double> topTension_N_;
   std::vector<double> anchorTension_N_;
@@ -63,9 +106,18 @@ class RunAnalysis {
   RunningStatistics topStatistics_;
   RunningStatistics anchorStatistics_;
   std::vector<double> sumNodeX_m_;
+  std::vector<double> sumNodeY_m_;
   std::vector<double> sumNodeZ_m_;
   std::size_t windowSamples_ = 0;
-  ProfileEnvelope envelope_;
+  std::vector<double> trackTime_s_;
+  std::vector<double> trackX_m_;
+  std::vector<double> trackY_m_;
+  // The node positions of every frame of the envelope window, frame after frame: the
+  // envelope is taken in the plane, which the mean position fixes only at the end (a wave
+  // period of frames; the whole window without waves).
+  std::vector<double> envelopeX_m_;
+  std::vector<double> envelopeY_m_;
+  std::vector<double> envelopeZ_m_;
 };
 
 }  // namespace buoysim

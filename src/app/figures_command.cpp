@@ -43,7 +43,7 @@ int sceneFigures(const SceneOptions& options) {
   claimOutputDir(outputDir, options.force);
   installInterruptHandlers();
   // Every frame of the output grid feeds the analysis as well as the recorder.
-  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves));
+  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
   const std::vector<double> grid_s = outputGrid(scene.simulation);
   const RecordedRun run = simulateAndRecord(scene, options.scenePath, model, statics, outputDir, grid_s,
                                             [&analysis](const Frame& frame) { return analysis(frame); });

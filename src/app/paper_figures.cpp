@@ -11,6 +11,7 @@
 #include "app/parallel_runs.hpp"
 #include "app/run_figures.hpp"
 #include "app/sweep_runner.hpp"
+#include "core/current_profile.hpp"
 #include "core/model.hpp"
 #include "plot/comparison_table.hpp"
 #include "plot/profile_figure.hpp"
@@ -70,14 +71,18 @@ FigureFiles writeProfiles(const PaperSweep& sweep, const std::filesystem::path& 
                              first.model.waves.height_m, wavesText(first), first.simulation.analysis_start_s,
                              first.simulation.duration_s);
   figure.waterDepth_m = first.model.water.depth_m;
+  std::vector<ProfilePlane> planes;
   for (std::size_t r = 0; r < sweep.def.runs.size(); ++r) {
     const RunOutcome& outcome = sweep.outcomes[r];
     if (!outcome.analysis || outcome.analysis->windowSampleCount() == 0) continue;
     const SweepRun& run = sweep.def.runs[r];
     const Model model(run.scene.model);
-    figure.series.push_back(meanProfileSeries(fmt::format("U = {:.2f} m/s", run.scene.model.current.speed_m_s), model,
-                                              *outcome.analysis, true));
+    const PlaneProfile profile = outcome.analysis->planeProfile();
+    planes.push_back(profile.plane);
+    figure.series.push_back(meanProfileSeries(
+        fmt::format("U = {:.2f} m/s", model.ocean.current().surfaceSpeed_m_s()), model, profile, true));
   }
+  figure.horizontal = profileHorizontalOf(planes);
   return writeProfileFamilyFigure(figureOutput(directory, "fig6_profiles"), figure);
 }
 
@@ -95,7 +100,8 @@ FigureFiles writeSensitivity(const PaperSweep& sweep, bool overCurrent, const st
     figure.parameterUnit = std::string("m/s");
   } else {
     figure.title = fmt::format("Fig. 8: top tension against wave height, U = {:.2f} m/s, {}; {}",
-                               first.model.current.speed_m_s, wavesText(first), windowText(first));
+                               CurrentProfile(first.model.current, first.model.water.depth_m).surfaceSpeed_m_s(),
+                               wavesText(first), windowText(first));
     figure.parameterLabel = std::string("Wave height H (m)");
     figure.parameterColumn = std::string("wave_height_m");
     figure.parameterUnit = std::string("m");

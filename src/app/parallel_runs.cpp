@@ -33,7 +33,8 @@ RunOutcome executeRun(const RunJob& job) {
   RunRecorder recorder(scene, job.scenePath, model, job.outputDir);
   std::shared_ptr<RunAnalysis> analysis;
   if (job.keepAnalysis)
-    analysis = std::make_shared<RunAnalysis>(analysisWindowFor(scene.simulation, scene.model.waves));
+    analysis =
+        std::make_shared<RunAnalysis>(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
   const FrameSink sink = [&](const Frame& frame) {
     recorder.record(frame);
     if (analysis) analysis->add(frame);

@@ -160,7 +160,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   SimulationResult result;
   if (record) {
     // `run` also feeds every sample of the output grid to the run's analysis, for its figures.
-    RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves));
+    RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
     const std::vector<double> grid_s = outputGrid(scene.simulation);
     std::vector<double> allTimes_s;
     std::merge(grid_s.begin(), grid_s.end(), times_s.begin(), times_s.end(), std::back_inserter(allTimes_s));

@@ -2,9 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
+#include "analysis/watch_circle.hpp"
+#include "core/current_profile.hpp"
+#include "plot/direction_text.hpp"
+#include "plot/plan_figure.hpp"
 #include "plot/range_figure.hpp"
 #include "plot/tension_profile_figure.hpp"
 #include "plot/timeseries_figure.hpp"
+#include "plot/watch_circle_figure.hpp"
 
 namespace buoysim::app {
 
@@ -18,23 +25,81 @@ void append(std::vector<std::filesystem::path>& images, const FigureFiles& files
   images.insert(images.end(), files.images.begin(), files.images.end());
 }
 
+std::string sweptText(const AnalysisWindow& window) {
+  return window.envelopeStart_s > window.start_s ? "the last wave period" : "the analysis window";
+}
+
+bool hasWaves(const WaveDef& waves) { return waves.type != WaveType::None && waves.height_m > 0.0; }
+
+// Where the waves and the surface current go, for the watch circle's arrows: none without
+// waves, none for a still surface.
+struct Directions {
+  std::optional<double> waves_deg;
+  std::optional<double> surfaceCurrent_deg;
+};
+
+Directions directionsOf(const ModelDef& model, const CurrentProfile& current) {
+  Directions directions;
+  if (hasWaves(model.waves)) directions.waves_deg = normalisedDegrees(model.waves.direction_deg);
+  if (current.surfaceSpeed_m_s() > 0.0) directions.surfaceCurrent_deg = current.surfaceDirection_deg();
+  return directions;
+}
+
+std::string towards(const std::optional<double>& direction_deg) {
+  return direction_deg ? " towards " + degreesText(*direction_deg) : std::string();
+}
+
+// The plane, the mean buoy position in it and how far the line strays from it.
+void writePlaneTable(const RunAnalysis& analysis, const PlaneProfile& profile,
+                     const std::filesystem::path& path) {
+  const char* sources[] = {"buoy", "current", "plus_x"};
+  CsvTable table({{"heading_deg", "deg"},
+                  {"heading_from", "-"},
+                  {"anchor_x_north_m", "m"},
+                  {"anchor_y_east_m", "m"},
+                  {"buoy_mean_x_north_m", "m"},
+                  {"buoy_mean_y_east_m", "m"},
+                  {"max_abs_off_plane_m", "m"},
+                  {"off_plane_threshold_m", "m"},
+                  {"leaves_plane", "-"}});
+  const std::vector<double> x = analysis.meanNodeX_m();
+  const std::vector<double> y = analysis.meanNodeY_m();
+  table.addRow({CsvTable::formatNumber(profile.plane.heading_deg()),
+                sources[static_cast<int>(profile.plane.source)], CsvTable::formatNumber(profile.plane.anchorX_m),
+                CsvTable::formatNumber(profile.plane.anchorY_m), CsvTable::formatNumber(x.front()),
+                CsvTable::formatNumber(y.front()), CsvTable::formatNumber(profile.maxAbsOffPlane_m),
+                CsvTable::formatNumber(profile.offPlaneThreshold_m), profile.leavesPlane ? "1" : "0"});
+  table.writeAtomically(path);
+}
+
 }  // namespace
 
 std::string runConditions(const SceneDef& scene) {
   const ModelDef& model = scene.model;
-  const std::string waves = model.waves.type == WaveType::None || model.waves.height_m <= 0.0
-                                ? std::string("no waves")
-                                : fmt::format("H = {:g} m, T = {:g} s", model.waves.height_m, model.waves.period_s);
-  return fmt::format("{}, U = {:.2f} m/s, {} elements", waves, model.current.speed_m_s, model.line.elements);
+  const CurrentProfile current(model.current, model.water.depth_m);
+  const Directions directions = directionsOf(model, current);
+  // A 2-D scene (everything towards 0°) keeps its short titles.
+  const bool showDirections = directions.waves_deg.value_or(0.0) != 0.0 ||
+                              directions.surfaceCurrent_deg.value_or(0.0) != 0.0 || !current.hasOneDirection();
+  const std::string waves =
+      directions.waves_deg ? fmt::format("H = {:g} m, T = {:g} s{}", model.waves.height_m, model.waves.period_s,
+                                         showDirections ? towards(directions.waves_deg) : std::string())
+                           : std::string("no waves");
+  const std::string profile = current.type() == CurrentProfileType::Uniform ? std::string()
+                              : current.hasOneDirection()                  ? fmt::format(" ({})", toString(current.type()))
+                                                                           : fmt::format(" ({}, turning with depth)", toString(current.type()));
+  return fmt::format("{}, U = {:.2f} m/s{}{}, {} elements", waves, current.surfaceSpeed_m_s(),
+                     showDirections ? towards(directions.surfaceCurrent_deg) : std::string(), profile,
+                     model.line.elements);
 }
 
-ProfileSeries meanProfileSeries(std::string label, const Model& model, const RunAnalysis& analysis,
+ProfileSeries meanProfileSeries(std::string label, const Model& model, const PlaneProfile& profile,
                                 bool withEnvelope) {
   ProfileSeries series;
   series.label = std::move(label);
-  series.x_m = analysis.meanNodeX_m();
-  series.z_down_m = analysis.meanNodeZ_m();
-  if (withEnvelope && !analysis.envelope().empty()) series.envelope = analysis.envelope();
+  series.x_m = profile.along_m;
+  series.z_down_m = profile.z_down_m;
+  if (withEnvelope && !profile.envelope.empty()) series.envelope = profile.envelope;
   series.clumpNodes = model.clumpNodes();
   return series;
 }
@@ -45,23 +110,31 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   const std::string conditions = runConditions(scene);
   const AnalysisWindow& window = analysis.window();
   const double waterDepth_m = scene.model.water.depth_m;
+  const PlaneProfile plane = analysis.planeProfile();
+  const ProfileHorizontal horizontal = profileHorizontalOf(plane.plane);
   std::vector<std::filesystem::path> images;
 
   ProfileFamilyFigure profile;
   profile.title = fmt::format("Mean rope profile, {} ({})", conditions, windowText(window));
   profile.waterDepth_m = waterDepth_m;
-  profile.series.push_back(meanProfileSeries("Mean profile", model, analysis, true));
-  profile.envelopeLabel = window.envelopeStart_s > window.start_s ? "Swept over the last wave period"
-                                                                  : "Swept over the analysis window";
+  profile.horizontal = horizontal;
+  profile.series.push_back(meanProfileSeries("Mean profile", model, plane, true));
+  profile.envelopeLabel = "Swept over " + sweptText(window);
+  const std::vector<std::string> notes =
+      plane.leavesPlane ? std::vector{fmt::format("Line up to {:.1f} m off this plane (plan)", plane.maxAbsOffPlane_m)}
+                        : std::vector<std::string>{};
+  profile.notes = notes;
   append(images, writeProfileFamilyFigure({directory, "profile", {}}, profile));
 
   TensionProfileFigure coloured;
   coloured.title = fmt::format("Rope coloured by mean tension, {} ({})", conditions, windowText(window));
   coloured.waterDepth_m = waterDepth_m;
-  coloured.x_m = analysis.meanNodeX_m();
-  coloured.z_down_m = analysis.meanNodeZ_m();
+  coloured.horizontal = horizontal;
+  coloured.x_m = plane.along_m;
+  coloured.z_down_m = plane.z_down_m;
   coloured.elementTension_N = analysis.elementMeanTension_N();
   coloured.clumpNodes = model.clumpNodes();
+  coloured.notes = notes;
   append(images, writeTensionProfileFigure({directory, "tension_profile", {}}, coloured));
 
   TensionTimeSeriesFigure series;
@@ -84,6 +157,42 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   range.maxTension_N = analysis.elementMaxTension_N();
   for (std::size_t node : model.clumpNodes()) range.clumpArcLength_m.push_back(model.nodeArc_m[node]);
   append(images, writeTensionRangeFigure({directory, "tension_range", {}}, range));
+
+  const Directions directions = directionsOf(scene.model, model.ocean.current());
+  WatchCircleFigure watch;
+  watch.sceneName = scene.name;
+  watch.time_s = analysis.trackTime_s();
+  watch.x_m = analysis.trackX_m();
+  watch.y_m = analysis.trackY_m();
+  watch.anchorX_m = model.anchor_m.x();
+  watch.anchorY_m = model.anchor_m.y();
+  watch.circle = computeWatchCircle(watch.time_s, watch.x_m, watch.y_m, watch.anchorX_m, watch.anchorY_m);
+  watch.waveDirection_deg = directions.waves_deg;
+  watch.currentDirection_deg = directions.surfaceCurrent_deg;
+  append(images, writeWatchCircleFigure({directory, kWatchCircleFigureName, {}}, watch));
+
+  if (plane.leavesPlane) {
+    PlanFigure plan;
+    plan.title = fmt::format("Mean line seen from above, {} ({})", conditions, windowText(window));
+    plan.subtitle = fmt::format("North (+X) up, east (+Y) right   ·   off the profiles' plane: up to {:.2f} m (mean "
+                                "line), {:.2f} m (over {}); a plan is drawn beyond {:.2f} m",
+                                plane.maxAbsOffPlaneMean_m, plane.maxAbsOffPlane_m, sweptText(window),
+                                plane.offPlaneThreshold_m);
+    plan.x_m = analysis.meanNodeX_m();
+    plan.y_m = analysis.meanNodeY_m();
+    plan.z_down_m = plane.z_down_m;
+    plan.offPlane_m = plane.offPlane_m;
+    plan.anchorX_m = model.anchor_m.x();
+    plan.anchorY_m = model.anchor_m.y();
+    plan.clumpNodes = model.clumpNodes();
+    const PlanOutline swept = sweptPlanOutline(plane);
+    plan.sweptX_m = swept.x_m;
+    plan.sweptY_m = swept.y_m;
+    plan.sweptLabel = profile.envelopeLabel;
+    plan.planeHeading_deg = plane.plane.heading_deg();
+    append(images, writePlanFigure({directory, kPlanFigureName, {}}, plan));
+  }
+  writePlaneTable(analysis, plane, directory / "profile_plane.csv");
   return images;
 }
 

@@ -1,6 +1,8 @@
 // The figures of one run, from its RunAnalysis: the mean profile with the envelope swept
-// over the last wave period, the profile coloured by mean tension, the top and anchor
-// tension traces with the analysis window, and the range graph along the rope.
+// over the last wave period, the profile coloured by mean tension (both in the vertical
+// plane through the anchor and the buoy's mean position), the top and anchor tension traces
+// with the analysis window, the range graph along the rope, the watch circle, and the plan
+// of the mean line when it leaves that plane.
 #pragma once
 
 #include <cstddef>
@@ -15,15 +17,19 @@
 
 namespace buoysim::app {
 
-// The conditions of a run for titles: "H = 1 m, T = 10 s, U = 0.30 m/s, 40 elements".
+// The conditions of a run for titles: "H = 1 m, T = 10 s, U = 0.30 m/s, 40 elements", with
+// the directions when one is not 0 or the current turns with depth ("H = 1 m, T = 10 s
+// towards 0°, U = 0.50 m/s towards 60° (power), 40 elements"). U is the surface speed.
 std::string runConditions(const SceneDef& scene);
 
-// The run's mean profile as one series of a profile figure, with its envelope if asked.
-ProfileSeries meanProfileSeries(std::string label, const Model& model, const RunAnalysis& analysis,
+// The run's mean profile in its plane as one series of a profile figure, with its envelope
+// if asked.
+ProfileSeries meanProfileSeries(std::string label, const Model& model, const PlaneProfile& profile,
                                 bool withEnvelope);
 
-// Writes profile, tension_profile, tension_timeseries and tension_range (.png, .svg, .csv)
-// into directory; returns the images written.
+// Writes profile, tension_profile, tension_timeseries, tension_range, watch_circle and,
+// when the line leaves the profiles' plane, plan (.png, .svg, .csv) into directory, with
+// profile_plane.csv (the plane and how far the line strays from it); returns the images.
 std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const Model& model,
                                                    const RunAnalysis& analysis,
                                                    const std::filesystem::path& directory);

@@ -21,6 +21,9 @@ add_library(buoysim_plot STATIC
   comparison_table.cpp
   report_panels.cpp
   watch_circle_figure.cpp
+  direction_text.cpp
+  plan_axes.cpp
+  plan_figure.cpp
 )
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_plot PUBLIC buoysim_io buoysim_analysis_base PkgConfig::PLPLOT Threads::Threads

@@ -37,12 +37,23 @@ double colourCoordinate(AxisRange range, double value) {
   return std::clamp((value - range.min) / span, 0.0, 1.0);
 }
 
+void drawColouredSegments(PlotStream& stream, std::span<const double> x, std::span<const double> y,
+                          std::span<const double> segmentValues, AxisRange range, double width_px) {
+  const std::size_t points = std::min(x.size(), y.size());
+  const std::size_t segments = points < 2 ? 0 : std::min(segmentValues.size(), points - 1);
+  stream.setLineWidth(width_px);
+  for (std::size_t k = 0; k < segments; ++k) {
+    stream.pls().col1(colourCoordinate(range, segmentValues[k]));
+    stream.pls().join(x[k], y[k], x[k + 1], y[k + 1]);
+  }
+}
+
 double colourBarWidth_px(const FigureStyle& style, AxisRange range) {
   return style.fontHeight_px * (1.0 + kBarWidth_em + 0.6 + tickLabelWidth_em(range, 6) + 2.2);
 }
 
 void drawColourBar(PlotStream& stream, const PageBox& strip, AxisRange requestedRange,
-                   std::string_view label, double heightFraction) {
+                   std::string_view label, double heightFraction, ColourBarDirection direction) {
   const AxisRange range = drawableRange(requestedRange);
   plstream& pls = stream.pls();
   const FigureStyle& style = stream.style();
@@ -66,7 +77,10 @@ void drawColourBar(PlotStream& stream, const PageBox& strip, AxisRange requested
   pls.slabelfunc(writeTickLabel, &format);
   PLFLT width = 0.0;
   PLFLT height = 0.0;
-  pls.colorbar(&width, &height, PL_COLORBAR_GRADIENT | PL_COLORBAR_ORIENT_TOP,
+  const PLINT orientation = direction == ColourBarDirection::IncreasingDownward
+                                ? PL_COLORBAR_ORIENT_BOTTOM
+                                : PL_COLORBAR_ORIENT_TOP;
+  pls.colorbar(&width, &height, PL_COLORBAR_GRADIENT | orientation,
                PL_POSITION_VIEWPORT | PL_POSITION_INSIDE | PL_POSITION_LEFT | PL_POSITION_TOP,
                style.fontHeight_px / stripWidth_px, 0.0, kBarWidth_em * style.fontHeight_px / stripWidth_px,
                heightFraction, colour_slot::kBackground, colour_slot::kInk, 1, 0.0, 0.0,

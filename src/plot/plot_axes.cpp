@@ -26,7 +26,36 @@ void drawBox(PlotStream& stream, const char* xOptions, const TickSpacing& xTicks
 
 double em(const PlotStream& stream) { return stream.style().fontHeight_px; }
 
+// A title is moved or made smaller only when it surely runs off the page: its width is
+// taken near the average of the figures' titles (0.51 em a character), not above it.
+constexpr double kTitleWidthPerChar_em = 0.53;
+constexpr double kPageEdge_em = 0.5;  // a title keeps this far from the page's edges
+
+// A title's text height and centre (pixels from the page's left edge): wanted centre, unless
+// the title would run off the page; smaller if it is wider than the page.
+struct TitlePlacement {
+  double height_px = 0.0;
+  double centre_px = 0.0;
+};
+TitlePlacement placeTitle(const FigureStyle& style, std::string_view title, double wantedCentre_px) {
+  const double edge_px = kPageEdge_em * style.fontHeight_px;
+  const double room_px = style.width_px - 2.0 * edge_px;
+  const double height_px = style.fontHeight_px * style.titleScale;
+  const double natural_px = textWidth_em(title, kTitleWidthPerChar_em) * height_px;
+  TitlePlacement placement;
+  placement.height_px = natural_px > room_px ? height_px * room_px / natural_px : height_px;
+  const double half_px = 0.5 * std::min(natural_px, room_px);
+  placement.centre_px = std::clamp(wantedCentre_px, edge_px + half_px, style.width_px - edge_px - half_px);
+  return placement;
+}
+
 }  // namespace
+
+double textWidth_em(std::string_view utf8, double widthPerCharacter_em) {
+  const auto characters =
+      std::count_if(utf8.begin(), utf8.end(), [](char c) { return (c & 0xC0) != 0x80; });
+  return widthPerCharacter_em * static_cast<double>(characters);
+}
 
 AxisRange rangeOf(std::initializer_list<std::span<const double>> series) {
   return rangeOfAll(std::span<const std::span<const double>>(series.begin(), series.size()));
@@ -194,10 +223,13 @@ void finishAxes(PlotStream& stream, const AxesSpec& spec) {
     pls.mtex("l", centre_px / ch, 0.5, 0.5, plotText(spec.yLabel).c_str());
   }
   if (!spec.title.empty()) {
-    stream.setTextHeight(style.fontHeight_px * style.titleScale);
-    const double centre_px = e * (0.7 + 0.5 * style.titleScale);
-    pls.mtex("t", centre_px / stream.characterHeight_px(), 0.5, 0.5,
-             plotText(spec.title).c_str());
+    const double frameWidth_px = (spec.frame.x1 - spec.frame.x0) * style.width_px;
+    const TitlePlacement title =
+        placeTitle(style, spec.title, 0.5 * (spec.frame.x0 + spec.frame.x1) * style.width_px);
+    stream.setTextHeight(title.height_px);
+    const double above_px = e * (0.7 + 0.5 * style.titleScale);
+    const double along = (title.centre_px - spec.frame.x0 * style.width_px) / frameWidth_px;
+    pls.mtex("t", above_px / stream.characterHeight_px(), along, 0.5, plotText(spec.title).c_str());
     stream.setTextHeight(style.fontHeight_px);
   }
 }
@@ -225,7 +257,8 @@ void drawPageTitle(PlotStream& stream, std::string_view title, double centreY) {
   pls.vpor(0.0, 1.0, 0.0, 1.0);
   pls.wind(0.0, 1.0, 0.0, 1.0);
   pls.col0(colour_slot::kInk);
-  stream.setTextHeight(style.fontHeight_px * style.titleScale);
+  const TitlePlacement placement = placeTitle(style, title, 0.5 * style.width_px);
+  stream.setTextHeight(placement.height_px);
   pls.ptex(0.5, centreY, 1.0, 0.0, 0.5, plotText(title).c_str());
   stream.setTextHeight(style.fontHeight_px);
 }

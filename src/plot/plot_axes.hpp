@@ -87,14 +87,21 @@ double secondAxisMargin_px(const FigureStyle& style, AxisRange secondY, int targ
 
 // Sets viewport and window of spec and draws the grid; draw data after this.
 void beginAxes(PlotStream& stream, const AxesSpec& spec);
-// Draws frame, ticks, tick labels, axis labels and title over the data.
+// Draws frame, ticks, tick labels, axis labels and title over the data. The title is
+// centred over the frame, moved to stay on the page and made smaller if it is wider.
 void finishAxes(PlotStream& stream, const AxesSpec& spec);
 // Labels the right side of spec's frame with secondY (same viewport, another scale),
 // then restores spec's window.
 void drawSecondAxis(PlotStream& stream, const AxesSpec& spec, AxisRange secondY,
                     std::string_view label);
-// A title centred at height centreY (normalised page coordinate) across the page.
+// A title centred at height centreY (normalised page coordinate) across the page, smaller
+// if it would not fit the page's width.
 void drawPageTitle(PlotStream& stream, std::string_view title, double centreY);
+
+// Estimated width of a line of text (UTF-8) in em of its height, at widthPerCharacter_em a
+// character: 0.58 em (the default) holds DejaVu Sans' wider texts, so that room made with
+// it suffices; titles of the figures average 0.51 em.
+double textWidth_em(std::string_view utf8, double widthPerCharacter_em = 0.58);
 
 // User text for PLplot: its escape character '#' doubled, so it prints literally.
 std::string plotText(std::string_view text);

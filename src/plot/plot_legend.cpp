@@ -7,12 +7,6 @@ namespace buoysim {
 namespace {
 
 constexpr double kSampleWidth_em = 2.3;
-constexpr double kTextWidthPerChar_em = 0.58;  // average DejaVu Sans advance
-
-std::size_t characterCount(const std::string& utf8) {
-  return static_cast<std::size_t>(
-      std::count_if(utf8.begin(), utf8.end(), [](char c) { return (c & 0xC0) != 0x80; }));
-}
 
 }  // namespace
 
@@ -51,11 +45,17 @@ LegendEntry boxEntry(std::string text, int colourSlot) {
   return entry;
 }
 
+LegendEntry noteEntry(std::string text) {
+  LegendEntry entry;
+  entry.text = std::move(text);
+  entry.line = false;
+  return entry;
+}
+
 double legendWidth_px(const FigureStyle& style, std::span<const LegendEntry> entries) {
-  std::size_t widest = 0;
-  for (const LegendEntry& e : entries) widest = std::max(widest, characterCount(e.text));
-  return style.fontHeight_px *
-         (kSampleWidth_em + 2.2 + kTextWidthPerChar_em * static_cast<double>(widest));
+  double widest_em = 0.0;
+  for (const LegendEntry& e : entries) widest_em = std::max(widest_em, textWidth_em(e.text));
+  return style.fontHeight_px * (kSampleWidth_em + 2.2 + widest_em);
 }
 
 void drawLegend(PlotStream& stream, const PageBox& frame, std::span<const LegendEntry> entries,

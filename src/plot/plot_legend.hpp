@@ -37,6 +37,8 @@ LegendEntry symbolEntry(std::string text, int colourSlot, const char* glyph, dou
 LegendEntry lineAndSymbolEntry(std::string text, int colourSlot, double width_px,
                                const char* glyph);
 LegendEntry boxEntry(std::string text, int colourSlot);
+// Text alone, with no sample (a remark under the entries).
+LegendEntry noteEntry(std::string text);
 
 enum class LegendPlacement {
   OutsideRight,        // beside the frame, top aligned: never covers data

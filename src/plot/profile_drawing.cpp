@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "plot/direction_text.hpp"
 #include "plot/plot_primitives.hpp"
 
 namespace buoysim {
@@ -12,10 +13,32 @@ constexpr double kSurfaceLabelScale = 0.85;
 
 }  // namespace
 
+ProfileHorizontal profileHorizontalAlong(double heading_deg) {
+  return {"Horizontal distance from anchor along " + degreesText(heading_deg) + " (m)", "s"};
+}
+
+ProfileHorizontal profileHorizontalTowardsEachBuoy() {
+  return {"Horizontal distance from anchor towards each buoy (m)", "s"};
+}
+
+ProfileHorizontal profileHorizontalOf(const ProfilePlane& plane) {
+  return plane.isPlusX() ? ProfileHorizontal{} : profileHorizontalAlong(plane.heading_deg());
+}
+
+ProfileHorizontal profileHorizontalOf(std::span<const ProfilePlane> planes) {
+  if (planes.empty()) return {};
+  for (const ProfilePlane& plane : planes) {
+    if (plane.headingX != planes.front().headingX || plane.headingY != planes.front().headingY) {
+      return profileHorizontalTowardsEachBuoy();
+    }
+  }
+  return profileHorizontalOf(planes.front());
+}
+
 AxesSpec profileAxes(const FigureStyle& style, const ProfileAxesRequest& request) {
   AxesSpec spec;
   spec.title = request.title;
-  spec.xLabel = kProfileXLabel;
+  spec.xLabel = request.xLabel;
   spec.yLabel = kProfileDepthLabel;
   spec.x = padded(includeValue(request.dataX_m, 0.0), 0.04);
   const double h = request.waterDepth_m;

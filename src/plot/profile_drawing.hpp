@@ -1,12 +1,15 @@
-// What every rope-profile plot shares: axes with X to the right and depth increasing
-// downward, the sea surface and the seabed, the swept envelope band and clump markers.
-// Requires plplotMutex() held.
+// What every rope-profile plot shares: axes with the horizontal distance from the anchor
+// to the right (X, or the distance along the vertical plane the profile is drawn in) and
+// depth increasing downward, the sea surface and the seabed, the swept envelope band and
+// clump markers. Requires plplotMutex() held.
 #pragma once
 
 #include <cstddef>
 #include <span>
 #include <string>
+#include <string_view>
 
+#include "analysis/profile_plane.hpp"
 #include "plot/plot_axes.hpp"
 #include "plot/plot_legend.hpp"
 #include "plot/profile_envelope.hpp"
@@ -16,9 +19,30 @@ namespace buoysim {
 inline constexpr const char* kProfileXLabel = "Horizontal distance from anchor X (m)";
 inline constexpr const char* kProfileDepthLabel = "Depth Z (m, increasing downward)";
 
+// What a profile's horizontal coordinate is: X (the 2-D figures, the default), or s, the
+// horizontal distance from the anchor along the vertical plane the profile is drawn in
+// (analysis/profile_plane.hpp).
+struct ProfileHorizontal {
+  std::string axisLabel = kProfileXLabel;
+  std::string columnPrefix = "x";  // of the CSV columns: x_m, x_min_m, ...; "s" in a plane
+
+  std::string column(std::string_view suffix) const { return columnPrefix + std::string(suffix); }
+};
+// In the vertical plane along heading_deg (from +X towards +Y): "Horizontal distance from
+// anchor along 47° (m)", columns s_m, s_min_m, ...
+ProfileHorizontal profileHorizontalAlong(double heading_deg);
+// A family of profiles each in its own run's plane, through the anchor and that buoy.
+ProfileHorizontal profileHorizontalTowardsEachBuoy();
+// X for a plane along +X (the 2-D figures, unchanged), else the distance along the plane.
+ProfileHorizontal profileHorizontalOf(const ProfilePlane& plane);
+// Of a family of profiles, each in its run's plane: the planes' one heading, or "towards
+// each buoy" when they differ (X for none).
+ProfileHorizontal profileHorizontalOf(std::span<const ProfilePlane> planes);
+
 struct ProfileAxesRequest {
   std::string title;
-  AxisRange dataX_m;        // extent of everything drawn in X
+  std::string xLabel = kProfileXLabel;  // ProfileHorizontal::axisLabel
+  AxisRange dataX_m;        // extent of everything drawn horizontally
   AxisRange dataZ_down_m;   // extent in Z (positive down), before adding surface and seabed
   double waterDepth_m = 60.0;
   PageBox region;           // part of the page for frame and decorations

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "plot/plot_primitives.hpp"
-#include "plot/profile_drawing.hpp"
 
 namespace buoysim {
 namespace {
@@ -30,12 +29,13 @@ void validate(const ProfileFamilyFigure& figure) {
 }
 
 CsvTable tableOf(const ProfileFamilyFigure& figure) {
+  const ProfileHorizontal& horizontal = figure.horizontal;
   CsvTable table({{"series", "-"},
                   {"node", "-"},
-                  {"x_m", "m"},
+                  {horizontal.column("_m"), "m"},
                   {"z_down_m", "m"},
-                  {"x_min_m", "m"},
-                  {"x_max_m", "m"},
+                  {horizontal.column("_min_m"), "m"},
+                  {horizontal.column("_max_m"), "m"},
                   {"z_min_down_m", "m"},
                   {"z_max_down_m", "m"},
                   {"clump", "-"}});
@@ -66,9 +66,12 @@ std::vector<LegendEntry> legendOf(const ProfileFamilyFigure& figure, const Figur
     anyEnvelope = anyEnvelope || figure.series[i].envelope.has_value();
   }
   if (anyEnvelope) {
-    entries.push_back(boxEntry(figure.envelopeLabel, colour_slot::kMuted));
+    // One series: its band's own tint; several: a neutral grey for all their bands.
+    const int slot = figure.series.size() == 1 ? colour_slot::kBand : colour_slot::kMuted;
+    entries.push_back(boxEntry(figure.envelopeLabel, slot));
   }
   if (anyClump) entries.push_back(clumpLegendEntry(figure.clumpLabel));
+  for (const std::string& note : figure.notes) entries.push_back(noteEntry(note));
   return entries;
 }
 
@@ -89,6 +92,7 @@ void draw(PlotStream& stream, const ProfileFamilyFigure& figure) {
   }
   ProfileAxesRequest request;
   request.title = figure.title;
+  request.xLabel = figure.horizontal.axisLabel;
   request.dataX_m = rangeOfAll(xs);
   request.dataZ_down_m = rangeOfAll(zs);
   request.waterDepth_m = figure.waterDepth_m;

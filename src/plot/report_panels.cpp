@@ -48,6 +48,7 @@ void drawProfilePanel(PlotStream& stream, const ReportPanelsDef& def, const Repo
   std::snprintf(title, sizeof title, "%s, t = %.1f s", def.profileTitle.c_str(), frame.time_s);
   ProfileAxesRequest request;
   request.title = title;
+  request.xLabel = def.profileXLabel;
   request.waterDepth_m = def.waterDepth_m;
   request.region = region;
   std::vector<std::span<const double>> xs = {frame.nodeX_m};

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "plot/plot_axes.hpp"
+#include "plot/profile_drawing.hpp"
 #include "plot/profile_envelope.hpp"
 
 namespace buoysim {
@@ -39,6 +40,8 @@ struct ReportPanelsDef {
   int height_px = 720;
   PanelArrangement arrangement = PanelArrangement::Stacked;
   double waterDepth_m = 60.0;
+  // The profile's horizontal axis: X, or the distance along its plane (profileHorizontalOf).
+  std::string profileXLabel = kProfileXLabel;
   // Fixed axes keep the panels still from frame to frame; nullopt: fitted to each frame.
   std::optional<AxisRange> x_m;
   std::optional<AxisRange> tension_kN;
@@ -49,7 +52,7 @@ struct ReportPanelsDef {
 
 struct ReportPanelFrame {
   double time_s = 0.0;
-  std::span<const double> nodeX_m;       // node 0 = buoy ... anchor
+  std::span<const double> nodeX_m;       // node 0 = buoy ... anchor: X, or s along the plane
   std::span<const double> nodeZ_down_m;  // Z positive down
   const ProfileEnvelope* envelopeSoFar = nullptr;  // may be null
   std::span<const std::size_t> clumpNodes;

@@ -29,9 +29,9 @@ std::vector<double> tensions_kN(const TensionProfileFigure& figure) {
 
 CsvTable tableOf(const TensionProfileFigure& figure) {
   CsvTable table({{"element", "-"},
-                  {"x_start_m", "m"},
+                  {figure.horizontal.column("_start_m"), "m"},
                   {"z_start_down_m", "m"},
-                  {"x_end_m", "m"},
+                  {figure.horizontal.column("_end_m"), "m"},
                   {"z_end_down_m", "m"},
                   {"tension_kN", "kN"}});
   const std::vector<double> kN = tensions_kN(figure);
@@ -50,9 +50,11 @@ void draw(PlotStream& stream, const TensionProfileFigure& figure) {
   const AxisRange colourRange = figure.tensionRange_kN.value_or(rangeOf({kN}));
   std::vector<LegendEntry> legend;
   if (!figure.clumpNodes.empty()) legend.push_back(clumpLegendEntry(figure.clumpLabel));
+  for (const std::string& note : figure.notes) legend.push_back(noteEntry(note));
 
   ProfileAxesRequest request;
   request.title = figure.title;
+  request.xLabel = figure.horizontal.axisLabel;
   request.dataX_m = rangeOf({figure.x_m});
   request.dataZ_down_m = rangeOf({figure.z_down_m});
   request.waterDepth_m = figure.waterDepth_m;
@@ -64,12 +66,7 @@ void draw(PlotStream& stream, const TensionProfileFigure& figure) {
   useViridisColourMap(stream);
   beginAxes(stream, spec);
   drawSeaAndSeabed(stream, spec, figure.waterDepth_m);
-  plstream& pls = stream.pls();
-  stream.setLineWidth(2.0 * style.lineWidth);
-  for (std::size_t e = 0; e < kN.size(); ++e) {
-    pls.col1(colourCoordinate(colourRange, kN[e]));
-    pls.join(figure.x_m[e], figure.z_down_m[e], figure.x_m[e + 1], figure.z_down_m[e + 1]);
-  }
+  drawColouredSegments(stream, figure.x_m, figure.z_down_m, kN, colourRange, 2.0 * style.lineWidth);
   drawClumpMarkers(stream, figure.x_m, figure.z_down_m, figure.clumpNodes);
   finishAxes(stream, spec);
 

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "plot/direction_text.hpp"
+#include "plot/plan_axes.hpp"
 #include "plot/plot_legend.hpp"
 #include "plot/plot_primitives.hpp"
 
@@ -21,28 +23,11 @@ constexpr int kMeanSlot = colour_slot::kFamilyFirst + 3;  // reddish purple
 constexpr double kTrackWidth = 0.4;  // of the style's line width: a dense track stays legible
 constexpr double kCircleWidth = 0.8;
 constexpr int kCircleSegments = 360;
-constexpr int kTicks = 7;                 // the same on both axes, so equal spans get equal steps
 constexpr double kCompassExtent = 1.55;   // the compass window about its centre, in arrow lengths
 constexpr double kCompassLabel_em = 4.0;  // room right of the window for "E (+Y)"
 constexpr double kCurrentArrowLength = 0.72;  // shorter than the waves' when both point alike
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
-
-// Into [0, 360), as the bearing of a direction is written.
-double normalisedDegrees(double degrees) {
-  const double wrapped = std::fmod(degrees, 360.0);
-  const double positive = wrapped < 0.0 ? wrapped + 360.0 : wrapped;
-  return positive >= 360.0 ? 0.0 : positive;
-}
-
-std::string degreesText(double degrees) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", normalisedDegrees(degrees));
-  std::string label(text);
-  if (label.ends_with(".0")) label.resize(label.size() - 2);
-  if (label == "360") label = "0";  // 359.95 and up
-  return label + "°";
-}
 
 // Three significant figures for a few metres, whole metres beyond 100.
 std::string metresText(double metres) {
@@ -163,28 +148,11 @@ std::string numbersOf(const WatchCircle& c) {
          std::to_string(c.samples) + (c.samples == 1 ? " sample" : " samples");
 }
 
-// range widened about its centre to span (a wider range is kept).
-AxisRange centredWith(AxisRange range, double span) {
-  if (range.span() >= span) return range;
-  const double centre = 0.5 * (range.low() + range.high());
-  return {centre - 0.5 * span, centre + 0.5 * span};
-}
-
-// The shorter range padded so that a metre takes as many pixels across as up.
-void equaliseScales(const FigureStyle& style, AxesSpec& spec) {
-  const double width_px = (spec.frame.x1 - spec.frame.x0) * style.width_px;
-  const double height_px = (spec.frame.y1 - spec.frame.y0) * style.height_px;
-  const double metresPerPixel = std::max(spec.x.span() / width_px, spec.y.span() / height_px);
-  spec.x = centredWith(spec.x, metresPerPixel * width_px);
-  spec.y = centredWith(spec.y, metresPerPixel * height_px);
-}
-
 struct PlanLayout {
   AxesSpec axes;
   std::optional<PageBox> compass;  // beside the frame, below the legend; none without arrows
                                    // (a square window with room for a label on its right)
-  double titleCentreY = 1.0;       // page coordinates of the two title lines
-  double numbersCentreY = 1.0;
+  PlanHeading heading;             // the title and the numbers above the frame
 };
 
 PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure, double legend_px) {
@@ -195,37 +163,15 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
                          c.meanY_m - c.radius95_m, c.meanY_m + c.radius95_m};
   const double north[] = {figure.anchorX_m - c.maxDistance_m, figure.anchorX_m + c.maxDistance_m,
                           c.meanX_m - c.radius95_m, c.meanX_m + c.radius95_m};
-  const AxisRange dataEast = padded(rangeOf({east, figure.y_m}), 0.06);
-  const AxisRange dataNorth = padded(rangeOf({north, figure.x_m}), 0.06);
 
   const double e = style.fontHeight_px;
   PlanLayout layout;
-  layout.titleCentreY = 1.0 - e * (0.7 + 0.5 * style.titleScale) / style.height_px;
-  layout.numbersCentreY = 1.0 - e * (0.7 + style.titleScale + 0.6 + 0.5) / style.height_px;
-  const double top_px = e * (0.7 + style.titleScale + 0.6 + 1.0 + 1.1);
-
-  AxesSpec& spec = layout.axes;
-  spec.xLabel = "Y (east) [m]";
-  spec.yLabel = "X (north) [m]";
-  spec.targetTicksX = kTicks;
-  spec.targetTicksY = kTicks;
-  spec.x = dataEast;
-  spec.y = dataNorth;
-  // Twice: the left margin follows the tick labels of the equalised range.
-  for (int pass = 0; pass < 2; ++pass) {
-    const AxesMargins margins = axesMargins(style, spec);
-    PageBox frame = insetBox(style, {}, margins.left_px, margins.right_px + legend_px,
-                             margins.bottom_px, top_px);
-    // A square frame, top left: the circle about the anchor fills it.
-    const double side_px =
-        std::min((frame.x1 - frame.x0) * style.width_px, (frame.y1 - frame.y0) * style.height_px);
-    frame.x1 = frame.x0 + side_px / style.width_px;
-    frame.y0 = frame.y1 - side_px / style.height_px;
-    spec.frame = frame;
-    spec.x = dataEast;
-    spec.y = dataNorth;
-    equaliseScales(style, spec);
-  }
+  layout.heading = planHeading(style);
+  // A square frame, top left: the circle about the anchor fills it.
+  layout.axes = planAxes(style, {padded(rangeOf({east, figure.y_m}), 0.06),
+                                 padded(rangeOf({north, figure.x_m}), 0.06), {}, legend_px,
+                                 layout.heading.top_px});
+  const AxesSpec& spec = layout.axes;
 
   if (figure.waveDirection_deg || figure.currentDirection_deg) {
     const double left_px = spec.frame.x1 * style.width_px + 1.1 * e;  // the legend's indent
@@ -307,8 +253,7 @@ void draw(PlotStream& stream, const WatchCircleFigure& figure) {
 
   drawLegend(stream, spec.frame, legend, LegendPlacement::OutsideRight);
   if (layout.compass) drawCompass(stream, *layout.compass, figure);
-  drawPageTitle(stream, titleOf(figure), layout.titleCentreY);
-  stream.pls().ptex(0.5, layout.numbersCentreY, 1.0, 0.0, 0.5, plotText(numbersOf(c)).c_str());
+  drawPlanHeading(stream, layout.heading, titleOf(figure), numbersOf(c));
 }
 
 }  // namespace

@@ -4,4 +4,5 @@ add_library(buoysim_report STATIC
   report_preview.cpp
 )
 target_include_directories(buoysim_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_report PUBLIC buoysim_core buoysim_render buoysim_plot PRIVATE buoysim_options)
+target_link_libraries(buoysim_report PUBLIC buoysim_core buoysim_render buoysim_plot buoysim_analysis
+                      PRIVATE buoysim_options)

@@ -16,14 +16,16 @@ VideoDef viewPart(const VideoDef& video, const ReportSplit& split) {
   return view;
 }
 
-ReportPanelsDef panelsDef(const ReportSplit& split, const Model& model, const ReportPreview& preview) {
+ReportPanelsDef panelsDef(const ReportSplit& split, const Model& model, const ReportPreview& preview,
+                          const ProfilePlane& plane) {
   ReportPanelsDef def;
   def.width_px = split.panels_px;
   def.height_px = split.height_px;
   def.arrangement = PanelArrangement::Stacked;
   def.waterDepth_m = model.ocean.depth_m();
+  def.profileXLabel = profileHorizontalOf(plane).axisLabel;
   if (!preview.empty()) {
-    def.x_m = preview.x_m();
+    def.x_m = preview.along_m();
     def.tension_kN = preview.tension_kN();
     // One frame has no time span: the trace panel then fits its own (drawableRange).
     if (preview.time_s().back() > preview.time_s().front())
@@ -49,7 +51,8 @@ ReportCompositor::ReportCompositor(const Model& model, const VideoDef& video, co
     : split_(reportSplit(video)),
       view_(model, viewPart(video, split_), camera, title, reference, options),
       preview_(std::move(preview)),
-      panels_(panelsDef(split_, model, preview_)),
+      plane_(preview_.plane()),
+      panels_(panelsDef(split_, model, preview_, plane_)),
       clumpNodes_(model.clumpNodes()),
       image_(split_.view_px + split_.panels_px, split_.height_px) {}
 
@@ -59,10 +62,11 @@ const RgbaImage& ReportCompositor::render(const Frame& frame) {
     std::memcpy(image_.pixels.data() + row * image_.rowBytes(), view.pixels.data() + row * view.rowBytes(),
                 view.rowBytes());
 
-  envelope_.include(frame.nodeX_m, frame.nodeZ_m);
+  along_m_ = planeCoordinates(plane_, frame.nodeX_m, frame.nodeY_m).along_m;
+  envelope_.include(along_m_, frame.nodeZ_m);
   ReportPanelFrame panelFrame;
   panelFrame.time_s = frame.time_s;
-  panelFrame.nodeX_m = frame.nodeX_m;
+  panelFrame.nodeX_m = along_m_;
   panelFrame.nodeZ_down_m = frame.nodeZ_m;
   panelFrame.envelopeSoFar = &envelope_;
   panelFrame.clumpNodes = clumpNodes_;

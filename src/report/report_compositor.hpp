@@ -1,6 +1,8 @@
 // The report layout of a video frame (video.layout: report): the 3-D view on the left and,
 // in a strip on the right, live PLplot panels (plot/report_panels.hpp) — the rope profile
-// now over the envelope of the profiles drawn so far, and the top-tension trace of the
+// now over the envelope of the profiles drawn so far, in the vertical plane through the
+// anchor and the buoy's mean position over the video window (the preview's), as the run's
+// profile figures, and the top-tension trace of the
 // whole video window with a cursor at the frame's time, the part still to come muted.
 // The trace and the panels' axes come from a first pass (report_preview.hpp), so nothing
 // in the panels rescales while the video plays.
@@ -52,9 +54,11 @@ class ReportCompositor final : public FramePainter {
   ReportSplit split_;
   FrameRenderer view_;
   ReportPreview preview_;
+  ProfilePlane plane_;  // the profile panel's: through the anchor and the buoy's mean position
   ReportPanels panels_;
   ProfileEnvelope envelope_;
   std::vector<std::size_t> clumpNodes_;
+  std::vector<double> along_m_;  // the frame's nodes along plane_
   RgbaImage image_;
 };
 

@@ -3,8 +3,11 @@
 // Fig. 7 data show the top tension growing about quadratically with the current.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
+#include <string_view>
 
 #include "app/paper_figures.hpp"
 #include "app/run_figures.hpp"
@@ -26,30 +29,61 @@ std::vector<double> inKilonewtons(const std::vector<double>& values_N) {
   return values_kN;
 }
 
-TEST(RunFigures, EveryFigureIsWrittenAndItsCsvHoldsThePlottedData) {
-  const auto dir = scratchDir("run_figures");
-  const SceneDef scene = loadScene("scenes/paper.yaml", {"simulation.duration_s=60", "simulation.analysis_start_s=20",
-                                                         "line.elements=12"});
+// A short run of a scene through the recorder and the analysis, then its figures.
+struct ShortRun {
+  SceneDef scene;
+  RunAnalysis analysis;
+  ProfileEnvelope envelopeOfX;  // of the frames' X, gathered beside the analysis
+  std::vector<std::filesystem::path> images;
+};
+
+ShortRun runFigures(const std::string& scenePath, const std::vector<std::string>& overrides,
+                    const std::filesystem::path& dir) {
+  const SceneDef scene = loadScene(scenePath, overrides);
   const Model model(scene.model);
   const StaticsResult statics = solveStatics(model);
-  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves));
+  const AnalysisWindow window = analysisWindowFor(scene.simulation, scene.model.waves);
+  ShortRun run{scene, RunAnalysis(window, mooringSiteOf(model)), {}, {}};
   const std::vector<double> grid_s = outputGrid(scene.simulation);
-  const RecordedRun run = simulateAndRecord(scene, "scenes/paper.yaml", model, statics, dir, grid_s,
-                                            [&analysis](const Frame& frame) { return analysis(frame); });
-  ASSERT_EQ(run.result.status, RunStatus::Completed) << run.result.failure;
-  const std::vector<std::filesystem::path> images = writeRunFigures(scene, model, analysis, dir / "figures");
-  ASSERT_EQ(images.size(), 8u);  // four figures, PNG and SVG
-  for (const auto& image : images) EXPECT_GT(std::filesystem::file_size(image), 5000u) << image;
+  const RecordedRun recorded =
+      simulateAndRecord(scene, scenePath, model, statics, dir, grid_s, [&run, &window](const Frame& frame) {
+        if (frame.time_s >= window.envelopeStart_s - 1e-9 && frame.time_s <= window.end_s + 1e-9)
+          run.envelopeOfX.include(frame.nodeX_m, frame.nodeZ_m);
+        return run.analysis(frame);
+      });
+  EXPECT_EQ(recorded.result.status, RunStatus::Completed) << recorded.result.failure;
+  run.images = writeRunFigures(scene, model, run.analysis, dir / "figures");
+  return run;
+}
 
+bool hasColumn(const CsvTable& table, std::string_view name) {
+  return std::ranges::any_of(table.columns(), [name](const CsvColumn& column) { return column.name == name; });
+}
+
+TEST(RunFigures, EveryFigureIsWrittenAndItsCsvHoldsThePlottedData) {
+  const auto dir = scratchDir("run_figures");
+  const ShortRun run = runFigures("scenes/paper.yaml",
+                                  {"simulation.duration_s=60", "simulation.analysis_start_s=20", "line.elements=12"}, dir);
+  const Model model(run.scene.model);
+  const RunAnalysis& analysis = run.analysis;
+  ASSERT_EQ(run.images.size(), 10u);  // five figures, PNG and SVG: no plan of a line in its plane
+  for (const auto& image : run.images) EXPECT_GT(std::filesystem::file_size(image), 5000u) << image;
+  EXPECT_FALSE(std::filesystem::exists(dir / "figures" / "plan.png"));
+
+  // A scene along +X keeps its 2-D profile: X itself, the envelope of X, the columns named x.
   const CsvTable profile = CsvTable::read(dir / "figures" / "profile.csv");
   EXPECT_EQ(profile.numericColumn("x_m"), analysis.meanNodeX_m());
   EXPECT_EQ(profile.numericColumn("z_down_m"), analysis.meanNodeZ_m());
-  EXPECT_EQ(profile.numericColumn("x_min_m"), analysis.envelope().xMin_m);
-  EXPECT_EQ(profile.numericColumn("z_max_down_m"), analysis.envelope().zMax_down_m);
+  EXPECT_EQ(profile.numericColumn("x_min_m"), run.envelopeOfX.xMin_m);
+  EXPECT_EQ(profile.numericColumn("x_max_m"), run.envelopeOfX.xMax_m);
+  EXPECT_EQ(profile.numericColumn("z_max_down_m"), run.envelopeOfX.zMax_down_m);
   EXPECT_EQ(profile.numericColumn("clump")[model.clumpNodes().front()], 1.0);
 
   const CsvTable coloured = CsvTable::read(dir / "figures" / "tension_profile.csv");
   EXPECT_EQ(coloured.numericColumn("tension_kN"), inKilonewtons(analysis.elementMeanTension_N()));
+  std::vector<double> xStart = analysis.meanNodeX_m();
+  xStart.pop_back();
+  EXPECT_EQ(coloured.numericColumn("x_start_m"), xStart);
 
   const CsvTable series = CsvTable::read(dir / "figures" / "tension_timeseries.csv");
   EXPECT_EQ(series.numericColumn("time_s"), analysis.time_s());
@@ -60,6 +94,93 @@ TEST(RunFigures, EveryFigureIsWrittenAndItsCsvHoldsThePlottedData) {
   EXPECT_EQ(range.numericColumn("min_tension_kN"), inKilonewtons(analysis.elementMinTension_N()));
   EXPECT_EQ(range.numericColumn("max_tension_kN"), inKilonewtons(analysis.elementMaxTension_N()));
   EXPECT_EQ(range.rowCount(), 12u);
+
+  // The watch circle's track is the buoy's over the window; waves and current go to 0°.
+  const CsvTable track = CsvTable::read(dir / "figures" / "watch_circle.csv");
+  EXPECT_EQ(track.numericColumn("time_s"), analysis.trackTime_s());
+  EXPECT_EQ(track.numericColumn("x_north_m"), analysis.trackX_m());
+  const CsvTable watch = CsvTable::read(dir / "figures" / "watch_circle_summary.csv");
+  EXPECT_EQ(watch.number(0, watch.columnIndex("wave_towards_deg")), 0.0);
+  EXPECT_EQ(watch.number(0, watch.columnIndex("current_towards_deg")), 0.0);
+
+  const CsvTable plane = CsvTable::read(dir / "figures" / "profile_plane.csv");
+  EXPECT_EQ(plane.number(0, plane.columnIndex("heading_deg")), 0.0);
+  EXPECT_EQ(plane.cell(0, plane.columnIndex("leaves_plane")), "0");
+}
+
+// Waves to 0°, a power-law current to 60°: the profiles are drawn in the plane through the
+// anchor and the buoy's mean position, in s, with the envelope in s; the watch circle has
+// both arrows; a plan comes when the line strays from the plane.
+TEST(RunFigures, CrossingSeaIsDrawnInTheBuoysPlane) {
+  const auto dir = scratchDir("run_figures_crossing");
+  const ShortRun run =
+      runFigures("scenes/crossing.yaml", {"simulation.duration_s=150", "simulation.analysis_start_s=100"}, dir);
+  const PlaneProfile expected = run.analysis.planeProfile();
+  const std::vector<double> meanX = run.analysis.meanNodeX_m(), meanY = run.analysis.meanNodeY_m();
+  EXPECT_NEAR(expected.plane.heading_deg(), std::atan2(meanY.front(), meanX.front()) * 180.0 / std::numbers::pi,
+              1e-9);
+  EXPECT_GT(expected.plane.heading_deg(), 45.0);  // pulled towards the current's 60°
+  EXPECT_LT(expected.plane.heading_deg(), 62.0);
+  EXPECT_NEAR(expected.along_m.front(), std::hypot(meanX.front(), meanY.front()), 1e-9);
+
+  const CsvTable profile = CsvTable::read(dir / "figures" / "profile.csv");
+  EXPECT_FALSE(hasColumn(profile, "x_m"));  // s is not X: the columns say so
+  EXPECT_EQ(profile.numericColumn("s_m"), expected.along_m);
+  EXPECT_EQ(profile.numericColumn("s_min_m"), expected.envelope.xMin_m);
+  EXPECT_EQ(profile.numericColumn("s_max_m"), expected.envelope.xMax_m);
+  EXPECT_EQ(profile.numericColumn("z_min_down_m"), expected.envelope.zMin_down_m);
+  // The envelope is in s, not in X: the buoy's X is about half its distance from the anchor.
+  EXPECT_LT(run.envelopeOfX.xMax_m.front(), 0.7 * expected.envelope.xMin_m.front());
+  const CsvTable coloured = CsvTable::read(dir / "figures" / "tension_profile.csv");
+  EXPECT_EQ(coloured.number(0, coloured.columnIndex("s_start_m")), expected.along_m.front());
+
+  const CsvTable watch = CsvTable::read(dir / "figures" / "watch_circle_summary.csv");
+  EXPECT_EQ(watch.number(0, watch.columnIndex("wave_towards_deg")), 0.0);
+  EXPECT_NEAR(watch.number(0, watch.columnIndex("current_towards_deg")), 60.0, 1e-9);
+  EXPECT_NEAR(watch.number(0, watch.columnIndex("mean_bearing_deg")), expected.plane.heading_deg(), 1e-9);
+
+  const std::vector<std::string> names = {"profile", "tension_profile", "tension_timeseries", "tension_range",
+                                          "watch_circle"};
+  for (const std::string& name : names) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "figures" / (name + ".png"))) << name;
+    EXPECT_TRUE(std::filesystem::exists(dir / "figures" / (name + ".csv"))) << name;
+  }
+  EXPECT_EQ(std::filesystem::exists(dir / "figures" / "plan.png"), expected.leavesPlane);
+  EXPECT_EQ(run.images.size(), expected.leavesPlane ? 12u : 10u);
+}
+
+// A current turning 90° with depth twists the line out of any vertical plane: a plan of
+// the mean line, whose CSV holds its nodes and their distances from the plane.
+TEST(RunFigures, TwistedLineGetsAPlan) {
+  const auto dir = scratchDir("run_figures_twisted");
+  const ShortRun run =
+      runFigures("scenes/twisted.yaml", {"simulation.duration_s=150", "simulation.analysis_start_s=100"}, dir);
+  const PlaneProfile expected = run.analysis.planeProfile();
+  EXPECT_TRUE(expected.leavesPlane);
+  EXPECT_GT(expected.maxAbsOffPlaneMean_m, 1.0);
+  ASSERT_EQ(run.images.size(), 12u);
+  const CsvTable plan = CsvTable::read(dir / "figures" / "plan.csv");
+  EXPECT_EQ(plan.numericColumn("x_north_m"), run.analysis.meanNodeX_m());
+  EXPECT_EQ(plan.numericColumn("y_east_m"), run.analysis.meanNodeY_m());
+  EXPECT_EQ(plan.numericColumn("off_plane_m"), expected.offPlane_m);
+  const CsvTable plane = CsvTable::read(dir / "figures" / "profile_plane.csv");
+  EXPECT_EQ(plane.cell(0, plane.columnIndex("leaves_plane")), "1");
+  EXPECT_EQ(plane.number(0, plane.columnIndex("max_abs_off_plane_m")), expected.maxAbsOffPlane_m);
+  // The line bows to the right of the plane (towards the seabed current's 90°, east).
+  const std::vector<double> off = plan.numericColumn("off_plane_m");
+  EXPECT_GT(*std::max_element(off.begin(), off.end()), 1.0);
+}
+
+TEST(RunConditions, DirectionsWhenNotAlongXAndTheSurfaceSpeed) {
+  EXPECT_EQ(runConditions(loadScene("scenes/paper.yaml", {})), "H = 1 m, T = 10 s, U = 0.30 m/s, 40 elements");
+  EXPECT_EQ(runConditions(loadScene("scenes/crossing.yaml", {})),
+            "H = 1 m, T = 10 s towards 0°, U = 0.50 m/s towards 60° (power), 40 elements");
+  EXPECT_EQ(runConditions(loadScene("scenes/twisted.yaml", {})),
+            "H = 1 m, T = 10 s towards 0°, U = 0.50 m/s towards 0° (table, turning with depth), 40 elements");
+  EXPECT_EQ(runConditions(loadScene("scenes/paper.yaml", {"waves.type=none", "current.speed_m_s=0"})),
+            "no waves, U = 0.00 m/s, 40 elements");
+  EXPECT_EQ(runConditions(loadScene("scenes/paper.yaml", {"waves.type=none", "current.direction_deg=-90"})),
+            "no waves, U = 0.30 m/s towards 270°, 40 elements");
 }
 
 // Least-squares slope of log(y) against log(x).

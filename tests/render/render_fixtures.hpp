@@ -33,6 +33,7 @@ inline Frame syntheticFrame(const Model& model, double time_s, double topTension
   for (int i = 0; i <= elements; ++i) {
     const double s = static_cast<double>(i) / elements;  // 0 at the buoy, 1 at the anchor
     frame.nodeX_m.push_back(buoyX_m * (1.0 - s));
+    frame.nodeY_m.push_back(0.0);
     frame.nodeZ_m.push_back(buoyZ_m + (depth_m - buoyZ_m) * std::pow(s, 0.7));
   }
   for (int e = 0; e < elements; ++e) {

@@ -130,7 +130,7 @@ TEST(ReportPreview, AxesHoldEverySampleOfTheWindow) {
   const AxisRange tension = preview.tension_kN();
   EXPECT_NEAR(tension.low(), low_kN - 0.1 * (high_kN - low_kN), 1e-12);  // 10 % either side
   EXPECT_NEAR(tension.high(), high_kN + 0.1 * (high_kN - low_kN), 1e-12);
-  const AxisRange x = preview.x_m();
+  const AxisRange x = preview.along_m();  // in the plane +X: X itself
   EXPECT_DOUBLE_EQ(x.low(), 0.0);    // the anchor
   EXPECT_DOUBLE_EQ(x.high(), 55.0);  // the synthetic buoy
 }
