@@ -49,6 +49,7 @@ class ReportCompositor final : public FramePainter {
 
   const FrameRenderer& view() const { return view_; }
   const ReportSplit& split() const { return split_; }
+  const ProfilePlane& profilePlane() const { return plane_; }
 
  private:
   ReportSplit split_;

@@ -2,7 +2,6 @@
 // round (one metre as long across as up), north is up and east right, and the arrows
 // point where the water goes.
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +12,7 @@
 
 #include "analysis/watch_circle.hpp"
 #include "file_checks.hpp"
+#include "png_checks.hpp"
 #include "plot/csv_table.hpp"
 #include "plot/figure_style.hpp"
 #include "plot/watch_circle_figure.hpp"
@@ -81,101 +81,19 @@ WatchCircleFigure surgingBuoy(double offset_m, double bearing_deg, double amplit
   return withCircle(std::move(figure));
 }
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-};
-
-Image readPng(const std::filesystem::path& path) {
-  Image image;
-  int channels = 0;
-  unsigned char* pixels = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
-  if (pixels == nullptr) return image;
-  image.rgb.assign(pixels, pixels + 3 * image.width * image.height);
-  stbi_image_free(pixels);
-  return image;
-}
-
-template <typename Predicate>
-std::vector<bool> maskWhere(const Image& image, Predicate pixelMatches) {
-  std::vector<bool> mask(static_cast<std::size_t>(image.width * image.height));
-  for (std::size_t p = 0; p < mask.size(); ++p) {
-    const unsigned char* c = &image.rgb[3 * p];
-    mask[p] = pixelMatches(int{c[0]}, int{c[1]}, int{c[2]});
-  }
-  return mask;
-}
-
-// Pixels within a small distance of the colour (anti-aliased edges are left out).
-std::vector<bool> maskOf(const Image& image, const Rgb& colour, int tolerance = 60) {
-  return maskWhere(image, [&colour, tolerance](int r, int g, int b) {
-    return std::abs(r - colour.r) + std::abs(g - colour.g) + std::abs(b - colour.b) < tolerance;
-  });
-}
+using test::Box;
+using test::Centroid;
+using test::centroidOfDifference;
+using test::Image;
+using test::largestComponent;
+using test::maskOf;
+using test::maskWhere;
+using test::readPng;
 
 // The thin blue track, however faint its anti-aliasing makes it: blue well above red and
 // above green (white, greys, ink, purple, orange and green are not).
 std::vector<bool> trackMask(const Image& image) {
   return maskWhere(image, [](int r, int g, int b) { return b - r > 40 && b > g + 10; });
-}
-
-struct Box {
-  int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
-  std::size_t pixels = 0;
-  int width() const { return x1 - x0 + 1; }
-  int height() const { return y1 - y0 + 1; }
-};
-
-// The bounding box of the largest 8-connected set of masked pixels.
-Box largestComponent(const Image& image, std::vector<bool> mask) {
-  Box best;
-  for (int start = 0; start < image.width * image.height; ++start) {
-    if (!mask[static_cast<std::size_t>(start)]) continue;
-    Box box{start % image.width, start % image.width, start / image.width, start / image.width, 0};
-    std::deque<int> queue = {start};
-    mask[static_cast<std::size_t>(start)] = false;
-    while (!queue.empty()) {
-      const int p = queue.front();
-      queue.pop_front();
-      const int x = p % image.width, y = p / image.width;
-      box = {std::min(box.x0, x), std::max(box.x1, x), std::min(box.y0, y), std::max(box.y1, y),
-             box.pixels + 1};
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= image.width || ny >= image.height) continue;
-          const auto q = static_cast<std::size_t>(ny * image.width + nx);
-          if (!mask[q]) continue;
-          mask[q] = false;
-          queue.push_back(static_cast<int>(q));
-        }
-      }
-    }
-    if (box.pixels > best.pixels) best = box;
-  }
-  return best;
-}
-
-struct Centroid {
-  double x = 0.0, row = 0.0;  // row grows downward
-  std::size_t pixels = 0;
-};
-
-// Of the pixels masked in a and not in b.
-Centroid centroidOfDifference(const Image& image, const std::vector<bool>& a,
-                              const std::vector<bool>& b) {
-  Centroid c;
-  for (std::size_t p = 0; p < a.size(); ++p) {
-    if (!a[p] || b[p]) continue;
-    c.x += static_cast<double>(p % static_cast<std::size_t>(image.width));
-    c.row += static_cast<double>(p / static_cast<std::size_t>(image.width));
-    ++c.pixels;
-  }
-  if (c.pixels > 0) {
-    c.x /= static_cast<double>(c.pixels);
-    c.row /= static_cast<double>(c.pixels);
-  }
-  return c;
 }
 
 Image drawnPng(const std::string& testName, const WatchCircleFigure& figure,

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
+#include "analysis/run_analysis.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
@@ -133,6 +136,45 @@ TEST(ReportPreview, AxesHoldEverySampleOfTheWindow) {
   const AxisRange x = preview.along_m();  // in the plane +X: X itself
   EXPECT_DOUBLE_EQ(x.low(), 0.0);    // the anchor
   EXPECT_DOUBLE_EQ(x.high(), 55.0);  // the synthetic buoy
+}
+
+// The synthetic frame turned by heading_deg about the anchor's vertical.
+Frame turned(Frame frame, double heading_deg) {
+  const double c = std::cos(heading_deg * std::numbers::pi / 180.0);
+  const double s = std::sin(heading_deg * std::numbers::pi / 180.0);
+  for (std::size_t i = 0; i < frame.nodeX_m.size(); ++i) {
+    const double x = frame.nodeX_m[i], y = frame.nodeY_m[i];
+    frame.nodeX_m[i] = c * x - s * y;
+    frame.nodeY_m[i] = s * x + c * y;
+  }
+  return frame;
+}
+
+// A line along 60°: the preview's plane goes through the anchor and the buoy, its axis
+// holds the distances along it (0 to 55 m, as the same line along +X), and the profile
+// panel draws the line as it draws the line along +X: the same pixels above the axis label.
+TEST(ReportPreview, ProfilePanelIsInThePlaneThroughTheAnchorAndTheMeanBuoy) {
+  const Model model(paperModelDef());
+  ReportPreview alongX(mooringSiteOf(model)), along60(mooringSiteOf(model));
+  for (int k = 0; k < 10; ++k) {
+    alongX.add(syntheticFrame(model, 120.0 + k, 500.0 + 40.0 * k));
+    along60.add(turned(syntheticFrame(model, 120.0 + k, 500.0 + 40.0 * k), 60.0));
+  }
+  EXPECT_TRUE(alongX.plane().isPlusX());
+  EXPECT_NEAR(along60.plane().heading_deg(), 60.0, 1e-9);
+  EXPECT_NEAR(along60.along_m().low(), 0.0, 1e-9);
+  EXPECT_NEAR(along60.along_m().high(), 55.0, 1e-9);
+
+  const Frame reference = syntheticFrame(model, 0.0);
+  ReportCompositor straight(model, reportVideo(), CameraDef{}, "report", reference, alongX);
+  ReportCompositor turnedLine(model, reportVideo(), CameraDef{}, "report", reference, along60);
+  EXPECT_NEAR(turnedLine.profilePlane().heading_deg(), 60.0, 1e-9);
+  const RgbaImage a = straight.render(syntheticFrame(model, 124.0, 660.0));
+  const RgbaImage b = turnedLine.render(turned(syntheticFrame(model, 124.0, 660.0), 60.0));
+  const int x0 = straight.split().view_px, h = straight.height();
+  // The profile panel is the upper 60 %; its axis label ("X" or "along 60°") is at its foot.
+  EXPECT_EQ(differingPixels(a, b, x0, a.width, 0, static_cast<int>(0.5 * h)), 0);
+  EXPECT_GT(differingPixels(a, b, x0, a.width, static_cast<int>(0.5 * h), static_cast<int>(0.6 * h)), 0);
 }
 
 TEST(ReportPreview, FirstPassFollowsTheSimulationAndStopsWhenAsked) {
