@@ -126,17 +126,21 @@ PlaneProfile RunAnalysis::planeProfile() const {
   profile.along_m = std::move(mean.along_m);
   profile.offPlane_m = std::move(mean.offPlane_m);
   profile.z_down_m = meanNodeZ_m();
-  double maxAbsOffPlane_m = 0.0;
-  for (double off_m : profile.offPlane_m) maxAbsOffPlane_m = std::max(maxAbsOffPlane_m, std::abs(off_m));
+  const auto largestAbs = [](double largest, std::span<const double> values) {
+    for (double value : values) largest = std::max(largest, std::abs(value));
+    return largest;
+  };
+  double maxAbsOffPlane_m = largestAbs(0.0, profile.offPlane_m);
   profile.maxAbsOffPlaneMean_m = maxAbsOffPlane_m;
 
   const std::size_t nodes = sumNodeX_m_.size();
-  for (std::size_t first = 0; nodes > 0 && first < envelopeX_m_.size(); first += nodes) {
-    const PlaneCoordinates frame = planeCoordinates(profile.plane, std::span(envelopeX_m_).subspan(first, nodes),
-                                                    std::span(envelopeY_m_).subspan(first, nodes));
-    profile.envelope.include(frame.along_m, std::span(envelopeZ_m_).subspan(first, nodes));
+  const std::span<const double> x_m(envelopeX_m_), y_m(envelopeY_m_), z_m(envelopeZ_m_);
+  for (std::size_t first = 0; nodes > 0 && first < x_m.size(); first += nodes) {
+    const PlaneCoordinates frame =
+        planeCoordinates(profile.plane, x_m.subspan(first, nodes), y_m.subspan(first, nodes));
+    profile.envelope.include(frame.along_m, z_m.subspan(first, nodes));
     profile.planEnvelope.include(frame.along_m, frame.offPlane_m);
-    for (double off_m : frame.offPlane_m) maxAbsOffPlane_m = std::max(maxAbsOffPlane_m, std::abs(off_m));
+    maxAbsOffPlane_m = largestAbs(maxAbsOffPlane_m, frame.offPlane_m);
   }
   profile.maxAbsOffPlane_m = maxAbsOffPlane_m;
   profile.offPlaneThreshold_m = offPlaneThreshold_m(site_.waterDepth_m);

@@ -85,9 +85,9 @@ std::string runConditions(const SceneDef& scene) {
       directions.waves_deg ? fmt::format("H = {:g} m, T = {:g} s{}", model.waves.height_m, model.waves.period_s,
                                          showDirections ? towards(directions.waves_deg) : std::string())
                            : std::string("no waves");
-  const std::string profile = current.type() == CurrentProfileType::Uniform ? std::string()
-                              : current.hasOneDirection()                  ? fmt::format(" ({})", toString(current.type()))
-                                                                           : fmt::format(" ({}, turning with depth)", toString(current.type()));
+  std::string profile;  // what U means for a profile that is not uniform
+  if (current.type() != CurrentProfileType::Uniform)
+    profile = fmt::format(" ({}{})", toString(current.type()), current.hasOneDirection() ? "" : ", turning with depth");
   return fmt::format("{}, U = {:.2f} m/s{}{}, {} elements", waves, current.surfaceSpeed_m_s(),
                      showDirections ? towards(directions.surfaceCurrent_deg) : std::string(), profile,
                      model.line.elements);

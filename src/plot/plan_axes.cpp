@@ -37,9 +37,9 @@ AxesSpec planAxes(const FigureStyle& style, const PlanAxesRequest& request) {
   // Twice: the left margin follows the tick labels of the equalised range.
   for (int pass = 0; pass < 2; ++pass) {
     const AxesMargins margins = axesMargins(style, spec);
-    PageBox frame = insetBox(style, request.region, margins.left_px,
-                             margins.right_px + request.right_px, margins.bottom_px,
-                             request.top_px);
+    PageBox frame =
+        insetBox(style, request.region, margins.left_px, margins.right_px + request.right_px,
+                 margins.bottom_px, request.top_px);
     const double side_px =
         std::min((frame.x1 - frame.x0) * style.width_px, (frame.y1 - frame.y0) * style.height_px);
     frame.x1 = frame.x0 + side_px / style.width_px;

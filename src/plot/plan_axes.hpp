@@ -14,11 +14,11 @@ inline constexpr const char* kPlanEastLabel = "Y (east) [m]";
 inline constexpr const char* kPlanNorthLabel = "X (north) [m]";
 
 struct PlanAxesRequest {
-  AxisRange east_m;   // extent of everything drawn (padded by the caller)
+  AxisRange east_m;  // extent of everything drawn (padded by the caller)
   AxisRange north_m;
-  PageBox region;            // part of the page for the frame and its decorations
-  double right_px = 0.0;     // room beside the frame (legend, colour bar)
-  double top_px = 0.0;       // room above the frame (a page title)
+  PageBox region;         // part of the page for the frame and its decorations
+  double right_px = 0.0;  // room beside the frame (legend, colour bar)
+  double top_px = 0.0;    // room above the frame (a page title)
 };
 
 // A square frame at the top left of the region and the data ranges widened about their
@@ -28,9 +28,9 @@ AxesSpec planAxes(const FigureStyle& style, const PlanAxesRequest& request);
 
 // Two centred lines above a plan's frame: a title and a line of numbers beneath it.
 struct PlanHeading {
-  double titleCentreY = 1.0;     // normalised page coordinates
+  double titleCentreY = 1.0;  // normalised page coordinates
   double subtitleCentreY = 1.0;
-  double top_px = 0.0;           // what the heading takes of the page: PlanAxesRequest::top_px
+  double top_px = 0.0;  // what the heading takes of the page: PlanAxesRequest::top_px
 };
 PlanHeading planHeading(const FigureStyle& style);
 void drawPlanHeading(PlotStream& stream, const PlanHeading& heading, std::string_view title,

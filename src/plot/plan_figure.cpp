@@ -16,7 +16,7 @@ namespace {
 
 // On the page the horizontal axis is east (Y) and the vertical axis north (X): every
 // point below is passed as (east, north).
-constexpr double kLineWidth = 2.0;        // of the style's line width, as the tension profile
+constexpr double kLineWidth = 2.0;  // of the style's line width, as the tension profile
 constexpr double kPlaneWidth = 0.8;
 constexpr double kPlaneReach = 1.15;      // the plane's line, in the line's farthest reach
 constexpr double kColourBarHeight = 0.6;  // of the frame's height
@@ -26,8 +26,9 @@ void validate(const PlanFigure& figure) {
   const std::size_t n = figure.x_m.size();
   if (n < 2 || figure.y_m.size() != n || figure.z_down_m.size() != n ||
       (!figure.offPlane_m.empty() && figure.offPlane_m.size() != n)) {
-    throw std::invalid_argument("plan figure: need >= 2 nodes with one x, y, z (and off-plane "
-                                "distance, if any) each");
+    throw std::invalid_argument(
+        "plan figure: need >= 2 nodes with one x, y, z (and off-plane "
+        "distance, if any) each");
   }
   if (figure.sweptX_m.size() != figure.sweptY_m.size()) {
     throw std::invalid_argument("plan figure: the swept band needs one y per x");
@@ -48,10 +49,11 @@ CsvTable tableOf(const PlanFigure& figure) {
   for (std::size_t i = 0; i < figure.x_m.size(); ++i) {
     const bool clump =
         std::find(figure.clumpNodes.begin(), figure.clumpNodes.end(), i) != figure.clumpNodes.end();
-    table.addRow({std::to_string(i), CsvTable::formatNumber(figure.x_m[i]),
-                  CsvTable::formatNumber(figure.y_m[i]), CsvTable::formatNumber(figure.z_down_m[i]),
-                  figure.offPlane_m.empty() ? std::string() : CsvTable::formatNumber(figure.offPlane_m[i]),
-                  clump ? "1" : "0"});
+    table.addRow(
+        {std::to_string(i), CsvTable::formatNumber(figure.x_m[i]),
+         CsvTable::formatNumber(figure.y_m[i]), CsvTable::formatNumber(figure.z_down_m[i]),
+         figure.offPlane_m.empty() ? std::string() : CsvTable::formatNumber(figure.offPlane_m[i]),
+         clump ? "1" : "0"});
   }
   return table;
 }
@@ -73,8 +75,8 @@ struct PlaneLine {
 PlaneLine planeLine(const PlanFigure& figure, double heading_deg) {
   double reach_m = 0.0;
   for (std::size_t i = 0; i < figure.x_m.size(); ++i) {
-    reach_m = std::max(reach_m, std::hypot(figure.x_m[i] - figure.anchorX_m,
-                                           figure.y_m[i] - figure.anchorY_m));
+    reach_m = std::max(
+        reach_m, std::hypot(figure.x_m[i] - figure.anchorX_m, figure.y_m[i] - figure.anchorY_m));
   }
   const double radians = heading_deg * std::numbers::pi / 180.0;
   const double length_m = kPlaneReach * reach_m;
@@ -162,7 +164,8 @@ void draw(PlotStream& stream, const PlanFigure& figure) {
 FigureFiles writePlanFigure(const FigureOutput& output, const PlanFigure& figure) {
   validate(figure);
   const NamedTable tables[] = {{"", tableOf(figure)}};
-  return writeFigure(output, [&figure](PlotStream& stream) { draw(stream, figure); }, tables);
+  return writeFigure(
+      output, [&figure](PlotStream& stream) { draw(stream, figure); }, tables);
 }
 
 }  // namespace buoysim

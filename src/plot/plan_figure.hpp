@@ -30,7 +30,8 @@ struct PlanFigure {
   std::vector<double> sweptX_m;
   std::vector<double> sweptY_m;
   std::string sweptLabel = "Swept over the last wave period";
-  std::optional<double> planeHeading_deg;  // the profiles' plane (from +X towards +Y); none: not drawn
+  std::optional<double>
+      planeHeading_deg;  // the profiles' plane (from +X towards +Y); none: not drawn
   std::string clumpLabel = "Clump mass";
 };
 

@@ -37,7 +37,8 @@ struct TitlePlacement {
   double height_px = 0.0;
   double centre_px = 0.0;
 };
-TitlePlacement placeTitle(const FigureStyle& style, std::string_view title, double wantedCentre_px) {
+TitlePlacement placeTitle(const FigureStyle& style, std::string_view title,
+                          double wantedCentre_px) {
   const double edge_px = kPageEdge_em * style.fontHeight_px;
   const double room_px = style.width_px - 2.0 * edge_px;
   const double height_px = style.fontHeight_px * style.titleScale;
@@ -45,7 +46,8 @@ TitlePlacement placeTitle(const FigureStyle& style, std::string_view title, doub
   TitlePlacement placement;
   placement.height_px = natural_px > room_px ? height_px * room_px / natural_px : height_px;
   const double half_px = 0.5 * std::min(natural_px, room_px);
-  placement.centre_px = std::clamp(wantedCentre_px, edge_px + half_px, style.width_px - edge_px - half_px);
+  placement.centre_px =
+      std::clamp(wantedCentre_px, edge_px + half_px, style.width_px - edge_px - half_px);
   return placement;
 }
 

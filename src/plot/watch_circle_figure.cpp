@@ -169,7 +169,9 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
   layout.heading = planHeading(style);
   // A square frame, top left: the circle about the anchor fills it.
   layout.axes = planAxes(style, {padded(rangeOf({east, figure.y_m}), 0.06),
-                                 padded(rangeOf({north, figure.x_m}), 0.06), {}, legend_px,
+                                 padded(rangeOf({north, figure.x_m}), 0.06),
+                                 {},
+                                 legend_px,
                                  layout.heading.top_px});
   const AxesSpec& spec = layout.axes;
 

@@ -62,8 +62,8 @@ bool hasColumn(const CsvTable& table, std::string_view name) {
 
 TEST(RunFigures, EveryFigureIsWrittenAndItsCsvHoldsThePlottedData) {
   const auto dir = scratchDir("run_figures");
-  const ShortRun run = runFigures("scenes/paper.yaml",
-                                  {"simulation.duration_s=60", "simulation.analysis_start_s=20", "line.elements=12"}, dir);
+  const ShortRun run = runFigures(
+      "scenes/paper.yaml", {"simulation.duration_s=60", "simulation.analysis_start_s=20", "line.elements=12"}, dir);
   const Model model(run.scene.model);
   const RunAnalysis& analysis = run.analysis;
   ASSERT_EQ(run.images.size(), 10u);  // five figures, PNG and SVG: no plan of a line in its plane

@@ -90,7 +90,7 @@ struct Centroid {
 
 // Of the pixels masked in a and not in b.
 inline Centroid centroidOfDifference(const Image& image, const std::vector<bool>& a,
-                              const std::vector<bool>& b) {
+                                     const std::vector<bool>& b) {
   Centroid c;
   for (std::size_t p = 0; p < a.size(); ++p) {
     if (!a[p] || b[p]) continue;

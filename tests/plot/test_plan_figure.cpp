@@ -46,8 +46,9 @@ PlanFigure straightLine(double heading_deg, double bow_m = 0.0) {
 }
 
 Image drawn(const std::string& testName, const PlanFigure& figure) {
-  return readPng(writePlanFigure(test::figureOutput(testName, kPlanFigureName, {PlotDevice::Png}), figure)
-                     .images.at(0));
+  return readPng(
+      writePlanFigure(test::figureOutput(testName, kPlanFigureName, {PlotDevice::Png}), figure)
+          .images.at(0));
 }
 
 // viridis' ends: yellow (t = 1) and dark purple (t = 0).
@@ -55,13 +56,15 @@ std::vector<bool> yellow(const Image& image) {
   return maskWhere(image, [](int r, int g, int b) { return r > 180 && g > 180 && b < 110; });
 }
 std::vector<bool> purple(const Image& image) {
-  return maskWhere(image, [](int r, int g, int b) { return r < 110 && g < 60 && b > 60 && b - g > 30; });
+  return maskWhere(image,
+                   [](int r, int g, int b) { return r < 110 && g < 60 && b > 60 && b - g > 30; });
 }
 
 // The frame's right edge: the rightmost column of ink nearly as long as the longest (the
 // colour bar's outline beside it is shorter).
 int frameRightColumn(const Image& image) {
-  const std::vector<bool> ink = maskWhere(image, [](int r, int g, int b) { return r + g + b < 200; });
+  const std::vector<bool> ink =
+      maskWhere(image, [](int r, int g, int b) { return r + g + b < 200; });
   std::vector<int> count(static_cast<std::size_t>(image.width));
   for (std::size_t p = 0; p < ink.size(); ++p)
     if (ink[p]) ++count[p % static_cast<std::size_t>(image.width)];
@@ -75,7 +78,8 @@ int frameRightColumn(const Image& image) {
 // mask inside (left of) or beside (right of) the frame only.
 std::vector<bool> leftOf(const Image& image, std::vector<bool> mask, int column, bool inside) {
   for (std::size_t p = 0; p < mask.size(); ++p)
-    if ((static_cast<int>(p % static_cast<std::size_t>(image.width)) < column) != inside) mask[p] = false;
+    if ((static_cast<int>(p % static_cast<std::size_t>(image.width)) < column) != inside)
+      mask[p] = false;
   return mask;
 }
 
@@ -120,9 +124,11 @@ TEST(PlanFigure, NorthIsUpEastIsRightAndTheColoursFollowTheBar) {
     EXPECT_LT(ends->barTop.row, ends->barFoot.row - 100.0);
     EXPECT_NEAR(ends->barTop.x, ends->barFoot.x, 5.0);
   }
-  EXPECT_LT(north.shallow.row, north.deep.row - 200.0) << "the buoy to the north is drawn above the anchor";
+  EXPECT_LT(north.shallow.row, north.deep.row - 200.0)
+      << "the buoy to the north is drawn above the anchor";
   EXPECT_NEAR(north.shallow.x, north.deep.x, 5.0);
-  EXPECT_GT(east.shallow.x, east.deep.x + 200.0) << "the buoy to the east is drawn right of the anchor";
+  EXPECT_GT(east.shallow.x, east.deep.x + 200.0)
+      << "the buoy to the east is drawn right of the anchor";
   EXPECT_NEAR(east.shallow.row, east.deep.row, 5.0);
 }
 
@@ -149,13 +155,15 @@ TEST(ProfileHorizontal, XByDefaultAndTheDistanceAlongAPlane) {
   EXPECT_EQ(ProfileHorizontal{}.column("_min_m"), "x_min_m");
   const ProfileHorizontal along = profileHorizontalAlong(47.0);
   EXPECT_EQ(along.axisLabel, "Horizontal distance from anchor along 47° (m)");
-  EXPECT_EQ(profileHorizontalAlong(-0.02).axisLabel, "Horizontal distance from anchor along 0° (m)");
+  EXPECT_EQ(profileHorizontalAlong(-0.02).axisLabel,
+            "Horizontal distance from anchor along 0° (m)");
   ProfilePlane plusX;
   EXPECT_EQ(profileHorizontalOf(plusX).columnPrefix, "x");
   ProfilePlane plane = plusX;
   plane.headingX = std::cos(0.5);
   plane.headingY = std::sin(0.5);
-  EXPECT_EQ(profileHorizontalOf(plane).axisLabel, profileHorizontalAlong(plane.heading_deg()).axisLabel);
+  EXPECT_EQ(profileHorizontalOf(plane).axisLabel,
+            profileHorizontalAlong(plane.heading_deg()).axisLabel);
   const ProfilePlane same[] = {plane, plane};
   EXPECT_EQ(profileHorizontalOf(same).columnPrefix, "s");
   const ProfilePlane mixed[] = {plusX, plane};
@@ -164,9 +172,11 @@ TEST(ProfileHorizontal, XByDefaultAndTheDistanceAlongAPlane) {
   const test::SyntheticProfile p = test::syntheticProfile(0.5);
   ProfileFamilyFigure family;
   family.horizontal = along;
-  family.series.push_back({"Mean profile", p.x_m, p.z_down_m, test::syntheticEnvelope(0.5, 1.0), {}});
-  const CsvTable profile =
-      CsvTable::read(writeProfileFamilyFigure(test::figureOutput("profile_along", "profile"), family).tables.at(0));
+  family.series.push_back(
+      {"Mean profile", p.x_m, p.z_down_m, test::syntheticEnvelope(0.5, 1.0), {}});
+  const CsvTable profile = CsvTable::read(
+      writeProfileFamilyFigure(test::figureOutput("profile_along", "profile"), family)
+          .tables.at(0));
   EXPECT_EQ(profile.numericColumn("s_m"), p.x_m);
   EXPECT_EQ(profile.numericColumn("s_max_m"), family.series[0].envelope->xMax_m);
   EXPECT_THROW(profile.columnIndex("x_m"), std::out_of_range);
@@ -176,9 +186,10 @@ TEST(ProfileHorizontal, XByDefaultAndTheDistanceAlongAPlane) {
   coloured.x_m = p.x_m;
   coloured.z_down_m = p.z_down_m;
   coloured.elementTension_N.assign(p.x_m.size() - 1, 500.0);
-  const CsvTable segments = CsvTable::read(
-      writeTensionProfileFigure(test::figureOutput("tension_profile_along", "tension_profile"), coloured)
-          .tables.at(0));
+  const CsvTable segments =
+      CsvTable::read(writeTensionProfileFigure(
+                         test::figureOutput("tension_profile_along", "tension_profile"), coloured)
+                         .tables.at(0));
   EXPECT_EQ(segments.number(0, segments.columnIndex("s_start_m")), p.x_m[0]);
   EXPECT_EQ(segments.number(0, segments.columnIndex("s_end_m")), p.x_m[1]);
 }

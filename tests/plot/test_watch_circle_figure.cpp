@@ -12,10 +12,10 @@
 
 #include "analysis/watch_circle.hpp"
 #include "file_checks.hpp"
-#include "png_checks.hpp"
 #include "plot/csv_table.hpp"
 #include "plot/figure_style.hpp"
 #include "plot/watch_circle_figure.hpp"
+#include "png_checks.hpp"
 #include "synthetic_data.hpp"
 
 namespace buoysim {
