@@ -82,8 +82,8 @@ int paperFigures(const FiguresOptions& options) {
 void addFiguresCommand(CLI::App& app, int& exitCode) {
   auto options = std::make_shared<FiguresOptions>();
   CLI::App* command = app.add_subcommand("figures", "Run a scene and write its figures (profile, tension "
-                                                    "profile, time series, range graph), or with --paper the "
-                                                    "paper's Fig. 6-8 and Tables 1-2");
+                                                    "profile, time series, range graph, watch circle, plan), or "
+                                                    "with --paper the paper's Fig. 6-8 and Tables 1-2");
   command->add_option("scene", options->scene.scenePath, "Scene file (YAML), e.g. scenes/paper.yaml");
   command->add_option("-o,--output", options->scene.outputDir,
                       "Output folder (default: output/<scene name>, or output/paper_figures)");
