@@ -26,6 +26,17 @@ constexpr int kCircleSegments = 360;
 constexpr double kCompassExtent = 1.55;   // the compass window about its centre, in arrow lengths
 constexpr double kCompassLabel_em = 4.0;  // room right of the window for "E (+Y)"
 constexpr double kCurrentArrowLength = 0.72;  // shorter than the waves' when both point alike
+// A track that reaches less than kZoomBelow of the watch circle's radius from its mean is a
+// speck on the page: an inset shows it about the mean, holding its reach kZoomMargin times,
+// in a square of half side kZoomHalfSide radii on the side of the anchor away from the mean,
+// kZoomClearance radii clear of the anchor.
+constexpr double kZoomBelow = 0.1;
+constexpr double kZoomHalfSide = 0.4;
+constexpr double kZoomClearance = 0.06;
+constexpr double kZoomMargin = 1.3;
+constexpr const char* kZoomTitle = "Near the mean position";
+constexpr int kZoomTicks = 3;
+constexpr int kZoomArcPoints = 200;
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
@@ -188,6 +199,130 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
   return layout;
 }
 
+// How far the track and its 95 % circle reach from the mean position.
+double reachFromMean_m(const WatchCircleFigure& figure) {
+  const WatchCircle& c = figure.circle;
+  double reach_m = c.radius95_m;
+  for (std::size_t i = 0; i < figure.x_m.size(); ++i) {
+    reach_m = std::max(reach_m, std::hypot(figure.x_m[i] - c.meanX_m, figure.y_m[i] - c.meanY_m));
+  }
+  return reach_m;
+}
+
+// Where the inset goes on the page (none when the track is large enough to see), and the
+// half side of the square it shows about the mean, in metres.
+struct Zoom {
+  PageBox box;
+  double halfSide_m = 0.0;
+};
+std::optional<Zoom> zoomOf(const AxesSpec& spec, const WatchCircleFigure& figure) {
+  const WatchCircle& c = figure.circle;
+  const double radius_m = c.maxDistance_m;
+  const double reach_m = reachFromMean_m(figure);
+  if (!(radius_m > 0.0) || c.meanOffset_m < 0.5 * radius_m || reach_m >= kZoomBelow * radius_m) {
+    return std::nullopt;
+  }
+  const double awayEast = -(c.meanY_m - figure.anchorY_m) / c.meanOffset_m;
+  const double awayNorth = -(c.meanX_m - figure.anchorX_m) / c.meanOffset_m;
+  const double half_m = kZoomHalfSide * radius_m;
+  // Far enough along the way away from the mean for the square to clear the anchor.
+  const double distance_m =
+      (half_m + kZoomClearance * radius_m) / std::max(std::abs(awayEast), std::abs(awayNorth));
+  const double centreEast = figure.anchorY_m + distance_m * awayEast;
+  const double centreNorth = figure.anchorX_m + distance_m * awayNorth;
+  const auto pageX = [&spec](double east_m) {
+    return spec.frame.x0 +
+           (east_m - spec.x.min) / (spec.x.max - spec.x.min) * (spec.frame.x1 - spec.frame.x0);
+  };
+  const auto pageY = [&spec](double north_m) {
+    return spec.frame.y0 +
+           (north_m - spec.y.min) / (spec.y.max - spec.y.min) * (spec.frame.y1 - spec.frame.y0);
+  };
+  return Zoom{{pageX(centreEast - half_m), pageX(centreEast + half_m), pageY(centreNorth - half_m),
+               pageY(centreNorth + half_m)},
+              std::max(kZoomMargin * reach_m, 1.0e-3)};
+}
+
+// The inset's axes and its card: a square frame (equal spans about the mean: one metre as
+// long across as up) as large as the room the zoom gives, with tight margins for the tick
+// labels and a line of title, the card shrunk round them and centred in that room.
+struct ZoomLayout {
+  AxesSpec axes;
+  PageBox card;
+};
+ZoomLayout zoomLayout(const FigureStyle& style, const Zoom& zoom, const WatchCircle& c) {
+  ZoomLayout layout;
+  AxesSpec& spec = layout.axes;
+  spec.x = {c.meanY_m - zoom.halfSide_m, c.meanY_m + zoom.halfSide_m};
+  spec.y = {c.meanX_m - zoom.halfSide_m, c.meanX_m + zoom.halfSide_m};
+  spec.targetTicksX = kZoomTicks;
+  spec.targetTicksY = kZoomTicks;
+  const double e = style.fontHeight_px;
+  const double left_px = e * (1.1 + tickLabelWidth_em(spec.y, kZoomTicks)), right_px = 0.9 * e;
+  const double bottom_px = 2.0 * e, top_px = 1.7 * e;
+  const double side_px =
+      std::min((zoom.box.x1 - zoom.box.x0) * style.width_px - left_px - right_px,
+               (zoom.box.y1 - zoom.box.y0) * style.height_px - bottom_px - top_px);
+  const double title_px = (textWidth_em(kZoomTitle) + 1.0) * e;
+  const double cardWidth = std::max(left_px + side_px + right_px, title_px) / style.width_px;
+  const double cardHeight = (bottom_px + side_px + top_px) / style.height_px;
+  const double centreX = 0.5 * (zoom.box.x0 + zoom.box.x1),
+               centreY = 0.5 * (zoom.box.y0 + zoom.box.y1);
+  layout.card = {centreX - 0.5 * cardWidth, centreX + 0.5 * cardWidth, centreY - 0.5 * cardHeight,
+                 centreY + 0.5 * cardHeight};
+  const double spare = cardWidth - (left_px + side_px + right_px) / style.width_px;
+  spec.frame = insetBox(style, layout.card, left_px + 0.5 * spare * style.width_px,
+                        right_px + 0.5 * spare * style.width_px, bottom_px, top_px);
+  return layout;
+}
+
+// The arc of the circle about (north, east) through the window of half side half_m about
+// (aroundNorth, aroundEast), finely enough to look round at the inset's scale.
+Polyline arcNear(double north_m, double east_m, double radius_m, double aroundNorth_m,
+                 double aroundEast_m, double half_m) {
+  Polyline arc;
+  if (!(radius_m > 0.0)) return arc;
+  const double centreAngle = std::atan2(aroundEast_m - east_m, aroundNorth_m - north_m);
+  const double span = std::min(std::numbers::pi, 2.0 * half_m / radius_m);
+  for (int k = 0; k <= kZoomArcPoints; ++k) {
+    const double angle = centreAngle + span * (2.0 * k / kZoomArcPoints - 1.0);
+    arc.east_m.push_back(east_m + radius_m * std::sin(angle));
+    arc.north_m.push_back(north_m + radius_m * std::cos(angle));
+  }
+  return arc;
+}
+
+// The track, its mean and its 95 % circle about the mean, on a white card over the plot.
+void drawZoom(PlotStream& stream, const Zoom& zoom, const WatchCircleFigure& figure) {
+  plstream& pls = stream.pls();
+  const FigureStyle& style = stream.style();
+  const WatchCircle& c = figure.circle;
+  const ZoomLayout layout = zoomLayout(style, zoom, c);
+  const PageBox& card = layout.card;
+  const AxesSpec& spec = layout.axes;
+  pls.vpor(0.0, 1.0, 0.0, 1.0);
+  pls.wind(0.0, 1.0, 0.0, 1.0);
+  fillRectangle(stream, card.x0, card.x1, card.y0, card.y1, colour_slot::kBackground);
+  const double cardX[] = {card.x0, card.x1, card.x1, card.x0, card.x0};
+  const double cardY[] = {card.y0, card.y0, card.y1, card.y1, card.y0};
+  drawPolyline(stream, cardX, cardY, colour_slot::kMuted, style.axisLineWidth);
+  pls.col0(colour_slot::kInk);
+  pls.ptex(0.5 * (card.x0 + card.x1), card.y1 - 0.9 * style.fontHeight_px / style.height_px, 1.0,
+           0.0, 0.5, kZoomTitle);
+
+  beginAxes(stream, spec);
+  const Polyline farthest = arcNear(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m, c.meanX_m,
+                                    c.meanY_m, 2.0 * zoom.halfSide_m);
+  drawPolyline(stream, farthest.east_m, farthest.north_m, colour_slot::kInk,
+               kCircleWidth * style.lineWidth, line_style::kLongDash);
+  drawPolyline(stream, figure.y_m, figure.x_m, kTrackSlot, kTrackWidth * style.lineWidth);
+  const Polyline watch = circleAbout(c.meanX_m, c.meanY_m, c.radius95_m);
+  drawPolyline(stream, watch.east_m, watch.north_m, kMeanSlot, kCircleWidth * style.lineWidth);
+  const double meanEast[] = {c.meanY_m}, meanNorth[] = {c.meanX_m};
+  drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot, 0.7);
+  finishAxes(stream, spec);
+}
+
 // An arrow from the compass centre towards bearing_deg (0 north, 90 east).
 void drawArrow(PlotStream& stream, double bearing_deg, double length, std::size_t colour,
                double width_px) {
@@ -252,6 +387,7 @@ void draw(PlotStream& stream, const WatchCircleFigure& figure) {
   const double meanEast[] = {c.meanY_m}, meanNorth[] = {c.meanX_m};
   drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot);
   finishAxes(stream, spec);
+  if (const std::optional<Zoom> zoom = zoomOf(spec, figure)) drawZoom(stream, *zoom, figure);
 
   drawLegend(stream, spec.frame, legend, LegendPlacement::OutsideRight);
   if (layout.compass) drawCompass(stream, *layout.compass, figure);

@@ -203,6 +203,23 @@ TEST(WatchCircleFigure, CircleIsRoundOnThePage) {
   }
 }
 
+// A moored buoy's track is a speck beside its offset (0.5 m against 45 m): an inset shows it
+// about the mean, its 95 % circle large and round there, on the side of the anchor away
+// from the mean.
+TEST(WatchCircleFigure, ASpeckOfATrackGetsAnInsetAboutItsMean) {
+  const Image northEast = drawnPng("watch_circle_inset_ne", circlingBuoy(45.0, 60.0, 0.5));
+  const Image southWest = drawnPng("watch_circle_inset_sw", circlingBuoy(45.0, 240.0, 0.5));
+  const Box a = largestComponent(northEast, maskOf(northEast, kMeanColour));
+  const Box b = largestComponent(southWest, maskOf(southWest, kMeanColour));
+  for (const Box& ring : {a, b}) {
+    EXPECT_GT(ring.width(), 100) << "the circle about the mean is large in the inset";
+    EXPECT_LE(std::abs(ring.width() - ring.height()), 3) << ring.width() << " x " << ring.height();
+  }
+  // The buoy to the north-east: the inset south-west of the anchor, and the reverse.
+  EXPECT_LT(a.x0 + 200, b.x0);
+  EXPECT_GT(a.y0, b.y0 + 120);
+}
+
 // North (+X) up, east (+Y) right: a track north of the anchor is drawn above one east of it.
 TEST(WatchCircleFigure, NorthIsUpAndEastIsRight) {
   const Image north = drawnPng("watch_circle_north", surgingBuoy(30.0, 0.0, 6.0));
