@@ -292,6 +292,22 @@ Polyline arcNear(double north_m, double east_m, double radius_m, double aroundNo
   return arc;
 }
 
+// In the axes' window: the circle about the anchor through the farthest sample (dashed, or
+// the arc of it that an inset shows), the track, the circle about the mean holding 95 % of
+// the samples and the mean position.
+void drawTrack(PlotStream& stream, const WatchCircleFigure& figure, const Polyline& farthest,
+               double meanMarkerScale) {
+  const FigureStyle& style = stream.style();
+  const WatchCircle& c = figure.circle;
+  drawPolyline(stream, farthest.east_m, farthest.north_m, colour_slot::kInk,
+               kCircleWidth * style.lineWidth, line_style::kLongDash);
+  drawPolyline(stream, figure.y_m, figure.x_m, kTrackSlot, kTrackWidth * style.lineWidth);
+  const Polyline watch = circleAbout(c.meanX_m, c.meanY_m, c.radius95_m);
+  drawPolyline(stream, watch.east_m, watch.north_m, kMeanSlot, kCircleWidth * style.lineWidth);
+  const double meanEast[] = {c.meanY_m}, meanNorth[] = {c.meanX_m};
+  drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot, meanMarkerScale);
+}
+
 // The track, its mean and its 95 % circle about the mean, on a white card over the plot.
 void drawZoom(PlotStream& stream, const Zoom& zoom, const WatchCircleFigure& figure) {
   plstream& pls = stream.pls();
@@ -311,15 +327,10 @@ void drawZoom(PlotStream& stream, const Zoom& zoom, const WatchCircleFigure& fig
            0.0, 0.5, kZoomTitle);
 
   beginAxes(stream, spec);
-  const Polyline farthest = arcNear(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m, c.meanX_m,
-                                    c.meanY_m, 2.0 * zoom.halfSide_m);
-  drawPolyline(stream, farthest.east_m, farthest.north_m, colour_slot::kInk,
-               kCircleWidth * style.lineWidth, line_style::kLongDash);
-  drawPolyline(stream, figure.y_m, figure.x_m, kTrackSlot, kTrackWidth * style.lineWidth);
-  const Polyline watch = circleAbout(c.meanX_m, c.meanY_m, c.radius95_m);
-  drawPolyline(stream, watch.east_m, watch.north_m, kMeanSlot, kCircleWidth * style.lineWidth);
-  const double meanEast[] = {c.meanY_m}, meanNorth[] = {c.meanX_m};
-  drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot, 0.7);
+  drawTrack(stream, figure,
+            arcNear(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m, c.meanX_m, c.meanY_m,
+                    2.0 * zoom.halfSide_m),
+            0.7);
   finishAxes(stream, spec);
 }
 
@@ -376,16 +387,9 @@ void draw(PlotStream& stream, const WatchCircleFigure& figure) {
   const AxesSpec& spec = layout.axes;
 
   beginAxes(stream, spec);
-  const Polyline farthest = circleAbout(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m);
-  drawPolyline(stream, farthest.east_m, farthest.north_m, colour_slot::kInk,
-               kCircleWidth * style.lineWidth, line_style::kLongDash);
-  drawPolyline(stream, figure.y_m, figure.x_m, kTrackSlot, kTrackWidth * style.lineWidth);
-  const Polyline watch = circleAbout(c.meanX_m, c.meanY_m, c.radius95_m);
-  drawPolyline(stream, watch.east_m, watch.north_m, kMeanSlot, kCircleWidth * style.lineWidth);
   const double anchorEast[] = {figure.anchorY_m}, anchorNorth[] = {figure.anchorX_m};
   drawMarkers(stream, anchorEast, anchorNorth, marker::kSquare, colour_slot::kInk);
-  const double meanEast[] = {c.meanY_m}, meanNorth[] = {c.meanX_m};
-  drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot);
+  drawTrack(stream, figure, circleAbout(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m), 1.0);
   finishAxes(stream, spec);
   if (const std::optional<Zoom> zoom = zoomOf(spec, figure)) drawZoom(stream, *zoom, figure);
 

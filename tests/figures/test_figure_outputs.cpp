@@ -231,6 +231,7 @@ TEST(PaperFigures, ShortRunsWriteEveryFigureAndTableAndFig7IsAboutQuadratic) {
 
   const CsvTable profiles = CsvTable::read(dir / "fig6_profiles.csv");
   EXPECT_EQ(profiles.rowCount(), 6u * 21u);  // six currents, 21 nodes each
+  EXPECT_TRUE(hasColumn(profiles, "x_m"));   // the paper's runs go along +X: Fig. 6 stays in X
 }
 
 }  // namespace
