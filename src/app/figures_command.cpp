@@ -43,7 +43,7 @@ int sceneFigures(const SceneOptions& options) {
   claimOutputDir(outputDir, options.force);
   installInterruptHandlers();
   // Every frame of the output grid feeds the analysis as well as the recorder.
-  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves));
+  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
   const std::vector<double> grid_s = outputGrid(scene.simulation);
   const RecordedRun run = simulateAndRecord(scene, options.scenePath, model, statics, outputDir, grid_s,
                                             [&analysis](const Frame& frame) { return analysis(frame); });
@@ -82,8 +82,8 @@ int paperFigures(const FiguresOptions& options) {
 void addFiguresCommand(CLI::App& app, int& exitCode) {
   auto options = std::make_shared<FiguresOptions>();
   CLI::App* command = app.add_subcommand("figures", "Run a scene and write its figures (profile, tension "
-                                                    "profile, time series, range graph), or with --paper the "
-                                                    "paper's Fig. 6-8 and Tables 1-2");
+                                                    "profile, time series, range graph, watch circle, plan), or "
+                                                    "with --paper the paper's Fig. 6-8 and Tables 1-2");
   command->add_option("scene", options->scene.scenePath, "Scene file (YAML), e.g. scenes/paper.yaml");
   command->add_option("-o,--output", options->scene.outputDir,
                       "Output folder (default: output/<scene name>, or output/paper_figures)");

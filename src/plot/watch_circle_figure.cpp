@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "plot/direction_text.hpp"
+#include "plot/plan_axes.hpp"
 #include "plot/plot_legend.hpp"
 #include "plot/plot_primitives.hpp"
 
@@ -21,28 +23,22 @@ constexpr int kMeanSlot = colour_slot::kFamilyFirst + 3;  // reddish purple
 constexpr double kTrackWidth = 0.4;  // of the style's line width: a dense track stays legible
 constexpr double kCircleWidth = 0.8;
 constexpr int kCircleSegments = 360;
-constexpr int kTicks = 7;                 // the same on both axes, so equal spans get equal steps
 constexpr double kCompassExtent = 1.55;   // the compass window about its centre, in arrow lengths
 constexpr double kCompassLabel_em = 4.0;  // room right of the window for "E (+Y)"
 constexpr double kCurrentArrowLength = 0.72;  // shorter than the waves' when both point alike
+// A track that reaches less than kZoomBelow of the watch circle's radius from its mean is a
+// speck on the page: an inset shows it about the mean, holding its reach kZoomMargin times,
+// in a square of half side kZoomHalfSide radii on the side of the anchor away from the mean,
+// kZoomClearance radii clear of the anchor.
+constexpr double kZoomBelow = 0.1;
+constexpr double kZoomHalfSide = 0.4;
+constexpr double kZoomClearance = 0.06;
+constexpr double kZoomMargin = 1.3;
+constexpr const char* kZoomTitle = "Near the mean position";
+constexpr int kZoomTicks = 3;
+constexpr int kZoomArcPoints = 200;
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
-
-// Into [0, 360), as the bearing of a direction is written.
-double normalisedDegrees(double degrees) {
-  const double wrapped = std::fmod(degrees, 360.0);
-  const double positive = wrapped < 0.0 ? wrapped + 360.0 : wrapped;
-  return positive >= 360.0 ? 0.0 : positive;
-}
-
-std::string degreesText(double degrees) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", normalisedDegrees(degrees));
-  std::string label(text);
-  if (label.ends_with(".0")) label.resize(label.size() - 2);
-  if (label == "360") label = "0";  // 359.95 and up
-  return label + "°";
-}
 
 // Three significant figures for a few metres, whole metres beyond 100.
 std::string metresText(double metres) {
@@ -163,28 +159,11 @@ std::string numbersOf(const WatchCircle& c) {
          std::to_string(c.samples) + (c.samples == 1 ? " sample" : " samples");
 }
 
-// range widened about its centre to span (a wider range is kept).
-AxisRange centredWith(AxisRange range, double span) {
-  if (range.span() >= span) return range;
-  const double centre = 0.5 * (range.low() + range.high());
-  return {centre - 0.5 * span, centre + 0.5 * span};
-}
-
-// The shorter range padded so that a metre takes as many pixels across as up.
-void equaliseScales(const FigureStyle& style, AxesSpec& spec) {
-  const double width_px = (spec.frame.x1 - spec.frame.x0) * style.width_px;
-  const double height_px = (spec.frame.y1 - spec.frame.y0) * style.height_px;
-  const double metresPerPixel = std::max(spec.x.span() / width_px, spec.y.span() / height_px);
-  spec.x = centredWith(spec.x, metresPerPixel * width_px);
-  spec.y = centredWith(spec.y, metresPerPixel * height_px);
-}
-
 struct PlanLayout {
   AxesSpec axes;
   std::optional<PageBox> compass;  // beside the frame, below the legend; none without arrows
                                    // (a square window with room for a label on its right)
-  double titleCentreY = 1.0;       // page coordinates of the two title lines
-  double numbersCentreY = 1.0;
+  PlanHeading heading;             // the title and the numbers above the frame
 };
 
 PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure, double legend_px) {
@@ -195,37 +174,17 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
                          c.meanY_m - c.radius95_m, c.meanY_m + c.radius95_m};
   const double north[] = {figure.anchorX_m - c.maxDistance_m, figure.anchorX_m + c.maxDistance_m,
                           c.meanX_m - c.radius95_m, c.meanX_m + c.radius95_m};
-  const AxisRange dataEast = padded(rangeOf({east, figure.y_m}), 0.06);
-  const AxisRange dataNorth = padded(rangeOf({north, figure.x_m}), 0.06);
 
   const double e = style.fontHeight_px;
   PlanLayout layout;
-  layout.titleCentreY = 1.0 - e * (0.7 + 0.5 * style.titleScale) / style.height_px;
-  layout.numbersCentreY = 1.0 - e * (0.7 + style.titleScale + 0.6 + 0.5) / style.height_px;
-  const double top_px = e * (0.7 + style.titleScale + 0.6 + 1.0 + 1.1);
-
-  AxesSpec& spec = layout.axes;
-  spec.xLabel = "Y (east) [m]";
-  spec.yLabel = "X (north) [m]";
-  spec.targetTicksX = kTicks;
-  spec.targetTicksY = kTicks;
-  spec.x = dataEast;
-  spec.y = dataNorth;
-  // Twice: the left margin follows the tick labels of the equalised range.
-  for (int pass = 0; pass < 2; ++pass) {
-    const AxesMargins margins = axesMargins(style, spec);
-    PageBox frame = insetBox(style, {}, margins.left_px, margins.right_px + legend_px,
-                             margins.bottom_px, top_px);
-    // A square frame, top left: the circle about the anchor fills it.
-    const double side_px =
-        std::min((frame.x1 - frame.x0) * style.width_px, (frame.y1 - frame.y0) * style.height_px);
-    frame.x1 = frame.x0 + side_px / style.width_px;
-    frame.y0 = frame.y1 - side_px / style.height_px;
-    spec.frame = frame;
-    spec.x = dataEast;
-    spec.y = dataNorth;
-    equaliseScales(style, spec);
-  }
+  layout.heading = planHeading(style);
+  // A square frame, top left: the circle about the anchor fills it.
+  layout.axes = planAxes(style, {padded(rangeOf({east, figure.y_m}), 0.06),
+                                 padded(rangeOf({north, figure.x_m}), 0.06),
+                                 {},
+                                 legend_px,
+                                 layout.heading.top_px});
+  const AxesSpec& spec = layout.axes;
 
   if (figure.waveDirection_deg || figure.currentDirection_deg) {
     const double left_px = spec.frame.x1 * style.width_px + 1.1 * e;  // the legend's indent
@@ -238,6 +197,141 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
                 spec.frame.y0, spec.frame.y0 + side_px / style.height_px};
   }
   return layout;
+}
+
+// How far the track and its 95 % circle reach from the mean position.
+double reachFromMean_m(const WatchCircleFigure& figure) {
+  const WatchCircle& c = figure.circle;
+  double reach_m = c.radius95_m;
+  for (std::size_t i = 0; i < figure.x_m.size(); ++i) {
+    reach_m = std::max(reach_m, std::hypot(figure.x_m[i] - c.meanX_m, figure.y_m[i] - c.meanY_m));
+  }
+  return reach_m;
+}
+
+// Where the inset goes on the page (none when the track is large enough to see), and the
+// half side of the square it shows about the mean, in metres.
+struct Zoom {
+  PageBox box;
+  double halfSide_m = 0.0;
+};
+std::optional<Zoom> zoomOf(const AxesSpec& spec, const WatchCircleFigure& figure) {
+  const WatchCircle& c = figure.circle;
+  const double radius_m = c.maxDistance_m;
+  const double reach_m = reachFromMean_m(figure);
+  if (!(radius_m > 0.0) || c.meanOffset_m < 0.5 * radius_m || reach_m >= kZoomBelow * radius_m) {
+    return std::nullopt;
+  }
+  const double awayEast = -(c.meanY_m - figure.anchorY_m) / c.meanOffset_m;
+  const double awayNorth = -(c.meanX_m - figure.anchorX_m) / c.meanOffset_m;
+  const double half_m = kZoomHalfSide * radius_m;
+  // Far enough along the way away from the mean for the square to clear the anchor.
+  const double distance_m =
+      (half_m + kZoomClearance * radius_m) / std::max(std::abs(awayEast), std::abs(awayNorth));
+  const double centreEast = figure.anchorY_m + distance_m * awayEast;
+  const double centreNorth = figure.anchorX_m + distance_m * awayNorth;
+  const auto pageX = [&spec](double east_m) {
+    return spec.frame.x0 +
+           (east_m - spec.x.min) / (spec.x.max - spec.x.min) * (spec.frame.x1 - spec.frame.x0);
+  };
+  const auto pageY = [&spec](double north_m) {
+    return spec.frame.y0 +
+           (north_m - spec.y.min) / (spec.y.max - spec.y.min) * (spec.frame.y1 - spec.frame.y0);
+  };
+  return Zoom{{pageX(centreEast - half_m), pageX(centreEast + half_m), pageY(centreNorth - half_m),
+               pageY(centreNorth + half_m)},
+              std::max(kZoomMargin * reach_m, 1.0e-3)};
+}
+
+// The inset's axes and its card: a square frame (equal spans about the mean: one metre as
+// long across as up) as large as the room the zoom gives, with tight margins for the tick
+// labels and a line of title, the card shrunk round them and centred in that room.
+struct ZoomLayout {
+  AxesSpec axes;
+  PageBox card;
+};
+ZoomLayout zoomLayout(const FigureStyle& style, const Zoom& zoom, const WatchCircle& c) {
+  ZoomLayout layout;
+  AxesSpec& spec = layout.axes;
+  spec.x = {c.meanY_m - zoom.halfSide_m, c.meanY_m + zoom.halfSide_m};
+  spec.y = {c.meanX_m - zoom.halfSide_m, c.meanX_m + zoom.halfSide_m};
+  spec.targetTicksX = kZoomTicks;
+  spec.targetTicksY = kZoomTicks;
+  const double e = style.fontHeight_px;
+  const double left_px = e * (1.1 + tickLabelWidth_em(spec.y, kZoomTicks)), right_px = 0.9 * e;
+  const double bottom_px = 2.0 * e, top_px = 1.7 * e;
+  const double side_px =
+      std::min((zoom.box.x1 - zoom.box.x0) * style.width_px - left_px - right_px,
+               (zoom.box.y1 - zoom.box.y0) * style.height_px - bottom_px - top_px);
+  const double title_px = (textWidth_em(kZoomTitle) + 1.0) * e;
+  const double cardWidth = std::max(left_px + side_px + right_px, title_px) / style.width_px;
+  const double cardHeight = (bottom_px + side_px + top_px) / style.height_px;
+  const double centreX = 0.5 * (zoom.box.x0 + zoom.box.x1),
+               centreY = 0.5 * (zoom.box.y0 + zoom.box.y1);
+  layout.card = {centreX - 0.5 * cardWidth, centreX + 0.5 * cardWidth, centreY - 0.5 * cardHeight,
+                 centreY + 0.5 * cardHeight};
+  const double spare = cardWidth - (left_px + side_px + right_px) / style.width_px;
+  spec.frame = insetBox(style, layout.card, left_px + 0.5 * spare * style.width_px,
+                        right_px + 0.5 * spare * style.width_px, bottom_px, top_px);
+  return layout;
+}
+
+// The arc of the circle about (north, east) through the window of half side half_m about
+// (aroundNorth, aroundEast), finely enough to look round at the inset's scale.
+Polyline arcNear(double north_m, double east_m, double radius_m, double aroundNorth_m,
+                 double aroundEast_m, double half_m) {
+  Polyline arc;
+  if (!(radius_m > 0.0)) return arc;
+  const double centreAngle = std::atan2(aroundEast_m - east_m, aroundNorth_m - north_m);
+  const double span = std::min(std::numbers::pi, 2.0 * half_m / radius_m);
+  for (int k = 0; k <= kZoomArcPoints; ++k) {
+    const double angle = centreAngle + span * (2.0 * k / kZoomArcPoints - 1.0);
+    arc.east_m.push_back(east_m + radius_m * std::sin(angle));
+    arc.north_m.push_back(north_m + radius_m * std::cos(angle));
+  }
+  return arc;
+}
+
+// In the axes' window: the circle about the anchor through the farthest sample (dashed, or
+// the arc of it that an inset shows), the track, the circle about the mean holding 95 % of
+// the samples and the mean position.
+void drawTrack(PlotStream& stream, const WatchCircleFigure& figure, const Polyline& farthest,
+               double meanMarkerScale) {
+  const FigureStyle& style = stream.style();
+  const WatchCircle& c = figure.circle;
+  drawPolyline(stream, farthest.east_m, farthest.north_m, colour_slot::kInk,
+               kCircleWidth * style.lineWidth, line_style::kLongDash);
+  drawPolyline(stream, figure.y_m, figure.x_m, kTrackSlot, kTrackWidth * style.lineWidth);
+  const Polyline watch = circleAbout(c.meanX_m, c.meanY_m, c.radius95_m);
+  drawPolyline(stream, watch.east_m, watch.north_m, kMeanSlot, kCircleWidth * style.lineWidth);
+  const double meanEast[] = {c.meanY_m}, meanNorth[] = {c.meanX_m};
+  drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot, meanMarkerScale);
+}
+
+// The track, its mean and its 95 % circle about the mean, on a white card over the plot.
+void drawZoom(PlotStream& stream, const Zoom& zoom, const WatchCircleFigure& figure) {
+  plstream& pls = stream.pls();
+  const FigureStyle& style = stream.style();
+  const WatchCircle& c = figure.circle;
+  const ZoomLayout layout = zoomLayout(style, zoom, c);
+  const PageBox& card = layout.card;
+  const AxesSpec& spec = layout.axes;
+  pls.vpor(0.0, 1.0, 0.0, 1.0);
+  pls.wind(0.0, 1.0, 0.0, 1.0);
+  fillRectangle(stream, card.x0, card.x1, card.y0, card.y1, colour_slot::kBackground);
+  const double cardX[] = {card.x0, card.x1, card.x1, card.x0, card.x0};
+  const double cardY[] = {card.y0, card.y0, card.y1, card.y1, card.y0};
+  drawPolyline(stream, cardX, cardY, colour_slot::kMuted, style.axisLineWidth);
+  pls.col0(colour_slot::kInk);
+  pls.ptex(0.5 * (card.x0 + card.x1), card.y1 - 0.9 * style.fontHeight_px / style.height_px, 1.0,
+           0.0, 0.5, kZoomTitle);
+
+  beginAxes(stream, spec);
+  drawTrack(stream, figure,
+            arcNear(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m, c.meanX_m, c.meanY_m,
+                    2.0 * zoom.halfSide_m),
+            0.7);
+  finishAxes(stream, spec);
 }
 
 // An arrow from the compass centre towards bearing_deg (0 north, 90 east).
@@ -293,22 +387,15 @@ void draw(PlotStream& stream, const WatchCircleFigure& figure) {
   const AxesSpec& spec = layout.axes;
 
   beginAxes(stream, spec);
-  const Polyline farthest = circleAbout(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m);
-  drawPolyline(stream, farthest.east_m, farthest.north_m, colour_slot::kInk,
-               kCircleWidth * style.lineWidth, line_style::kLongDash);
-  drawPolyline(stream, figure.y_m, figure.x_m, kTrackSlot, kTrackWidth * style.lineWidth);
-  const Polyline watch = circleAbout(c.meanX_m, c.meanY_m, c.radius95_m);
-  drawPolyline(stream, watch.east_m, watch.north_m, kMeanSlot, kCircleWidth * style.lineWidth);
   const double anchorEast[] = {figure.anchorY_m}, anchorNorth[] = {figure.anchorX_m};
   drawMarkers(stream, anchorEast, anchorNorth, marker::kSquare, colour_slot::kInk);
-  const double meanEast[] = {c.meanY_m}, meanNorth[] = {c.meanX_m};
-  drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot);
+  drawTrack(stream, figure, circleAbout(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m), 1.0);
   finishAxes(stream, spec);
+  if (const std::optional<Zoom> zoom = zoomOf(spec, figure)) drawZoom(stream, *zoom, figure);
 
   drawLegend(stream, spec.frame, legend, LegendPlacement::OutsideRight);
   if (layout.compass) drawCompass(stream, *layout.compass, figure);
-  drawPageTitle(stream, titleOf(figure), layout.titleCentreY);
-  stream.pls().ptex(0.5, layout.numbersCentreY, 1.0, 0.0, 0.5, plotText(numbersOf(c)).c_str());
+  drawPlanHeading(stream, layout.heading, titleOf(figure), numbersOf(c));
 }
 
 }  // namespace
