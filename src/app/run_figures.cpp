@@ -174,8 +174,8 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   if (plane.leavesPlane) {
     PlanFigure plan;
     plan.title = fmt::format("Mean line seen from above, {} ({})", conditions, windowText(window));
-    plan.subtitle = fmt::format("North (+X) up, east (+Y) right   ·   off the profiles' plane: up to {:.2f} m (mean "
-                                "line), {:.2f} m (over {}); a plan is drawn beyond {:.2f} m",
+    plan.subtitle = fmt::format("Off the profiles' plane: up to {:.2f} m (mean line), {:.2f} m (over {})   ·   "
+                                "a plan is drawn beyond {:.2f} m",
                                 plane.maxAbsOffPlaneMean_m, plane.maxAbsOffPlane_m, sweptText(window),
                                 plane.offPlaneThreshold_m);
     plan.x_m = analysis.meanNodeX_m();
