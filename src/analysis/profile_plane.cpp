@@ -1,5 +1,7 @@
 #include "analysis/profile_plane.hpp"
 
+#include "core/bearing.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,11 +10,7 @@
 
 namespace buoysim {
 
-double ProfilePlane::heading_deg() const {
-  double degrees = std::atan2(headingY, headingX) * (180.0 / std::numbers::pi);
-  if (degrees < 0.0) degrees += 360.0;
-  return degrees >= 360.0 ? 0.0 : degrees;  // a tiny negative angle plus 360 rounds to 360
-}
+double ProfilePlane::heading_deg() const { return bearing_deg(headingX, headingY); }
 
 ProfilePlane profilePlaneThrough(const MooringSite& site, double buoyX_m, double buoyY_m) {
   if (!std::isfinite(buoyX_m) || !std::isfinite(buoyY_m) || !std::isfinite(site.anchorX_m) ||

@@ -1,5 +1,7 @@
 #include "analysis/watch_circle.hpp"
 
+#include "core/bearing.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -52,14 +54,6 @@ double linearPercentile(std::vector<double> values, double fraction) {
   const auto k = static_cast<std::size_t>(std::floor(h));
   if (k + 1 >= values.size()) return values.back();
   return values[k] + (h - static_cast<double>(k)) * (values[k + 1] - values[k]);
-}
-
-// From +X towards +Y, in [0, 360).
-double bearing_deg(double dx, double dy) {
-  double degrees = std::atan2(dy, dx) * (180.0 / std::numbers::pi);
-  if (degrees < 0.0) degrees += 360.0;
-  // A tiny negative angle plus 360 rounds to 360 itself, which is 0.
-  return degrees >= 360.0 ? 0.0 : degrees;
 }
 
 }  // namespace

@@ -62,6 +62,8 @@ nlohmann::json statisticsJson(const RunningStatistics& statistics) {
 
 nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
   const Frame& frame = statics.frame;
+  const HorizontalOffset offset =
+      horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(), frame.nodeY_m.front() - model.anchor_m.y());
   return {{"converged", statics.converged},
           {"iterations", statics.iterations},
           {"residual_N", statics.residual_N},
@@ -70,10 +72,8 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
           {"top_tension_lbf", toPoundsForce(frame.topTension_N())},
           {"anchor_tension_N", frame.anchorTension_N()},
           {"anchor_tension_lbf", toPoundsForce(frame.anchorTension_N())},
-          {"buoy_offset_m", horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(),
-                                             frame.nodeY_m.front() - model.anchor_m.y()).distance_m},
-          {"buoy_bearing_deg", horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(),
-                                                frame.nodeY_m.front() - model.anchor_m.y()).bearing_deg},
+          {"buoy_offset_m", offset.distance_m},
+          {"buoy_bearing_deg", offset.bearing_deg},
           {"buoy_x_m", frame.nodeX_m.front()},
           {"buoy_y_m", frame.nodeY_m.front()},
           {"buoy_draft_m", frame.buoyDraft_m},

@@ -81,6 +81,17 @@ class StaticProblem {
   std::vector<double> firstLoading_;
 };
 
+// The horizontal unit vector along the depth-averaged flow: in a plane, its heading or the
+// opposite one (a uniform current of negative speed); +X if the mean flow vanishes.
+Vec3 downstreamHeading(const Model& model, const StaticCoordinates& coordinates) {
+  Vec3 meanFlow = Vec3::Zero();
+  for (int sample = 0; sample <= 20; ++sample)
+    meanFlow += model.ocean.current().velocity_m_s(model.anchor_m.z() * sample / 20.0);
+  if (coordinates.planar) return (meanFlow.dot(coordinates.heading) < 0.0 ? -1.0 : 1.0) * coordinates.heading;
+  const double speed_m_s = horizontalLength(meanFlow);
+  return speed_m_s > 0.0 ? Vec3(meanFlow / speed_m_s) : Vec3(Vec3::UnitX());
+}
+
 // A straight line from the anchor up to a buoy floating at its free draft: unstrained and
 // inclined along the plane's heading when a current will push it sideways; vertical (and
 // slack if the rope is longer than the depth) in still water, where nothing pushes sideways
@@ -94,16 +105,9 @@ Eigen::VectorXd initialGuess(const Model& model, const StaticCoordinates& coordi
   const double totalLength_m = model.nodeArc_m[n];
   const double rise_m = std::max(model.anchor_m.z() - freeDraft_m, 0.0);
   const bool reaches = totalLength_m > rise_m;
-  const CurrentProfile& current = model.ocean.current();
-  const bool stillWater = current.isCalm();
+  const bool stillWater = model.ocean.current().isCalm();
   const double offset_m = reaches && !stillWater ? std::sqrt(totalLength_m * totalLength_m - rise_m * rise_m) : 0.0;
-  // Downstream: along the depth-averaged flow (in the plane, along or against its heading).
-  Vec3 meanFlow = Vec3::Zero();
-  for (int sample = 0; sample <= 20; ++sample) meanFlow += current.velocity_m_s(model.anchor_m.z() * sample / 20.0);
-  const Vec3 downstream =
-      coordinates.planar ? (meanFlow.dot(coordinates.heading) < 0.0 ? -1.0 : 1.0) * coordinates.heading
-      : horizontalLength(meanFlow) > 0.0 ? Vec3(meanFlow / horizontalLength(meanFlow))
-                                          : Vec3(Vec3::UnitX());
+  const Vec3 downstream = downstreamHeading(model, coordinates);
   const double top_z_m = reaches ? freeDraft_m : model.anchor_m.z() - totalLength_m;
   Eigen::VectorXd q(k * n);
   for (int i = 0; i < n; ++i) {

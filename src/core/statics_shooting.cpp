@@ -21,6 +21,7 @@ namespace {
 Vec3 march(const Model& model, const Ocean& calm, const Vec3& top_m, std::vector<Vec3>& positions) {
   const int n = model.elementCount();
   const CurrentProfile& current = calm.current();
+  const bool uniform = current.type() == CurrentProfileType::Uniform;
   const Vec3 nan = Vec3::Constant(NAN);
   Vec3 position = top_m;
   Vec3 water_m_s = current.velocity_m_s(position.z());
@@ -30,6 +31,7 @@ Vec3 march(const Model& model, const Ocean& calm, const Vec3& top_m, std::vector
   for (int e = 0; e < n; ++e) {
     positions[e] = position;
     Vec3 known = halfDragAbove;
+    // Summed left to right from the drag above, in the 2-D model's order.
     known.z() = known.z() + model.clumpNetWeight_N[e] + 0.5 * model.netWeight_N[e];
     if (e > 0) known.z() += 0.5 * model.netWeight_N[e - 1];
     known += (model.clumpDragFactor_kg_m[e] * water_m_s) * horizontalLength(water_m_s);
@@ -40,7 +42,6 @@ Vec3 march(const Model& model, const Ocean& calm, const Vec3& top_m, std::vector
     double length_m = model.restLength_m[e];
     // The element's drag depends on its direction (and, in a sheared current, on the depth of
     // its lower end): a fixed point, 8 rounds in a uniform current, to convergence otherwise.
-    const bool uniform = current.type() == CurrentProfileType::Uniform;
     for (int iteration = 0; iteration < (uniform ? 8 : 60); ++iteration) {
       const Vec3 previousDrag = halfDrag;
       force = tensionAbove - known - halfDrag;

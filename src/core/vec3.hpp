@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "bearing.hpp"
+
 namespace buoysim {
 
 using Vec3 = Eigen::Vector3d;
@@ -17,20 +19,5 @@ inline double horizontalLength(const Vec3& v) { return std::sqrt(v.x() * v.x() +
 // The unit horizontal vector towards direction theta, measured from +X towards +Y.
 // theta = 0 gives exactly (1, 0, 0).
 inline Vec3 horizontalHeading(double theta_rad) { return {std::cos(theta_rad), std::sin(theta_rad), 0.0}; }
-
-// A horizontal displacement as a distance and a bearing, the bearing in degrees from +X
-// towards +Y in [0, 360) (0 for no displacement).
-struct HorizontalOffset {
-  double distance_m = 0.0;
-  double bearing_deg = 0.0;
-};
-inline HorizontalOffset horizontalOffset(double dx_m, double dy_m) {
-  const double distance_m = std::hypot(dx_m, dy_m);
-  if (distance_m == 0.0) return {};
-  double bearing_deg = std::atan2(dy_m, dx_m) * (180.0 / 3.14159265358979323846);
-  if (bearing_deg < 0.0) bearing_deg += 360.0;
-  if (bearing_deg >= 360.0) bearing_deg -= 360.0;
-  return {distance_m, bearing_deg};
-}
 
 }  // namespace buoysim

@@ -280,25 +280,19 @@ struct DraggedChain {
 };
 
 DraggedChain dragChainSideways(double friction) {
-  ModelDef def;
+  ModelDef def = testing::wireModelDef(25);  // linear law, no waves; made a chain in a current
   def.water.depth_m = 20.0;
-  def.waves.type = WaveType::None;
-  def.waves.height_m = 0.0;
   def.current.speed_m_s = 0.5;
   def.seabed.friction = friction;
-  SegmentDef chain;
+  SegmentDef& chain = def.line.segments[0];
   chain.name = "chain";
-  chain.law = TensionLaw::Linear;
   chain.chain = true;
   chain.length_m = 50.0;
   chain.diameter_m = 0.05;
   chain.mass_per_length_kg_m = 10.0;
-  chain.specific_gravity = 7.8;
   chain.axial_stiffness_N = 1.0e7;
   chain.drag_normal = 1.2;
   chain.damping_Ns = 2.0e4;
-  def.line.elements = 25;
-  def.line.segments = {chain};
   const Model along(def);
   const StaticsResult statics = solveStatics(along);
   EXPECT_TRUE(statics.converged);
