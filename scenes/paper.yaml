@@ -74,8 +74,8 @@ video:
 
 camera:
   preset: perspective
-  azimuth_deg: -60
-  elevation_deg: 15
+  azimuth_deg: 45          # from the buoy's side, down the line towards the sun
+  elevation_deg: 22
   distance_m: 0            # frame the whole system
-  fov_deg: 40
+  fov_deg: 55
   auto_target: true

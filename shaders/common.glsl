@@ -1,88 +1,176 @@
-// Shared by every scene program: sky, sun, the water's optics and the underwater look.
-// World frame: x = X (right, wave direction), y UP (= -Z of the physics), z across.
+// Shared by every scene program: sky, sun, the sea surface patch, the water's optics and
+// the seabed. World frame: x = X (north), y UP (= -Z of the physics), z = Y (east).
 
 uniform vec3 eyePosition_m;
-uniform vec3 sunDirection;           // unit vector towards the sun
-uniform int sideView;                // 1: orthographic X-Z section; 0: perspective
-uniform float depth_m;               // h: the seabed is the plane y = -h
-uniform float visibility_m;          // underwater attenuation length along a view ray
-uniform sampler1D surfaceElevation;  // eta(x) of the physics' Airy field, metres up
-uniform vec2 surfaceRange_m;         // x of its first and last texel
+uniform vec3 viewForward;         // unit; every ray's direction in the orthographic views
+uniform int orthographic;         // 1: the side and plan views (parallel rays)
+uniform int sideView;             // 1: the side view's X-Z section, a diagram
+uniform vec3 sunDirection;        // unit vector towards the sun
+uniform float depth_m;            // h: the seabed is the plane y = -h
+uniform sampler2D surfacePatch;   // (eta, d eta/dX, d eta/dY, slope^2) of the sea, metres up (SurfacePatch)
+uniform vec2 surfaceUvScale;      // its texture coordinates: world (x, z) * scale + offset
+uniform vec2 surfaceUvOffset;
+uniform sampler2D seabedPattern;  // grey sand, 1 = bright (procedural_textures.hpp)
+uniform sampler2D ripplePattern;  // wind ripples' slopes and squared slope (procedural_textures.hpp)
+uniform float rippleSlope;        // their r.m.s. slope, both layers (FrameRenderer)
+uniform float time_s;
+uniform vec3 anchorPosition_m;    // centre of the anchor's contact shadow on the seabed
+uniform float anchorShadow_m;     // its radius
 
 const vec3 kSkyZenith = vec3(0.25, 0.47, 0.78);
 const vec3 kSkyHorizon = vec3(0.80, 0.87, 0.94);
 const vec3 kSunColour = vec3(1.00, 0.95, 0.85);
-const vec3 kWaterFog = vec3(0.09, 0.36, 0.45);      // in-scattered light of clear open water
+// Clear ocean water, clearer than most so that a 60 m seabed shows: a view ray's light of
+// each colour is attenuated over these path lengths (red first), and deep water glows
+// kWaterBody. Sunlight going down, scattered mostly forwards, is attenuated half as fast.
+const vec3 kWaterExtinction = vec3(1.0 / 40.0, 1.0 / 120.0, 1.0 / 170.0);
+const vec3 kWaterBody = vec3(0.02, 0.11, 0.19);
 const vec3 kSectionShallow = vec3(0.36, 0.62, 0.70);
 const vec3 kSectionDeep = vec3(0.13, 0.33, 0.45);
-const vec3 kSand = vec3(0.80, 0.74, 0.58);
+const vec3 kSand = vec3(0.86, 0.80, 0.64);
+const float kSeabedTile_m = 32.0;  // procedural_textures.hpp
+const float kRippleTile_m = 8.0;
+// Swell of a degree or two of slope would not read at video resolution: the shading
+// normals tilt this many times the true slope (the surface's height itself is true), and
+// the light coming up out of the water follows their tilt towards the sun, as hill
+// shading does on a map (hillShading).
+const float kSlopeGain = 8.0;
+const float kSlopeShading = 2.0;
+// The glint of the sun on a smooth facet: its angular width (radians, the sun's disc
+// blurred) and peak brightness per unit of Fresnel reflectance.
+const float kGlintWidth = 0.035;
+const float kGlintPeak = 30.0;
+
+// The sky's blue away from the sun: what the sea reflects (its glint stands for the sun).
+vec3 skyGradient(vec3 direction) {
+  return mix(kSkyHorizon, kSkyZenith, sqrt(max(direction.y, 0.0)));
+}
 
 vec3 skyColour(vec3 direction) {
-  float up = max(direction.y, 0.0);
-  vec3 sky = mix(kSkyHorizon, kSkyZenith, pow(up, 0.45));
   float toSun = max(dot(direction, sunDirection), 0.0);
-  return sky + kSunColour * (0.25 * pow(toSun, 8.0) + 0.6 * pow(toSun, 600.0));
+  return skyGradient(direction) + kSunColour * (0.25 * pow(toSun, 8.0) + 0.6 * pow(toSun, 600.0));
 }
 
-// The free surface's height above the mean level at x; flat outside the sampled range.
-float surfaceY(float x) {
-  float s = (x - surfaceRange_m.x) / (surfaceRange_m.y - surfaceRange_m.x);
-  if (s < 0.0 || s > 1.0) return 0.0;
-  return texture(surfaceElevation, s).r;
+vec2 patchUv(vec2 xz) { return xz * surfaceUvScale + surfaceUvOffset; }
+
+// The waves fade out over the patch's outer fifth; beyond it the sea is flat.
+float patchFade(vec2 uv) {
+  vec2 edge = min(uv, 1.0 - uv);
+  return smoothstep(0.0, 0.2, min(edge.x, edge.y));
 }
+
+// (eta, slopes) at world (x, z) at the texels' own resolution: the waterline, the grid.
+vec3 surfaceExact(vec2 xz) {
+  vec2 uv = patchUv(xz);
+  return textureLod(surfacePatch, uv, 0.0).xyz * patchFade(uv);
+}
+
+float surfaceY(vec2 xz) { return surfaceExact(xz).x; }
+
+// The shading normal of a surface sample (eta, d eta/dX, d eta/dY); world z is Y.
+vec3 surfaceNormal(vec3 sample) { return normalize(vec3(-kSlopeGain * sample.y, 1.0, -kSlopeGain * sample.z)); }
+
+// Unit direction of the view ray from the eye through p.
+vec3 viewRay(vec3 p) { return orthographic == 1 ? viewForward : normalize(p - eyePosition_m); }
 
 // Schlick's approximation for water (n = 1.33).
 float fresnel(float cosIncidence) {
-  return 0.02 + 0.98 * pow(1.0 - clamp(cosIncidence, 0.0, 1.0), 5.0);
+  float m = 1.0 - clamp(cosIncidence, 0.0, 1.0);
+  float m2 = m * m;
+  return 0.02 + 0.98 * m2 * m2 * m;
+}
+
+// Colour c seen through path_m of water: attenuated, and veiled by the water's own glow.
+vec3 waterPath(vec3 c, float path_m) {
+  vec3 transmitted = exp(-path_m * kWaterExtinction);
+  return c * transmitted + kWaterBody * (1.0 - transmitted);
 }
 
 // Sunlight left at a depth below the surface: red is absorbed first.
-vec3 underwaterLight(float depthBelow_m) {
-  return exp(-max(depthBelow_m, 0.0) / vec3(70.0, 140.0, 190.0));
-}
+vec3 sunlightAt(float depthBelow_m) { return exp(-0.5 * max(depthBelow_m, 0.0) * kWaterExtinction); }
 
 // Colour of the water body itself in the side (section) view.
 vec3 sectionColour(float depthBelow_m) {
   return mix(kSectionShallow, kSectionDeep, 1.0 - exp(-depthBelow_m / 30.0));
 }
 
+// The seabed's light at world (x, z) but for its fine pattern: sunlit sand, at the depth
+// of the seabed, its coarse pattern (so that the tiles of the fine one do not repeat
+// visibly). It varies over tens of metres: water.vert evaluates it per vertex.
+vec3 seabedLight(vec2 xz) {
+  float coarse = textureLod(seabedPattern, 0.187 * xz / kSeabedTile_m + vec2(0.31, 0.67), 3.0).r;
+  // Sunlit sand is much brighter than the sky-lit water above it.
+  float light = 1.6 * (0.45 + 0.65 * max(sunDirection.y, 0.0));
+  return kSand * ((0.6 + 0.55 * coarse) * light) * sunlightAt(depth_m);
+}
+
+// The seabed at world (x, z), lit: the fine pattern of the sand over its light, darkened in
+// the anchor's contact shadow.
+vec3 seabedColour(vec2 xz, vec3 light) {
+  vec2 fromAnchor = (xz - anchorPosition_m.xz) / anchorShadow_m;
+  float inShadow = max(1.0 - 0.5 * dot(fromAnchor, fromAnchor), 0.0);
+  return light * (texture(seabedPattern, xz / kSeabedTile_m).r * (1.0 - 0.6 * inShadow * inShadow));
+}
+
+// What the eye sees where its (downward, unit) ray meets the surface of normal n, given
+// what lies beneath along the ray; `rough` is the r.m.s. (shading) slope of the waves too
+// small to show at this pixel. Rays are not bent at the surface, so that the seabed and
+// the objects drawn over it stay in register.
+vec3 throughSurface(vec3 beneath, vec3 ray, vec3 n, float rough) {
+  // The unresolved facets turn towards the eye: they keep the incidence off grazing and
+  // reflect sky from higher up, so the far sea does not mirror the horizon and melt into it.
+  float cosIncidence = dot(n, -ray);
+  float f = fresnel(sqrt(cosIncidence * cosIncidence + 2.0 * rough * rough));
+  vec3 mirror = reflect(ray, n);
+  vec3 reflected = normalize(vec3(mirror.x, sqrt(mirror.y * mirror.y + 4.0 * rough * rough), mirror.z));
+  // The sun's glint: a lobe widened (and dimmed) by the unresolved facets, which tilt the
+  // reflection by twice their slope.
+  float spread = kGlintWidth * kGlintWidth + 4.0 * rough * rough;
+  float offSun = 2.0 * (1.0 - max(dot(mirror, sunDirection), 0.0));  // ~ angle^2
+  vec3 glint = kSunColour * (kGlintPeak * f * kGlintWidth * kGlintWidth / spread) * exp(-offSun / (2.0 * spread));
+  return mix(beneath, skyGradient(reflected), f) + glint;
+}
+
+// The brightening of the light from beneath where the swell (normal n) faces the sun.
+float hillShading(vec3 n) { return 1.0 + kSlopeShading * (dot(n, sunDirection) - sunDirection.y); }
+
 // Diffuse + ambient + a little specular light on a surface at p with normal n.
 vec3 shade(vec3 albedo, vec3 p, vec3 n, float shininess) {
   // The side view is a diagram: its colours stay true at depth (only a light tint).
-  float depthBelow = surfaceY(p.x) - p.y;
-  vec3 light = depthBelow > 0.0 && sideView == 0 ? underwaterLight(depthBelow) : vec3(1.0);
-  vec3 toEye = sideView == 1 ? vec3(0.0, 0.0, 1.0) : normalize(eyePosition_m - p);
+  float depthBelow = surfaceY(p.xz) - p.y;
+  vec3 light = depthBelow > 0.0 && sideView == 0 ? sunlightAt(depthBelow) : vec3(1.0);
+  vec3 toEye = -viewRay(p);
   float diffuse = max(dot(n, sunDirection), 0.0);
   float sky = 0.5 + 0.5 * n.y;  // hemispherical sky light
+  // A soft fill from the eye's side (light off the sea and the sky behind it): the buoy and
+  // the rope read even where the camera looks towards the sun.
+  float fill = max(dot(n, toEye), 0.0);
   vec3 halfway = normalize(sunDirection + toEye);
   float specular = shininess > 0.0 ? pow(max(dot(n, halfway), 0.0), shininess) : 0.0;
-  return light * (albedo * (0.30 + 0.25 * sky + 0.65 * diffuse) + 0.35 * specular * kSunColour);
+  return light * (albedo * (0.26 + 0.22 * sky + 0.6 * diffuse + 0.3 * fill) + 0.35 * specular * kSunColour);
 }
 
-// What reaches the eye from a point p of colour c, after the water between them: fog
-// along the submerged part of the ray and, where the ray crosses the surface, the sky's
-// reflection (the surface is taken flat there: the waves' slopes are a few degrees).
-vec3 throughWater(vec3 c, vec3 p) {
-  float surface = surfaceY(p.x);
+// What reaches the eye from a point p of colour c: through the water between them and,
+// where the ray crosses the surface, under its reflection of the sky, as the open water
+// around it is drawn.
+vec3 seenFromEye(vec3 c, vec3 p) {
+  float surface = surfaceY(p.xz);
   if (sideView == 1) {
     float depthBelow = surface - p.y;
     return depthBelow > 0.0 ? mix(c, sectionColour(depthBelow), 0.12) : c;
   }
   bool pointUnder = p.y < surface;
-  bool eyeUnder = eyePosition_m.y < surface;
+  bool eyeUnder = orthographic == 0 && eyePosition_m.y < surfaceY(eyePosition_m.xz);
   if (!pointUnder && !eyeUnder) return c;
-  vec3 ray = p - eyePosition_m;
-  float rayLength = length(ray);
-  float submerged = rayLength;
-  if (pointUnder != eyeUnder) {
-    float below = pointUnder ? surface - p.y : surface - eyePosition_m.y;
-    submerged = rayLength * below / max(abs(ray.y), 1e-4);
-  }
-  vec3 fogged = mix(kWaterFog, c, exp(-submerged / visibility_m));
+  vec3 ray = viewRay(p);
   if (pointUnder && !eyeUnder) {
-    vec3 direction = ray / rayLength;
-    float f = fresnel(-direction.y);
-    return mix(fogged, skyColour(reflect(direction, vec3(0.0, 1.0, 0.0))), f);
+    float path = (surface - p.y) / max(-ray.y, 1e-3);
+    vec3 crossing = p - path * ray;
+    vec3 n = surfaceNormal(surfaceExact(crossing.xz));
+    return throughSurface(waterPath(c, path) * hillShading(n), ray, n, rippleSlope);
   }
-  return fogged;
+  // The eye is under water: the part of the ray below the surface.
+  float rayLength = length(p - eyePosition_m);
+  float below = pointUnder ? rayLength : rayLength * (surface - eyePosition_m.y) / max(abs(p.y - eyePosition_m.y), 1e-3);
+  return waterPath(c, below);
 }

@@ -10,5 +10,5 @@ out vec4 fragColour;
 void main() {
   vec3 n = normalize(worldNormal);
   vec3 lit = mix(shade(vertexColour.rgb, worldPosition, n, shininess), vertexColour.rgb, emission);
-  fragColour = vec4(throughWater(lit, worldPosition), 1.0);
+  fragColour = vec4(seenFromEye(lit, worldPosition), 1.0);
 }

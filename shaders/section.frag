@@ -6,7 +6,8 @@ in vec3 worldNormal;
 in vec4 vertexColour;
 out vec4 fragColour;
 void main() {
-  float depthBelow = surfaceY(worldPosition.x) - worldPosition.y;
+  // The cut lies in the plane Y = 0 (world z = 0), whatever z it is drawn at.
+  float depthBelow = surfaceY(vec2(worldPosition.x, 0.0)) - worldPosition.y;
   vec3 water = sectionColour(depthBelow);
   vec3 sand = mix(kSand, sectionColour(depth_m), 0.3);
   float inSand = step(depth_m, -worldPosition.y);

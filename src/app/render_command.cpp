@@ -74,7 +74,7 @@ void addVideoOptions(CLI::App& command, VideoOptions& options) {
   command.add_option("--msaa", options.msaa, "Anti-aliasing samples: 0 = off, up to 4");
   command.add_flag("--png", options.png, "Also write the PNG sequence frames/frame_000001.png ...");
   command.add_flag("--no-mp4", options.noMp4, "Do not write the MP4");
-  command.add_option("--camera", options.camera, "Camera preset: perspective, side or follow");
+  command.add_option("--camera", options.camera, "Camera preset: perspective, side, top (plan view, north up) or follow");
   command.add_option("--layout", options.layout,
                      "Frame layout: plain (the 3-D view) or report (live profile and tension panels beside it)");
   command.add_option("--shader-dir", options.shaderDir, "GLSL directory (default: $BUOYSIM_SHADER_DIR or the built-in)");

@@ -13,8 +13,12 @@ add_library(buoysim_render STATIC
   overlay_batch.cpp
   primitive_meshes.cpp
   render_target.cpp
+  procedural_textures.cpp
   shader_locator.cpp
   shader_program.cpp
+  surface_field.cpp
+  surface_patch.cpp
+  system_bounds.cpp
   system_mesh.cpp
   tube_mesh.cpp
   video_recorder.cpp

@@ -2,8 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace buoysim {
@@ -49,14 +49,6 @@ Eigen::Matrix4f orthographic(float halfWidth, float halfHeight, float near, floa
   return clipFromView;
 }
 
-std::array<Eigen::Vector3f, 8> corners(const SystemBounds& b) {
-  // The line lies in the x-y plane; the across-axis depth stands for the buoy's width.
-  const auto x0 = static_cast<float>(b.xMin_m), x1 = static_cast<float>(b.xMax_m);
-  const auto y0 = static_cast<float>(b.yMin_m), y1 = static_cast<float>(b.yMax_m);
-  const float z = 0.05f * (x1 - x0 + y1 - y0);
-  return {{{x0, y0, -z}, {x1, y0, -z}, {x0, y1, -z}, {x1, y1, -z}, {x0, y0, z}, {x1, y0, z}, {x0, y1, z}, {x1, y1, z}}};
-}
-
 }  // namespace
 
 Eigen::Vector2f CameraView::toNdc(const Eigen::Vector3f& world_m) const {
@@ -75,7 +67,8 @@ float CameraView::metresPerPixel(const Eigen::Vector3f& world_m, int height_px) 
 }
 
 float CameraView::horizonNdcY() const {
-  if (orthographic) return toNdc(Eigen::Vector3f(eye_m.x(), 0.0f, 0.0f)).y();
+  if (section) return toNdc(Eigen::Vector3f(eye_m.x(), 0.0f, 0.0f)).y();
+  if (orthographic) return 2.0f;  // looking straight down: sea everywhere
   // The vanishing line of horizontal directions: the forward direction made level.
   Eigen::Vector3f level(forward.x(), 0.0f, forward.z());
   if (level.squaredNorm() < 1e-8f) return forward.y() < 0.0f ? 1.0f : -1.0f;
@@ -84,7 +77,7 @@ float CameraView::horizonNdcY() const {
 }
 
 Eigen::Vector3f CameraView::skyDirection(float ndcX, float ndcY) const {
-  if (orthographic) {
+  if (section) {
     const float elevation = std::clamp(0.9f * (ndcY - horizonNdcY()), 0.0f, 1.5f);
     return (forward * std::cos(elevation) + up * std::sin(elevation)).normalized();
   }
@@ -97,11 +90,9 @@ CameraRig::CameraRig(const CameraDef& def, const SystemBounds& bounds, int width
       bounds_(bounds),
       aspect_(static_cast<float>(width_px) / static_cast<float>(height_px)),
       buoyHeight_m_(buoyHeight_m) {
-  target_m_ = {static_cast<float>(0.5 * (bounds.xMin_m + bounds.xMax_m)),
-               static_cast<float>(0.5 * (bounds.yMin_m + bounds.yMax_m)), 0.0f};
+  target_m_ = bounds.centre_m();
   if (!def.auto_target) target_m_ = {static_cast<float>(def.target_x_m), static_cast<float>(-def.target_z_m), 0.0f};
-  const double diagonal_m = std::hypot(bounds.xMax_m - bounds.xMin_m, bounds.yMax_m - bounds.yMin_m);
-  distance_m_ = def.distance_m > 0.0 ? def.distance_m : diagonal_m;
+  distance_m_ = def.distance_m > 0.0 ? def.distance_m : static_cast<double>(bounds.size_m().norm());
   if (def.preset == CameraPreset::Perspective && def.distance_m <= 0.0) frameAutomatically();
 }
 
@@ -124,55 +115,71 @@ CameraView CameraRig::orbit(const Eigen::Vector3f& target_m, double distance_m) 
   return view;
 }
 
-CameraView CameraRig::sideView() const {
+CameraView CameraRig::orthographicView(const Eigen::Vector3f& forward, const Eigen::Vector3f& right,
+                                        const Eigen::Vector3f& up) const {
   const float freeWidth = 0.5f * (kFreeRight - kFreeLeft), freeHeight = 0.5f * (kFreeTop - kFreeBottom);
-  const auto width_m = static_cast<float>(bounds_.xMax_m - bounds_.xMin_m);
-  const auto height_m = static_cast<float>(bounds_.yMax_m - bounds_.yMin_m);
-  const float halfHeight = std::max(0.5f * height_m / freeHeight, 0.5f * width_m / (freeWidth * aspect_));
+  const Eigen::Vector3f size = bounds_.size_m();
+  const float halfHeight = std::max({0.5f * size.dot(up.cwiseAbs()) / freeHeight,
+                                     0.5f * size.dot(right.cwiseAbs()) / (freeWidth * aspect_), 1.0f});
   const float halfWidth = halfHeight * aspect_;
   // Shift the centre so the system's centre lands at the centre of the free region.
-  const Eigen::Vector3f centre(static_cast<float>(0.5 * (bounds_.xMin_m + bounds_.xMax_m)),
-                               static_cast<float>(0.5 * (bounds_.yMin_m + bounds_.yMax_m)), 0.0f);
-  const Eigen::Vector3f lookAtCentre = centre - Eigen::Vector3f(0.5f * (kFreeLeft + kFreeRight) * halfWidth,
-                                                                0.5f * (kFreeBottom + kFreeTop) * halfHeight, 0.0f);
+  const Eigen::Vector3f lookAtCentre = bounds_.centre_m() - right * (0.5f * (kFreeLeft + kFreeRight) * halfWidth) -
+                                       up * (0.5f * (kFreeBottom + kFreeTop) * halfHeight);
+  // The eye stands off well outside the box, so that nothing drawn lies behind it.
+  const float standOff_m = 1000.0f + size.norm();
   CameraView view;
   view.orthographic = true;
   view.aspect = aspect_;
   view.orthoHalfHeight_m = halfHeight;
-  const float standOff_m = 1000.0f;
-  view.eye_m = lookAtCentre + Eigen::Vector3f(0.0f, 0.0f, standOff_m);
+  view.forward = forward;
+  view.right = right;
+  view.up = up;
+  view.eye_m = lookAtCentre - standOff_m * forward;
   view.clipFromWorld = orthographic(halfWidth, halfHeight, 1.0f, 2.0f * standOff_m) *
                        lookAt(view.eye_m, view.forward, view.right, view.up);
   return view;
 }
 
 void CameraRig::frameAutomatically() {
-  const auto box = corners(bounds_);
-  for (int iteration = 0; iteration < 30; ++iteration) {
-    const CameraView view = orbit(target_m_, distance_m_);
-    Eigen::Vector2f low(1e9f, 1e9f), high(-1e9f, -1e9f);
-    for (const auto& corner : box) {
-      const Eigen::Vector2f ndc = view.toNdc(corner);
-      low = low.cwiseMin(ndc);
-      high = high.cwiseMax(ndc);
-    }
-    const Eigen::Vector2f centre = 0.5f * (low + high);
-    const Eigen::Vector2f wanted(0.5f * (kFreeLeft + kFreeRight), 0.5f * (kFreeBottom + kFreeTop));
-    const float fill = std::max((high.x() - low.x()) / (kFreeRight - kFreeLeft),
-                                (high.y() - low.y()) / (kFreeTop - kFreeBottom));
-    // Move the target so the picture's centre slides onto the free region's centre, then
-    // scale the distance (the projected size goes about as 1 / distance).
-    const float halfHeightAtTarget_m = static_cast<float>(distance_m_) * view.tanHalfFovY;
-    target_m_ += view.right * ((centre.x() - wanted.x()) * halfHeightAtTarget_m * aspect_) +
-                 view.up * ((centre.y() - wanted.y()) * halfHeightAtTarget_m);
-    distance_m_ *= std::clamp(static_cast<double>(fill), 0.5, 2.0);
-  }
+  // For a fixed view direction, a point lies inside the free region's left edge when
+  // right.(p - eye) >= kFreeLeft tanX forward.(p - eye): a half-space in the eye's position,
+  // and likewise for the other edges. The tightest eye puts each edge's plane on its
+  // outermost point; the pair (left, right) fixes the eye's right and forward coordinates,
+  // (bottom, top) its up and forward ones, and the one further back binds.
+  const CameraView view = orbit(target_m_, distance_m_);
+  const float tanX = view.tanHalfFovY * aspect_, tanY = view.tanHalfFovY;
+  const auto tightest = [this](const Eigen::Vector3f& normal) {
+    float closest = std::numeric_limits<float>::max();
+    for (const Eigen::Vector3f& point : bounds_.points_m) closest = std::min(closest, normal.dot(point));
+    return closest;
+  };
+  const float left = tightest(view.right - kFreeLeft * tanX * view.forward);
+  const float right = tightest(kFreeRight * tanX * view.forward - view.right);
+  const float bottom = tightest(view.up - kFreeBottom * tanY * view.forward);
+  const float top = tightest(kFreeTop * tanY * view.forward - view.up);
+  float nearest = std::numeric_limits<float>::max();
+  for (const Eigen::Vector3f& point : bounds_.points_m) nearest = std::min(nearest, view.forward.dot(point));
+  const float eyeForward = std::min({(left + right) / ((kFreeRight - kFreeLeft) * tanX),
+                                     (bottom + top) / ((kFreeTop - kFreeBottom) * tanY), nearest - 2.0f * kNear_m});
+  // Centred between its two planes along the axis that does not bind.
+  const float eyeRight = 0.5f * ((left + kFreeLeft * tanX * eyeForward) + (kFreeRight * tanX * eyeForward - right));
+  const float eyeUp = 0.5f * ((bottom + kFreeBottom * tanY * eyeForward) + (kFreeTop * tanY * eyeForward - top));
+  const Eigen::Vector3f eye = eyeRight * view.right + eyeUp * view.up + eyeForward * view.forward;
+  distance_m_ = std::max(static_cast<double>(view.forward.dot(bounds_.centre_m()) - eyeForward), 1.0);
+  target_m_ = eye + static_cast<float>(distance_m_) * view.forward;
 }
 
 CameraView CameraRig::viewAt(const Eigen::Vector3f& buoyCentre_m) const {
   switch (def_.preset) {
-    case CameraPreset::Side:
-      return sideView();
+    case CameraPreset::Side: {
+      // Seen from the east (+z), X to the right: the paper's X-Z plane.
+      CameraView view = orthographicView(-Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY());
+      view.section = true;
+      return view;
+    }
+    case CameraPreset::Top:
+      // Straight down, north (+x) up the picture and east (+z) to the right.
+      return orthographicView(-Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitX());
     case CameraPreset::Follow: {
       const double distance_m = def_.distance_m > 0.0 ? def_.distance_m : 8.0 * buoyHeight_m_ + 12.0;
       return orbit(buoyCentre_m, distance_m);

@@ -12,8 +12,10 @@
 #include "render/gpu_mesh.hpp"
 #include "render/render_error.hpp"
 #include "render/render_target.hpp"
+#include "render/procedural_textures.hpp"
 #include "render/shader_locator.hpp"
 #include "render/shader_program.hpp"
+#include "render/surface_patch.hpp"
 #include "render/system_mesh.hpp"
 #include "render/water_mesh.hpp"
 
@@ -21,13 +23,27 @@ namespace buoysim {
 
 namespace {
 
-// Texture units: 0 the font atlas, 1 the surface elevation eta(x).
+// Texture units: 0 the font atlas, 1 the sea surface patch, 2 the seabed's sand, 3 the
+// wind ripples.
 constexpr int kFontUnit = 0;
 constexpr int kSurfaceUnit = 1;
-// Sun high behind the default camera's left shoulder: the buoy and rope are front-lit.
-const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.35f, 0.80f, 0.50f).normalized();
+constexpr int kSeabedUnit = 2;
+constexpr int kRippleUnit = 3;
+constexpr int kSeabedTexels = 256;
+constexpr int kRippleTexels = 128;
+// The sky and the sea are drawn at this fraction of the picture's size and scaled up: their
+// per-fragment optics are most of llvmpipe's work, and they vary smoothly.
+constexpr double kBackgroundScale = 0.5;
+// The r.m.s. slope of the wind's ripples (the water shader adds two layers of the texture),
+// which no field of swell holds: those of a light air (Cox and Munk, 1954: slope variance
+// 0.003 + 0.005 U for a wind of U m/s). They give the surface its texture, spread the sun's
+// glint into a glitter path and keep the far sea's reflections soft.
+constexpr float kRippleSlope = 0.06f;
+// A low afternoon sun in the south-west (-x, -z): the default camera looks towards it from
+// the buoy's side, 25 degrees to its right, so its glitter lies on the sea beyond the
+// system and the buoy is lit from the front left.
+const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.875f, 0.26f, -0.41f).normalized();
 const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view's water line
-constexpr float kVisibility_m = 170.0f;  // clear ocean water, so the whole line stays visible
 
 // The pixels covered by meshes' vertices (plus a margin for the anti-aliased edges), or
 // the whole picture if a vertex lies behind the camera.
@@ -60,58 +76,77 @@ struct SkyVertex {
 
 int evenPixels(int pixels) { return std::max(16, pixels - pixels % 2); }
 
-SystemBounds systemBounds(const Model& model, const Frame& reference) {
-  SystemBounds bounds;
-  const double radius_m = 0.5 * model.buoy.diameter_m;
-  bounds.xMin_m = model.anchor_m.x;
-  bounds.xMax_m = model.anchor_m.x;
-  for (const double x : reference.nodeX_m) {
-    bounds.xMin_m = std::min(bounds.xMin_m, x - radius_m);
-    bounds.xMax_m = std::max(bounds.xMax_m, x + radius_m);
-  }
-  const double buoyTop_m = reference.nodeZ_m.empty() ? 0.0 : -reference.nodeZ_m.front() + model.buoy.height_m;
-  const double amplitude_m = 0.5 * model.ocean.waveHeight_m();
-  bounds.yMin_m = -model.ocean.depth_m();
-  bounds.yMax_m = std::max(buoyTop_m + model.buoy.mastHeight_m, 0.0) + amplitude_m + 0.5;
-  // Room for the surge and heave of the dynamics around the reference.
-  const double margin_m = 0.04 * std::max(bounds.xMax_m - bounds.xMin_m, bounds.yMax_m - bounds.yMin_m);
-  bounds.xMin_m -= margin_m + amplitude_m;
-  bounds.xMax_m += margin_m + amplitude_m;
-  bounds.yMin_m -= 0.5 * margin_m;
-  return bounds;
-}
-
 struct FrameRenderer::Gpu {
   Gpu(const Model& model, const VideoDef& video, const CameraDef& camera, const SystemBounds& bounds,
-      const TensionScale& scale, const RendererOptions& options)
+      const SurfaceField& surface, const TensionScale& scale, const RendererOptions& options)
       : shaderDirectory(findShaderDirectory(options.shaderDirectory)),
         sky(shaderDirectory, "sky.vert", "sky.frag"),
         water(shaderDirectory, "water.vert", "water.frag"),
         section(shaderDirectory, "scene.vert", "section.frag"),
         object(shaderDirectory, "scene.vert", "object.frag"),
         overlay(shaderDirectory, "overlay.vert", "overlay.frag"),
-        target(evenPixels(video.width), evenPixels(video.height), std::min(video.msaa, context.maxSamples())),
+        target(evenPixels(video.width), evenPixels(video.height), std::min(video.msaa, context.maxSamples()),
+               kBackgroundScale),
         skyMesh(sizeof(SkyVertex), {{2, offsetof(SkyVertex, ndc)}, {3, offsetof(SkyVertex, direction)}}),
         seaMesh(GpuMesh::forMeshVertices()),
+        sectionMesh(GpuMesh::forMeshVertices()),
         solidMesh(GpuMesh::forMeshVertices()),
         ropeMesh(GpuMesh::forMeshVertices()),
         glowMesh(GpuMesh::forMeshVertices()),
         lineMesh(GpuMesh::forMeshVertices()),
         hud(target.width(), target.height(), scale, options.fontDirectory),
-        waterMesh(model.ocean, bounds),
+        patch(surface, bounds),
+        waterMesh(patch),
         rig(camera, bounds, target.width(), target.height(), model.buoy.height_m) {
+    // The surface grid never changes: the shaders lift it to the patch's elevation.
+    MeshData grid;
+    waterMesh.build(grid);
+    seaMesh.upload(grid);
     glGenTextures(1, &surfaceTexture);
-    glBindTexture(GL_TEXTURE_1D, surfaceTexture);
-    glTexImage1D(GL_TEXTURE_1D, 0, GL_R32F, WaterMesh::kElevationSamples, 0, GL_RED, GL_FLOAT, nullptr);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, surfaceTexture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, patch.size(), patch.size(), 0, GL_RGBA, GL_FLOAT, nullptr);
+    setFiltering(GL_CLAMP_TO_EDGE);
+    glGenTextures(1, &seabedTexture);
+    glBindTexture(GL_TEXTURE_2D, seabedTexture);
+    const std::vector<std::uint8_t> sand = buoysim::seabedTexture(kSeabedTexels);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kSeabedTexels, kSeabedTexels, 0, GL_RED, GL_UNSIGNED_BYTE, sand.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    setFiltering(GL_REPEAT);
+    glGenTextures(1, &rippleTexture);
+    glBindTexture(GL_TEXTURE_2D, rippleTexture);
+    const std::vector<float> ripples = rippleSlopes(kRippleTexels, kRippleSlope / std::sqrt(2.0f));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, kRippleTexels, kRippleTexels, 0, GL_RGBA, GL_FLOAT, ripples.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    setFiltering(GL_REPEAT);
     throwOnGlError("renderer set-up");
   }
   // The members' GL objects are deleted after this body, in this context.
   ~Gpu() {
     context.makeCurrent();
-    glDeleteTextures(1, &surfaceTexture);
+    const GLuint textures[] = {surfaceTexture, seabedTexture, rippleTexture};
+    glDeleteTextures(3, textures);
+  }
+
+  // Trilinear filtering of the bound 2-D texture: far away, a pixel covers many texels.
+  static void setFiltering(GLint wrap) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+  }
+
+  // The sea surface at time t into its texture, with its mipmaps.
+  void uploadSurface(double t_s) {
+    patch.sample(t_s, surfaceTexels);
+    glActiveTexture(GL_TEXTURE0 + kSurfaceUnit);
+    glBindTexture(GL_TEXTURE_2D, surfaceTexture);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, patch.size(), patch.size(), GL_RGBA, GL_FLOAT, surfaceTexels.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0 + kSeabedUnit);
+    glBindTexture(GL_TEXTURE_2D, seabedTexture);
+    glActiveTexture(GL_TEXTURE0 + kRippleUnit);
+    glBindTexture(GL_TEXTURE_2D, rippleTexture);
   }
 
   // A screen-space grid from skyBottom (NDC) to the top; each vertex carries its view ray.
@@ -137,45 +172,58 @@ struct FrameRenderer::Gpu {
   }
 
   // Uniforms of common.glsl, the same for every scene program of a frame.
-  void setShared(const ShaderProgram& program, const CameraView& view, double depth_m) const {
+  void setShared(const ShaderProgram& program, const CameraView& view, double depth_m, const Eigen::Vector3f& anchor_m,
+                 float anchorShadow_m) const {
     program.use();
     program.set("clipFromWorld", view.clipFromWorld);
     program.set("eyePosition_m", view.eye_m);
+    program.set("viewForward", view.forward);
+    program.set("orthographic", view.orthographic ? 1 : 0);
+    program.set("sideView", view.section ? 1 : 0);
     program.set("sunDirection", kSunDirection);
-    program.set("sideView", view.orthographic ? 1 : 0);
     program.set("depth_m", static_cast<float>(depth_m));
-    program.set("visibility_m", kVisibility_m);
-    program.set("surfaceElevation", kSurfaceUnit);
-    program.set("surfaceRange_m", Eigen::Vector2f(static_cast<float>(waterMesh.sampledXMin_m()),
-                                                  static_cast<float>(waterMesh.sampledXMax_m())));
+    program.set("surfacePatch", kSurfaceUnit);
+    program.set("surfaceUvScale", patch.uvScale());
+    program.set("surfaceUvOffset", patch.uvOffset());
+    program.set("seabedPattern", kSeabedUnit);
+    program.set("ripplePattern", kRippleUnit);
+    program.set("rippleSlope", kRippleSlope);
+    program.set("anchorPosition_m", anchor_m);
+    program.set("anchorShadow_m", anchorShadow_m);
   }
 
   GlContext context;  // first: everything below needs it current
   std::filesystem::path shaderDirectory;
   ShaderProgram sky, water, section, object, overlay;
   RenderTarget target;
-  GpuMesh skyMesh, seaMesh, solidMesh, ropeMesh, glowMesh, lineMesh;
+  GpuMesh skyMesh, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh;
   OverlayBatch overlayBatch;
   HudOverlay hud;
+  SurfacePatch patch;
   WaterMesh waterMesh;
   CameraRig rig;
   GLuint surfaceTexture = 0;
-  MeshData seaData, surfaceLine;  // scratch, reused every frame
+  GLuint seabedTexture = 0;
+  GLuint rippleTexture = 0;
+  MeshData sectionData, surfaceLine;  // scratch, reused every frame
   SystemMeshes system;
-  std::vector<float> elevation_m;
+  std::vector<float> surfaceTexels;
 };
 
 FrameRenderer::FrameRenderer(const Model& model, const VideoDef& video, const CameraDef& camera,
                              const std::string& title, const Frame& reference, const RendererOptions& options)
-    : model_(model), title_(title), bounds_(systemBounds(model, reference)) {
+    : model_(model),
+      title_(title),
+      surface_(options.surface ? *options.surface : oceanSurface(model.ocean)) {
   if (reference.nodeCount() < 2) throw RenderError("the reference frame has no rope nodes");
+  bounds_ = systemBounds(model, reference, surface_.amplitude_m);
   if (video.tension_max_N > video.tension_min_N) {
     scale_ = {video.tension_min_N, video.tension_max_N};
   } else {
     const auto& tensions = reference.elementTension_N;
     scale_ = TensionScale::automatic(tensions.empty() ? 0.0 : *std::max_element(tensions.begin(), tensions.end()));
   }
-  gpu_ = std::make_unique<Gpu>(model, video, camera, bounds_, scale_, options);
+  gpu_ = std::make_unique<Gpu>(model, video, camera, bounds_, surface_, scale_, options);
   image_ = RgbaImage(gpu_->target.width(), gpu_->target.height());
 }
 
@@ -194,10 +242,15 @@ void FrameRenderer::draw(const Frame& frame) {
   const CameraView view = viewOf(frame);
   const double depth_m = model_.ocean.depth_m();
 
-  g.waterMesh.sampleElevation(frame.time_s, g.elevation_m);
-  glActiveTexture(GL_TEXTURE0 + kSurfaceUnit);
-  glBindTexture(GL_TEXTURE_1D, g.surfaceTexture);
-  glTexSubImage1D(GL_TEXTURE_1D, 0, 0, WaterMesh::kElevationSamples, GL_RED, GL_FLOAT, g.elevation_m.data());
+  g.uploadSurface(frame.time_s);
+
+  // The system's meshes first: the seabed's anchor shadow follows the drawn anchor.
+  const Eigen::Vector3f ropeMiddle = nodePosition(frame, frame.nodeCount() / 2);
+  const SystemLook look =
+      systemLookFor(model_, view.metresPerPixel(ropeMiddle, g.target.height()), g.target.height(), frame.time_s);
+  buildSystemMeshes(model_, frame, scale_, look, g.system);
+  const Eigen::Vector3f anchor = nodePosition(frame, frame.nodeCount() - 1);
+  const float anchorShadow_m = 2.5f * look.anchorHalfWidth_m;
 
   // Background: sky and sea cover every pixel, so nothing needs clearing.
   g.target.bindForBackground();
@@ -209,32 +262,34 @@ void FrameRenderer::draw(const Frame& frame) {
   const float skyBottom = std::clamp(view.horizonNdcY() - 0.1f, -1.0f, 1.0f);
   if (skyBottom < 1.0f) {
     g.buildSky(view, skyBottom);
-    g.setShared(g.sky, view, depth_m);
+    g.setShared(g.sky, view, depth_m, anchor, anchorShadow_m);
     g.skyMesh.draw();
   }
 
-  // The sea: the lit surface in perspective, the section through it in the side view.
-  // It writes no depth: submerged objects, drawn next, apply the water's optics themselves.
-  if (view.orthographic) {
+  // The sea: the lit surface over the seabed, or the side view's section through it. It
+  // writes no depth: submerged objects, drawn next, apply the water's optics themselves.
+  if (view.section) {
     const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
-    g.waterMesh.buildSection(frame.time_s, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m, -100.0f,
-                             g.seaData);
-    g.setShared(g.section, view, depth_m);
+    g.waterMesh.buildSection(frame.time_s, depth_m, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m,
+                             -100.0f, g.sectionData);
+    g.setShared(g.section, view, depth_m, anchor, anchorShadow_m);
+    g.sectionMesh.upload(g.sectionData);
+    g.sectionMesh.draw();
   } else {
-    g.waterMesh.build(frame.time_s, g.seaData);
-    g.setShared(g.water, view, depth_m);
+    g.setShared(g.water, view, depth_m, anchor, anchorShadow_m);
     g.water.set("time_s", static_cast<float>(frame.time_s));
+    const auto backgroundHeight = static_cast<float>(g.target.backgroundHeight());
+    g.water.set("pixelFootprint", view.orthographic
+                                      ? Eigen::Vector2f(0.0f, 2.0f * view.orthoHalfHeight_m / backgroundHeight)
+                                      : Eigen::Vector2f(2.0f * view.tanHalfFovY / backgroundHeight, 0.0f));
+    glEnable(GL_DEPTH_CLAMP);  // the grid's horizon ring lies beyond the far plane
+    g.seaMesh.draw();
+    glDisable(GL_DEPTH_CLAMP);
   }
-  g.seaMesh.upload(g.seaData);
-  g.seaMesh.draw();
 
   // Foreground, anti-aliased: buoy, rope, clump, anchor (and the side view's water line).
-  const Eigen::Vector3f ropeMiddle = nodePosition(frame, frame.nodeCount() / 2);
-  const SystemLook look =
-      systemLookFor(model_, view.metresPerPixel(ropeMiddle, g.target.height()), g.target.height(), frame.time_s);
-  buildSystemMeshes(model_, frame, scale_, look, g.system);
   g.surfaceLine.clear();
-  if (view.orthographic) {
+  if (view.section) {
     const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
     const float lineThickness_m = 2.0f * view.metresPerPixel(ropeMiddle, g.target.height());
     g.waterMesh.appendSurfaceLine(frame.time_s, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m,
@@ -247,7 +302,7 @@ void FrameRenderer::draw(const Frame& frame) {
   g.target.beginForeground(regions);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  g.setShared(g.object, view, depth_m);
+  g.setShared(g.object, view, depth_m, anchor, anchorShadow_m);
   // (mesh, emission, shininess): lit solids; the rope mostly in its map colour; the lamp.
   const std::tuple<GpuMesh&, const MeshData&, float, float> layers[] = {
       {g.solidMesh, g.system.solids, 0.0f, 40.0f}, {g.ropeMesh, g.system.rope, 0.6f, 0.0f},

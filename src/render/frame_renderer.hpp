@@ -1,10 +1,11 @@
-// Draws Frames of one scene into pictures: sky, the Airy sea surface (or the side view's
-// section), the buoy, rope, clump and anchor, and the overlay. Owns its OpenGL context;
+// Draws Frames of one scene into pictures: sky, the sea surface over the seabed (or the
+// side view's section), the buoy, rope, clump and anchor, and the overlay. Owns its OpenGL context;
 // one renderer per thread. Deterministic: the same frame gives the same pixels.
 #pragma once
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@
 #include "render/colormap.hpp"
 #include "render/frame_painter.hpp"
 #include "render/hud_overlay.hpp"
+#include "render/surface_field.hpp"
+#include "render/system_bounds.hpp"
 #include "scene/scene_def.hpp"
 #include "video/rgba_image.hpp"
 
@@ -22,11 +25,9 @@ namespace buoysim {
 struct RendererOptions {
   std::filesystem::path shaderDirectory;  // empty: findShaderDirectory's search
   std::filesystem::path fontDirectory = "/usr/share/fonts/truetype/dejavu";
+  // The sea drawn; empty: the model's own ocean (oceanSurface), the field the physics used.
+  std::optional<SurfaceField> surface;
 };
-
-// The region automatic framing must show for a model at a reference frame (surface,
-// buoy with mast and its wave motion, rope, anchor on the seabed).
-SystemBounds systemBounds(const Model& model, const Frame& reference);
 
 // Width and height made even (yuv420p needs it) and at least 16 pixels.
 int evenPixels(int pixels);
@@ -58,6 +59,7 @@ class FrameRenderer final : public FramePainter {
   const Model& model_;
   std::string title_;
   TensionScale scale_;
+  SurfaceField surface_;
   SystemBounds bounds_;
   std::unique_ptr<Gpu> gpu_;
   RgbaImage image_;

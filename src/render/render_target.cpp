@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "render/render_error.hpp"
@@ -31,8 +33,13 @@ void checkComplete(const char* which) {
 
 }  // namespace
 
-RenderTarget::RenderTarget(int width_px, int height_px, int samples)
-    : width_(width_px), height_(height_px), samples_(samples > 1 ? samples : 1), bottomUp_(width_px, height_px) {
+RenderTarget::RenderTarget(int width_px, int height_px, int samples, double backgroundScale)
+    : width_(width_px),
+      height_(height_px),
+      samples_(samples > 1 ? samples : 1),
+      backgroundWidth_(std::clamp(static_cast<int>(std::lround(backgroundScale * width_px)), std::min(16, width_px), width_px)),
+      backgroundHeight_(std::clamp(static_cast<int>(std::lround(backgroundScale * height_px)), std::min(16, height_px), height_px)),
+      bottomUp_(width_px, height_px) {
   if (width_px <= 0 || height_px <= 0) {
     throw RenderError(fmt::format("invalid render size {}x{}", width_px, height_px));
   }
@@ -55,22 +62,35 @@ RenderTarget::RenderTarget(int width_px, int height_px, int samples)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColour_);
     checkComplete("resolve");
   }
+  glGenFramebuffers(1, &backgroundFramebuffer_);
+  glBindFramebuffer(GL_FRAMEBUFFER, backgroundFramebuffer_);
+  backgroundColour_ = makeRenderbuffer(GL_RGBA8, 1, backgroundWidth_, backgroundHeight_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, backgroundColour_);
+  checkComplete("background");
   throwOnGlError("render target creation");
 }
 
 RenderTarget::~RenderTarget() {
-  const GLuint framebuffers[] = {drawFramebuffer_, resolveFramebuffer_};
-  const GLuint renderbuffers[] = {drawColour_, drawDepth_, resolveColour_};
-  glDeleteFramebuffers(2, framebuffers);
-  glDeleteRenderbuffers(3, renderbuffers);
+  const GLuint framebuffers[] = {drawFramebuffer_, resolveFramebuffer_, backgroundFramebuffer_};
+  const GLuint renderbuffers[] = {drawColour_, drawDepth_, resolveColour_, backgroundColour_};
+  glDeleteFramebuffers(3, framebuffers);
+  glDeleteRenderbuffers(4, renderbuffers);
 }
 
 void RenderTarget::bindForBackground() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, backgroundFramebuffer_);
+  glViewport(0, 0, backgroundWidth_, backgroundHeight_);
+}
+
+void RenderTarget::bindPicture() const {
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? resolveFramebuffer_ : drawFramebuffer_);
   glViewport(0, 0, width_, height_);
 }
 
 void RenderTarget::beginForeground(std::span<const PixelBox> regions) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, backgroundFramebuffer_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, samples_ > 1 ? resolveFramebuffer_ : drawFramebuffer_);
+  glBlitFramebuffer(0, 0, backgroundWidth_, backgroundHeight_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   if (samples_ > 1) {
     copyRegions(resolveFramebuffer_, drawFramebuffer_, regions);
     glBindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
@@ -89,7 +109,7 @@ void RenderTarget::beginForeground(std::span<const PixelBox> regions) const {
 
 void RenderTarget::endForeground(std::span<const PixelBox> regions) const {
   if (samples_ > 1) copyRegions(drawFramebuffer_, resolveFramebuffer_, regions);
-  bindForBackground();
+  bindPicture();
 }
 
 void RenderTarget::copyRegions(GLuint from, GLuint to, std::span<const PixelBox> regions) const {

@@ -1,10 +1,12 @@
 // Where a frame is drawn: a framebuffer object with a colour and a depth renderbuffer,
 // multisampled when asked, resolved into a single-sample one and read back to the CPU.
-// With MSAA the full-screen background (sky and sea, smooth and nearly edge-free) is drawn
-// single-sampled, and only the regions holding foreground objects are copied into the
-// multisampled buffer, drawn anti-aliased and resolved back: on llvmpipe multisampled work
-// (fragments, copies, resolve) costs several times the single-sampled, and the objects
-// cover a small part of the picture. The overlay is drawn single-sampled at the end.
+// The full-screen background (sky and sea: smooth, nearly edge-free, and per-fragment
+// optics that llvmpipe pays dearly for) is drawn into a picture of a fraction of the size
+// and scaled up, filtered, into the frame; only the regions holding foreground objects are
+// then copied into the multisampled buffer, drawn anti-aliased and resolved back: on
+// llvmpipe multisampled work (fragments, copies, resolve) costs several times the
+// single-sampled, and the objects cover a small part of the picture. The overlay is drawn
+// single-sampled at the end.
 #pragma once
 
 #include <span>
@@ -22,7 +24,8 @@ struct PixelBox {
 class RenderTarget {
  public:
   // samples <= 1 draws single-sampled; otherwise MSAA with that many samples (llvmpipe: <= 4).
-  RenderTarget(int width_px, int height_px, int samples);
+  // The background is drawn at backgroundScale of the size (at least 16 pixels).
+  RenderTarget(int width_px, int height_px, int samples, double backgroundScale);
   ~RenderTarget();
   RenderTarget(const RenderTarget&) = delete;
   RenderTarget& operator=(const RenderTarget&) = delete;
@@ -31,13 +34,16 @@ class RenderTarget {
   int height() const { return height_; }
   int samples() const { return samples_; }
 
-  // Binds the single-sampled picture: for the background and, after endForeground, the overlay.
+  // Binds the small background picture (with its viewport).
   void bindForBackground() const;
-  // Copies the background's `regions` into the multisampled buffer, clears their depth and
-  // binds it for the anti-aliased foreground (without MSAA: clears the depth only).
+  // Scales the background up into the picture, copies its `regions` into the multisampled
+  // buffer, clears their depth and binds it for the anti-aliased foreground (without MSAA:
+  // clears the depth only).
   void beginForeground(std::span<const PixelBox> regions) const;
   // Resolves the regions back into the picture and binds it (for the overlay).
   void endForeground(std::span<const PixelBox> regions) const;
+  int backgroundWidth() const { return backgroundWidth_; }
+  int backgroundHeight() const { return backgroundHeight_; }
   // Copies the picture into `image` (rows flipped to top-down).
   void readInto(RgbaImage& image);
 
@@ -45,6 +51,8 @@ class RenderTarget {
   // Copies the colour of `regions` between framebuffers (replicating into, or resolving
   // from, the samples).
   void copyRegions(GLuint from, GLuint to, std::span<const PixelBox> regions) const;
+  // Binds the full-size single-sampled picture.
+  void bindPicture() const;
 
   int width_;
   int height_;
@@ -54,6 +62,10 @@ class RenderTarget {
   GLuint drawDepth_ = 0;
   GLuint resolveFramebuffer_ = 0;  // only with MSAA: the resolved picture, and the background
   GLuint resolveColour_ = 0;
+  int backgroundWidth_;
+  int backgroundHeight_;
+  GLuint backgroundFramebuffer_ = 0;
+  GLuint backgroundColour_ = 0;
   RgbaImage bottomUp_;  // glReadPixels' row order
 };
 

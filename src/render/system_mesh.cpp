@@ -14,7 +14,7 @@ namespace {
 const Eigen::Vector4f kHullYellow(0.96f, 0.74f, 0.10f, 1.0f);
 const Eigen::Vector4f kDarkGrey(0.16f, 0.17f, 0.19f, 1.0f);
 const Eigen::Vector4f kClumpSteel(0.30f, 0.31f, 0.33f, 1.0f);
-const Eigen::Vector4f kAnchorIron(0.22f, 0.20f, 0.19f, 1.0f);
+const Eigen::Vector4f kAnchorConcrete(0.86f, 0.84f, 0.79f, 1.0f);  // a fresh sinker block: it shows on the sand
 const Eigen::Vector4f kFoam(0.90f, 0.95f, 0.97f, 1.0f);
 const Eigen::Vector4f kLightOn(1.00f, 0.93f, 0.45f, 1.0f);
 const Eigen::Vector4f kLightOff(0.45f, 0.42f, 0.30f, 1.0f);
@@ -49,7 +49,7 @@ SystemLook systemLookFor(const Model& model, float metresPerPixel, int height_px
   const float metresPerPixel720 = metresPerPixel * static_cast<float>(height_px) / 720.0f;
   look.ropeRadius_m = std::max(0.5f * static_cast<float>(ropeDiameter_m), kRopeRadiusPixels720 * metresPerPixel720);
   look.clumpRadius_m = 2.6f * look.ropeRadius_m;
-  look.anchorHalfWidth_m = std::max(0.6f, 4.0f * look.ropeRadius_m);
+  look.anchorHalfWidth_m = std::max(0.6f, 5.0f * look.ropeRadius_m);
   look.lightOn = std::fmod(std::max(time_s, 0.0), 4.0) < 0.5;
   return look;
 }
@@ -100,7 +100,7 @@ void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScal
   }
   const Eigen::Vector3f anchor = centres.back();
   const float half = look.anchorHalfWidth_m;
-  appendBox(anchor + Eigen::Vector3f(0.0f, 0.35f * half, 0.0f), {half, 0.35f * half, 0.7f * half}, kAnchorIron, solids);
+  appendBox(anchor + Eigen::Vector3f(0.0f, 0.35f * half, 0.0f), {half, 0.35f * half, 0.7f * half}, kAnchorConcrete, solids);
 }
 
 }  // namespace buoysim

@@ -30,15 +30,20 @@ struct VideoDef {
   double panel_fraction = 0.4;  // report layout: the share of the width given to the panels
 };
 
-enum class CameraPreset { Perspective, Side, Follow };
+// perspective: an orbit framing the whole system; side: the paper's X-Z plane, orthographic;
+// top: a plan view from above, north (+X) up, east (+Y) right; follow: an orbit around the buoy.
+enum class CameraPreset { Perspective, Side, Top, Follow };
 
 struct CameraDef {
   CameraPreset preset = CameraPreset::Perspective;
-  double azimuth_deg = -60.0;   // around the vertical axis; 0 = the paper's side view (X to the right),
+  // The default perspective looks from the buoy's side, down the line towards the anchor
+  // and the sun: the buoy near and large enough to see it heave, the line and the seabed
+  // beyond it, and the sun's glitter on the sea.
+  double azimuth_deg = 45.0;    // around the vertical axis; 0 = the paper's side view (X to the right),
                                 // positive swings the camera towards +X (counter-clockwise from above)
-  double elevation_deg = 15.0;  // above the horizon
+  double elevation_deg = 22.0;  // above the horizon
   double distance_m = 0.0;      // 0 = frame the whole system automatically
-  double fov_deg = 40.0;        // vertical field of view (perspective)
+  double fov_deg = 55.0;        // vertical field of view (perspective)
   double target_x_m = 0.0;      // look-at point (X, depth Z down) when not automatic
   double target_z_m = 0.0;
   bool auto_target = true;      // frame surface, buoy, rope and anchor

@@ -47,6 +47,7 @@ constexpr const char* sceneWord(CameraPreset preset) {
   switch (preset) {
     case CameraPreset::Perspective: return "perspective";
     case CameraPreset::Side: return "side";
+    case CameraPreset::Top: return "top";
     case CameraPreset::Follow: return "follow";
   }
   return "unknown";
@@ -78,7 +79,7 @@ struct EnumValues<IntegratorMethod> {
 };
 template <>
 struct EnumValues<CameraPreset> {
-  static constexpr std::array values{CameraPreset::Perspective, CameraPreset::Side,
+  static constexpr std::array values{CameraPreset::Perspective, CameraPreset::Side, CameraPreset::Top,
                                      CameraPreset::Follow};
 };
 

@@ -2,6 +2,11 @@
 // where their projections say, the colour bar, determinism, and the colour map's direction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
 #include "pixel_checks.hpp"
 #include "render/colormap.hpp"
 #include "render/frame_renderer.hpp"
@@ -127,6 +132,81 @@ TEST_F(FrameRendererTest, HigherTensionMovesTheRopeUpTheColourMap) {
         << test::savedForInspection(highImage, "tension_high");
     EXPECT_GT(highRope.g, lowRope.g + 40.0) << "element " << e;
   }
+}
+
+// Mean and standard deviation of the luminance over a square of pixels.
+std::pair<double, double> luminanceStatistics(const RgbaImage& image, const Eigen::Vector2f& centre, int half_px) {
+  double sum = 0.0, sumSquares = 0.0;
+  int count = 0;
+  for (int dy = -half_px; dy <= half_px; ++dy) {
+    for (int dx = -half_px; dx <= half_px; ++dx) {
+      const double l = pixelAt(image, centre.x() + static_cast<float>(dx), centre.y() + static_cast<float>(dy)).luminance();
+      sum += l;
+      sumSquares += l * l;
+      ++count;
+    }
+  }
+  const double mean = sum / count;
+  return {mean, std::sqrt(std::max(sumSquares / count - mean * mean, 0.0))};
+}
+
+// Seen straight down, the sand 60 m below shows through the water: brighter and greener
+// than the same pixels when the seabed lies 600 m down, and with the texture of its
+// ripples and patches, which the deep sea's own glow has not.
+TEST_F(FrameRendererTest, SeabedShowsThroughTheWater) {
+  ModelDef deepDef = test::paperModelDef();
+  deepDef.water.depth_m = 600.0;
+  deepDef.line.segments.front().length_m = 800.0;
+  const Model deepModel(deepDef);
+  const Frame deepFrame = test::syntheticFrame(deepModel, 130.0);
+  FrameRenderer shallow(model, test::testVideo(), cameraWith(CameraPreset::Top), "test", frame);
+  FrameRenderer deep(deepModel, test::testVideo(), cameraWith(CameraPreset::Top), "test", deepFrame);
+  const RgbaImage shallowImage = shallow.render(frame);
+  const RgbaImage deepImage = deep.render(deepFrame);
+  const CameraView view = shallow.viewOf(frame);
+  // Open seabed east of the rope, clear of the anchor's shadow, in both frames.
+  const Eigen::Vector2f at = view.toPixel({20.0f, -60.0f, 12.0f}, shallowImage.width, shallowImage.height);
+  ASSERT_LT((deep.viewOf(deepFrame).toPixel({20.0f, -600.0f, 12.0f}, deepImage.width, deepImage.height) - at).norm(),
+            0.5f);
+  const Rgb sand = pixelAt(shallowImage, at.x(), at.y()), sea = pixelAt(deepImage, at.x(), at.y());
+  const std::string pictures =
+      test::savedForInspection(shallowImage, "seabed_60m") + " and " + test::savedForInspection(deepImage, "seabed_600m");
+  EXPECT_GT(sand.luminance(), sea.luminance() + 20.0) << pictures;
+  EXPECT_GT(sand.g, sea.g + 25.0) << pictures;
+  const auto [sandMean, sandTexture] = luminanceStatistics(shallowImage, at, 12);
+  const auto [seaMean, seaTexture] = luminanceStatistics(deepImage, at, 12);
+  EXPECT_GT(sandTexture, 2.0 * seaTexture + 1.0) << "mean " << sandMean << " vs " << seaMean << " in " << pictures;
+}
+
+// The plan view: north (+X) up, so the anchor (X = 0) straight below the buoy (X = 55);
+// the buoy's hull and foam show at its place, and the anchor block stands out on the sand
+// in its contact shadow.
+TEST_F(FrameRendererTest, TopViewShowsTheBuoyAndTheAnchorWhereTheyMust) {
+  FrameRenderer renderer(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Top), "test", frame);
+  const RgbaImage& image = renderer.render(frame);
+  const CameraView view = renderer.viewOf(frame);
+  const int w = image.width, h = image.height;
+  const Eigen::Vector3f buoy = nodePosition(frame, 0), anchor = nodePosition(frame, frame.nodeCount() - 1);
+  const Eigen::Vector2f buoyAt = view.toPixel(buoy, w, h), anchorAt = view.toPixel(anchor, w, h);
+  EXPECT_GT(anchorAt.y(), buoyAt.y() + 0.5f * static_cast<float>(h)) << "north up";
+  EXPECT_NEAR(anchorAt.x(), buoyAt.x(), 1.0f);
+  const std::string picture = test::savedForInspection(image, "top_view");
+  // The hull (yellow) or its foam collar (white) within 0.7 m of the buoy's axis: red
+  // there, as water has none.
+  const float metre_px = (view.toPixel(buoy + Eigen::Vector3f::UnitZ(), w, h) - buoyAt).norm();
+  double reddest = 0.0;
+  for (float dx = -0.7f; dx <= 0.7f; dx += 0.1f) {
+    for (float dz = -0.7f; dz <= 0.7f; dz += 0.1f)
+      reddest = std::max(reddest, pixelAt(image, buoyAt.x() + dz * metre_px, buoyAt.y() - dx * metre_px).r);
+  }
+  EXPECT_GT(reddest, 150.0) << picture;
+  EXPECT_LT(pixelAt(image, buoyAt.x() + 6.0f * metre_px, buoyAt.y()).r, 90.0) << picture;
+  // The block against the sand 8 m east of it; just beside the block, the shadow.
+  const Rgb block = pixelAt(image, anchorAt.x(), anchorAt.y());
+  const Rgb sand = pixelAt(image, anchorAt.x() + 8.0f * metre_px, anchorAt.y());
+  const Rgb shadow = pixelAt(image, anchorAt.x() + 1.8f * metre_px, anchorAt.y());
+  EXPECT_GT(distance(block, sand), 40.0) << picture;
+  EXPECT_LT(shadow.luminance(), sand.luminance() - 6.0) << picture;
 }
 
 TEST_F(FrameRendererTest, OddSizesAreMadeEven) {

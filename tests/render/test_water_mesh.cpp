@@ -1,10 +1,14 @@
-// The drawn sea is the physics' own Airy field: the grid follows the Ocean's surface
-// particles, the waterline texture its elevation, and the grid stays moderate in size.
+// The drawn sea is the field the renderer is given: the patch's texels hold its elevation
+// and slopes over the system, in two dimensions; the grid stays moderate and fixed, and the
+// side view's section follows the field along its cut.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "render/frame_renderer.hpp"
+#include "render/surface_patch.hpp"
 #include "render/water_mesh.hpp"
 #include "render_fixtures.hpp"
 
@@ -14,50 +18,129 @@ namespace {
 class WaterMeshTest : public ::testing::Test {
  protected:
   Model model{test::paperModelDef()};
-  SystemBounds bounds = systemBounds(model, test::syntheticFrame(model, 0.0));
-  WaterMesh water{model.ocean, bounds};
+  SurfaceField field = oceanSurface(model.ocean);
+  SystemBounds bounds = systemBounds(model, test::syntheticFrame(model, 0.0), field.amplitude_m);
+  SurfacePatch patch{field, bounds};
+  WaterMesh water{patch};
+
+  // Physics (X, Y) of texel (i, j).
+  Eigen::Vector2d texelPoint(int i, int j) const {
+    return patch.origin_m() + patch.spacing_m() * Eigen::Vector2d(i, j);
+  }
 };
 
-TEST_F(WaterMeshTest, SurfaceFollowsTheOceansElevationNearTheSystem) {
-  for (const double t_s : {30.0, 37.5}) {
-    MeshData mesh;
-    water.build(t_s, mesh);
-    int checked = 0;
-    for (const MeshVertex& v : mesh.vertices) {
-      const double x = v.position[0];
-      if (x < bounds.xMin_m || x > bounds.xMax_m) continue;
-      // Lagrangian particles against the Eulerian elevation: equal to second order, k a^2.
-      const double a = 0.5 * model.ocean.waveHeight_m();
-      EXPECT_NEAR(v.position[1], model.ocean.elevation_m(x, t_s), 2.0 * model.ocean.waveNumber_rad_m() * a * a + 1e-3);
-      ++checked;
+TEST_F(WaterMeshTest, PatchHoldsTheOceansElevationAndSlopes) {
+  std::vector<float> texels;
+  for (const double t_s : {42.0, 47.5}) {
+    patch.sample(t_s, texels);
+    const int n = patch.size();
+    ASSERT_EQ(texels.size(), static_cast<std::size_t>(SurfacePatch::kChannels * n * n));
+    const double a = model.ocean.amplitude_m(t_s), k = model.ocean.waveNumber_rad_m();
+    for (const auto& [i, j] : {std::pair{0, 0}, {17, 40}, {n / 2, n / 2}, {n - 2, 3}, {n - 1, n - 1}}) {
+      const Eigen::Vector2d at = texelPoint(i, j);
+      const float* texel = texels.data() + SurfacePatch::kChannels * (j * n + i);
+      EXPECT_NEAR(texel[0], model.ocean.elevation_m(at.x(), t_s), 1e-6);
+      const double h = 1e-3;
+      const double slope = (model.ocean.elevation_m(at.x() + h, t_s) - model.ocean.elevation_m(at.x() - h, t_s)) / (2 * h);
+      // Central differences of texels a 16th of a wavelength apart; one-sided at the edges.
+      const bool edge = i == 0 || i == n - 1;
+      EXPECT_NEAR(texel[1], slope, (edge ? 0.25 : 0.03) * a * k) << "texel " << i << ", " << j;
+      EXPECT_NEAR(texel[2], 0.0, 1e-9) << "the waves are long-crested along +X";
+      EXPECT_FLOAT_EQ(texel[3], texel[1] * texel[1] + texel[2] * texel[2]);
     }
-    EXPECT_GT(checked, 50);
   }
 }
 
-TEST_F(WaterMeshTest, WaterlineSamplesAreTheOceansElevation) {
-  std::vector<float> elevation_m;
-  water.sampleElevation(42.0, elevation_m);
-  ASSERT_EQ(elevation_m.size(), static_cast<std::size_t>(WaterMesh::kElevationSamples));
-  const double x0 = water.sampledXMin_m(), x1 = water.sampledXMax_m();
-  EXPECT_LE(x0, bounds.xMin_m);
-  EXPECT_GE(x1, bounds.xMax_m);
-  for (const int i : {0, 100, 511, WaterMesh::kElevationSamples - 1}) {
-    const double x = x0 + (x1 - x0) * i / (WaterMesh::kElevationSamples - 1);
-    EXPECT_NEAR(elevation_m[static_cast<std::size_t>(i)], model.ocean.elevation_m(x, 42.0), 1e-6);
-  }
+TEST_F(WaterMeshTest, PatchCoversTheSystemAndResolvesTheWave) {
+  const double side_m = patch.spacing_m() * (patch.size() - 1);
+  EXPECT_LE(patch.origin_m().x(), bounds.min_m.x());
+  EXPECT_LE(patch.origin_m().y(), bounds.min_m.z());
+  EXPECT_GE(patch.origin_m().x() + side_m, bounds.max_m.x());
+  EXPECT_GE(patch.origin_m().y() + side_m, bounds.max_m.z());
+  EXPECT_LE(patch.spacing_m(), model.ocean.wavelength_m() / 12.0);
+  EXPECT_GE(side_m, 4.0 * model.ocean.wavelength_m()) << "several waves around the system";
+  // Texture coordinates: texel (0, 0)'s centre at half a texel, the last one's at 1 - half.
+  const Eigen::Vector2f first = patch.origin_m().cast<float>().cwiseProduct(patch.uvScale()) + patch.uvOffset();
+  const Eigen::Vector2f last =
+      (patch.origin_m() + Eigen::Vector2d::Constant(side_m)).cast<float>().cwiseProduct(patch.uvScale()) +
+      patch.uvOffset();
+  EXPECT_NEAR(first.x(), 0.5f / static_cast<float>(patch.size()), 1e-5f);
+  EXPECT_NEAR(last.y(), 1.0f - 0.5f / static_cast<float>(patch.size()), 1e-5f);
 }
 
-TEST_F(WaterMeshTest, GridIsModerateAndFixed) {
+// A sea travelling towards +Y (east) is sampled as such: the renderer takes any 2-D field.
+TEST_F(WaterMeshTest, PatchSamplesATwoDimensionalField) {
+  const double k = 2.0 * std::numbers::pi / 40.0;
+  SurfaceField eastward;
+  eastward.elevation_m = [k](double /*x_m*/, double y_m, double t_s) { return 0.4 * std::cos(k * y_m - 0.9 * t_s); };
+  eastward.dominantWavelength_m = 40.0;
+  eastward.amplitude_m = 0.4;
+  const SurfacePatch east(eastward, bounds);
+  std::vector<float> texels;
+  east.sample(3.0, texels);
+  const int n = east.size();
+  const auto at = [&](int i, int j, int channel) { return texels[SurfacePatch::kChannels * (j * n + i) + channel]; };
+  float largestAcross = 0.0f, largestAlong = 0.0f;
+  for (int j = 1; j + 1 < n; j += 7) {
+    for (int i = 1; i + 1 < n; i += 5) {
+      EXPECT_FLOAT_EQ(at(i, j, 0), at(0, j, 0)) << "no change along X";
+      EXPECT_NEAR(at(i, j, 1), 0.0f, 1e-9f);
+      largestAcross = std::max(largestAcross, std::abs(at(i, j, 2)));
+      largestAlong = std::max(largestAlong, std::abs(at(i, j, 0) - at(i, 0, 0)));
+    }
+  }
+  EXPECT_NEAR(largestAcross, 0.4 * k, 0.05 * 0.4 * k) << "the slope along Y";
+  EXPECT_GT(largestAlong, 0.6f) << "the elevation varies along Y";
+}
+
+TEST_F(WaterMeshTest, CalmSeaIsFlat) {
+  SurfaceField calm;
+  calm.elevation_m = [](double, double, double) { return 0.0; };
+  const SurfacePatch flat(calm, bounds);
+  std::vector<float> texels;
+  flat.sample(10.0, texels);
+  EXPECT_EQ(flat.size(), SurfacePatch::kMinSize);
+  EXPECT_TRUE(std::all_of(texels.begin(), texels.end(), [](float v) { return v == 0.0f; }));
+}
+
+TEST_F(WaterMeshTest, GridIsModerateFixedAndReachesTheHorizon) {
   MeshData first, second;
-  water.build(0.0, first);
-  water.build(55.0, second);
+  water.build(first);
+  water.build(second);
   EXPECT_EQ(first.vertices.size(), second.vertices.size());
   EXPECT_EQ(first.indices, second.indices);
   // Sparse enough that llvmpipe is not geometry-bound (PLATFORM.md: 128x128 costs ~29 ms).
   EXPECT_LT(first.indices.size() / 3, 20000u);
   // Several rows across, not a strip of slivers.
   EXPECT_GE(water.rowCount(), 8);
+  float nearest = 1e9f, farthest = 0.0f, widestNearCell = 0.0f;
+  for (const MeshVertex& v : first.vertices) {
+    EXPECT_EQ(v.position[1], 0.0f) << "the shaders lift the grid";
+    farthest = std::max(farthest, std::abs(v.position[0]));
+    nearest = std::min(nearest, std::abs(v.position[0] - bounds.centre_m().x()));
+  }
+  EXPECT_GT(farthest, 1e6f) << "its edge lies on the horizon";
+  // Over the system, a wavelength keeps at least 8 vertices.
+  for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(water.columnCount()); ++i) {
+    const float x0 = first.vertices[i].position[0], x1 = first.vertices[i + 1].position[0];
+    if (x0 >= bounds.min_m.x() && x1 <= bounds.max_m.x()) widestNearCell = std::max(widestNearCell, x1 - x0);
+  }
+  EXPECT_GT(widestNearCell, 0.0f);
+  EXPECT_LE(widestNearCell, model.ocean.wavelength_m() / 8.0 + 1e-3);
+  EXPECT_LT(nearest, 1e3f);
+}
+
+TEST_F(WaterMeshTest, SectionFollowsTheFieldAlongItsCut) {
+  MeshData section;
+  water.buildSection(61.0, model.ocean.depth_m(), -20.0, 80.0, -100.0f, section);
+  int tops = 0;
+  for (std::size_t v = 0; v < section.vertices.size(); v += 9) {  // the first of each column's 9
+    const MeshVertex& top = section.vertices[v];
+    EXPECT_NEAR(top.position[1], field.elevation_m(top.position[0], 0.0, 61.0), 1e-5);
+    EXPECT_EQ(top.position[2], -100.0f);
+    ++tops;
+  }
+  EXPECT_EQ(tops, 65);
 }
 
 TEST(GradedCoordinates, DenseInsideGrowingOutside) {

@@ -1,0 +1,115 @@
+#include "render/procedural_textures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace buoysim {
+
+namespace {
+
+// A lattice value in [0, 1] from integer coordinates (a fixed integer hash: the same
+// textures on every run and platform).
+float latticeValue(int x, int y, int octave) {
+  std::uint32_t h = static_cast<std::uint32_t>(x) * 0x8da6b343u ^ static_cast<std::uint32_t>(y) * 0xd8163841u ^
+                    static_cast<std::uint32_t>(octave) * 0xcb1ab31fu;
+  h ^= h >> 13;
+  h *= 0x5bd1e995u;
+  h ^= h >> 15;
+  return static_cast<float>(h & 0xffffu) / 65535.0f;
+}
+
+// Value noise of period `cells` over the unit square, smooth (quintic) between lattice points.
+float tiledNoise(float u, float v, int cells, int octave) {
+  const float x = u * static_cast<float>(cells), y = v * static_cast<float>(cells);
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+  const auto smooth = [](float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); };
+  const auto at = [cells, octave](int i, int j) {
+    return latticeValue(((i % cells) + cells) % cells, ((j % cells) + cells) % cells, octave);
+  };
+  const float sx = smooth(fx), sy = smooth(fy);
+  const float bottom = at(x0, y0) + (at(x0 + 1, y0) - at(x0, y0)) * sx;
+  const float top = at(x0, y0 + 1) + (at(x0 + 1, y0 + 1) - at(x0, y0 + 1)) * sx;
+  return bottom + (top - bottom) * sy;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> seabedTexture(int size) {
+  std::vector<std::uint8_t> texels(static_cast<std::size_t>(size) * static_cast<std::size_t>(size));
+  constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
+  constexpr int kRipples = 20;  // per tile: 1.6 m apart on a 32 m tile
+  for (int j = 0; j < size; ++j) {
+    for (int i = 0; i < size; ++i) {
+      const float u = (static_cast<float>(i) + 0.5f) / static_cast<float>(size);
+      const float v = (static_cast<float>(j) + 0.5f) / static_cast<float>(size);
+      // Patches: a few octaves, coarse first.
+      float patches = 0.0f, weight = 0.5f;
+      for (int octave = 0; octave < 4; ++octave, weight *= 0.5f) {
+        patches += weight * tiledNoise(u, v, 4 << octave, octave);
+      }
+      // Ripple crests across the tile (a whole number along each side, so that it tiles),
+      // bent by a coarse noise and faded where the patches say the bed is coarser.
+      const float bend = tiledNoise(u, v, 3, 7) - 0.5f;
+      const float phase = kTwoPi * (static_cast<float>(kRipples) * u + 2.0f * bend + v);
+      // Ripple marks are asymmetric: a long gentle stoss side, a short steep lee.
+      const float ripple = std::pow(0.5f + 0.5f * std::sin(phase), 3.0f);
+      const float rippled = std::clamp(1.6f * (patches - 0.35f), 0.0f, 1.0f);
+      const float brightness = 0.55f + 0.45f * patches + 0.22f * rippled * (ripple - 0.3f);
+      texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(size) + static_cast<std::size_t>(i)] =
+          static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(brightness, 0.0f, 1.0f) * 0.9f));
+    }
+  }
+  return texels;
+}
+
+std::vector<float> rippleSlopes(int size, float rmsSlope) {
+  // Wave vectors whole numbers of cycles across the tile (so that it tiles), from 2 to 20
+  // (4 m to 0.4 m), within +-70 degrees of +x; amplitudes fall as k^-1.5, so the slopes
+  // of the short ones weigh a little less and the texture is not all fine grain.
+  struct Component {
+    float kx, ky, amplitude, phase;
+  };
+  constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
+  std::vector<Component> components;
+  for (int index = 0; components.size() < 40; ++index) {
+    const float k = 2.0f + 18.0f * latticeValue(index, 0, 11);
+    const float direction = (latticeValue(index, 1, 11) - 0.5f) * 2.45f;
+    const int kx = static_cast<int>(std::lround(k * std::cos(direction)));
+    const int ky = static_cast<int>(std::lround(k * std::sin(direction)));
+    if (kx == 0 && ky == 0) continue;
+    const float length = std::hypot(static_cast<float>(kx), static_cast<float>(ky));
+    components.push_back({kTwoPi * static_cast<float>(kx), kTwoPi * static_cast<float>(ky),
+                          std::pow(length, -1.5f), kTwoPi * latticeValue(index, 2, 11)});
+  }
+  const auto n = static_cast<std::size_t>(size);
+  std::vector<float> texels(4 * n * n);
+  double sumSquares = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const float u = static_cast<float>(i) / static_cast<float>(size), v = static_cast<float>(j) / static_cast<float>(size);
+      float sx = 0.0f, sy = 0.0f;
+      for (const Component& c : components) {
+        const float slope = c.amplitude * std::cos(c.kx * u + c.ky * v + c.phase);
+        sx += c.kx * slope;
+        sy += c.ky * slope;
+      }
+      float* texel = texels.data() + 4 * (j * n + i);
+      texel[0] = sx;
+      texel[1] = sy;
+      sumSquares += static_cast<double>(sx * sx + sy * sy);
+    }
+  }
+  const auto scale = static_cast<float>(rmsSlope / std::sqrt(sumSquares / static_cast<double>(n * n)));
+  for (std::size_t t = 0; t < n * n; ++t) {
+    float* texel = texels.data() + 4 * t;
+    texel[0] *= scale;
+    texel[1] *= scale;
+    texel[2] = 0.0f;
+    texel[3] = texel[0] * texel[0] + texel[1] * texel[1];
+  }
+  return texels;
+}
+
+}  // namespace buoysim

@@ -1,0 +1,27 @@
+// Textures the renderer makes once, deterministically (an integer hash, no RNG state), and
+// tiles over the world: the seabed's sand and the sea's wind ripples.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace buoysim {
+
+// The sand: grey levels (255 = bright) of ripple marks over patches of coarser and finer
+// sediment. Seen through the water, its pattern and its fading with distance tell the eye
+// where the seabed is and how deep it lies; a uniform colour would read as more water.
+// size x size texels, rows along the second texture axis; size a power of two >= 16.
+std::vector<std::uint8_t> seabedTexture(int size);
+// Its tile's side on the seabed, metres: ripple marks 1.6 m apart, patches of some metres.
+inline constexpr float kSeabedTile_m = 32.0f;
+
+// Wind ripples on the sea: per texel the slopes (d/dx, d/dy of the tile) of a sum of short
+// waves spread around +x, and their squared length, for a mipmapped texture: near the eye
+// the ripples give the surface its texture and the glint its glitter; far away the mipmaps
+// average them into roughness (the shaders' LEAN-style variance). Their r.m.s. slope is
+// `rmsSlope`; size x size x 4 floats.
+std::vector<float> rippleSlopes(int size, float rmsSlope);
+// Its tile's side on the sea, metres: ripples of 0.4 to 4 m.
+inline constexpr float kRippleTile_m = 8.0f;
+
+}  // namespace buoysim

@@ -1,0 +1,47 @@
+#include "render/system_bounds.hpp"
+
+#include <utility>
+
+#include "render/system_mesh.hpp"
+
+namespace buoysim {
+
+namespace {
+
+// Room around the anchor node for the drawn anchor block (SystemLook::anchorHalfWidth_m).
+constexpr float kAnchorRoom_m = 1.0f;
+
+}  // namespace
+
+SystemBounds boundsOf(std::vector<Eigen::Vector3f> points_m) {
+  SystemBounds bounds;
+  bounds.min_m = bounds.max_m = points_m.front();
+  for (const Eigen::Vector3f& p : points_m) {
+    bounds.min_m = bounds.min_m.cwiseMin(p);
+    bounds.max_m = bounds.max_m.cwiseMax(p);
+  }
+  bounds.points_m = std::move(points_m);
+  return bounds;
+}
+
+SystemBounds systemBounds(const Model& model, const Frame& reference, double waveAmplitude_m) {
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < reference.nodeCount(); ++i) points.push_back(nodePosition(reference, i));
+  const Eigen::Vector3f anchor = points.back();
+  const Eigen::Vector3f bottom = points.front();
+  const auto amplitude_m = static_cast<float>(waveAmplitude_m);
+  const float reach_m = 0.5f * static_cast<float>(model.buoy.diameter_m) + amplitude_m;
+  const float top_m =
+      static_cast<float>(model.buoy.height_m + model.buoy.mastHeight_m) + 0.3f + amplitude_m;  // + the lamp
+  for (const float dx : {-1.0f, 1.0f}) {
+    for (const float dz : {-1.0f, 1.0f}) {
+      const Eigen::Vector3f across(dx, 0.0f, dz);
+      points.push_back(bottom + reach_m * across - Eigen::Vector3f(0.0f, amplitude_m, 0.0f));
+      points.push_back(bottom + reach_m * across + Eigen::Vector3f(0.0f, top_m, 0.0f));
+      points.push_back(anchor + kAnchorRoom_m * across + Eigen::Vector3f(0.0f, kAnchorRoom_m, 0.0f));
+    }
+  }
+  return boundsOf(std::move(points));
+}
+
+}  // namespace buoysim
