@@ -11,9 +11,9 @@ uniform sampler2D surfacePatch;   // (eta, d eta/dX, d eta/dY, slope^2) of the s
 uniform vec2 surfaceUvScale;      // its texture coordinates: world (x, z) * scale + offset
 uniform vec2 surfaceUvOffset;
 uniform sampler2D seabedPattern;  // grey sand, 1 = bright (procedural_textures.hpp)
-uniform sampler2D ripplePattern;  // wind ripples' slopes and squared slope (procedural_textures.hpp)
+uniform sampler2D ripplePattern;  // wind ripples' slopes and squared slope, coded (procedural_textures.hpp)
 uniform float rippleSlope;        // their r.m.s. slope, both layers (FrameRenderer)
-uniform float time_s;
+uniform float rippleRange;        // the code's largest slope
 uniform vec3 anchorPosition_m;    // centre of the anchor's contact shadow on the seabed
 uniform float anchorShadow_m;     // its radius
 
@@ -34,8 +34,8 @@ const float kRippleTile_m = 8.0;
 // normals tilt this many times the true slope (the surface's height itself is true), and
 // the light coming up out of the water follows their tilt towards the sun, as hill
 // shading does on a map (hillShading).
-const float kSlopeGain = 8.0;
-const float kSlopeShading = 2.0;
+const float kSlopeGain = 6.0;
+const float kSlopeShading = 1.8;
 // The glint of the sun on a smooth facet: its angular width (radians, the sun's disc
 // blurred) and peak brightness per unit of Fresnel reflectance.
 const float kGlintWidth = 0.035;

@@ -13,18 +13,14 @@ in vec3 veil;
 out vec4 fragColour;
 void main() {
   vec3 p = worldPosition;
-  // The wind's ripples: two layers of their tile drifting apart, so that no pattern stands
-  // still; the second turned (its slopes turned back) and smaller. Mipmapped, their slopes
-  // average out with distance and their variance remains, as roughness (LEAN mapping).
-  const mat2 kTurn = mat2(0.8, 0.6, -0.6, 0.8);
-  vec2 tile = p.xz / kRippleTile_m;
-  vec4 ripples = texture(ripplePattern, tile + time_s * vec2(0.16, 0.05));
-  vec4 cross = texture(ripplePattern, kTurn * tile * 1.37 + time_s * vec2(0.11, -0.09));
-  vec2 slope = kSlopeGain * swellSlope + ripples.xy + transpose(kTurn) * cross.xy;
+  // The wind's ripples (wind_ripples.hpp): mipmapped, their slopes average out with
+  // distance and their variance remains, as roughness (LEAN mapping).
+  vec4 ripples = rippleRange * texture(ripplePattern, p.xz / kRippleTile_m);
+  vec2 windSlope = 2.0 * ripples.xy - rippleRange;
+  vec2 slope = kSlopeGain * swellSlope + windSlope;
   // Only resolved swell is exaggerated (kSlopeGain); as roughness it counts as it is, so
   // the sea does not darken where the patch's waves give way to its statistics.
-  float variance = swellVariance + max(ripples.w - dot(ripples.xy, ripples.xy), 0.0) +
-                   max(cross.w - dot(cross.xy, cross.xy), 0.0);
+  float variance = swellVariance + max(rippleRange * ripples.w - dot(windSlope, windSlope), 0.0);
   vec3 n = normalize(vec3(-slope.x, 1.0, -slope.y));
   vec3 ray = viewRay(p);
   if (orthographic == 0 && eyePosition_m.y < p.y) {

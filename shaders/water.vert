@@ -1,11 +1,11 @@
 #version 330 core
 // The sea surface: the static grid (water_mesh.hpp) lifted to the sampled elevation, and
 // what varies slowly over it, evaluated here rather than per fragment (llvmpipe pays for
-// every fragment): the swell's slopes (a grid cell is two texels; farther out, the mip
-// level a pixel's footprint calls for, so the slopes average into roughness as LEAN
-// mapping does, instead of aliasing), where the view ray meets the seabed (the flat sea's
-// ray to the seabed is a fixed multiple of its ray to the surface, so its end interpolates
-// linearly over the grid), the water's attenuation and veil along it, the seabed's light.
+// every fragment): the swell's slopes, at the mip level a pixel's footprint calls for (far
+// out they average into roughness, as LEAN mapping does, instead of aliasing); where the
+// view ray meets the seabed (the flat sea's ray to the seabed is a fixed multiple of its
+// ray to the surface, so its end interpolates linearly over the grid); the water's
+// attenuation and veil along that ray, and the seabed's light.
 #include "common.glsl"
 layout(location = 0) in vec3 position_m;
 uniform mat4 clipFromWorld;

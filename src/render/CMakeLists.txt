@@ -16,6 +16,7 @@ add_library(buoysim_render STATIC
   procedural_textures.cpp
   shader_locator.cpp
   shader_program.cpp
+  streamed_texture.cpp
   surface_field.cpp
   surface_patch.cpp
   system_bounds.cpp
@@ -23,6 +24,7 @@ add_library(buoysim_render STATIC
   tube_mesh.cpp
   video_recorder.cpp
   water_mesh.cpp
+  wind_ripples.cpp
 )
 target_include_directories(buoysim_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The source tree's shaders are the fallback when neither --shader-dir, BUOYSIM_SHADER_DIR

@@ -15,56 +15,76 @@
 #include "render/procedural_textures.hpp"
 #include "render/shader_locator.hpp"
 #include "render/shader_program.hpp"
+#include "render/streamed_texture.hpp"
 #include "render/surface_patch.hpp"
 #include "render/system_mesh.hpp"
 #include "render/water_mesh.hpp"
+#include "render/wind_ripples.hpp"
 
 namespace buoysim {
 
 namespace {
 
 // Texture units: 0 the font atlas, 1 the sea surface patch, 2 the seabed's sand, 3 the
-// wind ripples.
+// wind ripples, 4 the background picture.
 constexpr int kFontUnit = 0;
 constexpr int kSurfaceUnit = 1;
 constexpr int kSeabedUnit = 2;
 constexpr int kRippleUnit = 3;
+constexpr int kBackgroundUnit = 4;
 constexpr int kSeabedTexels = 256;
 constexpr int kRippleTexels = 128;
 // The sky and the sea are drawn at this fraction of the picture's size and scaled up: their
 // per-fragment optics are most of llvmpipe's work, and they vary smoothly.
-constexpr double kBackgroundScale = 0.5;
-// The r.m.s. slope of the wind's ripples (the water shader adds two layers of the texture),
+constexpr double kBackgroundScale = 0.4;
+// The r.m.s. slope of the wind's ripples,
 // which no field of swell holds: those of a light air (Cox and Munk, 1954: slope variance
 // 0.003 + 0.005 U for a wind of U m/s). They give the surface its texture, spread the sun's
 // glint into a glitter path and keep the far sea's reflections soft.
 constexpr float kRippleSlope = 0.06f;
+constexpr float kRippleRange = 0.2f;  // the largest slope the ripple texture holds
+// The sand's and the ripples' mip levels are not blended: it halves the texels fetched, and
+// under the water's veil and the ripples' motion the level changes do not show.
+constexpr GLint kPatternFilter = GL_LINEAR_MIPMAP_NEAREST;
 // A low afternoon sun in the south-west (-x, -z): the default camera looks towards it from
 // the buoy's side, 25 degrees to its right, so its glitter lies on the sea beyond the
 // system and the buoy is lit from the front left.
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.875f, 0.26f, -0.41f).normalized();
 const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view's water line
 
-// The pixels covered by meshes' vertices (plus a margin for the anti-aliased edges), or
-// the whole picture if a vertex lies behind the camera.
-PixelBox coveredPixels(std::initializer_list<const MeshData*> meshes, const CameraView& view, int width, int height) {
+// The pixels covered by the vertices [first, first + count) of a mesh (plus a margin for
+// the anti-aliased edges), or the whole picture if a vertex lies behind the camera.
+PixelBox coveredPixels(const MeshData& mesh, std::uint32_t first, std::uint32_t count, const CameraView& view,
+                       int width, int height) {
   constexpr float kMargin_px = 3.0f;
   Eigen::Vector2f low(1e9f, 1e9f), high(-1e9f, -1e9f);
-  for (const MeshData* mesh : meshes) {
-    for (const MeshVertex& v : mesh->vertices) {
-      const Eigen::Vector3f p(v.position[0], v.position[1], v.position[2]);
-      if ((view.clipFromWorld * p.homogeneous()).w() <= 0.0f) return {0, 0, width, height};
-      const Eigen::Vector2f pixel = view.toPixel(p, width, height);
-      low = low.cwiseMin(pixel);
-      high = high.cwiseMax(pixel);
-    }
+  for (std::uint32_t i = first; i < first + count; ++i) {
+    const MeshVertex& v = mesh.vertices[i];
+    const Eigen::Vector3f p(v.position[0], v.position[1], v.position[2]);
+    if ((view.clipFromWorld * p.homogeneous()).w() <= 0.0f) return {0, 0, width, height};
+    const Eigen::Vector2f pixel = view.toPixel(p, width, height);
+    low = low.cwiseMin(pixel);
+    high = high.cwiseMax(pixel);
   }
-  if (low.x() > high.x()) return {};
   const auto h = static_cast<float>(height);
   const auto clampTo = [](float value, int limit) { return std::clamp(static_cast<int>(value), 0, limit); };
   // Pixel rows run down from the top; GL's from the bottom.
   return {clampTo(std::floor(low.x() - kMargin_px), width), clampTo(std::floor(h - high.y() - kMargin_px), height),
           clampTo(std::ceil(high.x() + kMargin_px), width), clampTo(std::ceil(h - low.y() + kMargin_px), height)};
+}
+
+// The boxes of the meshes' pieces (a mesh without pieces is one), empty ones left out.
+std::vector<PixelBox> coveredBoxes(std::initializer_list<const MeshData*> meshes, const CameraView& view, int width,
+                                   int height) {
+  std::vector<PixelBox> boxes;
+  for (const MeshData* mesh : meshes) {
+    if (mesh->vertices.empty()) continue;
+    if (mesh->pieces.empty()) boxes.push_back(coveredPixels(*mesh, 0, mesh->nextIndex(), view, width, height));
+    for (const MeshPiece& piece : mesh->pieces)
+      boxes.push_back(coveredPixels(*mesh, piece.first, piece.count, view, width, height));
+  }
+  std::erase_if(boxes, [](const PixelBox& box) { return box.x1 <= box.x0 || box.y1 <= box.y0; });
+  return boxes;
 }
 
 struct SkyVertex {
@@ -85,9 +105,11 @@ struct FrameRenderer::Gpu {
         section(shaderDirectory, "scene.vert", "section.frag"),
         object(shaderDirectory, "scene.vert", "object.frag"),
         overlay(shaderDirectory, "overlay.vert", "overlay.frag"),
+        upscale(shaderDirectory, "upscale.vert", "upscale.frag"),
         target(evenPixels(video.width), evenPixels(video.height), std::min(video.msaa, context.maxSamples()),
                kBackgroundScale),
         skyMesh(sizeof(SkyVertex), {{2, offsetof(SkyVertex, ndc)}, {3, offsetof(SkyVertex, direction)}}),
+        screenQuad(2 * sizeof(float), {{2, 0}}),
         seaMesh(GpuMesh::forMeshVertices()),
         sectionMesh(GpuMesh::forMeshVertices()),
         solidMesh(GpuMesh::forMeshVertices()),
@@ -96,57 +118,44 @@ struct FrameRenderer::Gpu {
         lineMesh(GpuMesh::forMeshVertices()),
         hud(target.width(), target.height(), scale, options.fontDirectory),
         patch(surface, bounds),
-        waterMesh(patch),
+        waterMesh(patch, surface.dominantWavelength_m),
+        ripples(kRippleTexels, kRippleSlope, kRippleRange),
+        surfaceTexture(patch.size(), GL_RGBA32F, GL_RGBA, GL_FLOAT, GL_CLAMP_TO_EDGE, GL_LINEAR_MIPMAP_LINEAR),
+        rippleTexture(kRippleTexels, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_REPEAT, kPatternFilter),
         rig(camera, bounds, target.width(), target.height(), model.buoy.height_m) {
     // The surface grid never changes: the shaders lift it to the patch's elevation.
     MeshData grid;
     waterMesh.build(grid);
     seaMesh.upload(grid);
-    glGenTextures(1, &surfaceTexture);
-    glBindTexture(GL_TEXTURE_2D, surfaceTexture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, patch.size(), patch.size(), 0, GL_RGBA, GL_FLOAT, nullptr);
-    setFiltering(GL_CLAMP_TO_EDGE);
+    const float corners[] = {-1.0f, -1.0f, 1.0f, -1.0f, 1.0f, 1.0f, -1.0f, 1.0f};
+    const std::uint32_t quad[] = {0, 1, 2, 0, 2, 3};
+    screenQuad.upload(corners, 4, quad);
     glGenTextures(1, &seabedTexture);
     glBindTexture(GL_TEXTURE_2D, seabedTexture);
     const std::vector<std::uint8_t> sand = buoysim::seabedTexture(kSeabedTexels);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kSeabedTexels, kSeabedTexels, 0, GL_RED, GL_UNSIGNED_BYTE, sand.data());
     glGenerateMipmap(GL_TEXTURE_2D);
-    setFiltering(GL_REPEAT);
-    glGenTextures(1, &rippleTexture);
-    glBindTexture(GL_TEXTURE_2D, rippleTexture);
-    const std::vector<float> ripples = rippleSlopes(kRippleTexels, kRippleSlope / std::sqrt(2.0f));
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, kRippleTexels, kRippleTexels, 0, GL_RGBA, GL_FLOAT, ripples.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
-    setFiltering(GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kPatternFilter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     throwOnGlError("renderer set-up");
   }
   // The members' GL objects are deleted after this body, in this context.
   ~Gpu() {
     context.makeCurrent();
-    const GLuint textures[] = {surfaceTexture, seabedTexture, rippleTexture};
-    glDeleteTextures(3, textures);
+    glDeleteTextures(1, &seabedTexture);
   }
 
-  // Trilinear filtering of the bound 2-D texture: far away, a pixel covers many texels.
-  static void setFiltering(GLint wrap) {
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
-  }
-
-  // The sea surface at time t into its texture, with its mipmaps.
-  void uploadSurface(double t_s) {
-    patch.sample(t_s, surfaceTexels);
-    glActiveTexture(GL_TEXTURE0 + kSurfaceUnit);
-    glBindTexture(GL_TEXTURE_2D, surfaceTexture);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, patch.size(), patch.size(), GL_RGBA, GL_FLOAT, surfaceTexels.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
+  // This frame's sea surface and wind ripples into their textures.
+  void uploadSea(double t_s) {
+    patch.sampleMipmapped(t_s, surfaceLevels);
+    surfaceTexture.upload(surfaceLevels, kSurfaceUnit);
+    ripples.at(t_s, rippleLevels);
+    rippleTexture.upload(rippleLevels, kRippleUnit);
     glActiveTexture(GL_TEXTURE0 + kSeabedUnit);
     glBindTexture(GL_TEXTURE_2D, seabedTexture);
-    glActiveTexture(GL_TEXTURE0 + kRippleUnit);
-    glBindTexture(GL_TEXTURE_2D, rippleTexture);
   }
 
   // A screen-space grid from skyBottom (NDC) to the top; each vertex carries its view ray.
@@ -188,26 +197,29 @@ struct FrameRenderer::Gpu {
     program.set("seabedPattern", kSeabedUnit);
     program.set("ripplePattern", kRippleUnit);
     program.set("rippleSlope", kRippleSlope);
+    program.set("rippleRange", kRippleRange);
     program.set("anchorPosition_m", anchor_m);
     program.set("anchorShadow_m", anchorShadow_m);
   }
 
   GlContext context;  // first: everything below needs it current
   std::filesystem::path shaderDirectory;
-  ShaderProgram sky, water, section, object, overlay;
+  ShaderProgram sky, water, section, object, overlay, upscale;
   RenderTarget target;
-  GpuMesh skyMesh, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh;
+  GpuMesh skyMesh, screenQuad, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh;
   OverlayBatch overlayBatch;
   HudOverlay hud;
   SurfacePatch patch;
   WaterMesh waterMesh;
+  WindRipples ripples;
+  StreamedTexture surfaceTexture, rippleTexture;
   CameraRig rig;
-  GLuint surfaceTexture = 0;
   GLuint seabedTexture = 0;
-  GLuint rippleTexture = 0;
-  MeshData sectionData, surfaceLine;  // scratch, reused every frame
+  // Scratch, reused every frame.
+  MeshData sectionData, surfaceLine;
   SystemMeshes system;
-  std::vector<float> surfaceTexels;
+  std::vector<std::vector<float>> surfaceLevels;
+  std::vector<std::vector<std::uint8_t>> rippleLevels;
 };
 
 FrameRenderer::FrameRenderer(const Model& model, const VideoDef& video, const CameraDef& camera,
@@ -242,7 +254,7 @@ void FrameRenderer::draw(const Frame& frame) {
   const CameraView view = viewOf(frame);
   const double depth_m = model_.ocean.depth_m();
 
-  g.uploadSurface(frame.time_s);
+  g.uploadSea(frame.time_s);
 
   // The system's meshes first: the seabed's anchor shadow follows the drawn anchor.
   const Eigen::Vector3f ropeMiddle = nodePosition(frame, frame.nodeCount() / 2);
@@ -277,7 +289,6 @@ void FrameRenderer::draw(const Frame& frame) {
     g.sectionMesh.draw();
   } else {
     g.setShared(g.water, view, depth_m, anchor, anchorShadow_m);
-    g.water.set("time_s", static_cast<float>(frame.time_s));
     const auto backgroundHeight = static_cast<float>(g.target.backgroundHeight());
     g.water.set("pixelFootprint", view.orthographic
                                       ? Eigen::Vector2f(0.0f, 2.0f * view.orthoHalfHeight_m / backgroundHeight)
@@ -296,9 +307,15 @@ void FrameRenderer::draw(const Frame& frame) {
                                   lineThickness_m, -2.0f, kSurfaceLine, g.surfaceLine);
   }
   const int width = g.target.width(), height = g.target.height();
-  const PixelBox regions[] = {
-      coveredPixels({&g.system.solids, &g.system.rope, &g.system.glowing}, view, width, height),
-      coveredPixels({&g.surfaceLine}, view, width, height)};
+  const std::vector<PixelBox> regions =
+      coveredBoxes({&g.system.solids, &g.system.rope, &g.system.glowing, &g.surfaceLine}, view, width, height);
+  // The background, scaled up into the picture.
+  g.target.bindPicture();
+  g.upscale.use();
+  g.upscale.set("background", kBackgroundUnit);
+  glActiveTexture(GL_TEXTURE0 + kBackgroundUnit);
+  glBindTexture(GL_TEXTURE_2D, g.target.backgroundTexture());
+  g.screenQuad.draw();
   g.target.beginForeground(regions);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

@@ -84,7 +84,7 @@ std::vector<float> rippleSlopes(int size, float rmsSlope) {
                           std::pow(length, -1.5f), kTwoPi * latticeValue(index, 2, 11)});
   }
   const auto n = static_cast<std::size_t>(size);
-  std::vector<float> texels(4 * n * n);
+  std::vector<float> slopes(2 * n * n);
   double sumSquares = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -95,21 +95,14 @@ std::vector<float> rippleSlopes(int size, float rmsSlope) {
         sx += c.kx * slope;
         sy += c.ky * slope;
       }
-      float* texel = texels.data() + 4 * (j * n + i);
-      texel[0] = sx;
-      texel[1] = sy;
+      slopes[2 * (j * n + i)] = sx;
+      slopes[2 * (j * n + i) + 1] = sy;
       sumSquares += static_cast<double>(sx * sx + sy * sy);
     }
   }
   const auto scale = static_cast<float>(rmsSlope / std::sqrt(sumSquares / static_cast<double>(n * n)));
-  for (std::size_t t = 0; t < n * n; ++t) {
-    float* texel = texels.data() + 4 * t;
-    texel[0] *= scale;
-    texel[1] *= scale;
-    texel[2] = 0.0f;
-    texel[3] = texel[0] * texel[0] + texel[1] * texel[1];
-  }
-  return texels;
+  for (float& slope : slopes) slope *= scale;
+  return slopes;
 }
 
 }  // namespace buoysim

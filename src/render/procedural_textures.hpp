@@ -15,11 +15,9 @@ std::vector<std::uint8_t> seabedTexture(int size);
 // Its tile's side on the seabed, metres: ripple marks 1.6 m apart, patches of some metres.
 inline constexpr float kSeabedTile_m = 32.0f;
 
-// Wind ripples on the sea: per texel the slopes (d/dx, d/dy of the tile) of a sum of short
-// waves spread around +x, and their squared length, for a mipmapped texture: near the eye
-// the ripples give the surface its texture and the glint its glitter; far away the mipmaps
-// average them into roughness (the shaders' LEAN-style variance). Their r.m.s. slope is
-// `rmsSlope`; size x size x 4 floats.
+// Wind ripples on the sea: per texel the two slopes (along x and y of the tile) of a sum of
+// short waves spread around +x, with an r.m.s. slope of `rmsSlope`; size x size x 2 floats.
+// WindRipples animates them.
 std::vector<float> rippleSlopes(int size, float rmsSlope);
 // Its tile's side on the sea, metres: ripples of 0.4 to 4 m.
 inline constexpr float kRippleTile_m = 8.0f;

@@ -64,17 +64,24 @@ RenderTarget::RenderTarget(int width_px, int height_px, int samples, double back
   }
   glGenFramebuffers(1, &backgroundFramebuffer_);
   glBindFramebuffer(GL_FRAMEBUFFER, backgroundFramebuffer_);
-  backgroundColour_ = makeRenderbuffer(GL_RGBA8, 1, backgroundWidth_, backgroundHeight_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, backgroundColour_);
+  glGenTextures(1, &backgroundColour_);
+  glBindTexture(GL_TEXTURE_2D, backgroundColour_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, backgroundWidth_, backgroundHeight_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, backgroundColour_, 0);
   checkComplete("background");
   throwOnGlError("render target creation");
 }
 
 RenderTarget::~RenderTarget() {
   const GLuint framebuffers[] = {drawFramebuffer_, resolveFramebuffer_, backgroundFramebuffer_};
-  const GLuint renderbuffers[] = {drawColour_, drawDepth_, resolveColour_, backgroundColour_};
+  const GLuint renderbuffers[] = {drawColour_, drawDepth_, resolveColour_};
   glDeleteFramebuffers(3, framebuffers);
-  glDeleteRenderbuffers(4, renderbuffers);
+  glDeleteRenderbuffers(3, renderbuffers);
+  glDeleteTextures(1, &backgroundColour_);
 }
 
 void RenderTarget::bindForBackground() const {
@@ -88,9 +95,6 @@ void RenderTarget::bindPicture() const {
 }
 
 void RenderTarget::beginForeground(std::span<const PixelBox> regions) const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, backgroundFramebuffer_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, samples_ > 1 ? resolveFramebuffer_ : drawFramebuffer_);
-  glBlitFramebuffer(0, 0, backgroundWidth_, backgroundHeight_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   if (samples_ > 1) {
     copyRegions(resolveFramebuffer_, drawFramebuffer_, regions);
     glBindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);

@@ -1,9 +1,10 @@
 // Where a frame is drawn: a framebuffer object with a colour and a depth renderbuffer,
 // multisampled when asked, resolved into a single-sample one and read back to the CPU.
 // The full-screen background (sky and sea: smooth, nearly edge-free, and per-fragment
-// optics that llvmpipe pays dearly for) is drawn into a picture of a fraction of the size
-// and scaled up, filtered, into the frame; only the regions holding foreground objects are
-// then copied into the multisampled buffer, drawn anti-aliased and resolved back: on
+// optics that llvmpipe pays dearly for) is drawn into a texture of a fraction of the size,
+// which the caller draws scaled up into the picture (a textured quad: llvmpipe's scaled
+// glBlitFramebuffer costs several times as much); only the regions holding foreground
+// objects are then copied into the multisampled buffer, drawn anti-aliased and resolved back: on
 // llvmpipe multisampled work (fragments, copies, resolve) costs several times the
 // single-sampled, and the objects cover a small part of the picture. The overlay is drawn
 // single-sampled at the end.
@@ -36,9 +37,12 @@ class RenderTarget {
 
   // Binds the small background picture (with its viewport).
   void bindForBackground() const;
-  // Scales the background up into the picture, copies its `regions` into the multisampled
-  // buffer, clears their depth and binds it for the anti-aliased foreground (without MSAA:
-  // clears the depth only).
+  // The background picture, to draw scaled up into the picture (bound by bindPicture).
+  GLuint backgroundTexture() const { return backgroundColour_; }
+  // Binds the full-size single-sampled picture.
+  void bindPicture() const;
+  // Copies the picture's `regions` into the multisampled buffer, clears their depth and
+  // binds it for the anti-aliased foreground (without MSAA: clears the depth only).
   void beginForeground(std::span<const PixelBox> regions) const;
   // Resolves the regions back into the picture and binds it (for the overlay).
   void endForeground(std::span<const PixelBox> regions) const;
@@ -51,8 +55,6 @@ class RenderTarget {
   // Copies the colour of `regions` between framebuffers (replicating into, or resolving
   // from, the samples).
   void copyRegions(GLuint from, GLuint to, std::span<const PixelBox> regions) const;
-  // Binds the full-size single-sampled picture.
-  void bindPicture() const;
 
   int width_;
   int height_;
@@ -65,7 +67,7 @@ class RenderTarget {
   int backgroundWidth_;
   int backgroundHeight_;
   GLuint backgroundFramebuffer_ = 0;
-  GLuint backgroundColour_ = 0;
+  GLuint backgroundColour_ = 0;  // a texture
   RgbaImage bottomUp_;  // glReadPixels' row order
 };
 

@@ -24,7 +24,9 @@ SurfacePatch::SurfacePatch(const SurfaceField& field, const SystemBounds& bounds
   double side_m = std::max(kSystemsAcross * system_m, kCalmPatch_m);
   if (wavelength_m > 0.0) side_m = std::max(side_m, kWavelengthsAcross * wavelength_m);
   const double wanted = wavelength_m > 0.0 ? side_m / (wavelength_m / kTexelsPerWavelength) : 0.0;
-  size_ = std::clamp(static_cast<int>(std::ceil(wanted)) + 1, kMinSize, kMaxSize);
+  // The power of two nearest (in ratio) to the wanted count.
+  size_ = kMinSize;
+  while (size_ < kMaxSize && wanted > std::sqrt(2.0) * size_) size_ *= 2;
   spacing_m_ = side_m / (size_ - 1);
   const Eigen::Vector3f centre = bounds.centre_m();
   // World x is X, world z is Y.
@@ -51,6 +53,28 @@ void SurfacePatch::sample(double t_s, std::vector<float>& texels) const {
       texel[1] = static_cast<float>((eta(i1, j) - eta(i0, j)) / (spacing_m_ * static_cast<double>(i1 - i0)));
       texel[2] = static_cast<float>((eta(i, j1) - eta(i, j0)) / (spacing_m_ * static_cast<double>(j1 - j0)));
       texel[3] = texel[1] * texel[1] + texel[2] * texel[2];
+    }
+  }
+}
+
+void SurfacePatch::sampleMipmapped(double t_s, std::vector<std::vector<float>>& levels) const {
+  levels.resize(static_cast<std::size_t>(std::log2(size_)) + 1);
+  sample(t_s, levels[0]);
+  for (std::size_t level = 1; level < levels.size(); ++level) {
+    downsample(levels[level - 1], size_ >> (level - 1), levels[level]);
+  }
+}
+
+void SurfacePatch::downsample(const std::vector<float>& finer, int finerSize, std::vector<float>& coarser) {
+  const auto n = static_cast<std::size_t>(finerSize / 2), fine = static_cast<std::size_t>(finerSize);
+  coarser.resize(kChannels * n * n);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const float* a = finer.data() + kChannels * (2 * j * fine + 2 * i);
+      const float* b = a + kChannels * fine;
+      for (std::size_t c = 0; c < kChannels; ++c) {
+        coarser[kChannels * (j * n + i) + c] = 0.25f * (a[c] + a[c + kChannels] + b[c] + b[c + kChannels]);
+      }
     }
   }
 }

@@ -4,9 +4,11 @@
 // objects' waterline, the view rays' crossing of the surface). Mipmapped, the last channel
 // less the squared mean slope is the variance of the slopes a pixel spans but cannot show
 // (as in LEAN mapping): the far sea's roughness. The field is evaluated once per texel;
-// the slopes come from central differences of the samples. Texels are a fixed fraction of the dominant
-// wavelength; the patch spans several wavelengths and several times the system, so its
-// edge (where the shaders fade the waves out) lies far from the system.
+// the slopes come from central differences of the samples. Texels are about a 16th of the
+// dominant wavelength, the side a power of two, so that the mipmaps are box-filtered here
+// (llvmpipe's glGenerateMipmap of a float texture costs milliseconds a frame); the patch
+// spans several wavelengths and several times the system, so its edge (where the shaders
+// fade the waves out) lies far from the system.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,6 +27,10 @@ class SurfacePatch {
   // (m, up), d eta / dX, d eta / dY and the sum of their squares.
   void sample(double t_s, std::vector<float>& texels) const;
   static constexpr int kChannels = 4;
+  // sample's texels as levels[0] and their mip levels, each half the side, down to 1 x 1.
+  void sampleMipmapped(double t_s, std::vector<std::vector<float>>& levels) const;
+  // The next coarser mip level (side / 2) of `finer` (side `finerSize`, > 1): 2 x 2 means.
+  static void downsample(const std::vector<float>& finer, int finerSize, std::vector<float>& coarser);
   // eta at one physics point (X, Y), the field itself.
   double elevation_m(double x_m, double y_m, double t_s) const { return field_.elevation_m(x_m, y_m, t_s); }
 
@@ -37,7 +43,7 @@ class SurfacePatch {
   Eigen::Vector2f uvOffset() const;
 
   static constexpr int kMinSize = 64;
-  static constexpr int kMaxSize = 192;  // 37k field evaluations a frame at the most
+  static constexpr int kMaxSize = 256;  // 65k field evaluations a frame at the most
 
  private:
   const SurfaceField& field_;

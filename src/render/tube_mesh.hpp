@@ -9,8 +9,9 @@
 
 namespace buoysim {
 
-// Appends the tube to `mesh`; centres and colours have one entry per node (>= 2 nodes).
+// Appends the tube to `mesh`; centres and colours have one entry per node (>= 2 nodes). Its
+// pieces are stretches of `nodesPerPiece` segments, sharing their end rings.
 void appendTube(std::span<const Eigen::Vector3f> centres_m, std::span<const Eigen::Vector4f> colours, float radius_m,
-                int sides, MeshData& mesh);
+                int sides, int nodesPerPiece, MeshData& mesh);
 
 }  // namespace buoysim

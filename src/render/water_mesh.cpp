@@ -35,10 +35,10 @@ std::vector<double> gradedCoordinates(double nearMin_m, double nearMax_m, double
   return coordinates;
 }
 
-WaterMesh::WaterMesh(const SurfacePatch& patch) : patch_(patch) {
-  // Two texels a cell: the vertices carry only the gentle shape of the swell (its detail
-  // is the per-fragment normal), yet a wavelength keeps 8 vertices, so outlines do not alias.
-  const double cell_m = 2.0 * patch.spacing_m();
+WaterMesh::WaterMesh(const SurfacePatch& patch, double dominantWavelength_m) : patch_(patch) {
+  // The vertices carry only the gentle shape of the swell (its detail is per fragment), yet
+  // a wavelength keeps 8 of them, so that outlines do not alias; no cell is under two texels.
+  const double cell_m = std::max(2.0 * patch.spacing_m(), dominantWavelength_m / 8.0);
   const double side_m = patch.spacing_m() * (patch.size() - 1);
   const Eigen::Vector2d low = patch.origin_m();
   for (auto* coordinates : {&columnX_m_, &rowZ_m_}) {

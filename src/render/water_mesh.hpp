@@ -1,5 +1,5 @@
 // The sea surface as a static grid in the world's horizontal plane (x = X, z = Y): square
-// cells of two texels of the SurfacePatch over the patch, growing geometrically beyond it
+// cells of an eighth of the dominant wavelength over the SurfacePatch, growing beyond it
 // out to the horizon (its last ring lies beyond the camera's far plane: draw it with
 // GL_DEPTH_CLAMP). Moderate cells rather than long slivers keep llvmpipe fast
 // (PLATFORM.md). The water shaders lift each vertex to the patch's elevation and take the
@@ -16,7 +16,7 @@ namespace buoysim {
 
 class WaterMesh {
  public:
-  explicit WaterMesh(const SurfacePatch& patch);
+  WaterMesh(const SurfacePatch& patch, double dominantWavelength_m);
 
   // The flat grid at y = 0 into `mesh`.
   void build(MeshData& mesh) const;

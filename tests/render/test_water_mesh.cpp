@@ -21,7 +21,7 @@ class WaterMeshTest : public ::testing::Test {
   SurfaceField field = oceanSurface(model.ocean);
   SystemBounds bounds = systemBounds(model, test::syntheticFrame(model, 0.0), field.amplitude_m);
   SurfacePatch patch{field, bounds};
-  WaterMesh water{patch};
+  WaterMesh water{patch, field.dominantWavelength_m};
 
   // Physics (X, Y) of texel (i, j).
   Eigen::Vector2d texelPoint(int i, int j) const {
