@@ -33,7 +33,7 @@ constexpr int kSeabedUnit = 2;
 constexpr int kRippleUnit = 3;
 constexpr int kBackgroundUnit = 4;
 constexpr int kSeabedTexels = 256;
-constexpr int kRippleTexels = 128;
+constexpr int kRippleTexels = 64;
 // The sky and the sea are drawn at this fraction of the picture's size and scaled up: their
 // per-fragment optics are most of llvmpipe's work, and they vary smoothly.
 constexpr double kBackgroundScale = 0.4;

@@ -7,9 +7,9 @@ namespace buoysim {
 
 namespace {
 
-// 16 texels a wavelength: bilinear slopes are then smooth, and central differences err by
-// (2 pi / 16)^2 / 6 ~ 2.6 % at the dominant wave.
-constexpr double kTexelsPerWavelength = 16.0;
+// Some 12 texels a wavelength (the side is a power of two): bilinear slopes are then
+// smooth, and central differences err by (2 pi / 12)^2 / 6 ~ 5 % at the dominant wave.
+constexpr double kTexelsPerWavelength = 12.0;
 // The patch spans this many dominant wavelengths, and this many times the system's width.
 constexpr double kWavelengthsAcross = 6.0;
 constexpr double kSystemsAcross = 4.0;

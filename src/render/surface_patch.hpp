@@ -4,7 +4,7 @@
 // objects' waterline, the view rays' crossing of the surface). Mipmapped, the last channel
 // less the squared mean slope is the variance of the slopes a pixel spans but cannot show
 // (as in LEAN mapping): the far sea's roughness. The field is evaluated once per texel;
-// the slopes come from central differences of the samples. Texels are about a 16th of the
+// the slopes come from central differences of the samples. Texels are about a 12th of the
 // dominant wavelength, the side a power of two, so that the mipmaps are box-filtered here
 // (llvmpipe's glGenerateMipmap of a float texture costs milliseconds a frame); the patch
 // spans several wavelengths and several times the system, so its edge (where the shaders

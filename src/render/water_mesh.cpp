@@ -8,7 +8,7 @@ namespace buoysim {
 namespace {
 
 constexpr double kHorizonReach_m = 30000.0;
-constexpr double kFarGrowth = 1.35;
+constexpr double kFarGrowth = 1.5;  // the far sea is flat: its cells only need to stay moderate
 // A last ring so far out that the sea's edge lies within a hundredth of a degree of the
 // horizon (drawn with depth clamping, beyond the far plane): nearer, a sliver of sky shows
 // under the horizon, its outline kinked where the grid's square corners reach further.
@@ -37,8 +37,8 @@ std::vector<double> gradedCoordinates(double nearMin_m, double nearMax_m, double
 
 WaterMesh::WaterMesh(const SurfacePatch& patch, double dominantWavelength_m) : patch_(patch) {
   // The vertices carry only the gentle shape of the swell (its detail is per fragment), yet
-  // a wavelength keeps 8 of them, so that outlines do not alias; no cell is under two texels.
-  const double cell_m = std::max(2.0 * patch.spacing_m(), dominantWavelength_m / 8.0);
+  // a wavelength keeps 8 of them, so that outlines do not alias; no cell is under a texel.
+  const double cell_m = std::max(patch.spacing_m(), dominantWavelength_m / 8.0);
   const double side_m = patch.spacing_m() * (patch.size() - 1);
   const Eigen::Vector2d low = patch.origin_m();
   for (auto* coordinates : {&columnX_m_, &rowZ_m_}) {

@@ -42,9 +42,9 @@ TEST_F(WaterMeshTest, PatchHoldsTheOceansElevationAndSlopes) {
       EXPECT_NEAR(texel[0], model.ocean.elevation_m(at.x(), t_s), 1e-6);
       const double h = 1e-3;
       const double slope = (model.ocean.elevation_m(at.x() + h, t_s) - model.ocean.elevation_m(at.x() - h, t_s)) / (2 * h);
-      // Central differences of texels a 16th of a wavelength apart; one-sided at the edges.
+      // Central differences of texels a tenth of a wavelength apart; one-sided at the edges.
       const bool edge = i == 0 || i == n - 1;
-      EXPECT_NEAR(texel[1], slope, (edge ? 0.25 : 0.03) * a * k) << "texel " << i << ", " << j;
+      EXPECT_NEAR(texel[1], slope, (edge ? 0.35 : 0.07) * a * k) << "texel " << i << ", " << j;
       EXPECT_NEAR(texel[2], 0.0, 1e-9) << "the waves are long-crested along +X";
       EXPECT_FLOAT_EQ(texel[3], texel[1] * texel[1] + texel[2] * texel[2]);
     }
@@ -57,7 +57,7 @@ TEST_F(WaterMeshTest, PatchCoversTheSystemAndResolvesTheWave) {
   EXPECT_LE(patch.origin_m().y(), bounds.min_m.z());
   EXPECT_GE(patch.origin_m().x() + side_m, bounds.max_m.x());
   EXPECT_GE(patch.origin_m().y() + side_m, bounds.max_m.z());
-  EXPECT_LE(patch.spacing_m(), model.ocean.wavelength_m() / 12.0);
+  EXPECT_LE(patch.spacing_m(), model.ocean.wavelength_m() / 10.0);
   EXPECT_GE(side_m, 4.0 * model.ocean.wavelength_m()) << "several waves around the system";
   // Texture coordinates: texel (0, 0)'s centre at half a texel, the last one's at 1 - half.
   const Eigen::Vector2f first = patch.origin_m().cast<float>().cwiseProduct(patch.uvScale()) + patch.uvOffset();
