@@ -91,8 +91,10 @@ double measure(const Model& model, const Frame& reference, const std::vector<Fra
 
 void writeSamples(const Model& model, const Frame& reference, const std::vector<Frame>& frames,
                   const std::filesystem::path& directory) {
-  const std::pair<const char*, CameraPreset> presets[] = {
-      {"perspective", CameraPreset::Perspective}, {"side", CameraPreset::Side}, {"follow", CameraPreset::Follow}};
+  const std::pair<const char*, CameraPreset> presets[] = {{"perspective", CameraPreset::Perspective},
+                                                          {"side", CameraPreset::Side},
+                                                          {"top", CameraPreset::Top},
+                                                          {"follow", CameraPreset::Follow}};
   for (const auto& [name, preset] : presets) {
     CameraDef camera;
     camera.preset = preset;

@@ -11,9 +11,11 @@ uniform sampler2D surfacePatch;   // (eta, d eta/dX, d eta/dY, slope^2) of the s
 uniform vec2 surfaceUvScale;      // its texture coordinates: world (x, z) * scale + offset
 uniform vec2 surfaceUvOffset;
 uniform sampler2D seabedPattern;  // grey sand, 1 = bright (procedural_textures.hpp)
-uniform sampler2D ripplePattern;  // wind ripples' slopes and squared slope, coded (procedural_textures.hpp)
-uniform float rippleSlope;        // their r.m.s. slope, both layers (FrameRenderer)
+uniform float seabedTile_m;       // its tile's side on the seabed
+uniform sampler2D ripplePattern;  // wind ripples' slopes and squared slope, coded (wind_ripples.hpp)
+uniform float rippleSlope;        // their r.m.s. slope
 uniform float rippleRange;        // the code's largest slope
+uniform float rippleTile_m;       // their tile's side on the sea
 uniform vec3 anchorPosition_m;    // centre of the anchor's contact shadow on the seabed
 uniform float anchorShadow_m;     // its radius
 
@@ -28,8 +30,6 @@ const vec3 kWaterBody = vec3(0.02, 0.11, 0.19);
 const vec3 kSectionShallow = vec3(0.36, 0.62, 0.70);
 const vec3 kSectionDeep = vec3(0.13, 0.33, 0.45);
 const vec3 kSand = vec3(0.86, 0.80, 0.64);
-const float kSeabedTile_m = 32.0;  // procedural_textures.hpp
-const float kRippleTile_m = 8.0;
 // Swell of a degree or two of slope would not read at video resolution: the shading
 // normals tilt this many times the true slope (the surface's height itself is true), and
 // the light coming up out of the water follows their tilt towards the sun, as hill
@@ -98,7 +98,7 @@ vec3 sectionColour(float depthBelow_m) {
 // of the seabed, its coarse pattern (so that the tiles of the fine one do not repeat
 // visibly). It varies over tens of metres: water.vert evaluates it per vertex.
 vec3 seabedLight(vec2 xz) {
-  float coarse = textureLod(seabedPattern, 0.187 * xz / kSeabedTile_m + vec2(0.31, 0.67), 3.0).r;
+  float coarse = textureLod(seabedPattern, 0.187 * xz / seabedTile_m + vec2(0.31, 0.67), 3.0).r;
   // Sunlit sand is much brighter than the sky-lit water above it.
   float light = 1.6 * (0.45 + 0.65 * max(sunDirection.y, 0.0));
   return kSand * ((0.6 + 0.55 * coarse) * light) * sunlightAt(depth_m);
@@ -109,7 +109,7 @@ vec3 seabedLight(vec2 xz) {
 vec3 seabedColour(vec2 xz, vec3 light) {
   vec2 fromAnchor = (xz - anchorPosition_m.xz) / anchorShadow_m;
   float inShadow = max(1.0 - 0.5 * dot(fromAnchor, fromAnchor), 0.0);
-  return light * (texture(seabedPattern, xz / kSeabedTile_m).r * (1.0 - 0.6 * inShadow * inShadow));
+  return light * (texture(seabedPattern, xz / seabedTile_m).r * (1.0 - 0.6 * inShadow * inShadow));
 }
 
 // What the eye sees where its (downward, unit) ray meets the surface of normal n, given

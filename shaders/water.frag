@@ -15,7 +15,7 @@ void main() {
   vec3 p = worldPosition;
   // The wind's ripples (wind_ripples.hpp): mipmapped, their slopes average out with
   // distance and their variance remains, as roughness (LEAN mapping).
-  vec4 ripples = rippleRange * texture(ripplePattern, p.xz / kRippleTile_m);
+  vec4 ripples = rippleRange * texture(ripplePattern, p.xz / rippleTile_m);
   vec2 windSlope = 2.0 * ripples.xy - rippleRange;
   vec2 slope = kSlopeGain * swellSlope + windSlope;
   // Only resolved swell is exaggerated (kSlopeGain); as roughness it counts as it is, so

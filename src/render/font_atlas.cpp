@@ -17,7 +17,7 @@ namespace {
 std::vector<int> codepoints() {
   std::vector<int> list;
   for (int c = 32; c < 127; ++c) list.push_back(c);
-  list.insert(list.end(), {0xB0, 0xB7, 0x2212, 0xB5, 0x2248});
+  list.insert(list.end(), {0xB0, 0xB7, 0x2212, 0xB5, 0x2248, 0x2191});
   return list;
 }
 const std::vector<int>& atlasCodepoints() {

@@ -37,18 +37,18 @@ constexpr int kRippleTexels = 64;
 // The sky and the sea are drawn at this fraction of the picture's size and scaled up: their
 // per-fragment optics are most of llvmpipe's work, and they vary smoothly.
 constexpr double kBackgroundScale = 0.4;
-// The r.m.s. slope of the wind's ripples,
-// which no field of swell holds: those of a light air (Cox and Munk, 1954: slope variance
-// 0.003 + 0.005 U for a wind of U m/s). They give the surface its texture, spread the sun's
-// glint into a glitter path and keep the far sea's reflections soft.
+// The r.m.s. slope of the wind's ripples, which no field of swell holds: those of a light
+// air (Cox and Munk, 1954: slope variance 0.003 + 0.005 U for a wind of U m/s). They give
+// the surface its texture, spread the sun's glint into a glitter path and keep the far
+// sea's reflections soft.
 constexpr float kRippleSlope = 0.06f;
 constexpr float kRippleRange = 0.2f;  // the largest slope the ripple texture holds
 // The sand's and the ripples' mip levels are not blended: it halves the texels fetched, and
 // under the water's veil and the ripples' motion the level changes do not show.
 constexpr GLint kPatternFilter = GL_LINEAR_MIPMAP_NEAREST;
-// A low afternoon sun in the south-west (-x, -z): the default camera looks towards it from
-// the buoy's side, 25 degrees to its right, so its glitter lies on the sea beyond the
-// system and the buoy is lit from the front left.
+// A low afternoon sun (15 degrees up) in the south-south-west (-x, -z): the default camera
+// looks from the buoy's side with the sun 20 degrees to the left of its view, so the sun's
+// glitter lies on the sea beyond the system and the buoy is lit from the front left.
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.875f, 0.26f, -0.41f).normalized();
 const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view's water line
 
@@ -195,9 +195,11 @@ struct FrameRenderer::Gpu {
     program.set("surfaceUvScale", patch.uvScale());
     program.set("surfaceUvOffset", patch.uvOffset());
     program.set("seabedPattern", kSeabedUnit);
+    program.set("seabedTile_m", kSeabedTile_m);
     program.set("ripplePattern", kRippleUnit);
     program.set("rippleSlope", kRippleSlope);
     program.set("rippleRange", kRippleRange);
+    program.set("rippleTile_m", kRippleTile_m);
     program.set("anchorPosition_m", anchor_m);
     program.set("anchorShadow_m", anchorShadow_m);
   }
@@ -343,7 +345,8 @@ void FrameRenderer::draw(const Frame& frame) {
                              model_.ocean.wavePeriod_s(),
                              model_.ocean.currentSpeed_m_s(),
                              frame.topTension_N(),
-                             view.orthographic ? view.metresPerPixel(ropeMiddle, g.target.height()) : 0.0};
+                             view.orthographic ? view.metresPerPixel(ropeMiddle, g.target.height()) : 0.0,
+                             view.orthographic && !view.section};
   g.hud.build(readings, g.overlayBatch);
   g.overlay.use();
   g.overlay.set("viewport_px", Eigen::Vector2f(static_cast<float>(g.target.width()), static_cast<float>(g.target.height())));

@@ -107,10 +107,10 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
                    batch);
   }
   textWithShadow(kSmall, bar.x0 - 4.0f * u, bar.y0 - pad, "T [kN]", batch);
-  if (readings.metresPerPixel > 0.0) buildScaleBar(readings.metresPerPixel, batch);
+  if (readings.metresPerPixel > 0.0) buildScaleBar(readings.metresPerPixel, readings.northUp, batch);
 }
 
-void HudOverlay::buildScaleBar(double metresPerPixel, OverlayBatch& batch) const {
+void HudOverlay::buildScaleBar(double metresPerPixel, bool northUp, OverlayBatch& batch) const {
   // The round length (1, 2 or 5 x 10^k m) closest below ~140 pixels of a 720-line picture.
   const double wanted_m = 140.0 * unit_px_ * metresPerPixel;
   const double decade = std::pow(10.0, std::floor(std::log10(wanted_m)));
@@ -122,7 +122,7 @@ void HudOverlay::buildScaleBar(double metresPerPixel, OverlayBatch& batch) const
   const auto length_px = static_cast<float>(length_m / metresPerPixel);
   const float x0 = 30.0f * u, y = static_cast<float>(height_px_) - 26.0f * u;
   const Eigen::Vector4f white(1.0f, 1.0f, 1.0f, 0.95f);
-  const std::string label = fmt::format("{:g} m", length_m);
+  const std::string label = fmt::format("{:g} m{}", length_m, northUp ? "    north \u2191" : "");
   const float labelX = x0 + length_px + 8.0f * u;
   batch.addRectangle({x0 - 12.0f * u, y - 19.0f * u}, {labelX + font_.measure_px(kSmall, label) + 12.0f * u, y + 14.0f * u},
                      kPanel);

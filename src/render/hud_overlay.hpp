@@ -19,7 +19,8 @@ struct HudReadings {
   double wavePeriod_s = 0.0;
   double current_m_s = 0.0;
   double topTension_N = 0.0;
-  double metresPerPixel = 0.0;  // > 0: draw a scale bar (the side view, where the scale is uniform)
+  double metresPerPixel = 0.0;  // > 0: draw a scale bar (the side and plan views, where the scale is uniform)
+  bool northUp = false;         // the plan view: the scale bar says which way north is
 };
 
 struct PixelRect {
@@ -38,7 +39,7 @@ class HudOverlay {
   const PixelRect& colourBar() const { return colourBar_; }
 
  private:
-  void buildScaleBar(double metresPerPixel, OverlayBatch& batch) const;
+  void buildScaleBar(double metresPerPixel, bool northUp, OverlayBatch& batch) const;
   float textWithShadow(int face, float x_px, float baseline_px, const std::string& text, OverlayBatch& batch) const;
 
   int width_px_;

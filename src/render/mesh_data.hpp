@@ -1,5 +1,5 @@
-// CPU-side triangle meshes in the renderer's world frame (x = X right, y UP = -Z_down,
-// z = the horizontal axis across the waves, towards the side-view camera).
+// CPU-side triangle meshes in the renderer's world frame (x = X north, y UP = -Z_down,
+// z = Y east; right-handed).
 #pragma once
 
 #include <Eigen/Core>

@@ -30,6 +30,7 @@ constexpr float kRopeRadiusPixels720 = 2.2f;
 
 Eigen::Vector3f nodePosition(const Frame& frame, int node) {
   const auto i = static_cast<std::size_t>(node);
+  // The frames are 2-D for now: every node has Y = 0.
   return {static_cast<float>(frame.nodeX_m[i]), static_cast<float>(-frame.nodeZ_m[i]), 0.0f};
 }
 

@@ -1,7 +1,8 @@
 // The moored system of one Frame as meshes in the world frame: buoy hull and mast, clump
 // weights and the anchor block (lit), the rope tube coloured by tension (mostly its own
 // colour, so that it can be read against the colour bar) and the buoy's light
-// (self-luminous). Physics positions are (X, Z down); here y = -Z.
+// (self-luminous). Physics positions (X, Y, Z down) map to the world's (x, y, z) =
+// (X, -Z, Y): nodePosition is the one place that does it.
 #pragma once
 
 #include <Eigen/Core>
