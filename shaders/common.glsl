@@ -112,11 +112,12 @@ vec3 seabedColour(vec2 xz, vec3 light) {
   return light * (texture(seabedPattern, xz / seabedTile_m).r * (1.0 - 0.6 * inShadow * inShadow));
 }
 
-// What the eye sees where its (downward, unit) ray meets the surface of normal n, given
-// what lies beneath along the ray; `rough` is the r.m.s. (shading) slope of the waves too
-// small to show at this pixel. Rays are not bent at the surface, so that the seabed and
-// the objects drawn over it stay in register.
-vec3 throughSurface(vec3 beneath, vec3 ray, vec3 n, float rough) {
+// The surface where the eye's (downward, unit) ray meets it, of normal n: its reflection of
+// the sky and the sun's glint (rgb), and Fresnel's reflectance (a); what lies beneath shows
+// through with 1 - a. `rough` is the r.m.s. (shading) slope of the waves too small to show
+// at this pixel. Rays are not bent at the surface, so that the seabed and the objects drawn
+// over it stay in register.
+vec4 surfaceOptics(vec3 ray, vec3 n, float rough) {
   // The unresolved facets turn towards the eye: they keep the incidence off grazing and
   // reflect sky from higher up, so the far sea does not mirror the horizon and melt into it.
   float cosIncidence = dot(n, -ray);
@@ -128,17 +129,15 @@ vec3 throughSurface(vec3 beneath, vec3 ray, vec3 n, float rough) {
   float spread = kGlintWidth * kGlintWidth + 4.0 * rough * rough;
   float offSun = 2.0 * (1.0 - max(dot(mirror, sunDirection), 0.0));  // ~ angle^2
   vec3 glint = kSunColour * (kGlintPeak * f * kGlintWidth * kGlintWidth / spread) * exp(-offSun / (2.0 * spread));
-  return mix(beneath, skyGradient(reflected), f) + glint;
+  return vec4(f * skyGradient(reflected) + glint, f);
 }
 
 // The brightening of the light from beneath where the swell (normal n) faces the sun.
 float hillShading(vec3 n) { return 1.0 + kSlopeShading * (dot(n, sunDirection) - sunDirection.y); }
 
-// Diffuse + ambient + a little specular light on a surface at p with normal n.
+// Diffuse + ambient + a little specular light on a surface at p with normal n, in full
+// sunlight (under water the caller dims it: sunlightAt).
 vec3 shade(vec3 albedo, vec3 p, vec3 n, float shininess) {
-  // The side view is a diagram: its colours stay true at depth (only a light tint).
-  float depthBelow = surfaceY(p.xz) - p.y;
-  vec3 light = depthBelow > 0.0 && sideView == 0 ? sunlightAt(depthBelow) : vec3(1.0);
   vec3 toEye = -viewRay(p);
   float diffuse = max(dot(n, sunDirection), 0.0);
   float sky = 0.5 + 0.5 * n.y;  // hemispherical sky light
@@ -147,30 +146,5 @@ vec3 shade(vec3 albedo, vec3 p, vec3 n, float shininess) {
   float fill = max(dot(n, toEye), 0.0);
   vec3 halfway = normalize(sunDirection + toEye);
   float specular = shininess > 0.0 ? pow(max(dot(n, halfway), 0.0), shininess) : 0.0;
-  return light * (albedo * (0.26 + 0.22 * sky + 0.6 * diffuse + 0.3 * fill) + 0.35 * specular * kSunColour);
-}
-
-// What reaches the eye from a point p of colour c: through the water between them and,
-// where the ray crosses the surface, under its reflection of the sky, as the open water
-// around it is drawn.
-vec3 seenFromEye(vec3 c, vec3 p) {
-  float surface = surfaceY(p.xz);
-  if (sideView == 1) {
-    float depthBelow = surface - p.y;
-    return depthBelow > 0.0 ? mix(c, sectionColour(depthBelow), 0.12) : c;
-  }
-  bool pointUnder = p.y < surface;
-  bool eyeUnder = orthographic == 0 && eyePosition_m.y < surfaceY(eyePosition_m.xz);
-  if (!pointUnder && !eyeUnder) return c;
-  vec3 ray = viewRay(p);
-  if (pointUnder && !eyeUnder) {
-    float path = (surface - p.y) / max(-ray.y, 1e-3);
-    vec3 crossing = p - path * ray;
-    vec3 n = surfaceNormal(surfaceExact(crossing.xz));
-    return throughSurface(waterPath(c, path) * hillShading(n), ray, n, rippleSlope);
-  }
-  // The eye is under water: the part of the ray below the surface.
-  float rayLength = length(p - eyePosition_m);
-  float below = pointUnder ? rayLength : rayLength * (surface - eyePosition_m.y) / max(abs(p.y - eyePosition_m.y), 1e-3);
-  return waterPath(c, below);
+  return albedo * (0.26 + 0.22 * sky + 0.6 * diffuse + 0.3 * fill) + 0.35 * specular * kSunColour;
 }

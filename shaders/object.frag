@@ -1,14 +1,14 @@
 #version 330 core
-// Solid objects: lit by sun and sky, seen through the water when submerged.
-#include "common.glsl"
+// Solid objects: their light and the water's effect on it come from object.vert; only
+// the waterline is decided here, by the sign of the interpolated path under the surface
+// (in the air a submerged vertex's terms would tint what is above the water).
 in vec3 worldPosition;
-in vec3 worldNormal;
-in vec4 vertexColour;
-uniform float emission;   // 0 = lit, 1 = glows in its own colour (the buoy's light)
-uniform float shininess;  // Phong exponent; 0 = matte
+in vec3 lit;
+in float underwaterPath_m;
+in vec3 waterTint;
+in vec3 waterAdded;
 out vec4 fragColour;
+
 void main() {
-  vec3 n = normalize(worldNormal);
-  vec3 lit = mix(shade(vertexColour.rgb, worldPosition, n, shininess), vertexColour.rgb, emission);
-  fragColour = vec4(seenFromEye(lit, worldPosition), 1.0);
+  fragColour = vec4(underwaterPath_m > 0.0 ? lit * waterTint + waterAdded : lit, 1.0);
 }

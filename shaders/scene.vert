@@ -1,5 +1,5 @@
 #version 330 core
-// Meshes in world coordinates (metres): water surface, buoy, rope, clump, anchor, section.
+// Meshes in world coordinates (metres), drawn as they are: the side view's section.
 layout(location = 0) in vec3 position_m;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec4 colour;

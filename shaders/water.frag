@@ -2,7 +2,7 @@
 // The sea surface, per fragment: the normal from the swell's (water.vert) and the wind
 // ripples' slopes, the sky's reflection by Fresnel's law and the sun's glint, over what
 // lies beneath along the view ray (the seabed fading into the water's own colour).
-// Submerged objects are drawn afterwards and apply the same optics themselves (seenFromEye).
+// Submerged objects are drawn afterwards and apply the same optics themselves (object.vert).
 #include "common.glsl"
 in vec3 worldPosition;
 in vec2 swellSlope;
@@ -29,5 +29,6 @@ void main() {
     return;
   }
   vec3 beneath = seabedColour(seabedXz, seabedLit) + veil;
-  fragColour = vec4(throughSurface(beneath, ray, n, sqrt(variance)), 1.0);
+  vec4 surface = surfaceOptics(ray, n, sqrt(variance));
+  fragColour = vec4(beneath * (1.0 - surface.a) + surface.rgb, 1.0);
 }

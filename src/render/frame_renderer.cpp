@@ -52,39 +52,28 @@ constexpr GLint kPatternFilter = GL_LINEAR_MIPMAP_NEAREST;
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.875f, 0.26f, -0.41f).normalized();
 const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view's water line
 
-// The pixels covered by the vertices [first, first + count) of a mesh (plus a margin for
-// the anti-aliased edges), or the whole picture if a vertex lies behind the camera.
-PixelBox coveredPixels(const MeshData& mesh, std::uint32_t first, std::uint32_t count, const CameraView& view,
-                       int width, int height) {
+// The pixels covered by meshes' vertices (plus a margin for the anti-aliased edges), or
+// the whole picture if a vertex lies behind the camera. One box for all: on llvmpipe each
+// region copied into and out of the multisampled buffer costs a flush of the drawing, more
+// than the pixels a tighter set of boxes would save.
+PixelBox coveredPixels(std::initializer_list<const MeshData*> meshes, const CameraView& view, int width, int height) {
   constexpr float kMargin_px = 3.0f;
   Eigen::Vector2f low(1e9f, 1e9f), high(-1e9f, -1e9f);
-  for (std::uint32_t i = first; i < first + count; ++i) {
-    const MeshVertex& v = mesh.vertices[i];
-    const Eigen::Vector3f p(v.position[0], v.position[1], v.position[2]);
-    if ((view.clipFromWorld * p.homogeneous()).w() <= 0.0f) return {0, 0, width, height};
-    const Eigen::Vector2f pixel = view.toPixel(p, width, height);
-    low = low.cwiseMin(pixel);
-    high = high.cwiseMax(pixel);
+  for (const MeshData* mesh : meshes) {
+    for (const MeshVertex& v : mesh->vertices) {
+      const Eigen::Vector3f p(v.position[0], v.position[1], v.position[2]);
+      if ((view.clipFromWorld * p.homogeneous()).w() <= 0.0f) return {0, 0, width, height};
+      const Eigen::Vector2f pixel = view.toPixel(p, width, height);
+      low = low.cwiseMin(pixel);
+      high = high.cwiseMax(pixel);
+    }
   }
+  if (low.x() > high.x()) return {};
   const auto h = static_cast<float>(height);
   const auto clampTo = [](float value, int limit) { return std::clamp(static_cast<int>(value), 0, limit); };
   // Pixel rows run down from the top; GL's from the bottom.
   return {clampTo(std::floor(low.x() - kMargin_px), width), clampTo(std::floor(h - high.y() - kMargin_px), height),
           clampTo(std::ceil(high.x() + kMargin_px), width), clampTo(std::ceil(h - low.y() + kMargin_px), height)};
-}
-
-// The boxes of the meshes' pieces (a mesh without pieces is one), empty ones left out.
-std::vector<PixelBox> coveredBoxes(std::initializer_list<const MeshData*> meshes, const CameraView& view, int width,
-                                   int height) {
-  std::vector<PixelBox> boxes;
-  for (const MeshData* mesh : meshes) {
-    if (mesh->vertices.empty()) continue;
-    if (mesh->pieces.empty()) boxes.push_back(coveredPixels(*mesh, 0, mesh->nextIndex(), view, width, height));
-    for (const MeshPiece& piece : mesh->pieces)
-      boxes.push_back(coveredPixels(*mesh, piece.first, piece.count, view, width, height));
-  }
-  std::erase_if(boxes, [](const PixelBox& box) { return box.x1 <= box.x0 || box.y1 <= box.y0; });
-  return boxes;
 }
 
 struct SkyVertex {
@@ -103,7 +92,7 @@ struct FrameRenderer::Gpu {
         sky(shaderDirectory, "sky.vert", "sky.frag"),
         water(shaderDirectory, "water.vert", "water.frag"),
         section(shaderDirectory, "scene.vert", "section.frag"),
-        object(shaderDirectory, "scene.vert", "object.frag"),
+        object(shaderDirectory, "object.vert", "object.frag"),
         overlay(shaderDirectory, "overlay.vert", "overlay.frag"),
         upscale(shaderDirectory, "upscale.vert", "upscale.frag"),
         target(evenPixels(video.width), evenPixels(video.height), std::min(video.msaa, context.maxSamples()),
@@ -309,8 +298,9 @@ void FrameRenderer::draw(const Frame& frame) {
                                   lineThickness_m, -2.0f, kSurfaceLine, g.surfaceLine);
   }
   const int width = g.target.width(), height = g.target.height();
-  const std::vector<PixelBox> regions =
-      coveredBoxes({&g.system.solids, &g.system.rope, &g.system.glowing, &g.surfaceLine}, view, width, height);
+  const PixelBox regions[] = {
+      coveredPixels({&g.system.solids, &g.system.rope, &g.system.glowing}, view, width, height),
+      coveredPixels({&g.surfaceLine}, view, width, height)};
   // The background, scaled up into the picture.
   g.target.bindPicture();
   g.upscale.use();

@@ -14,17 +14,9 @@ struct MeshVertex {
   float colour[4];  // linear RGB and alpha
 };
 
-// Consecutive vertices that hold whole triangles of a compact part of a mesh (the hull, a
-// stretch of the rope): the renderer draws anti-aliased only the screen boxes of pieces.
-struct MeshPiece {
-  std::uint32_t first = 0;
-  std::uint32_t count = 0;
-};
-
 struct MeshData {
   std::vector<MeshVertex> vertices;
   std::vector<std::uint32_t> indices;  // triangles
-  std::vector<MeshPiece> pieces;       // empty: the mesh is one piece
 
   void addVertex(const Eigen::Vector3f& position, const Eigen::Vector3f& normal, const Eigen::Vector4f& colour) {
     vertices.push_back({{position.x(), position.y(), position.z()},
@@ -38,12 +30,9 @@ struct MeshData {
     addTriangle(a, c, d);
   }
   std::uint32_t nextIndex() const { return static_cast<std::uint32_t>(vertices.size()); }
-  // Closes the piece of the vertices added since `first`.
-  void addPiece(std::uint32_t first) { pieces.push_back({first, nextIndex() - first}); }
   void clear() {
     vertices.clear();
     indices.clear();
-    pieces.clear();
   }
 };
 

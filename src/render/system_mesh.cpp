@@ -20,9 +20,6 @@ const Eigen::Vector4f kLightOn(1.00f, 0.93f, 0.45f, 1.0f);
 const Eigen::Vector4f kLightOff(0.45f, 0.42f, 0.30f, 1.0f);
 constexpr int kTubeSides = 12;
 constexpr int kHullSides = 40;
-// The rope is drawn anti-aliased in the screen boxes of stretches this long: a slanting
-// rope's single box would cover much of the picture.
-constexpr int kRopeNodesPerPiece = 4;
 // Drawn rope width in pixels of a 720-line picture (resolution independent in the frame).
 constexpr float kRopeRadiusPixels720 = 2.2f;
 
@@ -71,7 +68,6 @@ void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScal
   const auto radius_m = static_cast<float>(0.5 * buoy.diameter_m);
   const auto height_m = static_cast<float>(buoy.height_m);
   const Eigen::Vector3f bottom = nodePosition(frame, 0);
-  const std::uint32_t buoyFirst = solids.nextIndex();
   appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, solids);
   // A collar of foam where the hull pierces the surface marks the waterline.
   const float waterline_m = static_cast<float>(frame.surfaceElevation_m);
@@ -88,7 +84,6 @@ void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScal
     const Eigen::Vector3f lamp = top + Eigen::Vector3f(0.0f, mast_m + lampRadius_m, 0.0f);
     appendSphere(lamp, lampRadius_m, 16, look.lightOn ? kLightOn : kLightOff, glowing);
   }
-  solids.addPiece(buoyFirst);
 
   std::vector<Eigen::Vector3f> centres;
   std::vector<Eigen::Vector4f> colours;
@@ -97,20 +92,16 @@ void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScal
     const Eigen::Vector3f c = scale.colour(nodeTension_N(frame, i));
     colours.emplace_back(c.x(), c.y(), c.z(), 1.0f);
   }
-  appendTube(centres, colours, look.ropeRadius_m, kTubeSides, kRopeNodesPerPiece, meshes.rope);
+  appendTube(centres, colours, look.ropeRadius_m, kTubeSides, meshes.rope);
 
   for (int i = 0; i < nodes && i < static_cast<int>(model.clumpNetWeight_N.size()); ++i) {
     if (model.clumpNetWeight_N[static_cast<std::size_t>(i)] != 0.0) {
-      const std::uint32_t clumpFirst = solids.nextIndex();
       appendSphere(centres[static_cast<std::size_t>(i)], look.clumpRadius_m, 20, kClumpSteel, solids);
-      solids.addPiece(clumpFirst);
     }
   }
   const Eigen::Vector3f anchor = centres.back();
   const float half = look.anchorHalfWidth_m;
-  const std::uint32_t anchorFirst = solids.nextIndex();
   appendBox(anchor + Eigen::Vector3f(0.0f, 0.35f * half, 0.0f), {half, 0.35f * half, 0.7f * half}, kAnchorConcrete, solids);
-  solids.addPiece(anchorFirst);
 }
 
 }  // namespace buoysim

@@ -1,7 +1,6 @@
 #include "render/tube_mesh.hpp"
 
 #include <Eigen/Geometry>
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -17,7 +16,7 @@ Eigen::Vector3f anyPerpendicular(const Eigen::Vector3f& direction) {
 }  // namespace
 
 void appendTube(std::span<const Eigen::Vector3f> centres_m, std::span<const Eigen::Vector4f> colours, float radius_m,
-                int sides, int nodesPerPiece, MeshData& mesh) {
+                int sides, MeshData& mesh) {
   const std::size_t nodes = centres_m.size();
   if (nodes < 2 || colours.size() != nodes || sides < 3) return;
   const std::uint32_t first = mesh.nextIndex();
@@ -39,11 +38,6 @@ void appendTube(std::span<const Eigen::Vector3f> centres_m, std::span<const Eige
     }
   }
   const auto ring = static_cast<std::uint32_t>(sides);
-  const auto stretch = static_cast<std::size_t>(std::max(nodesPerPiece, 1));
-  for (std::size_t i = 0; i + 1 < nodes; i += stretch) {
-    const std::size_t last = std::min(i + stretch, nodes - 1);
-    mesh.pieces.push_back({first + static_cast<std::uint32_t>(i) * ring, static_cast<std::uint32_t>(last - i + 1) * ring});
-  }
   for (std::uint32_t i = 0; i + 1 < nodes; ++i) {
     for (std::uint32_t side = 0; side < ring; ++side) {
       const std::uint32_t next = (side + 1) % ring;

@@ -9,9 +9,8 @@
 
 namespace buoysim {
 
-// Appends the tube to `mesh`; centres and colours have one entry per node (>= 2 nodes). Its
-// pieces are stretches of `nodesPerPiece` segments, sharing their end rings.
+// Appends the tube to `mesh`; centres and colours have one entry per node (>= 2 nodes).
 void appendTube(std::span<const Eigen::Vector3f> centres_m, std::span<const Eigen::Vector4f> colours, float radius_m,
-                int sides, int nodesPerPiece, MeshData& mesh);
+                int sides, MeshData& mesh);
 
 }  // namespace buoysim
