@@ -83,19 +83,22 @@ void addVideoOptions(CLI::App& command, VideoOptions& options) {
 }
 
 // What draws the frames: the 3-D view alone, or (video.layout: report) the compositor with
-// its panels, after the preview pass that fixes their trace and axes.
+// its panels. Both after the preview pass, which tells the camera where the buoy goes and
+// the plan view its watch circle, and fixes the report panels' trace and axes.
 struct Painter {
   std::unique_ptr<FramePainter> painter;
   const FrameRenderer* view = nullptr;  // the 3-D part, for the summary
 };
 
 Painter makePainter(const SceneDef& scene, const Model& model, const StaticsResult& statics,
-                    const std::vector<double>& times_s, const RendererOptions& options) {
+                    const std::vector<double>& times_s, RendererOptions options) {
   const std::string title = scene.video.title.empty() ? scene.name : scene.video.title;
+  ReportPreview preview =
+      previewReport(model, scene.simulation, statics.state, times_s, [] { return !interruptRequested(); });
+  options.buoyExtremes_m = preview.buoyExtremes_m();
+  options.watchCircle = preview.watchCircle();
   Painter result;
   if (scene.video.layout == VideoLayout::Report) {
-    ReportPreview preview =
-        previewReport(model, scene.simulation, statics.state, times_s, [] { return !interruptRequested(); });
     auto compositor = std::make_unique<ReportCompositor>(model, scene.video, scene.camera, title, statics.frame,
                                                          std::move(preview), options);
     result.view = &compositor->view();

@@ -24,7 +24,8 @@ add_library(buoysim_plot STATIC
   direction_text.cpp
   plan_axes.cpp
   plan_figure.cpp
+  plan_inset.cpp
 )
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_plot PUBLIC buoysim_io buoysim_analysis_base PkgConfig::PLPLOT Threads::Threads
-                      PRIVATE buoysim_colour buoysim_options)
+                      PRIVATE buoysim_colour buoysim_options fmt::fmt)

@@ -15,16 +15,15 @@ AxisRange centredWith(AxisRange range, double span) {
   return {centre - 0.5 * span, centre + 0.5 * span};
 }
 
-// The shorter range padded so that a metre takes as many pixels across as up.
-void equaliseScales(const FigureStyle& style, AxesSpec& spec) {
+}  // namespace
+
+void equalisePlanScales(const FigureStyle& style, AxesSpec& spec) {
   const double width_px = (spec.frame.x1 - spec.frame.x0) * style.width_px;
   const double height_px = (spec.frame.y1 - spec.frame.y0) * style.height_px;
   const double metresPerPixel = std::max(spec.x.span() / width_px, spec.y.span() / height_px);
   spec.x = centredWith(spec.x, metresPerPixel * width_px);
   spec.y = centredWith(spec.y, metresPerPixel * height_px);
 }
-
-}  // namespace
 
 AxesSpec planAxes(const FigureStyle& style, const PlanAxesRequest& request) {
   AxesSpec spec;
@@ -47,7 +46,7 @@ AxesSpec planAxes(const FigureStyle& style, const PlanAxesRequest& request) {
     spec.frame = frame;
     spec.x = request.east_m;
     spec.y = request.north_m;
-    equaliseScales(style, spec);
+    equalisePlanScales(style, spec);
   }
   return spec;
 }

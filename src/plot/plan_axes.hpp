@@ -26,6 +26,10 @@ struct PlanAxesRequest {
 // on both axes, so that equal spans get equal steps.
 AxesSpec planAxes(const FigureStyle& style, const PlanAxesRequest& request);
 
+// The shorter of spec's ranges widened about its centre so that a metre takes as many
+// pixels across as up in spec's frame.
+void equalisePlanScales(const FigureStyle& style, AxesSpec& spec);
+
 // Two centred lines above a plan's frame: a title and a line of numbers beneath it.
 struct PlanHeading {
   double titleCentreY = 1.0;  // normalised page coordinates

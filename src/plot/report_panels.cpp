@@ -18,6 +18,8 @@ namespace {
 constexpr double kProfileShare = 0.6;  // of the page, for the profile panel
 constexpr int kNowSlot = colour_slot::kFamilyFirst;  // blue
 constexpr double kEnvelopeAlpha = 0.28;
+constexpr double kInsetShare = 0.42;  // side of the plan inset, of the profile frame's smaller side
+constexpr double kInsetGap_em = 0.6;  // between the inset and the frame
 
 struct PanelRegions {
   PageBox profile;
@@ -39,6 +41,49 @@ void validate(const ReportPanelFrame& frame) {
     throw std::invalid_argument("report panels: trace times and tensions differ in length");
   }
   if (frame.envelopeSoFar != nullptr) frame.envelopeSoFar->validate();
+}
+
+// The points (x, z) of the profile panel's window inside box (page coordinates).
+int pointsInside(const AxesSpec& spec, const PageBox& box, std::span<const double> x,
+                 std::span<const double> z) {
+  const AxisRange wx = drawableRange(spec.x), wz = drawableRange(spec.y);
+  const auto pageX = [&](double v) { return spec.frame.x0 + (v - wx.min) / (wx.max - wx.min) * (spec.frame.x1 - spec.frame.x0); };
+  const auto pageY = [&](double v) { return spec.frame.y0 + (v - wz.min) / (wz.max - wz.min) * (spec.frame.y1 - spec.frame.y0); };
+  int inside = 0;
+  for (std::size_t i = 0; i < x.size() && i < z.size(); ++i) {
+    const double px = pageX(x[i]), py = pageY(z[i]);
+    if (px >= box.x0 && px <= box.x1 && py >= box.y0 && py <= box.y1) ++inside;
+  }
+  return inside;
+}
+
+// The plan inset's square in the profile frame: the bottom-right corner (under a buoyant
+// line, which rises above its chord) unless the line or its envelope runs through it
+// (a sagging chain), then the top left, under the legend of legendEntries lines.
+PageBox planInsetBox(const FigureStyle& style, const AxesSpec& spec, const ReportPanelFrame& frame,
+                     std::size_t legendEntries) {
+  const double frameWidth_px = (spec.frame.x1 - spec.frame.x0) * style.width_px;
+  const double frameHeight_px = (spec.frame.y1 - spec.frame.y0) * style.height_px;
+  const double side_px = kInsetShare * std::min(frameWidth_px, frameHeight_px);
+  const double w = side_px / style.width_px, h = side_px / style.height_px;
+  const double gapX = kInsetGap_em * style.fontHeight_px / style.width_px;
+  const double gapY = kInsetGap_em * style.fontHeight_px / style.height_px;
+  const double legendHeight = (1.45 * static_cast<double>(legendEntries) + 1.2) * style.fontHeight_px / style.height_px;
+  // Above the seabed's band at the bottom of the frame (a few percent of the depth axis).
+  const double seabedBand = 0.08 * (spec.frame.y1 - spec.frame.y0);
+  const PageBox bottomRight{spec.frame.x1 - gapX - w, spec.frame.x1 - gapX, spec.frame.y0 + seabedBand + gapY,
+                            spec.frame.y0 + seabedBand + gapY + h};
+  const PageBox topLeft{spec.frame.x0 + gapX, spec.frame.x0 + gapX + w, spec.frame.y1 - legendHeight - gapY - h,
+                        spec.frame.y1 - legendHeight - gapY};
+  const auto crowding = [&](const PageBox& box) {
+    int points = pointsInside(spec, box, frame.nodeX_m, frame.nodeZ_down_m);
+    if (frame.envelopeSoFar != nullptr && !frame.envelopeSoFar->empty()) {
+      points += pointsInside(spec, box, frame.envelopeSoFar->xMin_m, frame.envelopeSoFar->zMax_down_m);
+      points += pointsInside(spec, box, frame.envelopeSoFar->xMax_m, frame.envelopeSoFar->zMin_down_m);
+    }
+    return points;
+  };
+  return crowding(topLeft) < crowding(bottomRight) ? topLeft : bottomRight;
 }
 
 void drawProfilePanel(PlotStream& stream, const ReportPanelsDef& def, const ReportPanelFrame& frame,
@@ -79,6 +124,10 @@ void drawProfilePanel(PlotStream& stream, const ReportPanelsDef& def, const Repo
   legend.push_back(symbolEntry("Buoy", colour_slot::kReference, marker::kCircle, 1.1));
   finishAxes(stream, spec);
   drawLegend(stream, spec.frame, legend, LegendPlacement::InsideTopLeft);
+  if (frame.plan != nullptr && def.planEast_m && def.planNorth_m) {
+    drawPlanInset(stream, planInsetBox(style, spec, frame, legend.size()), *def.planEast_m, *def.planNorth_m,
+                  *frame.plan);
+  }
 }
 
 void drawTracePanel(PlotStream& stream, const ReportPanelsDef& def, const ReportPanelFrame& frame,

@@ -1,6 +1,7 @@
 // Live panels for the report video layout, drawn with PLplot (extcairo) into a pixel buffer
 // the caller owns, one frame at a time: (a) the rope profile now over the envelope of the
-// profiles so far, (b) the top-tension trace with a cursor at the current time.
+// profiles so far, with a small plan view of the line inset where the line leaves room,
+// (b) the top-tension trace with a cursor at the current time.
 //
 // One PLplot stream is kept for the life of a ReportPanels and reused with a new page per
 // frame (about 3 ms per plot on this machine kind, see PLATFORM.md).
@@ -18,6 +19,7 @@
 #include <span>
 #include <string>
 
+#include "plot/plan_inset.hpp"
 #include "plot/plot_axes.hpp"
 #include "plot/profile_drawing.hpp"
 #include "plot/profile_envelope.hpp"
@@ -46,6 +48,10 @@ struct ReportPanelsDef {
   std::optional<AxisRange> x_m;
   std::optional<AxisRange> tension_kN;
   std::optional<AxisRange> time_s;
+  // The plan inset's extents (east = Y, north = X, over the whole video); without them
+  // the profile panel has no inset.
+  std::optional<AxisRange> planEast_m;
+  std::optional<AxisRange> planNorth_m;
   std::string profileTitle = "Rope profile";     // the frame's time is appended
   std::string traceTitle = "Tension at the buoy";  // the current value is appended
 };
@@ -59,6 +65,8 @@ struct ReportPanelFrame {
   // The tension trace: samples after time_s (if any) are drawn muted, as what is to come.
   std::span<const double> traceTime_s;
   std::span<const double> traceTopTension_N;
+  // The line seen from above, for the profile panel's plan inset; may be null.
+  const PlanInsetFrame* plan = nullptr;
 };
 
 class ReportPanels {

@@ -24,6 +24,7 @@ add_library(buoysim_render STATIC
   tube_mesh.cpp
   video_recorder.cpp
   water_mesh.cpp
+  watch_circle_marks.cpp
   wind_ripples.cpp
 )
 target_include_directories(buoysim_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -31,7 +32,7 @@ target_include_directories(buoysim_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # nor an installed copy is found.
 target_compile_definitions(buoysim_render PRIVATE BUOYSIM_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 # Only libOSMesa provides GL here: linking libGL as well makes GL calls silently do nothing.
-target_link_libraries(buoysim_render PUBLIC buoysim_core buoysim_video Eigen3::Eigen fmt::fmt
+target_link_libraries(buoysim_render PUBLIC buoysim_core buoysim_analysis_base buoysim_video Eigen3::Eigen fmt::fmt
                       PRIVATE buoysim_colour PkgConfig::OSMESA PkgConfig::STB buoysim_options)
 
 # Installed next to the executable's prefix, where findShaderDirectory looks

@@ -7,6 +7,9 @@
 #include <initializer_list>
 #include <tuple>
 
+#include <fmt/format.h>
+
+#include "core/bearing.hpp"
 #include "render/gl.hpp"
 #include "render/gl_context.hpp"
 #include "render/gpu_mesh.hpp"
@@ -18,6 +21,7 @@
 #include "render/streamed_texture.hpp"
 #include "render/surface_patch.hpp"
 #include "render/system_mesh.hpp"
+#include "render/watch_circle_marks.hpp"
 #include "render/water_mesh.hpp"
 #include "render/wind_ripples.hpp"
 
@@ -105,6 +109,7 @@ struct FrameRenderer::Gpu {
         ropeMesh(GpuMesh::forMeshVertices()),
         glowMesh(GpuMesh::forMeshVertices()),
         lineMesh(GpuMesh::forMeshVertices()),
+        marksMesh(GpuMesh::forMeshVertices()),
         hud(target.width(), target.height(), scale, options.fontDirectory),
         patch(surface, bounds),
         waterMesh(patch, surface.dominantWavelength_m),
@@ -197,7 +202,7 @@ struct FrameRenderer::Gpu {
   std::filesystem::path shaderDirectory;
   ShaderProgram sky, water, section, object, overlay, upscale;
   RenderTarget target;
-  GpuMesh skyMesh, screenQuad, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh;
+  GpuMesh skyMesh, screenQuad, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh, marksMesh;
   OverlayBatch overlayBatch;
   HudOverlay hud;
   SurfacePatch patch;
@@ -207,7 +212,7 @@ struct FrameRenderer::Gpu {
   CameraRig rig;
   GLuint seabedTexture = 0;
   // Scratch, reused every frame.
-  MeshData sectionData, surfaceLine;
+  MeshData sectionData, surfaceLine, marks;
   SystemMeshes system;
   std::vector<std::vector<float>> surfaceLevels;
   std::vector<std::vector<std::uint8_t>> rippleLevels;
@@ -217,9 +222,12 @@ FrameRenderer::FrameRenderer(const Model& model, const VideoDef& video, const Ca
                              const std::string& title, const Frame& reference, const RendererOptions& options)
     : model_(model),
       title_(title),
-      surface_(options.surface ? *options.surface : oceanSurface(model.ocean)) {
+      surface_(options.surface ? *options.surface : oceanSurface(model.ocean)),
+      watchCircle_(options.watchCircle) {
   if (reference.nodeCount() < 2) throw RenderError("the reference frame has no rope nodes");
-  bounds_ = systemBounds(model, reference, surface_.amplitude_m);
+  std::vector<Eigen::Vector3f> extremes;
+  for (const Vec3& bottom_m : options.buoyExtremes_m) extremes.push_back(worldPoint(bottom_m));
+  bounds_ = systemBounds(model, reference, surface_.amplitude_m, extremes);
   if (video.tension_max_N > video.tension_min_N) {
     scale_ = {video.tension_min_N, video.tension_max_N};
   } else {
@@ -297,9 +305,18 @@ void FrameRenderer::draw(const Frame& frame) {
     g.waterMesh.appendSurfaceLine(frame.time_s, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m,
                                   lineThickness_m, -2.0f, kSurfaceLine, g.surfaceLine);
   }
+  // The plan view's watch circle on the water.
+  const bool planView = view.orthographic && !view.section;
+  g.marks.clear();
+  if (planView && watchCircle_) {
+    WatchCircleLook marksLook;
+    marksLook.height_m = static_cast<float>(surface_.amplitude_m) + 0.5f;
+    marksLook.lineWidth_m = 2.5f * view.metresPerPixel(ropeMiddle, g.target.height());
+    appendWatchCircleMarks(*watchCircle_, model_.anchor_m.x(), model_.anchor_m.y(), marksLook, g.marks);
+  }
   const int width = g.target.width(), height = g.target.height();
   const PixelBox regions[] = {
-      coveredPixels({&g.system.solids, &g.system.rope, &g.system.glowing}, view, width, height),
+      coveredPixels({&g.system.solids, &g.system.rope, &g.system.glowing, &g.marks}, view, width, height),
       coveredPixels({&g.surfaceLine}, view, width, height)};
   // The background, scaled up into the picture.
   g.target.bindPicture();
@@ -315,7 +332,8 @@ void FrameRenderer::draw(const Frame& frame) {
   // (mesh, emission, shininess): lit solids; the rope mostly in its map colour; the lamp.
   const std::tuple<GpuMesh&, const MeshData&, float, float> layers[] = {
       {g.solidMesh, g.system.solids, 0.0f, 40.0f}, {g.ropeMesh, g.system.rope, 0.6f, 0.0f},
-      {g.glowMesh, g.system.glowing, 1.0f, 0.0f}, {g.lineMesh, g.surfaceLine, 1.0f, 0.0f}};
+      {g.glowMesh, g.system.glowing, 1.0f, 0.0f}, {g.lineMesh, g.surfaceLine, 1.0f, 0.0f},
+      {g.marksMesh, g.marks, 1.0f, 0.0f}};
   for (const auto& [mesh, data, emission, shininess] : layers) {
     g.object.set("emission", emission);
     g.object.set("shininess", shininess);
@@ -329,14 +347,21 @@ void FrameRenderer::draw(const Frame& frame) {
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  const HudReadings readings{title_,
-                             frame.time_s,
-                             model_.ocean.waveHeight_m(),
-                             model_.ocean.wavePeriod_s(),
-                             model_.ocean.current().surfaceSpeed_m_s(),
-                             frame.topTension_N(),
-                             view.orthographic ? view.metresPerPixel(ropeMiddle, g.target.height()) : 0.0,
-                             view.orthographic && !view.section};
+  HudReadings readings;
+  readings.title = title_;
+  readings.time_s = frame.time_s;
+  readings.waveHeight_m = model_.ocean.waveHeight_m();
+  readings.wavePeriod_s = model_.ocean.wavePeriod_s();
+  readings.waveDirection_deg =
+      bearing_deg(std::cos(model_.ocean.waveDirection_rad()), std::sin(model_.ocean.waveDirection_rad()));
+  readings.current_m_s = model_.ocean.current().surfaceSpeed_m_s();
+  readings.currentDirection_deg = model_.ocean.current().surfaceDirection_deg();
+  readings.topTension_N = frame.topTension_N();
+  readings.metresPerPixel = view.orthographic ? view.metresPerPixel(ropeMiddle, g.target.height()) : 0.0;
+  readings.northUp = planView;
+  if (planView && watchCircle_)
+    readings.planLegend = fmt::format("- - watch circle: {:.1f} m from the anchor at most; 95 % within {:.2f} m of the mean +",
+                                      watchCircle_->maxDistance_m, watchCircle_->radius95_m);
   g.hud.build(readings, g.overlayBatch);
   g.overlay.use();
   g.overlay.set("viewport_px", Eigen::Vector2f(static_cast<float>(g.target.width()), static_cast<float>(g.target.height())));

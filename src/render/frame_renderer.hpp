@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "analysis/watch_circle.hpp"
 #include "core/frame.hpp"
 #include "core/model.hpp"
+#include "core/vec3.hpp"
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
 #include "render/frame_painter.hpp"
@@ -27,6 +29,11 @@ struct RendererOptions {
   std::filesystem::path fontDirectory = "/usr/share/fonts/truetype/dejavu";
   // The sea drawn; empty: the model's own ocean (oceanSurface), the field the physics used.
   std::optional<SurfaceField> surface;
+  // The buoy's node 0 (physics X, Y, Z down) at the extremes of its motion over the video
+  // (ReportPreview::buoyExtremes_m): the framing holds the buoy there too.
+  std::vector<Vec3> buoyExtremes_m;
+  // The buoy's watch circle over the video, drawn on the water in the plan view (top).
+  std::optional<WatchCircle> watchCircle;
 };
 
 // Width and height made even (yuv420p needs it) and at least 16 pixels.
@@ -61,6 +68,7 @@ class FrameRenderer final : public FramePainter {
   TensionScale scale_;
   SurfaceField surface_;
   SystemBounds bounds_;
+  std::optional<WatchCircle> watchCircle_;
   std::unique_ptr<Gpu> gpu_;
   RgbaImage image_;
 };

@@ -56,8 +56,9 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
   const float margin = 18.0f * u, pad = 12.0f * u;
 
   // Title and sea state, top left.
-  const std::string seaState = fmt::format("H {:.2f} m   T {:.1f} s   current {:.2f} m/s", readings.waveHeight_m,
-                                           readings.wavePeriod_s, readings.current_m_s);
+  const std::string seaState =
+      fmt::format("H {:.2f} m   T {:.1f} s   towards {:.0f}\u00b0     current {:.2f} m/s towards {:.0f}\u00b0", readings.waveHeight_m,
+                  readings.wavePeriod_s, readings.waveDirection_deg, readings.current_m_s, readings.currentDirection_deg);
   const float leftWidth = std::max(font_.measure_px(kTitle, readings.title), font_.measure_px(kBody, seaState));
   const float titleBaseline = margin + pad + font_.ascent_px(kTitle);
   const float stateBaseline = titleBaseline + font_.lineHeight_px(kBody) + 6.0f * u;
@@ -107,10 +108,11 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
                    batch);
   }
   textWithShadow(kSmall, bar.x0 - 4.0f * u, bar.y0 - pad, "T [kN]", batch);
-  if (readings.metresPerPixel > 0.0) buildScaleBar(readings.metresPerPixel, readings.northUp, batch);
+  if (readings.metresPerPixel > 0.0) buildScaleBar(readings, batch);
 }
 
-void HudOverlay::buildScaleBar(double metresPerPixel, bool northUp, OverlayBatch& batch) const {
+void HudOverlay::buildScaleBar(const HudReadings& readings, OverlayBatch& batch) const {
+  const double metresPerPixel = readings.metresPerPixel;
   // The round length (1, 2 or 5 x 10^k m) closest below ~140 pixels of a 720-line picture.
   const double wanted_m = 140.0 * unit_px_ * metresPerPixel;
   const double decade = std::pow(10.0, std::floor(std::log10(wanted_m)));
@@ -122,7 +124,8 @@ void HudOverlay::buildScaleBar(double metresPerPixel, bool northUp, OverlayBatch
   const auto length_px = static_cast<float>(length_m / metresPerPixel);
   const float x0 = 30.0f * u, y = static_cast<float>(height_px_) - 26.0f * u;
   const Eigen::Vector4f white(1.0f, 1.0f, 1.0f, 0.95f);
-  const std::string label = fmt::format("{:g} m{}", length_m, northUp ? "    north \u2191" : "");
+  std::string label = fmt::format("{:g} m{}", length_m, readings.northUp ? "    north \u2191" : "");
+  if (!readings.planLegend.empty()) label += "    " + readings.planLegend;
   const float labelX = x0 + length_px + 8.0f * u;
   batch.addRectangle({x0 - 12.0f * u, y - 19.0f * u}, {labelX + font_.measure_px(kSmall, label) + 12.0f * u, y + 14.0f * u},
                      kPanel);

@@ -17,10 +17,13 @@ struct HudReadings {
   double time_s = 0.0;
   double waveHeight_m = 0.0;
   double wavePeriod_s = 0.0;
-  double current_m_s = 0.0;
+  double waveDirection_deg = 0.0;  // towards, from north (+X) clockwise seen from above
+  double current_m_s = 0.0;          // at the surface
+  double currentDirection_deg = 0.0;
   double topTension_N = 0.0;
   double metresPerPixel = 0.0;  // > 0: draw a scale bar (the side and plan views, where the scale is uniform)
   bool northUp = false;         // the plan view: the scale bar says which way north is
+  std::string planLegend;       // the plan view: what its marks on the water are, after the scale bar
 };
 
 struct PixelRect {
@@ -39,7 +42,7 @@ class HudOverlay {
   const PixelRect& colourBar() const { return colourBar_; }
 
  private:
-  void buildScaleBar(double metresPerPixel, bool northUp, OverlayBatch& batch) const;
+  void buildScaleBar(const HudReadings& readings, OverlayBatch& batch) const;
   float textWithShadow(int face, float x_px, float baseline_px, const std::string& text, OverlayBatch& batch) const;
 
   int width_px_;

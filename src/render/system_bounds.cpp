@@ -24,21 +24,29 @@ SystemBounds boundsOf(std::vector<Eigen::Vector3f> points_m) {
   return bounds;
 }
 
-SystemBounds systemBounds(const Model& model, const Frame& reference, double waveAmplitude_m) {
+SystemBounds systemBounds(const Model& model, const Frame& reference, double waveAmplitude_m,
+                          std::span<const Eigen::Vector3f> buoyPositions_m) {
   std::vector<Eigen::Vector3f> points;
   for (int i = 0; i < reference.nodeCount(); ++i) points.push_back(nodePosition(reference, i));
   const Eigen::Vector3f anchor = points.back();
-  const Eigen::Vector3f bottom = points.front();
   const auto amplitude_m = static_cast<float>(waveAmplitude_m);
   const float reach_m = 0.5f * static_cast<float>(model.buoy.diameter_m) + amplitude_m;
   const float top_m =
       static_cast<float>(model.buoy.height_m + model.buoy.mastHeight_m) + 0.3f + amplitude_m;  // + the lamp
+  const auto addBuoyAt = [&](const Eigen::Vector3f& bottom) {
+    for (const float dx : {-1.0f, 1.0f}) {
+      for (const float dz : {-1.0f, 1.0f}) {
+        const Eigen::Vector3f across(dx, 0.0f, dz);
+        points.push_back(bottom + reach_m * across - Eigen::Vector3f(0.0f, amplitude_m, 0.0f));
+        points.push_back(bottom + reach_m * across + Eigen::Vector3f(0.0f, top_m, 0.0f));
+      }
+    }
+  };
+  addBuoyAt(points.front());
+  for (const Eigen::Vector3f& bottom : buoyPositions_m) addBuoyAt(bottom);
   for (const float dx : {-1.0f, 1.0f}) {
     for (const float dz : {-1.0f, 1.0f}) {
-      const Eigen::Vector3f across(dx, 0.0f, dz);
-      points.push_back(bottom + reach_m * across - Eigen::Vector3f(0.0f, amplitude_m, 0.0f));
-      points.push_back(bottom + reach_m * across + Eigen::Vector3f(0.0f, top_m, 0.0f));
-      points.push_back(anchor + kAnchorRoom_m * across + Eigen::Vector3f(0.0f, kAnchorRoom_m, 0.0f));
+      points.push_back(anchor + kAnchorRoom_m * Eigen::Vector3f(dx, 1.0f, dz));
     }
   }
   return boundsOf(std::move(points));

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "core/frame.hpp"
@@ -25,7 +26,10 @@ struct SystemBounds {
 SystemBounds boundsOf(std::vector<Eigen::Vector3f> points_m);
 
 // The rope's nodes, the anchor block, and the buoy's hull and mast top widened by the wave
-// amplitude (its surge and heave) at `reference` (normally the static equilibrium).
-SystemBounds systemBounds(const Model& model, const Frame& reference, double waveAmplitude_m);
+// amplitude (its surge and heave) at `reference` (normally the static equilibrium); and the
+// buoy the same way at each of buoyPositions_m (world, its node 0: e.g. the extremes of its
+// track over a video, so that a buoy swinging round its anchor stays in the picture).
+SystemBounds systemBounds(const Model& model, const Frame& reference, double waveAmplitude_m,
+                          std::span<const Eigen::Vector3f> buoyPositions_m = {});
 
 }  // namespace buoysim

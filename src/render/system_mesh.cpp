@@ -27,10 +27,14 @@ constexpr float kRopeRadiusPixels720 = 2.2f;
 
 // The physics' (X, Y, Z down) in the renderer's y-up world (x = X, y = -Z, z = Y), which is
 // right-handed like the physics frame.
+Eigen::Vector3f worldPoint(const Vec3& physics_m) {
+  return {static_cast<float>(physics_m.x()), static_cast<float>(-physics_m.z()), static_cast<float>(physics_m.y())};
+}
+
 Eigen::Vector3f nodePosition(const Frame& frame, int node) {
   const auto i = static_cast<std::size_t>(node);
   const double y_m = i < frame.nodeY_m.size() ? frame.nodeY_m[i] : 0.0;  // a frame without Y is planar
-  return {static_cast<float>(frame.nodeX_m[i]), static_cast<float>(-frame.nodeZ_m[i]), static_cast<float>(y_m)};
+  return worldPoint(Vec3(frame.nodeX_m[i], y_m, frame.nodeZ_m[i]));
 }
 
 Eigen::Vector3f buoyCentre(const Model& model, const Frame& frame) {

@@ -9,11 +9,14 @@
 
 #include "core/frame.hpp"
 #include "core/model.hpp"
+#include "core/vec3.hpp"
 #include "render/colormap.hpp"
 #include "render/mesh_data.hpp"
 
 namespace buoysim {
 
+// World position of a physics point (X, Y, Z down), metres.
+Eigen::Vector3f worldPoint(const Vec3& physics_m);
 // World position of node i of a frame.
 Eigen::Vector3f nodePosition(const Frame& frame, int node);
 // Centre of the buoy's cylinder (node 0 is the middle of its bottom).

@@ -1,5 +1,6 @@
 #include "report/report_compositor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <span>
@@ -27,6 +28,8 @@ ReportPanelsDef panelsDef(const ReportSplit& split, const Model& model, const Re
   if (!preview.empty()) {
     def.x_m = preview.along_m();
     def.tension_kN = preview.tension_kN();
+    def.planEast_m = preview.planEast_m();
+    def.planNorth_m = preview.planNorth_m();
     // One frame has no time span: the trace panel then fits its own (drawableRange).
     if (preview.time_s().back() > preview.time_s().front())
       def.time_s = AxisRange{preview.time_s().front(), preview.time_s().back()};
@@ -72,6 +75,17 @@ const RgbaImage& ReportCompositor::render(const Frame& frame) {
   panelFrame.clumpNodes = clumpNodes_;
   panelFrame.traceTime_s = preview_.time_s();
   panelFrame.traceTopTension_N = preview_.topTension_N();
+  const std::vector<double>& previewTimes_s = preview_.time_s();
+  PlanInsetFrame plan;
+  plan.nodeX_m = frame.nodeX_m;
+  plan.nodeY_m = frame.nodeY_m;
+  plan.trackX_m = preview_.buoyX_m();
+  plan.trackY_m = preview_.buoyY_m();
+  plan.trackNow = static_cast<std::size_t>(
+      std::upper_bound(previewTimes_s.begin(), previewTimes_s.end(), frame.time_s + 1e-9) - previewTimes_s.begin());
+  plan.anchorX_m = plane_.anchorX_m;
+  plan.anchorY_m = plane_.anchorY_m;
+  if (!preview_.empty()) panelFrame.plan = &plan;
   const std::size_t viewBytes = view.rowBytes();
   panels_.draw(panelFrame, std::span<std::uint8_t>(image_.pixels).subspan(viewBytes),
                static_cast<int>(image_.rowBytes()), PixelLayout::Rgba8);

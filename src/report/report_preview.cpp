@@ -1,6 +1,9 @@
 #include "report/report_preview.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
 #include <stdexcept>
 
 #include "analysis/run_analysis.hpp"
@@ -22,8 +25,9 @@ void ReportPreview::add(const Frame& frame) {
     throw std::invalid_argument("report preview: a frame needs one Y per X");
   nodeX_m_.insert(nodeX_m_.end(), frame.nodeX_m.begin(), frame.nodeX_m.end());
   nodeY_m_.insert(nodeY_m_.end(), frame.nodeY_m.begin(), frame.nodeY_m.end());
-  sumBuoyX_m_ += frame.nodeX_m.front();
-  sumBuoyY_m_ += frame.nodeY_m.front();
+  buoyX_m_.push_back(frame.nodeX_m.front());
+  buoyY_m_.push_back(frame.nodeY_m.front());
+  buoyZ_m_.push_back(frame.nodeZ_m.front());
   time_s_.push_back(frame.time_s);
   topTension_N_.push_back(frame.topTension_N());
 }
@@ -31,7 +35,10 @@ void ReportPreview::add(const Frame& frame) {
 ProfilePlane ReportPreview::plane() const {
   if (time_s_.empty()) return profilePlaneThrough(site_, site_.anchorX_m, site_.anchorY_m);
   const auto frames = static_cast<double>(time_s_.size());
-  return profilePlaneThrough(site_, sumBuoyX_m_ / frames, sumBuoyY_m_ / frames);
+  const auto mean = [frames](const std::vector<double>& values) {
+    return std::accumulate(values.begin(), values.end(), 0.0) / frames;
+  };
+  return profilePlaneThrough(site_, mean(buoyX_m_), mean(buoyY_m_));
 }
 
 AxisRange ReportPreview::along_m() const {
@@ -51,6 +58,59 @@ AxisRange ReportPreview::tension_kN() const {
   const double halfSpan_kN = std::max(0.5 * (high_kN - low_kN) * (1.0 + 2.0 * kTensionPadding),
                                       0.5 * kMinTensionSpan_kN);
   return {std::max(0.0, middle_kN - halfSpan_kN), middle_kN + halfSpan_kN};
+}
+
+namespace {
+
+constexpr double kPlanPadding = 0.08;  // of the larger span, either side
+
+// values and the anchor's coordinate, widened by pad_m either side.
+AxisRange planRange(const std::vector<double>& values, double anchor_m, double pad_m) {
+  double low = anchor_m, high = anchor_m;
+  for (const double v : values) {
+    low = std::min(low, v);
+    high = std::max(high, v);
+  }
+  return {low - pad_m, high + pad_m};
+}
+
+}  // namespace
+
+AxisRange ReportPreview::planEast_m() const {
+  const AxisRange east = planRange(nodeY_m_, site_.anchorY_m, 0.0), north = planRange(nodeX_m_, site_.anchorX_m, 0.0);
+  return planRange(nodeY_m_, site_.anchorY_m, kPlanPadding * std::max({east.span(), north.span(), 1.0}));
+}
+
+AxisRange ReportPreview::planNorth_m() const {
+  const AxisRange east = planRange(nodeY_m_, site_.anchorY_m, 0.0), north = planRange(nodeX_m_, site_.anchorX_m, 0.0);
+  return planRange(nodeX_m_, site_.anchorX_m, kPlanPadding * std::max({east.span(), north.span(), 1.0}));
+}
+
+std::vector<Vec3> ReportPreview::buoyExtremes_m() const {
+  std::vector<Vec3> extremes;
+  if (time_s_.empty()) return extremes;
+  const auto at = [this](std::size_t i) { return Vec3(buoyX_m_[i], buoyY_m_[i], buoyZ_m_[i]); };
+  const auto furthest = [&](const auto& reach) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < time_s_.size(); ++i)
+      if (reach(at(i)) > reach(at(best))) best = i;
+    extremes.push_back(at(best));
+  };
+  constexpr int kDirections = 8;
+  for (int d = 0; d < kDirections; ++d) {
+    const double angle_rad = 2.0 * std::numbers::pi * d / kDirections;
+    const double cx = std::cos(angle_rad), cy = std::sin(angle_rad);
+    furthest([cx, cy](const Vec3& p) { return cx * p.x() + cy * p.y(); });
+  }
+  furthest([](const Vec3& p) { return p.z(); });
+  furthest([](const Vec3& p) { return -p.z(); });
+  return extremes;
+}
+
+std::optional<WatchCircle> ReportPreview::watchCircle() const {
+  // Frame times increase strictly (videoFrameTimes), as computeWatchCircle needs.
+  if (time_s_.empty()) return std::nullopt;
+  return computeWatchCircle(time_s_, buoyX_m_, buoyY_m_, site_.anchorX_m, site_.anchorY_m);
 }
 
 ReportPreview previewReport(const Model& model, const SimulationDef& simulation, const State& start,

@@ -1,20 +1,25 @@
-// The first pass of the report layout: the same deterministic simulation run once over
-// the video window before any frame is drawn, keeping only what the panels must know in
-// advance — the top-tension trace of the whole window (drawn muted ahead of the cursor)
-// and the extents that fix the panels' axes, so that they stay still for the whole video —
-// and the vertical plane the profile panel is drawn in: through the anchor and the buoy's
-// mean position over the window, as the run's profile figures (analysis/profile_plane.hpp).
+// The first pass of a video: the same deterministic simulation run once over the video
+// window before any frame is drawn, keeping only what the pictures must know in advance —
+// where the buoy goes (the extremes of its track, which the camera frames, and its watch
+// circle, which the plan view draws on the water and the report's plan inset shows), the
+// top-tension trace of the whole window (drawn muted ahead of the cursor) and the extents
+// that fix the report panels' axes, so that they stay still for the whole video — and the
+// vertical plane the profile panel is drawn in: through the anchor and the buoy's mean
+// position over the window, as the run's profile figures (analysis/profile_plane.hpp).
 // At RTF ~1000 this costs well under a second for the default minute of video.
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "analysis/profile_plane.hpp"
+#include "analysis/watch_circle.hpp"
 #include "core/frame.hpp"
 #include "core/model.hpp"
 #include "core/model_def.hpp"
 #include "core/state.hpp"
+#include "core/vec3.hpp"
 #include "plot/plot_axes.hpp"
 
 namespace buoysim {
@@ -38,6 +43,19 @@ class ReportPreview {
   AxisRange along_m() const;
   // The trace's tensions with 10 % of their span either side (at least 0.05 kN).
   AxisRange tension_kN() const;
+  // The plan inset's extents: every node of every frame and the anchor, east (Y) and
+  // north (X), with 8 % of the larger span either side.
+  AxisRange planEast_m() const;
+  AxisRange planNorth_m() const;
+  // The buoy's track (node 0) over the window, frame by frame.
+  const std::vector<double>& buoyX_m() const { return buoyX_m_; }
+  const std::vector<double>& buoyY_m() const { return buoyY_m_; }
+  // Node 0 (X, Y, Z down) at the frames where the buoy reaches furthest in each of eight
+  // horizontal directions and highest and lowest: a few points that hold the track (none
+  // before any frame).
+  std::vector<Vec3> buoyExtremes_m() const;
+  // The watch circle of the buoy over the window (nullopt before any frame).
+  std::optional<WatchCircle> watchCircle() const;
 
  private:
   MooringSite site_;
@@ -47,8 +65,9 @@ class ReportPreview {
   // only at the end (a minute of video is about a megabyte).
   std::vector<double> nodeX_m_;
   std::vector<double> nodeY_m_;
-  double sumBuoyX_m_ = 0.0;
-  double sumBuoyY_m_ = 0.0;
+  std::vector<double> buoyX_m_;
+  std::vector<double> buoyY_m_;
+  std::vector<double> buoyZ_m_;
 };
 
 // Simulates from start through the frame times and gathers the preview. Stops early, with

@@ -2,8 +2,10 @@
 // where their projections say, the colour bar, determinism, and the colour map's direction.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -207,6 +209,72 @@ TEST_F(FrameRendererTest, TopViewShowsTheBuoyAndTheAnchorWhereTheyMust) {
   const Rgb shadow = pixelAt(image, anchorAt.x() + 1.8f * metre_px, anchorAt.y());
   EXPECT_GT(distance(block, sand), 40.0) << picture;
   EXPECT_LT(shadow.luminance(), sand.luminance() - 6.0) << picture;
+}
+
+// The buoy's extremes over a video widen the framing: a buoy swung round far from where it
+// sits in the reference frame is still inside the picture: in the plan view 60 m west of
+// the anchor, in the perspective view right under the camera that frames the reference.
+TEST_F(FrameRendererTest, FramingHoldsTheBuoysExtremes) {
+  for (const CameraPreset preset : {CameraPreset::Perspective, CameraPreset::Top}) {
+    FrameRenderer plain(model, test::testVideo(640, 360), cameraWith(preset), "test", frame);
+    const CameraView plainView = plain.viewOf(frame);
+    const Vec3 swung = preset == CameraPreset::Top ? Vec3(20.0, -60.0, 0.45)
+                                                   : Vec3(plainView.eye_m.x(), plainView.eye_m.z(), 0.45);
+    RendererOptions options;
+    options.buoyExtremes_m = {swung};
+    FrameRenderer widened(model, test::testVideo(640, 360), cameraWith(preset), "test", frame, options);
+    const auto inPicture = [&](const CameraView& view) {
+      const Eigen::Vector4f clip = view.clipFromWorld * worldPoint(swung).homogeneous();
+      const Eigen::Vector2f ndc = view.toNdc(worldPoint(swung));
+      return clip.w() > 0.0f && std::max(std::abs(ndc.x()), std::abs(ndc.y())) < 0.95f;
+    };
+    EXPECT_FALSE(inPicture(plainView)) << "outside without the extremes";
+    EXPECT_TRUE(inPicture(widened.viewOf(frame)));
+  }
+}
+
+// The plan view draws the watch circle: its dashes lie on the circle about the anchor
+// through the buoy's furthest position, in the marks' pale yellow, and only when given.
+TEST_F(FrameRendererTest, TopViewDrawsTheWatchCircleOnTheWater) {
+  WatchCircle circle;
+  circle.maxDistance_m = 56.0;
+  circle.meanX_m = 55.0;
+  circle.meanY_m = 0.0;
+  circle.meanOffset_m = 55.0;
+  circle.radius95_m = 5.0;
+  RendererOptions options;
+  options.watchCircle = circle;
+  FrameRenderer without(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Top), "test", frame);
+  FrameRenderer with(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Top), "test", frame, options);
+  const RgbaImage plain = without.render(frame);
+  const RgbaImage& marked = with.render(frame);
+  const std::string picture = test::savedForInspection(marked, "watch_circle_top");
+  const CameraView view = with.viewOf(frame);
+  const Eigen::Vector3f anchor = nodePosition(frame, frame.nodeCount() - 1);
+  const auto pale = [](const test::Rgb& c) { return c.r > 200.0 && c.g > 180.0 && c.b > 100.0 && c.b < c.r - 40.0; };
+  // Of points every 2 degrees along each circle, within the picture, a third or more lands
+  // on a dash (a dash takes half of its sector), and none of the plain picture's.
+  const auto countOnCircle = [&](const RgbaImage& image, const Eigen::Vector3f& centre, float radius_m) {
+    int on = 0, inside = 0;
+    for (int k = 0; k < 180; ++k) {
+      const float a = static_cast<float>(k) * 2.0f * std::numbers::pi_v<float> / 180.0f;
+      const Eigen::Vector3f p = centre + radius_m * Eigen::Vector3f(std::cos(a), 0.0f, std::sin(a));
+      const Eigen::Vector2f px = view.toPixel(p, image.width, image.height);
+      if (px.x() < 0.0f || px.y() < 0.0f || px.x() >= static_cast<float>(image.width) ||
+          px.y() >= static_cast<float>(image.height))
+        continue;
+      ++inside;
+      if (pale(test::pixelAt(image, px.x(), px.y()))) ++on;
+    }
+    return std::pair{on, inside};
+  };
+  const Eigen::Vector3f mean(55.0f, anchor.y(), 0.0f);
+  for (const auto& [centre, radius_m] : {std::pair{anchor, 56.0f}, std::pair{mean, 5.0f}}) {
+    const auto [on, inside] = countOnCircle(marked, centre, radius_m);
+    ASSERT_GT(inside, 20) << picture;
+    EXPECT_GT(on, inside / 3) << "radius " << radius_m << ": " << picture;
+    EXPECT_EQ(countOnCircle(plain, centre, radius_m).first, 0) << "radius " << radius_m;
+  }
 }
 
 TEST_F(FrameRendererTest, OddSizesAreMadeEven) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
+#include "plot/report_panels.hpp"
 #include "plot/units.hpp"
 #include "render/frame_renderer.hpp"
 #include "render_fixtures.hpp"
@@ -45,6 +47,18 @@ int differingPixels(const RgbaImage& a, const RgbaImage& b, int x0, int x1, int 
     for (int x = x0; x < x1; ++x)
       if (!std::equal(a.pixel(x, y), a.pixel(x, y) + 4, b.pixel(x, y))) ++count;
   return count;
+}
+
+// The bounding box (x0, x1, y0, y1) of the pixels in columns [x0, x1) and rows [y0, y1)
+// that differ between a and b; empty (x0 > x1) if none.
+std::array<int, 4> differingBox(const RgbaImage& a, const RgbaImage& b, int x0, int x1, int y0, int y1) {
+  std::array<int, 4> box{x1, x0, y1, y0};
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      if (!std::equal(a.pixel(x, y), a.pixel(x, y) + 4, b.pixel(x, y))) {
+        box = {std::min(box[0], x), std::max(box[1], x), std::min(box[2], y), std::max(box[3], y)};
+      }
+  return box;
 }
 
 TEST(ReportSplit, SharesTheWidthInEvenParts) {
@@ -173,7 +187,12 @@ TEST(ReportPreview, ProfilePanelIsInThePlaneThroughTheAnchorAndTheMeanBuoy) {
   const RgbaImage b = turnedLine.render(turned(syntheticFrame(model, 124.0, 660.0), 60.0));
   const int x0 = straight.split().view_px, h = straight.height();
   // The profile panel is the upper 60 %; its axis label ("X" or "along 60°") is at its foot.
-  EXPECT_EQ(differingPixels(a, b, x0, a.width, 0, static_cast<int>(0.5 * h)), 0);
+  // Above it, only the plan inset differs (the line seen from above points another way): a
+  // small square, where the line itself spans the whole panel.
+  const std::array<int, 4> inset = differingBox(a, b, x0, a.width, 0, static_cast<int>(0.5 * h));
+  ASSERT_LE(inset[0], inset[1]) << "the plan insets differ";
+  EXPECT_LT(inset[1] - inset[0], static_cast<int>(0.45 * (a.width - x0)));
+  EXPECT_LT(inset[3] - inset[2], static_cast<int>(0.3 * h));
   EXPECT_GT(differingPixels(a, b, x0, a.width, static_cast<int>(0.5 * h), static_cast<int>(0.6 * h)), 0);
 }
 
@@ -199,6 +218,93 @@ TEST(ReportPreview, FirstPassFollowsTheSimulationAndStopsWhenAsked) {
   int asked = 0;
   const ReportPreview stopped = previewReport(model, simulation, statics.state, times_s, [&] { return ++asked < 2; });
   EXPECT_EQ(stopped.time_s().size(), 2u);
+}
+
+}  // namespace
+}  // namespace buoysim
+
+namespace buoysim {
+namespace {
+
+// A buoy going round a circle of 2 m about (55, 0) in ten frames, 36 degrees apart.
+ReportPreview circlingPreview(const Model& model) {
+  ReportPreview preview(mooringSiteOf(model));
+  for (int k = 0; k < 10; ++k) {
+    Frame frame = syntheticFrame(model, 120.0 + k);
+    const double angle = 2.0 * std::numbers::pi * k / 10.0;
+    frame.nodeX_m.front() = 55.0 + 2.0 * std::cos(angle);
+    frame.nodeY_m.front() = 2.0 * std::sin(angle);
+    preview.add(frame);
+  }
+  return preview;
+}
+
+TEST(ReportPreview, BuoyExtremesAndWatchCircleComeFromTheTrack) {
+  const Model model(paperModelDef());
+  const ReportPreview preview = circlingPreview(model);
+  const std::vector<Vec3> extremes = preview.buoyExtremes_m();
+  ASSERT_EQ(extremes.size(), 10u);  // eight directions, highest and lowest
+  // Furthest north is the frame at 0 degrees, furthest south the one at 180.
+  EXPECT_NEAR(extremes[0].x(), 57.0, 1e-12);
+  EXPECT_NEAR(extremes[0].y(), 0.0, 1e-12);
+  EXPECT_NEAR(extremes[4].x(), 53.0, 1e-12);
+  // East (90 degrees): the frames at 72 and 108 degrees reach 2 sin 72 east alike; the first.
+  EXPECT_NEAR(extremes[2].y(), 2.0 * std::sin(0.4 * std::numbers::pi), 1e-12);
+  const std::optional<WatchCircle> circle = preview.watchCircle();
+  ASSERT_TRUE(circle);
+  EXPECT_NEAR(circle->meanX_m, 55.0, 1e-12);
+  EXPECT_NEAR(circle->meanY_m, 0.0, 1e-12);
+  EXPECT_NEAR(circle->radius95_m, 2.0, 1e-12);
+  EXPECT_NEAR(circle->maxDistance_m, 57.0, 1e-12);
+  EXPECT_FALSE(ReportPreview(mooringSiteOf(model)).watchCircle());
+  EXPECT_TRUE(ReportPreview(mooringSiteOf(model)).buoyExtremes_m().empty());
+}
+
+TEST(ReportPreview, PlanExtentsHoldTheLineAndTheAnchor) {
+  const Model model(paperModelDef());
+  const ReportPreview preview = circlingPreview(model);
+  const AxisRange east = preview.planEast_m(), north = preview.planNorth_m();
+  // Every node north from 0 (the anchor) to 57, east from -2 to 2; padded by 8 % of 57.
+  EXPECT_NEAR(north.low(), -0.08 * 57.0, 1e-9);
+  EXPECT_NEAR(north.high(), 57.0 + 0.08 * 57.0, 1e-9);
+  EXPECT_NEAR(east.low(), -2.0 * std::sin(0.4 * std::numbers::pi) - 0.08 * 57.0, 1e-9);
+}
+
+// The profile panel's plan inset shows the line seen from above: it changes with the
+// line's heading and with the buoy's place on its track, and is left out without extents.
+TEST(ReportPanels, PlanInsetFollowsTheLineSeenFromAbove) {
+  const Model model(paperModelDef());
+  const Frame frame = syntheticFrame(model, 121.0);
+  ReportPanelsDef def;
+  def.width_px = 480;
+  def.height_px = 600;
+  def.x_m = AxisRange{0.0, 60.0};
+  ReportPanelsDef withInset = def;
+  withInset.planEast_m = AxisRange{-30.0, 30.0};
+  withInset.planNorth_m = AxisRange{-5.0, 60.0};
+  const std::vector<double> trackX = {55.0, 50.0, 45.0}, trackY = {0.0, 10.0, 20.0};
+  std::vector<double> turnedY(frame.nodeX_m.size());
+  for (std::size_t i = 0; i < turnedY.size(); ++i) turnedY[i] = 0.3 * frame.nodeX_m[i];
+  const auto draw = [&](const ReportPanelsDef& panelsDef, std::span<const double> nodeY, std::size_t trackNow) {
+    PlanInsetFrame plan{frame.nodeX_m, nodeY, trackX, trackY, trackNow, 0.0, 0.0};
+    ReportPanelFrame panelFrame;
+    panelFrame.time_s = frame.time_s;
+    panelFrame.nodeX_m = frame.nodeX_m;
+    panelFrame.nodeZ_down_m = frame.nodeZ_m;
+    panelFrame.plan = &plan;
+    ReportPanels panels(panelsDef);
+    RgbaImage image(panelsDef.width_px, panelsDef.height_px);
+    panels.draw(panelFrame, image.pixels, static_cast<int>(image.rowBytes()), PixelLayout::Rgba8);
+    return image;
+  };
+  const RgbaImage none = draw(def, frame.nodeY_m, 1), inset = draw(withInset, frame.nodeY_m, 1);
+  const RgbaImage turned = draw(withInset, turnedY, 1), later = draw(withInset, frame.nodeY_m, 3);
+  EXPECT_GT(differingPixels(none, inset, 0, def.width_px, 0, def.height_px), 500);
+  EXPECT_GT(differingPixels(inset, turned, 0, def.width_px, 0, def.height_px), 50);
+  EXPECT_GT(differingPixels(inset, later, 0, def.width_px, 0, def.height_px), 20);
+  // A plan of mismatched arrays is refused.
+  const std::vector<double> shortY = {0.0};
+  EXPECT_THROW(draw(withInset, shortY, 1), std::invalid_argument);
 }
 
 }  // namespace
