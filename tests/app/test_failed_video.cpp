@@ -48,7 +48,7 @@ TEST(FailedVideo, RunWhoseCsvCannotBeWrittenCommitsNoMp4) {
 TEST(FailedVideo, RenderOnAFullDiskRemovesItsTemporaryMp4) {
   const fs::path out = test::freshTestDirectory() / "render";
   test::ProcessOptions options;
-  options.fileSizeLimit_bytes = 100000;
+  options.fileSizeLimit_bytes = 12000;  // the whole lossless video is ~28 kB
   std::vector<std::string> arguments = videoOf("render", out, 320, 180);
   arguments.insert(arguments.end(), {"--set", "video.crf=0", "--set", "line.elements=10"});
   const test::ProcessResult result = test::runProcess(arguments, options);
