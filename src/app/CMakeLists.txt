@@ -10,6 +10,9 @@ add_library(buoysim_app STATIC
   parallel_runs.cpp
   progress_bar.cpp
   render_command.cpp
+  render_external.cpp
+  video_options.cpp
+  video_painter.cpp
   run_figures.cpp
   run_recorder.cpp
   scene_parameters.cpp
@@ -23,7 +26,7 @@ add_library(buoysim_app STATIC
   sweep_runner.cpp
 )
 target_include_directories(buoysim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis CLI11::CLI11 fmt::fmt
+target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis buoysim_runs CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PRIVATE buoysim_options)
 
 add_executable(buoysim main.cpp)

@@ -9,6 +9,7 @@
 
 #include "app/commands.hpp"
 #include "app/usage_error.hpp"
+#include "runs/run_file_error.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace {
@@ -41,6 +42,9 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return checkedStdout(code == 0 ? kExitOk : kExitBadInput);
   } catch (const buoysim::SceneError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return checkedStdout(kExitBadInput);
+  } catch (const buoysim::RunFileError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return checkedStdout(kExitBadInput);
   } catch (const UsageError& e) {

@@ -4,8 +4,9 @@
 
 namespace buoysim::app {
 
-void addSceneOptions(CLI::App& command, SceneOptions& options) {
-  command.add_option("scene", options.scenePath, "Scene file (YAML), e.g. scenes/paper.yaml")->required();
+void addSceneOptions(CLI::App& command, SceneOptions& options, SceneArgument scene) {
+  CLI::Option* path = command.add_option("scene", options.scenePath, "Scene file (YAML), e.g. scenes/paper.yaml");
+  if (scene == SceneArgument::Required) path->required();
   command.add_option("-o,--output", options.outputDir, "Output folder (default: output/<scene name>)");
   command.add_option("--set", options.overrides,
                      "Override a scene parameter by its key path, e.g. --set waves.height_m=2 (repeatable)");

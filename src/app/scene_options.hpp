@@ -18,8 +18,10 @@ struct SceneOptions {
   bool force = false;                  // --force: replace the outputs of an earlier run
 };
 
-// The scene, --set, -o and --force.
-void addSceneOptions(CLI::App& command, SceneOptions& options);
+enum class SceneArgument { Required, Optional };
+
+// The scene, --set, -o and --force. An Optional scene is the command's to check.
+void addSceneOptions(CLI::App& command, SceneOptions& options, SceneArgument scene = SceneArgument::Required);
 
 // --force alone, for commands with options of their own (figures, sweep); pass the flag
 // to claimOutputDir (app/output_folder.hpp).

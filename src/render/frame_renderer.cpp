@@ -223,7 +223,8 @@ FrameRenderer::FrameRenderer(const Model& model, const VideoDef& video, const Ca
     : model_(model),
       title_(title),
       surface_(options.surface ? *options.surface : oceanSurface(model.ocean)),
-      watchCircle_(options.watchCircle) {
+      watchCircle_(options.watchCircle),
+      fairleadTop_(options.fairleadTop) {
   if (reference.nodeCount() < 2) throw RenderError("the reference frame has no rope nodes");
   std::vector<Eigen::Vector3f> extremes;
   for (const Vec3& bottom_m : options.buoyExtremes_m) extremes.push_back(worldPoint(bottom_m));
@@ -257,8 +258,9 @@ void FrameRenderer::draw(const Frame& frame) {
 
   // The system's meshes first: the seabed's anchor shadow follows the drawn anchor.
   const Eigen::Vector3f ropeMiddle = nodePosition(frame, frame.nodeCount() / 2);
-  const SystemLook look =
+  SystemLook look =
       systemLookFor(model_, view.metresPerPixel(ropeMiddle, g.target.height()), g.target.height(), frame.time_s);
+  look.fairleadTop = fairleadTop_;
   buildSystemMeshes(model_, frame, scale_, look, g.system);
   const Eigen::Vector3f anchor = nodePosition(frame, frame.nodeCount() - 1);
   const float anchorShadow_m = 2.5f * look.anchorHalfWidth_m;

@@ -34,6 +34,8 @@ struct RendererOptions {
   std::vector<Vec3> buoyExtremes_m;
   // The buoy's watch circle over the video, drawn on the water in the plan view (top).
   std::optional<WatchCircle> watchCircle;
+  // The line's top is a prescribed fairlead (another simulator's run): a marker, no buoy.
+  bool fairleadTop = false;
 };
 
 // Width and height made even (yuv420p needs it) and at least 16 pixels.
@@ -69,6 +71,7 @@ class FrameRenderer final : public FramePainter {
   SurfaceField surface_;
   SystemBounds bounds_;
   std::optional<WatchCircle> watchCircle_;
+  bool fairleadTop_ = false;
   std::unique_ptr<Gpu> gpu_;
   RgbaImage image_;
 };

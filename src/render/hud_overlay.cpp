@@ -56,9 +56,15 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
   const float margin = 18.0f * u, pad = 12.0f * u;
 
   // Title and sea state, top left.
-  const std::string seaState =
-      fmt::format("H {:.2f} m   T {:.1f} s   towards {:.0f}\u00b0     current {:.2f} m/s towards {:.0f}\u00b0", readings.waveHeight_m,
-                  readings.wavePeriod_s, readings.waveDirection_deg, readings.current_m_s, readings.currentDirection_deg);
+  const std::string waves =
+      readings.waveHeight_m > 0.0
+          ? fmt::format("H {:.2f} m   T {:.1f} s   towards {:.0f}\u00b0", readings.waveHeight_m, readings.wavePeriod_s,
+                        readings.waveDirection_deg)
+          : std::string("no waves");
+  const std::string current = readings.current_m_s > 0.0 ? fmt::format("current {:.2f} m/s towards {:.0f}\u00b0",
+                                                                        readings.current_m_s, readings.currentDirection_deg)
+                                                          : std::string("no current");
+  const std::string seaState = waves + "     " + current;
   const float leftWidth = std::max(font_.measure_px(kTitle, readings.title), font_.measure_px(kBody, seaState));
   const float titleBaseline = margin + pad + font_.ascent_px(kTitle);
   const float stateBaseline = titleBaseline + font_.lineHeight_px(kBody) + 6.0f * u;

@@ -23,6 +23,29 @@ constexpr int kHullSides = 40;
 // Drawn rope width in pixels of a 720-line picture (resolution independent in the frame).
 constexpr float kRopeRadiusPixels720 = 2.2f;
 
+// The buoy's hull, its waterline's foam, the mast and the lamp at node 0 of the frame.
+void appendBuoy(const BuoyModel& buoy, const Frame& frame, const SystemLook& look, SystemMeshes& meshes) {
+  const auto radius_m = static_cast<float>(0.5 * buoy.diameter_m);
+  const auto height_m = static_cast<float>(buoy.height_m);
+  const Eigen::Vector3f bottom = nodePosition(frame, 0);
+  appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, meshes.solids);
+  // A collar of foam where the hull pierces the surface marks the waterline.
+  const float waterline_m = static_cast<float>(frame.surfaceElevation_m);
+  if (waterline_m > bottom.y() && waterline_m < bottom.y() + height_m) {
+    appendRing({bottom.x(), waterline_m + 0.02f, bottom.z()}, radius_m, 1.3f * radius_m + look.ropeRadius_m, kHullSides,
+               kFoam, meshes.solids);
+  }
+  const Eigen::Vector3f top = bottom + Eigen::Vector3f(0.0f, height_m, 0.0f);
+  const auto mast_m = static_cast<float>(buoy.mastHeight_m);
+  if (mast_m > 0.0f) {
+    const float mastRadius_m = std::max(0.06f * radius_m, 0.5f * look.ropeRadius_m);
+    appendCylinder(top, mastRadius_m, mast_m, 12, kDarkGrey, meshes.solids);
+    const float lampRadius_m = std::max(0.12f * radius_m, 1.2f * look.ropeRadius_m);
+    const Eigen::Vector3f lamp = top + Eigen::Vector3f(0.0f, mast_m + lampRadius_m, 0.0f);
+    appendSphere(lamp, lampRadius_m, 16, look.lightOn ? kLightOn : kLightOff, meshes.glowing);
+  }
+}
+
 }  // namespace
 
 // The physics' (X, Y, Z down) in the renderer's y-up world (x = X, y = -Z, z = Y), which is
@@ -70,25 +93,10 @@ void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScal
   glowing.clear();
   const int nodes = frame.nodeCount();
   if (nodes < 2) return;
-  const auto& buoy = model.buoy;
-  const auto radius_m = static_cast<float>(0.5 * buoy.diameter_m);
-  const auto height_m = static_cast<float>(buoy.height_m);
-  const Eigen::Vector3f bottom = nodePosition(frame, 0);
-  appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, solids);
-  // A collar of foam where the hull pierces the surface marks the waterline.
-  const float waterline_m = static_cast<float>(frame.surfaceElevation_m);
-  if (waterline_m > bottom.y() && waterline_m < bottom.y() + height_m) {
-    appendRing({bottom.x(), waterline_m + 0.02f, bottom.z()}, radius_m, 1.3f * radius_m + look.ropeRadius_m, kHullSides,
-               kFoam, solids);
-  }
-  const Eigen::Vector3f top = bottom + Eigen::Vector3f(0.0f, height_m, 0.0f);
-  const auto mast_m = static_cast<float>(buoy.mastHeight_m);
-  if (mast_m > 0.0f) {
-    const float mastRadius_m = std::max(0.06f * radius_m, 0.5f * look.ropeRadius_m);
-    appendCylinder(top, mastRadius_m, mast_m, 12, kDarkGrey, solids);
-    const float lampRadius_m = std::max(0.12f * radius_m, 1.2f * look.ropeRadius_m);
-    const Eigen::Vector3f lamp = top + Eigen::Vector3f(0.0f, mast_m + lampRadius_m, 0.0f);
-    appendSphere(lamp, lampRadius_m, 16, look.lightOn ? kLightOn : kLightOff, glowing);
+  if (look.fairleadTop) {
+    appendSphere(nodePosition(frame, 0), std::max(0.3f, 3.0f * look.ropeRadius_m), 20, kHullYellow, solids);
+  } else {
+    appendBuoy(model.buoy, frame, look, meshes);
   }
 
   std::vector<Eigen::Vector3f> centres;

@@ -29,6 +29,9 @@ struct SystemLook {
   float clumpRadius_m = 0.5f;
   float anchorHalfWidth_m = 0.8f;
   bool lightOn = true;        // the buoy's flashing light
+  // The top is a fairlead whose motion was prescribed (another simulator's coupled point):
+  // a small marker there instead of the buoy.
+  bool fairleadTop = false;
 };
 
 // A look whose rope is a few pixels wide (metresPerPixel at the rope, in a picture of

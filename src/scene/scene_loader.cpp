@@ -116,21 +116,19 @@ YAML::Node parseDocument(const std::string& text, const NodeSource& source) {
 
 }  // namespace
 
-LoadedScene parseScene(const std::string& text, const std::string& sourceName,
-                       const std::vector<std::string>& overrides, const SceneAdjustment& adjust) {
-  const NodeSource source = NodeSource::file(sourceName);
-  const YAML::Node root = parseDocument(text, source);
+namespace {
 
-  ReadLog log;
+// The overrides, the adjustment and the validation of a scene read into log's care.
+LoadedScene finish(SceneDef scene, const std::string& sourceName, const std::vector<std::string>& overrides,
+                   const SceneAdjustment& adjust, ReadLog& log) {
   LoadedScene loaded;
-  SceneDef& scene = loaded.scene;
-  TreeReader(source, log).read(root, root.Mark(), scene, "");
-  for (const std::string& argument : overrides) applyOverride(argument, scene, log);
-  if (adjust) adjust(scene, log.origins());
+  loaded.scene = std::move(scene);
+  for (const std::string& argument : overrides) applyOverride(argument, loaded.scene, log);
+  if (adjust) adjust(loaded.scene, log.origins());
 
   // A value that failed to read kept its default, which says nothing about the file: an
   // issue about it, or computed from it, would only describe that default.
-  for (const DefIssue& issue : validateSceneDef(scene)) {
+  for (const DefIssue& issue : validateSceneDef(loaded.scene)) {
     if (log.failedAt(issue.keyPath) ||
         std::any_of(issue.dependsOn.begin(), issue.dependsOn.end(),
                     [&log](const std::string& input) { return log.failedAt(input); }))
@@ -140,6 +138,23 @@ LoadedScene parseScene(const std::string& text, const std::string& sourceName,
   if (!log.empty()) throw SceneError(log.sortedDiagnostics());
   loaded.origins = log.origins();
   return loaded;
+}
+
+}  // namespace
+
+LoadedScene parseScene(const std::string& text, const std::string& sourceName,
+                       const std::vector<std::string>& overrides, const SceneAdjustment& adjust) {
+  const NodeSource source = NodeSource::file(sourceName);
+  const YAML::Node root = parseDocument(text, source);
+  ReadLog log;
+  SceneDef scene;
+  TreeReader(source, log).read(root, root.Mark(), scene, "");
+  return finish(std::move(scene), sourceName, overrides, adjust, log);
+}
+
+SceneDef finishBuiltScene(SceneDef scene, const std::string& sourceName, const std::vector<std::string>& overrides) {
+  ReadLog log;
+  return finish(std::move(scene), sourceName, overrides, {}, log).scene;
 }
 
 LoadedScene loadSceneDetailed(const std::string& path, const std::vector<std::string>& overrides,

@@ -49,6 +49,11 @@ LoadedScene loadSceneDetailed(const std::string& path, const std::vector<std::st
 LoadedScene parseScene(const std::string& text, const std::string& sourceName,
                        const std::vector<std::string>& overrides = {}, const SceneAdjustment& adjust = {});
 
+// A scene built in code (e.g. from another simulator's input file) with the overrides
+// applied and validated exactly as a file's; its issues are located at sourceName.
+SceneDef finishBuiltScene(SceneDef scene, const std::string& sourceName,
+                          const std::vector<std::string>& overrides = {});
+
 // Every parameter after defaults, under the same keys as the scene file (summary.json,
 // `buoysim check`). Enum values are the words a scene file uses.
 nlohmann::json sceneToJson(const SceneDef& scene);

@@ -24,6 +24,7 @@ add_dependencies(test_cli buoysim)
 # disk or is shortened by --duration, and a sweep of 400 runs.
 pkg_check_modules(APP_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 buoysim_add_test(test_cli_video test_interrupted_render.cpp test_failed_video.cpp test_shortened_video.cpp
+  test_render_external.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/mp4_probe.cpp)
 target_link_libraries(test_cli_video PRIVATE buoysim_process_runner PkgConfig::APP_TEST_FFMPEG)
 add_dependencies(test_cli_video buoysim)
