@@ -46,6 +46,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(SUNDIALS REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 add_subdirectory(src/core)
 add_subdirectory(src/scene)

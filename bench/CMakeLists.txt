@@ -7,3 +7,8 @@ set_target_properties(bench_simulation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE buoysim_render buoysim_report buoysim_options)
 set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# An irregular sea's kinematics: ns per node and component, batched and plain (`bench_sea`).
+add_executable(bench_sea bench_sea.cpp)
+target_link_libraries(bench_sea PRIVATE buoysim_core buoysim_options)
+set_target_properties(bench_sea PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,7 +2,9 @@
 // paper's scenes per integrator, each against the same run at a 100x tighter tolerance, and
 // how the cost grows with the number of elements. Prints numbers; asserts nothing.
 //
-//   build/bench_simulation [--quick] [--tol RTOL ATOL] [scene.yaml ...]
+//   build/bench_simulation [--quick] [--bdf2-only] [--tol RTOL ATOL] [--set key=value ...] [scene.yaml ...]
+//   e.g. the paper buoy in a 200-component JONSWAP sea (issue 10's target, >= 500x):
+//   build/bench_simulation --quick --bdf2-only --tol 7e-6 7e-6 --set 'waves={type: jonswap, height_m: 1, period_s: 10}' scenes/paper.yaml
 //   (default: the paper, Table 1, crossing and twisted scenes, BDF2 at 7e-6 (the scenes' default)
 //   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene)
 #include <fmt/core.h>
@@ -49,12 +51,20 @@ Measured run(const SceneDef& scene) {
 
 double relative(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
 
+// Overrides given with --set, applied to every scene before the bench's own.
+std::vector<std::string> gOverrides;
+
+std::vector<std::string> withOverrides(std::vector<std::string> own) {
+  own.insert(own.begin(), gOverrides.begin(), gOverrides.end());
+  return own;
+}
+
 void compare(const std::string& path, const char* method, double rtol, double atol) {
   const std::string m = fmt::format("simulation.integrator.method={}", method);
-  const SceneDef loose = loadScene(path, {m, fmt::format("simulation.integrator.rtol={}", rtol),
-                                          fmt::format("simulation.integrator.atol={}", atol)});
-  const SceneDef tight = loadScene(path, {m, fmt::format("simulation.integrator.rtol={}", rtol / 100),
-                                          fmt::format("simulation.integrator.atol={}", atol / 100)});
+  const SceneDef loose = loadScene(path, withOverrides({m, fmt::format("simulation.integrator.rtol={}", rtol),
+                                                        fmt::format("simulation.integrator.atol={}", atol)}));
+  const SceneDef tight = loadScene(path, withOverrides({m, fmt::format("simulation.integrator.rtol={}", rtol / 100),
+                                                        fmt::format("simulation.integrator.atol={}", atol / 100)}));
   const Measured a = run(loose);
   const Measured b = run(tight);
   const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
@@ -72,11 +82,11 @@ void scaling(const std::string& path) {
   for (int n : {10, 20, 40, 80, 160}) {
     for (const char* method : {"bdf2", "dopri5"}) {
       const double rtol = std::string(method) == "bdf2" ? 1e-6 : 1e-8;
-      const SceneDef scene = loadScene(path, {fmt::format("line.elements={}", n), "simulation.duration_s=120",
-                                              "simulation.analysis_start_s=20",
-                                              fmt::format("simulation.integrator.method={}", method),
-                                              fmt::format("simulation.integrator.rtol={}", rtol),
-                                              fmt::format("simulation.integrator.atol={}", rtol)});
+      const SceneDef scene = loadScene(path, withOverrides({fmt::format("line.elements={}", n), "simulation.duration_s=120",
+                                                            "simulation.analysis_start_s=20",
+                                                            fmt::format("simulation.integrator.method={}", method),
+                                                            fmt::format("simulation.integrator.rtol={}", rtol),
+                                                            fmt::format("simulation.integrator.atol={}", rtol)}));
       const Measured m = run(scene);
       fmt::print("  n {:4d}  {:<7} RTF {:8.1f}  steps {:7d}  mean top tension {:7.2f} lbf\n", n, method,
                  m.simulated_s / m.wall_s, m.steps, toPoundsForce(m.top_N.mean()));
@@ -90,11 +100,16 @@ int main(int argc, char** argv) {
   // --quick: only the accuracy table (no element scaling); --tol R A: one BDF2 tolerance pair.
   std::vector<std::string> scenes;
   bool quick = false;
+  bool bdf2Only = false;  // --bdf2-only: no explicit reference (slow in a sea of many components)
   std::vector<std::pair<double, double>> bdf2Tolerances{{7e-6, 7e-6}, {1e-6, 1e-6}};
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
     if (argument == "--quick") {
       quick = true;
+    } else if (argument == "--bdf2-only") {
+      bdf2Only = true;
+    } else if (argument == "--set" && i + 1 < argc) {
+      gOverrides.emplace_back(argv[++i]);
     } else if (argument == "--tol" && i + 2 < argc) {
       bdf2Tolerances = {{std::stod(argv[i + 1]), std::stod(argv[i + 2])}};
       i += 2;
@@ -110,7 +125,7 @@ int main(int argc, char** argv) {
   fmt::print("real-time factor and accuracy (statistics of the top tension over the analysis window):\n");
   for (const std::string& path : scenes) {
     for (const auto& [rtol, atol] : bdf2Tolerances) compare(path, "bdf2", rtol, atol);
-    compare(path, "dopri5", 1e-8, 1e-8);
+    if (!bdf2Only) compare(path, "dopri5", 1e-8, 1e-8);
   }
   if (!quick) scaling(scenes.front());
   return 0;

@@ -10,6 +10,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libx264-dev
   libplplot-dev plplot-driver-cairo libcairo2-dev
   libgtest-dev libbenchmark-dev
+  libfftw3-dev
   clang libclang-rt-14-dev
 )
 

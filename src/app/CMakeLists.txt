@@ -21,6 +21,8 @@ add_library(buoysim_app STATIC
   sweep_command.cpp
   sweep_file.cpp
   sweep_runner.cpp
+  ensemble_summary.cpp
+  sea_run_figures.cpp
 )
 target_include_directories(buoysim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis CLI11::CLI11 fmt::fmt

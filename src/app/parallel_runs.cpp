@@ -46,6 +46,9 @@ RunOutcome executeRun(const RunJob& job) {
   outcome.failure = result.failure;
   outcome.top_N = recorder.statistics().top_N;
   outcome.anchor_N = recorder.statistics().anchor_N;
+  const TensionExtremes extremes = recorder.extremes();
+  outcome.zeroUpcrossingPeriod_s = extremes.zeroUpcrossingPeriod_s;
+  outcome.mostProbableMaximum_N = extremes.mostProbableMaximum_N;
   outcome.maxUtilisation = recorder.maxUtilisation();
   outcome.analysis = std::move(analysis);
   outcome.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -36,6 +36,8 @@ struct RunOutcome {
   std::string failure;                  // why it failed (statics, divergence, an exception)
   RunningStatistics top_N;              // over the analysis window
   RunningStatistics anchor_N;
+  double zeroUpcrossingPeriod_s = 0.0;  // T_z of the top tension (0 below two up-crossings)
+  double mostProbableMaximum_N = 0.0;   // its Rayleigh MPM for analysis.storm_duration_s
   double maxUtilisation = 0.0;          // largest T / B_s of any element at any sample
   double wallTime_s = 0.0;
   std::shared_ptr<const RunAnalysis> analysis;  // null unless the job kept it and the run started

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "analysis/watch_circle.hpp"
+#include "app/sea_run_figures.hpp"
 #include "core/current_profile.hpp"
 #include "plot/direction_text.hpp"
 #include "plot/plan_figure.hpp"
@@ -170,6 +171,8 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   watch.waveDirection_deg = directions.waves_deg;
   watch.currentDirection_deg = directions.surfaceCurrent_deg;
   append(images, writeWatchCircleFigure({directory, kWatchCircleFigureName, {}}, watch));
+  const std::vector<std::filesystem::path> sea = writeSeaFigures(scene, model, analysis, directory, conditions);
+  images.insert(images.end(), sea.begin(), sea.end());
 
   if (plane.leavesPlane) {
     PlanFigure plan;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "analysis/extreme_statistics.hpp"
 #include "analysis/watch_circle.hpp"
 #include "app/statics_gate.hpp"
 #include "io/atomic_file.hpp"
@@ -60,6 +61,33 @@ nlohmann::json statisticsJson(const RunningStatistics& statistics) {
           {"std_lbf", toPoundsForce(statistics.standardDeviation())}};
 }
 
+TensionExtremes tensionExtremes(const TensionWindowStatistics& window, double sampleInterval_s,
+                                double stormDuration_s) {
+  TensionExtremes extremes;
+  extremes.stormDuration_s = stormDuration_s;
+  const Upcrossings crossings = meanUpcrossings(window.topSamples_N, sampleInterval_s);
+  extremes.upcrossings = crossings.count;
+  extremes.zeroUpcrossingPeriod_s = crossings.meanPeriod_s;
+  extremes.mostProbableMaximum_N =
+      window.top_N.count() == 0 ? 0.0
+                                : rayleighMostProbableMaximum(window.top_N.mean(), window.top_N.standardDeviation(),
+                                                              crossings.meanPeriod_s, stormDuration_s);
+  return extremes;
+}
+
+void addExtremesTo(nlohmann::json& statistics, const TensionExtremes& extremes) {
+  if (statistics.value("samples", 0) == 0) return;
+  statistics["upcrossings"] = extremes.upcrossings;
+  statistics["zero_upcrossing_period_s"] = extremes.zeroUpcrossingPeriod_s;
+  statistics["storm_duration_s"] = extremes.stormDuration_s;
+  statistics["mpm_N"] = extremes.mostProbableMaximum_N;
+  statistics["mpm_lbf"] = toPoundsForce(extremes.mostProbableMaximum_N);
+}
+
+TensionExtremes RunRecorder::extremes() const {
+  return tensionExtremes(window_, scene_.simulation.output_dt_s, scene_.analysis.storm_duration_s);
+}
+
 nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
   const Frame& frame = statics.frame;
   const HorizontalOffset offset =
@@ -115,6 +143,7 @@ void RunRecorder::record(const Frame& frame) {
 
   if (frame.time_s >= window_.start_s - kTimeTolerance_s) {
     window_.top_N.add(frame.topTension_N());
+    window_.topSamples_N.push_back(frame.topTension_N());
     window_.anchor_N.add(frame.anchorTension_N());
     window_.time_s.push_back(frame.time_s);
     window_.buoyX_m.push_back(frame.nodeX_m.front());
@@ -142,6 +171,8 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
                                    maxUtilisationElement_, maxUtilisation_, maxUtilisationTime_s_));
   if (!statics.converged)
     warnings.push_back(fmt::format("statics did not converge: residual {:.3g} N", statics.residual_N));
+  nlohmann::json topTension = statisticsJson(window_.top_N);
+  addExtremesTo(topTension, extremes());
   nlohmann::json summary = {
       {"scene", scene_.name},
       {"scene_file", scenePath_},
@@ -160,7 +191,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
         {"wall_time_s", run.wallTime_s},
         {"real_time_factor", run.wallTime_s > 0.0 ? simulated_s / run.wallTime_s : 0.0}}},
       {"analysis_window_s", {window_.start_s, std::min(window_.end_s, simulated_s)}},
-      {"top_tension", statisticsJson(window_.top_N)},
+      {"top_tension", topTension},
       {"anchor_tension", statisticsJson(window_.anchor_N)},
       {"watch_circle", watchCircleJson(model_, window_)},
       {"max_utilisation", maxUtilisation_},

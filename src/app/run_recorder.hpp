@@ -26,9 +26,23 @@ struct TensionWindowStatistics {
   double end_s = 0.0;
   RunningStatistics top_N;
   RunningStatistics anchor_N;
+  std::vector<double> topSamples_N;  // every top-tension sample, for the up-crossings and the MPM
   // The buoy's horizontal track over the window, for the watch circle.
   std::vector<double> time_s, buoyX_m, buoyY_m;
 };
+
+// The top tension's irregular-sea statistics over the window (MODEL.md "Irregular seas"):
+// its mean zero-up-crossing period T_z and the Rayleigh most probable maximum of a storm.
+struct TensionExtremes {
+  int upcrossings = 0;
+  double zeroUpcrossingPeriod_s = 0.0;  // 0 below two up-crossings
+  double stormDuration_s = 0.0;
+  double mostProbableMaximum_N = 0.0;   // mean + sigma sqrt(2 ln(T_s / T_z)); the mean without T_z
+};
+TensionExtremes tensionExtremes(const TensionWindowStatistics& window, double sampleInterval_s,
+                                double stormDuration_s);
+// Adds zero_upcrossing_period_s, upcrossings, storm_duration_s, mpm_N, mpm_lbf to a statisticsJson.
+void addExtremesTo(nlohmann::json& statistics, const TensionExtremes& extremes);
 
 class RunRecorder {
  public:
@@ -43,6 +57,7 @@ class RunRecorder {
                         std::span<const WindowAdjustment> adjustments = {});
 
   const TensionWindowStatistics& statistics() const { return window_; }
+  TensionExtremes extremes() const;
   double maxUtilisation() const { return maxUtilisation_; }
   const std::filesystem::path& outputDir() const { return outputDir_; }
 
@@ -69,5 +84,6 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics);
 nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window);
 // mean/max/min/std in N and lbf.
 nlohmann::json statisticsJson(const RunningStatistics& statistics);
+
 
 }  // namespace buoysim::app

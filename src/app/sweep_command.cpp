@@ -44,6 +44,7 @@ int runSweepCommand(const SweepOptions& options) {
   }
   fmt::print("sweep '{}': {} of {} runs (shard {}), {} failed, {:.1f} s of run time\nwrote {}\n", sweep.name,
              result.runs.size(), sweep.runs.size(), options.shard, failed, runWall_s, result.table.string());
+  if (result.ensemble) fmt::print("wrote {}\n", result.ensemble->string());
   if (interruptRequested()) return interruptExitCode();
   return failed == 0 ? kExitOk : kExitRuntimeFailure;
 }

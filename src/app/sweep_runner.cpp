@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/ensemble_summary.hpp"
 #include "io/atomic_file.hpp"
 #include "plot/units.hpp"
 
@@ -61,6 +62,9 @@ CsvTable sweepTable(const SweepDef& sweep, const std::vector<const SweepRun*>& r
   for (const char* unit : {"N", "lbf"})
     for (const char* statistic : {"mean", "max", "min", "std"})
       columns.push_back({fmt::format("top_tension_{}", statistic), unit});
+  columns.push_back({"top_tension_tz", "s"});
+  columns.push_back({"top_tension_mpm", "N"});
+  columns.push_back({"top_tension_mpm", "lbf"});
   columns.push_back({"anchor_tension_mean", "N"});
   columns.push_back({"max_utilisation", "-"});
   columns.push_back({"status", "-"});
@@ -86,6 +90,9 @@ CsvTable sweepTable(const SweepDef& sweep, const std::vector<const SweepRun*>& r
       cells.push_back(statistic(top.min(), inLbf));
       cells.push_back(statistic(top.standardDeviation(), inLbf));
     }
+    cells.push_back(hasSamples ? formatted(outcome.zeroUpcrossingPeriod_s) : std::string());
+    cells.push_back(statistic(outcome.mostProbableMaximum_N, false));
+    cells.push_back(statistic(outcome.mostProbableMaximum_N, true));
     cells.push_back(outcome.anchor_N.count() > 0 ? formatted(outcome.anchor_N.mean()) : std::string());
     cells.push_back(formatted(outcome.maxUtilisation));
     cells.push_back(toString(outcome.status));
@@ -109,7 +116,9 @@ SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputD
       shard.count > 1 ? fmt::format("sweep {} ({}/{})", sweep.name, shard.index + 1, shard.count) : "sweep " + sweep.name;
   result.outcomes = runInParallel(jobs, threads, label);
   result.table = outputDir / kTableName;
-  sweepTable(sweep, result.runs, result.outcomes).writeAtomically(result.table);
+  const CsvTable table = sweepTable(sweep, result.runs, result.outcomes);
+  table.writeAtomically(result.table);
+  result.ensemble = writeEnsembleSummary(table, sweep.name, outputDir);
   writeFileAtomically(outputDir / kManifestName, manifest(sweep.name, sweep.runs.size(), indices).dump(2) + "\n");
   return result;
 }
@@ -172,6 +181,7 @@ std::filesystem::path mergeSweepShards(const std::vector<std::filesystem::path>&
   for (auto& [index, cells] : rows) merged.addRow(std::move(cells));
   const std::filesystem::path table = outputDir / kTableName;
   merged.writeAtomically(table);
+  writeEnsembleSummary(merged, sweepName, outputDir);
   std::sort(allRuns.begin(), allRuns.end());
   writeFileAtomically(outputDir / kManifestName, manifest(sweepName, runCount, allRuns).dump(2) + "\n");
   return table;

@@ -3,6 +3,7 @@
 //   <out>/runs/<run-id>/   timeseries.csv, nodes.csv, summary.json of each run
 //   <out>/sweep.csv        one row per run, ordered by run index
 //   <out>/sweep_shard.json which runs of how many this folder holds (for --merge)
+//   <out>/ensemble.json, ensemble.md   for a sweep over waves.seed (app/ensemble_summary.hpp)
 //
 // Shard i of N (1-based) runs the runs with index = i - 1 (mod N). Merging the folders of
 // all N shards gives a sweep.csv byte-identical to the unsharded one.
@@ -10,6 +11,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,7 @@ struct SweepResult {
   std::vector<const SweepRun*> runs;  // the shard's runs, in index order
   std::vector<RunOutcome> outcomes;   // one per run, without its RunAnalysis
   std::filesystem::path table;        // sweep.csv
+  std::optional<std::filesystem::path> ensemble;  // ensemble.json, for a sweep over waves.seed
 };
 
 // Runs the shard's runs of sweep on threads (0 = all cores) into outputDir.
@@ -38,7 +41,8 @@ SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputD
                      unsigned threads);
 
 // The rows of sweep.csv for these runs: run, run_id, the varied values, top tension
-// mean/max/min/std in N then lbf, mean anchor tension, max utilisation, status.
+// mean/max/min/std in N then lbf, its T_z and Rayleigh MPM (N, lbf), mean anchor tension,
+// max utilisation, status.
 CsvTable sweepTable(const SweepDef& sweep, const std::vector<const SweepRun*>& runs,
                     const std::vector<RunOutcome>& outcomes);
 

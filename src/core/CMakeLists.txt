@@ -3,6 +3,9 @@ add_library(buoysim_core STATIC
   model_def.cpp
   model.cpp
   ocean.cpp
+  wave_spectrum.cpp
+  wave_components.cpp
+  irregular_sea.cpp
   current_profile.cpp
   state.cpp
   tension_law.cpp
@@ -24,7 +27,7 @@ add_library(buoysim_core STATIC
   kinematic_block_solver.cpp
 )
 target_include_directories(buoysim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options
+target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options PkgConfig::FFTW3
                       SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                       SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
                       SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)

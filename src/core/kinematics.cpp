@@ -30,7 +30,7 @@ void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::
   kin.position_m[n] = model.anchor_m;
   kin.velocity_m_s[n] = Vec3::Zero();
 
-  for (int i = 0; i <= n; ++i) kin.waterVelocity_m_s[i] = ocean.velocity_m_s(kin.position_m[i], t_s);
+  ocean.waterVelocities_m_s(kin.position_m, t_s, kin.waterVelocity_m_s, kin.seaCache);
 
   for (int e = 0; e < n; ++e) {
     const Vec3 d = kin.position_m[e + 1] - kin.position_m[e];

@@ -13,6 +13,7 @@ struct Kinematics {
   // Per node i = 0..n (node n = anchor, at rest).
   std::vector<Vec3> position_m, velocity_m_s;
   std::vector<Vec3> waterVelocity_m_s;  // U_water at the node (eq. 21)
+  SeaCache seaCache;                     // an irregular sea's shared work between calls (no physics)
   // Per element e = 0..n-1, joining node e to node e+1.
   std::vector<Vec3> tangent;             // unit vector towards the anchor
   std::vector<double> length_m;          // stretched length L

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "ocean.hpp"
+#include "wave_components.hpp"
 
 namespace buoysim {
 
@@ -64,6 +65,7 @@ class IssueList {
     return false;
   }
 
+  size_t size() const { return issues_.size(); }
   std::vector<DefIssue> take() { return std::move(issues_); }
 
  private:
@@ -107,6 +109,104 @@ void validateWaveBreaking(const ModelDef& def, IssueList& issues) {
              {"waves.period_s", "water.depth_m", "water.gravity_m_s2"});
 }
 
+// Limits beyond which a number is a typing error, not a sea.
+constexpr int kMaxComponents = 10000;
+constexpr double kMaxSpreading = 1000.0;
+constexpr double kMaxPeakEnhancement = 20.0;
+constexpr size_t kMinRecordSamples = 8;
+
+bool isIrregular(WaveType type) {
+  return type == WaveType::Jonswap || type == WaveType::Spectrum || type == WaveType::Record;
+}
+
+// A user spectrum: frequencies >= 0 strictly increasing, densities >= 0, some energy.
+void validateSpectrumTable(const SpectrumTableDef& table, IssueList& issues) {
+  const std::vector<double>& f = table.frequency_Hz;
+  const std::vector<double>& s = table.density_m2_Hz;
+  if (f.size() < 2 || f.size() != s.size()) {
+    issues.add("waves.file", "a spectrum table needs at least 2 rows of (frequency_Hz, density_m2_Hz), found " +
+                                 std::to_string(std::min(f.size(), s.size())));
+    return;
+  }
+  for (size_t r = 0; r < f.size(); ++r) {
+    const bool ordered = std::isfinite(f[r]) && f[r] >= 0.0 && (r == 0 || f[r] > f[r - 1]);
+    if (!ordered || !(std::isfinite(s[r]) && s[r] >= 0.0)) {
+      issues.add("waves.file", "row " + std::to_string(r + 1) + " of the spectrum: expected frequencies >= 0 "
+                               "strictly increasing and densities >= 0, found (" + number(f[r]) + ", " + number(s[r]) + ")");
+      return;
+    }
+  }
+  if (*std::max_element(s.begin(), s.end()) <= 0.0)
+    issues.add("waves.file", "the spectrum table holds no energy (every density is 0)");
+}
+
+// A record: enough samples at one constant step, finite, not flat.
+void validateRecord(const ElevationRecordDef& record, IssueList& issues) {
+  const std::vector<double>& t = record.time_s;
+  const std::vector<double>& eta = record.elevation_m;
+  if (t.size() < kMinRecordSamples || t.size() != eta.size()) {
+    issues.add("waves.file", "an elevation record needs at least " + std::to_string(kMinRecordSamples) +
+                                 " samples of (time_s, elevation_m), found " + std::to_string(std::min(t.size(), eta.size())));
+    return;
+  }
+  const double step_s = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  if (!(std::isfinite(step_s) && step_s > 0.0)) {
+    issues.add("waves.file", "the record's times must increase, found " + number(t.front()) + " to " + number(t.back()));
+    return;
+  }
+  for (size_t r = 0; r < t.size(); ++r) {
+    const double expected_s = t.front() + static_cast<double>(r) * step_s;
+    if (!(std::abs(t[r] - expected_s) <= 1e-6 * step_s + 1e-9 * std::abs(expected_s)) || !std::isfinite(eta[r])) {
+      issues.add("waves.file", "sample " + std::to_string(r + 1) + " of the record: expected time " + approx(expected_s) +
+                                   " s (a constant step of " + approx(step_s) + " s) and a finite elevation, found (" +
+                                   number(t[r]) + ", " + number(eta[r]) + ")");
+      return;
+    }
+  }
+  if (std::all_of(eta.begin(), eta.end(), [&](double value) { return value == eta.front(); }))
+    issues.add("waves.file", "the record is flat: a constant elevation has no waves");
+}
+
+void validateIrregularSea(const ModelDef& def, bool waterValid, IssueList& issues) {
+  const WaveDef& waves = def.waves;
+  if (waves.type == WaveType::Jonswap) {
+    const bool heightValid = issues.positive("waves.height_m", waves.height_m);
+    const bool periodValid = issues.positive("waves.period_s", waves.period_s);
+    if (heightValid && periodValid && waterValid) validateWaveBreaking(def, issues);
+    if (issues.finite("waves.peak_enhancement", waves.peak_enhancement) &&
+        !(waves.peak_enhancement >= 1.0 && waves.peak_enhancement <= kMaxPeakEnhancement))
+      issues.add("waves.peak_enhancement", "expected gamma from 1 (Pierson-Moskowitz) to " +
+                                               number(kMaxPeakEnhancement) + ", found " + number(waves.peak_enhancement));
+  }
+  if (waves.type == WaveType::Spectrum) validateSpectrumTable(waves.spectrum, issues);
+  if (waves.type == WaveType::Record) validateRecord(waves.record, issues);
+  if (issues.finite("waves.spreading", waves.spreading) && !(waves.spreading >= 0.0 && waves.spreading <= kMaxSpreading))
+    issues.add("waves.spreading", "expected s from 0 (long-crested) to " + number(kMaxSpreading) + ", found " +
+                                      number(waves.spreading));
+  if (!(waves.components >= 1 && waves.components <= kMaxComponents))
+    issues.add("waves.components", "expected 1 to " + std::to_string(kMaxComponents) + " components, found " +
+                                       std::to_string(waves.components));
+  if (waves.seed < 0) issues.add("waves.seed", "expected a seed >= 0, found " + std::to_string(waves.seed));
+  const bool lowValid = issues.nonNegative("waves.frequency_min_Hz", waves.frequency_min_Hz);
+  const bool highValid = issues.nonNegative("waves.frequency_max_Hz", waves.frequency_max_Hz);
+  if (lowValid && highValid && waves.frequency_max_Hz > 0.0 && !(waves.frequency_max_Hz > waves.frequency_min_Hz))
+    issues.add("waves.frequency_max_Hz", "expected frequency_max_Hz > frequency_min_Hz = " +
+                                             number(waves.frequency_min_Hz) + " (0 = automatic), found " +
+                                             number(waves.frequency_max_Hz), {"waves.frequency_min_Hz"});
+}
+
+// Once the sea's own values are valid: its components must carry energy (a band outside
+// the spectrum, or a record filtered to nothing, would leave still water that says it is a sea).
+void validateSeaEnergy(const ModelDef& def, IssueList& issues, size_t issuesBefore, size_t issuesNow) {
+  if (issuesNow != issuesBefore) return;
+  const std::vector<WaveComponent> components = seaComponents(def.waves, def.water);
+  if (componentsM0_m2(components) > 0.0) return;
+  issues.add(def.waves.frequency_min_Hz > 0.0 || def.waves.frequency_max_Hz > 0.0 ? "waves.frequency_min_Hz" : "waves.type",
+             "the sea's components hold no energy: the frequency band [" + number(def.waves.frequency_min_Hz) + ", " +
+                 number(def.waves.frequency_max_Hz) + "] Hz (0 = automatic) misses the spectrum",
+             {"waves.frequency_max_Hz", "waves.file"});
+}
+
 void validateWaves(const ModelDef& def, bool waterValid, IssueList& issues) {
   const WaveDef& waves = def.waves;
   issues.nonNegative("waves.ramp_s", waves.ramp_s);
@@ -114,6 +214,12 @@ void validateWaves(const ModelDef& def, bool waterValid, IssueList& issues) {
     // Kept for a quick switch back to waves; only required to be numbers.
     issues.finite("waves.height_m", waves.height_m);
     issues.finite("waves.period_s", waves.period_s);
+    return;
+  }
+  if (isIrregular(waves.type)) {
+    const size_t before = issues.size();
+    validateIrregularSea(def, waterValid, issues);
+    if (waterValid) validateSeaEnergy(def, issues, before, issues.size());
     return;
   }
   const bool heightValid = issues.positive("waves.height_m", waves.height_m);
@@ -369,6 +475,17 @@ const char* toString(WaveType type) {
   switch (type) {
     case WaveType::None: return "none";
     case WaveType::Airy: return "airy";
+    case WaveType::Jonswap: return "jonswap";
+    case WaveType::Spectrum: return "spectrum";
+    case WaveType::Record: return "record";
+  }
+  return "unknown";
+}
+
+const char* toString(WaveKinematics rule) {
+  switch (rule) {
+    case WaveKinematics::Wheeler: return "wheeler";
+    case WaveKinematics::Clamp: return "clamp";
   }
   return "unknown";
 }

@@ -14,14 +14,46 @@ struct WaterDef {
   double gravity_m_s2 = 9.81;     // g
 };
 
-enum class WaveType { None, Airy };
+// airy: one regular wave (eq. 31-32); the others are irregular seas, sums of Airy
+// components (MODEL.md "Irregular seas").
+enum class WaveType { None, Airy, Jonswap, Spectrum, Record };
+
+// The kinematics of an irregular sea above the mean level and under crests.
+enum class WaveKinematics {
+  Wheeler,  // evaluated at Z' = h (Z + eta) / (h + eta): the instantaneous surface maps to Z' = 0
+  Clamp     // evaluated at max(Z, 0), the regular wave's rule
+};
+
+// A user spectrum S(f) read from a table (frequencies strictly increasing, densities >= 0),
+// linear between rows and zero outside them.
+struct SpectrumTableDef {
+  std::vector<double> frequency_Hz;
+  std::vector<double> density_m2_Hz;
+};
+
+// A measured surface elevation eta(t) at X = Y = 0, sampled at a constant step.
+struct ElevationRecordDef {
+  std::vector<double> time_s;
+  std::vector<double> elevation_m;
+};
 
 struct WaveDef {
   WaveType type = WaveType::Airy;
-  double height_m = 1.0;  // H, crest to trough (the paper's "significant wave height")
-  double period_s = 10.0; // T_w
+  double height_m = 1.0;  // airy: H, crest to trough (the paper's "significant wave height"); jonswap: H_s
+  double period_s = 10.0; // airy: T_w; jonswap: the peak period T_p
+  double peak_enhancement = 3.3;  // jonswap: gamma (1 = Pierson-Moskowitz)
+  std::string file;       // spectrum, record: the table's CSV file, relative to the scene file
   double ramp_s = 20.0;   // amplitude ramped in as 1/2 (1 - cos(pi t / ramp)) for t < ramp; 0 = none
-  double direction_deg = 0.0;  // theta_w: the waves travel TOWARDS it, from +X towards +Y
+  double direction_deg = 0.0;  // theta_w (irregular: the mean direction): the waves travel TOWARDS it
+  double spreading = 0.0;      // s of D(theta) ~ cos^{2s}((theta - theta_m) / 2); 0 = long-crested
+  int components = 200;        // jonswap, spectrum: N
+  double frequency_min_Hz = 0.0;  // band of the components; 0 = automatic (the band holding 99.5 % of m0)
+  double frequency_max_Hz = 0.0;
+  int seed = 1;                   // jonswap, spectrum: the sea's random draws (mt19937_64)
+  WaveKinematics kinematics = WaveKinematics::Wheeler;  // irregular seas only; airy uses max(Z, 0)
+  // Read from `file` by the scene loader (not scene keys of their own).
+  SpectrumTableDef spectrum;
+  ElevationRecordDef record;
 };
 
 enum class CurrentProfileType {
@@ -152,6 +184,7 @@ std::vector<double> lineBreakpoints_m(const LineDef& line);
 const char* toString(TensionLaw law);
 const char* toString(IntegratorMethod method);
 const char* toString(WaveType type);
+const char* toString(WaveKinematics rule);
 const char* toString(CurrentProfileType type);
 
 }  // namespace buoysim

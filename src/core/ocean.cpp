@@ -38,10 +38,18 @@ Ocean::Ocean(const WaterDef& water, const WaveDef& waves, const CurrentDef& curr
     k_rad_m_ = solveDispersion(omega_rad_s_, depth_m_, gravity_m_s2_);
     bottomReflection_ = std::exp(-2.0 * k_rad_m_ * depth_m_);
   }
+  if (waves.type == WaveType::Jonswap || waves.type == WaveType::Spectrum || waves.type == WaveType::Record)
+    sea_ = std::make_shared<const IrregularSea>(seaComponents(waves, water), depth_m_, waves.ramp_s,
+                                                waves.kinematics);
 }
 
 double Ocean::wavelength_m() const {
-  return k_rad_m_ > 0.0 ? 2.0 * std::numbers::pi / k_rad_m_ : 0.0;
+  const double k_rad_m = waveNumber_rad_m();
+  return k_rad_m > 0.0 ? 2.0 * std::numbers::pi / k_rad_m : 0.0;
+}
+
+double Ocean::angularFrequency_rad_s() const {
+  return sea_ ? 2.0 * std::numbers::pi / sea_->peakPeriod_s() : omega_rad_s_;
 }
 
 double Ocean::amplitude_m(double t_s) const {
@@ -51,6 +59,7 @@ double Ocean::amplitude_m(double t_s) const {
 }
 
 double Ocean::elevation_m(double x_m, double y_m, double t_s) const {
+  if (sea_) return sea_->elevation_m(x_m, y_m, t_s);
   if (amplitude_m_ == 0.0) return 0.0;
   return amplitude_m(t_s) * std::cos(phase_rad(x_m, y_m, t_s));
 }
@@ -83,6 +92,7 @@ double Ocean::phase_rad(double x_m, double y_m, double t_s) const {
 // The horizontal particle velocity points along the wave's heading.
 Vec3 Ocean::velocity_m_s(const Vec3& position_m, double t_s) const {
   const Vec3 current_m_s = current_.velocity_m_s(position_m.z());
+  if (sea_) return current_m_s + sea_->velocity_m_s(position_m, t_s);
   if (amplitude_m_ == 0.0) return current_m_s;
   const double a = amplitude_m(t_s);
   const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, position_m.z());
@@ -95,6 +105,7 @@ Vec3 Ocean::velocity_m_s(const Vec3& position_m, double t_s) const {
 
 // eq. 32: particle displacements; zeta at Z = 0 is -eta (Z down).
 Vec3 Ocean::displacement_m(const Vec3& position_m, double t_s) const {
+  if (sea_) return sea_->displacement_m(position_m, t_s);
   if (amplitude_m_ == 0.0) return Vec3::Zero();
   const double a = amplitude_m(t_s);
   const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, position_m.z());
@@ -103,9 +114,29 @@ Vec3 Ocean::displacement_m(const Vec3& position_m, double t_s) const {
   return {xi_m * heading_.x(), xi_m * heading_.y(), -a * decay.vertical * std::cos(phase)};
 }
 
+void Ocean::waterVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
+                                SeaCache& cache) const {
+  if (!sea_) {
+    for (size_t i = 0; i < positions_m.size(); ++i) velocity_m_s[i] = this->velocity_m_s(positions_m[i], t_s);
+    return;
+  }
+  sea_->waterVelocities_m_s(positions_m, t_s, velocity_m_s, cache);
+  for (size_t i = 0; i < positions_m.size(); ++i) velocity_m_s[i] += current_.velocity_m_s(positions_m[i].z());
+}
+
+void Ocean::elevationGrid_m(double x0_m, double dx_m, int nx, double y0_m, double dy_m, int ny, double t_s,
+                            std::span<double> out_m) const {
+  if (sea_) return sea_->elevationGrid_m(x0_m, dx_m, nx, y0_m, dy_m, ny, t_s, out_m);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      out_m[static_cast<size_t>(j) * static_cast<size_t>(nx) + static_cast<size_t>(i)] =
+          elevation_m(x0_m + i * dx_m, y0_m + j * dy_m, t_s);
+}
+
 Ocean Ocean::withoutWaves() const {
   Ocean calm = *this;
   calm.amplitude_m_ = 0.0;
+  calm.sea_.reset();
   return calm;
 }
 

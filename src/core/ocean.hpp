@@ -1,10 +1,15 @@
-// The water: regular Airy waves in finite depth travelling towards theta_w, plus a current
-// that may vary with depth (eq. 31-32, MODEL.md "Three dimensions"). Frame: X, Y horizontal,
-// Z positive DOWN from the mean free surface. The renderer draws the same field, so the
-// picture matches the physics.
+// The water: regular Airy waves in finite depth travelling towards theta_w (eq. 31-32,
+// MODEL.md "Three dimensions") or an irregular sea of many such components (MODEL.md
+// "Irregular seas", IrregularSea), plus a current that may vary with depth. Frame: X, Y
+// horizontal, Z positive DOWN from the mean free surface. The renderer draws the same field,
+// so the picture matches the physics.
 #pragma once
 
+#include <memory>
+#include <span>
+
 #include "current_profile.hpp"
+#include "irregular_sea.hpp"
 #include "model_def.hpp"
 #include "vec3.hpp"
 
@@ -23,12 +28,16 @@ class Ocean {
   double density_kg_m3() const { return density_kg_m3_; }
   double gravity_m_s2() const { return gravity_m_s2_; }
   const CurrentProfile& current() const { return current_; }
-  double waveHeight_m() const { return 2.0 * amplitude_m_; }
-  double wavePeriod_s() const { return period_s_; }
-  double waveNumber_rad_m() const { return k_rad_m_; }
-  double angularFrequency_rad_s() const { return omega_rad_s_; }
+  // Regular: H, T_w, k, omega. Irregular: H_s = 4 sqrt(m0), and the period, wave number and
+  // frequency of the largest component.
+  double waveHeight_m() const { return sea_ ? sea_->significantHeight_m() : 2.0 * amplitude_m_; }
+  double wavePeriod_s() const { return sea_ ? sea_->peakPeriod_s() : period_s_; }
+  double waveNumber_rad_m() const { return sea_ ? sea_->peakWavenumber_rad_m() : k_rad_m_; }
+  double angularFrequency_rad_s() const;
   double wavelength_m() const;
-  bool hasWaves() const { return amplitude_m_ > 0.0; }
+  bool hasWaves() const { return amplitude_m_ > 0.0 || sea_ != nullptr; }
+  // The irregular sea's components and kinematics; null for a regular wave or still water.
+  const IrregularSea* irregularSea() const { return sea_.get(); }
   // theta_w, where the waves travel TO (rad, from +X towards +Y), and its unit vector.
   double waveDirection_rad() const { return direction_rad_; }
   const Vec3& waveHeading() const { return heading_; }
@@ -46,6 +55,15 @@ class Ocean {
 
   // Water particle displacement about its mean position, Z down.
   Vec3 displacement_m(const Vec3& position_m, double t_s) const;
+
+  // velocity_m_s at many points at one time (the dynamics' nodes); an irregular sea shares
+  // its per-component work between the points (IrregularSea::waterVelocities_m_s).
+  void waterVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
+                           SeaCache& cache) const;
+  // elevation_m on the grid x_i = x0 + i dx (i < nx), y_j = y0 + j dy (j < ny), into
+  // out[j nx + i] (size nx ny): what a renderer's water mesh needs, cheaply.
+  void elevationGrid_m(double x0_m, double dx_m, int nx, double y0_m, double dy_m, int ny, double t_s,
+                       std::span<double> out_m) const;
 
   // The same field without waves: what statics uses.
   Ocean withoutWaves() const;
@@ -65,6 +83,7 @@ class Ocean {
   double omega_rad_s_ = 0.0;
   double k_rad_m_ = 0.0;
   double bottomReflection_ = 0.0;  // e^{-2 k h}
+  std::shared_ptr<const IrregularSea> sea_;  // immutable, shared by copies
 };
 
 }  // namespace buoysim

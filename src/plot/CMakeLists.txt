@@ -24,6 +24,8 @@ add_library(buoysim_plot STATIC
   direction_text.cpp
   plan_axes.cpp
   plan_figure.cpp
+  curve_panel.cpp
+  sea_figures.cpp
 )
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_plot PUBLIC buoysim_io buoysim_analysis_base PkgConfig::PLPLOT Threads::Threads

@@ -26,6 +26,12 @@ void drawBox(PlotStream& stream, const char* xOptions, const TickSpacing& xTicks
 
 double em(const PlotStream& stream) { return stream.style().fontHeight_px; }
 
+// A decade axis has a tick at every power of ten (PLplot's own 10^k labels, log minor ticks).
+TickSpacing yTicksOf(const AxesSpec& spec, AxisRange y) {
+  if (spec.logY) return {1.0, 0, 0};
+  return chooseTicks(y.span(), spec.targetTicksY);
+}
+
 // A title is moved or made smaller only when it surely runs off the page: its width is
 // taken near the average of the figures' titles (0.51 em a character), not above it.
 constexpr double kTitleWidthPerChar_em = 0.53;
@@ -195,7 +201,7 @@ void beginAxes(PlotStream& stream, const AxesSpec& spec) {
   pls.col0(colour_slot::kGrid);
   stream.setLineWidth(1.0);
   pls.lsty(1);
-  drawBox(stream, "g", chooseTicks(x.span(), spec.targetTicksX), "g", chooseTicks(y.span(), spec.targetTicksY));
+  drawBox(stream, "g", chooseTicks(x.span(), spec.targetTicksX), spec.logY ? "gl" : "g", yTicksOf(spec, y));
   pls.col0(colour_slot::kInk);
 }
 
@@ -210,8 +216,8 @@ void finishAxes(PlotStream& stream, const AxesSpec& spec) {
   stream.setLineWidth(style.axisLineWidth);
   pls.smaj(0.0, 0.7);
   pls.smin(0.0, 0.45);
-  const TickSpacing yTicks = chooseTicks(y.span(), spec.targetTicksY);
-  drawBox(stream, "bcnsto", chooseTicks(x.span(), spec.targetTicksX), "bcnstvo", yTicks);
+  const TickSpacing yTicks = yTicksOf(spec, y);
+  drawBox(stream, "bcnsto", chooseTicks(x.span(), spec.targetTicksX), spec.logY ? "bcnstvl" : "bcnstvo", yTicks);
 
   const double ch = stream.characterHeight_px();
   const double e = em(stream);

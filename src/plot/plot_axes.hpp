@@ -73,6 +73,8 @@ struct AxesSpec {
   std::string title;   // above the frame; may be empty
   int targetTicksX = 8;
   int targetTicksY = 6;
+  // y is a decade axis: the data and y are log10 of the values, labelled 10^k at every decade.
+  bool logY = false;
 };
 
 // Margins in pixels that the decorations of spec need around its frame.

@@ -44,11 +44,17 @@ struct CameraDef {
   bool auto_target = true;      // frame surface, buoy, rope and anchor
 };
 
+// What the run's statistics report beyond mean/std/max/min (MODEL.md "Irregular seas").
+struct AnalysisDef {
+  double storm_duration_s = 10800.0;  // T_s of the Rayleigh most probable maximum (3 h)
+};
+
 struct SceneDef {
   std::string name = "scene";  // output/<name>/ by default
   std::string description;
   ModelDef model;
   SimulationDef simulation;
+  AnalysisDef analysis;
   VideoDef video;
   CameraDef camera;
 };

@@ -18,6 +18,7 @@
 #include "scene/scene_validation.hpp"
 #include "scene/tree_reader.hpp"
 #include "scene/utf8.hpp"
+#include "scene/wave_table_file.hpp"
 #include "scene/yaml_documents.hpp"
 
 namespace buoysim {
@@ -127,6 +128,7 @@ LoadedScene parseScene(const std::string& text, const std::string& sourceName,
   TreeReader(source, log).read(root, root.Mark(), scene, "");
   for (const std::string& argument : overrides) applyOverride(argument, scene, log);
   if (adjust) adjust(scene, log.origins());
+  readWaveTableFile(scene, sourceName, log);
 
   // A value that failed to read kept its default, which says nothing about the file: an
   // issue about it, or computed from it, would only describe that default.

@@ -34,6 +34,7 @@ enum class SegmentType { Synthetic, Chain, Wire };
 
 // The words a scene uses for enum values.
 inline const char* sceneWord(WaveType type) { return toString(type); }
+inline const char* sceneWord(WaveKinematics rule) { return toString(rule); }
 inline const char* sceneWord(IntegratorMethod method) { return toString(method); }
 inline const char* sceneWord(CurrentProfileType type) { return toString(type); }
 constexpr const char* sceneWord(SegmentType type) {
@@ -66,7 +67,12 @@ template <class E>
 struct EnumValues;
 template <>
 struct EnumValues<WaveType> {
-  static constexpr std::array values{WaveType::Airy, WaveType::None};
+  static constexpr std::array values{WaveType::Airy, WaveType::Jonswap, WaveType::Spectrum, WaveType::Record,
+                                     WaveType::None};
+};
+template <>
+struct EnumValues<WaveKinematics> {
+  static constexpr std::array values{WaveKinematics::Wheeler, WaveKinematics::Clamp};
 };
 template <>
 struct EnumValues<CurrentProfileType> {
@@ -147,10 +153,35 @@ template <class S, class Field>
   requires RecordOf<S, WaveDef>
 void describe(S& waves, Field&& field) {
   field("type", waves.type);
-  field("height_m", waves.height_m);
-  field("period_s", waves.period_s);
+  // Read after 'type', so a reader knows which keys apply when it gets here.
+  const WaveType type = waves.type;
+  const bool parametric = type == WaveType::None || type == WaveType::Airy || type == WaveType::Jonswap;
+  const bool fromTable = type == WaveType::Spectrum || type == WaveType::Record;
+  const bool irregular = type == WaveType::Jonswap || fromTable;
+  const bool drawn = type == WaveType::Jonswap || type == WaveType::Spectrum;
+  constexpr std::string_view kTableSea = "a 'spectrum' or 'record' sea takes its height and period from its file";
+  constexpr std::string_view kRegular = "a regular 'airy' wave has one height, period and direction";
+  field("height_m", waves.height_m, parametric ? kOptional : Need{Need::NotUsed, kTableSea});
+  field("period_s", waves.period_s, parametric ? kOptional : Need{Need::NotUsed, kTableSea});
+  field("peak_enhancement", waves.peak_enhancement,
+        type == WaveType::Jonswap ? kOptional : Need{Need::NotUsed, "peak_enhancement (gamma) is for 'type: jonswap'"});
+  field("file", waves.file,
+        fromTable ? kRequired : Need{Need::NotUsed, "file is for 'type: spectrum' and 'type: record'"});
   field("ramp_s", waves.ramp_s);
   field("direction_deg", waves.direction_deg);
+  field("spreading", waves.spreading,
+        drawn ? kOptional
+              : Need{Need::NotUsed, type == WaveType::Record ? "a record at one point is long-crested" : kRegular});
+  field("components", waves.components,
+        drawn ? kOptional
+              : Need{Need::NotUsed, type == WaveType::Record ? "a record's components are its FFT bins" : kRegular});
+  field("frequency_min_Hz", waves.frequency_min_Hz, irregular ? kOptional : Need{Need::NotUsed, kRegular});
+  field("frequency_max_Hz", waves.frequency_max_Hz, irregular ? kOptional : Need{Need::NotUsed, kRegular});
+  field("seed", waves.seed,
+        drawn ? kOptional
+              : Need{Need::NotUsed, type == WaveType::Record ? "a record has no random draws" : kRegular});
+  field("kinematics", waves.kinematics,
+        irregular ? kOptional : Need{Need::NotUsed, "a regular 'airy' wave evaluates its kinematics at max(Z, 0)"});
 }
 
 template <class S, class Field>
@@ -260,6 +291,12 @@ void describe(S& simulation, Field&& field) {
 }
 
 template <class S, class Field>
+  requires RecordOf<S, AnalysisDef>
+void describe(S& analysis, Field&& field) {
+  field("storm_duration_s", analysis.storm_duration_s);
+}
+
+template <class S, class Field>
   requires RecordOf<S, VideoDef>
 void describe(S& video, Field&& field) {
   field("start_s", video.start_s);
@@ -305,6 +342,7 @@ void describe(S& scene, Field&& field) {
   field("buoy", scene.model.buoy);
   field("line", scene.model.line, kRequired);
   field("simulation", scene.simulation);
+  field("analysis", scene.analysis);
   field("video", scene.video);
   field("camera", scene.camera);
 }
@@ -347,6 +385,7 @@ struct KeyUnit {
 // Longest first, so that "_kg_m3" wins over "_m3" and "_m_s" over "_s".
 inline constexpr std::array kUnitSuffixes{
     KeyUnit{"_kg_m3", "kg/m^3"}, KeyUnit{"_m_s2", "m/s^2"}, KeyUnit{"_kg_m", "kg/m"}, KeyUnit{"_m_s", "m/s"},
+    KeyUnit{"_Hz", "Hz"},
     KeyUnit{"_N_m", "N/m"},      KeyUnit{"_deg", "deg"},    KeyUnit{"_Ns", "N s"},    KeyUnit{"_m2", "m^2"},
     KeyUnit{"_kg", "kg"},        KeyUnit{"_N", "N"},        KeyUnit{"_m", "m"},       KeyUnit{"_s", "s"},
 };
@@ -362,6 +401,9 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"height", "px"},      KeyUnit{"msaa", "samples"},      KeyUnit{"crf", "-"},
     KeyUnit{"layout", ""},        KeyUnit{"panel_fraction", "-"},  KeyUnit{"profile", ""},
     KeyUnit{"power_exponent", "-"}, KeyUnit{"friction", "-"},
+    KeyUnit{"peak_enhancement", "-"}, KeyUnit{"file", ""},       KeyUnit{"spreading", "-"},
+    KeyUnit{"components", "count"}, KeyUnit{"seed", ""},         KeyUnit{"kinematics", ""},
+
 };
 
 // The unit of a leaf key (its last path step); nothing for a key neither list knows.

@@ -151,6 +151,9 @@ std::vector<DefIssue> validateSceneDef(const SceneDef& scene) {
   validateName(scene.name, issues);
   issues.append(validateModelDef(scene.model));
   issues.append(validateSimulationDef(scene.simulation));
+  if (!(std::isfinite(scene.analysis.storm_duration_s) && scene.analysis.storm_duration_s > 0.0))
+    issues.add("analysis.storm_duration_s",
+               fmt::format("expected a storm duration > 0, found {}", scene.analysis.storm_duration_s));
   validateVideo(scene.video, issues);
   validateCamera(scene.camera, issues);
   validateRunSize(scene, issues);

@@ -4,3 +4,5 @@ buoysim_add_test(analysis_tests
   test_profile_plane.cpp
 )
 target_link_libraries(analysis_tests PRIVATE buoysim_analysis_base)
+buoysim_add_test(test_extreme_statistics test_extreme_statistics.cpp)
+target_link_libraries(test_extreme_statistics PRIVATE buoysim_analysis_base)

@@ -109,7 +109,7 @@ const BadScene kBadScenes[] = {
      "name: test\nline:\n  segments: [{type: synthetic, length_m: 80}]\nsimulation: {element_tensions: yes}\n",
      "4:32: error: simulation.element_tensions: expected true or false, found 'yes'"},
     {"BadEnumSuggests", "name: test\nwaves: {type: airyy}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
-     "2:15: error: waves.type: expected one of airy, none, found 'airyy' (did you mean 'airy'?)"},
+     "2:15: error: waves.type: expected one of airy, jonswap, spectrum, record, none, found 'airyy' (did you mean 'airy'?)"},
     {"BadEnumListsTheValues", "name: test\nline:\n  segments:\n    - type: rope\n      length_m: 80\n",
      "4:13: error: line.segments[0].type: expected one of synthetic, chain, wire, found 'rope'"},
     {"MissingRequiredKeyAtItsMapping", "name: test\nline:\n  segments:\n    - type: synthetic\n      diameter_m: 0.03\n",
@@ -334,7 +334,8 @@ TEST(Suggest, OffersOnlyCloseKeys) {
 // --- The shipped scenes.
 
 const char* const kShippedScenes[] = {"scenes/paper.yaml", "scenes/table1_h2_u030.yaml", "scenes/table1_h1_u030.yaml",
-                                      "scenes/table1_h1_u015.yaml", "scenes/linear_wire.yaml"};
+                                      "scenes/table1_h1_u015.yaml", "scenes/linear_wire.yaml", "scenes/storm.yaml",
+                                      "scenes/record.yaml"};
 
 // Every scalar the file writes has the same value at the same path of the JSON.
 void expectSameValues(const YAML::Node& yaml, const nlohmann::json& json, const std::string& path) {

@@ -1,0 +1,77 @@
+// The cost of an irregular sea's kinematics (MODEL.md "Irregular seas"): the water velocity
+// at the paper line's 41 nodes, per node and component, batched (what the dynamics calls:
+// shared time phases, anchored series) against the plain per-point sums; and the renderer's
+// elevation grid. Prints numbers; asserts nothing.
+//
+//   build/bench_sea
+#include <fmt/core.h>
+
+#include <chrono>
+#include <vector>
+
+#include "core/ocean.hpp"
+
+namespace {
+
+using namespace buoysim;
+using Clock = std::chrono::steady_clock;
+
+Ocean seaOf(int components) {
+  WaveDef waves;
+  waves.type = WaveType::Jonswap;
+  waves.height_m = 1.0;
+  waves.period_s = 10.0;
+  waves.spreading = 8.0;
+  waves.components = components;
+  return Ocean(WaterDef{}, waves, CurrentDef{});
+}
+
+// The paper's line at rest, moved a little between calls as an integrator's trial states are.
+std::vector<Vec3> lineNodes(double t_s) {
+  std::vector<Vec3> nodes;
+  for (int i = 0; i <= 40; ++i)
+    nodes.emplace_back(-40.0 + 1.2 * i + 0.3 * std::sin(0.6 * t_s + i), 0.05 * i, 3.0 + 1.4 * i + 0.2 * std::cos(0.6 * t_s));
+  return nodes;
+}
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+}  // namespace
+
+int main() {
+  fmt::print("water velocity at 41 nodes, per node and component (t advancing 0.02 s per call):\n");
+  for (int components : {50, 100, 200, 400}) {
+    const Ocean ocean = seaOf(components);
+    std::vector<Vec3> velocity(41);
+    SeaCache cache;
+    const int calls = 400000 / components;
+    double sink = 0.0;
+    auto start = Clock::now();
+    for (int c = 0; c < calls; ++c) {
+      const double t = 100.0 + 0.02 * c;
+      const std::vector<Vec3> nodes = lineNodes(t);
+      ocean.waterVelocities_m_s(nodes, t, velocity, cache);
+      sink += velocity[0].x();
+    }
+    const double batched_s = seconds(start);
+    start = Clock::now();
+    for (int c = 0; c < calls; ++c) {
+      const double t = 100.0 + 0.02 * c;
+      for (const Vec3& p : lineNodes(t)) sink += ocean.velocity_m_s(p, t).x();
+    }
+    const double plain_s = seconds(start);
+    const double per = 1e9 / (static_cast<double>(calls) * 41.0 * components);
+    fmt::print("  N {:4d}  batched {:6.2f} ns  plain {:6.2f} ns  (a right-hand side's sea: {:6.1f} us batched){}\n",
+               components, batched_s * per, plain_s * per, 1e6 * batched_s / calls, sink == 0.12345 ? " " : "");
+  }
+  fmt::print("\nelevation grid 256 x 256 for the renderer:\n");
+  for (int components : {100, 200}) {
+    const Ocean ocean = seaOf(components);
+    std::vector<double> grid(256 * 256);
+    const int frames = 20;
+    const auto start = Clock::now();
+    for (int f = 0; f < frames; ++f) ocean.elevationGrid_m(-100.0, 0.8, 256, -100.0, 0.8, 256, 0.033 * f, grid);
+    fmt::print("  N {:4d}  {:6.2f} ms per frame\n", components, 1e3 * seconds(start) / frames);
+  }
+  return 0;
+}

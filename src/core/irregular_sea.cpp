@@ -1,0 +1,251 @@
+#include "irregular_sea.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace buoysim {
+
+namespace {
+
+// |k offset| on the anchor grid: the series below are exact to round-off up to this.
+constexpr double kGridPhase = 0.1;
+
+// Taylor coefficients 1/n!, as products (a division per term would dominate the cost).
+constexpr double kInverseFactorial[] = {1.0,          1.0,           1.0 / 2.0,      1.0 / 6.0,
+                                        1.0 / 24.0,   1.0 / 120.0,   1.0 / 720.0,    1.0 / 5040.0,
+                                        1.0 / 40320.0, 1.0 / 362880.0, 1.0 / 3628800.0, 1.0 / 39916800.0};
+
+// For |d| <= 0.1: the even and odd parts of the series of cos d (to d^10) and sin d (to d^11),
+// or of cosh d and sinh d (remainders < 1e-19 relative). Plain polynomials, so the loops
+// that call them vectorise.
+inline double evenSeries(double d2, double sign) {
+  const double* f = kInverseFactorial;
+  return f[0] + sign * d2 * (f[2] + sign * d2 * (f[4] + sign * d2 * (f[6] + sign * d2 * (f[8] + sign * d2 * f[10]))));
+}
+inline double oddSeries(double d, double d2, double sign) {
+  const double* f = kInverseFactorial;
+  return d * (f[1] + sign * d2 * (f[3] + sign * d2 * (f[5] + sign * d2 * (f[7] + sign * d2 * (f[9] + sign * d2 * f[11])))));
+}
+
+}  // namespace
+
+IrregularSea::IrregularSea(std::vector<WaveComponent> components, double depth_m, double ramp_s, WaveKinematics rule)
+    : components_(std::move(components)), depth_m_(depth_m), ramp_s_(ramp_s), rule_(rule) {
+  double kMax_rad_m = 0.0;
+  for (const WaveComponent& c : components_) {
+    const double bottom = std::exp(-2.0 * c.k_rad_m * depth_m_);
+    amplitude_m_.push_back(c.amplitude_m);
+    k_.push_back(c.k_rad_m);
+    cosDirection_.push_back(std::cos(c.direction_rad));
+    sinDirection_.push_back(std::sin(c.direction_rad));
+    kx_.push_back(c.k_rad_m * cosDirection_.back());
+    ky_.push_back(c.k_rad_m * sinDirection_.back());
+    bottom_.push_back(bottom);
+    // cosh(k(h - Z)) / sinh(kh) = e^{-kZ} (1 + e^{-2k(h - Z)}) / (1 - e^{-2kh}) (see Ocean's depthDecay)
+    velocityScale_.push_back(c.amplitude_m * c.omega_rad_s / (1.0 - bottom));
+    kMax_rad_m = std::max(kMax_rad_m, c.k_rad_m);
+  }
+  gridStep_m_ = kMax_rad_m > 0.0 ? kGridPhase / kMax_rad_m : 1.0;
+}
+
+double IrregularSea::significantHeight_m() const { return 4.0 * std::sqrt(componentsM0_m2(components_)); }
+
+namespace {
+const WaveComponent* largest(const std::vector<WaveComponent>& components) {
+  const auto it = std::max_element(components.begin(), components.end(), [](const auto& a, const auto& b) {
+    return a.amplitude_m < b.amplitude_m;
+  });
+  return it == components.end() ? nullptr : &*it;
+}
+}  // namespace
+
+double IrregularSea::peakPeriod_s() const {
+  const WaveComponent* peak = largest(components_);
+  return peak ? 2.0 * std::numbers::pi / peak->omega_rad_s : 0.0;
+}
+
+double IrregularSea::peakWavenumber_rad_m() const {
+  const WaveComponent* peak = largest(components_);
+  return peak ? peak->k_rad_m : 0.0;
+}
+
+// The regular wave's ramp (MODEL.md eq. 31-32 notes), applied to every component.
+double IrregularSea::rampFactor(double t_s) const {
+  if (t_s >= ramp_s_) return 1.0;
+  if (t_s <= 0.0) return 0.0;
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * t_s / ramp_s_));
+}
+
+double IrregularSea::elevation_m(double x_m, double y_m, double t_s) const {
+  double eta_m = 0.0;
+  for (const WaveComponent& c : components_) {
+    const double psi = c.k_rad_m * (x_m * std::cos(c.direction_rad) + y_m * std::sin(c.direction_rad)) -
+                       c.omega_rad_s * t_s + c.phase_rad;
+    eta_m += c.amplitude_m * std::cos(psi);
+  }
+  return rampFactor(t_s) * eta_m;
+}
+
+// MODEL.md "Irregular seas": Wheeler stretching maps the instantaneous surface Z = -eta to
+// Z' = 0 and keeps the seabed at Z' = h; the clamp rule is the regular wave's max(Z, 0).
+double IrregularSea::kinematicDepth_m(double z_m, double elevation_m) const {
+  const double stretched_m =
+      rule_ == WaveKinematics::Wheeler ? depth_m_ * (z_m + elevation_m) / (depth_m_ + elevation_m) : z_m;
+  return std::clamp(stretched_m, 0.0, depth_m_);
+}
+
+// eq. 32 differentiated in time, summed over the components (each along its own theta_j).
+Vec3 IrregularSea::velocity_m_s(const Vec3& position_m, double t_s) const {
+  const double depth_m = kinematicDepth_m(position_m.z(), elevation_m(position_m.x(), position_m.y(), t_s));
+  Vec3 velocity = Vec3::Zero();
+  for (size_t j = 0; j < components_.size(); ++j) {
+    const WaveComponent& c = components_[j];
+    const double psi = kx_[j] * position_m.x() + ky_[j] * position_m.y() - c.omega_rad_s * t_s + c.phase_rad;
+    const double decay = std::exp(-k_[j] * depth_m);
+    const double reflect = std::exp(-2.0 * k_[j] * (depth_m_ - depth_m));
+    const double horizontal = velocityScale_[j] * decay * (1.0 + reflect) * std::cos(psi);
+    velocity.x() += horizontal * cosDirection_[j];
+    velocity.y() += horizontal * sinDirection_[j];
+    velocity.z() -= velocityScale_[j] * decay * (1.0 - reflect) * std::sin(psi);
+  }
+  return rampFactor(t_s) * velocity;
+}
+
+// eq. 32 summed: xi along each theta_j, zeta (Z down) = -eta at the surface.
+Vec3 IrregularSea::displacement_m(const Vec3& position_m, double t_s) const {
+  const double depth_m = std::clamp(position_m.z(), 0.0, depth_m_);
+  Vec3 displacement = Vec3::Zero();
+  for (size_t j = 0; j < components_.size(); ++j) {
+    const WaveComponent& c = components_[j];
+    const double psi = kx_[j] * position_m.x() + ky_[j] * position_m.y() - c.omega_rad_s * t_s + c.phase_rad;
+    const double decay = std::exp(-k_[j] * depth_m);
+    const double reflect = std::exp(-2.0 * k_[j] * (depth_m_ - depth_m));
+    const double scale = c.amplitude_m * decay / (1.0 - bottom_[j]);
+    const double xi_m = -scale * (1.0 + reflect) * std::sin(psi);
+    displacement.x() += xi_m * cosDirection_[j];
+    displacement.y() += xi_m * sinDirection_[j];
+    displacement.z() -= scale * (1.0 - reflect) * std::cos(psi);
+  }
+  return rampFactor(t_s) * displacement;
+}
+
+void IrregularSea::refreshTime(double t_s, SeaCache& cache) const {
+  if (cache.timeValid && cache.time_s == t_s) return;
+  const size_t count = components_.size();
+  cache.timeCos.resize(count);
+  cache.timeSin.resize(count);
+  for (size_t j = 0; j < count; ++j) {
+    const double phase = components_[j].phase_rad - components_[j].omega_rad_s * t_s;
+    cache.timeCos[j] = std::cos(phase);
+    cache.timeSin[j] = std::sin(phase);
+  }
+  cache.time_s = t_s;
+  cache.timeValid = true;
+}
+
+void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
+                                       SeaCache& cache) const {
+  const size_t count = components_.size();
+  const size_t nodes = positions_m.size();
+  refreshTime(t_s, cache);
+  if (cache.anchors.size() != nodes) {
+    cache.anchors.assign(nodes, {});
+    for (auto* field : {&cache.cos0, &cache.sin0, &cache.decay0, &cache.reflect0}) field->assign(nodes * count, 0.0);
+  }
+  for (auto* scratch : {&cache.cosPsi, &cache.sinPsi, &cache.horizontal, &cache.vertical}) scratch->resize(count);
+  const double ramp = rampFactor(t_s);
+  const double g = gridStep_m_;
+  for (size_t p = 0; p < nodes; ++p) {
+    const Vec3& x = positions_m[p];
+    SeaCache::NodeAnchor& anchor = cache.anchors[p];
+    double* cos0 = cache.cos0.data() + p * count;
+    double* sin0 = cache.sin0.data() + p * count;
+    const long long ix = std::llround(x.x() / g), iy = std::llround(x.y() / g);
+    if (!anchor.horizontalValid || anchor.ix != ix || anchor.iy != iy) {
+      const double x0 = static_cast<double>(ix) * g, y0 = static_cast<double>(iy) * g;
+      for (size_t j = 0; j < count; ++j) {
+        const double phase = kx_[j] * x0 + ky_[j] * y0;
+        cos0[j] = std::cos(phase);
+        sin0[j] = std::sin(phase);
+      }
+      anchor = {ix, iy, anchor.iz, true, anchor.depthValid};
+    }
+    // Pass 1: cos, sin of psi_j by angle addition (anchor + offset, then the time phase).
+    const double dx = x.x() - static_cast<double>(ix) * g, dy = x.y() - static_cast<double>(iy) * g;
+    double* cosPsi = cache.cosPsi.data();
+    double* sinPsi = cache.sinPsi.data();
+    const double* timeCos = cache.timeCos.data();
+    const double* timeSin = cache.timeSin.data();
+    for (size_t j = 0; j < count; ++j) {
+      const double d = kx_[j] * dx + ky_[j] * dy;
+      const double d2 = d * d;
+      const double c = evenSeries(d2, -1.0), sn = oddSeries(d, d2, -1.0);
+      const double cs = cos0[j] * c - sin0[j] * sn;
+      const double ss = sin0[j] * c + cos0[j] * sn;
+      cosPsi[j] = cs * timeCos[j] - ss * timeSin[j];
+      sinPsi[j] = ss * timeCos[j] + cs * timeSin[j];
+    }
+    double eta_m = 0.0;
+    for (size_t j = 0; j < count; ++j) eta_m += amplitude_m_[j] * cosPsi[j];
+    // Pass 2: depth factors at the kinematic depth from the depth anchor; the sums.
+    const double depth_m = kinematicDepth_m(x.z(), ramp * eta_m);
+    double* decay0 = cache.decay0.data() + p * count;
+    double* reflect0 = cache.reflect0.data() + p * count;
+    const long long iz = std::llround(depth_m / g);
+    if (!anchor.depthValid || anchor.iz != iz) {
+      const double z0 = static_cast<double>(iz) * g;
+      for (size_t j = 0; j < count; ++j) {
+        decay0[j] = std::exp(-k_[j] * z0);
+        reflect0[j] = std::exp(-2.0 * k_[j] * (depth_m_ - z0));
+      }
+      anchor.iz = iz;
+      anchor.depthValid = true;
+    }
+    const double dz = depth_m - static_cast<double>(iz) * g;
+    double* horizontal = cache.horizontal.data();
+    double* vertical = cache.vertical.data();
+    for (size_t j = 0; j < count; ++j) {
+      // e^{-k dz} and e^{+k dz} from the even and odd parts of one series.
+      const double d = k_[j] * dz, d2 = d * d;
+      const double even = evenSeries(d2, 1.0), odd = oddSeries(d, d2, 1.0);
+      const double decay = decay0[j] * (even - odd);
+      const double grow = even + odd;
+      const double reflect = reflect0[j] * grow * grow;
+      horizontal[j] = velocityScale_[j] * decay * (1.0 + reflect) * cosPsi[j];
+      vertical[j] = velocityScale_[j] * decay * (1.0 - reflect) * sinPsi[j];
+    }
+    double ux = 0.0, uy = 0.0, uz = 0.0;
+    for (size_t j = 0; j < count; ++j) {
+      ux += horizontal[j] * cosDirection_[j];
+      uy += horizontal[j] * sinDirection_[j];
+      uz -= vertical[j];
+    }
+    velocity_m_s[p] = ramp * Vec3(ux, uy, uz);
+  }
+}
+
+void IrregularSea::elevationGrid_m(double x0_m, double dx_m, int nx, double y0_m, double dy_m, int ny, double t_s,
+                                   std::span<double> out_m) const {
+  const size_t columns = static_cast<size_t>(nx), rows = static_cast<size_t>(ny);
+  std::fill(out_m.begin(), out_m.begin() + static_cast<std::ptrdiff_t>(columns * rows), 0.0);
+  std::vector<double> cx(columns), sx(columns);
+  for (size_t j = 0; j < components_.size(); ++j) {
+    const WaveComponent& c = components_[j];
+    for (size_t i = 0; i < columns; ++i) {
+      const double phase = kx_[j] * (x0_m + static_cast<double>(i) * dx_m);
+      cx[i] = c.amplitude_m * std::cos(phase);
+      sx[i] = c.amplitude_m * std::sin(phase);
+    }
+    for (size_t r = 0; r < rows; ++r) {
+      const double phase = ky_[j] * (y0_m + static_cast<double>(r) * dy_m) - c.omega_rad_s * t_s + c.phase_rad;
+      const double cy = std::cos(phase), sy = std::sin(phase);
+      double* row = out_m.data() + r * columns;
+      for (size_t i = 0; i < columns; ++i) row[i] += cx[i] * cy - sx[i] * sy;
+    }
+  }
+  const double ramp = rampFactor(t_s);
+  for (size_t i = 0; i < columns * rows; ++i) out_m[i] *= ramp;
+}
+
+}  // namespace buoysim

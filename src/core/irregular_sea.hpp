@@ -1,0 +1,77 @@
+// The kinematics of an irregular sea: a sum of linear Airy components (MODEL.md "Irregular
+// seas"), with the start-up ramp and the rule above the mean level (Wheeler or clamp).
+// Frame as Ocean's: X, Y horizontal, Z positive DOWN; eta positive up.
+//
+// Speed: the dynamics evaluates the velocity at every node on every right-hand side, so
+// waterVelocities_m_s() shares work. Per component it precomputes a_j omega_j / (1 - e^{-2kh}),
+// k_j cos theta_j, k_j sin theta_j; per time, cos and sin of phi_j - omega_j t once for all
+// nodes; per node, cos/sin of the horizontal phase and the depth factors e^{-kZ'},
+// e^{-2k(h - Z')} at the nearest point of a grid (spacing 0.1 / k_max) kept in SeaCache,
+// moved to the node by the angle-addition and exponential series of the small offset
+// (|k offset| <= 0.1, series to 11th order: exact to round-off), in loops that vectorise. The result is a function of
+// (position, t) alone: the cache only saves work.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "model_def.hpp"
+#include "vec3.hpp"
+#include "wave_components.hpp"
+
+namespace buoysim {
+
+// Per-run scratch of IrregularSea::waterVelocities_m_s (one per Dynamics; not shared by threads).
+struct SeaCache {
+  double time_s = 0.0;
+  bool timeValid = false;
+  std::vector<double> timeCos, timeSin;  // cos, sin of phi_j - omega_j t
+  struct NodeAnchor {
+    long long ix = 0, iy = 0, iz = 0;
+    bool horizontalValid = false, depthValid = false;
+  };
+  std::vector<NodeAnchor> anchors;
+  // Per node, stride = component count: cos, sin of k_j . X0 and e^{-k Z0}, e^{-2k(h - Z0)}.
+  std::vector<double> cos0, sin0, decay0, reflect0;
+  std::vector<double> cosPsi, sinPsi, horizontal, vertical;  // one node's, between the loops
+};
+
+class IrregularSea {
+ public:
+  IrregularSea(std::vector<WaveComponent> components, double depth_m, double ramp_s, WaveKinematics rule);
+
+  const std::vector<WaveComponent>& components() const { return components_; }
+  WaveKinematics kinematics() const { return rule_; }
+  double significantHeight_m() const;  // 4 sqrt(m0)
+  double peakPeriod_s() const;         // of the largest component
+  double peakWavenumber_rad_m() const;
+
+  double rampFactor(double t_s) const;
+  double elevation_m(double x_m, double y_m, double t_s) const;
+  // Wave velocity (no current) at a point, each component summed straight from its formula.
+  Vec3 velocity_m_s(const Vec3& position_m, double t_s) const;
+  Vec3 displacement_m(const Vec3& position_m, double t_s) const;
+  // The depth the kinematics are evaluated at: Wheeler h (Z + eta) / (h + eta), or Z; in [0, h].
+  double kinematicDepth_m(double z_m, double elevation_m) const;
+
+  // The same velocities as velocity_m_s at many points at one time, with shared work.
+  void waterVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
+                           SeaCache& cache) const;
+  // eta on the grid x_i = x0 + i dx (i < nx), y_j = y0 + j dy (j < ny) into out[j nx + i]:
+  // per component, nx + ny sines and cosines, then two products per point (the renderer's mesh).
+  void elevationGrid_m(double x0_m, double dx_m, int nx, double y0_m, double dy_m, int ny, double t_s,
+                       std::span<double> out_m) const;
+
+ private:
+  void refreshTime(double t_s, SeaCache& cache) const;
+
+  std::vector<WaveComponent> components_;
+  double depth_m_ = 60.0;
+  double ramp_s_ = 0.0;
+  WaveKinematics rule_ = WaveKinematics::Wheeler;
+  // Per component (structure of arrays, for the batched loops).
+  std::vector<double> amplitude_m_, kx_, ky_, k_, cosDirection_, sinDirection_, velocityScale_, bottom_;
+  double gridStep_m_ = 1.0;  // 0.25 / k_max
+};
+
+}  // namespace buoysim
