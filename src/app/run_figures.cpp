@@ -46,6 +46,21 @@ Directions directionsOf(const ModelDef& model, const CurrentProfile& current) {
   return directions;
 }
 
+// "H = 1 m, T = 10 s" for a regular wave; the sea's own words for an irregular one.
+std::string waveConditions(const WaveDef& waves) {
+  const std::string spread = waves.spreading > 0.0 ? fmt::format(", s = {:g}", waves.spreading) : std::string();
+  switch (waves.type) {
+    case WaveType::Jonswap:
+      return fmt::format("JONSWAP H_s = {:g} m, T_p = {:g} s, γ = {:g}{}", waves.height_m, waves.period_s,
+                         waves.peak_enhancement, spread);
+    case WaveType::Spectrum: return fmt::format("spectrum {}{}", std::filesystem::path(waves.file).filename().string(), spread);
+    case WaveType::Record: return fmt::format("record {}", std::filesystem::path(waves.file).filename().string());
+    case WaveType::Airy:
+    case WaveType::None: break;
+  }
+  return fmt::format("H = {:g} m, T = {:g} s", waves.height_m, waves.period_s);
+}
+
 std::string towards(const std::optional<double>& direction_deg) {
   return direction_deg ? " towards " + degreesText(*direction_deg) : std::string();
 }
@@ -83,7 +98,7 @@ std::string runConditions(const SceneDef& scene) {
   const bool showDirections = directions.waves_deg.value_or(0.0) != 0.0 ||
                               directions.surfaceCurrent_deg.value_or(0.0) != 0.0 || !current.hasOneDirection();
   const std::string waves =
-      directions.waves_deg ? fmt::format("H = {:g} m, T = {:g} s{}", model.waves.height_m, model.waves.period_s,
+      directions.waves_deg ? fmt::format("{}{}", waveConditions(model.waves),
                                          showDirections ? towards(directions.waves_deg) : std::string())
                            : std::string("no waves");
   std::string profile;  // what U means for a profile that is not uniform

@@ -22,11 +22,11 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr int kTargetPoints = 400;
 constexpr double kResponseFloor = 0.01;  // of the elevation spectrum's peak
 
-// Welch segments: a power of two holding about an eighth of the window (>= 15 segments
-// overlapping by half), between 64 and 4096 samples.
+// Welch segments: a power of two holding about a quarter of the window (>= 7 segments
+// overlapping by half: resolution against variance), between 64 and 8192 samples.
 int segmentLength(std::size_t samples) {
   int length = 64;
-  while (length < 4096 && static_cast<std::size_t>(2 * length) * 8 <= samples) length *= 2;
+  while (length < 8192 && static_cast<std::size_t>(2 * length) * 4 <= samples) length *= 2;
   return length;
 }
 

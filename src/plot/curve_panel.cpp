@@ -16,8 +16,7 @@ void drawCurvePanel(PlotStream& stream, AxesSpec spec, PageBox region, std::span
   }
   legend.insert(legend.end(), notes.begin(), notes.end());
   const AxesMargins margins = axesMargins(style, spec);
-  spec.frame = insetBox(style, region, margins.left_px, margins.right_px + legendWidth_px(style, legend),
-                        margins.bottom_px, margins.top_px);
+  spec.frame = insetBox(style, region, margins.left_px, margins.right_px, margins.bottom_px, margins.top_px);
   beginAxes(stream, spec);
   for (const Curve& curve : curves) {
     if (curve.glyph)
@@ -26,7 +25,7 @@ void drawCurvePanel(PlotStream& stream, AxesSpec spec, PageBox region, std::span
       drawPolyline(stream, curve.x, curve.y, curve.colourSlot, curve.widthScale * style.lineWidth, curve.lineStyle);
   }
   finishAxes(stream, spec);
-  drawLegend(stream, spec.frame, legend, LegendPlacement::OutsideRight);
+  drawLegend(stream, spec.frame, legend, LegendPlacement::InsideTopRight);
 }
 
 }  // namespace buoysim

@@ -1,5 +1,5 @@
-// A panel of curves and markers on one pair of axes with a legend beside it: what the
-// spectra and exceedance figures of an irregular-sea run draw.
+// A panel of curves and markers on one pair of axes with a legend in its top right corner:
+// what the spectra and exceedance figures of an irregular-sea run draw.
 #pragma once
 
 #include <span>
@@ -21,8 +21,8 @@ struct Curve {
 };
 
 // Draws the curves in region (page coordinates) with axes as spec says (its frame is set
-// here, leaving room for the labels and the legend on the right); spec.x and spec.y are the
-// data window. Requires plplotMutex() held.
+// here, leaving room for the labels); spec.x and spec.y are the data window. Requires
+// plplotMutex() held.
 void drawCurvePanel(PlotStream& stream, AxesSpec spec, PageBox region, std::span<const Curve> curves,
                     std::span<const LegendEntry> notes = {});
 
