@@ -80,7 +80,7 @@ video:
   png: false
   crf: 20
   preset: veryfast
-  title: "Navigation buoy in a storm: JONSWAP H_s 3 m, T_p 9 s, s = 8"
+  title: "Navigation buoy in a storm (JONSWAP)"
 
 camera:
   preset: perspective

@@ -38,11 +38,34 @@ struct PaperSweep {
   }
 };
 
+bool usable(const RunOutcome* outcome) {
+  return outcome != nullptr && outcome->status == RunStatus::Completed && outcome->top_N.count() > 0;
+}
+
 struct Table1Run {
   const PaperTable1Case* reference = nullptr;
   SceneDef scene;
   RunOutcome outcome;
+  // The same case in JONSWAP seas of H_s = the paper's H, T_p = 10 s, one run per seed.
+  std::vector<SceneDef> irregularScenes;
+  std::vector<RunOutcome> irregularOutcomes;
 };
+
+constexpr double kIrregularPeakPeriod_s = 10.0;
+
+// The mean over the completed seeds of each statistic (mean, max, min, std); NaN without one.
+std::array<double, 4> meanOverSeeds(const std::vector<RunOutcome>& outcomes) {
+  std::array<double, 4> sum = {0.0, 0.0, 0.0, 0.0};
+  int count = 0;
+  for (const RunOutcome& outcome : outcomes) {
+    if (!usable(&outcome)) continue;
+    const RunningStatistics& top = outcome.top_N;
+    sum[0] += top.mean(), sum[1] += top.max(), sum[2] += top.min(), sum[3] += top.standardDeviation();
+    ++count;
+  }
+  for (double& value : sum) value = count > 0 ? lbfFromNewtons(value / count) : kNaN;
+  return sum;
+}
 
 FigureOutput figureOutput(const std::filesystem::path& directory, std::string name) {
   FigureOutput output;
@@ -51,9 +74,6 @@ FigureOutput figureOutput(const std::filesystem::path& directory, std::string na
   return output;
 }
 
-bool usable(const RunOutcome* outcome) {
-  return outcome != nullptr && outcome->status == RunStatus::Completed && outcome->top_N.count() > 0;
-}
 
 std::string wavesText(const SceneDef& scene) {
   return fmt::format("T = {:g} s, {} elements", scene.model.waves.period_s, scene.model.line.elements);
@@ -125,7 +145,8 @@ FigureFiles writeSensitivity(const PaperSweep& sweep, bool overCurrent, const st
 }
 
 void addStatisticRows(ComparisonTable& table, const std::string& caseLabel, const RunOutcome* outcome,
-                      const std::string& suffix, std::array<double, 4> paper_lbf) {
+                      const std::string& suffix, std::array<double, 4> paper_lbf,
+                      std::array<double, 4> irregular_lbf = {kNaN, kNaN, kNaN, kNaN}) {
   const bool ok = usable(outcome);
   const std::array<std::pair<const char*, double>, 4> ours = {{
       {"mean", ok ? outcome->top_N.mean() : kNaN},
@@ -135,20 +156,29 @@ void addStatisticRows(ComparisonTable& table, const std::string& caseLabel, cons
   }};
   for (std::size_t q = 0; q < ours.size(); ++q)
     table.rows.push_back({caseLabel, fmt::format("{} tension{}", ours[q].first, suffix), lbfFromNewtons(ours[q].second),
-                          paper_lbf[q]});
+                          paper_lbf[q], irregular_lbf[q]});
 }
 
 ComparisonFiles writeTable1(const std::vector<Table1Run>& runs, const std::filesystem::path& directory) {
   ComparisonTable table;
   table.title = "Table 1: tension at the buoy, ours against the paper's simulation and the field trials";
+  const std::size_t seeds = runs.empty() ? 0 : runs.front().irregularScenes.size();
+  if (seeds > 0) {
+    table.alternativeLabel = "Ours, irregular";
+    table.alternativeColumn = "ours_irregular";
+    table.alternativeNote = fmt::format("JONSWAP seas (gamma 3.3, long-crested) with H_s = the paper's H and T_p = {:g} s, "
+                                        "200 components; each statistic averaged over {} seeds.",
+                                        kIrregularPeakPeriod_s, seeds);
+  }
   for (const Table1Run& run : runs) {
+    const std::array<double, 4> irregular = meanOverSeeds(run.irregularOutcomes);
     const PaperTable1Case& paper = *run.reference;
     const std::string label = fmt::format("Table 1 case {}: H = {:g} m, U = {:.2f} m/s", paper.caseNumber,
                                           paper.waveHeight_m, paper.current_m_s);
     addStatisticRows(table, label, &run.outcome, " (paper: simulation)",
-                     {paper.simMean_lbf, paper.simMax_lbf, paper.simMin_lbf, paper.simStd_lbf});
+                     {paper.simMean_lbf, paper.simMax_lbf, paper.simMin_lbf, paper.simStd_lbf}, irregular);
     addStatisticRows(table, label, &run.outcome, " (paper: field)",
-                     {paper.fieldMean_lbf, paper.fieldMax_lbf, paper.fieldMin_lbf, paper.fieldStd_lbf});
+                     {paper.fieldMean_lbf, paper.fieldMax_lbf, paper.fieldMin_lbf, paper.fieldStd_lbf}, irregular);
   }
   return writeComparisonTable(directory, "table1", table);
 }
@@ -187,8 +217,18 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
   for (std::size_t s = 0; s < sweeps.size(); ++s)
     sweeps[s].def = loadSweep((options.scenesDir / sweepFiles[s]).string(), options.overrides);
   std::vector<Table1Run> table1;
-  for (const PaperTable1Case& paper : paperTable1())
-    table1.push_back({&paper, loadScene((options.scenesDir / paper.scene).string(), options.overrides), {}});
+  for (const PaperTable1Case& paper : paperTable1()) {
+    const std::string path = (options.scenesDir / paper.scene).string();
+    Table1Run run{&paper, loadScene(path, options.overrides), {}, {}, {}};
+    for (int seed = 1; seed <= options.irregularSeeds; ++seed) {
+      std::vector<std::string> overrides = options.overrides;
+      overrides.push_back(fmt::format("waves={{type: jonswap, height_m: {}, period_s: {}, seed: {}}}", paper.waveHeight_m,
+                                      kIrregularPeakPeriod_s, seed));
+      run.irregularScenes.push_back(loadScene(path, overrides));
+      run.irregularScenes.back().name += fmt::format("_jonswap_seed{}", seed);
+    }
+    table1.push_back(std::move(run));
+  }
 
   // One pool over every run, so that the cores stay busy across the sweeps' boundaries.
   // The runs keep their analyses (Fig. 6 draws their mean profiles): 21 runs, a few MB.
@@ -199,6 +239,10 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
   for (const Table1Run& run : table1)
     jobs.push_back({&run.scene, (options.scenesDir / run.reference->scene).string(),
                     options.outputDir / "table1" / run.scene.name, true});
+  for (const Table1Run& run : table1)
+    for (const SceneDef& scene : run.irregularScenes)
+      jobs.push_back({&scene, (options.scenesDir / run.reference->scene).string(),
+                      options.outputDir / "table1" / scene.name, false});
   std::vector<RunOutcome> outcomes = runInParallel(jobs, options.threads, "paper runs");
 
   PaperFiguresResult result;
@@ -211,9 +255,15 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
     sweepTable(sweep.def, runs, sweep.outcomes).writeAtomically(options.outputDir / sweep.def.name / "sweep.csv");
   }
   for (Table1Run& run : table1) run.outcome = std::move(outcomes[next++]);
+  for (Table1Run& run : table1)
+    for (std::size_t seed = 0; seed < run.irregularScenes.size(); ++seed)
+      run.irregularOutcomes.push_back(std::move(outcomes[next++]));
   for (const PaperSweep& sweep : sweeps)
     for (const RunOutcome& outcome : sweep.outcomes) result.failedRuns += outcome.status == RunStatus::Completed ? 0 : 1;
-  for (const Table1Run& run : table1) result.failedRuns += run.outcome.status == RunStatus::Completed ? 0 : 1;
+  for (const Table1Run& run : table1) {
+    result.failedRuns += run.outcome.status == RunStatus::Completed ? 0 : 1;
+    for (const RunOutcome& outcome : run.irregularOutcomes) result.failedRuns += outcome.status == RunStatus::Completed ? 0 : 1;
+  }
 
   append(result.images, writeProfiles(sweeps[0], options.outputDir));
   append(result.images, writeSensitivity(sweeps[1], true, options.outputDir));

@@ -19,6 +19,7 @@ struct PaperFiguresOptions {
   std::filesystem::path outputDir = "output/paper_figures";
   unsigned threads = 0;                        // 0: all cores
   std::vector<std::string> overrides;          // --set, applied to every scene
+  int irregularSeeds = 5;  // Table 1's "ours, irregular": JONSWAP runs per case (0 = none)
 };
 
 struct PaperFiguresResult {

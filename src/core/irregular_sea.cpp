@@ -95,19 +95,26 @@ double IrregularSea::kinematicDepth_m(double z_m, double elevation_m) const {
   return std::clamp(stretched_m, 0.0, depth_m_);
 }
 
+// Component j at a point: its phase psi_j and the depth factors cosh(k(h - Z'))/sinh(kh)
+// and sinh(k(h - Z'))/sinh(kh) (as Ocean's depthDecay: decaying exponentials only).
+IrregularSea::ComponentAt IrregularSea::componentAt(size_t j, const Vec3& position_m, double depth_m,
+                                                    double t_s) const {
+  const WaveComponent& c = components_[j];
+  const double psi = kx_[j] * position_m.x() + ky_[j] * position_m.y() - c.omega_rad_s * t_s + c.phase_rad;
+  const double scale = std::exp(-k_[j] * depth_m) / (1.0 - bottom_[j]);
+  const double reflect = std::exp(-2.0 * k_[j] * (depth_m_ - depth_m));
+  return {psi, scale * (1.0 + reflect), scale * (1.0 - reflect)};
+}
+
 // eq. 32 differentiated in time, summed over the components (each along its own theta_j).
 Vec3 IrregularSea::velocity_m_s(const Vec3& position_m, double t_s) const {
   const double depth_m = kinematicDepth_m(position_m.z(), elevation_m(position_m.x(), position_m.y(), t_s));
   Vec3 velocity = Vec3::Zero();
   for (size_t j = 0; j < components_.size(); ++j) {
-    const WaveComponent& c = components_[j];
-    const double psi = kx_[j] * position_m.x() + ky_[j] * position_m.y() - c.omega_rad_s * t_s + c.phase_rad;
-    const double decay = std::exp(-k_[j] * depth_m);
-    const double reflect = std::exp(-2.0 * k_[j] * (depth_m_ - depth_m));
-    const double horizontal = velocityScale_[j] * decay * (1.0 + reflect) * std::cos(psi);
-    velocity.x() += horizontal * cosDirection_[j];
-    velocity.y() += horizontal * sinDirection_[j];
-    velocity.z() -= velocityScale_[j] * decay * (1.0 - reflect) * std::sin(psi);
+    const ComponentAt at = componentAt(j, position_m, depth_m, t_s);
+    const double aw = components_[j].amplitude_m * components_[j].omega_rad_s;
+    const double horizontal = aw * at.horizontal * std::cos(at.psi);
+    velocity += Vec3(horizontal * cosDirection_[j], horizontal * sinDirection_[j], -aw * at.vertical * std::sin(at.psi));
   }
   return rampFactor(t_s) * velocity;
 }
@@ -117,15 +124,10 @@ Vec3 IrregularSea::displacement_m(const Vec3& position_m, double t_s) const {
   const double depth_m = std::clamp(position_m.z(), 0.0, depth_m_);
   Vec3 displacement = Vec3::Zero();
   for (size_t j = 0; j < components_.size(); ++j) {
-    const WaveComponent& c = components_[j];
-    const double psi = kx_[j] * position_m.x() + ky_[j] * position_m.y() - c.omega_rad_s * t_s + c.phase_rad;
-    const double decay = std::exp(-k_[j] * depth_m);
-    const double reflect = std::exp(-2.0 * k_[j] * (depth_m_ - depth_m));
-    const double scale = c.amplitude_m * decay / (1.0 - bottom_[j]);
-    const double xi_m = -scale * (1.0 + reflect) * std::sin(psi);
-    displacement.x() += xi_m * cosDirection_[j];
-    displacement.y() += xi_m * sinDirection_[j];
-    displacement.z() -= scale * (1.0 - reflect) * std::cos(psi);
+    const ComponentAt at = componentAt(j, position_m, depth_m, t_s);
+    const double a = components_[j].amplitude_m;
+    const double xi_m = -a * at.horizontal * std::sin(at.psi);
+    displacement += Vec3(xi_m * cosDirection_[j], xi_m * sinDirection_[j], -a * at.vertical * std::cos(at.psi));
   }
   return rampFactor(t_s) * displacement;
 }

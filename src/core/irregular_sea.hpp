@@ -63,6 +63,12 @@ class IrregularSea {
                        std::span<double> out_m) const;
 
  private:
+  struct ComponentAt {
+    double psi;         // phase
+    double horizontal;  // cosh(k(h - Z')) / sinh(kh)
+    double vertical;    // sinh(k(h - Z')) / sinh(kh)
+  };
+  ComponentAt componentAt(size_t j, const Vec3& position_m, double depth_m, double t_s) const;
   void refreshTime(double t_s, SeaCache& cache) const;
 
   std::vector<WaveComponent> components_;

@@ -15,11 +15,16 @@ struct ComparisonRow {
   std::string quantity;   // e.g. "mean tension"
   double ours = 0.0;
   double paper = std::numeric_limits<double>::quiet_NaN();  // NaN: not legible in the paper
+  double alternative = std::numeric_limits<double>::quiet_NaN();  // ours another way (alternativeLabel)
 };
 
 struct ComparisonTable {
   std::string title;             // Markdown heading
   std::string valueUnit = "lbf"; // unit of ours and paper
+  // Non-empty: a column of ComparisonRow::alternative after ours, e.g. "Ours, irregular".
+  std::string alternativeLabel;
+  std::string alternativeColumn;  // its CSV column name (with "_<unit>" appended)
+  std::string alternativeNote;    // what it is, under the table
   std::vector<ComparisonRow> rows;
 };
 
@@ -32,8 +37,8 @@ struct ComparisonFiles {
   std::filesystem::path markdown;
   std::filesystem::path csv;
 };
-// Writes <directory>/<name>.md and <name>.csv (case, quantity, ours_<unit>, paper_<unit>,
-// difference_pct) atomically.
+// Writes <directory>/<name>.md and <name>.csv (case, quantity, ours_<unit>[, the alternative's
+// column], paper_<unit>, difference_pct) atomically.
 ComparisonFiles writeComparisonTable(const std::filesystem::path& directory,
                                      const std::string& name, const ComparisonTable& table);
 

@@ -206,8 +206,9 @@ TEST(PaperFigures, ShortRunsWriteEveryFigureAndTableAndFig7IsAboutQuadratic) {
   PaperFiguresOptions options;
   options.outputDir = dir;
   options.overrides = {"simulation.duration_s=150", "simulation.analysis_start_s=50", "line.elements=20"};
+  options.irregularSeeds = 1;
   const PaperFiguresResult result = writePaperFigures(options);
-  EXPECT_EQ(result.runCount, 21u);
+  EXPECT_EQ(result.runCount, 21u + 3u);  // the sweeps and Table 1's cases, and one JONSWAP seed per case
   EXPECT_EQ(result.failedRuns, 0u);
   EXPECT_EQ(result.images.size(), 6u);  // Fig. 6, 7, 8 as PNG and SVG
   EXPECT_EQ(result.tables.size(), 4u);  // Tables 1 and 2 as Markdown and CSV
@@ -219,6 +220,12 @@ TEST(PaperFigures, ShortRunsWriteEveryFigureAndTableAndFig7IsAboutQuadratic) {
   EXPECT_EQ(fig7.numericColumn("current_m_s"), sweep.numericColumn("current.speed_m_s"));
   EXPECT_EQ(fig7.numericColumn("mean_N"), sweep.numericColumn("top_tension_mean"));
   EXPECT_EQ(fig7.numericColumn("std_N"), sweep.numericColumn("top_tension_std"));
+  // Table 1 has the irregular column, its Table 1 max above the regular wave's in the 2 m case.
+  const CsvTable table1 = CsvTable::read(dir / "table1.csv");
+  const std::vector<double> regular = table1.numericColumn("ours_lbf");
+  const std::vector<double> irregular = table1.numericColumn("ours_irregular_lbf");
+  ASSERT_EQ(irregular.size(), regular.size());
+  EXPECT_GT(irregular[1], regular[1]);  // case 1 (H 2 m), max tension: an irregular sea's largest waves exceed H
   const CsvTable reference = CsvTable::read(dir / "fig7_current_reference.csv");
   EXPECT_EQ(reference.rowCount(), 10u);  // Table 2 cases 1-5: minimum and standard deviation
 
