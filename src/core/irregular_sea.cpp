@@ -4,6 +4,14 @@
 #include <cmath>
 #include <numbers>
 
+// The node loops write the cache's scratch arrays and read the sea's own: never the same
+// memory, which GCC cannot prove; telling it lets it vectorise them.
+#if defined(__GNUC__) && !defined(__clang__)
+#define BUOYSIM_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define BUOYSIM_INDEPENDENT_ITERATIONS
+#endif
+
 namespace buoysim {
 
 namespace {
@@ -179,6 +187,7 @@ void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double
     double* sinPsi = cache.sinPsi.data();
     const double* timeCos = cache.timeCos.data();
     const double* timeSin = cache.timeSin.data();
+    BUOYSIM_INDEPENDENT_ITERATIONS
     for (size_t j = 0; j < count; ++j) {
       const double d = kx_[j] * dx + ky_[j] * dy;
       const double d2 = d * d;
@@ -207,6 +216,7 @@ void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double
     const double dz = depth_m - static_cast<double>(iz) * g;
     double* horizontal = cache.horizontal.data();
     double* vertical = cache.vertical.data();
+    BUOYSIM_INDEPENDENT_ITERATIONS
     for (size_t j = 0; j < count; ++j) {
       // e^{-k dz} and e^{+k dz} from the even and odd parts of one series.
       const double d = k_[j] * dz, d2 = d * d;
