@@ -1,12 +1,14 @@
 // The cost of an irregular sea's kinematics (MODEL.md "Irregular seas"): the water velocity
 // at the paper line's 41 nodes, per node and component, batched (what the dynamics calls:
 // shared time phases, anchored series) against the plain per-point sums; and the renderer's
-// elevation grid. Prints numbers; asserts nothing.
+// elevation grid. Times are this process's CPU time (std::clock), so that other work on a
+// shared machine does not inflate them. Prints numbers; asserts nothing.
 //
 //   build/bench_sea
 #include <fmt/core.h>
 
-#include <chrono>
+#include <cmath>
+#include <ctime>
 #include <vector>
 
 #include "core/ocean.hpp"
@@ -14,7 +16,10 @@
 namespace {
 
 using namespace buoysim;
-using Clock = std::chrono::steady_clock;
+struct Clock {
+  using time_point = std::clock_t;
+  static time_point now() { return std::clock(); }
+};
 
 Ocean seaOf(int components) {
   WaveDef waves;
@@ -34,7 +39,7 @@ std::vector<Vec3> lineNodes(double t_s) {
   return nodes;
 }
 
-double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+double seconds(Clock::time_point since) { return static_cast<double>(Clock::now() - since) / CLOCKS_PER_SEC; }
 
 }  // namespace
 

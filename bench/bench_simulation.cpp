@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,6 +28,7 @@ using namespace buoysim;
 struct Measured {
   RunningStatistics top_N;
   double wall_s = 0.0;
+  double cpu_s = 0.0;  // this process's CPU time: what a shared machine's other work does not inflate
   long steps = 0;
   long rhsEvaluations = 0;
   double simulated_s = 0.0;
@@ -38,11 +40,13 @@ Measured run(const SceneDef& scene) {
   Measured measured;
   const std::vector<double> times = outputGrid(scene.simulation);
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
   const SimulationResult result = simulate(model, scene.simulation, statics.state, times, [&](const Frame& frame) {
     if (frame.time_s >= scene.simulation.analysis_start_s - 1e-9) measured.top_N.add(frame.topTension_N());
     return true;
   });
   measured.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  measured.cpu_s = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   measured.steps = result.integrator.acceptedSteps;
   measured.rhsEvaluations = result.integrator.rhsEvaluations;
   measured.simulated_s = result.endTime_s;
@@ -70,9 +74,9 @@ void compare(const std::string& path, const char* method, double rtol, double at
   const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
                                  relative(a.top_N.min(), b.top_N.min()),
                                  relative(a.top_N.standardDeviation(), b.top_N.standardDeviation())});
-  fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f}  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
+  fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f} (CPU time {:7.0f})  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
              "  worst stat diff vs 100x tighter {:.4f} %  (tight RTF {:.0f})\n",
-             path, method, rtol, atol, a.simulated_s / a.wall_s, a.steps, a.rhsEvaluations, toPoundsForce(a.top_N.mean()),
+             path, method, rtol, atol, a.simulated_s / a.wall_s, a.simulated_s / a.cpu_s, a.steps, a.rhsEvaluations, toPoundsForce(a.top_N.mean()),
              toPoundsForce(a.top_N.max()), toPoundsForce(a.top_N.min()), toPoundsForce(a.top_N.standardDeviation()),
              100.0 * worst, b.simulated_s / b.wall_s);
 }
