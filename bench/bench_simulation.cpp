@@ -2,9 +2,11 @@
 // paper's scenes per integrator, each against the same run at a 100x tighter tolerance, and
 // how the cost grows with the number of elements. Prints numbers; asserts nothing.
 //
-//   build/bench_simulation [--quick] [--tol RTOL ATOL] [scene.yaml ...]
+//   build/bench_simulation [--quick] [--implicit-only] [--tol RTOL ATOL] [--set KEY=VALUE ...] [scene.yaml ...]
 //   (default: the paper, Table 1, crossing and twisted scenes, BDF2 at 7e-6 (the scenes' default)
-//   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene)
+//   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene). --implicit-only leaves
+//   out the Dopri5 runs (for quick A/B comparisons of the implicit method); --set overrides a
+//   scene key in every accuracy run (e.g. --set line.elements=160).
 #include <fmt/core.h>
 
 #include <chrono>
@@ -49,12 +51,17 @@ Measured run(const SceneDef& scene) {
 
 double relative(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
 
-void compare(const std::string& path, const char* method, double rtol, double atol) {
-  const std::string m = fmt::format("simulation.integrator.method={}", method);
-  const SceneDef loose = loadScene(path, {m, fmt::format("simulation.integrator.rtol={}", rtol),
-                                          fmt::format("simulation.integrator.atol={}", atol)});
-  const SceneDef tight = loadScene(path, {m, fmt::format("simulation.integrator.rtol={}", rtol / 100),
-                                          fmt::format("simulation.integrator.atol={}", atol / 100)});
+void compare(const std::string& path, const std::vector<std::string>& overrides, const char* method, double rtol,
+             double atol) {
+  auto withTolerance = [&](double r, double a) {
+    std::vector<std::string> keys = overrides;
+    keys.push_back(fmt::format("simulation.integrator.method={}", method));
+    keys.push_back(fmt::format("simulation.integrator.rtol={}", r));
+    keys.push_back(fmt::format("simulation.integrator.atol={}", a));
+    return keys;
+  };
+  const SceneDef loose = loadScene(path, withTolerance(rtol, atol));
+  const SceneDef tight = loadScene(path, withTolerance(rtol / 100, atol / 100));
   const Measured a = run(loose);
   const Measured b = run(tight);
   const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
@@ -67,10 +74,10 @@ void compare(const std::string& path, const char* method, double rtol, double at
              100.0 * worst, b.simulated_s / b.wall_s);
 }
 
-void scaling(const std::string& path) {
+void scaling(const std::string& path, const std::vector<const char*>& methods) {
   fmt::print("\ncost against the number of elements ({}, 120 s simulated):\n", path);
   for (int n : {10, 20, 40, 80, 160}) {
-    for (const char* method : {"bdf2", "dopri5"}) {
+    for (const char* method : methods) {
       const double rtol = std::string(method) == "bdf2" ? 1e-6 : 1e-8;
       const SceneDef scene = loadScene(path, {fmt::format("line.elements={}", n), "simulation.duration_s=120",
                                               "simulation.analysis_start_s=20",
@@ -87,14 +94,21 @@ void scaling(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // --quick: only the accuracy table (no element scaling); --tol R A: one BDF2 tolerance pair.
+  // --quick: only the accuracy table (no element scaling); --tol R A: one BDF2 tolerance pair;
+  // --implicit-only: no Dopri5 runs.
   std::vector<std::string> scenes;
   bool quick = false;
+  bool implicitOnly = false;
+  std::vector<std::string> overrides;
   std::vector<std::pair<double, double>> bdf2Tolerances{{7e-6, 7e-6}, {1e-6, 1e-6}};
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
     if (argument == "--quick") {
       quick = true;
+    } else if (argument == "--implicit-only") {
+      implicitOnly = true;
+    } else if (argument == "--set" && i + 1 < argc) {
+      overrides.push_back(argv[++i]);
     } else if (argument == "--tol" && i + 2 < argc) {
       bdf2Tolerances = {{std::stod(argv[i + 1]), std::stod(argv[i + 2])}};
       i += 2;
@@ -109,9 +123,9 @@ int main(int argc, char** argv) {
               "scenes/table1_h2_u030.yaml", "scenes/crossing.yaml", "scenes/twisted.yaml"};
   fmt::print("real-time factor and accuracy (statistics of the top tension over the analysis window):\n");
   for (const std::string& path : scenes) {
-    for (const auto& [rtol, atol] : bdf2Tolerances) compare(path, "bdf2", rtol, atol);
-    compare(path, "dopri5", 1e-8, 1e-8);
+    for (const auto& [rtol, atol] : bdf2Tolerances) compare(path, overrides, "bdf2", rtol, atol);
+    if (!implicitOnly) compare(path, overrides, "dopri5", 1e-8, 1e-8);
   }
-  if (!quick) scaling(scenes.front());
+  if (!quick) scaling(scenes.front(), implicitOnly ? std::vector<const char*>{"bdf2"} : std::vector<const char*>{"bdf2", "dopri5"});
   return 0;
 }
