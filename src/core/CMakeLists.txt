@@ -22,6 +22,9 @@ add_library(buoysim_core STATIC
   explicit_rk.cpp
   cvode_bdf.cpp
   kinematic_block_solver.cpp
+  kinematic_matrix.cpp
+  kinematic_sunmatrix.cpp
+  difference_jacobian.cpp
 )
 target_include_directories(buoysim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options

@@ -8,7 +8,9 @@
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "difference_jacobian.hpp"
 #include "kinematic_block_solver.hpp"
+#include "kinematic_sunmatrix.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -64,8 +66,8 @@ using CvodeHandle = std::unique_ptr<void, CvodeDeleter>;
 // rethrown once CVODE has returned) and CVODE's last error message (instead of stderr).
 struct CallbackContext {
   const RhsFunction* rhs = nullptr;
+  const KinematicJacobianFunction* kinematicJacobian = nullptr;  // nullptr: differences
   size_t dimension = 0;
-  int kinematicBlockSize = 0;  // k of OdeProblem::kinematicBlockSize
   const ErrorMeasure* errorMeasure = nullptr;
   long jacobianRhsCalls = 0;
   std::exception_ptr rhsError;
@@ -96,52 +98,30 @@ int cvodeRhs(sunrealtype t_s, N_Vector y, N_Vector ydot, void* userData) {
   return allFinite(dydt, n) ? 0 : 1;
 }
 
-// CVLsJacFn for a second-order block chain: dq/dt = v gives exact unit entries; the rows of
-// dv/dt by forward differences, perturbing one component of every third block at once
-// (a block couples only to its neighbours): 3 * 2k RHS calls for the whole band.
+// CVLsJacFn for a second-order block chain, into the KinematicMatrix: the problem's own
+// Jacobian, or forward differences of the RHS (differenceKinematicJacobian).
 int kinematicJacobian(sunrealtype t_s, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* userData, N_Vector tmp1,
                       N_Vector tmp2, N_Vector) {
   auto* context = static_cast<CallbackContext*>(userData);
-  const int k = context->kinematicBlockSize;
-  const int width = 2 * k;
-  const int n = static_cast<int>(context->dimension);
-  const int blocks = n / width;
-  const double* yData = N_VGetArrayPointer(y);
-  const double* f0 = N_VGetArrayPointer(fy);
-  double* perturbed = N_VGetArrayPointer(tmp1);
-  double* f1 = N_VGetArrayPointer(tmp2);
-  SUNMatZero(jacobian);
-  for (int i = 0; i < blocks; ++i)
-    for (int c = 0; c < k; ++c) SM_ELEMENT_B(jacobian, width * i + c, width * i + k + c) = 1.0;
-  const double root = std::sqrt(std::numeric_limits<double>::epsilon());
-  for (int colour = 0; colour < 3; ++colour) {
-    for (int component = 0; component < width; ++component) {
-      std::copy(yData, yData + n, perturbed);
-      for (int j = colour; j < blocks; j += 3) {
-        const int column = width * j + component;
-        perturbed[column] += root * std::max(std::abs(yData[column]), 1e-3);
-      }
-      try {
-        (*context->rhs)(t_s, std::span<const double>(perturbed, static_cast<size_t>(n)),
-                        std::span<double>(f1, static_cast<size_t>(n)));
-      } catch (...) {
-        if (!context->rhsError) context->rhsError = std::current_exception();
-        return -1;
-      }
-      ++context->jacobianRhsCalls;
-      if (!allFinite(f1, static_cast<size_t>(n))) return 1;
-      for (int j = colour; j < blocks; j += 3) {
-        const int column = width * j + component;
-        const double increment = perturbed[column] - yData[column];
-        for (int i = std::max(0, j - 1); i <= std::min(blocks - 1, j + 1); ++i)
-          for (int r = k; r < width; ++r) {
-            const int row = width * i + r;
-            SM_ELEMENT_B(jacobian, row, column) = (f1[row] - f0[row]) / increment;
-          }
-      }
+  const size_t n = context->dimension;
+  const std::span<const double> yData(N_VGetArrayPointer(y), n);
+  KinematicMatrix& matrix = kinematicMatrixOf(jacobian);
+  try {
+    if (context->kinematicJacobian) {
+      matrix.setZero();
+      matrix.qv = 1.0;  // dq/dt = v
+      (*context->kinematicJacobian)(t_s, yData, matrix);
+      return 0;
     }
+    const bool finite = differenceKinematicJacobian(
+        *context->rhs, t_s, yData, std::span<const double>(N_VGetArrayPointer(fy), n), matrix,
+        std::span<double>(N_VGetArrayPointer(tmp1), n), std::span<double>(N_VGetArrayPointer(tmp2), n),
+        &context->jacobianRhsCalls);
+    return finite ? 0 : 1;
+  } catch (...) {
+    if (!context->rhsError) context->rhsError = std::current_exception();
+    return -1;
   }
-  return 0;
 }
 
 // CVODE measures errors with the vectors' weighted RMS norm, sqrt(1/N sum (v w)^2) over the
@@ -298,14 +278,11 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
   MatrixHandle matrix;
   SolverHandle solver;
   const bool kinematic = usesBandSolver() && problem_.kinematicBlockSize > 0;
-  context.kinematicBlockSize = problem_.kinematicBlockSize;
   if (kinematic) {
-    const auto bandwidth = static_cast<sunindextype>(std::min<size_t>(2 * 2 * problem_.kinematicBlockSize - 1, n - 1));
-    matrix.reset(SUNBandMatrix(length, bandwidth, bandwidth, sundials.get()));
-    const int blockWidth = 2 * problem_.kinematicBlockSize;
-    if (matrix)
-      solver.reset(makeKinematicBlockSolver(static_cast<int>(n) / blockWidth, problem_.kinematicBlockSize,
-                                            sundials.get()));
+    if (problem_.kinematicJacobian) context.kinematicJacobian = &problem_.kinematicJacobian;
+    const int blocks = static_cast<int>(n) / (2 * problem_.kinematicBlockSize);
+    matrix.reset(makeKinematicSunMatrix(blocks, problem_.kinematicBlockSize, sundials.get()));
+    if (matrix) solver.reset(makeKinematicBlockSolver(blocks, problem_.kinematicBlockSize, sundials.get()));
   } else if (usesBandSolver()) {
     // CVODE's difference-quotient band Jacobian needs only lower + upper + 1 RHS calls.
     const auto upper =

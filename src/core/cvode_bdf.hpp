@@ -1,5 +1,8 @@
 // Implicit integration with SUNDIALS CVODE: variable-step BDF capped at order 2, Newton
-// iteration with a band (or dense) direct linear solver on a difference-quotient Jacobian.
+// iteration with a direct linear solver: for a second-order block chain (OdeProblem::
+// kinematicBlockSize) the kinematic block solver on a KinematicMatrix, with the problem's
+// analytic Jacobian or a difference-quotient one; otherwise band (or dense) LU on CVODE's
+// difference-quotient Jacobian.
 // Order <= 2 because BDF2 is A-stable: orders 3-5 are not stable at large steps on the
 // lightly damped axial modes of the rope (MODEL.md, Numerics). No SUNDIALS type appears here.
 #pragma once

@@ -3,7 +3,8 @@
 #include <Eigen/Dense>
 #include <Eigen/StdVector>
 #include <nvector/nvector_serial.h>
-#include <sunmatrix/sunmatrix_band.h>
+
+#include "kinematic_sunmatrix.hpp"
 
 #include <cmath>
 #include <new>
@@ -21,7 +22,8 @@ struct Content {
   using BlockVector = Eigen::Matrix<double, K, 1>;
   static constexpr int half = K;
   int blocks = 0;
-  double gamma = 0.0;
+  double gamma = 0.0;   // -qv / qq of the Newton matrix
+  double qqInverse = 1.0;
   // Factorisation of the reduced matrix S: inverse pivots D_i^-1, multipliers L_i = S_{i,i-1}
   // D_{i-1}^-1, and the super-diagonal blocks S_{i,i+1}; plus M_vq for the right-hand side.
   std::vector<Block, Eigen::aligned_allocator<Block>> pivotInverse, lower, upper;
@@ -35,24 +37,15 @@ Content<K>* content(SUNLinearSolver solver) {
   return static_cast<Content<K>*>(solver->content);
 }
 
-// Element (row, column) of block-pair (i, j): q part (part 0) or v part (part 1).
+// The reduced block S_ij = M_vv(i, j) + gamma M_vq(i, j), and M_vq(i, j) / qq for the
+// right-hand side (j = i - 1 + o).
 template <int K>
-double element(SUNMatrix a, int i, int rowPart, int r, int j, int columnPart, int col) {
-  const auto row = static_cast<sunindextype>(2 * K * i + K * rowPart + r);
-  const auto column = static_cast<sunindextype>(2 * K * j + K * columnPart + col);
-  return SM_ELEMENT_B(a, row, column);
-}
-
-template <int K>
-typename Content<K>::Block reducedBlock(SUNMatrix a, const Content<K>& c, int i, int j,
+typename Content<K>::Block reducedBlock(const KinematicMatrix& a, const Content<K>& c, int i, int o,
                                         typename Content<K>::Block& mvq) {
-  typename Content<K>::Block s;
-  for (int r = 0; r < K; ++r)
-    for (int col = 0; col < K; ++col) {
-      mvq(r, col) = element<K>(a, i, 1, r, j, 0, col);
-      s(r, col) = element<K>(a, i, 1, r, j, 1, col) + c.gamma * mvq(r, col);
-    }
-  return s;
+  using RowMajorBlock = Eigen::Matrix<double, K, K, Eigen::RowMajor>;
+  const Eigen::Map<const RowMajorBlock> vq(a.vq(i, o));
+  mvq = c.qqInverse * vq;
+  return Eigen::Map<const RowMajorBlock>(a.vv(i, o)) + c.gamma * vq;
 }
 
 // Inverts a pivot block; false if it is singular or not finite. A 3-by-3 block [X, Y, Z] is
@@ -96,18 +89,26 @@ sunindextype lastFlag(SUNLinearSolver solver) {
 }
 
 template <int K>
-int setup(SUNLinearSolver solver, SUNMatrix a) {
+int setup(SUNLinearSolver solver, SUNMatrix matrix) {
   Content<K>& c = *content<K>(solver);
   using Block = typename Content<K>::Block;
-  c.gamma = -element<K>(a, 0, 0, 0, 0, 1, 0);  // M(q0, v0) = -gamma * 1
+  const KinematicMatrix& a = kinematicMatrixOf(matrix);
+  if (!(a.qq != 0.0 && std::isfinite(a.qq) && std::isfinite(a.qv))) {
+    c.lastFlag = 1;
+    return SUNLS_LUFACT_FAIL;
+  }
+  // q rows qq x_q + qv x_v = b_q: x_q = (b_q - qv x_v) / qq, and gamma = -qv / qq (M = I - gamma J
+  // has qq = 1, qv = -gamma).
+  c.qqInverse = 1.0 / a.qq;
+  c.gamma = -a.qv * c.qqInverse;
   for (int i = 0; i < c.blocks; ++i) {
-    Block diagonal = reducedBlock(a, c, i, i, c.mvqDiag[i]);
+    Block diagonal = reducedBlock(a, c, i, 1, c.mvqDiag[i]);
     if (i > 0) {
-      const Block subDiagonal = reducedBlock(a, c, i, i - 1, c.mvqLower[i]);
+      const Block subDiagonal = reducedBlock(a, c, i, 0, c.mvqLower[i]);
       c.lower[i] = subDiagonal * c.pivotInverse[i - 1];
       diagonal -= c.lower[i] * c.upper[i - 1];
     }
-    c.upper[i] = i + 1 < c.blocks ? reducedBlock(a, c, i, i + 1, c.mvqUpper[i]) : Block::Zero();
+    c.upper[i] = i + 1 < c.blocks ? reducedBlock(a, c, i, 2, c.mvqUpper[i]) : Block::Zero();
     if (!invertBlock<K>(diagonal, c.pivotInverse[i])) {
       c.lastFlag = i + 1;
       return SUNLS_LUFACT_FAIL;  // recoverable: CVODE retries with a smaller step
@@ -125,14 +126,14 @@ int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype
   double* out = N_VGetArrayPointer(x);
   auto qPart = [&](const double* v, int i) { return Eigen::Map<const BlockVector>(v + 2 * K * i); };
   auto vPart = [&](const double* v, int i) { return Eigen::Map<const BlockVector>(v + 2 * K * i + K); };
-  // Forward: y_i = r_i - L_i y_{i-1}, with r_i = b_v - M_vq b_q over the block's neighbours.
+  // Forward: y_i = r_i - L_i y_{i-1}, with r_i = b_v - M_vq b_q / qq over the block's neighbours.
   for (int i = 0; i < c.blocks; ++i) {
     BlockVector r = vPart(rhs, i) - c.mvqDiag[i] * qPart(rhs, i);
     if (i > 0) r -= c.mvqLower[i] * qPart(rhs, i - 1) + c.lower[i] * c.work[i - 1];
     if (i + 1 < c.blocks) r -= c.mvqUpper[i] * qPart(rhs, i + 1);
     c.work[i] = r;
   }
-  // Backward: x_v,i = D_i^-1 (y_i - S_{i,i+1} x_v,i+1); then x_q = b_q + gamma x_v.
+  // Backward: x_v,i = D_i^-1 (y_i - S_{i,i+1} x_v,i+1); then x_q = b_q / qq + gamma x_v.
   for (int i = c.blocks - 1; i >= 0; --i) {
     BlockVector y = c.work[i];
     if (i + 1 < c.blocks) y -= c.upper[i] * c.work[i + 1];
@@ -141,7 +142,7 @@ int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype
   for (int i = 0; i < c.blocks; ++i) {
     Eigen::Map<BlockVector> q(out + 2 * K * i), v(out + 2 * K * i + K);
     v = c.work[i];
-    q = qPart(rhs, i) + c.gamma * c.work[i];
+    q = c.qqInverse * qPart(rhs, i) + c.gamma * c.work[i];
   }
   return SUNLS_SUCCESS;
 }

@@ -6,8 +6,8 @@
 // factored by block Thomas elimination without pivoting (for the small gamma of accurate
 // steps the matrix is near I; for large gamma it approaches gamma^2 K / m, a stiffness
 // matrix: both are safely factorisable). A quarter of the unknowns and no pivoting make it
-// several times cheaper than the band LU on the full matrix. Reads the SUNBandMatrix that
-// CVODE assembles; gamma is read from it (-M(q, v) of the first block, J(q, v) = 1 exactly).
+// several times cheaper than the band LU on the full matrix. Reads the KinematicMatrix that
+// CVODE assembles (kinematic_sunmatrix.hpp); gamma = -qv / qq from its q rows.
 #pragma once
 
 #include <sundials/sundials_context.h>

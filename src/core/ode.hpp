@@ -10,12 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "kinematic_matrix.hpp"
 #include "model_def.hpp"  // IntegratorMethod
 
 namespace buoysim {
 
 // dy/dt = f(t, y). Must not throw for finite y; may throw for non-finite input.
 using RhsFunction = std::function<void(double t_s, std::span<const double> y, std::span<double> dydt)>;
+// The v rows of a second-order block chain's Jacobian at (t, y): writes the vq and vv blocks
+// of `jacobian` inside the chain, into a matrix the caller has zeroed and whose q rows it has
+// set (qq = 0, qv = 1). Same rules as RhsFunction for throwing.
+using KinematicJacobianFunction =
+    std::function<void(double t_s, std::span<const double> y, KinematicMatrix& jacobian)>;
 
 struct OdeProblem {
   int dimension = 0;
@@ -27,8 +33,10 @@ struct OdeProblem {
   // [q (k), v (k)], with dq/dt = v exactly and each block's dv/dt depending only on its own
   // and its two neighbouring blocks. 0 = no such structure. With it, the implicit method
   // solves its Newton systems on the k-by-k block-tridiagonal reduced matrix instead of the
-  // band matrix, and forms the Jacobian with 3 * 2k difference quotients.
+  // band matrix, assembled in a KinematicMatrix, and forms the Jacobian with
+  // kinematicJacobian if given, else with 3 * 2k difference quotients.
   int kinematicBlockSize = 0;
+  KinematicJacobianFunction kinematicJacobian;
   // How the step control measures errors (ErrorGroups); empty = component by component.
   std::vector<int> errorGroupOf;
 };
