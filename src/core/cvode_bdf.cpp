@@ -11,6 +11,7 @@
 #include "difference_jacobian.hpp"
 #include "kinematic_block_solver.hpp"
 #include "kinematic_sunmatrix.hpp"
+#include "serial_vector_operations.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -270,6 +271,7 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
   VectorHandle yOut(N_VNew_Serial(length, sundials.get()));
   if (!y || !yOut) throw std::runtime_error(prefix + "N_VNew_Serial failed");
   const RunningErrorMeasure runningMeasure(errorMeasure);
+  installSerialVectorOperations(y.get());
   y->ops->nvwrmsnorm = groupedWrmsNorm;  // before CVodeInit, which clones y
   double* yData = N_VGetArrayPointer(y.get());
   double* yOutData = N_VGetArrayPointer(yOut.get());
