@@ -1,15 +1,18 @@
-// Simulation speed and accuracy: real-time factor (simulated s / wall s, one core) of the
+// Simulation speed and accuracy: real-time factor (simulated s / wall s, one core; and
+// simulated s / CPU s, which a machine shared with other work disturbs less) of the
 // paper's scenes per integrator, each against the same run at a 100x tighter tolerance, and
 // how the cost grows with the number of elements. Prints numbers; asserts nothing.
 //
-//   build/bench_simulation [--quick] [--implicit-only] [--tol RTOL ATOL] [--set KEY=VALUE ...] [scene.yaml ...]
+//   build/bench_simulation [--quick] [--implicit-only] [--tol RTOL ATOL] [--set KEY=VALUE ...] [--newtons] [scene.yaml ...]
 //   (default: the paper, Table 1, crossing and twisted scenes, BDF2 at 7e-6 (the scenes' default)
 //   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene). --implicit-only leaves
 //   out the Dopri5 runs (for quick A/B comparisons of the implicit method); --set overrides a
-//   scene key in every accuracy run (e.g. --set line.elements=160).
+//   scene key in every accuracy run (e.g. --set line.elements=160); --newtons prints each
+//   loose run's statistics in N to 12 digits (for convergence checks).
 #include <fmt/core.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,6 +30,7 @@ using namespace buoysim;
 struct Measured {
   RunningStatistics top_N;
   double wall_s = 0.0;
+  double cpu_s = 0.0;  // the process's CPU time: what the run costs on a core of its own
   long steps = 0;
   long rhsEvaluations = 0;
   double simulated_s = 0.0;
@@ -38,16 +42,20 @@ Measured run(const SceneDef& scene) {
   Measured measured;
   const std::vector<double> times = outputGrid(scene.simulation);
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
   const SimulationResult result = simulate(model, scene.simulation, statics.state, times, [&](const Frame& frame) {
     if (frame.time_s >= scene.simulation.analysis_start_s - 1e-9) measured.top_N.add(frame.topTension_N());
     return true;
   });
   measured.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  measured.cpu_s = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   measured.steps = result.integrator.acceptedSteps;
   measured.rhsEvaluations = result.integrator.rhsEvaluations;
   measured.simulated_s = result.endTime_s;
   return measured;
 }
+
+bool gPrintNewtons = false;  // --newtons: the loose run's statistics in N to 12 digits
 
 double relative(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
 
@@ -67,11 +75,14 @@ void compare(const std::string& path, const std::vector<std::string>& overrides,
   const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
                                  relative(a.top_N.min(), b.top_N.min()),
                                  relative(a.top_N.standardDeviation(), b.top_N.standardDeviation())});
-  fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f}  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
+  fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f} (cpu {:7.0f})  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
              "  worst stat diff vs 100x tighter {:.4f} %  (tight RTF {:.0f})\n",
-             path, method, rtol, atol, a.simulated_s / a.wall_s, a.steps, a.rhsEvaluations, toPoundsForce(a.top_N.mean()),
+             path, method, rtol, atol, a.simulated_s / a.wall_s, a.simulated_s / a.cpu_s, a.steps, a.rhsEvaluations, toPoundsForce(a.top_N.mean()),
              toPoundsForce(a.top_N.max()), toPoundsForce(a.top_N.min()), toPoundsForce(a.top_N.standardDeviation()),
              100.0 * worst, b.simulated_s / b.wall_s);
+  if (gPrintNewtons)
+    fmt::print("  top tension (N) at rtol {:.0e}: mean {:.12g} max {:.12g} min {:.12g} std {:.12g}\n", rtol,
+               a.top_N.mean(), a.top_N.max(), a.top_N.min(), a.top_N.standardDeviation());
 }
 
 void scaling(const std::string& path, const std::vector<const char*>& methods) {
@@ -85,8 +96,8 @@ void scaling(const std::string& path, const std::vector<const char*>& methods) {
                                               fmt::format("simulation.integrator.rtol={}", rtol),
                                               fmt::format("simulation.integrator.atol={}", rtol)});
       const Measured m = run(scene);
-      fmt::print("  n {:4d}  {:<7} RTF {:8.1f}  steps {:7d}  mean top tension {:7.2f} lbf\n", n, method,
-                 m.simulated_s / m.wall_s, m.steps, toPoundsForce(m.top_N.mean()));
+      fmt::print("  n {:4d}  {:<7} RTF {:8.1f} (cpu {:8.1f})  steps {:7d}  mean top tension {:7.2f} lbf\n", n, method,
+                 m.simulated_s / m.wall_s, m.simulated_s / m.cpu_s, m.steps, toPoundsForce(m.top_N.mean()));
     }
   }
 }
@@ -107,6 +118,8 @@ int main(int argc, char** argv) {
       quick = true;
     } else if (argument == "--implicit-only") {
       implicitOnly = true;
+    } else if (argument == "--newtons") {
+      gPrintNewtons = true;
     } else if (argument == "--set" && i + 1 < argc) {
       overrides.push_back(argv[++i]);
     } else if (argument == "--tol" && i + 2 < argc) {
