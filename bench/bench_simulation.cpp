@@ -8,7 +8,7 @@
 //   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene). --implicit-only leaves
 //   out the Dopri5 runs (for quick A/B comparisons of the implicit method); --set overrides a
 //   scene key in every accuracy run (e.g. --set line.elements=160); --newtons prints each
-//   loose run's statistics in N to 12 digits (for convergence checks).
+//   loose run's statistics in N to 17 digits (for convergence checks).
 #include <fmt/core.h>
 
 #include <chrono>
@@ -55,7 +55,7 @@ Measured run(const SceneDef& scene) {
   return measured;
 }
 
-bool gPrintNewtons = false;  // --newtons: the loose run's statistics in N to 12 digits
+bool gPrintNewtons = false;  // --newtons: the loose run's statistics in N to 17 digits
 
 double relative(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
 
@@ -81,7 +81,7 @@ void compare(const std::string& path, const std::vector<std::string>& overrides,
              toPoundsForce(a.top_N.max()), toPoundsForce(a.top_N.min()), toPoundsForce(a.top_N.standardDeviation()),
              100.0 * worst, b.simulated_s / b.wall_s);
   if (gPrintNewtons)
-    fmt::print("  top tension (N) at rtol {:.0e}: mean {:.12g} max {:.12g} min {:.12g} std {:.12g}\n", rtol,
+    fmt::print("  top tension (N) at rtol {:.0e}: mean {:.17g} max {:.17g} min {:.17g} std {:.17g}\n", rtol,
                a.top_N.mean(), a.top_N.max(), a.top_N.min(), a.top_N.standardDeviation());
 }
 

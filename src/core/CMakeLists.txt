@@ -26,6 +26,7 @@ add_library(buoysim_core STATIC
   kinematic_sunmatrix.cpp
   difference_jacobian.cpp
   serial_vector_operations.cpp
+  jacobian.cpp
 )
 target_include_directories(buoysim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options

@@ -19,6 +19,16 @@ struct BuoyLoad {
 BuoyLoad buoyLoad(const Model& model, const Ocean& ocean, double t_s, const Vec3& position_m,
                   const Vec3& velocity_m_s, const Vec3& waterVelocity_m_s);
 
+// The derivatives of buoyLoad's force by the buoy's position and velocity. The draft changes
+// with Z only while 0 < s < H_b; the slope of the free surface under the buoy (k a ~ 0.04 for
+// the paper's waves) is neglected, as is the water velocity's change with position.
+struct BuoyLoadDerivatives {
+  Mat3 byPosition = Mat3::Zero();  // N/m
+  Mat3 byVelocity = Mat3::Zero();  // kg/s
+};
+BuoyLoadDerivatives buoyLoadDerivatives(const Model& model, const Ocean& ocean, double t_s, const Vec3& position_m,
+                                        const Vec3& velocity_m_s, const Vec3& waterVelocity_m_s);
+
 // reads: kin (node 0 position/velocity, water velocity there); adds to node 0: buoy weight
 // m_b g, buoyancy -B_Z s and drag. Returns the draft.
 double addBuoyForces(const Model& model, const Ocean& ocean, double t_s, const Kinematics& kin, NodeForces& forces);

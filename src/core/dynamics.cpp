@@ -46,6 +46,32 @@ void addSeabedContact(const Model& model, const Kinematics& kin, NodeForces& for
   }
 }
 
+// d(-K_F (Z - h))/dZ = -K_F; the friction -mu N v_h / max(|v_h|, v_c) changes with N (so with Z)
+// and with v_h: -(mu N / speed)(I - v_h v_h^T / |v_h|^2) above v_c, -(mu N / v_c) I below.
+SeabedContactDerivatives seabedContactDerivatives(const Model& model, const Vec3& position_m, const Vec3& velocity_m_s) {
+  SeabedContactDerivatives result;
+  const double penetration_m = position_m.z() - model.anchor_m.z();
+  if (!(penetration_m > 0.0)) return result;
+  result.byPosition(2, 2) = -model.seabedStiffness_N_m;
+  if (model.seabedFriction == 0.0) return result;
+  const Vec3& v = velocity_m_s;
+  const double horizontalSpeed_m_s = horizontalLength(v);
+  const double slidingSpeed_m_s = std::max(horizontalSpeed_m_s, model.seabedFrictionVelocity_m_s);
+  const double frictionPerSpeed = model.seabedFriction * model.seabedStiffness_N_m / slidingSpeed_m_s;  // per metre
+  const double factor = frictionPerSpeed * penetration_m;
+  result.byPosition(0, 2) = -frictionPerSpeed * v.x();
+  result.byPosition(1, 2) = -frictionPerSpeed * v.y();
+  result.byVelocity(0, 0) = result.byVelocity(1, 1) = -factor;
+  if (horizontalSpeed_m_s > model.seabedFrictionVelocity_m_s) {
+    const double speedSquared = horizontalSpeed_m_s * horizontalSpeed_m_s;
+    result.byVelocity(0, 0) += factor * v.x() * v.x() / speedSquared;
+    result.byVelocity(0, 1) += factor * v.x() * v.y() / speedSquared;
+    result.byVelocity(1, 0) += factor * v.y() * v.x() / speedSquared;
+    result.byVelocity(1, 1) += factor * v.y() * v.y() / speedSquared;
+  }
+  return result;
+}
+
 Dynamics::Dynamics(const Model& model, const Ocean& ocean) : model_(model), ocean_(ocean) {
   const int n = model.elementCount();
   kin_.resize(n);
@@ -57,6 +83,7 @@ Dynamics::Dynamics(const Model& model, const Ocean& ocean) : model_(model), ocea
     weight_N_[e + 1].z() += 0.5 * model.netWeight_N[e];
   }
   for (int i = 0; i <= n; ++i) weight_N_[i].z() += model.clumpNetWeight_N[i];
+  forceJacobian_.resize(n);
 }
 
 const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std::span<const double> maxStrain) {
@@ -104,6 +131,14 @@ void Dynamics::derivatives(double t_s, std::span<const double> y, std::span<cons
     StateLayout::setPosition(dydt, i, kin_.velocity_m_s[i]);  // d(position)/dt = velocity
     StateLayout::setVelocity(dydt, i, forces.force_N[i] * inverseMass);
   }
+}
+
+void Dynamics::jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain,
+                        KinematicMatrix& matrix) {
+  computeKinematics(model_, ocean_, t_s, y, kin_);
+  computeTensions(model_, kin_, maxStrain, tension_N_);
+  computeForceJacobian(model_, ocean_, t_s, kin_, maxStrain, tension_N_, forceJacobian_);
+  writeAccelerationJacobian(model_, forceJacobian_, matrix);
 }
 
 }  // namespace buoysim

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "frame.hpp"
+#include "jacobian.hpp"
+#include "kinematic_matrix.hpp"
 #include "kinematics.hpp"
 #include "model.hpp"
 #include "node_forces.hpp"
@@ -21,6 +23,10 @@ class Dynamics {
 
   // dy/dt with the rope's strain memory frozen at maxStrain.
   void derivatives(double t_s, std::span<const double> y, std::span<const double> maxStrain, std::span<double> dydt);
+
+  // The v rows of d(dy/dt)/dy at the same point, analytically (jacobian.hpp), into a
+  // zeroed KinematicMatrix of the state's nodes (k = 3).
+  void jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain, KinematicMatrix& matrix);
 
   // Net force on every node (N), inertia excluded; node n holds the load on the anchor.
   const NodeForces& netForces(double t_s, std::span<const double> y, std::span<const double> maxStrain);
@@ -39,6 +45,7 @@ class Dynamics {
   NodeForces forces_;
   std::vector<double> tension_N_;
   std::vector<Vec3> weight_N_;  // constant (W - B) per node, +Z down (eq. 22-24)
+  ForceJacobian forceJacobian_;
   double draft_m_ = 0.0;
 };
 
@@ -55,5 +62,12 @@ void addTensions(const Kinematics& kin, std::span<const double> tension_N, NodeF
 // seabed: a node below Z = h is pushed up by N = K_F (Z - h) (eq. 29) and, with friction
 // mu > 0, held back by -mu N v_h / max(|v_h|, v_c) (Coulomb, regularised below v_c).
 void addSeabedContact(const Model& model, const Kinematics& kin, NodeForces& forces);
+
+// The derivatives of one node's seabed force by its position and velocity (zero off the bed).
+struct SeabedContactDerivatives {
+  Mat3 byPosition = Mat3::Zero();  // N/m
+  Mat3 byVelocity = Mat3::Zero();  // kg/s
+};
+SeabedContactDerivatives seabedContactDerivatives(const Model& model, const Vec3& position_m, const Vec3& velocity_m_s);
 
 }  // namespace buoysim

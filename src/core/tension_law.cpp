@@ -55,6 +55,14 @@ StiffnessTension stiffnessTension(const ElementLaw& element, double strain, doub
   return {synthetic::kElasticSlope * breaking_N * (strain - permanent), true};  // eq. 7-8
 }
 
+double stiffnessSlope_N(const ElementLaw& element, double strain, double maxStrain) {
+  if (element.law == TensionLaw::Linear) return strain > 0.0 ? element.axialStiffness_N : 0.0;
+  const double breaking_N = element.breakingStrength_N;
+  if (strain >= maxStrain) return synthetic::virginSlope_N(strain, breaking_N);
+  if (strain < synthetic::permanentStrain(maxStrain, breaking_N)) return 0.0;
+  return synthetic::kElasticSlope * breaking_N;
+}
+
 double firstLoadingStrain(const ElementLaw& element, double tension_N) {
   if (tension_N <= 0.0) return 0.0;
   if (element.law == TensionLaw::Linear) return tension_N / element.axialStiffness_N;

@@ -43,6 +43,9 @@ struct ElementLaw {
 };
 
 StiffnessTension stiffnessTension(const ElementLaw& element, double strain, double maxStrain);
+// dT_K / d(strain) on the branch stiffnessTension takes (memory frozen): EA (eq. 3), the
+// virgin slope (eq. 9), 7.69 B_s on the reload line (eq. 7-8), 0 while slack.
+double stiffnessSlope_N(const ElementLaw& element, double strain, double maxStrain);
 
 // The strain at which a first loading reaches tension_N (virgin curve or EA): statics.
 double firstLoadingStrain(const ElementLaw& element, double tension_N);

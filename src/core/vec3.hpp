@@ -11,6 +11,7 @@
 namespace buoysim {
 
 using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;  // a derivative of one 3-vector by another (the Jacobian's blocks)
 
 // Length of the horizontal part (X, Y). For Y = 0 this is |X| exactly (sqrt(x^2) = |x| in
 // IEEE arithmetic), which keeps a 2-D scene's arithmetic that of the 2-D model.

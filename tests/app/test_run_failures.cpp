@@ -59,15 +59,16 @@ std::vector<std::vector<double>> validCsvRows(const fs::path& path) {
 
 nlohmann::json summaryOf(const fs::path& dir) { return nlohmann::json::parse(readFile(dir / "summary.json")); }
 
-TEST(Divergence, AbsurdStateStopsWithTheElementTimeAndQuantity) {
+TEST(Divergence, AbsurdStateStopsWithTheNodeTimeAndQuantity) {
   const fs::path out = test::freshTestDirectory() / "run";
-  // Tolerances of 100 m and m/s let BDF2 take steps that follow nothing: within seconds an
-  // element is stretched past 100 %. (A current strong enough to do that is refused by the
-  // statics now, before any dynamics: see StaticsStrength.)
-  const auto result =
-      runProcess(simulateInto(out, {"simulation.integrator.rtol=100", "simulation.integrator.atol=100"}));
+  // Tolerances of 100 m and m/s let an explicit method take steps far past its stability
+  // limit: within a second a node moves at absurd speed. (BDF2 with the analytic Jacobian
+  // stays stable even so; a current strong enough to stretch an element past 100 % is
+  // refused by the statics, before any dynamics: see StaticsStrength.)
+  const auto result = runProcess(simulateInto(out, {"simulation.integrator.method=cashkarp",
+                                                    "simulation.integrator.rtol=100", "simulation.integrator.atol=100"}));
   EXPECT_EQ(result.exitCode, 1);
-  const std::regex message(R"(buoysim: error: the run failed: diverged at t = [0-9.]+ s: element [0-9]+ \(nodes [0-9]+-[0-9]+\) has strain [0-9.e+]+)");
+  const std::regex message(R"(buoysim: error: the run failed: diverged at t = [0-9.]+ s: node [0-9]+ \(arc [0-9.]+ m from the buoy\) has [XYZ] (position|velocity) [-0-9.e+]+ m)");
   EXPECT_TRUE(std::regex_search(result.err, message)) << result.err;
   EXPECT_GE(validCsvRows(out / "timeseries.csv").size(), 1u);
   EXPECT_GE(validCsvRows(out / "nodes.csv").size(), 1u);

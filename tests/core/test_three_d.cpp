@@ -63,16 +63,21 @@ double relative(double value, double reference) { return std::abs(value - refere
 
 // --- 2-D identity ------------------------------------------------------------------------
 
-// Top-tension statistics of the Table 1 scenes over 100-600 s (N), recorded with the 2-D core
-// (X, Z state) before the 3-D change, at the scenes' default BDF2 tolerance.
+// Top-tension statistics of the Table 1 scenes over 100-600 s (N) at the scenes' default BDF2
+// tolerance. First recorded with the 2-D core (X, Z state) before the 3-D change, which the
+// 3-D core with the difference-quotient Jacobian reproduced to round-off. Re-recorded with
+// the analytic Jacobian, whose different Newton iterates move the statistics at the
+// integrator's tolerance (up to 8e-5 in the minimum): both sets converge to the same values
+// as the tolerance tightens (rtol 7e-6, 7e-7, 7e-8; the commit that re-recorded them gives
+// the numbers), so the new values are the 2-D results as much as the old ones were.
 struct Recorded2d {
   const char* scene;
   double mean_N, max_N, min_N, std_N;
 };
 constexpr Recorded2d kRecorded2d[] = {
-    {"scenes/table1_h1_u015.yaml", 474.06572354408803, 487.3382982113597, 457.6858682573618, 9.60581578112721},
-    {"scenes/table1_h1_u030.yaml", 577.2832126748345, 701.5587570060627, 509.8933134383159, 66.19250646341844},
-    {"scenes/table1_h2_u030.yaml", 681.3968842583903, 1097.6843109435333, 476.3790791759461, 209.30481504826264},
+    {"scenes/table1_h1_u015.yaml", 474.06552459643973, 487.35351169865953, 457.72284966622163, 9.6054632612156041},
+    {"scenes/table1_h1_u030.yaml", 577.28301803749287, 701.56795888003478, 509.88607054306721, 66.192331029965672},
+    {"scenes/table1_h2_u030.yaml", 681.39544904659351, 1097.6844183005326, 476.3701081366018, 209.30473941749884},
 };
 
 class TwoDimensionalIdentity : public ::testing::TestWithParam<Recorded2d> {};
@@ -105,16 +110,21 @@ INSTANTIATE_TEST_SUITE_P(TableOne, TwoDimensionalIdentity, ::testing::ValuesIn(k
 // Every direction turned by 37 deg: the same statistics, and the buoy's track turned by 37 deg.
 TEST(RotationalInvariance, RotatingEveryDirectionRotatesTheRun) {
   constexpr double kTurn_deg = 37.0;
-  const std::vector<std::string> shorter = {"simulation.duration_s=300"};
+  const std::vector<std::string> shorter = {"simulation.duration_s=300", "simulation.integrator.rtol=1e-6",
+                                            "simulation.integrator.atol=1e-6"};
+  std::vector<std::string> turnedKeys = shorter;
+  turnedKeys.insert(turnedKeys.end(), {"waves.direction_deg=37", "current.direction_deg=37"});
   const RunRecord along = runScene("scenes/paper.yaml", shorter);
-  const RunRecord turned = runScene("scenes/paper.yaml", {"simulation.duration_s=300", "waves.direction_deg=37",
-                                                          "current.direction_deg=37"});
+  const RunRecord turned = runScene("scenes/paper.yaml", turnedKeys);
   ASSERT_EQ(along.status, RunStatus::Completed);
   ASSERT_EQ(turned.status, RunStatus::Completed);
-  // The step control is rotation-invariant, but the difference-quotient Jacobian is not: the
-  // Newton iterates differ at its tolerance, the steps then fall elsewhere, and the rope's
-  // strain memory (updated at step ends) follows. So the runs agree to the integrator's
-  // tolerance (rtol 7e-6), not to round-off (measured: 2e-7, 9e-6, 1.1e-5, 5e-7).
+  // The step control and the analytic Jacobian are rotation-invariant, but the arithmetic in
+  // turned coordinates rounds differently: the Newton iterates differ at round-off, a step
+  // then falls elsewhere, and from there on the runs (and the rope's strain memory, updated
+  // at step ends) differ at the integrator's tolerance, not at round-off. At the scenes'
+  // rtol 7e-6 the minimum, the most sensitive statistic, moves by ~1e-4 (its own error
+  // against a 100x tighter run is ~2e-4); at rtol 1e-6, used here, the runs agree to
+  // (measured) 4e-7 in the mean, 2e-6 in the maximum, 3e-6 in the minimum and the std.
   constexpr double kAgreement = 2e-5;
   EXPECT_LT(relative(turned.topTension.mean(), along.topTension.mean()), 1e-6);
   EXPECT_LT(relative(turned.topTension.max(), along.topTension.max()), kAgreement);

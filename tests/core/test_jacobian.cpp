@@ -1,0 +1,171 @@
+// The analytic Jacobian of the line (jacobian.hpp) against forward differences of the
+// right-hand side (difference_jacobian.hpp) on states that exercise every stage and branch:
+// taut on the virgin curve, unloading on the reload line, slack, on the seabed with friction,
+// and in a current crossing the line's plane. The water is waves-free here: the analytic
+// Jacobian neglects the water velocity's change with position (jacobian.hpp), which a
+// depth-uniform current does not have.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/difference_jacobian.hpp"
+#include "core/dynamics.hpp"
+#include "core/kinematic_matrix.hpp"
+#include "core/state.hpp"
+#include "core/statics.hpp"
+#include "test_models.hpp"
+
+namespace buoysim {
+namespace {
+
+struct Case {
+  std::string name;
+  ModelDef def;
+  // Changes the static state (y, maxStrain) into the state under test.
+  void (*shape)(const Model& model, std::vector<double>& y, std::vector<double>& maxStrain);
+};
+
+// Velocities that differ from node to node, so that strain rates, drag and friction all vary.
+void addVelocities(const Model& model, std::vector<double>& y, double amplitude_m_s) {
+  for (int i = 0; i < model.freeNodeCount(); ++i) {
+    Vec3 v(amplitude_m_s * std::sin(0.7 * i + 0.3), 0.5 * amplitude_m_s * std::cos(1.3 * i),
+           0.8 * amplitude_m_s * std::sin(0.4 * i + 1.1));
+    if (model.def.current.direction_deg == 0.0 && model.def.seabed.friction == 0.0) v.y() = 0.0;
+    StateLayout::setVelocity(y, i, v);
+  }
+}
+
+std::vector<double> strainsOf(const Model& model, const std::vector<double>& y) {
+  std::vector<double> strain(model.elementCount());
+  computeStrains(model, y, strain);
+  return strain;
+}
+
+void tautVirgin(const Model& model, std::vector<double>& y, std::vector<double>& maxStrain) {
+  addVelocities(model, y, 0.05);
+  const std::vector<double> strain = strainsOf(model, y);
+  for (size_t e = 0; e < strain.size(); ++e) maxStrain[e] = strain[e] - 2e-3;  // loading: the virgin curve
+}
+
+void unloading(const Model& model, std::vector<double>& y, std::vector<double>& maxStrain) {
+  addVelocities(model, y, 0.05);
+  const std::vector<double> strain = strainsOf(model, y);
+  for (size_t e = 0; e < strain.size(); ++e) maxStrain[e] = strain[e] + 1.5e-3;  // on the reload line
+}
+
+// The line drawn in towards the anchor by 3 %: the upper elements go slack.
+void slack(const Model& model, std::vector<double>& y, std::vector<double>& maxStrain) {
+  for (int i = 0; i < model.freeNodeCount(); ++i) {
+    const Vec3 p = StateLayout::position(y, i);
+    StateLayout::setPosition(y, i, model.anchor_m + 0.97 * (p - model.anchor_m));
+  }
+  addVelocities(model, y, 0.05);
+  const std::vector<double> strain = strainsOf(model, y);
+  for (size_t e = 0; e < strain.size(); ++e) maxStrain[e] = std::max(strain[e], 0.0) + 1e-3;
+}
+
+// The heavy wire's lower part rests on the seabed (statics presses it in by its weight over
+// K_F); its nodes there slide faster and, every other one, slower than v_c.
+void onSeabed(const Model& model, std::vector<double>& y, std::vector<double>&) {
+  addVelocities(model, y, 0.05);
+  int resting = 0;
+  for (int i = 0; i < model.freeNodeCount(); ++i) {
+    if (!(StateLayout::position(y, i).z() > model.anchor_m.z())) continue;
+    ++resting;
+    if (i % 2 == 0) StateLayout::setVelocity(y, i, 0.1 * StateLayout::velocity(y, i));
+  }
+  EXPECT_GE(resting, 4) << "the wire should rest on the seabed";
+}
+
+std::vector<Case> cases() {
+  ModelDef still = testing::paperModelDef(0.3, 0.0);
+  ModelDef crossing = still;
+  crossing.current.direction_deg = 90.0;  // across the static line's X-Z plane
+  ModelDef friction = testing::wireModelDef(20);
+  friction.seabed.friction = 0.6;
+  friction.current.speed_m_s = 0.2;
+  ModelDef wire = testing::wireModelDef(20);
+  wire.current.speed_m_s = 0.4;
+  return {{"taut", still, tautVirgin},     {"unloading", still, unloading}, {"slack", still, slack},
+          {"seabed", friction, onSeabed}, {"crossing", crossing, tautVirgin}, {"wire", wire, tautVirgin}};
+}
+
+TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {
+  for (const Case& c : cases()) {
+    SCOPED_TRACE(c.name);
+    const Model model(c.def);
+    // The 2-D static line of a current along +X (statics of the case's own current would turn it).
+    ModelDef alongX = c.def;
+    alongX.current.direction_deg = 0.0;
+    const StaticsResult statics = solveStatics(Model(alongX));
+    ASSERT_TRUE(statics.converged);
+    std::vector<double> y = statics.state.y;
+    std::vector<double> maxStrain = statics.state.maxStrain;
+    c.shape(model, y, maxStrain);
+
+    Dynamics dynamics(model, model.ocean);
+    const double t_s = 3.0;
+    const int n = model.freeNodeCount();
+    KinematicMatrix analytic(n, 3), difference(n, 3);
+    analytic.qv = 1.0;
+    dynamics.jacobian(t_s, y, maxStrain, analytic);
+
+    const RhsFunction rhs = [&](double t, std::span<const double> state, std::span<double> dydt) {
+      dynamics.derivatives(t, state, maxStrain, dydt);
+    };
+    std::vector<double> f0(y.size()), perturbed(y.size()), f1(y.size());
+    rhs(t_s, y, f0);
+    ASSERT_TRUE(differenceKinematicJacobian(rhs, t_s, y, f0, difference, perturbed, f1));
+
+    // Entries are compared with the scale of their row's position or velocity blocks (the
+    // rope's stiffness dwarfs the drag's position terms). Forward differences are good to
+    // ~1e-7 of that scale in the position columns; in the velocity columns their steps of
+    // 1e-10-1e-9 m/s against accelerations of tens of m/s^2 leave round-off of ~1e-4 of it.
+    const int size = model.stateSize();
+    double worst = 0.0;
+    for (int row = 0; row < size; ++row) {
+      if (row % 6 < 3) continue;  // q rows: exact in both
+      double positionScale = 0.0, velocityScale = 0.0;
+      for (int column = 0; column < size; ++column) {
+        double& scale = column % 6 < 3 ? positionScale : velocityScale;
+        scale = std::max(scale, std::abs(difference.element(row, column)));
+      }
+      for (int column = 0; column < size; ++column) {
+        const bool positionColumn = column % 6 < 3;
+        const double scale = positionColumn ? positionScale : velocityScale;
+        const double tolerance = positionColumn ? 1e-5 : 1e-3;
+        const double a = analytic.element(row, column), d = difference.element(row, column);
+        const double error = std::abs(a - d) / (scale + 1e-12);
+        worst = std::max(worst, error);
+        EXPECT_LT(error, tolerance) << "row " << row << " column " << column << ": analytic " << a << ", differences " << d;
+      }
+    }
+    EXPECT_GT(worst, 0.0);  // the two are computed independently
+  }
+}
+
+// A line along +X in a current along +X: no entry couples Y to X or Z (so Y stays exactly 0).
+TEST(AnalyticJacobian, KeepsAVerticalPlaneLineInItsPlane) {
+  const Model model(testing::paperModelDef(0.3, 1.0));
+  const StaticsResult statics = solveStatics(model);
+  ASSERT_TRUE(statics.converged);
+  std::vector<double> y = statics.state.y;
+  std::vector<double> maxStrain = statics.state.maxStrain;
+  tautVirgin(model, y, maxStrain);
+  Dynamics dynamics(model, model.ocean);
+  KinematicMatrix analytic(model.freeNodeCount(), 3);
+  dynamics.jacobian(7.0, y, maxStrain, analytic);
+  for (int row = 0; row < model.stateSize(); ++row)
+    for (int column = 0; column < model.stateSize(); ++column) {
+      const bool rowY = row % 3 == 1, columnY = column % 3 == 1;
+      if (rowY != columnY) {
+        EXPECT_EQ(analytic.element(row, column), 0.0) << row << ", " << column;
+      }
+    }
+}
+
+}  // namespace
+}  // namespace buoysim
