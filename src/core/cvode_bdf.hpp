@@ -15,8 +15,9 @@ class CvodeBdf final : public Integrator {
  public:
   static constexpr int kMaxOrder = 2;
 
-  // Uses the problem's half-bandwidths for a SUNBandMatrix when both are >= 0, otherwise a
-  // dense matrix. Throws std::invalid_argument for an unusable problem or settings
+  // For a problem with kinematicBlockSize (and half-bandwidths) the kinematic block solver on
+  // a KinematicMatrix; otherwise the half-bandwidths for a SUNBandMatrix when both are >= 0,
+  // else a dense matrix. Throws std::invalid_argument for an unusable problem or settings
   // (including the fixed-step mode, which CVODE does not offer).
   CvodeBdf(OdeProblem problem, IntegratorSettings settings);
 
