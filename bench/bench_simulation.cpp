@@ -1,12 +1,16 @@
-// Simulation speed and accuracy: real-time factor (simulated s / wall s, one core) of the
+// Simulation speed and accuracy: real-time factor (simulated s / wall s, one core; and
+// simulated s / CPU s, which a machine shared with other work disturbs less) of the
 // paper's scenes per integrator, each against the same run at a 100x tighter tolerance, and
 // how the cost grows with the number of elements. Prints numbers; asserts nothing.
 //
-//   build/bench_simulation [--quick] [--bdf2-only] [--tol RTOL ATOL] [--set key=value ...] [scene.yaml ...]
+//   build/bench_simulation [--quick] [--implicit-only] [--tol RTOL ATOL] [--set KEY=VALUE ...] [--newtons] [scene.yaml ...]
 //   e.g. the paper buoy in a 200-component JONSWAP sea (issue 10's target, >= 500x):
-//   build/bench_simulation --quick --bdf2-only --tol 7e-6 7e-6 --set 'waves={type: jonswap, height_m: 1, period_s: 10}' scenes/paper.yaml
+//   build/bench_simulation --quick --implicit-only --tol 7e-6 7e-6 --set 'waves={type: jonswap, height_m: 1, period_s: 10}' scenes/paper.yaml
 //   (default: the paper, Table 1, crossing and twisted scenes, BDF2 at 7e-6 (the scenes' default)
-//   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene)
+//   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene). --implicit-only leaves
+//   out the Dopri5 runs (for quick A/B comparisons of the implicit method); --set overrides a
+//   scene key in every accuracy run (e.g. --set line.elements=160); --newtons prints each
+//   loose run's statistics in N to 17 digits (for convergence checks).
 #include <fmt/core.h>
 
 #include <chrono>
@@ -28,7 +32,7 @@ using namespace buoysim;
 struct Measured {
   RunningStatistics top_N;
   double wall_s = 0.0;
-  double cpu_s = 0.0;  // this process's CPU time: what a shared machine's other work does not inflate
+  double cpu_s = 0.0;  // the process's CPU time: what the run costs on a core of its own
   long steps = 0;
   long rhsEvaluations = 0;
   double simulated_s = 0.0;
@@ -53,47 +57,49 @@ Measured run(const SceneDef& scene) {
   return measured;
 }
 
+bool gPrintNewtons = false;  // --newtons: the loose run's statistics in N to 17 digits
+
 double relative(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
 
-// Overrides given with --set, applied to every scene before the bench's own.
-std::vector<std::string> gOverrides;
-
-std::vector<std::string> withOverrides(std::vector<std::string> own) {
-  own.insert(own.begin(), gOverrides.begin(), gOverrides.end());
-  return own;
-}
-
-void compare(const std::string& path, const char* method, double rtol, double atol) {
-  const std::string m = fmt::format("simulation.integrator.method={}", method);
-  const SceneDef loose = loadScene(path, withOverrides({m, fmt::format("simulation.integrator.rtol={}", rtol),
-                                                        fmt::format("simulation.integrator.atol={}", atol)}));
-  const SceneDef tight = loadScene(path, withOverrides({m, fmt::format("simulation.integrator.rtol={}", rtol / 100),
-                                                        fmt::format("simulation.integrator.atol={}", atol / 100)}));
+void compare(const std::string& path, const std::vector<std::string>& overrides, const char* method, double rtol,
+             double atol) {
+  auto withTolerance = [&](double r, double a) {
+    std::vector<std::string> keys = overrides;
+    keys.push_back(fmt::format("simulation.integrator.method={}", method));
+    keys.push_back(fmt::format("simulation.integrator.rtol={}", r));
+    keys.push_back(fmt::format("simulation.integrator.atol={}", a));
+    return keys;
+  };
+  const SceneDef loose = loadScene(path, withTolerance(rtol, atol));
+  const SceneDef tight = loadScene(path, withTolerance(rtol / 100, atol / 100));
   const Measured a = run(loose);
   const Measured b = run(tight);
   const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
                                  relative(a.top_N.min(), b.top_N.min()),
                                  relative(a.top_N.standardDeviation(), b.top_N.standardDeviation())});
-  fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f} (CPU time {:7.0f})  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
+  fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f} (cpu {:7.0f})  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
              "  worst stat diff vs 100x tighter {:.4f} %  (tight RTF {:.0f})\n",
              path, method, rtol, atol, a.simulated_s / a.wall_s, a.simulated_s / a.cpu_s, a.steps, a.rhsEvaluations, toPoundsForce(a.top_N.mean()),
              toPoundsForce(a.top_N.max()), toPoundsForce(a.top_N.min()), toPoundsForce(a.top_N.standardDeviation()),
              100.0 * worst, b.simulated_s / b.wall_s);
+  if (gPrintNewtons)
+    fmt::print("  top tension (N) at rtol {:.0e}: mean {:.17g} max {:.17g} min {:.17g} std {:.17g}\n", rtol,
+               a.top_N.mean(), a.top_N.max(), a.top_N.min(), a.top_N.standardDeviation());
 }
 
-void scaling(const std::string& path) {
+void scaling(const std::string& path, const std::vector<const char*>& methods) {
   fmt::print("\ncost against the number of elements ({}, 120 s simulated):\n", path);
   for (int n : {10, 20, 40, 80, 160}) {
-    for (const char* method : {"bdf2", "dopri5"}) {
+    for (const char* method : methods) {
       const double rtol = std::string(method) == "bdf2" ? 1e-6 : 1e-8;
-      const SceneDef scene = loadScene(path, withOverrides({fmt::format("line.elements={}", n), "simulation.duration_s=120",
-                                                            "simulation.analysis_start_s=20",
-                                                            fmt::format("simulation.integrator.method={}", method),
-                                                            fmt::format("simulation.integrator.rtol={}", rtol),
-                                                            fmt::format("simulation.integrator.atol={}", rtol)}));
+      const SceneDef scene = loadScene(path, {fmt::format("line.elements={}", n), "simulation.duration_s=120",
+                                              "simulation.analysis_start_s=20",
+                                              fmt::format("simulation.integrator.method={}", method),
+                                              fmt::format("simulation.integrator.rtol={}", rtol),
+                                              fmt::format("simulation.integrator.atol={}", rtol)});
       const Measured m = run(scene);
-      fmt::print("  n {:4d}  {:<7} RTF {:8.1f}  steps {:7d}  mean top tension {:7.2f} lbf\n", n, method,
-                 m.simulated_s / m.wall_s, m.steps, toPoundsForce(m.top_N.mean()));
+      fmt::print("  n {:4d}  {:<7} RTF {:8.1f} (cpu {:8.1f})  steps {:7d}  mean top tension {:7.2f} lbf\n", n, method,
+                 m.simulated_s / m.wall_s, m.simulated_s / m.cpu_s, m.steps, toPoundsForce(m.top_N.mean()));
     }
   }
 }
@@ -101,19 +107,23 @@ void scaling(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // --quick: only the accuracy table (no element scaling); --tol R A: one BDF2 tolerance pair.
+  // --quick: only the accuracy table (no element scaling); --tol R A: one BDF2 tolerance pair;
+  // --implicit-only: no Dopri5 runs.
   std::vector<std::string> scenes;
   bool quick = false;
-  bool bdf2Only = false;  // --bdf2-only: no explicit reference (slow in a sea of many components)
+  bool implicitOnly = false;
+  std::vector<std::string> overrides;
   std::vector<std::pair<double, double>> bdf2Tolerances{{7e-6, 7e-6}, {1e-6, 1e-6}};
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
     if (argument == "--quick") {
       quick = true;
-    } else if (argument == "--bdf2-only") {
-      bdf2Only = true;
+    } else if (argument == "--implicit-only") {
+      implicitOnly = true;
+    } else if (argument == "--newtons") {
+      gPrintNewtons = true;
     } else if (argument == "--set" && i + 1 < argc) {
-      gOverrides.emplace_back(argv[++i]);
+      overrides.push_back(argv[++i]);
     } else if (argument == "--tol" && i + 2 < argc) {
       bdf2Tolerances = {{std::stod(argv[i + 1]), std::stod(argv[i + 2])}};
       i += 2;
@@ -128,9 +138,9 @@ int main(int argc, char** argv) {
               "scenes/table1_h2_u030.yaml", "scenes/crossing.yaml", "scenes/twisted.yaml"};
   fmt::print("real-time factor and accuracy (statistics of the top tension over the analysis window):\n");
   for (const std::string& path : scenes) {
-    for (const auto& [rtol, atol] : bdf2Tolerances) compare(path, "bdf2", rtol, atol);
-    if (!bdf2Only) compare(path, "dopri5", 1e-8, 1e-8);
+    for (const auto& [rtol, atol] : bdf2Tolerances) compare(path, overrides, "bdf2", rtol, atol);
+    if (!implicitOnly) compare(path, overrides, "dopri5", 1e-8, 1e-8);
   }
-  if (!quick) scaling(scenes.front());
+  if (!quick) scaling(scenes.front(), implicitOnly ? std::vector<const char*>{"bdf2"} : std::vector<const char*>{"bdf2", "dopri5"});
   return 0;
 }
