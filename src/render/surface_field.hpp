@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 
 #include "core/ocean.hpp"
 
@@ -14,11 +15,16 @@ namespace buoysim {
 struct SurfaceField {
   // eta(X, Y, t), metres above the mean level. Called some 10^4 times a frame: keep it cheap.
   std::function<double(double x_m, double y_m, double t_s)> elevation_m;
+  // Optional, the same on the grid x_i = x0 + i dx (i < nx), y_j = y0 + j dy (j < ny) into
+  // out[j nx + i]: much cheaper for a sea of many components (Ocean::elevationGrid_m).
+  std::function<void(double x0_m, double dx_m, int nx, double y0_m, double dy_m, int ny, double t_s,
+                     std::span<double> out_m)>
+      elevationGrid_m;
   double dominantWavelength_m = 0.0;  // sets the sampling and grid spacing; 0 = a calm sea
   double amplitude_m = 0.0;           // the largest |eta| expected: framing headroom, crest shading
 };
 
-// The physics' own ocean: long-crested waves travelling along +X.
+// The physics' own ocean: its regular wave or irregular sea, in its directions.
 SurfaceField oceanSurface(const Ocean& ocean);
 
 }  // namespace buoysim

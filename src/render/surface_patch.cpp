@@ -37,11 +37,17 @@ void SurfacePatch::sample(double t_s, std::vector<float>& texels) const {
   const auto n = static_cast<std::size_t>(size_);
   texels.resize(kChannels * n * n);
   const auto eta = [&texels, n](std::size_t i, std::size_t j) { return texels[kChannels * (j * n + i)]; };
-  for (std::size_t j = 0; j < n; ++j) {
-    const double y_m = origin_m_.y() + spacing_m_ * static_cast<double>(j);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double x_m = origin_m_.x() + spacing_m_ * static_cast<double>(i);
-      texels[kChannels * (j * n + i)] = static_cast<float>(field_.elevation_m(x_m, y_m, t_s));
+  if (field_.elevationGrid_m) {
+    gridScratch_m_.resize(n * n);
+    field_.elevationGrid_m(origin_m_.x(), spacing_m_, size_, origin_m_.y(), spacing_m_, size_, t_s, gridScratch_m_);
+    for (std::size_t k = 0; k < n * n; ++k) texels[kChannels * k] = static_cast<float>(gridScratch_m_[k]);
+  } else {
+    for (std::size_t j = 0; j < n; ++j) {
+      const double y_m = origin_m_.y() + spacing_m_ * static_cast<double>(j);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x_m = origin_m_.x() + spacing_m_ * static_cast<double>(i);
+        texels[kChannels * (j * n + i)] = static_cast<float>(field_.elevation_m(x_m, y_m, t_s));
+      }
     }
   }
   // Central differences inside, one-sided at the edges.

@@ -50,6 +50,7 @@ class SurfacePatch {
   int size_ = kMinSize;
   double spacing_m_ = 1.0;
   Eigen::Vector2d origin_m_ = Eigen::Vector2d::Zero();
+  mutable std::vector<double> gridScratch_m_;  // the field's grid evaluation, reused every frame
 };
 
 }  // namespace buoysim

@@ -30,7 +30,9 @@ const RecordedPaperRun& paperRun() {
     result.scene = loadScene("scenes/paper.yaml", {"simulation.duration_s=40", "simulation.analysis_start_s=10"});
     const Model model(result.scene.model);
     const StaticsResult statics = solveStatics(model);
-    result.dir = std::filesystem::temp_directory_path() / "buoysim_test_nodes_csv_run";
+    // One folder per test: ctest runs the tests of this file in parallel processes.
+    result.dir = std::filesystem::temp_directory_path() /
+                 (std::string("buoysim_test_nodes_csv_run_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(result.dir);
     app::simulateAndRecord(result.scene, "scenes/paper.yaml", model, statics, result.dir);
     simulate(model, result.scene.simulation, statics.state, outputGrid(result.scene.simulation), [&](const Frame& frame) {
