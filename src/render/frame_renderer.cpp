@@ -353,6 +353,7 @@ void FrameRenderer::draw(const Frame& frame) {
   readings.title = title_;
   readings.time_s = frame.time_s;
   readings.waveHeight_m = model_.ocean.waveHeight_m();
+  readings.irregularSea = model_.ocean.irregularSea() != nullptr;
   readings.wavePeriod_s = model_.ocean.wavePeriod_s();
   readings.waveDirection_deg =
       bearing_deg(std::cos(model_.ocean.waveDirection_rad()), std::sin(model_.ocean.waveDirection_rad()));

@@ -58,7 +58,8 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
   // Title and sea state, top left.
   const std::string waves =
       readings.waveHeight_m > 0.0
-          ? fmt::format("H {:.2f} m   T {:.1f} s   towards {:.0f}\u00b0", readings.waveHeight_m, readings.wavePeriod_s,
+          ? fmt::format("{} {:.2f} m   {} {:.1f} s   towards {:.0f}\u00b0", readings.irregularSea ? "Hs" : "H",
+                        readings.waveHeight_m, readings.irregularSea ? "Tp" : "T", readings.wavePeriod_s,
                         readings.waveDirection_deg)
           : std::string("no waves");
   const std::string current = readings.current_m_s > 0.0 ? fmt::format("current {:.2f} m/s towards {:.0f}\u00b0",

@@ -17,6 +17,7 @@ struct HudReadings {
   double time_s = 0.0;
   double waveHeight_m = 0.0;
   double wavePeriod_s = 0.0;
+  bool irregularSea = false;       // then the heights and periods are H_s and T_p
   double waveDirection_deg = 0.0;  // towards, from north (+X) clockwise seen from above
   double current_m_s = 0.0;          // at the surface
   double currentDirection_deg = 0.0;
