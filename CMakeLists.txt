@@ -44,6 +44,12 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(SUNDIALS REQUIRED)
+# NLopt's C++ package (Debian: libnlopt-cxx-dev) for `buoysim fit`.
+# Debian installs the C and the C++ packages under the same name: look in the C++ one first.
+find_package(NLopt REQUIRED CONFIG HINTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx")
+if(NOT TARGET NLopt::nlopt_cxx)
+  message(FATAL_ERROR "NLopt's C++ library (NLopt::nlopt_cxx) not found: install libnlopt-cxx-dev")
+endif()
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 

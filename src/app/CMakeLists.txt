@@ -3,6 +3,15 @@ add_library(buoysim_app STATIC
   check_command.cpp
   duration_option.cpp
   figures_command.cpp
+  fit_command.cpp
+  fit_evaluator.cpp
+  fit_file.cpp
+  fit_objective.cpp
+  fit_report.cpp
+  fit_scenes.cpp
+  fit_search.cpp
+  fit_sensitivity.cpp
+  fitted_scene.cpp
   interrupt.cpp
   output_folder.cpp
   paper_figures.cpp
@@ -24,7 +33,7 @@ add_library(buoysim_app STATIC
 )
 target_include_directories(buoysim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis CLI11::CLI11 fmt::fmt
-                      nlohmann_json::nlohmann_json PRIVATE buoysim_options)
+                      nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt_cxx buoysim_options)
 
 add_executable(buoysim main.cpp)
 target_link_libraries(buoysim PRIVATE buoysim_app buoysim_options)

@@ -18,5 +18,6 @@ void addSimulateCommand(CLI::App& app, int& exitCode);
 void addRenderCommands(CLI::App& app, int& exitCode);  // render and run
 void addFiguresCommand(CLI::App& app, int& exitCode);
 void addSweepCommand(CLI::App& app, int& exitCode);
+void addFitCommand(CLI::App& app, int& exitCode);
 
 }  // namespace buoysim::app

@@ -17,6 +17,7 @@
 #include "app/statics_report.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace buoysim::app {
 
@@ -61,7 +62,11 @@ int sceneFigures(const SceneOptions& options) {
 int paperFigures(const FiguresOptions& options) {
   PaperFiguresOptions paper;
   paper.scenesDir = options.scenesDir;
-  paper.outputDir = options.scene.outputDir.empty() ? std::filesystem::path("output") / "paper_figures"
+  paper.scenePath = options.scene.scenePath;
+  // Another system's figures go beside the paper's own, not over them.
+  const std::string folder =
+      paper.scenePath.empty() ? "paper_figures" : "paper_figures_" + loadScene(paper.scenePath, options.scene.overrides).name;
+  paper.outputDir = options.scene.outputDir.empty() ? std::filesystem::path("output") / folder
                                                     : std::filesystem::path(options.scene.outputDir);
   paper.threads = options.threads;
   claimOutputDir(paper.outputDir, options.scene.force);
@@ -84,7 +89,9 @@ void addFiguresCommand(CLI::App& app, int& exitCode) {
   CLI::App* command = app.add_subcommand("figures", "Run a scene and write its figures (profile, tension "
                                                     "profile, time series, range graph, watch circle, plan), or "
                                                     "with --paper the paper's Fig. 6-8 and Tables 1-2");
-  command->add_option("scene", options->scene.scenePath, "Scene file (YAML), e.g. scenes/paper.yaml");
+  command->add_option("scene", options->scene.scenePath,
+                      "Scene file (YAML), e.g. scenes/paper.yaml; with --paper, the system to draw the paper's "
+                      "figures for (default: the paper's scenes), e.g. scenes/paper_identified.yaml");
   command->add_option("-o,--output", options->scene.outputDir,
                       "Output folder (default: output/<scene name>, or output/paper_figures)");
   command->add_option("--set", options->scene.overrides,
@@ -96,8 +103,8 @@ void addFiguresCommand(CLI::App& app, int& exitCode) {
   command->add_option("--threads", options->threads, "With --paper: runs at once (default: all cores)")
       ->check(CLI::PositiveNumber);
   command->callback([options, &exitCode] {
-    if (options->paper == !options->scene.scenePath.empty())
-      throw CLI::ValidationError("figures", "give either a scene file or --paper");
+    if (!options->paper && options->scene.scenePath.empty())
+      throw CLI::ValidationError("figures", "give a scene file or --paper (with a scene file: that system's paper figures)");
     exitCode = options->paper ? paperFigures(*options) : sceneFigures(options->scene);
   });
 }

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   addRenderCommands(app, exitCode);
   addFiguresCommand(app, exitCode);
   addSweepCommand(app, exitCode);
+  addFitCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -185,10 +185,19 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
   const std::array<const char*, 3> sweepFiles = {"fig6_profiles.sweep.yaml", "fig7_current.sweep.yaml",
                                                  "fig8_waveheight.sweep.yaml"};
   for (std::size_t s = 0; s < sweeps.size(); ++s)
-    sweeps[s].def = loadSweep((options.scenesDir / sweepFiles[s]).string(), options.overrides);
+    sweeps[s].def = loadSweep((options.scenesDir / sweepFiles[s]).string(), options.overrides, options.scenePath);
   std::vector<Table1Run> table1;
-  for (const PaperTable1Case& paper : paperTable1())
-    table1.push_back({&paper, loadScene((options.scenesDir / paper.scene).string(), options.overrides), {}});
+  for (const PaperTable1Case& paper : paperTable1()) {
+    if (options.scenePath.empty()) {
+      table1.push_back({&paper, loadScene((options.scenesDir / paper.scene).string(), options.overrides), {}});
+      continue;
+    }
+    std::vector<std::string> overrides = options.overrides;
+    overrides.push_back(fmt::format("waves.height_m={:g}", paper.waveHeight_m));
+    overrides.push_back(fmt::format("current.speed_m_s={:g}", paper.current_m_s));
+    overrides.push_back(fmt::format("name={}", std::filesystem::path(paper.scene).stem().string()));
+    table1.push_back({&paper, loadScene(options.scenePath, overrides), {}});
+  }
 
   // One pool over every run, so that the cores stay busy across the sweeps' boundaries.
   // The runs keep their analyses (Fig. 6 draws their mean profiles): 21 runs, a few MB.
@@ -197,7 +206,7 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
     for (const SweepRun& run : sweep.def.runs)
       jobs.push_back({&run.scene, sweep.def.scenePath, options.outputDir / sweep.def.name / "runs" / run.id, true});
   for (const Table1Run& run : table1)
-    jobs.push_back({&run.scene, (options.scenesDir / run.reference->scene).string(),
+    jobs.push_back({&run.scene, options.scenePath.empty() ? (options.scenesDir / run.reference->scene).string() : options.scenePath,
                     options.outputDir / "table1" / run.scene.name, true});
   std::vector<RunOutcome> outcomes = runInParallel(jobs, options.threads, "paper runs");
 

@@ -5,7 +5,8 @@
 //   fig7_current      top tension statistics against current, H = 1 m (Fig. 7)
 //   fig8_waveheight   top tension statistics against wave height, U = 1 m/s (Fig. 8)
 //   table1, table2    ours against the paper's Tables 1 and 2 (.md and .csv)
-// and each run's outputs under <sweep>/runs/<id>/ and table1/<scene>/.
+// and each run's outputs under <sweep>/runs/<id>/ and table1/<scene>/. With a scenePath the
+// same figures and tables are drawn for that system.
 #pragma once
 
 #include <filesystem>
@@ -16,6 +17,9 @@ namespace buoysim::app {
 
 struct PaperFiguresOptions {
   std::filesystem::path scenesDir = "scenes";  // holds the sweep files and Table 1 scenes
+  // The system to run instead of the paper's scenes (e.g. scenes/paper_identified.yaml):
+  // the sweeps run on it, and the Table 1 cases are it at their wave height and current.
+  std::string scenePath;
   std::filesystem::path outputDir = "output/paper_figures";
   unsigned threads = 0;                        // 0: all cores
   std::vector<std::string> overrides;          // --set, applied to every scene

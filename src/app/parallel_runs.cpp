@@ -46,6 +46,7 @@ RunOutcome executeRun(const RunJob& job) {
   outcome.failure = result.failure;
   outcome.top_N = recorder.statistics().top_N;
   outcome.anchor_N = recorder.statistics().anchor_N;
+  outcome.buoyDraft_m = recorder.statistics().buoyDraft_m;
   outcome.maxUtilisation = recorder.maxUtilisation();
   outcome.analysis = std::move(analysis);
   outcome.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -24,7 +24,7 @@ namespace buoysim::app {
 struct RunJob {
   const SceneDef* scene = nullptr;      // outlives the pool
   std::string scenePath;                // for the summary
-  std::filesystem::path outputDir;
+  std::filesystem::path outputDir;      // empty: write no file, keep the statistics only
   // Keep the run's RunAnalysis in its outcome, for figures: whole-run traces, three doubles
   // per sample (150-300 kB for 600 s at 0.1 s). Off for sweeps, whose memory must not grow
   // with the run count.
@@ -36,12 +36,13 @@ struct RunOutcome {
   std::string failure;                  // why it failed (statics, divergence, an exception)
   RunningStatistics top_N;              // over the analysis window
   RunningStatistics anchor_N;
+  RunningStatistics buoyDraft_m;        // over the analysis window
   double maxUtilisation = 0.0;          // largest T / B_s of any element at any sample
   double wallTime_s = 0.0;
   std::shared_ptr<const RunAnalysis> analysis;  // null unless the job kept it and the run started
 };
 
-// threads = 0: all cores. Polls the interrupt flag; runs not started after an interrupt
+// threads = 0: all cores; an empty progressLabel draws no progress bar. Polls the interrupt flag; runs not started after an interrupt
 // are reported Interrupted.
 std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned threads,
                                       const std::string& progressLabel);

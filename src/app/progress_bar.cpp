@@ -11,7 +11,7 @@ ProgressBar::ProgressBar(std::string label, double total, std::string rateUnit)
     : label_(std::move(label)),
       total_(total),
       rateUnit_(std::move(rateUnit)),
-      enabled_(::isatty(STDERR_FILENO) == 1),
+      enabled_(!label_.empty() && ::isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()),
       lastDraw_(start_) {}
 

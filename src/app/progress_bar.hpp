@@ -10,7 +10,8 @@ namespace buoysim::app {
 class ProgressBar {
  public:
   // total: the amount of work (e.g. simulated seconds or frames); rateUnit labels the speed,
-  // e.g. "x real time" with rateScale = 1 (work per wall second) or "frames/s".
+  // e.g. "x real time" with rateScale = 1 (work per wall second) or "frames/s". An empty
+  // label draws nothing (a caller that shows its own progress line).
   ProgressBar(std::string label, double total, std::string rateUnit);
   ~ProgressBar();
   void update(double done);

@@ -84,12 +84,13 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
 RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
                          const std::filesystem::path& outputDir)
     : scene_(scene), scenePath_(scenePath), model_(model), outputDir_(outputDir), grid_s_(outputGrid(scene.simulation)) {
+  window_.start_s = scene.simulation.analysis_start_s;
+  window_.end_s = scene.simulation.duration_s;
+  if (outputDir_.empty()) return;
   ensureDirectory(outputDir_);
   timeseries_ = std::make_unique<CsvWriter>(outputDir_ / "timeseries.csv",
                                             timeseriesColumns(model, scene.simulation.element_tensions));
   nodes_ = std::make_unique<CsvWriter>(outputDir_ / "nodes.csv", nodeColumns(model));
-  window_.start_s = scene.simulation.analysis_start_s;
-  window_.end_s = scene.simulation.duration_s;
 }
 
 RunRecorder::~RunRecorder() = default;
@@ -100,22 +101,11 @@ void RunRecorder::record(const Frame& frame) {
   if (nextGridIndex_ >= grid_s_.size() || std::abs(grid_s_[nextGridIndex_] - frame.time_s) > kTimeTolerance_s) return;
   ++nextGridIndex_;
 
-  row_ = {frame.time_s,       frame.nodeX_m.front(),    frame.nodeY_m.front(), frame.nodeZ_m.front(),
-          frame.buoyDraft_m,  frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()};
-  if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
-  timeseries_->writeRow(row_);
-
-  row_.assign(1, frame.time_s);
-  for (int i = 0; i < frame.nodeCount(); ++i) {
-    row_.push_back(frame.nodeX_m[i]);
-    row_.push_back(frame.nodeY_m[i]);
-    row_.push_back(frame.nodeZ_m[i]);
-  }
-  nodes_->writeRow(row_);
-
+  if (timeseries_) writeRows(frame);
   if (frame.time_s >= window_.start_s - kTimeTolerance_s) {
     window_.top_N.add(frame.topTension_N());
     window_.anchor_N.add(frame.anchorTension_N());
+    window_.buoyDraft_m.add(frame.buoyDraft_m);
     window_.time_s.push_back(frame.time_s);
     window_.buoyX_m.push_back(frame.nodeX_m.front());
     window_.buoyY_m.push_back(frame.nodeY_m.front());
@@ -131,8 +121,24 @@ void RunRecorder::record(const Frame& frame) {
   }
 }
 
+void RunRecorder::writeRows(const Frame& frame) {
+  row_ = {frame.time_s,       frame.nodeX_m.front(),    frame.nodeY_m.front(), frame.nodeZ_m.front(),
+          frame.buoyDraft_m,  frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()};
+  if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
+  timeseries_->writeRow(row_);
+
+  row_.assign(1, frame.time_s);
+  for (int i = 0; i < frame.nodeCount(); ++i) {
+    row_.push_back(frame.nodeX_m[i]);
+    row_.push_back(frame.nodeY_m[i]);
+    row_.push_back(frame.nodeZ_m[i]);
+  }
+  nodes_->writeRow(row_);
+}
+
 nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run,
                                    std::span<const WindowAdjustment> adjustments) {
+  if (outputDir_.empty()) return {};
   timeseries_->commit();
   nodes_->commit();
   const double simulated_s = run.endTime_s;

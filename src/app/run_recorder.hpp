@@ -1,6 +1,7 @@
 // Records a dynamic run into output/<scene>/: timeseries.csv, nodes.csv and, at the end,
 // summary.json, plus the top- and anchor-tension statistics over the analysis window.
-// Frames not on the time-series grid (e.g. extra video frames) are ignored.
+// Frames not on the time-series grid (e.g. extra video frames) are ignored. With an empty
+// output folder it writes no file and keeps the statistics only (the runs of `fit`).
 #pragma once
 
 #include <filesystem>
@@ -26,6 +27,7 @@ struct TensionWindowStatistics {
   double end_s = 0.0;
   RunningStatistics top_N;
   RunningStatistics anchor_N;
+  RunningStatistics buoyDraft_m;  // s of eq. 26, for constraints on the hull kept dry (`fit`)
   // The buoy's horizontal track over the window, for the watch circle.
   std::vector<double> time_s, buoyX_m, buoyY_m;
 };
@@ -38,7 +40,8 @@ class RunRecorder {
 
   // The FrameSink body: writes the frame if it lies on the output grid.
   void record(const Frame& frame);
-  // Commits the CSVs and writes summary.json (with the windows --duration moved); returns the summary.
+  // Commits the CSVs and writes summary.json (with the windows --duration moved); returns the
+  // summary (null without an output folder).
   nlohmann::json finish(const StaticsResult& statics, const SimulationResult& run,
                         std::span<const WindowAdjustment> adjustments = {});
 
@@ -47,6 +50,8 @@ class RunRecorder {
   const std::filesystem::path& outputDir() const { return outputDir_; }
 
  private:
+  void writeRows(const Frame& frame);  // one row of timeseries.csv and of nodes.csv
+
   const SceneDef& scene_;
   std::string scenePath_;
   const Model& model_;

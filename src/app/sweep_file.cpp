@@ -153,7 +153,8 @@ std::string unitOfKeyPath(const std::string& keyPath) {
   return "-";
 }
 
-SweepDef loadSweep(const std::string& path, const std::vector<std::string>& sceneOverrides) {
+SweepDef loadSweep(const std::string& path, const std::vector<std::string>& sceneOverrides,
+                   const std::string& scenePath) {
   const NodeSource source = NodeSource::file(path);
   const YAML::Node root = parseSweepFile(path, source);
   ReadLog log;
@@ -175,7 +176,7 @@ SweepDef loadSweep(const std::string& path, const std::vector<std::string>& scen
   // that problems with the values and the key paths are reported together.
   if (scene.empty() || sweep.name.empty()) throw SceneError(log.sortedDiagnostics());
 
-  sweep.scenePath = resolveScenePath(path, scene);
+  sweep.scenePath = scenePath.empty() ? resolveScenePath(path, scene) : scenePath;
   if (!std::filesystem::is_regular_file(sweep.scenePath))
     failWith(source.at(root["scene"].Mark()), fmt::format("scene: no scene file at '{}'", sweep.scenePath));
   const SceneDef base = loadScene(sweep.scenePath, sceneOverrides);

@@ -39,8 +39,10 @@ struct SweepDef {
 };
 
 // Reads and checks the sweep file; sceneOverrides (--set) apply to the scene before the
-// file's `set`. Throws SceneError listing every problem.
-SweepDef loadSweep(const std::string& path, const std::vector<std::string>& sceneOverrides = {});
+// file's `set`; a non-empty scenePath replaces the file's `scene` (the same sweep on another
+// system, e.g. `figures --paper --scene`). Throws SceneError listing every problem.
+SweepDef loadSweep(const std::string& path, const std::vector<std::string>& sceneOverrides = {},
+                   const std::string& scenePath = {});
 
 // The unit of a key path from its suffix ("current.speed_m_s" -> "m/s"), "-" if none.
 std::string unitOfKeyPath(const std::string& keyPath);

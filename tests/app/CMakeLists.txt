@@ -31,3 +31,11 @@ add_dependencies(test_cli_video buoysim)
 buoysim_add_test(test_cli_load test_sweep_load.cpp)
 target_link_libraries(test_cli_load PRIVATE buoysim_process_runner buoysim_plot nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_load buoysim)
+
+# `buoysim fit`: the objective, synthetic identifications, sensitivities and constraints on
+# short coarse runs (the library), and the command's refusals and resume (the binary).
+buoysim_add_test(test_fit test_fit.cpp)
+target_link_libraries(test_fit PRIVATE buoysim_app)
+buoysim_add_test(test_fit_command test_fit_command.cpp)
+target_link_libraries(test_fit_command PRIVATE buoysim_process_runner nlohmann_json::nlohmann_json)
+add_dependencies(test_fit_command buoysim)

@@ -1,0 +1,99 @@
+// One evaluation of a fit: every case run at the same parameter values, all at once on a
+// pool of threads through the sweep's code (runInParallel), scored on the targets and
+// constraints. Evaluations are cached by their parameter values (exactly, bit for bit) in
+// <output>/fit_cache.json, rewritten atomically after each new one, so that an interrupted
+// fit started again repeats the same search (NLopt is seeded) and finds its first
+// evaluations there instead of running them.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/fit_file.hpp"
+#include "app/fit_objective.hpp"
+
+namespace buoysim::app {
+
+// Which runs an evaluation makes: the global stage's (the fit file's search.global.set
+// applied, e.g. shorter runs) or the full cases.
+enum class FitFidelity { Global, Full };
+
+struct FitEvaluation {
+  std::size_t number = 0;  // 1-based, in the order first asked for
+  FitFidelity fidelity = FitFidelity::Full;
+  std::string stage;       // "start", "global", "local", "sensitivity"
+  std::vector<double> values;
+  std::vector<CaseStatistics> cases;
+  FitScore score;
+  bool fromCache = false;  // read from fit_cache.json rather than run
+  double wall_s = 0.0;     // of its runs (0 from the cache)
+};
+
+// Thrown when the evaluator stops the search: a signal (Ctrl-C) or the evaluation limit
+// of --stop-after. Every evaluation finished before it is in the cache.
+class FitStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct FitEvaluatorOptions {
+  std::filesystem::path cachePath;            // empty: no cache on disk
+  unsigned threads = 0;                       // 0: all cores
+  std::optional<std::size_t> stopAfterNew;    // stop before running more new evaluations than this
+  std::size_t plannedEvaluations = 0;         // for the progress line's ETA
+  bool progress = true;                       // the progress line on stderr
+};
+
+class FitEvaluator {
+ public:
+  FitEvaluator(const FitDef& fit, FitEvaluatorOptions options);
+
+  // The evaluation at these values (a repeated request returns the first one).
+  const FitEvaluation& evaluate(std::span<const double> values, FitFidelity fidelity, const std::string& stage);
+
+  // Every evaluation asked for, in order; references stay valid as it grows.
+  const std::deque<FitEvaluation>& history() const { return history_; }
+  std::size_t newEvaluations() const { return newEvaluations_; }
+  std::size_t cachedEvaluations() const { return history_.size() - newEvaluations_; }
+  // Entries found in the cache file when the evaluator started; a note when it was not used.
+  std::size_t cacheEntriesAtStart() const { return cacheEntriesAtStart_; }
+  const std::string& cacheNote() const { return cacheNote_; }
+  // The best objective so far among evaluations that meet every constraint.
+  std::optional<double> bestFeasibleObjective() const { return bestFeasible_; }
+  void finishProgress();
+
+ private:
+  std::string keyOf(std::span<const double> values, FitFidelity fidelity) const;
+  std::vector<CaseStatistics> runCases(std::span<const double> values, FitFidelity fidelity);
+  void loadCache();
+  void saveCache() const;
+  void showProgress(const FitEvaluation& evaluation);
+
+  const FitDef& fit_;
+  FitEvaluatorOptions options_;
+  std::string fingerprint_;
+  std::map<std::string, std::vector<CaseStatistics>> cache_;  // key -> the cases' statistics
+  std::map<std::string, std::size_t> asked_;                  // key -> index in history_
+  std::deque<FitEvaluation> history_;
+  std::size_t newEvaluations_ = 0;
+  double newWall_s_ = 0.0;
+  std::size_t cacheEntriesAtStart_ = 0;
+  std::string cacheNote_;
+  std::optional<double> bestFeasible_;
+  bool terminal_ = false;
+  bool lineOpen_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Whether every constraint margin is at least -tolerance (relative to its limit).
+bool meetsConstraints(const FitDef& fit, const FitScore& score, double tolerance = 1e-6);
+
+}  // namespace buoysim::app
