@@ -115,9 +115,9 @@ search:
   # stage then refines on the full cases (600 s, 40 elements, the scene's tolerances).
   global:
     algorithm: crs2
-    evaluations: 250
+    evaluations: 200
     set: {simulation.duration_s: 300, line.elements: 20, simulation.integrator.rtol: 1.0e-4,
           simulation.integrator.atol: 1.0e-4}
-  local: {algorithm: cobyla, evaluations: 40, relative_tolerance: 1.0e-3, initial_step: 0.05}
+  local: {algorithm: cobyla, evaluations: 80, relative_tolerance: 1.0e-3, initial_step: 0.05}
 
 sensitivity: {relative_step: 0.02}

@@ -48,7 +48,9 @@ int runFit(const FitOptions& options) {
   evaluatorOptions.cachePath = cachePath;
   evaluatorOptions.threads = options.threads;
   if (options.stopAfter > 0) evaluatorOptions.stopAfterNew = options.stopAfter;
-  evaluatorOptions.plannedEvaluations = plannedSearchEvaluations(fit);
+  const PlannedEvaluations planned = plannedSearchEvaluations(fit);
+  evaluatorOptions.plannedGlobal = planned.global;
+  evaluatorOptions.plannedFull = planned.full;
   FitEvaluator evaluator(fit, evaluatorOptions);
   if (!evaluator.cacheNote().empty()) fmt::print(stderr, "buoysim: note: {}\n", evaluator.cacheNote());
   if (evaluator.cacheEntriesAtStart() > 0)

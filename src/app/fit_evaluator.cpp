@@ -165,7 +165,8 @@ const FitEvaluation& FitEvaluator::evaluate(std::span<const double> values, FitF
     evaluation.cases = runCases(values, fidelity);
     evaluation.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     ++newEvaluations_;
-    newWall_s_ += evaluation.wall_s;
+    ++newByFidelity_[static_cast<std::size_t>(fidelity)];
+    newWall_s_[static_cast<std::size_t>(fidelity)] += evaluation.wall_s;
     cache_.emplace(key, evaluation.cases);
     saveCache();
   }
@@ -173,6 +174,7 @@ const FitEvaluation& FitEvaluator::evaluate(std::span<const double> values, FitF
   if (fidelity == FitFidelity::Full && meetsConstraints(fit_, evaluation.score) &&
       (!bestFeasible_ || evaluation.score.objective < *bestFeasible_))
     bestFeasible_ = evaluation.score.objective;
+  ++askedByFidelity_[static_cast<std::size_t>(fidelity)];
   asked_.emplace(key, history_.size());
   history_.push_back(std::move(evaluation));
   showProgress(history_.back());
@@ -182,15 +184,24 @@ const FitEvaluation& FitEvaluator::evaluate(std::span<const double> values, FitF
 void FitEvaluator::showProgress(const FitEvaluation& evaluation) {
   if (!options_.progress) return;
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double perNew_s = newEvaluations_ > 0 ? newWall_s_ / static_cast<double>(newEvaluations_) : 0.0;
-  const std::size_t left =
-      options_.plannedEvaluations > history_.size() ? options_.plannedEvaluations - history_.size() : 0;
+  // What is left of each fidelity's plan at its own mean cost (a full run's until a global
+  // one has run: the upper bound).
+  const auto mean_s = [&](std::size_t f) {
+    return newByFidelity_[f] > 0 ? newWall_s_[f] / static_cast<double>(newByFidelity_[f]) : 0.0;
+  };
+  const std::size_t global = static_cast<std::size_t>(FitFidelity::Global), full = static_cast<std::size_t>(FitFidelity::Full);
+  const double full_s = mean_s(full) > 0.0 ? mean_s(full) : mean_s(global);
+  const double global_s = mean_s(global) > 0.0 ? mean_s(global) : full_s;
+  const auto left = [&](std::size_t planned, std::size_t f) {
+    return static_cast<double>(planned > askedByFidelity_[f] ? planned - askedByFidelity_[f] : 0);
+  };
+  const double eta_s = left(options_.plannedGlobal, global) * global_s + left(options_.plannedFull, full) * full_s;
   const std::string best = bestFeasible_ ? fmt::format("{:.4f}", *bestFeasible_) : std::string("-");
   const std::string line =
       fmt::format("fit {}: evaluation {} ({}, {} new, {} cached), objective {:.4f}, best {}, {} elapsed, ETA {}",
                   fit_.name, evaluation.number, evaluation.stage, newEvaluations_, cachedEvaluations(),
                   evaluation.score.objective, best, durationText(elapsed_s),
-                  perNew_s > 0.0 ? durationText(perNew_s * static_cast<double>(left)) : std::string("-"));
+                  full_s > 0.0 ? durationText(eta_s) : std::string("-"));
   if (terminal_) {
     fmt::print(stderr, "\r{:<130}", line);
     lineOpen_ = true;

@@ -6,6 +6,7 @@
 // evaluations there instead of running them.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <deque>
@@ -48,7 +49,8 @@ struct FitEvaluatorOptions {
   std::filesystem::path cachePath;            // empty: no cache on disk
   unsigned threads = 0;                       // 0: all cores
   std::optional<std::size_t> stopAfterNew;    // stop before running more new evaluations than this
-  std::size_t plannedEvaluations = 0;         // for the progress line's ETA
+  std::size_t plannedGlobal = 0;              // evaluations planned of each fidelity, for the
+  std::size_t plannedFull = 0;                // progress line's ETA
   bool progress = true;                       // the progress line on stderr
 };
 
@@ -84,7 +86,9 @@ class FitEvaluator {
   std::map<std::string, std::size_t> asked_;                  // key -> index in history_
   std::deque<FitEvaluation> history_;
   std::size_t newEvaluations_ = 0;
-  double newWall_s_ = 0.0;
+  std::array<std::size_t, 2> askedByFidelity_{};  // evaluations asked for, by FitFidelity
+  std::array<std::size_t, 2> newByFidelity_{};    // of them run here
+  std::array<double, 2> newWall_s_{};               // their wall time
   std::size_t cacheEntriesAtStart_ = 0;
   std::string cacheNote_;
   std::optional<double> bestFeasible_;

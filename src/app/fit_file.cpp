@@ -537,7 +537,9 @@ void checkCaseScenes(FitReader& reader, const FitDef& fit) {
           where = fmt::format("with {} = {:g} (its {} bound)", fit.parameters[p].keyPath, probe[p],
                               end == 0 ? "lower" : "upper");
         }
-        const std::vector<DefIssue> issues = caseSceneIssues(fit, fitCase, probe, fit.search.globalSet);
+        // Both stages' scenes: the global stage's overrides may make or unmake a problem.
+        std::vector<DefIssue> issues = caseSceneIssues(fit, fitCase, probe, {});
+        if (issues.empty()) issues = caseSceneIssues(fit, fitCase, probe, fit.search.globalSet);
         if (issues.empty()) continue;
         const SourceLocation at = p < fit.parameters.size() ? fit.parameters[p].where : SourceLocation{fit.path};
         reader.error(at, fmt::format("case '{}' {} is not a valid scene: {}: {}", fitCase.name, where,

@@ -175,10 +175,10 @@ double fromUnit(const FitParameter& parameter, double unit) {
   return parameter.lower + u * (parameter.upper - parameter.lower);
 }
 
-std::size_t plannedSearchEvaluations(const FitDef& fit) {
+PlannedEvaluations plannedSearchEvaluations(const FitDef& fit) {
   const std::size_t global =
       fit.search.global == GlobalAlgorithm::None ? 0 : static_cast<std::size_t>(fit.search.globalEvaluations);
-  return 1 + global + static_cast<std::size_t>(fit.search.localEvaluations) + 2 * fit.parameters.size();
+  return {global, 1 + static_cast<std::size_t>(fit.search.localEvaluations) + 2 * fit.parameters.size()};
 }
 
 FitSearchResult searchFit(const FitDef& fit, FitEvaluator& evaluator) {

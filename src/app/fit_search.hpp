@@ -34,7 +34,12 @@ double fromUnit(const FitParameter& parameter, double unit);
 // Runs both stages; FitStopped passes through (the cache keeps what was done).
 FitSearchResult searchFit(const FitDef& fit, FitEvaluator& evaluator);
 
-// Evaluations the search plans at most (for the progress line's ETA).
-std::size_t plannedSearchEvaluations(const FitDef& fit);
+// Evaluations the search plans at most, of the global stage's runs and of the full cases
+// (the start, the local stage, the sensitivities), for the progress line's ETA.
+struct PlannedEvaluations {
+  std::size_t global = 0;
+  std::size_t full = 0;
+};
+PlannedEvaluations plannedSearchEvaluations(const FitDef& fit);
 
 }  // namespace buoysim::app

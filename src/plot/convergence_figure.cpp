@@ -13,15 +13,38 @@ namespace {
 
 constexpr int kBestSlot = colour_slot::kInk;
 
-// The best objective so far at each point (none before the first point that counts).
-std::vector<std::optional<double>> bestSoFar(const ConvergenceFigure& figure) {
+// The best objective so far at each point among the points that count (or, with
+// counting = false, among the others: a global stage's cheaper runs), feasible ones only;
+// none before the first.
+std::vector<std::optional<double>> bestSoFar(const ConvergenceFigure& figure, bool counting = true) {
   std::vector<std::optional<double>> best;
   std::optional<double> running;
   for (const ConvergencePoint& point : figure.points) {
-    if (point.counts && point.feasible && (!running || point.objective < *running)) running = point.objective;
+    if (point.counts == counting && point.feasible && (!running || point.objective < *running))
+      running = point.objective;
     best.push_back(running);
   }
   return best;
+}
+
+// A best-so-far series as steps: each value holds until a better one comes, up to the last
+// point of its kind.
+void drawSteps(PlotStream& stream, const ConvergenceFigure& figure, const std::vector<std::optional<double>>& best,
+               bool counting, int lineStyle) {
+  std::size_t end = 0;
+  for (std::size_t i = 0; i < figure.points.size(); ++i)
+    if (figure.points[i].counts == counting) end = i + 1;
+  std::vector<double> stepX, stepY;
+  for (std::size_t i = 0; i < end; ++i) {
+    if (!best[i]) continue;
+    if (!stepY.empty() && stepY.back() != *best[i]) {
+      stepX.push_back(figure.points[i].evaluation);
+      stepY.push_back(stepY.back());
+    }
+    stepX.push_back(figure.points[i].evaluation);
+    stepY.push_back(*best[i]);
+  }
+  if (stepX.size() >= 2) drawPolyline(stream, stepX, stepY, kBestSlot, stream.style().lineWidth, lineStyle);
 }
 
 CsvTable tableOf(const ConvergenceFigure& figure) {
@@ -44,6 +67,11 @@ void draw(PlotStream& stream, const ConvergenceFigure& figure) {
                                  marker::kCircle, 0.6));
   legend.push_back(symbolEntry("violates a constraint", colour_slot::kMuted, marker::kOpenSquare, 0.6));
   legend.push_back(lineEntry("best so far (full runs, constraints met)", kBestSlot, style.lineWidth));
+  const auto cheaperBest = bestSoFar(figure, false);
+  const bool cheaperRuns = std::any_of(cheaperBest.begin(), cheaperBest.end(), [](const auto& b) { return b.has_value(); });
+  if (cheaperRuns)
+    legend.push_back(lineEntry("best so far of the global stage's runs", kBestSlot, style.lineWidth,
+                               line_style::kShortDash));
 
   std::vector<double> evaluation, objective;
   for (const ConvergencePoint& point : figure.points) {
@@ -76,18 +104,8 @@ void draw(PlotStream& stream, const ConvergenceFigure& figure) {
                 0.6);
     drawMarkers(stream, xOff, yOff, marker::kOpenSquare, colour_slot::kMuted, 0.6);
   }
-  // The best so far as steps: it holds until a better evaluation comes.
-  std::vector<double> stepX, stepY;
-  for (std::size_t i = 0; i < figure.points.size(); ++i) {
-    if (!best[i]) continue;
-    if (!stepY.empty() && stepY.back() != *best[i]) {
-      stepX.push_back(figure.points[i].evaluation);
-      stepY.push_back(stepY.back());
-    }
-    stepX.push_back(figure.points[i].evaluation);
-    stepY.push_back(*best[i]);
-  }
-  if (stepX.size() >= 2) drawPolyline(stream, stepX, stepY, kBestSlot, style.lineWidth);
+  drawSteps(stream, figure, best, true, line_style::kSolid);
+  if (cheaperRuns) drawSteps(stream, figure, cheaperBest, false, line_style::kShortDash);
   finishAxes(stream, spec);
   drawLegend(stream, spec.frame, legend, LegendPlacement::OutsideRight);
 }

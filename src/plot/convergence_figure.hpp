@@ -1,6 +1,7 @@
 // The convergence of a fit (`buoysim fit`): the objective of every evaluation against its
 // number, one marker colour per stage of the search, and the best objective so far among
-// the evaluations that meet the constraints, as a step line.
+// the evaluations that meet the constraints, as a step line (dashed: the same over a global
+// stage's cheaper runs, whose objective is not quite the full one).
 #pragma once
 
 #include <string>
@@ -15,7 +16,7 @@ struct ConvergencePoint {
   double objective = 0.0;
   std::size_t stage = 0;    // index into ConvergenceFigure::stages
   bool feasible = true;     // meets every constraint (and counts for the best so far)
-  bool counts = true;       // of the objective that "best so far" follows (full runs)
+  bool counts = true;       // a full run: of the objective that "best so far" follows
 };
 
 struct ConvergenceFigure {
