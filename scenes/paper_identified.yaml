@@ -1,11 +1,11 @@
 # Identified by `buoysim fit scenes/paper.fit.yaml` (fit 'paper_fit'): the scene scenes/paper.yaml with the values below written in.
-# Objective (weighted RMS of ln(ours / target) over 30 targets in 11 cases): 0.5208 before, 0.1303 after; report: fit_report.md.
+# Objective (weighted RMS of ln(ours / target) over 30 targets in 11 cases): 0.5208 before, 0.1181 after; report: fit_report.md.
 #   line.segments[0].length_m = 140
-#   line.segments[0].diameter_m = 0.0287203
-#   line.segments[0].mass_per_length_kg_m = 0.381879
+#   line.segments[0].diameter_m = 0.0200968
+#   line.segments[0].mass_per_length_kg_m = 0.186982
 #   line.segments[0].drag_normal = 1
 #   buoy.drag_x = 1.5
-#   buoy.diameter_m = 0.717294
+#   buoy.diameter_m = 0.710542
 #   buoy.mass_kg = 1500
 #   buoy.height_m = 8
 #
@@ -35,7 +35,7 @@ seabed:
 
 buoy:                      # small spar navigation buoy
   mass_kg: 1500
-  diameter_m: 0.717294
+  diameter_m: 0.710542
   height_m: 8
   drag_x: 1.5
   drag_z: 1.2
@@ -48,8 +48,8 @@ line:
     - name: rope
       type: synthetic
       length_m: 140         # scope 1.33
-      diameter_m: 0.0287203
-      mass_per_length_kg_m: 0.381879
+      diameter_m: 0.0200968
+      mass_per_length_kg_m: 0.186982
       specific_gravity: 0.89   # floats
       breaking_strength_N: 1.0e5
       drag_normal: 1

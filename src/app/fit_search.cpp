@@ -73,13 +73,18 @@ struct ConstraintContext {
   std::size_t index = 0;
 };
 
+// COBYLA's iterates close in on an active constraint from either side; aimed this far (of
+// the limit) inside it, its best points also pass the exact check of meetsConstraints.
+constexpr double kConstraintInset = 1e-3;
+
 // NLopt's form g(x) <= 0: the constraint's negative margin, relative to its limit.
 double stageConstraint(unsigned n, const double* x, double* /*gradient*/, void* data) {
   auto& context = *static_cast<ConstraintContext*>(data);
   const FitEvaluation* evaluation = context.stage->evaluate(n, x);
   if (evaluation == nullptr || !evaluation->score.completed) return 1.0;
   const FitConstraint& constraint = context.stage->fit->constraints[context.index];
-  return -evaluation->score.constraintMargins[context.index] / std::max(std::abs(constraint.limit), 1e-12);
+  return kConstraintInset -
+         evaluation->score.constraintMargins[context.index] / std::max(std::abs(constraint.limit), 1e-12);
 }
 
 nlopt::algorithm globalAlgorithm(GlobalAlgorithm algorithm) {
