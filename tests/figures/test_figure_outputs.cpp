@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <numeric>
 #include <string_view>
+
+#include <nlohmann/json.hpp>
 
 #include "app/paper_figures.hpp"
 #include "app/run_figures.hpp"
@@ -232,6 +235,41 @@ TEST(PaperFigures, ShortRunsWriteEveryFigureAndTableAndFig7IsAboutQuadratic) {
   const CsvTable profiles = CsvTable::read(dir / "fig6_profiles.csv");
   EXPECT_EQ(profiles.rowCount(), 6u * 21u);  // six currents, 21 nodes each
   EXPECT_TRUE(hasColumn(profiles, "x_m"));   // the paper's runs go along +X: Fig. 6 stays in X
+}
+
+}  // namespace
+}  // namespace buoysim::app
+
+namespace buoysim::app {
+namespace {
+
+nlohmann::json readSummary(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// `figures --paper SCENE`: every run of the figures and tables is that system, the Table 1
+// cases at their own wave height and current.
+TEST(PaperFigures, AnotherSceneRunsInEveryFigureAndTable) {
+  const auto dir = scratchDir("paper_scene");
+  PaperFiguresOptions options;
+  options.outputDir = dir;
+  options.scenePath = "scenes/paper_identified.yaml";
+  options.overrides = {"simulation.duration_s=60", "simulation.analysis_start_s=30", "line.elements=10",
+                       "buoy.mass_kg=777"};
+  const PaperFiguresResult result = writePaperFigures(options);
+  EXPECT_EQ(result.runCount, 21u);
+  EXPECT_EQ(result.failedRuns, 0u);
+  const nlohmann::json table1 = readSummary(dir / "table1" / "table1_h2_u030" / "summary.json");
+  EXPECT_EQ(table1["scene_file"], "scenes/paper_identified.yaml");
+  EXPECT_EQ(table1["parameters"]["buoy"]["mass_kg"], 777.0);
+  EXPECT_EQ(table1["parameters"]["waves"]["height_m"], 2.0);
+  EXPECT_EQ(table1["parameters"]["current"]["speed_m_s"], 0.3);
+  const nlohmann::json fig7 = readSummary(dir / "fig7_current" / "runs" / "run_005" / "summary.json");
+  EXPECT_EQ(fig7["parameters"]["buoy"]["mass_kg"], 777.0);
+  EXPECT_EQ(fig7["parameters"]["current"]["speed_m_s"], 3.0);
+  EXPECT_EQ(fig7["parameters"]["line"]["segments"][0]["length_m"],
+            loadScene("scenes/paper_identified.yaml").model.line.segments[0].length_m);
 }
 
 }  // namespace
