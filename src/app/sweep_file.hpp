@@ -40,7 +40,7 @@ struct SweepDef {
 
 // Reads and checks the sweep file; sceneOverrides (--set) apply to the scene before the
 // file's `set`; a non-empty scenePath replaces the file's `scene` (the same sweep on another
-// system, e.g. `figures --paper --scene`). Throws SceneError listing every problem.
+// system, e.g. `figures --paper SCENE`). Throws SceneError listing every problem.
 SweepDef loadSweep(const std::string& path, const std::vector<std::string>& sceneOverrides = {},
                    const std::string& scenePath = {});
 
