@@ -215,16 +215,23 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
   const std::array<const char*, 3> sweepFiles = {"fig6_profiles.sweep.yaml", "fig7_current.sweep.yaml",
                                                  "fig8_waveheight.sweep.yaml"};
   for (std::size_t s = 0; s < sweeps.size(); ++s)
-    sweeps[s].def = loadSweep((options.scenesDir / sweepFiles[s]).string(), options.overrides);
+    sweeps[s].def = loadSweep((options.scenesDir / sweepFiles[s]).string(), options.overrides, options.scenePath);
   std::vector<Table1Run> table1;
   for (const PaperTable1Case& paper : paperTable1()) {
-    const std::string path = (options.scenesDir / paper.scene).string();
-    Table1Run run{&paper, loadScene(path, options.overrides), {}, {}, {}};
+    // The paper's own scene for the case, or the one given (its H and U set to the case's).
+    const std::string path = options.scenePath.empty() ? (options.scenesDir / paper.scene).string() : options.scenePath;
+    std::vector<std::string> overrides = options.overrides;
+    if (!options.scenePath.empty()) {
+      overrides.push_back(fmt::format("waves.height_m={:g}", paper.waveHeight_m));
+      overrides.push_back(fmt::format("current.speed_m_s={:g}", paper.current_m_s));
+      overrides.push_back(fmt::format("name={}", std::filesystem::path(paper.scene).stem().string()));
+    }
+    Table1Run run{&paper, loadScene(path, overrides), {}, {}, {}};
     for (int seed = 1; seed <= options.irregularSeeds; ++seed) {
-      std::vector<std::string> overrides = options.overrides;
-      overrides.push_back(fmt::format("waves={{type: jonswap, height_m: {}, period_s: {}, seed: {}}}", paper.waveHeight_m,
-                                      kIrregularPeakPeriod_s, seed));
-      run.irregularScenes.push_back(loadScene(path, overrides));
+      std::vector<std::string> seaOverrides = overrides;
+      seaOverrides.push_back(fmt::format("waves={{type: jonswap, height_m: {}, period_s: {}, seed: {}}}",
+                                         paper.waveHeight_m, kIrregularPeakPeriod_s, seed));
+      run.irregularScenes.push_back(loadScene(path, seaOverrides));
       run.irregularScenes.back().name += fmt::format("_jonswap_seed{}", seed);
     }
     table1.push_back(std::move(run));
@@ -237,11 +244,11 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
     for (const SweepRun& run : sweep.def.runs)
       jobs.push_back({&run.scene, sweep.def.scenePath, options.outputDir / sweep.def.name / "runs" / run.id, true});
   for (const Table1Run& run : table1)
-    jobs.push_back({&run.scene, (options.scenesDir / run.reference->scene).string(),
+    jobs.push_back({&run.scene, options.scenePath.empty() ? (options.scenesDir / run.reference->scene).string() : options.scenePath,
                     options.outputDir / "table1" / run.scene.name, true});
   for (const Table1Run& run : table1)
     for (const SceneDef& scene : run.irregularScenes)
-      jobs.push_back({&scene, (options.scenesDir / run.reference->scene).string(),
+      jobs.push_back({&scene, options.scenePath.empty() ? (options.scenesDir / run.reference->scene).string() : options.scenePath,
                       options.outputDir / "table1" / scene.name, false});
   std::vector<RunOutcome> outcomes = runInParallel(jobs, options.threads, "paper runs");
 

@@ -49,6 +49,7 @@ RunOutcome executeRun(const RunJob& job) {
   const TensionExtremes extremes = recorder.extremes();
   outcome.zeroUpcrossingPeriod_s = extremes.zeroUpcrossingPeriod_s;
   outcome.mostProbableMaximum_N = extremes.mostProbableMaximum_N;
+  outcome.buoyDraft_m = recorder.statistics().buoyDraft_m;
   outcome.maxUtilisation = recorder.maxUtilisation();
   outcome.analysis = std::move(analysis);
   outcome.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

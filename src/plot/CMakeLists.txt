@@ -27,6 +27,7 @@ add_library(buoysim_plot STATIC
   plan_inset.cpp
   curve_panel.cpp
   sea_figures.cpp
+  convergence_figure.cpp
 )
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_plot PUBLIC buoysim_io buoysim_analysis_base PkgConfig::PLPLOT Threads::Threads
