@@ -264,14 +264,18 @@ TEST(PaperFigures, AnotherSceneRunsInEveryFigureAndTable) {
   options.scenePath = "scenes/paper_identified.yaml";
   options.overrides = {"simulation.duration_s=60", "simulation.analysis_start_s=30", "line.elements=10",
                        "buoy.mass_kg=777"};
+  options.irregularSeeds = 1;  // and one JONSWAP run per Table 1 case
   const PaperFiguresResult result = writePaperFigures(options);
-  EXPECT_EQ(result.runCount, 21u);
+  EXPECT_EQ(result.runCount, 24u);
   EXPECT_EQ(result.failedRuns, 0u);
   const nlohmann::json table1 = readSummary(dir / "table1" / "table1_h2_u030" / "summary.json");
   EXPECT_EQ(table1["scene_file"], "scenes/paper_identified.yaml");
   EXPECT_EQ(table1["parameters"]["buoy"]["mass_kg"], 777.0);
   EXPECT_EQ(table1["parameters"]["waves"]["height_m"], 2.0);
   EXPECT_EQ(table1["parameters"]["current"]["speed_m_s"], 0.3);
+  const nlohmann::json irregular = readSummary(dir / "table1" / "table1_h2_u030_jonswap_seed1" / "summary.json");
+  EXPECT_EQ(irregular["parameters"]["buoy"]["mass_kg"], 777.0);
+  EXPECT_EQ(irregular["parameters"]["waves"]["type"], "jonswap");
   const nlohmann::json fig7 = readSummary(dir / "fig7_current" / "runs" / "run_005" / "summary.json");
   EXPECT_EQ(fig7["parameters"]["buoy"]["mass_kg"], 777.0);
   EXPECT_EQ(fig7["parameters"]["current"]["speed_m_s"], 3.0);
