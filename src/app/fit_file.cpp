@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/fit_reader.hpp"
 #include "app/fit_scenes.hpp"
 #include "app/fitted_scene.hpp"
 #include "core/statistics.hpp"
@@ -29,8 +30,6 @@
 namespace buoysim::app {
 
 namespace {
-
-using Words = std::span<const std::string_view>;
 
 constexpr std::array<std::string_view, 10> kTopKeys = {"name",  "description", "scene",       "fitted_name", "set",
                                                        "parameters", "cases", "constraints", "search",   "sensitivity"};
@@ -53,148 +52,10 @@ constexpr std::array<std::string_view, 3> kTensionUnits = {"N", "kN", "lbf"};
 constexpr std::array<std::string_view, 5> kGlobalWords = {"none", "crs2", "direct_l", "mlsl", "isres"};
 constexpr std::array<std::string_view, 5> kLocalWords = {"auto", "bobyqa", "nelder_mead", "cobyla", "sbplx"};
 
-[[noreturn]] void failWith(const SourceLocation& where, std::string message) {
-  throw SceneError({Diagnostic{where, std::move(message)}});
-}
 
 bool isTension(FitOutput output) { return output == FitOutput::TopTension || output == FitOutput::AnchorTension; }
 
-std::string readText(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
-// Reads the fit file's YAML with every problem logged at its line and column, reading on
-// after each, so that one pass reports them all.
-class FitReader {
- public:
-  FitReader(const std::string& path, ReadLog& log) : path_(path), source_(NodeSource::file(path)), log_(log) {}
-
-  const std::string& path() const { return path_; }
-  SourceLocation at(const YAML::Node& node) const { return source_.at(node.Mark()); }
-  SourceLocation at(const YAML::Mark& mark) const { return source_.at(mark); }
-  void error(const YAML::Node& node, std::string message) { log_.error(at(node), std::move(message)); }
-  void error(const SourceLocation& where, std::string message) { log_.error(where, std::move(message)); }
-  ReadLog& log() { return log_; }
-
-  YAML::Node parse() {
-    if (!std::ifstream(path_, std::ios::binary)) failWith({path_}, "cannot open the fit file");
-    YAML::Node root;
-    try {
-      root = readYamlDocuments(readText(path_)).first;
-    } catch (const YAML::Exception& problem) {
-      // "line.segments[0].length_m" inside {...} reads as the start of a list.
-      const bool flowIndex = problem.msg.find("flow") != std::string::npos;
-      failWith(source_.at(problem.mark),
-               fmt::format("invalid YAML: {}{}", problem.msg,
-                           flowIndex ? " (a key path with [i] inside {...} must be quoted, e.g. "
-                                       "{key: \"line.segments[0].length_m\", ...}, or written in block style)"
-                                     : ""));
-    }
-    if (!root || !root.IsMap())
-      failWith(root ? at(root) : SourceLocation{path_},
-               "expected a mapping with 'name', 'scene', 'parameters' and 'cases'");
-    return root;
-  }
-
-  // Whether node is a mapping whose keys are all in known (each unknown key is logged,
-  // with a suggestion when one is close). what names the place in messages.
-  bool mapping(const YAML::Node& node, std::string_view what, Words known) {
-    if (!node.IsMap()) {
-      error(node, fmt::format("{}: expected a mapping, found {}", what, describeNode(node)));
-      return false;
-    }
-    std::vector<std::string> seen;
-    for (const auto& pair : node) {
-      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : std::string();
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-        error(pair.first, fmt::format("duplicate key '{}' in {}", key, what));
-        continue;
-      }
-      seen.push_back(key);
-      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-      if (auto suggestion = closestMatch(key, known))
-        error(pair.first, fmt::format("unknown key '{}' in {} (did you mean '{}'?)", key, what, *suggestion));
-      else
-        error(pair.first, fmt::format("unknown key '{}' in {} (expected one of: {})", key, what, joinWords(known)));
-    }
-    return true;
-  }
-
-  // Reads parent[key] into value; false when absent (logged if required) or malformed (logged).
-  template <class T>
-  bool read(const YAML::Node& parent, std::string_view key, std::string_view what, T& value, bool required) {
-    const YAML::Node node = parent[std::string(key)];
-    if (!node) {
-      if (required) error(parent, fmt::format("missing required key '{}' in {}", key, what));
-      return false;
-    }
-    if (auto problem = parseLeaf(node, value)) {
-      error(node, fmt::format("{}.{}: {}", what, key, *problem));
-      return false;
-    }
-    return true;
-  }
-
-  // One of words; its index, or nothing (logged).
-  std::optional<std::size_t> word(const YAML::Node& parent, std::string_view key, std::string_view what, Words words,
-                                  bool required) {
-    const YAML::Node node = parent[std::string(key)];
-    if (!node) {
-      if (required) error(parent, fmt::format("missing required key '{}' in {}", key, what));
-      return std::nullopt;
-    }
-    std::size_t index = 0;
-    if (auto problem = parseWord(node, words, index)) {
-      error(node, fmt::format("{}.{}: {}", what, key, *problem));
-      return std::nullopt;
-    }
-    return index;
-  }
-
-  // root[key], a required non-empty list of the top level; nothing (logged) otherwise.
-  std::optional<YAML::Node> nonEmptyList(const YAML::Node& root, std::string_view key) {
-    const YAML::Node list = root[std::string(key)];
-    if (!list) {
-      error(root, fmt::format("missing required key '{}' at the top level", key));
-      return std::nullopt;
-    }
-    if (!list.IsSequence() || list.size() == 0) {
-      error(list, fmt::format("{}: expected a non-empty list, found {}", key, describeNode(list)));
-      return std::nullopt;
-    }
-    return list;
-  }
-
-  // The key paths of a `set:` mapping, each once, with the values written for them.
-  std::vector<FitOverride> overrides(const YAML::Node& node, std::string_view what) {
-    std::vector<FitOverride> entries;
-    if (!node) return entries;
-    if (!node.IsMap()) {
-      error(node, fmt::format("{}: expected a mapping of key paths to values, found {}", what, describeNode(node)));
-      return entries;
-    }
-    for (const auto& pair : node) {
-      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : std::string();
-      const auto duplicate =
-          std::find_if(entries.begin(), entries.end(), [&](const FitOverride& entry) { return entry.keyPath == key; });
-      if (duplicate != entries.end()) {
-        error(pair.first, fmt::format("duplicate key path '{}' in {} (first given at {}:{})", key, what,
-                                      duplicate->keyMark.line + 1, duplicate->keyMark.column + 1));
-        continue;
-      }
-      entries.push_back({key, pair.first.Mark(), pair.second});
-    }
-    return entries;
-  }
-
- private:
-  std::string path_;
-  NodeSource source_;
-  ReadLog& log_;
-};
 
 std::string resolveScenePath(const std::string& fitPath, const std::string& scene) {
   const std::filesystem::path given(scene);

@@ -140,9 +140,9 @@ ExternalRun readMoorDynRun(const std::filesystem::path& inputFile, const std::fi
   if (table.lineCount() < 2) table.fail(table.lineCount(), 1, "expected a line of column names and data rows");
   const int n = line->segments;
   const Columns columns = columnsOf(table, n);
-  int firstRow = 2;
-  if (table.fields(2, FieldSeparator::Blanks).size() > 0 && table.fields(2, FieldSeparator::Blanks).front().text == "(s)")
-    firstRow = 3;
+  // Line 2 is the units when WriteUnits is 1 (MoorDyn's default).
+  const std::vector<TextField> second = table.fields(2, FieldSeparator::Blanks);
+  const int firstRow = !second.empty() && second.front().text == "(s)" ? 3 : 2;
 
   ExternalRun run;
   run.top = fixedPoint(a) && fixedPoint(b) ? TopKind::Buoy : TopKind::Fairlead;
