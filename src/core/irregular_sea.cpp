@@ -1,40 +1,19 @@
 #include "irregular_sea.hpp"
 
+#include "sea_kernel.hpp"
+#include "vector_trig.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-// The node loops write the cache's scratch arrays and read the sea's own: never the same
-// memory, which GCC cannot prove; telling it lets it vectorise them.
-#if defined(__GNUC__) && !defined(__clang__)
-#define BUOYSIM_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
-#else
-#define BUOYSIM_INDEPENDENT_ITERATIONS
-#endif
 
 namespace buoysim {
 
 namespace {
 
-// |k offset| on the anchor grid: the series below are exact to round-off up to this.
+// k_max times the anchor grid's step: offsets from the nearest anchor stay within half of it
+// per axis, where the kernel's series (sea_kernel.cpp) are exact to round-off.
 constexpr double kGridPhase = 0.1;
-
-// Taylor coefficients 1/n!, as products (a division per term would dominate the cost).
-constexpr double kInverseFactorial[] = {1.0,          1.0,           1.0 / 2.0,      1.0 / 6.0,
-                                        1.0 / 24.0,   1.0 / 120.0,   1.0 / 720.0,    1.0 / 5040.0,
-                                        1.0 / 40320.0, 1.0 / 362880.0, 1.0 / 3628800.0, 1.0 / 39916800.0};
-
-// For |d| <= 0.1: the even and odd parts of the series of cos d (to d^10) and sin d (to d^11),
-// or of cosh d and sinh d (remainders < 1e-19 relative). Plain polynomials, so the loops
-// that call them vectorise.
-inline double evenSeries(double d2, double sign) {
-  const double* f = kInverseFactorial;
-  return f[0] + sign * d2 * (f[2] + sign * d2 * (f[4] + sign * d2 * (f[6] + sign * d2 * (f[8] + sign * d2 * f[10]))));
-}
-inline double oddSeries(double d, double d2, double sign) {
-  const double* f = kInverseFactorial;
-  return d * (f[1] + sign * d2 * (f[3] + sign * d2 * (f[5] + sign * d2 * (f[7] + sign * d2 * (f[9] + sign * d2 * f[11])))));
-}
 
 }  // namespace
 
@@ -54,6 +33,10 @@ IrregularSea::IrregularSea(std::vector<WaveComponent> components, double depth_m
     velocityScale_.push_back(c.amplitude_m * c.omega_rad_s / (1.0 - bottom));
     kMax_rad_m = std::max(kMax_rad_m, c.k_rad_m);
   }
+  // Padding for the kernel's lanes: zero amplitude and wave number, which add exactly nothing.
+  const size_t padded = seaLanesPadded(components_.size());
+  for (auto* field : {&amplitude_m_, &k_, &kx_, &ky_, &velocityScale_, &cosDirection_, &sinDirection_, &bottom_})
+    field->resize(padded, 0.0);
   gridStep_m_ = kMax_rad_m > 0.0 ? kGridPhase / kMax_rad_m : 1.0;
 }
 
@@ -86,12 +69,15 @@ double IrregularSea::rampFactor(double t_s) const {
 }
 
 double IrregularSea::elevation_m(double x_m, double y_m, double t_s) const {
-  double eta_m = 0.0;
-  for (const WaveComponent& c : components_) {
-    const double psi = c.k_rad_m * (x_m * std::cos(c.direction_rad) + y_m * std::sin(c.direction_rad)) -
-                       c.omega_rad_s * t_s + c.phase_rad;
-    eta_m += c.amplitude_m * std::cos(psi);
+  const size_t count = components_.size();
+  std::vector<double> phase(count), sinPsi(count), cosPsi(count);
+  for (size_t j = 0; j < count; ++j) {
+    const WaveComponent& c = components_[j];
+    phase[j] = kx_[j] * x_m + ky_[j] * y_m - c.omega_rad_s * t_s + c.phase_rad;
   }
+  sinCosMany(phase.data(), count, sinPsi.data(), cosPsi.data());
+  double eta_m = 0.0;
+  for (size_t j = 0; j < count; ++j) eta_m += components_[j].amplitude_m * cosPsi[j];
   return rampFactor(t_s) * eta_m;
 }
 
@@ -143,27 +129,28 @@ Vec3 IrregularSea::displacement_m(const Vec3& position_m, double t_s) const {
 void IrregularSea::refreshTime(double t_s, SeaCache& cache) const {
   if (cache.timeValid && cache.time_s == t_s) return;
   const size_t count = components_.size();
-  cache.timeCos.resize(count);
-  cache.timeSin.resize(count);
-  for (size_t j = 0; j < count; ++j) {
-    const double phase = components_[j].phase_rad - components_[j].omega_rad_s * t_s;
-    cache.timeCos[j] = std::cos(phase);
-    cache.timeSin[j] = std::sin(phase);
-  }
+  cache.phase.assign(k_.size(), 0.0);  // the padding's phase is 0
+  for (size_t j = 0; j < count; ++j) cache.phase[j] = components_[j].phase_rad - components_[j].omega_rad_s * t_s;
+  cache.timeCos.resize(k_.size());
+  cache.timeSin.resize(k_.size());
+  sinCosMany(cache.phase.data(), k_.size(), cache.timeSin.data(), cache.timeCos.data());
   cache.time_s = t_s;
   cache.timeValid = true;
 }
 
 void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
                                        SeaCache& cache) const {
-  const size_t count = components_.size();
+  const size_t count = k_.size();  // padded
   const size_t nodes = positions_m.size();
   refreshTime(t_s, cache);
   if (cache.anchors.size() != nodes) {
     cache.anchors.assign(nodes, {});
     for (auto* field : {&cache.cos0, &cache.sin0, &cache.decay0, &cache.reflect0}) field->assign(nodes * count, 0.0);
   }
-  for (auto* scratch : {&cache.cosPsi, &cache.sinPsi, &cache.horizontal, &cache.vertical}) scratch->resize(count);
+  for (auto* scratch : {&cache.cosPsi, &cache.sinPsi}) scratch->resize(count);
+  const SeaComponentArrays arrays{kx_.data(),           ky_.data(),           k_.data(),
+                                  amplitude_m_.data(),  velocityScale_.data(), cosDirection_.data(),
+                                  sinDirection_.data(), count};
   const double ramp = rampFactor(t_s);
   const double g = gridStep_m_;
   for (size_t p = 0; p < nodes; ++p) {
@@ -174,31 +161,14 @@ void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double
     const long long ix = std::llround(x.x() / g), iy = std::llround(x.y() / g);
     if (!anchor.horizontalValid || anchor.ix != ix || anchor.iy != iy) {
       const double x0 = static_cast<double>(ix) * g, y0 = static_cast<double>(iy) * g;
-      for (size_t j = 0; j < count; ++j) {
-        const double phase = kx_[j] * x0 + ky_[j] * y0;
-        cos0[j] = std::cos(phase);
-        sin0[j] = std::sin(phase);
-      }
+      for (size_t j = 0; j < count; ++j) cache.phase[j] = kx_[j] * x0 + ky_[j] * y0;
+      sinCosMany(cache.phase.data(), count, sin0, cos0);
       anchor = {ix, iy, anchor.iz, true, anchor.depthValid};
     }
-    // Pass 1: cos, sin of psi_j by angle addition (anchor + offset, then the time phase).
+    // Pass 1: cos, sin of psi_j by angle addition (anchor + offset, then the time phase), and eta.
     const double dx = x.x() - static_cast<double>(ix) * g, dy = x.y() - static_cast<double>(iy) * g;
-    double* cosPsi = cache.cosPsi.data();
-    double* sinPsi = cache.sinPsi.data();
-    const double* timeCos = cache.timeCos.data();
-    const double* timeSin = cache.timeSin.data();
-    BUOYSIM_INDEPENDENT_ITERATIONS
-    for (size_t j = 0; j < count; ++j) {
-      const double d = kx_[j] * dx + ky_[j] * dy;
-      const double d2 = d * d;
-      const double c = evenSeries(d2, -1.0), sn = oddSeries(d, d2, -1.0);
-      const double cs = cos0[j] * c - sin0[j] * sn;
-      const double ss = sin0[j] * c + cos0[j] * sn;
-      cosPsi[j] = cs * timeCos[j] - ss * timeSin[j];
-      sinPsi[j] = ss * timeCos[j] + cs * timeSin[j];
-    }
-    double eta_m = 0.0;
-    for (size_t j = 0; j < count; ++j) eta_m += amplitude_m_[j] * cosPsi[j];
+    const double eta_m = seaPhasesAndElevation_m(arrays, dx, dy, cos0, sin0, cache.timeCos.data(),
+                                                 cache.timeSin.data(), cache.cosPsi.data(), cache.sinPsi.data());
     // Pass 2: depth factors at the kinematic depth from the depth anchor; the sums.
     const double depth_m = kinematicDepth_m(x.z(), ramp * eta_m);
     double* decay0 = cache.decay0.data() + p * count;
@@ -214,26 +184,7 @@ void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double
       anchor.depthValid = true;
     }
     const double dz = depth_m - static_cast<double>(iz) * g;
-    double* horizontal = cache.horizontal.data();
-    double* vertical = cache.vertical.data();
-    BUOYSIM_INDEPENDENT_ITERATIONS
-    for (size_t j = 0; j < count; ++j) {
-      // e^{-k dz} and e^{+k dz} from the even and odd parts of one series.
-      const double d = k_[j] * dz, d2 = d * d;
-      const double even = evenSeries(d2, 1.0), odd = oddSeries(d, d2, 1.0);
-      const double decay = decay0[j] * (even - odd);
-      const double grow = even + odd;
-      const double reflect = reflect0[j] * grow * grow;
-      horizontal[j] = velocityScale_[j] * decay * (1.0 + reflect) * cosPsi[j];
-      vertical[j] = velocityScale_[j] * decay * (1.0 - reflect) * sinPsi[j];
-    }
-    double ux = 0.0, uy = 0.0, uz = 0.0;
-    for (size_t j = 0; j < count; ++j) {
-      ux += horizontal[j] * cosDirection_[j];
-      uy += horizontal[j] * sinDirection_[j];
-      uz -= vertical[j];
-    }
-    velocity_m_s[p] = ramp * Vec3(ux, uy, uz);
+    velocity_m_s[p] = ramp * seaVelocitySum_m_s(arrays, dz, decay0, reflect0, cache.cosPsi.data(), cache.sinPsi.data());
   }
 }
 

@@ -8,8 +8,10 @@
 // nodes; per node, cos/sin of the horizontal phase and the depth factors e^{-kZ'},
 // e^{-2k(h - Z')} at the nearest point of a grid (spacing 0.1 / k_max) kept in SeaCache,
 // moved to the node by the angle-addition and exponential series of the small offset
-// (|k offset| <= 0.1, series to 11th order: exact to round-off), in loops that vectorise. The result is a function of
-// (position, t) alone: the cache only saves work.
+// (|k offset| <= 0.071, series to 9th order: exact to round-off), in the kernel of
+// sea_kernel.hpp (lanes of partial sums in a fixed order: vectorised, and the same bits on
+// every instruction set). The result is a function of (position, t) alone: the cache only
+// saves work.
 #pragma once
 
 #include <span>
@@ -33,7 +35,8 @@ struct SeaCache {
   std::vector<NodeAnchor> anchors;
   // Per node, stride = component count: cos, sin of k_j . X0 and e^{-k Z0}, e^{-2k(h - Z0)}.
   std::vector<double> cos0, sin0, decay0, reflect0;
-  std::vector<double> cosPsi, sinPsi, horizontal, vertical;  // one node's, between the loops
+  std::vector<double> cosPsi, sinPsi;  // one node's, between the kernel's two passes
+  std::vector<double> phase;           // angles on their way to sinCosMany
 };
 
 class IrregularSea {
@@ -75,9 +78,10 @@ class IrregularSea {
   double depth_m_ = 60.0;
   double ramp_s_ = 0.0;
   WaveKinematics rule_ = WaveKinematics::Wheeler;
-  // Per component (structure of arrays, for the batched loops).
+  // Per component (structure of arrays for the batched kernel, sea_kernel.hpp; padded to a
+  // multiple of its lanes).
   std::vector<double> amplitude_m_, kx_, ky_, k_, cosDirection_, sinDirection_, velocityScale_, bottom_;
-  double gridStep_m_ = 1.0;  // 0.25 / k_max
+  double gridStep_m_ = 1.0;  // kGridPhase / k_max
 };
 
 }  // namespace buoysim
