@@ -39,6 +39,7 @@ if(BUOYSIM_FUZZ)
 endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)  # header-only: boost.math interpolators (core/top_motion)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libsundials-dev libnlopt-cxx-dev
+  libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libsundials-dev libnlopt-cxx-dev
   libosmesa6-dev libstb-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libx264-dev
   libplplot-dev plplot-driver-cairo libcairo2-dev

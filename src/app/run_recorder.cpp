@@ -17,6 +17,8 @@ std::vector<CsvColumn> timeseriesColumns(const Model& model, bool elementTension
   std::vector<CsvColumn> columns{{"time", "s"},          {"buoy_x", "m"},         {"buoy_y", "m"},    {"buoy_z_down", "m"},
                                  {"buoy_draft", "m"},    {"surface_elevation", "m"}, {"top_tension", "N"},
                                  {"anchor_tension", "N"}};
+  if (model.prescribedTop())  // the line's load on the fairlead, Z down
+    columns.insert(columns.end(), {{"fairlead_fx", "N"}, {"fairlead_fy", "N"}, {"fairlead_fz_down", "N"}});
   if (elementTensions)
     for (int e = 0; e < model.elementCount(); ++e) columns.push_back({fmt::format("tension_e{}", e), "N"});
   return columns;
@@ -30,6 +32,13 @@ std::vector<CsvColumn> nodeColumns(const Model& model) {
     columns.push_back({fmt::format("z_down_{}", i), "m"});
   }
   return columns;
+}
+
+// A prescribed top's fairlead load {fx, fy, fz_down, magnitude} (N); null for a buoy.
+nlohmann::json fairleadForceJson(const Model& model, const Frame& frame) {
+  if (!model.prescribedTop()) return nullptr;
+  const auto& f = frame.fairleadForce_N;
+  return {{"fx", f[0]}, {"fy", f[1]}, {"fz_down", f[2]}, {"magnitude", std::hypot(f[0], f[1], f[2])}};
 }
 
 }  // namespace
@@ -46,6 +55,14 @@ nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics
           {"mean_offset_m", circle.meanOffset_m},
           {"mean_bearing_deg", circle.meanBearing_deg},
           {"radius95_m", circle.radius95_m}};
+}
+
+nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowStatistics& window) {
+  if (!model.prescribedTop()) return nullptr;
+  return {{"magnitude", statisticsJson(window.fairleadMagnitude_N)},
+          {"fx", statisticsJson(window.fairleadComponent_N[0])},
+          {"fy", statisticsJson(window.fairleadComponent_N[1])},
+          {"fz_down", statisticsJson(window.fairleadComponent_N[2])}};
 }
 
 nlohmann::json statisticsJson(const RunningStatistics& statistics) {
@@ -106,6 +123,7 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
           {"buoy_y_m", frame.nodeY_m.front()},
           {"buoy_draft_m", frame.buoyDraft_m},
           {"elements", model.elementCount()},
+          {"fairlead_force_N", fairleadForceJson(model, frame)},
           {"problem", staticsProblemJson(staticsProblem(model, statics))}};
 }
 
@@ -138,6 +156,9 @@ void RunRecorder::record(const Frame& frame) {
     window_.time_s.push_back(frame.time_s);
     window_.buoyX_m.push_back(frame.nodeX_m.front());
     window_.buoyY_m.push_back(frame.nodeY_m.front());
+    const auto& f = frame.fairleadForce_N;
+    for (int c = 0; c < 3; ++c) window_.fairleadComponent_N[c].add(f[c]);
+    window_.fairleadMagnitude_N.add(std::hypot(f[0], f[1], f[2]));
   }
   for (int e = 0; e < model_.elementCount(); ++e) {
     if (model_.law[e] != TensionLaw::Synthetic) continue;
@@ -153,6 +174,7 @@ void RunRecorder::record(const Frame& frame) {
 void RunRecorder::writeRows(const Frame& frame) {
   row_ = {frame.time_s,       frame.nodeX_m.front(),    frame.nodeY_m.front(), frame.nodeZ_m.front(),
           frame.buoyDraft_m,  frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()};
+  if (model_.prescribedTop()) row_.insert(row_.end(), frame.fairleadForce_N.begin(), frame.fairleadForce_N.end());
   if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
   timeseries_->writeRow(row_);
 
@@ -199,6 +221,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
       {"analysis_window_s", {window_.start_s, std::min(window_.end_s, simulated_s)}},
       {"top_tension", topTension},
       {"anchor_tension", statisticsJson(window_.anchor_N)},
+      {"fairlead_force", fairleadStatisticsJson(model_, window_)},
       {"watch_circle", watchCircleJson(model_, window_)},
       {"max_utilisation", maxUtilisation_},
       {"warnings", warnings}};

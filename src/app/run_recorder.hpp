@@ -4,6 +4,7 @@
 // output folder it writes no file and keeps the statistics only (the runs of `fit`).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <span>
@@ -29,6 +30,9 @@ struct TensionWindowStatistics {
   RunningStatistics anchor_N;
   std::vector<double> topSamples_N;  // every top-tension sample, for the up-crossings and the MPM
   RunningStatistics buoyDraft_m;  // s of eq. 26, for constraints on the hull kept dry (`fit`)
+  // A prescribed top: the line's load on the fairlead, its size and components (X, Y, Z down).
+  RunningStatistics fairleadMagnitude_N;
+  std::array<RunningStatistics, 3> fairleadComponent_N;
   // The buoy's horizontal track over the window, for the watch circle.
   std::vector<double> time_s, buoyX_m, buoyY_m;
 };
@@ -87,6 +91,8 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics);
 // The buoy's watch circle over the window: largest distance from the anchor, mean offset
 // (distance, bearing) and the radius about the mean position holding 95 % of the samples.
 nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window);
+// A prescribed top's fairlead load over the window: magnitude, fx, fy, fz_down (null for a buoy).
+nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowStatistics& window);
 // mean/max/min/std in N and lbf.
 nlohmann::json statisticsJson(const RunningStatistics& statistics);
 

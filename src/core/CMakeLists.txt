@@ -30,9 +30,12 @@ add_library(buoysim_core STATIC
   difference_jacobian.cpp
   serial_vector_operations.cpp
   jacobian.cpp
+  top_motion.cpp
+  morison_drag.cpp
+  node_inertia.cpp
 )
 target_include_directories(buoysim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options PkgConfig::FFTW3
+target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options Boost::headers PkgConfig::FFTW3
                       SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                       SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
                       SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "loading_functions.hpp"
+#include "morison_drag.hpp"
 
 namespace buoysim {
 
@@ -86,11 +87,25 @@ ElementDragDerivatives elementDragDerivatives(double dragFactor_kg_m2, double le
   return result;
 }
 
+Vec3 lineElementDrag_N(const Model& model, const Kinematics& kin, int e) {
+  if (model.dragModel[e] == DragModel::Morison)
+    return morisonDrag_N(model.dragFactor_kg_m2[e], model.axialDragFactor_kg_m2[e], kin.length_m[e], kin.tangent[e],
+                         kin.relativeVelocity_m_s[e]);
+  return elementDrag_N(model.dragFactor_kg_m2[e], kin.length_m[e], kin.tangent[e], kin.relativeVelocity_m_s[e]);
+}
+
+ElementDragDerivatives lineElementDragDerivatives(const Model& model, const Kinematics& kin, int e) {
+  if (model.dragModel[e] == DragModel::Morison)
+    return morisonDragDerivatives(model.dragFactor_kg_m2[e], model.axialDragFactor_kg_m2[e], kin.length_m[e],
+                                  kin.tangent[e], kin.relativeVelocity_m_s[e]);
+  return elementDragDerivatives(model.dragFactor_kg_m2[e], kin.length_m[e], kin.tangent[e],
+                                kin.relativeVelocity_m_s[e]);
+}
+
 void addElementDrag(const Model& model, const Kinematics& kin, NodeForces& forces) {
   const int n = model.elementCount();
   for (int e = 0; e < n; ++e) {
-    const Vec3 halfDrag_N =
-        0.5 * elementDrag_N(model.dragFactor_kg_m2[e], kin.length_m[e], kin.tangent[e], kin.relativeVelocity_m_s[e]);
+    const Vec3 halfDrag_N = 0.5 * lineElementDrag_N(model, kin, e);
     forces.add(e, halfDrag_N);  // eq. 19-20: half to each node
     forces.add(e + 1, halfDrag_N);
   }

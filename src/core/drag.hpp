@@ -22,6 +22,11 @@ struct ElementDragDerivatives {
 };
 ElementDragDerivatives elementDragDerivatives(double dragFactor_kg_m2, double length_m, const Vec3& t, const Vec3& v);
 
+// Element e's drag by its segment's drag model (loading functions or Morison, morison_drag.hpp),
+// and its derivatives.
+Vec3 lineElementDrag_N(const Model& model, const Kinematics& kin, int e);
+ElementDragDerivatives lineElementDragDerivatives(const Model& model, const Kinematics& kin, int e);
+
 // reads: kin (unit vectors, stretched lengths, midpoint relative velocities);
 // adds: half of each element's normal + tangential drag to each of its nodes.
 void addElementDrag(const Model& model, const Kinematics& kin, NodeForces& forces);

@@ -4,6 +4,7 @@
 
 #include "buoy_forces.hpp"
 #include "drag.hpp"
+#include "node_inertia.hpp"
 #include "state.hpp"
 #include "tension_law.hpp"
 
@@ -72,7 +73,8 @@ SeabedContactDerivatives seabedContactDerivatives(const Model& model, const Vec3
   return result;
 }
 
-Dynamics::Dynamics(const Model& model, const Ocean& ocean) : model_(model), ocean_(ocean) {
+Dynamics::Dynamics(const Model& model, const Ocean& ocean)
+    : model_(model), ocean_(ocean), lineOcean_(model.def.waves.on_line ? ocean : ocean.withoutWaves()) {
   const int n = model.elementCount();
   kin_.resize(n);
   forces_.resize(n + 1);
@@ -83,18 +85,29 @@ Dynamics::Dynamics(const Model& model, const Ocean& ocean) : model_(model), ocea
     weight_N_[e + 1].z() += 0.5 * model.netWeight_N[e];
   }
   for (int i = 0; i <= n; ++i) weight_N_[i].z() += model.clumpNetWeight_N[i];
-  forceJacobian_.resize(n);
+  forceJacobian_.resize(n, model.firstFreeNode());
+  acceleration_m_s2_.assign(n + 1, Vec3::Zero());
 }
 
 const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std::span<const double> maxStrain) {
-  computeKinematics(model_, ocean_, t_s, y, kin_);
+  computeKinematics(model_, lineOcean_, t_s, y, kin_);
   computeTensions(model_, kin_, maxStrain, tension_N_);
   std::copy(weight_N_.begin(), weight_N_.end(), forces_.force_N.begin());
   addTensions(kin_, tension_N_, forces_);
   addElementDrag(model_, kin_, forces_);
   addClumpDrag(model_, kin_, forces_);
-  draft_m_ = addBuoyForces(model_, ocean_, t_s, kin_, forces_);
+  // The buoy's draft follows the sea's surface even when the line's drag ignores the waves.
+  draft_m_ = model_.prescribedTop() ? 0.0 : addBuoyForces(model_, ocean_, t_s, kin_, forces_);
   addSeabedContact(model_, kin_, forces_);
+  for (int i = model_.firstFreeNode(); i < model_.elementCount(); ++i)
+    acceleration_m_s2_[i] = nodeAcceleration_m_s2(model_, kin_, i, forces_.force_N[i]);
+  if (model_.prescribedTop()) {
+    // What the line does to the fairlead: its pull on the top node less the node's own
+    // (lumped) inertia, which the fairlead must supply to move it as prescribed.
+    const Vec3 topAcceleration_m_s2 = model_.top.at(t_s).acceleration_m_s2;
+    acceleration_m_s2_[0] = topAcceleration_m_s2;
+    fairleadForce_N_ = forces_.force_N[0] - nodeMassMatrix_kg(model_, kin_, 0) * topAcceleration_m_s2;
+  }
   return forces_;
 }
 
@@ -118,27 +131,37 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
   frame.buoyVelocityY_m_s = kin.velocity_m_s[0].y();
   frame.buoyVelocityZ_m_s = kin.velocity_m_s[0].z();
   frame.buoyDraft_m = dynamics.buoyDraft_m();
+  const Vec3& fairlead_N = dynamics.fairleadForce_N();
+  frame.fairleadForce_N = {fairlead_N.x(), fairlead_N.y(), fairlead_N.z()};
   frame.surfaceElevation_m = dynamics.ocean().elevation_m(kin.position_m[0].x(), kin.position_m[0].y(), t_s);
   return frame;
 }
 
 void Dynamics::derivatives(double t_s, std::span<const double> y, std::span<const double> maxStrain,
                            std::span<double> dydt) {
-  const NodeForces& forces = netForces(t_s, y, maxStrain);
+  netForces(t_s, y, maxStrain);
   const int n = model_.elementCount();
-  for (int i = 0; i < n; ++i) {
-    const double inverseMass = 1.0 / model_.nodeMass_kg[i];
+  if (model_.prescribedTop()) {  // inert rows: the top's state stays where the statics left it
+    StateLayout::setPosition(dydt, 0, StateLayout::velocity(y, 0));
+    StateLayout::setVelocity(dydt, 0, Vec3::Zero());
+  }
+  for (int i = model_.firstFreeNode(); i < n; ++i) {
     StateLayout::setPosition(dydt, i, kin_.velocity_m_s[i]);  // d(position)/dt = velocity
-    StateLayout::setVelocity(dydt, i, forces.force_N[i] * inverseMass);
+    StateLayout::setVelocity(dydt, i, acceleration_m_s2_[i]);
   }
 }
 
 void Dynamics::jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain,
                         KinematicMatrix& matrix) {
-  computeKinematics(model_, ocean_, t_s, y, kin_);
-  computeTensions(model_, kin_, maxStrain, tension_N_);
+  if (model_.anyDirectionalMass) {
+    netForces(t_s, y, maxStrain);  // the accelerations, for the directional mass's derivative
+  } else {
+    computeKinematics(model_, lineOcean_, t_s, y, kin_);
+    computeTensions(model_, kin_, maxStrain, tension_N_);
+  }
   computeForceJacobian(model_, ocean_, t_s, kin_, maxStrain, tension_N_, forceJacobian_);
-  writeAccelerationJacobian(model_, forceJacobian_, matrix);
+  if (model_.anyDirectionalMass) addDirectionalInertiaDerivatives(model_, kin_, acceleration_m_s2_, forceJacobian_);
+  writeAccelerationJacobian(model_, kin_, forceJacobian_, matrix);
 }
 
 }  // namespace buoysim

@@ -35,17 +35,23 @@ class Dynamics {
   const Kinematics& kinematics() const { return kin_; }
   std::span<const double> tension_N() const { return tension_N_; }
   double buoyDraft_m() const { return draft_m_; }
+  // A prescribed top: the line's load on the fairlead (N, Z down), its pull on the top node less
+  // that node's inertia; zero for a buoy.
+  const Vec3& fairleadForce_N() const { return fairleadForce_N_; }
   const Model& model() const { return model_; }
   const Ocean& ocean() const { return ocean_; }
 
  private:
   const Model& model_;
   Ocean ocean_;
+  Ocean lineOcean_;  // what the line's drag sees: ocean_, or its current alone (waves.on_line false)
   Kinematics kin_;
   NodeForces forces_;
   std::vector<double> tension_N_;
   std::vector<Vec3> weight_N_;  // constant (W - B) per node, +Z down (eq. 22-24)
   ForceJacobian forceJacobian_;
+  std::vector<Vec3> acceleration_m_s2_;  // per node of the last netForces (M a = F; the top's prescribed)
+  Vec3 fairleadForce_N_ = Vec3::Zero();
   double draft_m_ = 0.0;
 };
 

@@ -2,6 +2,7 @@
 // consume. A read-only value type; it holds no reference to the simulation.
 #pragma once
 
+#include <array>
 #include <vector>
 
 namespace buoysim {
@@ -20,6 +21,8 @@ struct Frame {
   double buoyVelocityZ_m_s = 0.0;
   double buoyDraft_m = 0.0;         // s, clamped to [0, H_b]
   double surfaceElevation_m = 0.0;  // eta at the buoy's (X, Y), positive up
+  // A prescribed top: the line's load on the fairlead (X, Y, Z down; N); zero for a buoy.
+  std::array<double, 3> fairleadForce_N{0.0, 0.0, 0.0};
 
   double topTension_N() const { return elementTension_N.empty() ? 0.0 : elementTension_N.front(); }
   double anchorTension_N() const { return elementTension_N.empty() ? 0.0 : elementTension_N.back(); }

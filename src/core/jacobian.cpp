@@ -1,10 +1,11 @@
 #include "jacobian.hpp"
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 
 #include "buoy_forces.hpp"
 #include "drag.hpp"
 #include "dynamics.hpp"
+#include "node_inertia.hpp"
 #include "tension_law.hpp"
 
 namespace buoysim {
@@ -49,10 +50,9 @@ void addElementDragDerivatives(const Model& model, const Kinematics& kin, ForceJ
   const int n = model.elementCount();
   for (int e = 0; e < n; ++e) {
     const double length_m = kin.length_m[e];
-    if (!(length_m > 0.0) || model.dragFactor_kg_m2[e] == 0.0) continue;
+    if (!(length_m > 0.0) || (model.dragFactor_kg_m2[e] == 0.0 && model.axialDragFactor_kg_m2[e] == 0.0)) continue;
     const Vec3& t = kin.tangent[e];
-    const ElementDragDerivatives drag =
-        elementDragDerivatives(model.dragFactor_kg_m2[e], length_m, t, kin.relativeVelocity_m_s[e]);
+    const ElementDragDerivatives drag = lineElementDragDerivatives(model, kin, e);
     const Mat3 projection = Mat3::Identity() - t * t.transpose();
     const Mat3 halfByLower = 0.5 / length_m * (drag.byTangent * projection + drag.drag_N * t.transpose());
     const Mat3 halfByVelocity = -0.25 * drag.byVelocity;
@@ -76,6 +76,7 @@ void addNodeDerivatives(const Model& model, const Ocean& ocean, double t_s, cons
     const SeabedContactDerivatives seabed = seabedContactDerivatives(model, kin.position_m[i], kin.velocity_m_s[i]);
     jacobian.add(i, i, seabed.byPosition, seabed.byVelocity);
   }
+  if (model.prescribedTop()) return;  // no buoy; node 0's rows are inert
   const BuoyLoadDerivatives buoy =
       buoyLoadDerivatives(model, ocean, t_s, kin.position_m[0], kin.velocity_m_s[0], kin.waterVelocity_m_s[0]);
   jacobian.add(0, 0, buoy.byPosition, buoy.byVelocity);
@@ -83,7 +84,8 @@ void addNodeDerivatives(const Model& model, const Ocean& ocean, double t_s, cons
 
 }  // namespace
 
-void ForceJacobian::resize(int freeNodes) {
+void ForceJacobian::resize(int freeNodes, int firstFreeNode) {
+  firstFree = firstFreeNode;
   byPosition.assign(static_cast<size_t>(3 * freeNodes), Mat3::Zero());
   byVelocity.assign(static_cast<size_t>(3 * freeNodes), Mat3::Zero());
 }
@@ -96,6 +98,7 @@ void ForceJacobian::setZero() {
 void ForceJacobian::add(int i, int j, const Mat3& byPosition_N_m, const Mat3& byVelocity_kg_s) {
   const int freeNodes = static_cast<int>(byPosition.size()) / 3;
   if (i >= freeNodes || j >= freeNodes) return;  // the anchor is fixed
+  if (i < firstFree || j < firstFree) return;    // so is a prescribed top (its motion is given)
   const auto index = static_cast<size_t>(3 * i + (j - i + 1));
   byPosition[index] += byPosition_N_m;
   byVelocity[index] += byVelocity_kg_s;
@@ -110,16 +113,25 @@ void computeForceJacobian(const Model& model, const Ocean& ocean, double t_s, co
   addNodeDerivatives(model, ocean, t_s, kin, jacobian);
 }
 
-void writeAccelerationJacobian(const Model& model, const ForceJacobian& forces, KinematicMatrix& matrix) {
+void writeAccelerationJacobian(const Model& model, const Kinematics& kin, const ForceJacobian& forces,
+                               KinematicMatrix& matrix) {
   using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
   const int n = model.freeNodeCount();
-  for (int i = 0; i < n; ++i) {
-    const double inverseMass = 1.0 / model.nodeMass_kg[i];
+  for (int i = model.firstFreeNode(); i < n; ++i) {
+    const bool directional = model.directionalMass[i] != 0;
+    const Mat3 inverseMass = directional ? Mat3(nodeMassMatrix_kg(model, kin, i).inverse()) : Mat3::Identity();
+    const double inverseScalarMass = 1.0 / model.nodeMass_kg[i];
     for (int o = 0; o < KinematicMatrix::kNeighbours; ++o) {
       const int j = i - 1 + o;
-      if (j < 0 || j >= n) continue;
-      Eigen::Map<RowMajor3>(matrix.vq(i, o)) = inverseMass * forces.byPosition[3 * i + o];
-      Eigen::Map<RowMajor3>(matrix.vv(i, o)) = inverseMass * forces.byVelocity[3 * i + o];
+      if (j < model.firstFreeNode() || j >= n) continue;
+      const std::size_t block = static_cast<std::size_t>(3 * i + o);
+      if (directional) {
+        Eigen::Map<RowMajor3>(matrix.vq(i, o)) = inverseMass * forces.byPosition[block];
+        Eigen::Map<RowMajor3>(matrix.vv(i, o)) = inverseMass * forces.byVelocity[block];
+      } else {
+        Eigen::Map<RowMajor3>(matrix.vq(i, o)) = inverseScalarMass * forces.byPosition[block];
+        Eigen::Map<RowMajor3>(matrix.vv(i, o)) = inverseScalarMass * forces.byVelocity[block];
+      }
     }
   }
 }

@@ -24,11 +24,13 @@ struct Kinematics {
   void resize(int elements);
 };
 
-// reads: model geometry, ocean, y (StateLayout); writes: every field of kin.
+// reads: model geometry (and a prescribed top's motion at t_s), ocean, y (StateLayout);
+// writes: every field of kin.
 void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::span<const double> y,
                        Kinematics& kin);
 
-// Element strains only (positions from y, anchor fixed): the hysteresis update's input.
-void computeStrains(const Model& model, std::span<const double> y, std::span<double> strain);
+// Element strains only (positions from y, anchor fixed, a prescribed top where its motion is
+// at t_s): the hysteresis update's input.
+void computeStrains(const Model& model, double t_s, std::span<const double> y, std::span<double> strain);
 
 }  // namespace buoysim

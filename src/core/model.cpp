@@ -81,6 +81,7 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
   seabedFriction = def.seabed.friction;
   seabedFrictionVelocity_m_s = def.seabed.friction_velocity_m_s;
   anchor_m = {0.0, 0.0, def.water.depth_m};
+  top = TopMotion(def.top, ocean);
 
   // Discretise: nodes on every breakpoint, elements even within each piece.
   const std::vector<double> breaks_m = lineBreakpoints_m(def.line);
@@ -106,10 +107,17 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
       breakingStrength_N.push_back(segment.breaking_strength_N);
       axialStiffness_N.push_back(segment.axial_stiffness_N);
       damping_Ns.push_back(segment.damping_Ns);
+      const bool morison = segment.drag_model == DragModel::Morison;
+      dragModel.push_back(segment.drag_model);
       dragFactor_kg_m2.push_back(0.5 * rho * segment.drag_normal * segment.diameter_m);  // eq. 15-18
+      axialDragFactor_kg_m2.push_back(
+          morison ? 0.5 * rho * segment.drag_axial * std::numbers::pi * segment.diameter_m : 0.0);
+      const double displaced_kg = rho * area_m2 * length_m;
+      axialAddedMassExcess_kg.push_back(
+          morison ? (segment.added_mass_axial - segment.added_mass_normal) * displaced_kg : 0.0);
       netWeight_N.push_back((1.0 - 1.0 / segment.specific_gravity) * mass_kg * g);       // eq. 22-24
       elementMass_kg.push_back(mass_kg);
-      elementAddedMass_kg.push_back(segment.added_mass * rho * area_m2 * length_m);
+      elementAddedMass_kg.push_back((morison ? segment.added_mass_normal : segment.added_mass) * displaced_kg);
     }
   }
 
@@ -118,13 +126,16 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
   clumpNetWeight_N.assign(n + 1, 0.0);
   clumpDragFactor_kg_m.assign(n + 1, 0.0);
   nodeArc_m.assign(n + 1, 0.0);
+  directionalMass.assign(n + 1, 0);
   for (int e = 0; e < n; ++e) {
+    if (axialAddedMassExcess_kg[e] != 0.0) directionalMass[e] = directionalMass[e + 1] = 1;
     const double half_kg = 0.5 * (elementMass_kg[e] + elementAddedMass_kg[e]);  // eq. 1-2: M_i
     nodeMass_kg[e] += half_kg;
     nodeMass_kg[e + 1] += half_kg;
     nodeArc_m[e + 1] = arcStart_m[e] + restLength_m[e];
   }
-  nodeMass_kg[0] += buoy.mass_kg + buoy.addedMass_kg;
+  anyDirectionalMass = std::find(directionalMass.begin(), directionalMass.end(), 1) != directionalMass.end();
+  if (!prescribedTop()) nodeMass_kg[0] += buoy.mass_kg + buoy.addedMass_kg;
   for (const ClumpDef& clump : def.line.clumps) {
     const auto nearest = std::min_element(nodeArc_m.begin(), nodeArc_m.end(), [&](double a, double b) {
       return std::abs(a - clump.at_m) < std::abs(b - clump.at_m);

@@ -13,6 +13,7 @@
 
 #include "model_def.hpp"
 #include "ocean.hpp"
+#include "top_motion.hpp"
 
 namespace buoysim {
 
@@ -48,6 +49,11 @@ struct Model {
   double seabedFriction = 0.0;              // mu; 0 = no friction
   double seabedFrictionVelocity_m_s = 0.01; // v_c of the regularised friction
   Vec3 anchor_m = Vec3::Zero();             // (0, 0, h)
+  TopMotion top;                            // prescribed (a fairlead) or none (the free buoy)
+
+  // Node 0 follows top (no buoy, no dynamic unknowns of its own: its state rows are inert).
+  bool prescribedTop() const { return top.prescribed(); }
+  int firstFreeNode() const { return prescribedTop() ? 1 : 0; }
 
   int elementCount() const { return static_cast<int>(restLength_m.size()); }
   int freeNodeCount() const { return elementCount(); }
@@ -62,7 +68,12 @@ struct Model {
   std::vector<double> breakingStrength_N;  // B_s (Synthetic)
   std::vector<double> axialStiffness_N;    // EA (Linear)
   std::vector<double> damping_Ns;          // C_D
-  std::vector<double> dragFactor_kg_m2;    // 1/2 rho C_n d: drag per unit length / |V|^2
+  std::vector<DragModel> dragModel;
+  std::vector<double> dragFactor_kg_m2;    // 1/2 rho C_n d: drag per unit length / |V|^2 (Morison: / |V_n|^2)
+  std::vector<double> axialDragFactor_kg_m2;  // Morison: 1/2 rho C_dt pi d; 0 otherwise
+  // Morison: (C_at - C_an) rho (pi d^2 / 4) L0, the added mass along the element beyond the
+  // normal one (which is in nodeMass_kg); half to each node along its unit vector. 0 otherwise.
+  std::vector<double> axialAddedMassExcess_kg;
   std::vector<double> netWeight_N;         // (W - B) of the element, +Z down (eq. 22-24)
 
   // Per node, i = 0..n (the anchor's entries are unused by the dynamics).
@@ -70,6 +81,9 @@ struct Model {
   std::vector<double> clumpNetWeight_N;    // (1 - 1/sigma) m g, +Z down; 0 without clump
   std::vector<double> clumpDragFactor_kg_m;  // 1/2 rho C_d A; 0 without clump
   std::vector<double> nodeArc_m;           // unstretched arc length from the buoy
+  // Whether a node's mass depends on direction (an adjacent element has axialAddedMassExcess_kg).
+  std::vector<char> directionalMass;
+  bool anyDirectionalMass = false;
 
   // The nodes that carry a clump weight, in order down the line (for drawings).
   std::vector<std::size_t> clumpNodes() const;

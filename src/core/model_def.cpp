@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "ocean.hpp"
+#include "top_motion.hpp"
 #include "wave_components.hpp"
 
 namespace buoysim {
@@ -300,6 +301,9 @@ bool validateSegment(const SegmentDef& segment, const std::string& path, IssueLi
   issues.positive(path + ".specific_gravity", segment.specific_gravity);
   issues.nonNegative(path + ".drag_normal", segment.drag_normal);
   issues.nonNegative(path + ".added_mass", segment.added_mass);
+  issues.nonNegative(path + ".drag_axial", segment.drag_axial);
+  issues.nonNegative(path + ".added_mass_normal", segment.added_mass_normal);
+  issues.nonNegative(path + ".added_mass_axial", segment.added_mass_axial);
   issues.nonNegative(path + ".damping_Ns", segment.damping_Ns);
   if (segment.law == TensionLaw::Synthetic) {
     if (!(std::isfinite(segment.breaking_strength_N) && segment.breaking_strength_N > 0.0))
@@ -375,9 +379,9 @@ void validateLine(const ModelDef& def, IssueList& issues) {
   if (!lengthsValid) return;
 
   // The buoy's bottom (node 1) can rise no higher than H_b below the surface while the
-  // buoy still floats; a shorter line holds it under water.
+  // buoy still floats; a shorter line holds it under water. (A prescribed top stretches it.)
   const double reach_m = def.water.depth_m - def.buoy.height_m;
-  if (lineLength_m < reach_m) {
+  if (def.top.type == TopType::Buoy && lineLength_m < reach_m) {
     std::vector<std::string> reachPaths = lengthPaths;
     reachPaths.insert(reachPaths.end(), {"water.depth_m", "buoy.height_m"});
     issues.add("line.segments",
@@ -421,7 +425,9 @@ std::vector<DefIssue> validateModelDef(const ModelDef& def) {
   issues.positive("seabed.friction_velocity_m_s", def.seabed.friction_velocity_m_s);
   validateBuoy(def.buoy, def.water.density_kg_m3, issues);
   validateLine(def, issues);
-  return issues.take();
+  std::vector<DefIssue> all = issues.take();
+  for (DefIssue& issue : validateTopDef(def)) all.push_back(std::move(issue));
+  return all;
 }
 
 std::vector<DefIssue> validateSimulationDef(const SimulationDef& def) {
@@ -458,6 +464,31 @@ const char* toString(TensionLaw law) {
   switch (law) {
     case TensionLaw::Linear: return "linear";
     case TensionLaw::Synthetic: return "synthetic";
+  }
+  return "unknown";
+}
+
+const char* toString(TopType type) {
+  switch (type) {
+    case TopType::Buoy: return "buoy";
+    case TopType::Prescribed: return "prescribed";
+  }
+  return "unknown";
+}
+
+const char* toString(TopMotionType type) {
+  switch (type) {
+    case TopMotionType::Sinusoid: return "sinusoid";
+    case TopMotionType::AiryParticle: return "airy_particle";
+    case TopMotionType::Table: return "table";
+  }
+  return "unknown";
+}
+
+const char* toString(DragModel model) {
+  switch (model) {
+    case DragModel::LoadingFunctions: return "loading_functions";
+    case DragModel::Morison: return "morison";
   }
   return "unknown";
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "vec3.hpp"
+
 namespace buoysim {
 
 struct WaterDef {
@@ -51,6 +53,8 @@ struct WaveDef {
   double frequency_max_Hz = 0.0;
   int seed = 1;                   // jonswap, spectrum: the sea's random draws (mt19937_64)
   WaveKinematics kinematics = WaveKinematics::Wheeler;  // irregular seas only; airy uses max(Z, 0)
+  bool on_line = true;  // false: the line sees the current only (MoorDyn's "no wave kinematics");
+                        // the surface, the buoy and an airy_particle top still follow the waves
   // Read from `file` by the scene loader (not scene keys of their own).
   SpectrumTableDef spectrum;
   ElevationRecordDef record;
@@ -94,9 +98,52 @@ struct BuoyDef {
   double mast_height_m = 1.5;     // above the cylinder top; drawing only
 };
 
+// What the line's top node is (MODEL.md "Node equation"; issue 13): the free buoy of the paper,
+// or a point whose motion is given (a fairlead; MoorDyn's coupled point).
+enum class TopType { Buoy, Prescribed };
+
+enum class TopMotionType {
+  Sinusoid,      // per axis: mean + amplitude sin(2 pi t / period + phase)
+  AiryParticle,  // the path of the water particle of the scene's regular wave at the mean position
+  Table          // rows of time and position (optionally velocity), cubic Hermite / Akima in time
+};
+
+// One axis of a sinusoidal top motion.
+struct AxisSinusoidDef {
+  double amplitude_m = 0.0;
+  double period_s = 10.0;
+  double phase_deg = 0.0;  // x(t) = mean + amplitude sin(2 pi t / period + phase)
+};
+
+// A tabulated top track (read from TopDef::file by the scene loader): strictly increasing
+// times; velocity_m_s empty or one per row.
+struct TopTableDef {
+  std::vector<double> time_s;
+  std::vector<Vec3> position_m;    // X, Y, Z (Z down)
+  std::vector<Vec3> velocity_m_s;  // optional
+};
+
+struct TopDef {
+  TopType type = TopType::Buoy;
+  TopMotionType motion = TopMotionType::Sinusoid;
+  double mean_x_m = 0.0;           // sinusoid, airy_particle: the mean position (statics hold it there)
+  double mean_y_m = 0.0;
+  double mean_z_m = 0.0;           // Z positive down
+  AxisSinusoidDef x, y, z;         // sinusoid
+  std::string file;                // table: the CSV, relative to the scene file
+  double ramp_s = 20.0;            // sinusoid, table: motion ramped in as 1/2 (1 - cos(pi t / ramp)); 0 = none
+  TopTableDef table;               // table: read from `file`
+};
+
 enum class TensionLaw {
   Linear,    // chain and wire: T = EA * strain for strain > 0 (eq. 3)
   Synthetic  // fibre rope: virgin curve, elastic reload line, hysteresis (eq. 4-10)
+};
+
+// The line's hydrodynamic loading per segment.
+enum class DragModel {
+  LoadingFunctions,  // the paper's Folb-Nelligan f_p, f_q on C_n (eq. 15-18); isotropic added mass C_a
+  Morison            // MoorDyn / OrcaFlex: normal C_dn on d, axial C_dt on pi d; added mass C_an, C_at
 };
 
 // One segment of the line, listed from the buoy down to the anchor.
@@ -109,8 +156,12 @@ struct SegmentDef {
   double specific_gravity = 0.89;       // sigma_sw, relative to seawater (< 1 floats)
   double breaking_strength_N = 1.0e5;   // B_s (Synthetic only)
   double axial_stiffness_N = 0.0;       // EA (Linear only; required there)
-  double drag_normal = 1.5;             // C_n (eq. 15-18)
-  double added_mass = 1.0;              // C_a, entrained water per unit displaced volume
+  DragModel drag_model = DragModel::LoadingFunctions;
+  double drag_normal = 1.5;             // C_n (eq. 15-18); Morison: C_dn, on the area d per unit length
+  double drag_axial = 0.0;              // Morison: C_dt, on the area pi d per unit length
+  double added_mass = 1.0;              // C_a, entrained water per unit displaced volume (loading functions)
+  double added_mass_normal = 1.0;       // Morison: C_an (normal to the element)
+  double added_mass_axial = 0.0;        // Morison: C_at (along the element)
   double damping_Ns = 1000.0;           // C_D, internal damping per unit strain rate (eq. 14)
   bool chain = false;                   // Linear only: the scene called it "chain", not "wire"
 };
@@ -136,6 +187,7 @@ struct ModelDef {
   CurrentDef current;
   SeabedDef seabed;
   BuoyDef buoy;
+  TopDef top;
   LineDef line;
 };
 
@@ -182,6 +234,9 @@ std::vector<DefIssue> validateSimulationDef(const SimulationDef& def);
 std::vector<double> lineBreakpoints_m(const LineDef& line);
 
 const char* toString(TensionLaw law);
+const char* toString(TopType type);
+const char* toString(TopMotionType type);
+const char* toString(DragModel model);
 const char* toString(IntegratorMethod method);
 const char* toString(WaveType type);
 const char* toString(WaveKinematics rule);

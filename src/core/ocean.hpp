@@ -42,6 +42,8 @@ class Ocean {
   double waveDirection_rad() const { return direction_rad_; }
   const Vec3& waveHeading() const { return heading_; }
 
+  // t_r of the start-up ramp 1/2 (1 - cos(pi t / t_r)); 0 = none.
+  double rampDuration_s() const { return ramp_s_; }
   // Amplitude a(t) including the start-up ramp; H/2 after the ramp.
   double amplitude_m(double t_s) const;
 

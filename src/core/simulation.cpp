@@ -136,7 +136,7 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   // unchanged by the update (the elastic line meets the virgin curve at the new maximum).
   const StepCallback onStep = [&](double t_s, std::span<const double> y) {
     stepMaxStrain = maxStrain;
-    computeStrains(model, y, strain);
+    computeStrains(model, t_s, y, strain);
     checkState(model, t_s, y, strain);
     for (int e = 0; e < n; ++e) maxStrain[e] = std::max(maxStrain[e], strain[e]);
   };

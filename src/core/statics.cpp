@@ -20,25 +20,30 @@ class StaticProblem {
  public:
   StaticProblem(const Model& model, const StaticCoordinates& coordinates)
       : n_(model.elementCount()),
+        first_(model.firstFreeNode()),
         coordinates_(coordinates),
         dynamics_(model, model.ocean.withoutWaves()),
         y_(model.stateSize(), 0.0),
-        firstLoading_(model.elementCount(), 0.0) {}
+        firstLoading_(model.elementCount(), 0.0) {
+    // A prescribed top is held where its motion starts (t = 0): not an unknown.
+    if (first_ > 0) StateLayout::setPosition(y_, 0, model.top.at(0.0).position_m);
+  }
 
   int perNode() const { return coordinates_.perNode(); }
-  int unknowns() const { return perNode() * n_; }
+  int unknownNodes() const { return n_ - first_; }
+  int unknowns() const { return perNode() * unknownNodes(); }
 
   // F(q) in the coordinates into force; returns the largest |component| of the full 3-D
   // net forces (what "converged" means, whatever the coordinates).
   double forces(const Eigen::VectorXd& q, Eigen::VectorXd& force) {
     const int k = perNode();
-    for (int i = 0; i < n_; ++i) StateLayout::setPosition(y_, i, coordinates_.position(q.data() + k * i));
+    for (int j = 0; j < unknownNodes(); ++j) StateLayout::setPosition(y_, first_ + j, coordinates_.position(q.data() + k * j));
     const NodeForces& f = dynamics_.netForces(0.0, y_, firstLoading_);
     force.resize(unknowns());
     double largest_N = 0.0;
-    for (int i = 0; i < n_; ++i) {
-      coordinates_.project(f.force_N[i], force.data() + k * i);
-      largest_N = std::max(largest_N, f.force_N[i].lpNorm<Eigen::Infinity>());
+    for (int j = 0; j < unknownNodes(); ++j) {
+      coordinates_.project(f.force_N[first_ + j], force.data() + k * j);
+      largest_N = std::max(largest_N, f.force_N[first_ + j].lpNorm<Eigen::Infinity>());
     }
     return std::isfinite(force.sum()) ? largest_N : std::numeric_limits<double>::infinity();
   }
@@ -47,19 +52,20 @@ class StaticProblem {
   // coordinates of every third node are perturbed together: 3 x perNode evaluations in all.
   Eigen::SparseMatrix<double> jacobian(const Eigen::VectorXd& q, const Eigen::VectorXd& f0) {
     const int k = perNode();
+    const int m = unknownNodes();
     std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(static_cast<size_t>(3 * k * k * n_));
+    entries.reserve(static_cast<size_t>(3 * k * k * m));
     Eigen::VectorXd perturbed = q;
     Eigen::VectorXd f1;
     for (int colour = 0; colour < 3; ++colour) {
       for (int axis = 0; axis < k; ++axis) {
         perturbed = q;
-        for (int j = colour; j < n_; j += 3) perturbed[k * j + axis] += step_m(q[k * j + axis]);
+        for (int j = colour; j < m; j += 3) perturbed[k * j + axis] += step_m(q[k * j + axis]);
         forces(perturbed, f1);
-        for (int j = colour; j < n_; j += 3) {
+        for (int j = colour; j < m; j += 3) {
           const int column = k * j + axis;
           const double h = perturbed[column] - q[column];
-          for (int i = std::max(0, j - 1); i <= std::min(n_ - 1, j + 1); ++i)
+          for (int i = std::max(0, j - 1); i <= std::min(m - 1, j + 1); ++i)
             for (int r = 0; r < k; ++r) entries.emplace_back(k * i + r, column, (f1[k * i + r] - f0[k * i + r]) / h);
         }
       }
@@ -75,6 +81,7 @@ class StaticProblem {
   static double step_m(double value) { return 1e-9 * (1.0 + std::abs(value)); }
 
   int n_;
+  int first_;  // the first unknown node: 1 with a prescribed top
   StaticCoordinates coordinates_;
   Dynamics dynamics_;
   std::vector<double> y_;
@@ -97,9 +104,12 @@ Vec3 downstreamHeading(const Model& model, const StaticCoordinates& coordinates)
 // slack if the rope is longer than the depth) in still water, where nothing pushes sideways
 // and the line stays in the vertical through the anchor by symmetry. For a 3-D solve the
 // line leans along the surface current.
+Eigen::VectorXd fairleadGuess(const Model& model, const StaticCoordinates& coordinates);
+
 Eigen::VectorXd initialGuess(const Model& model, const StaticCoordinates& coordinates) {
   const int n = model.elementCount();
   const int k = coordinates.perNode();
+  if (model.prescribedTop()) return fairleadGuess(model, coordinates);
   const double freeDraft_m = std::min(model.buoy.height_m, model.buoy.mass_kg * model.ocean.gravity_m_s2() /
                                                                model.buoy.buoyancyCoeff_N_m);
   const double totalLength_m = model.nodeArc_m[n];
@@ -115,6 +125,31 @@ Eigen::VectorXd initialGuess(const Model& model, const StaticCoordinates& coordi
     const Vec3 point = offset_m * (1.0 - fraction) * downstream +
                        Vec3(0.0, 0.0, top_z_m + (model.anchor_m.z() - top_z_m) * fraction);
     coordinates.project(point, q.data() + k * i);
+  }
+  return q;
+}
+
+// A prescribed top: the straight chord from the top to the anchor, bowed sideways along the
+// depth-averaged flow by a parabola that takes up the line's length beyond the chord (a slack
+// straight line would leave the iteration a singular start).
+Eigen::VectorXd fairleadGuess(const Model& model, const StaticCoordinates& coordinates) {
+  const int n = model.elementCount();
+  const int k = coordinates.perNode();
+  const Vec3 top_m = model.top.at(0.0).position_m;
+  const Vec3 chord_m = model.anchor_m - top_m;
+  const double chordLength_m = chord_m.norm();
+  const double lineLength_m = model.nodeArc_m[n];
+  Vec3 side = downstreamHeading(model, coordinates);
+  side -= side.dot(chord_m) / (chordLength_m * chordLength_m) * chord_m;  // normal to the chord
+  side = side.norm() > 1e-9 ? Vec3(side.normalized()) : Vec3(Vec3::UnitZ());
+  // A parabola of sag s over a chord c is sqrt(1 + 16 s^2 / (3 c^2)) c long, to first order.
+  const double excess = std::max(lineLength_m / chordLength_m - 1.0, 0.0);
+  const double sag_m = chordLength_m * std::sqrt(3.0 * excess / 8.0);
+  Eigen::VectorXd q(k * (n - 1));
+  for (int i = 1; i < n; ++i) {
+    const double fraction = model.nodeArc_m[i] / lineLength_m;
+    const Vec3 point = top_m + fraction * chord_m + 4.0 * sag_m * fraction * (1.0 - fraction) * side;
+    coordinates.project(point, q.data() + k * (i - 1));
   }
   return q;
 }
@@ -140,8 +175,9 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   // Shooting gives the equilibrium directly when the whole line hangs free of the seabed;
   // the iteration below then only confirms it (or, with seabed contact, does the work).
   const bool stillWater = model.ocean.current().isCalm();
-  const auto solution = stillWater ? stillWaterStaticLine(model, coordinates)
-                                   : shootStaticLine(model, coordinates, q.head(coordinates.perNode()));
+  const auto solution = model.prescribedTop() ? std::nullopt  // shooting varies the buoy's position
+                        : stillWater          ? stillWaterStaticLine(model, coordinates)
+                                              : shootStaticLine(model, coordinates, q.head(coordinates.perNode()));
   if (solution) q = *solution;
   const bool shot = solution.has_value();
   Eigen::VectorXd force, trialForce;

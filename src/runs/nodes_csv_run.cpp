@@ -112,7 +112,7 @@ void replayTensions(const Model& model, std::vector<Frame>& frames) {
       StateLayout::setVelocity(y, node, span_s > 0.0 ? Vec3((position(after, node) - position(before, node)) / span_s)
                                                      : Vec3(Vec3::Zero()));
     }
-    computeStrains(model, y, strain);
+    computeStrains(model, frames[k].time_s, y, strain);
     if (maxStrain.empty()) maxStrain = strain;
     for (int e = 0; e < n; ++e) maxStrain[e] = std::max(maxStrain[e], strain[e]);
     replayed.push_back(captureFrame(dynamics, frames[k].time_s, y, maxStrain));

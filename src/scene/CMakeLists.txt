@@ -11,7 +11,9 @@ add_library(buoysim_scene STATIC
   scene_json.cpp
   yaml_documents.cpp
   scene_loader.cpp
+  data_table_file.cpp
   wave_table_file.cpp
+  top_table_file.cpp
 )
 target_include_directories(buoysim_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_scene

@@ -18,6 +18,7 @@
 #include "scene/scene_validation.hpp"
 #include "scene/tree_reader.hpp"
 #include "scene/utf8.hpp"
+#include "scene/top_table_file.hpp"
 #include "scene/wave_table_file.hpp"
 #include "scene/yaml_documents.hpp"
 
@@ -127,6 +128,7 @@ LoadedScene finish(SceneDef scene, const std::string& sourceName, const std::vec
   for (const std::string& argument : overrides) applyOverride(argument, loaded.scene, log);
   if (adjust) adjust(loaded.scene, log.origins());
   readWaveTableFile(loaded.scene, sourceName, log);
+  readTopTableFile(loaded.scene, sourceName, log);
 
   // A value that failed to read kept its default, which says nothing about the file: an
   // issue about it, or computed from it, would only describe that default.

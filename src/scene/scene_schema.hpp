@@ -37,6 +37,9 @@ inline const char* sceneWord(WaveType type) { return toString(type); }
 inline const char* sceneWord(WaveKinematics rule) { return toString(rule); }
 inline const char* sceneWord(IntegratorMethod method) { return toString(method); }
 inline const char* sceneWord(CurrentProfileType type) { return toString(type); }
+inline const char* sceneWord(TopType type) { return toString(type); }
+inline const char* sceneWord(TopMotionType type) { return toString(type); }
+inline const char* sceneWord(DragModel model) { return toString(model); }
 constexpr const char* sceneWord(SegmentType type) {
   switch (type) {
     case SegmentType::Synthetic: return "synthetic";
@@ -79,6 +82,18 @@ template <>
 struct EnumValues<CurrentProfileType> {
   static constexpr std::array values{CurrentProfileType::Uniform, CurrentProfileType::Power,
                                      CurrentProfileType::Table};
+};
+template <>
+struct EnumValues<TopType> {
+  static constexpr std::array values{TopType::Buoy, TopType::Prescribed};
+};
+template <>
+struct EnumValues<TopMotionType> {
+  static constexpr std::array values{TopMotionType::Sinusoid, TopMotionType::AiryParticle, TopMotionType::Table};
+};
+template <>
+struct EnumValues<DragModel> {
+  static constexpr std::array values{DragModel::LoadingFunctions, DragModel::Morison};
 };
 template <>
 struct EnumValues<SegmentType> {
@@ -183,6 +198,7 @@ void describe(S& waves, Field&& field) {
               : Need{Need::NotUsed, type == WaveType::Record ? "a record has no random draws" : kRegular});
   field("kinematics", waves.kinematics,
         irregular ? kOptional : Need{Need::NotUsed, "a regular 'airy' wave evaluates its kinematics at max(Z, 0)"});
+  field("on_line", waves.on_line);
 }
 
 template <class S, class Field>
@@ -231,6 +247,43 @@ void describe(S& buoy, Field&& field) {
 }
 
 template <class S, class Field>
+  requires RecordOf<S, AxisSinusoidDef>
+void describe(S& axis, Field&& field) {
+  field("amplitude_m", axis.amplitude_m);
+  field("period_s", axis.period_s);
+  field("phase_deg", axis.phase_deg);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, TopDef>
+void describe(S& top, Field&& field) {
+  field("type", top.type);
+  // Read after 'type' and 'motion', so a reader knows which keys apply when it gets here.
+  const bool prescribed = top.type == TopType::Prescribed;
+  constexpr std::string_view kBuoyTop = "a 'buoy' top moves freely; the motion keys are for 'type: prescribed'";
+  const auto forMotion = [&](bool applies, std::string_view why) {
+    if (!prescribed) return Need{Need::NotUsed, kBuoyTop};
+    return applies ? kOptional : Need{Need::NotUsed, why};
+  };
+  field("motion", top.motion, prescribed ? kOptional : Need{Need::NotUsed, kBuoyTop});
+  const TopMotionType motion = top.motion;
+  const bool table = motion == TopMotionType::Table;
+  const bool sinusoid = motion == TopMotionType::Sinusoid;
+  constexpr std::string_view kTableMean = "a 'table' motion takes its positions from its file";
+  field("mean_x_m", top.mean_x_m, forMotion(!table, kTableMean));
+  field("mean_y_m", top.mean_y_m, forMotion(!table, kTableMean));
+  field("mean_z_m", top.mean_z_m, forMotion(!table, kTableMean));
+  constexpr std::string_view kAxes = "x, y and z are the axes of a 'sinusoid' motion";
+  field("x", top.x, forMotion(sinusoid, kAxes));
+  field("y", top.y, forMotion(sinusoid, kAxes));
+  field("z", top.z, forMotion(sinusoid, kAxes));
+  field("file", top.file, prescribed && table ? kRequired : forMotion(false, "file is for 'motion: table'"));
+  field("ramp_s", top.ramp_s,
+        forMotion(motion != TopMotionType::AiryParticle,
+                  "an 'airy_particle' top follows the water, ramped in with the waves (waves.ramp_s)"));
+}
+
+template <class S, class Field>
   requires RecordOf<S, SegmentDef>
 void describe(S& segment, Field&& field) {
   field("name", segment.name);
@@ -248,8 +301,16 @@ void describe(S& segment, Field&& field) {
         linear ? kRequired
                : Need{Need::NotUsed, "EA is for chain and wire segments; a synthetic rope's "
                                      "stiffness follows from breaking_strength_N"});
+  field("drag_model", segment.drag_model);
+  const bool morison = segment.drag_model == DragModel::Morison;
+  constexpr std::string_view kMorisonOnly = "it is a coefficient of 'drag_model: morison'";
   field("drag_normal", segment.drag_normal);
-  field("added_mass", segment.added_mass);
+  field("drag_axial", segment.drag_axial, morison ? kOptional : Need{Need::NotUsed, kMorisonOnly});
+  field("added_mass", segment.added_mass,
+        morison ? Need{Need::NotUsed, "a 'morison' segment takes added_mass_normal and added_mass_axial"}
+                : kOptional);
+  field("added_mass_normal", segment.added_mass_normal, morison ? kOptional : Need{Need::NotUsed, kMorisonOnly});
+  field("added_mass_axial", segment.added_mass_axial, morison ? kOptional : Need{Need::NotUsed, kMorisonOnly});
   field("damping_Ns", segment.damping_Ns);
 }
 
@@ -340,7 +401,11 @@ void describe(S& scene, Field&& field) {
   field("waves", scene.model.waves);
   field("current", scene.model.current);
   field("seabed", scene.model.seabed);
-  field("buoy", scene.model.buoy);
+  field("top", scene.model.top);
+  field("buoy", scene.model.buoy,
+        scene.model.top.type == TopType::Prescribed
+            ? Need{Need::NotUsed, "a prescribed top (top.type: prescribed) has no buoy"}
+            : kOptional);
   field("line", scene.model.line, kRequired);
   field("simulation", scene.simulation);
   field("analysis", scene.analysis);
@@ -404,6 +469,8 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"power_exponent", "-"}, KeyUnit{"friction", "-"},
     KeyUnit{"peak_enhancement", "-"}, KeyUnit{"file", ""},       KeyUnit{"spreading", "-"},
     KeyUnit{"components", "count"}, KeyUnit{"seed", ""},         KeyUnit{"kinematics", ""},
+    KeyUnit{"on_line", ""},       KeyUnit{"motion", ""},           KeyUnit{"drag_model", ""},
+    KeyUnit{"drag_axial", "-"},   KeyUnit{"added_mass_normal", "-"}, KeyUnit{"added_mass_axial", "-"},
 
 };
 

@@ -21,6 +21,8 @@
 namespace buoysim {
 namespace {
 
+constexpr double kTestTime_s = 3.0;  // mid-ramp: a prescribed top is moving and accelerating
+
 struct Case {
   std::string name;
   ModelDef def;
@@ -40,7 +42,7 @@ void addVelocities(const Model& model, std::vector<double>& y, double amplitude_
 
 std::vector<double> strainsOf(const Model& model, const std::vector<double>& y) {
   std::vector<double> strain(model.elementCount());
-  computeStrains(model, y, strain);
+  computeStrains(model, kTestTime_s, y, strain);
   return strain;
 }
 
@@ -89,8 +91,15 @@ std::vector<Case> cases() {
   friction.current.speed_m_s = 0.2;
   ModelDef wire = testing::wireModelDef(20);
   wire.current.speed_m_s = 0.4;
-  return {{"taut", still, tautVirgin},     {"unloading", still, unloading}, {"slack", still, slack},
-          {"seabed", friction, onSeabed}, {"crossing", crossing, tautVirgin}, {"wire", wire, tautVirgin}};
+  // Morison drag and directional added mass (C_an 1, C_at 0) below a prescribed top.
+  ModelDef fairlead = testing::fairleadModelDef(20);
+  ModelDef fairleadCrossing = fairlead;
+  fairleadCrossing.current.direction_deg = 90.0;
+  fairleadCrossing.line.segments[0].added_mass_axial = 0.4;
+  return {{"taut", still, tautVirgin},       {"unloading", still, unloading}, {"slack", still, slack},
+          {"seabed", friction, onSeabed},   {"crossing", crossing, tautVirgin}, {"wire", wire, tautVirgin},
+          {"fairlead", fairlead, tautVirgin}, {"fairlead crossing", fairleadCrossing, tautVirgin},
+          {"fairlead slack", fairlead, slack}};
 }
 
 TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {
@@ -107,7 +116,7 @@ TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {
     c.shape(model, y, maxStrain);
 
     Dynamics dynamics(model, model.ocean);
-    const double t_s = 3.0;
+    const double t_s = kTestTime_s;
     const int n = model.freeNodeCount();
     KinematicMatrix analytic(n, 3), difference(n, 3);
     analytic.qv = 1.0;

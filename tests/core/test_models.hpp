@@ -1,6 +1,8 @@
 // Model definitions for the core tests, built in code (the core knows no YAML).
 #pragma once
 
+#include <cmath>
+
 #include "core/model_def.hpp"
 
 namespace buoysim::testing {
@@ -36,6 +38,39 @@ inline ModelDef wireModelDef(int elements = 40) {
   wire.damping_Ns = 0.0;
   def.line.elements = elements;
   def.line.segments = {wire};
+  return def;
+}
+
+// scenes/fairlead_airy.yaml in code: a 70 m slightly buoyant linear line (EA 2e5 N, d 0.02 m,
+// 0.3 kg/m, Morison C_dn 1.2, C_dt 0.008, C_an 1, C_at 0, damping critical for one element)
+// from the anchor in 60 m to a top at (34, 0, 0) riding the surface particle of an H 1 m, T 10 s
+// wave, in a uniform 0.5 m/s current, no wave kinematics on the line.
+inline ModelDef fairleadModelDef(int elements = 40) {
+  ModelDef def;
+  def.waves.type = WaveType::Airy;
+  def.waves.height_m = 1.0;
+  def.waves.period_s = 10.0;
+  def.waves.on_line = false;
+  def.current.speed_m_s = 0.5;
+  def.top.type = TopType::Prescribed;
+  def.top.motion = TopMotionType::AiryParticle;
+  def.top.mean_x_m = 34.0;
+  SegmentDef rope;
+  rope.name = "rope";
+  rope.law = TensionLaw::Linear;
+  rope.length_m = 70.0;
+  rope.diameter_m = 0.02;
+  rope.mass_per_length_kg_m = 0.3;
+  rope.specific_gravity = 0.3 / (1025.0 * 3.141592653589793 / 4.0 * 0.02 * 0.02);
+  rope.axial_stiffness_N = 2.0e5;
+  rope.drag_model = DragModel::Morison;
+  rope.drag_normal = 1.2;
+  rope.drag_axial = 0.008;
+  rope.added_mass_normal = 1.0;
+  rope.added_mass_axial = 0.0;
+  rope.damping_Ns = 70.0 / elements * std::sqrt(2.0e5 * 0.3);  // l_e sqrt(EA m): MoorDyn's BA = -1
+  def.line.elements = elements;
+  def.line.segments = {rope};
   return def;
 }
 

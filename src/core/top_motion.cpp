@@ -1,0 +1,193 @@
+#include "top_motion.hpp"
+
+#include <algorithm>
+#include <boost/math/interpolators/cubic_hermite.hpp>
+#include <boost/math/interpolators/makima.hpp>
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+
+namespace buoysim {
+
+namespace {
+
+constexpr double kDegree_rad = std::numbers::pi / 180.0;
+// The table's acceleration (only the fairlead force's inertia term uses it) is the central
+// difference of the interpolant's exact slope over this step.
+constexpr double kSlopeDifference_s = 1e-4;
+constexpr std::size_t kMinAkimaRows = 4;     // boost's makima needs four points
+constexpr std::size_t kMinHermiteRows = 2;
+
+// r(t) = 1/2 (1 - cos(pi t / t_r)) and its derivatives; 1 for t >= t_r (MODEL.md "Ocean").
+struct Ramp {
+  double value = 1.0, rate_1_s = 0.0, acceleration_1_s2 = 0.0;
+};
+Ramp rampAt(double t_s, double ramp_s) {
+  if (t_s >= ramp_s) return {};
+  if (t_s <= 0.0) return {0.0, 0.0, 0.0};
+  const double w = std::numbers::pi / ramp_s;
+  return {0.5 * (1.0 - std::cos(w * t_s)), 0.5 * w * std::sin(w * t_s), 0.5 * w * w * std::cos(w * t_s)};
+}
+
+std::vector<double> component(const std::vector<Vec3>& vectors, int axis) {
+  std::vector<double> values(vectors.size());
+  for (std::size_t i = 0; i < vectors.size(); ++i) values[i] = vectors[i][axis];
+  return values;
+}
+
+}  // namespace
+
+TopMotion::TopMotion(const TopDef& def, const Ocean& ocean)
+    : prescribed_(def.type == TopType::Prescribed), type_(def.motion), ramp_s_(def.ramp_s) {
+  if (!prescribed_) return;
+  staticPosition_m_ = {def.mean_x_m, def.mean_y_m, def.mean_z_m};
+  switch (type_) {
+    case TopMotionType::Sinusoid: {
+      const std::array<const AxisSinusoidDef*, 3> axes{&def.x, &def.y, &def.z};
+      for (int c = 0; c < 3; ++c) {
+        amplitude_m_[c] = axes[c]->amplitude_m;
+        angularFrequency_rad_s_[c] = 2.0 * std::numbers::pi / axes[c]->period_s;
+        phase_rad_[c] = axes[c]->phase_deg * kDegree_rad;
+      }
+      break;
+    }
+    case TopMotionType::AiryParticle: {
+      // eq. 32 at the particle's mean position, with the waves' own ramp.
+      const double k = ocean.waveNumber_rad_m(), h = ocean.depth_m();
+      const double a = 0.5 * ocean.waveHeight_m();
+      const double z = std::clamp(staticPosition_m_.z(), 0.0, h);
+      horizontalAmplitude_m_ = a * std::cosh(k * (h - z)) / std::sinh(k * h);
+      verticalAmplitude_m_ = a * std::sinh(k * (h - z)) / std::sinh(k * h);
+      waveNumber_rad_m_ = k;
+      omega_rad_s_ = ocean.angularFrequency_rad_s();
+      waveHeading_ = ocean.waveHeading();
+      ramp_s_ = ocean.rampDuration_s();
+      break;
+    }
+    case TopMotionType::Table: {
+      const TopTableDef& table = def.table;
+      staticPosition_m_ = table.position_m.front();
+      tableStart_s_ = table.time_s.front();
+      tableEnd_s_ = table.time_s.back();
+      for (int c = 0; c < 3; ++c) {
+        std::vector<double> times = table.time_s;
+        std::vector<double> values = component(table.position_m, c);
+        if (!table.velocity_m_s.empty()) {
+          auto curve = boost::math::interpolators::cubic_hermite<std::vector<double>>(
+              std::move(times), std::move(values), component(table.velocity_m_s, c));
+          tableValue_[c] = [curve](double t) { return curve(t); };
+          tableSlope_[c] = [curve](double t) { return curve.prime(t); };
+        } else {
+          auto curve = boost::math::interpolators::makima<std::vector<double>>(std::move(times), std::move(values));
+          tableValue_[c] = [curve](double t) { return curve(t); };
+          tableSlope_[c] = [curve](double t) { return curve.prime(t); };
+        }
+      }
+      break;
+    }
+  }
+}
+
+TopMotion::Excursion TopMotion::excursion(double t_s) const {
+  Excursion u;
+  switch (type_) {
+    case TopMotionType::Sinusoid:
+      for (int c = 0; c < 3; ++c) {
+        const double w = angularFrequency_rad_s_[c], phase = w * t_s + phase_rad_[c];
+        u.value[c] = amplitude_m_[c] * std::sin(phase);
+        u.rate[c] = amplitude_m_[c] * w * std::cos(phase);
+        u.acceleration[c] = -amplitude_m_[c] * w * w * std::sin(phase);
+      }
+      break;
+    case TopMotionType::AiryParticle: {
+      // xi = -a_h sin(psi) along the heading, zeta = -a_v cos(psi) (Z down), psi = k x.heading - omega t.
+      const double psi = waveNumber_rad_m_ * staticPosition_m_.dot(waveHeading_) - omega_rad_s_ * t_s;
+      const double w = omega_rad_s_, s = std::sin(psi), c = std::cos(psi);
+      u.value = -horizontalAmplitude_m_ * s * waveHeading_;
+      u.value.z() = -verticalAmplitude_m_ * c;
+      u.rate = horizontalAmplitude_m_ * w * c * waveHeading_;
+      u.rate.z() = -verticalAmplitude_m_ * w * s;
+      u.acceleration = horizontalAmplitude_m_ * w * w * s * waveHeading_;
+      u.acceleration.z() = verticalAmplitude_m_ * w * w * c;
+      break;
+    }
+    case TopMotionType::Table: {
+      const double t = std::clamp(t_s, tableStart_s_, tableEnd_s_);
+      const bool inside = t_s > tableStart_s_ && t_s < tableEnd_s_;
+      for (int c = 0; c < 3; ++c) {
+        u.value[c] = tableValue_[c](t) - staticPosition_m_[c];
+        if (!inside) continue;  // held at the end row, at rest
+        u.rate[c] = tableSlope_[c](t);
+        const double before = std::max(t - kSlopeDifference_s, tableStart_s_);
+        const double after = std::min(t + kSlopeDifference_s, tableEnd_s_);
+        u.acceleration[c] = (tableSlope_[c](after) - tableSlope_[c](before)) / (after - before);
+      }
+      break;
+    }
+  }
+  return u;
+}
+
+// p = p0 + r u, v = r' u + r u', a = r'' u + 2 r' u' + r u''.
+TopKinematics TopMotion::at(double t_s) const {
+  TopKinematics top;
+  if (!prescribed_) return top;
+  const Excursion u = excursion(t_s);
+  const Ramp r = rampAt(t_s, ramp_s_);
+  top.position_m = staticPosition_m_ + r.value * u.value;
+  top.velocity_m_s = r.rate_1_s * u.value + r.value * u.rate;
+  top.acceleration_m_s2 = r.acceleration_1_s2 * u.value + 2.0 * r.rate_1_s * u.rate + r.value * u.acceleration;
+  return top;
+}
+
+std::vector<DefIssue> validateTopDef(const ModelDef& def) {
+  std::vector<DefIssue> issues;
+  const TopDef& top = def.top;
+  if (top.type != TopType::Prescribed) return issues;
+  const auto add = [&issues](std::string path, std::string message, std::vector<std::string> dependsOn = {}) {
+    issues.push_back({std::move(path), std::move(message), std::move(dependsOn)});
+  };
+  if (!(std::isfinite(top.ramp_s) && top.ramp_s >= 0.0))
+    add("top.ramp_s", fmt::format("expected a ramp time >= 0 (0 = none), found {}", top.ramp_s));
+  if (top.motion != TopMotionType::Table) {
+    const std::array<std::pair<const char*, double>, 3> mean{
+        {{"top.mean_x_m", top.mean_x_m}, {"top.mean_y_m", top.mean_y_m}, {"top.mean_z_m", top.mean_z_m}}};
+    for (const auto& [path, value] : mean)
+      if (!std::isfinite(value)) add(path, fmt::format("expected a finite number, found {}", value));
+    if (std::isfinite(top.mean_z_m) && !(top.mean_z_m < def.water.depth_m))
+      add("top.mean_z_m",
+          fmt::format("the top's mean depth {} m is at or below the seabed (water.depth_m = {} m); expected Z < {}",
+                      top.mean_z_m, def.water.depth_m, def.water.depth_m),
+          {"water.depth_m"});
+  }
+  if (top.motion == TopMotionType::Sinusoid) {
+    const std::array<std::pair<const char*, const AxisSinusoidDef*>, 3> axes{
+        {{"top.x", &top.x}, {"top.y", &top.y}, {"top.z", &top.z}}};
+    for (const auto& [path, axis] : axes) {
+      if (!(std::isfinite(axis->amplitude_m) && axis->amplitude_m >= 0.0))
+        add(std::string(path) + ".amplitude_m", fmt::format("expected an amplitude >= 0, found {}", axis->amplitude_m));
+      if (!(std::isfinite(axis->period_s) && axis->period_s > 0.0))
+        add(std::string(path) + ".period_s", fmt::format("expected a period > 0, found {}", axis->period_s));
+      if (!std::isfinite(axis->phase_deg))
+        add(std::string(path) + ".phase_deg", fmt::format("expected a finite number, found {}", axis->phase_deg));
+    }
+  } else if (top.motion == TopMotionType::AiryParticle) {
+    if (def.waves.type != WaveType::Airy)
+      add("top.motion",
+          fmt::format("an 'airy_particle' top follows the particle of a regular wave: expected waves.type 'airy', "
+                      "found '{}'",
+                      toString(def.waves.type)),
+          {"waves.type"});
+  } else {
+    const TopTableDef& table = top.table;
+    const bool withVelocity = !table.velocity_m_s.empty();
+    const std::size_t needed = withVelocity ? kMinHermiteRows : kMinAkimaRows;
+    // The loader skips this for a file it could not read (it reported that at top.file).
+    if (table.time_s.size() < needed || (withVelocity && table.velocity_m_s.size() != table.time_s.size()))
+      add("top.file", fmt::format("the motion table has {} rows; expected at least {} ({})", table.time_s.size(),
+                                  needed, withVelocity ? "with velocities" : "without velocities, for the Akima spline"));
+  }
+  return issues;
+}
+
+}  // namespace buoysim
