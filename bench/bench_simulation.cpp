@@ -6,7 +6,7 @@
 //   build/bench_simulation [--quick] [--implicit-only] [--tol RTOL ATOL] [--set KEY=VALUE ...] [--newtons] [scene.yaml ...]
 //   e.g. the paper buoy in a 200-component JONSWAP sea (issue 10's target, >= 500x):
 //   build/bench_simulation --quick --implicit-only --tol 7e-6 7e-6 --set 'waves={type: jonswap, height_m: 1, period_s: 10}' scenes/paper.yaml
-//   (default: the paper, Table 1, crossing and twisted scenes, BDF2 at 7e-6 (the scenes' default)
+//   (default: the paper, Table 1, crossing, twisted and fairlead_airy scenes, BDF2 at 7e-6 (the scenes' default)
 //   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene). --implicit-only leaves
 //   out the Dopri5 runs (for quick A/B comparisons of the implicit method); --set overrides a
 //   scene key in every accuracy run (e.g. --set line.elements=160); --newtons prints each
@@ -59,7 +59,11 @@ Measured run(const SceneDef& scene) {
 
 bool gPrintNewtons = false;  // --newtons: the loose run's statistics in N to 17 digits
 
-double relative(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
+// Relative to the reference, or to `floor` where the reference is smaller: the minimum of a
+// line that goes slack (the fairlead scene) is 0 in both runs.
+double relative(double value, double reference, double floor = 0.0) {
+  return std::abs(value - reference) / std::max(std::abs(reference), floor);
+}
 
 void compare(const std::string& path, const std::vector<std::string>& overrides, const char* method, double rtol,
              double atol) {
@@ -75,7 +79,7 @@ void compare(const std::string& path, const std::vector<std::string>& overrides,
   const Measured a = run(loose);
   const Measured b = run(tight);
   const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
-                                 relative(a.top_N.min(), b.top_N.min()),
+                                 relative(a.top_N.min(), b.top_N.min(), 1e-2 * b.top_N.max()),
                                  relative(a.top_N.standardDeviation(), b.top_N.standardDeviation())});
   fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f} (cpu {:7.0f})  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
              "  worst stat diff vs 100x tighter {:.4f} %  (tight RTF {:.0f})\n",
@@ -135,7 +139,8 @@ int main(int argc, char** argv) {
   // crossing; a current turning with depth).
   if (scenes.empty())
     scenes = {"scenes/paper.yaml",    "scenes/table1_h1_u015.yaml", "scenes/table1_h1_u030.yaml",
-              "scenes/table1_h2_u030.yaml", "scenes/crossing.yaml", "scenes/twisted.yaml"};
+              "scenes/table1_h2_u030.yaml", "scenes/crossing.yaml", "scenes/twisted.yaml",
+              "scenes/fairlead_airy.yaml"};
   fmt::print("real-time factor and accuracy (statistics of the top tension over the analysis window):\n");
   for (const std::string& path : scenes) {
     for (const auto& [rtol, atol] : bdf2Tolerances) compare(path, overrides, "bdf2", rtol, atol);

@@ -154,7 +154,9 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   append(images, writeTensionProfileFigure({directory, "tension_profile", {}}, coloured));
 
   TensionTimeSeriesFigure series;
-  series.title = fmt::format("Tension at the buoy and the anchor, {}", conditions);
+  const bool fairlead = model.prescribedTop();
+  series.topName = fairlead ? "fairlead" : "buoy";
+  series.title = fmt::format("Tension at the {} and the anchor, {}", series.topName, conditions);
   series.time_s = analysis.time_s();
   series.topTension_N = analysis.topTension_N();
   series.anchorTension_N = analysis.anchorTension_N();
@@ -177,6 +179,7 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   const Directions directions = directionsOf(scene.model, model.ocean.current());
   WatchCircleFigure watch;
   watch.sceneName = scene.name;
+  watch.topLabel = fairlead ? "Fairlead" : "Buoy";
   watch.time_s = analysis.trackTime_s();
   watch.x_m = analysis.trackX_m();
   watch.y_m = analysis.trackY_m();
@@ -191,6 +194,7 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
 
   if (plane.leavesPlane) {
     PlanFigure plan;
+    plan.topLabel = watch.topLabel;
     plan.title = fmt::format("Mean line seen from above, {} ({})", conditions, windowText(window));
     plan.subtitle = fmt::format("Off the profiles' plane: up to {:.2f} m (mean line), {:.2f} m (over {})   ·   "
                                 "a plan is drawn beyond {:.2f} m",

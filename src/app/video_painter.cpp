@@ -14,6 +14,7 @@ Painter makePainter(const SceneDef& scene, const Model& model, const Frame& refe
   const std::string title = scene.video.title.empty() ? scene.name : scene.video.title;
   options.buoyExtremes_m = preview.buoyExtremes_m();
   options.watchCircle = preview.watchCircle();
+  options.fairleadTop = options.fairleadTop || model.prescribedTop();  // a fairlead marker, no buoy
   Painter result;
   if (scene.video.layout == VideoLayout::Report) {
     auto compositor = std::make_unique<ReportCompositor>(model, scene.video, scene.camera, title, reference,

@@ -113,7 +113,7 @@ TopMotion::Excursion TopMotion::excursion(double t_s) const {
     }
     case TopMotionType::Table: {
       const double t = std::clamp(t_s, tableStart_s_, tableEnd_s_);
-      const bool inside = t_s > tableStart_s_ && t_s < tableEnd_s_;
+      const bool inside = t_s >= tableStart_s_ && t_s <= tableEnd_s_;
       for (int c = 0; c < 3; ++c) {
         u.value[c] = tableValue_[c](t) - staticPosition_m_[c];
         if (!inside) continue;  // held at the end row, at rest

@@ -87,7 +87,7 @@ PlaneLine planeLine(const PlanFigure& figure, double heading_deg) {
 std::vector<LegendEntry> legendOf(const PlanFigure& figure, const FigureStyle& style) {
   std::vector<LegendEntry> entries = {
       symbolEntry("Anchor", colour_slot::kInk, marker::kSquare),
-      symbolEntry("Buoy", colour_slot::kReference, marker::kCircle, 1.1)};
+      symbolEntry(figure.topLabel, colour_slot::kReference, marker::kCircle, 1.1)};
   if (!figure.clumpNodes.empty()) {
     entries.push_back(symbolEntry(figure.clumpLabel, colour_slot::kInk, marker::kDiamond));
   }

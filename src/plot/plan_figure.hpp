@@ -33,6 +33,7 @@ struct PlanFigure {
   std::optional<double>
       planeHeading_deg;  // the profiles' plane (from +X towards +Y); none: not drawn
   std::string clumpLabel = "Clump mass";
+  std::string topLabel = "Buoy";  // the top node's marker: "Buoy" or "Fairlead"
 };
 
 // Writes <name>.png/.svg and <name>.csv with columns node, x_north_m, y_east_m, z_down_m,

@@ -121,7 +121,7 @@ void drawProfilePanel(PlotStream& stream, const ReportPanelsDef& def, const Repo
   const double buoyX[] = {frame.nodeX_m.front()};
   const double buoyZ[] = {frame.nodeZ_down_m.front()};
   drawMarkers(stream, buoyX, buoyZ, marker::kCircle, colour_slot::kReference, 1.1);
-  legend.push_back(symbolEntry("Buoy", colour_slot::kReference, marker::kCircle, 1.1));
+  legend.push_back(symbolEntry(def.topLabel, colour_slot::kReference, marker::kCircle, 1.1));
   finishAxes(stream, spec);
   drawLegend(stream, spec.frame, legend, LegendPlacement::InsideTopLeft);
   if (frame.plan != nullptr && def.planEast_m && def.planNorth_m) {

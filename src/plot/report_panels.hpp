@@ -54,6 +54,7 @@ struct ReportPanelsDef {
   std::optional<AxisRange> planNorth_m;
   std::string profileTitle = "Rope profile";     // the frame's time is appended
   std::string traceTitle = "Tension at the buoy";  // the current value is appended
+  std::string topLabel = "Buoy";  // the top node's marker: "Fairlead" for a prescribed or coupled top
 };
 
 struct ReportPanelFrame {

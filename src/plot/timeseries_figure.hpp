@@ -13,7 +13,8 @@ namespace buoysim {
 struct TensionTimeSeriesFigure {
   std::string title;                    // the conditions of the run
   std::vector<double> time_s;
-  std::vector<double> topTension_N;     // at the buoy, one per time
+  std::vector<double> topTension_N;     // at the top (buoy or fairlead), one per time
+  std::string topName = "buoy";         // what the top is, in the legend: "buoy" or "fairlead"
   std::vector<double> anchorTension_N;  // empty: not drawn
   double analysisStart_s = 100.0;
   double analysisEnd_s = std::numeric_limits<double>::infinity();  // to the end of the run

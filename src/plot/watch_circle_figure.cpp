@@ -127,7 +127,7 @@ std::vector<LegendEntry> legendOf(const WatchCircleFigure& figure, const FigureS
   const WatchCircle& c = figure.circle;
   std::vector<LegendEntry> entries = {
       symbolEntry("Anchor", colour_slot::kInk, marker::kSquare),
-      lineEntry("Buoy track", kTrackSlot, kTrackWidth * style.lineWidth),
+      lineEntry(figure.topLabel + " track", kTrackSlot, kTrackWidth * style.lineWidth),
       symbolEntry("Mean position", kMeanSlot, marker::kCircle),
       lineEntry("R95 = " + metresText(c.radius95_m) + ": holds 95 % of the samples", kMeanSlot,
                 kCircleWidth * style.lineWidth),

@@ -18,6 +18,7 @@ inline constexpr const char* kWatchCircleFigureName = "watch_circle";
 
 struct WatchCircleFigure {
   std::string sceneName;       // in the title; may be empty
+  std::string topLabel = "Buoy";  // whose track it is: "Buoy" or "Fairlead"
   std::vector<double> time_s;  // the track over the analysis window
   std::vector<double> x_m;     // +X north
   std::vector<double> y_m;     // +Y east

@@ -18,8 +18,12 @@ VideoDef viewPart(const VideoDef& video, const ReportSplit& split) {
 }
 
 ReportPanelsDef panelsDef(const ReportSplit& split, const Model& model, const ReportPreview& preview,
-                          const ProfilePlane& plane) {
+                          const ProfilePlane& plane, bool fairleadTop) {
   ReportPanelsDef def;
+  if (fairleadTop) {
+    def.topLabel = "Fairlead";
+    def.traceTitle = "Tension at the fairlead";
+  }
   def.width_px = split.panels_px;
   def.height_px = split.height_px;
   def.arrangement = PanelArrangement::Stacked;
@@ -55,7 +59,7 @@ ReportCompositor::ReportCompositor(const Model& model, const VideoDef& video, co
       view_(model, viewPart(video, split_), camera, title, reference, options),
       preview_(std::move(preview)),
       plane_(preview_.plane()),
-      panels_(panelsDef(split_, model, preview_, plane_)),
+      panels_(panelsDef(split_, model, preview_, plane_, options.fairleadTop || model.prescribedTop())),
       clumpNodes_(model.clumpNodes()),
       image_(split_.view_px + split_.panels_px, split_.height_px) {}
 

@@ -1,2 +1,2 @@
-buoysim_add_test(test_runs test_moordyn_run.cpp test_nodes_csv_run.cpp)
+buoysim_add_test(test_runs test_moordyn_run.cpp test_nodes_csv_run.cpp test_moordyn_agreement.cpp)
 target_link_libraries(test_runs PRIVATE buoysim_runs buoysim_app)
