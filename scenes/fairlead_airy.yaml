@@ -43,6 +43,9 @@ simulation:
   duration_s: 600
   output_dt_s: 0.1
   analysis_start_s: 100
+  # 1e-4 keeps the top-tension statistics within 0.07 % of a 100x tighter run (bench_simulation);
+  # the snatch at every trough sets the step, not the default tolerance's 7e-6.
+  integrator: {method: bdf2, rtol: 1.0e-4, atol: 1.0e-4}
 
-video:  {start_s: 100, duration_s: 30, fps: 30, width: 1280, height: 720}
+video:  {start_s: 100, duration_s: 30, fps: 30, width: 1280, height: 720, tension_max_N: 1000}
 camera: {preset: side}

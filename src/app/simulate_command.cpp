@@ -86,6 +86,11 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
                top["min_N"].get<double>(), top["std_N"].get<double>());
     fmt::print("    lbf {:10.1f} {:10.1f} {:10.1f} {:10.2f}\n", top["mean_lbf"].get<double>(),
                top["max_lbf"].get<double>(), top["min_lbf"].get<double>(), top["std_lbf"].get<double>());
+    if (const auto& fairlead = summary["fairlead_force"]; fairlead.is_object()) {
+      const auto& size = fairlead["magnitude"];
+      fmt::print("  fairlead load |F| N {:6.1f} {:10.1f} {:10.1f} {:10.2f}\n", size["mean_N"].get<double>(),
+                 size["max_N"].get<double>(), size["min_N"].get<double>(), size["std_N"].get<double>());
+    }
   } else {
     fmt::print("  no samples in the analysis window (t >= {:.0f} s)\n", window[0].get<double>());
   }

@@ -40,6 +40,12 @@ void printStatics(const SceneDef& scene, const Model& model, const StaticsResult
              toPoundsForce(frame.anchorTension_N()));
   const HorizontalOffset offset = horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(),
                                                    frame.nodeY_m.front() - model.anchor_m.y());
+  if (model.prescribedTop()) {
+    const auto& f = frame.fairleadForce_N;
+    fmt::print("  fairlead at     ({:.2f}, {:.2f}, {:.2f}) m (Z down), load ({:.1f}, {:.1f}, {:.1f}) N\n",
+               frame.nodeX_m.front(), frame.nodeY_m.front(), frame.nodeZ_m.front(), f[0], f[1], f[2]);
+    return;
+  }
   fmt::print("  buoy offset     {:10.2f} m   bearing {:.1f} deg   draft {:.3f} m\n", offset.distance_m,
              offset.bearing_deg, frame.buoyDraft_m);
 }

@@ -1,6 +1,6 @@
 #include "jacobian.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "buoy_forces.hpp"
 #include "drag.hpp"
@@ -119,7 +119,7 @@ void writeAccelerationJacobian(const Model& model, const Kinematics& kin, const 
   const int n = model.freeNodeCount();
   for (int i = model.firstFreeNode(); i < n; ++i) {
     const bool directional = model.directionalMass[i] != 0;
-    const Mat3 inverseMass = directional ? Mat3(nodeMassMatrix_kg(model, kin, i).inverse()) : Mat3::Identity();
+    const Mat3 inverseMass = directional ? inverseNodeMass_1_kg(model, kin, i) : Mat3::Identity();
     const double inverseScalarMass = 1.0 / model.nodeMass_kg[i];
     for (int o = 0; o < KinematicMatrix::kNeighbours; ++o) {
       const int j = i - 1 + o;

@@ -18,6 +18,9 @@ Mat3 nodeMassMatrix_kg(const Model& model, const Kinematics& kin, int node);
 // a = M^-1 F; for a node of scalar mass exactly F (1 / M), the paper model's arithmetic.
 Vec3 nodeAcceleration_m_s2(const Model& model, const Kinematics& kin, int node, const Vec3& force_N);
 
+// M^-1 as a matrix (for the Jacobian's rows).
+Mat3 inverseNodeMass_1_kg(const Model& model, const Kinematics& kin, int node);
+
 // M a = F differentiated at fixed F: d a = M^-1 (dF - dM a). Adds -d(M_i a_i)/dx_j (a_i frozen,
 // the accelerations of the same state) to the force blocks, so that M^-1 times them is da/dx.
 // With M = m I + c t t^T for an element's share c: d(t t^T a)/dx_{e+1} = (t a^T + (t.a) I) P / L.

@@ -44,7 +44,7 @@ double windowEnd(const TensionTimeSeriesFigure& figure) {
 std::vector<Series> seriesOf(const TensionTimeSeriesFigure& figure) {
   std::vector<Series> series;
   const double end = windowEnd(figure);
-  series.push_back({"buoy", "Tension at the " + figure.topName, kTopSlot, toKilonewtons(figure.topTension_N),
+  series.push_back({figure.topName, "Tension at the " + figure.topName, kTopSlot, toKilonewtons(figure.topTension_N),
                     windowStatistics(figure.time_s, figure.topTension_N, figure.analysisStart_s, end)});
   if (!figure.anchorTension_N.empty()) {
     series.push_back({"anchor", "Tension at the anchor", kAnchorSlot,
