@@ -8,27 +8,14 @@
 #include <string>
 
 #include "scene/scene_loader.hpp"
+#include "scene_test_dir.hpp"
 
 namespace buoysim {
 namespace {
 
-namespace fs = std::filesystem;
-
-class SeaScene : public ::testing::Test {
+class SeaScene : public testing::SceneDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("buoysim_sea_scene_") + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "data");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& text, const std::string& file) const {
-    const fs::path path = dir_ / file;
-    std::ofstream(path) << text;
-    return path.string();
-  }
+  SeaScene() : SceneDirectoryTest("buoysim_sea_scene_") {}
   // A scene whose waves section is `waves`; returns the error text, or "loaded".
   std::string errorsOf(const std::string& waves) const {
     const std::string path =
@@ -40,10 +27,6 @@ class SeaScene : public ::testing::Test {
     }
     return "loaded";
   }
-  std::string scenePath() const { return (dir_ / "scene.yaml").string(); }
-  std::string dataPath(const std::string& name) const { return (dir_ / "data" / name).lexically_normal().string(); }
-
-  fs::path dir_;
 };
 
 TEST_F(SeaScene, AJonswapSeaLoads) {
