@@ -94,7 +94,12 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
   } else {
     fmt::print("  no samples in the analysis window (t >= {:.0f} s)\n", window[0].get<double>());
   }
-  fmt::print("  max utilisation T/B_s = {:.3f}\n", summary["max_utilisation"].get<double>());
+  const bool anyBreakingStrength = std::any_of(scene.model.line.segments.begin(), scene.model.line.segments.end(),
+                                               [](const SegmentDef& s) { return s.law == TensionLaw::Synthetic; });
+  if (anyBreakingStrength)
+    fmt::print("  max utilisation T/B_s = {:.3f}\n", summary["max_utilisation"].get<double>());
+  else  // chain and wire segments carry EA, not a breaking strength: no utilisation to give
+    fmt::print("  max utilisation T/B_s: none (no segment has a breaking strength)\n");
   for (const auto& warning : summary["warnings"]) fmt::print("  WARNING: {}\n", warning.get<std::string>());
   fmt::print("wrote {}/timeseries.csv, nodes.csv, summary.json\n", outputDir.string());
 }

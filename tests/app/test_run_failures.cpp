@@ -157,6 +157,21 @@ TEST(StaticsStrength, SoundStaticsSayNoProblem) {
   EXPECT_TRUE(nlohmann::json::parse(readFile(out / "statics.json"))["statics"]["problem"].is_null());
 }
 
+// Utilisation is tension over breaking strength; a line of wire or chain (EA only) has none to
+// report, and saying 0.000 would read as "unloaded".
+TEST(RunSummary, UtilisationOnlyWhereASegmentHasABreakingStrength) {
+  const fs::path out = test::freshTestDirectory();
+  const auto wire = runProcess({buoysimExecutable(), "simulate", "scenes/fairlead_airy.yaml", "-o",
+                                (out / "wire").string(), "--duration", "1"});
+  EXPECT_EQ(wire.exitCode, 0) << wire.err;
+  EXPECT_NE(wire.out.find("max utilisation T/B_s: none (no segment has a breaking strength)"), std::string::npos)
+      << wire.out;
+  const auto rope = runProcess({buoysimExecutable(), "simulate", "scenes/paper.yaml", "-o", (out / "rope").string(),
+                                "--duration", "1"});
+  EXPECT_EQ(rope.exitCode, 0) << rope.err;
+  EXPECT_TRUE(std::regex_search(rope.out, std::regex("max utilisation T/B_s = 0\\.0[0-9]{2}\\n"))) << rope.out;
+}
+
 // The test hook raises the signal after the 5th frame, at t = 0.4 s: that frame is
 // written, no later one.
 void expectInterruptedAfterFiveFrames(const char* signal, int exitCode) {
