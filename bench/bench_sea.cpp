@@ -1,7 +1,8 @@
 // The cost of an irregular sea's kinematics (MODEL.md "Irregular seas"): the water velocity
 // at the paper line's 41 nodes, per node and component, batched (what the dynamics calls:
 // shared time phases, anchored series) against the plain per-point sums; and the renderer's
-// elevation grid. Times are this process's CPU time (std::clock), so that other work on a
+// elevation grid; and the interpolated kinematics (waves.kinematics_grid) on the same calls.
+// Times are this process's CPU time (std::clock), so that other work on a
 // shared machine does not inflate them. Prints numbers; asserts nothing.
 //
 //   build/bench_sea
@@ -21,13 +22,14 @@ struct Clock {
   static time_point now() { return std::clock(); }
 };
 
-Ocean seaOf(int components) {
+Ocean seaOf(int components, bool grid = false) {
   WaveDef waves;
   waves.type = WaveType::Jonswap;
   waves.height_m = 1.0;
   waves.period_s = 10.0;
   waves.spreading = 8.0;
   waves.components = components;
+  waves.kinematics_grid = grid;
   return Ocean(WaterDef{}, waves, CurrentDef{});
 }
 
@@ -65,9 +67,21 @@ int main() {
       for (const Vec3& p : lineNodes(t)) sink += ocean.velocity_m_s(p, t).x();
     }
     const double plain_s = seconds(start);
+    const Ocean grid = seaOf(components, true);  // knots near the nodes (sea_knots.hpp)
+    SeaCache gridCache;
+    start = Clock::now();
+    for (int c = 0; c < calls; ++c) {
+      const double t = 100.0 + 0.02 * c;
+      const std::vector<Vec3> nodes = lineNodes(t);
+      grid.waterVelocities_m_s(nodes, t, velocity, gridCache);
+      sink += velocity[0].x();
+    }
+    const double grid_s = seconds(start);
     const double per = 1e9 / (static_cast<double>(calls) * 41.0 * components);
-    fmt::print("  N {:4d}  batched {:6.2f} ns  plain {:6.2f} ns  (a right-hand side's sea: {:6.1f} us batched){}\n",
-               components, batched_s * per, plain_s * per, 1e6 * batched_s / calls, sink == 0.12345 ? " " : "");
+    fmt::print("  N {:4d}  batched {:6.2f} ns  plain {:6.2f} ns  grid {:6.2f} ns  (a right-hand side's sea: {:6.1f} us "
+               "batched, {:6.1f} us grid){}\n",
+               components, batched_s * per, plain_s * per, grid_s * per, 1e6 * batched_s / calls, 1e6 * grid_s / calls,
+               sink == 0.12345 ? " " : "");
   }
   fmt::print("\nelevation grid 256 x 256 for the renderer:\n");
   for (int components : {100, 200}) {

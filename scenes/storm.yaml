@@ -21,6 +21,7 @@ waves:
   components: 200
   seed: 1
   kinematics: wheeler
+  kinematics_grid: true    # interpolated from knots near the nodes: 2x faster here (scenes/README.md)
   ramp_s: 20
 
 current:

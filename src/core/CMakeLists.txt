@@ -7,6 +7,7 @@ add_library(buoysim_core STATIC
   wave_components.cpp
   irregular_sea.cpp
   sea_kernel.cpp
+  sea_knots.cpp
   vector_trig.cpp
   current_profile.cpp
   state.cpp
@@ -41,6 +42,6 @@ target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim
                       SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                       SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
                       SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
-# The clones of the sea kernel and of the vector sines for AVX-512 and AVX2 must round as the
+# The clones of the sea kernels and of the vector sines for AVX-512 and AVX2 must round as the
 # baseline does: no fused multiply-adds (sea_kernel.hpp, vector_trig.hpp).
-set_source_files_properties(sea_kernel.cpp vector_trig.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(sea_kernel.cpp sea_knots.cpp vector_trig.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

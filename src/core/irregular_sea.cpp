@@ -14,12 +14,17 @@ namespace {
 // k_max times the anchor grid's step: offsets from the nearest anchor stay within half of it
 // per axis, where the kernel's series (sea_kernel.cpp) are exact to round-off.
 constexpr double kGridPhase = 0.1;
+// The interpolated kinematics' steps (sea_knots.hpp): k_max times the anchor grid's, and
+// omega_max times the knots'.
+constexpr double kKnotGridPhase = 0.025;
+constexpr double kKnotTimePhase = 0.2;
 
 }  // namespace
 
-IrregularSea::IrregularSea(std::vector<WaveComponent> components, double depth_m, double ramp_s, WaveKinematics rule)
-    : components_(std::move(components)), depth_m_(depth_m), ramp_s_(ramp_s), rule_(rule) {
-  double kMax_rad_m = 0.0;
+IrregularSea::IrregularSea(std::vector<WaveComponent> components, double depth_m, double ramp_s, WaveKinematics rule,
+                           bool interpolate)
+    : components_(std::move(components)), depth_m_(depth_m), ramp_s_(ramp_s), rule_(rule), interpolate_(interpolate) {
+  double kMax_rad_m = 0.0, omegaMax_rad_s = 0.0;
   for (const WaveComponent& c : components_) {
     const double bottom = std::exp(-2.0 * c.k_rad_m * depth_m_);
     amplitude_m_.push_back(c.amplitude_m);
@@ -31,13 +36,18 @@ IrregularSea::IrregularSea(std::vector<WaveComponent> components, double depth_m
     bottom_.push_back(bottom);
     // cosh(k(h - Z)) / sinh(kh) = e^{-kZ} (1 + e^{-2k(h - Z)}) / (1 - e^{-2kh}) (see Ocean's depthDecay)
     velocityScale_.push_back(c.amplitude_m * c.omega_rad_s / (1.0 - bottom));
+    omega_.push_back(c.omega_rad_s);
     kMax_rad_m = std::max(kMax_rad_m, c.k_rad_m);
+    omegaMax_rad_s = std::max(omegaMax_rad_s, c.omega_rad_s);
   }
   // Padding for the kernel's lanes: zero amplitude and wave number, which add exactly nothing.
   const size_t padded = seaLanesPadded(components_.size());
-  for (auto* field : {&amplitude_m_, &k_, &kx_, &ky_, &velocityScale_, &cosDirection_, &sinDirection_, &bottom_})
+  for (auto* field :
+       {&amplitude_m_, &k_, &kx_, &ky_, &velocityScale_, &cosDirection_, &sinDirection_, &bottom_, &omega_})
     field->resize(padded, 0.0);
   gridStep_m_ = kMax_rad_m > 0.0 ? kGridPhase / kMax_rad_m : 1.0;
+  knotGridStep_m_ = kMax_rad_m > 0.0 ? kKnotGridPhase / kMax_rad_m : 1.0;
+  knotStep_s_ = omegaMax_rad_s > 0.0 ? kKnotTimePhase / omegaMax_rad_s : 1.0;
 }
 
 double IrregularSea::significantHeight_m() const { return 4.0 * std::sqrt(componentsM0_m2(components_)); }
@@ -138,16 +148,52 @@ void IrregularSea::refreshTime(double t_s, SeaCache& cache) const {
   cache.timeValid = true;
 }
 
-void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
-                                       SeaCache& cache) const {
+void IrregularSea::prepareCache(size_t nodes, SeaCache& cache) const {
   const size_t count = k_.size();  // padded
-  const size_t nodes = positions_m.size();
-  refreshTime(t_s, cache);
   if (cache.anchors.size() != nodes) {
     cache.anchors.assign(nodes, {});
     for (auto* field : {&cache.cos0, &cache.sin0, &cache.decay0, &cache.reflect0}) field->assign(nodes * count, 0.0);
   }
   for (auto* scratch : {&cache.cosPsi, &cache.sinPsi}) scratch->resize(count);
+  cache.phase.resize(count);
+}
+
+bool IrregularSea::placeHorizontalAnchor(size_t p, const Vec3& position_m, double step_m, SeaCache& cache) const {
+  const size_t count = k_.size();
+  SeaCache::NodeAnchor& anchor = cache.anchors[p];
+  const long long ix = std::llround(position_m.x() / step_m), iy = std::llround(position_m.y() / step_m);
+  if (anchor.horizontalValid && anchor.ix == ix && anchor.iy == iy) return false;
+  const double x0 = static_cast<double>(ix) * step_m, y0 = static_cast<double>(iy) * step_m;
+  for (size_t j = 0; j < count; ++j) cache.phase[j] = kx_[j] * x0 + ky_[j] * y0;
+  sinCosMany(cache.phase.data(), count, cache.sin0.data() + p * count, cache.cos0.data() + p * count);
+  anchor = {ix, iy, anchor.iz, true, anchor.depthValid};
+  return true;
+}
+
+bool IrregularSea::placeDepthAnchor(size_t p, double depth_m, double step_m, SeaCache& cache) const {
+  const size_t count = k_.size();
+  SeaCache::NodeAnchor& anchor = cache.anchors[p];
+  const long long iz = std::llround(depth_m / step_m);
+  if (anchor.depthValid && anchor.iz == iz) return false;
+  const double z0 = static_cast<double>(iz) * step_m;
+  double* decay0 = cache.decay0.data() + p * count;
+  double* reflect0 = cache.reflect0.data() + p * count;
+  for (size_t j = 0; j < count; ++j) {
+    decay0[j] = std::exp(-k_[j] * z0);
+    reflect0[j] = std::exp(-2.0 * k_[j] * (depth_m_ - z0));
+  }
+  anchor.iz = iz;
+  anchor.depthValid = true;
+  return true;
+}
+
+void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
+                                       SeaCache& cache) const {
+  if (interpolate_) return interpolatedVelocities_m_s(positions_m, t_s, velocity_m_s, cache);
+  const size_t count = k_.size();  // padded
+  const size_t nodes = positions_m.size();
+  prepareCache(nodes, cache);
+  refreshTime(t_s, cache);
   const SeaComponentArrays arrays{kx_.data(),           ky_.data(),           k_.data(),
                                   amplitude_m_.data(),  velocityScale_.data(), cosDirection_.data(),
                                   sinDirection_.data(), count};
@@ -155,36 +201,20 @@ void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double
   const double g = gridStep_m_;
   for (size_t p = 0; p < nodes; ++p) {
     const Vec3& x = positions_m[p];
-    SeaCache::NodeAnchor& anchor = cache.anchors[p];
-    double* cos0 = cache.cos0.data() + p * count;
-    double* sin0 = cache.sin0.data() + p * count;
-    const long long ix = std::llround(x.x() / g), iy = std::llround(x.y() / g);
-    if (!anchor.horizontalValid || anchor.ix != ix || anchor.iy != iy) {
-      const double x0 = static_cast<double>(ix) * g, y0 = static_cast<double>(iy) * g;
-      for (size_t j = 0; j < count; ++j) cache.phase[j] = kx_[j] * x0 + ky_[j] * y0;
-      sinCosMany(cache.phase.data(), count, sin0, cos0);
-      anchor = {ix, iy, anchor.iz, true, anchor.depthValid};
-    }
+    placeHorizontalAnchor(p, x, g, cache);
+    const SeaCache::NodeAnchor& anchor = cache.anchors[p];
     // Pass 1: cos, sin of psi_j by angle addition (anchor + offset, then the time phase), and eta.
-    const double dx = x.x() - static_cast<double>(ix) * g, dy = x.y() - static_cast<double>(iy) * g;
-    const double eta_m = seaPhasesAndElevation_m(arrays, dx, dy, cos0, sin0, cache.timeCos.data(),
+    const double dx = x.x() - static_cast<double>(anchor.ix) * g, dy = x.y() - static_cast<double>(anchor.iy) * g;
+    const double eta_m = seaPhasesAndElevation_m(arrays, dx, dy, cache.cos0.data() + p * count,
+                                                 cache.sin0.data() + p * count, cache.timeCos.data(),
                                                  cache.timeSin.data(), cache.cosPsi.data(), cache.sinPsi.data());
     // Pass 2: depth factors at the kinematic depth from the depth anchor; the sums.
     const double depth_m = kinematicDepth_m(x.z(), ramp * eta_m);
-    double* decay0 = cache.decay0.data() + p * count;
-    double* reflect0 = cache.reflect0.data() + p * count;
-    const long long iz = std::llround(depth_m / g);
-    if (!anchor.depthValid || anchor.iz != iz) {
-      const double z0 = static_cast<double>(iz) * g;
-      for (size_t j = 0; j < count; ++j) {
-        decay0[j] = std::exp(-k_[j] * z0);
-        reflect0[j] = std::exp(-2.0 * k_[j] * (depth_m_ - z0));
-      }
-      anchor.iz = iz;
-      anchor.depthValid = true;
-    }
-    const double dz = depth_m - static_cast<double>(iz) * g;
-    velocity_m_s[p] = ramp * seaVelocitySum_m_s(arrays, dz, decay0, reflect0, cache.cosPsi.data(), cache.sinPsi.data());
+    placeDepthAnchor(p, depth_m, g, cache);
+    const double dz = depth_m - static_cast<double>(anchor.iz) * g;
+    velocity_m_s[p] = ramp * seaVelocitySum_m_s(arrays, dz, cache.decay0.data() + p * count,
+                                                cache.reflect0.data() + p * count, cache.cosPsi.data(),
+                                                cache.sinPsi.data());
   }
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "model_def.hpp"
+#include "sea_knots.hpp"
 #include "vec3.hpp"
 #include "wave_components.hpp"
 
@@ -37,11 +38,14 @@ struct SeaCache {
   std::vector<double> cos0, sin0, decay0, reflect0;
   std::vector<double> cosPsi, sinPsi;  // one node's, between the kernel's two passes
   std::vector<double> phase;           // angles on their way to sinCosMany
+  SeaKnotCache knots;                  // the interpolated kinematics' knots (sea_knots.hpp)
 };
 
 class IrregularSea {
  public:
-  IrregularSea(std::vector<WaveComponent> components, double depth_m, double ramp_s, WaveKinematics rule);
+  // interpolate: waterVelocities_m_s from knots (sea_knots.hpp), not the exact sums.
+  IrregularSea(std::vector<WaveComponent> components, double depth_m, double ramp_s, WaveKinematics rule,
+               bool interpolate = false);
 
   const std::vector<WaveComponent>& components() const { return components_; }
   WaveKinematics kinematics() const { return rule_; }
@@ -57,7 +61,9 @@ class IrregularSea {
   // The depth the kinematics are evaluated at: Wheeler h (Z + eta) / (h + eta), or Z; in [0, h].
   double kinematicDepth_m(double z_m, double elevation_m) const;
 
-  // The same velocities as velocity_m_s at many points at one time, with shared work.
+  // The same velocities as velocity_m_s at many points at one time, with shared work (or
+  // interpolated, for a sea built to interpolate).
+  bool interpolates() const { return interpolate_; }
   void waterVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
                            SeaCache& cache) const;
   // eta on the grid x_i = x0 + i dx (i < nx), y_j = y0 + j dy (j < ny) into out[j nx + i]:
@@ -73,6 +79,17 @@ class IrregularSea {
   };
   ComponentAt componentAt(size_t j, const Vec3& position_m, double depth_m, double t_s) const;
   void refreshTime(double t_s, SeaCache& cache) const;
+  // The anchor of node p (grid step `step_m`) for the position, with its factors refreshed;
+  // true when it moved.
+  bool placeHorizontalAnchor(size_t p, const Vec3& position_m, double step_m, SeaCache& cache) const;
+  bool placeDepthAnchor(size_t p, double depth_m, double step_m, SeaCache& cache) const;
+  void prepareCache(size_t nodes, SeaCache& cache) const;
+  // sea_knots.cpp: the interpolated path.
+  void interpolatedVelocities_m_s(std::span<const Vec3> positions_m, double t_s, std::span<Vec3> velocity_m_s,
+                                  SeaCache& cache) const;
+  // Node p's knot at t_k, computed unless held; `keep` names the other knot in use.
+  const SeaKnot& knotAt(size_t p, long long k, long long keep, SeaCache& cache) const;
+  const SeaKnotCache::TimePhases& knotTimePhases(long long k, SeaCache& cache) const;
 
   std::vector<WaveComponent> components_;
   double depth_m_ = 60.0;
@@ -81,7 +98,11 @@ class IrregularSea {
   // Per component (structure of arrays for the batched kernel, sea_kernel.hpp; padded to a
   // multiple of its lanes).
   std::vector<double> amplitude_m_, kx_, ky_, k_, cosDirection_, sinDirection_, velocityScale_, bottom_;
+  std::vector<double> omega_;  // omega_j, padded
   double gridStep_m_ = 1.0;  // kGridPhase / k_max
+  bool interpolate_ = false;
+  double knotStep_s_ = 0.1;     // kKnotTimePhase / omega_max
+  double knotGridStep_m_ = 0.1; // kKnotGridPhase / k_max
 };
 
 }  // namespace buoysim

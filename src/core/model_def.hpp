@@ -53,6 +53,8 @@ struct WaveDef {
   double frequency_max_Hz = 0.0;
   int seed = 1;                   // jonswap, spectrum: the sea's random draws (mt19937_64)
   WaveKinematics kinematics = WaveKinematics::Wheeler;  // irregular seas only; airy uses max(Z, 0)
+  bool kinematics_grid = false;  // irregular: interpolate the line's kinematics from knots near
+                                 // each node (sea_knots.hpp) instead of summing them exactly
   bool on_line = true;  // false: the line sees the current only (MoorDyn's "no wave kinematics");
                         // the surface, the buoy and an airy_particle top still follow the waves
   // Read from `file` by the scene loader (not scene keys of their own).

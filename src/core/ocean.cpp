@@ -40,7 +40,7 @@ Ocean::Ocean(const WaterDef& water, const WaveDef& waves, const CurrentDef& curr
   }
   if (waves.type == WaveType::Jonswap || waves.type == WaveType::Spectrum || waves.type == WaveType::Record)
     sea_ = std::make_shared<const IrregularSea>(seaComponents(waves, water), depth_m_, waves.ramp_s,
-                                                waves.kinematics);
+                                                waves.kinematics, waves.kinematics_grid);
 }
 
 double Ocean::wavelength_m() const {

@@ -198,6 +198,8 @@ void describe(S& waves, Field&& field) {
               : Need{Need::NotUsed, type == WaveType::Record ? "a record has no random draws" : kRegular});
   field("kinematics", waves.kinematics,
         irregular ? kOptional : Need{Need::NotUsed, "a regular 'airy' wave evaluates its kinematics at max(Z, 0)"});
+  field("kinematics_grid", waves.kinematics_grid,
+        irregular ? kOptional : Need{Need::NotUsed, "a regular 'airy' wave is one component, summed exactly"});
   field("on_line", waves.on_line);
 }
 
@@ -469,7 +471,7 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"power_exponent", "-"}, KeyUnit{"friction", "-"},
     KeyUnit{"peak_enhancement", "-"}, KeyUnit{"file", ""},       KeyUnit{"spreading", "-"},
     KeyUnit{"components", "count"}, KeyUnit{"seed", ""},         KeyUnit{"kinematics", ""},
-    KeyUnit{"on_line", ""},       KeyUnit{"motion", ""},           KeyUnit{"drag_model", ""},
+    KeyUnit{"on_line", ""},       KeyUnit{"kinematics_grid", ""},  KeyUnit{"motion", ""},           KeyUnit{"drag_model", ""},
     KeyUnit{"drag_axial", "-"},   KeyUnit{"added_mass_normal", "-"}, KeyUnit{"added_mass_axial", "-"},
 
 };

@@ -31,7 +31,7 @@ class SeaScene : public testing::SceneDirectoryTest {
 
 TEST_F(SeaScene, AJonswapSeaLoads) {
   EXPECT_EQ(errorsOf("{type: jonswap, height_m: 3, period_s: 9, peak_enhancement: 3.3, spreading: 8, components: 50, "
-                     "seed: 4, kinematics: clamp, frequency_min_Hz: 0.05, frequency_max_Hz: 0.4}"),
+                     "seed: 4, kinematics: clamp, kinematics_grid: true, frequency_min_Hz: 0.05, frequency_max_Hz: 0.4}"),
             "loaded");
 }
 
@@ -42,6 +42,11 @@ TEST_F(SeaScene, KeysThatDoNotApplyToTheTypeAreErrors) {
   EXPECT_EQ(errorsOf("{type: airy, kinematics: wheeler}"),
             scenePath() + ":2:21: error: key 'kinematics' does not apply in waves: a regular 'airy' wave evaluates its "
                           "kinematics at max(Z, 0)");
+  EXPECT_EQ(errorsOf("{type: airy, kinematics_grid: true}"),
+            scenePath() + ":2:21: error: key 'kinematics_grid' does not apply in waves: a regular 'airy' wave is one "
+                          "component, summed exactly");
+  EXPECT_EQ(errorsOf("{type: jonswap, kinematics_grid: 3}"),
+            scenePath() + ":2:41: error: waves.kinematics_grid: expected true or false, found '3'");
   EXPECT_NE(errorsOf("{type: record, file: x.csv, seed: 3}").find(":2:36: error: key 'seed' does not apply in waves: a "
                                                                    "record has no random draws"),
             std::string::npos);
