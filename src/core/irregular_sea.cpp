@@ -1,6 +1,7 @@
 #include "irregular_sea.hpp"
 
 #include "sea_kernel.hpp"
+#include "vector_exp.hpp"
 #include "vector_trig.hpp"
 
 #include <algorithm>
@@ -176,12 +177,10 @@ bool IrregularSea::placeDepthAnchor(size_t p, double depth_m, double step_m, Sea
   const long long iz = std::llround(depth_m / step_m);
   if (anchor.depthValid && anchor.iz == iz) return false;
   const double z0 = static_cast<double>(iz) * step_m;
-  double* decay0 = cache.decay0.data() + p * count;
-  double* reflect0 = cache.reflect0.data() + p * count;
-  for (size_t j = 0; j < count; ++j) {
-    decay0[j] = std::exp(-k_[j] * z0);
-    reflect0[j] = std::exp(-2.0 * k_[j] * (depth_m_ - z0));
-  }
+  for (size_t j = 0; j < count; ++j) cache.phase[j] = -k_[j] * z0;
+  expMany(cache.phase.data(), count, cache.decay0.data() + p * count);
+  for (size_t j = 0; j < count; ++j) cache.phase[j] = -2.0 * k_[j] * (depth_m_ - z0);
+  expMany(cache.phase.data(), count, cache.reflect0.data() + p * count);
   anchor.iz = iz;
   anchor.depthValid = true;
   return true;
