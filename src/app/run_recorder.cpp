@@ -13,12 +13,15 @@ namespace buoysim::app {
 
 namespace {
 
+// The top node's columns name what it is: the buoy (with its draft) or a prescribed top, the
+// fairlead (it has no draft; the line's load on it follows, Z down).
 std::vector<CsvColumn> timeseriesColumns(const Model& model, bool elementTensions) {
-  std::vector<CsvColumn> columns{{"time", "s"},          {"buoy_x", "m"},         {"buoy_y", "m"},    {"buoy_z_down", "m"},
-                                 {"buoy_draft", "m"},    {"surface_elevation", "m"}, {"top_tension", "N"},
-                                 {"anchor_tension", "N"}};
-  if (model.prescribedTop())  // the line's load on the fairlead, Z down
-    columns.insert(columns.end(), {{"fairlead_fx", "N"}, {"fairlead_fy", "N"}, {"fairlead_fz_down", "N"}});
+  const bool fairlead = model.prescribedTop();
+  const std::string top = fairlead ? "fairlead" : "buoy";
+  std::vector<CsvColumn> columns{{"time", "s"}, {top + "_x", "m"}, {top + "_y", "m"}, {top + "_z_down", "m"}};
+  if (!fairlead) columns.push_back({"buoy_draft", "m"});
+  columns.insert(columns.end(), {{"surface_elevation", "m"}, {"top_tension", "N"}, {"anchor_tension", "N"}});
+  if (fairlead) columns.insert(columns.end(), {{"fairlead_fx", "N"}, {"fairlead_fy", "N"}, {"fairlead_fz_down", "N"}});
   if (elementTensions)
     for (int e = 0; e < model.elementCount(); ++e) columns.push_back({fmt::format("tension_e{}", e), "N"});
   return columns;
@@ -172,9 +175,12 @@ void RunRecorder::record(const Frame& frame) {
 }
 
 void RunRecorder::writeRows(const Frame& frame) {
-  row_ = {frame.time_s,       frame.nodeX_m.front(),    frame.nodeY_m.front(), frame.nodeZ_m.front(),
-          frame.buoyDraft_m,  frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()};
-  if (model_.prescribedTop()) row_.insert(row_.end(), frame.fairleadForce_N.begin(), frame.fairleadForce_N.end());
+  // In the order of timeseriesColumns.
+  const bool fairlead = model_.prescribedTop();
+  row_ = {frame.time_s, frame.nodeX_m.front(), frame.nodeY_m.front(), frame.nodeZ_m.front()};
+  if (!fairlead) row_.push_back(frame.buoyDraft_m);
+  row_.insert(row_.end(), {frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()});
+  if (fairlead) row_.insert(row_.end(), frame.fairleadForce_N.begin(), frame.fairleadForce_N.end());
   if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
   timeseries_->writeRow(row_);
 

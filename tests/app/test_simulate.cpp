@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/simulate_command.hpp"
 #include "core/model.hpp"
@@ -25,17 +27,28 @@ struct ShortRun {
   RecordedRun run;
 };
 
-ShortRun runPaperScene(const std::string& tag, std::vector<std::string> overrides = {}) {
+ShortRun runScene(const std::string& path, const std::string& tag, std::vector<std::string> overrides = {}) {
   overrides.push_back("simulation.duration_s=30");
   overrides.push_back("simulation.analysis_start_s=10");
-  const SceneDef scene = loadScene("scenes/paper.yaml", overrides);
+  const SceneDef scene = loadScene(path, overrides);
   const Model model(scene.model);
   const StaticsResult statics = solveStatics(model);
   ShortRun result;
   result.dir = std::filesystem::temp_directory_path() / ("buoysim_test_simulate_" + tag);
   std::filesystem::remove_all(result.dir);
-  result.run = simulateAndRecord(scene, "scenes/paper.yaml", model, statics, result.dir);
+  result.run = simulateAndRecord(scene, path, model, statics, result.dir);
   return result;
+}
+
+ShortRun runPaperScene(const std::string& tag, std::vector<std::string> overrides = {}) {
+  return runScene("scenes/paper.yaml", tag, std::move(overrides));
+}
+
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  return fields;
 }
 
 TEST(Simulate, TwoRunsOfTheSameSceneWriteByteIdenticalCsv) {
@@ -68,6 +81,25 @@ TEST(Simulate, TimeseriesHasHeaderUnitsAndEvenlySpacedRows) {
   }
   EXPECT_EQ(rows, 301);  // 0 .. 30 s at 10 Hz
   EXPECT_NEAR(lastTime, 30.0, 1e-9);
+}
+
+// A prescribed top is no buoy: its columns name the fairlead, and there is no draft.
+TEST(Simulate, PrescribedTopTimeseriesNamesTheFairlead) {
+  const ShortRun run = runScene("scenes/fairlead_airy.yaml", "fairlead");
+  ASSERT_EQ(run.run.result.status, RunStatus::Completed) << run.run.result.failure;
+  std::ifstream in(run.dir / "timeseries.csv");
+  std::string header, units, row;
+  std::getline(in, header);
+  std::getline(in, units);
+  std::getline(in, row);
+  EXPECT_EQ(header,
+            "time,fairlead_x,fairlead_y,fairlead_z_down,surface_elevation,top_tension,anchor_tension,fairlead_fx,"
+            "fairlead_fy,fairlead_fz_down");
+  EXPECT_EQ(units, "s,m,m,m,m,N,N,N,N,N");
+  const std::vector<std::string> first = csvFields(row);
+  ASSERT_EQ(first.size(), 10u);
+  EXPECT_NEAR(std::stod(first[1]), 34.0, 0.6);  // the fairlead's mean x, within the wave's orbit
+  EXPECT_GT(std::stod(first[5]), 0.0);          // the line pulls on it
 }
 
 TEST(Simulate, SummaryReportsTopTensionStatisticsInBothUnits) {
