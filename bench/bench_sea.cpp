@@ -49,34 +49,30 @@ int main() {
   fmt::print("water velocity at 41 nodes, per node and component (t advancing 0.02 s per call):\n");
   for (int components : {50, 100, 200, 400}) {
     const Ocean ocean = seaOf(components);
-    std::vector<Vec3> velocity(41);
-    SeaCache cache;
+    const Ocean grid = seaOf(components, true);  // knots near the nodes (sea_knots.hpp)
     const int calls = 400000 / components;
     double sink = 0.0;
-    auto start = Clock::now();
-    for (int c = 0; c < calls; ++c) {
-      const double t = 100.0 + 0.02 * c;
-      const std::vector<Vec3> nodes = lineNodes(t);
-      ocean.waterVelocities_m_s(nodes, t, velocity, cache);
-      sink += velocity[0].x();
-    }
-    const double batched_s = seconds(start);
-    start = Clock::now();
+    // The batched call, as the dynamics makes it, on a sea of its own cache.
+    auto timeBatched = [&](const Ocean& sea) {
+      std::vector<Vec3> velocity(41);
+      SeaCache cache;
+      const auto start = Clock::now();
+      for (int c = 0; c < calls; ++c) {
+        const double t = 100.0 + 0.02 * c;
+        const std::vector<Vec3> nodes = lineNodes(t);
+        sea.waterVelocities_m_s(nodes, t, velocity, cache);
+        sink += velocity[0].x();
+      }
+      return seconds(start);
+    };
+    const double batched_s = timeBatched(ocean);
+    const auto start = Clock::now();
     for (int c = 0; c < calls; ++c) {
       const double t = 100.0 + 0.02 * c;
       for (const Vec3& p : lineNodes(t)) sink += ocean.velocity_m_s(p, t).x();
     }
     const double plain_s = seconds(start);
-    const Ocean grid = seaOf(components, true);  // knots near the nodes (sea_knots.hpp)
-    SeaCache gridCache;
-    start = Clock::now();
-    for (int c = 0; c < calls; ++c) {
-      const double t = 100.0 + 0.02 * c;
-      const std::vector<Vec3> nodes = lineNodes(t);
-      grid.waterVelocities_m_s(nodes, t, velocity, gridCache);
-      sink += velocity[0].x();
-    }
-    const double grid_s = seconds(start);
+    const double grid_s = timeBatched(grid);
     const double per = 1e9 / (static_cast<double>(calls) * 41.0 * components);
     fmt::print("  N {:4d}  batched {:6.2f} ns  plain {:6.2f} ns  grid {:6.2f} ns  (a right-hand side's sea: {:6.1f} us "
                "batched, {:6.1f} us grid){}\n",
