@@ -13,6 +13,10 @@ option(BUOYSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(BUOYSIM_TESTS "Build the tests" ON)
 option(BUOYSIM_BENCH "Build the benchmarks" ON)
 option(BUOYSIM_FUZZ "Build the libFuzzer target of the scene loader (clang only; scripts/fuzz.sh)" OFF)
+option(BUOYSIM_PYTHON "Build the Python module (import buoysim) when Python 3 and pybind11 are found" ON)
+
+# The static libraries go into the Python extension module too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Warnings and sanitizers for the project's own targets only.
 add_library(buoysim_options INTERFACE)
@@ -64,7 +68,27 @@ add_subdirectory(src/render)
 add_subdirectory(src/plot)
 add_subdirectory(src/report)
 add_subdirectory(src/analysis)
+add_subdirectory(src/study)
 add_subdirectory(src/app)
+
+set(BUOYSIM_PYTHON_FOUND OFF)
+if(BUOYSIM_PYTHON)
+  # Debian's python3 by default, the one its packages (numpy, pytest, vtk9) serve, even when
+  # another comes first on PATH; a virtual environment's with -DPython3_EXECUTABLE=venv/bin/python.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(BUOYSIM_PYTHON_FOUND ON)
+    add_subdirectory(src/python)
+  else()
+    message(STATUS "buoysim: Python 3 or pybind11 not found (pybind11-dev python3-dev): no Python module")
+  endif()
+endif()
 
 if(BUOYSIM_TESTS)
   enable_testing()

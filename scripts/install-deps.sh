@@ -10,7 +10,8 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libx264-dev
   libplplot-dev plplot-driver-cairo libcairo2-dev
   libgtest-dev libbenchmark-dev
-  libfftw3-dev
+  libfftw3-dev zlib1g-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-vtk9 python3-matplotlib
   clang libclang-rt-14-dev
 )
 

@@ -12,34 +12,22 @@ add_library(buoysim_app STATIC
   fit_search.cpp
   fit_sensitivity.cpp
   fitted_scene.cpp
-  interrupt.cpp
-  output_folder.cpp
   paper_figures.cpp
   paper_reference.cpp
-  parallel_runs.cpp
-  progress_bar.cpp
   render_command.cpp
   render_external.cpp
   video_options.cpp
-  video_painter.cpp
-  run_figures.cpp
-  run_recorder.cpp
   scene_parameters.cpp
   scene_options.cpp
   simulate_command.cpp
   statics_command.cpp
-  statics_gate.cpp
-  statics_report.cpp
   sweep_command.cpp
-  sweep_file.cpp
-  sweep_runner.cpp
-  ensemble_summary.cpp
-  sea_run_figures.cpp
 )
 target_include_directories(buoysim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_app PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis buoysim_runs CLI11::CLI11 fmt::fmt
+target_link_libraries(buoysim_app PUBLIC buoysim_study buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis buoysim_runs CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt_cxx buoysim_options)
 
 add_executable(buoysim main.cpp)
 target_link_libraries(buoysim PRIVATE buoysim_app buoysim_options)
 set_target_properties(buoysim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS buoysim RUNTIME DESTINATION bin)

@@ -14,8 +14,8 @@
 #include "app/fit_report.hpp"
 #include "app/fit_search.hpp"
 #include "app/fit_sensitivity.hpp"
-#include "app/interrupt.hpp"
-#include "app/output_folder.hpp"
+#include "study/interrupt.hpp"
+#include "study/output_folder.hpp"
 #include "app/scene_options.hpp"
 
 namespace buoysim::app {

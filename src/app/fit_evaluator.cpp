@@ -12,8 +12,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "app/fit_scenes.hpp"
-#include "app/interrupt.hpp"
-#include "app/parallel_runs.hpp"
+#include "study/interrupt.hpp"
+#include "study/parallel_runs.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
 

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/fit_file.hpp"
-#include "app/parallel_runs.hpp"
+#include "study/parallel_runs.hpp"
 
 namespace buoysim::app {
 

@@ -8,7 +8,7 @@
 #include <exception>
 
 #include "app/commands.hpp"
-#include "app/usage_error.hpp"
+#include "study/usage_error.hpp"
 #include "runs/run_file_error.hpp"
 #include "scene/scene_loader.hpp"
 

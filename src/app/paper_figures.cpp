@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 
 #include "app/paper_reference.hpp"
-#include "app/parallel_runs.hpp"
-#include "app/run_figures.hpp"
-#include "app/sweep_runner.hpp"
+#include "study/parallel_runs.hpp"
+#include "study/run_figures.hpp"
+#include "study/sweep_runner.hpp"
 #include "core/current_profile.hpp"
 #include "core/model.hpp"
 #include "plot/comparison_table.hpp"

@@ -12,18 +12,20 @@
 
 #include "app/commands.hpp"
 #include "app/duration_option.hpp"
-#include "app/interrupt.hpp"
-#include "app/output_folder.hpp"
-#include "app/progress_bar.hpp"
+#include "study/interrupt.hpp"
+#include "study/output_folder.hpp"
+#include "study/progress_bar.hpp"
 #include "app/render_external.hpp"
-#include "app/usage_error.hpp"
-#include "app/run_figures.hpp"
+#include "study/usage_error.hpp"
+#include "study/run_figures.hpp"
 #include "app/scene_options.hpp"
 #include "app/simulate_command.hpp"
-#include "app/statics_gate.hpp"
-#include "app/statics_report.hpp"
+#include "study/statics_gate.hpp"
+#include "study/statics_report.hpp"
 #include "app/video_options.hpp"
-#include "app/video_painter.hpp"
+#include "study/video_painter.hpp"
+#include "study/video_window.hpp"
+#include "study/vtk_export.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
@@ -38,7 +40,8 @@ namespace buoysim::app {
 namespace {
 
 // The shared body of `render` (record = false) and `run` (record = true).
-int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptions, double duration_s, bool record) {
+int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptions, double duration_s, bool record,
+                bool vtk) {
   const RunScene loaded = loadRunScene(sceneOptions, videoOptions.overrides(), duration_s, true);
   const SceneDef& scene = loaded.scene;
   const Model model(scene.model);
@@ -57,68 +60,72 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   installInterruptHandlers();
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;
+  const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
+  if (!record) {
+    // One poll per frame; the preview pass only asks.
+    ProgressBar progress("render", static_cast<double>(times_s.size()), "frames/s");
+    const VideoResult video =
+        renderSimulatedWindow(scene, model, statics, times_s, outputs, rendererOptions, interruptRequested,
+                              pollInterrupt, [&progress](int frames) { progress.update(frames); });
+    if (video.run.status == RunStatus::Failed) fmt::print(stderr, "buoysim: simulation failed: {}\n", video.run.failure);
+    progress.finish();
+    printVideoSummary(scene, outputs, video.painter, video.recording);
+    return exitCodeFor(video.run);
+  }
   const Painter painter = makePainter(
       scene, model, statics.frame,
       previewReport(model, scene.simulation, statics.state, times_s, [] { return !interruptRequested(); }),
       rendererOptions);
-  const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
-
-  // `run` shows the simulation's progress bar; `render` its own, in frames.
-  std::unique_ptr<ProgressBar> progress;
-  if (!record) progress = std::make_unique<ProgressBar>("render", static_cast<double>(times_s.size()), "frames/s");
-  // One poll per frame: `run`'s recorder of the outputs already polls once per sample.
-  const std::function<bool()> stopRequested = record ? std::function<bool()>(interruptRequested) : pollInterrupt;
-  VideoRecorder recorder(*painter.painter, outputs, stopRequested, [&progress](int frames) {
-    if (progress) progress->update(frames);
-  });
+  // `run` shows the simulation's progress bar, whose recorder of the outputs polls once per sample.
+  VideoRecorder recorder(*painter.painter, outputs, interruptRequested);
   const FrameSink drawFrame = [&recorder](const Frame& frame) { return recorder.addFrame(frame); };
 
-  SimulationResult result;
-  if (record) {
-    // `run` also feeds every sample of the output grid to the run's analysis, for its figures.
-    RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
-    const std::vector<double> grid_s = outputGrid(scene.simulation);
-    std::vector<double> allTimes_s;
-    std::merge(grid_s.begin(), grid_s.end(), times_s.begin(), times_s.end(), std::back_inserter(allTimes_s));
-    allTimes_s.erase(std::unique(allTimes_s.begin(), allTimes_s.end()), allTimes_s.end());
-    const FrameSink analyse = [&analysis](const Frame& frame) { return analysis(frame); };
-    const FrameSink sinks = [analyseOnGrid = atTimes(grid_s, analyse), drawOnFrames = atTimes(times_s, drawFrame)](
-                                const Frame& frame) { return analyseOnGrid(frame) && drawOnFrames(frame); };
-    const RecordedRun run =
-        simulateAndRecord(scene, sceneOptions.scenePath, model, statics, outputDir, allTimes_s, sinks, loaded.adjustments);
-    result = run.result;
-    printRunSummary(scene, run.summary, outputDir);
-    if (result.status == RunStatus::Completed && analysis.windowSampleCount() > 0)
-      for (const std::filesystem::path& file : writeRunFigures(scene, model, analysis, outputDir / "figures"))
-        fmt::print("wrote {}\n", file.string());
-  } else {
-    result = simulateThroughLastOutput(model, scene.simulation, statics.state, times_s, drawFrame);
-    if (result.status == RunStatus::Failed) fmt::print(stderr, "buoysim: simulation failed: {}\n", result.failure);
-  }
+  // `run` also feeds every sample of the output grid to the run's analysis, for its figures.
+  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
+  const std::vector<double> grid_s = outputGrid(scene.simulation);
+  std::vector<double> allTimes_s;
+  std::merge(grid_s.begin(), grid_s.end(), times_s.begin(), times_s.end(), std::back_inserter(allTimes_s));
+  allTimes_s.erase(std::unique(allTimes_s.begin(), allTimes_s.end()), allTimes_s.end());
+  std::unique_ptr<VtkExport> vtkExport;
+  if (vtk) vtkExport = std::make_unique<VtkExport>(model, scene.name, statics.frame, outputDir / "vtk");
+  const FrameSink analyse = [&analysis, &vtkExport](const Frame& frame) {
+    if (vtkExport) vtkExport->add(frame);
+    return analysis(frame);
+  };
+  const FrameSink sinks = [analyseOnGrid = atTimes(grid_s, analyse), drawOnFrames = atTimes(times_s, drawFrame)](
+                              const Frame& frame) { return analyseOnGrid(frame) && drawOnFrames(frame); };
+  const RecordedRun run =
+      simulateAndRecord(scene, sceneOptions.scenePath, model, statics, outputDir, allTimes_s, sinks, loaded.adjustments);
+  printRunSummary(scene, run.summary, outputDir);
+  if (vtkExport) fmt::print("wrote {} (ParaView)\n", vtkExport->finish().string());
+  if (run.result.status == RunStatus::Completed && analysis.windowSampleCount() > 0)
+    for (const std::filesystem::path& file : writeRunFigures(scene, model, analysis, outputDir / "figures"))
+      fmt::print("wrote {}\n", file.string());
   const RecordingSummary summary = recorder.finish();
-  if (progress) progress->finish();
   printVideoSummary(scene, outputs, painter, summary);
-  return exitCodeFor(result);
+  return exitCodeFor(run.result);
 }
 
 void addSceneRenderCommand(CLI::App& app, int& exitCode, const char* name, const char* help, bool record) {
   auto sceneOptions = std::make_shared<SceneOptions>();
   auto videoOptions = std::make_shared<VideoOptions>();
   auto duration_s = std::make_shared<double>(0.0);
+  auto vtk = std::make_shared<bool>(false);
   auto external = std::make_shared<ExternalRunOptions>();
   CLI::App* command = app.add_subcommand(name, help);
   // `render --moordyn` takes its scene from the MoorDyn input.
   addSceneOptions(*command, *sceneOptions, record ? SceneArgument::Required : SceneArgument::Optional);
   addVideoOptions(*command, *videoOptions);
   if (record) addDurationOption(*command, *duration_s);
+  if (record) addVtkOption(*command, *vtk);
   if (!record) addExternalRunOptions(*command, *external);
-  command->callback([sceneOptions, videoOptions, duration_s, external, record, &exitCode] {
+  command->callback([sceneOptions, videoOptions, duration_s, vtk, external, record, &exitCode] {
     if (external->given()) {
       exitCode = renderExternalRun(*sceneOptions, *videoOptions, *external);
       return;
     }
     if (sceneOptions->scenePath.empty()) throw UsageError("render needs a scene file (or --moordyn INPUT LINE.out)");
-    exitCode = renderScene(*sceneOptions, *videoOptions, *duration_s, record);
+    exitCode = renderScene(*sceneOptions, *videoOptions, *duration_s, record, *vtk);
   });
 }
 

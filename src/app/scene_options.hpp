@@ -24,7 +24,7 @@ enum class SceneArgument { Required, Optional };
 void addSceneOptions(CLI::App& command, SceneOptions& options, SceneArgument scene = SceneArgument::Required);
 
 // --force alone, for commands with options of their own (figures, sweep); pass the flag
-// to claimOutputDir (app/output_folder.hpp).
+// to claimOutputDir (study/output_folder.hpp).
 void addForceOption(CLI::App& command, bool& force);
 
 // Loads and validates the scene with the overrides, any extra ones (e.g. the video options)

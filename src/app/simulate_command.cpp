@@ -2,66 +2,22 @@
 #include "simulate_command.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <exception>
 #include <stdexcept>
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
 #include "app/duration_option.hpp"
-#include "app/interrupt.hpp"
-#include "app/output_folder.hpp"
-#include "app/progress_bar.hpp"
-#include "app/run_recorder.hpp"
+#include "study/interrupt.hpp"
+#include "study/output_folder.hpp"
+#include "study/run_recorder.hpp"
 #include "app/scene_options.hpp"
-#include "app/statics_gate.hpp"
-#include "app/statics_report.hpp"
+#include "study/statics_gate.hpp"
+#include "study/statics_report.hpp"
+#include "study/vtk_export.hpp"
 
 namespace buoysim::app {
-
-RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
-                              const StaticsResult& statics, const std::filesystem::path& outputDir,
-                              std::span<const double> extraTimes_s, const FrameSink& extraSink,
-                              std::span<const WindowAdjustment> adjustments) {
-  RunRecorder recorder(scene, scenePath, model, outputDir);
-  const std::vector<double> grid_s = outputGrid(scene.simulation);
-  std::vector<double> times_s;
-  std::merge(grid_s.begin(), grid_s.end(), extraTimes_s.begin(), extraTimes_s.end(), std::back_inserter(times_s));
-  times_s.erase(std::unique(times_s.begin(), times_s.end()), times_s.end());
-
-  ProgressBar progress("simulate", scene.simulation.duration_s, "x real time");
-  const FrameSink extra =
-      extraSink ? atTimes(std::vector<double>(extraTimes_s.begin(), extraTimes_s.end()), extraSink) : FrameSink{};
-  double lastFrame_s = 0.0;
-  // An error of the sink (a file that cannot be written, an encoder) stops the run and is
-  // rethrown below; anything else thrown from inside simulate() is the numerics failing.
-  std::exception_ptr sinkError;
-  const FrameSink sink = [&](const Frame& frame) {
-    try {
-      recorder.record(frame);
-      lastFrame_s = frame.time_s;
-      const bool keepGoing = !extra || extra(frame);
-      progress.update(frame.time_s);
-      return !pollInterrupt() && keepGoing;
-    } catch (...) {
-      sinkError = std::current_exception();
-      return false;
-    }
-  };
-  RecordedRun run;
-  try {
-    run.result = simulate(model, scene.simulation, statics.state, times_s, sink);
-  } catch (const std::exception& error) {
-    if (sinkError) std::rethrow_exception(sinkError);
-    // The frames so far are valid; the run is reported failed, as a divergence is.
-    run.result.status = RunStatus::Failed;
-    run.result.failure = error.what();
-    run.result.endTime_s = lastFrame_s;
-  }
-  if (sinkError) std::rethrow_exception(sinkError);
-  progress.finish();
-  run.summary = recorder.finish(statics, run.result, adjustments);
-  return run;
-}
 
 void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir) {
   const auto& run = summary["run"];
@@ -94,6 +50,11 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
   fmt::print("wrote {}/timeseries.csv, nodes.csv, summary.json\n", outputDir.string());
 }
 
+void addVtkOption(CLI::App& command, bool& vtk) {
+  command.add_flag("--vtk", vtk, "Also write the run as ParaView files (VTK XML: line, buoy, water surface, .pvd) "
+                                 "into <output>/vtk/");
+}
+
 int exitCodeFor(const SimulationResult& result) {
   switch (result.status) {
     // A signal during the last sample or frame: the outputs are whole, but the caller
@@ -108,11 +69,13 @@ int exitCodeFor(const SimulationResult& result) {
 void addSimulateCommand(CLI::App& app, int& exitCode) {
   auto options = std::make_shared<SceneOptions>();
   auto duration_s = std::make_shared<double>(0.0);
+  auto vtk = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand("simulate", "Solve the statics, run the dynamics and write timeseries.csv, "
                                                      "nodes.csv and summary.json");
   addSceneOptions(*command, *options);
   addDurationOption(*command, *duration_s);
-  command->callback([options, duration_s, &exitCode] {
+  addVtkOption(*command, *vtk);
+  command->callback([options, duration_s, vtk, &exitCode] {
     const RunScene run = loadRunScene(*options, {}, *duration_s, false);
     const SceneDef& scene = run.scene;
     const std::filesystem::path outputDir = outputDirFor(*options, scene);
@@ -122,9 +85,18 @@ void addSimulateCommand(CLI::App& app, int& exitCode) {
     printStatics(scene, model, statics);
     requireStartableStatics(model, statics);
     installInterruptHandlers();
-    const RecordedRun recorded =
-        simulateAndRecord(scene, options->scenePath, model, statics, outputDir, {}, {}, run.adjustments);
+    std::unique_ptr<VtkExport> vtkExport;
+    if (*vtk) vtkExport = std::make_unique<VtkExport>(model, scene.name, statics.frame, outputDir / "vtk");
+    const std::vector<double> vtkTimes_s = vtkExport ? outputGrid(scene.simulation) : std::vector<double>{};
+    const RecordedRun recorded = simulateAndRecord(
+        scene, options->scenePath, model, statics, outputDir, vtkTimes_s,
+        vtkExport ? FrameSink([&vtkExport](const Frame& frame) {
+                      vtkExport->add(frame);
+                      return true;
+                    }) : FrameSink{},
+        run.adjustments);
     printRunSummary(scene, recorded.summary, outputDir);
+    if (vtkExport) fmt::print("wrote {} (ParaView)\n", vtkExport->finish().string());
     exitCode = exitCodeFor(recorded.result);
   });
 }

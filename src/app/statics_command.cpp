@@ -4,11 +4,11 @@
 #include <stdexcept>
 
 #include "app/commands.hpp"
-#include "app/output_folder.hpp"
-#include "app/run_recorder.hpp"
+#include "study/output_folder.hpp"
+#include "study/run_recorder.hpp"
 #include "app/scene_options.hpp"
-#include "app/statics_gate.hpp"
-#include "app/statics_report.hpp"
+#include "study/statics_gate.hpp"
+#include "study/statics_report.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
 #include "io/atomic_file.hpp"

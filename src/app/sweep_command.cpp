@@ -6,10 +6,10 @@
 #include <stdexcept>
 
 #include "app/commands.hpp"
-#include "app/interrupt.hpp"
-#include "app/output_folder.hpp"
+#include "study/interrupt.hpp"
+#include "study/output_folder.hpp"
 #include "app/scene_options.hpp"
-#include "app/sweep_runner.hpp"
+#include "study/sweep_runner.hpp"
 
 namespace buoysim::app {
 

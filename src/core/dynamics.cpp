@@ -107,10 +107,16 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
   frame.nodeX_m.resize(nodes);
   frame.nodeY_m.resize(nodes);
   frame.nodeZ_m.resize(nodes);
+  frame.nodeVelocityX_m_s.resize(nodes);
+  frame.nodeVelocityY_m_s.resize(nodes);
+  frame.nodeVelocityZ_m_s.resize(nodes);
   for (int i = 0; i < nodes; ++i) {
     frame.nodeX_m[i] = kin.position_m[i].x();
     frame.nodeY_m[i] = kin.position_m[i].y();
     frame.nodeZ_m[i] = kin.position_m[i].z();
+    frame.nodeVelocityX_m_s[i] = kin.velocity_m_s[i].x();
+    frame.nodeVelocityY_m_s[i] = kin.velocity_m_s[i].y();
+    frame.nodeVelocityZ_m_s[i] = kin.velocity_m_s[i].z();
   }
   frame.elementTension_N.assign(dynamics.tension_N().begin(), dynamics.tension_N().end());
   frame.elementStrain = kin.strain;

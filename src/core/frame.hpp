@@ -13,6 +13,9 @@ struct Frame {
   std::vector<double> nodeX_m;
   std::vector<double> nodeY_m;
   std::vector<double> nodeZ_m;
+  std::vector<double> nodeVelocityX_m_s;  // node velocities, same order and frame
+  std::vector<double> nodeVelocityY_m_s;
+  std::vector<double> nodeVelocityZ_m_s;
   std::vector<double> elementTension_N;  // n entries, element e joins node e and e+1
   std::vector<double> elementStrain;     // n entries
   double buoyVelocityX_m_s = 0.0;

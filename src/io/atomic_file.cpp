@@ -28,8 +28,10 @@ void syncDirectoryOf(const std::filesystem::path& target) {
   ::close(descriptor);
 }
 
-// Renames the complete, synced temporary file over target and makes the rename durable.
-void renameIntoPlace(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+// Renames the complete (synced) temporary file over target and makes the rename durable
+// (unless the caller syncs later: AtomicFile::commitUnsynced).
+void renameIntoPlace(const std::filesystem::path& temporary, const std::filesystem::path& target,
+                     bool syncDirectory = true) {
   std::error_code error;
   std::filesystem::rename(temporary, target, error);
   if (error) {
@@ -38,7 +40,7 @@ void renameIntoPlace(const std::filesystem::path& temporary, const std::filesyst
     throw std::runtime_error(fmt::format("cannot write '{}': renaming its temporary file '{}' failed: {}",
                                          target.string(), temporary.string(), error.message()));
   }
-  syncDirectoryOf(target);
+  if (syncDirectory) syncDirectoryOf(target);
 }
 
 }  // namespace
@@ -89,11 +91,15 @@ void AtomicFile::flush() {
   if (std::fflush(file_) != 0) throw writeError(target_, temporary_, errno);
 }
 
-void AtomicFile::commit() {
+void AtomicFile::commit() { closeAndRename(true); }
+
+void AtomicFile::commitUnsynced() { closeAndRename(false); }
+
+void AtomicFile::closeAndRename(bool sync) {
   if (file_ == nullptr) throw std::logic_error(fmt::format("'{}' was committed twice", target_.string()));
   flush();
   // A full disk may only show here, when the file system allocates the blocks.
-  if (::fsync(::fileno(file_)) != 0) throw writeError(target_, temporary_, errno);
+  if (sync && ::fsync(::fileno(file_)) != 0) throw writeError(target_, temporary_, errno);
   const int closed = std::fclose(file_);
   file_ = nullptr;
   std::error_code error;
@@ -102,13 +108,28 @@ void AtomicFile::commit() {
     std::filesystem::remove(temporary_, error);
     throw writeError(target_, temporary_, closeError);
   }
-  renameIntoPlace(temporary_, target_);
+  renameIntoPlace(temporary_, target_, sync);
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view text) {
   AtomicFile file(path);
   file.write(text);
   file.commit();
+}
+
+void writeFileAtomicallyUnsynced(const std::filesystem::path& path, std::string_view text) {
+  AtomicFile file(path);
+  file.write(text);
+  file.commitUnsynced();
+}
+
+void syncFileSystemOf(const std::filesystem::path& directory) {
+  const int descriptor = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int error = descriptor < 0 ? errno : (::syncfs(descriptor) == 0 ? 0 : errno);
+  if (descriptor >= 0) ::close(descriptor);
+  if (error != 0)
+    throw std::runtime_error(fmt::format("cannot write the files in '{}': syncing them failed: {}", directory.string(),
+                                         std::strerror(error)));
 }
 
 void ensureDirectory(const std::filesystem::path& directory) {

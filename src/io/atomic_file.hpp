@@ -24,10 +24,15 @@ class AtomicFile {
   void write(std::string_view text);
   void flush();   // push buffered text to the temporary file (outputs so far survive a crash)
   void commit();  // flush, sync, close and rename to the target; throws std::runtime_error on failure
+  // The same without the syncs: complete under its final name for every process, durable
+  // only after a later syncFileSystemOf (for the many files of one export).
+  void commitUnsynced();
 
   const std::filesystem::path& target() const { return target_; }
 
  private:
+  void closeAndRename(bool sync);
+
   std::filesystem::path target_;
   std::filesystem::path temporary_;
   std::FILE* file_ = nullptr;
@@ -43,6 +48,13 @@ void commitTemporaryFile(const std::filesystem::path& temporary, const std::file
 
 // Writes text to path atomically.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view text);
+
+// For the many small files of one export (VTK frames, one set per output time): each renamed
+// into place complete, without a sync of its own (thousands of syncs took most of a run's
+// time); syncFileSystemOf(directory) then makes them durable at once, before the file that
+// lists them is committed with writeFileAtomically.
+void writeFileAtomicallyUnsynced(const std::filesystem::path& path, std::string_view text);
+void syncFileSystemOf(const std::filesystem::path& directory);
 
 // Creates the directory (and parents) or throws with a clear message.
 void ensureDirectory(const std::filesystem::path& directory);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/output_folder.hpp"
+#include "study/output_folder.hpp"
 #include "process_runner.hpp"
 
 namespace buoysim::app {

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/paper_figures.hpp"
-#include "app/run_figures.hpp"
+#include "study/run_figures.hpp"
 #include "app/simulate_command.hpp"
 #include "core/statics.hpp"
 #include "plot/csv_table.hpp"

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/extreme_statistics.hpp"
-#include "app/sweep_runner.hpp"
+#include "study/sweep_runner.hpp"
 #include "scene/scene_loader.hpp"
 #include "sweep_fixture.hpp"
 

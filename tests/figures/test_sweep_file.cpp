@@ -1,7 +1,7 @@
 // Sweep files: the grid they describe, and every problem reported at its line and column.
 #include <gtest/gtest.h>
 
-#include "app/sweep_file.hpp"
+#include "study/sweep_file.hpp"
 #include "scene/scene_error.hpp"
 #include "sweep_fixture.hpp"
 

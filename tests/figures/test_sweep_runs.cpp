@@ -4,7 +4,7 @@
 
 #include <thread>
 
-#include "app/sweep_runner.hpp"
+#include "study/sweep_runner.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
 #include "scene/scene_loader.hpp"

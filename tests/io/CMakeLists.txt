@@ -1,2 +1,5 @@
 buoysim_add_test(test_atomic_file test_atomic_file.cpp)
 target_link_libraries(test_atomic_file PRIVATE buoysim_io)
+find_package(ZLIB REQUIRED)
+buoysim_add_test(test_vtk_xml_writer test_vtk_xml_writer.cpp)
+target_link_libraries(test_vtk_xml_writer PRIVATE buoysim_io ZLIB::ZLIB)

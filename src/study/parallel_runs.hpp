@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,10 +45,12 @@ struct RunOutcome {
   std::shared_ptr<const RunAnalysis> analysis;  // null unless the job kept it and the run started
 };
 
-// threads = 0: all cores; an empty progressLabel draws no progress bar. Polls the interrupt flag; runs not started after an interrupt
-// are reported Interrupted.
+// threads = 0: all cores; an empty progressLabel draws no progress bar. Polls the interrupt
+// flag, or stopRequested when given (from every thread, once per sample); runs not started
+// after a stop are reported Interrupted.
 std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned threads,
-                                      const std::string& progressLabel);
+                                      const std::string& progressLabel,
+                                      const std::function<bool()>& stopRequested = {});
 
 unsigned defaultThreadCount();
 

@@ -13,7 +13,7 @@ namespace buoysim::app {
 
 // The names buoysim commands write into an output folder: summary.json, timeseries.csv,
 // nodes.csv, statics.json, statics_profile.csv, sweep.csv, sweep_shard.json, any *.mp4,
-// and the folders frames/, figures/ and runs/.
+// and the folders frames/, figures/, runs/ and vtk/.
 bool isBuoysimOutputName(const std::filesystem::path& name);
 
 // The entries of directory that are buoysim outputs (by isBuoysimOutputName, or named in

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "app/duration_option.hpp"
+#include "study/run_duration.hpp"
 #include "core/frame.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
@@ -55,7 +55,7 @@ class RunRecorder {
   // The FrameSink body: writes the frame if it lies on the output grid.
   void record(const Frame& frame);
   // Commits the CSVs and writes summary.json (with the windows --duration moved); returns the
-  // summary (null without an output folder).
+  // summary (also without an output folder, which writes nothing).
   nlohmann::json finish(const StaticsResult& statics, const SimulationResult& run,
                         std::span<const WindowAdjustment> adjustments = {});
 

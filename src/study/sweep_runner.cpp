@@ -1,4 +1,4 @@
-#include "app/sweep_runner.hpp"
+#include "study/sweep_runner.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/ensemble_summary.hpp"
+#include "study/ensemble_summary.hpp"
 #include "io/atomic_file.hpp"
 #include "plot/units.hpp"
 
@@ -101,7 +101,8 @@ CsvTable sweepTable(const SweepDef& sweep, const std::vector<const SweepRun*>& r
   return table;
 }
 
-SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputDir, Shard shard, unsigned threads) {
+SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputDir, Shard shard, unsigned threads,
+                     bool showProgress, const std::function<bool()>& stopRequested) {
   SweepResult result;
   std::vector<RunJob> jobs;
   std::vector<std::size_t> indices;
@@ -114,7 +115,7 @@ SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputD
   }
   const std::string label =
       shard.count > 1 ? fmt::format("sweep {} ({}/{})", sweep.name, shard.index + 1, shard.count) : "sweep " + sweep.name;
-  result.outcomes = runInParallel(jobs, threads, label);
+  result.outcomes = runInParallel(jobs, threads, showProgress ? label : std::string(), stopRequested);
   result.table = outputDir / kTableName;
   const CsvTable table = sweepTable(sweep, result.runs, result.outcomes);
   table.writeAtomically(result.table);

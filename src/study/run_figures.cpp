@@ -1,11 +1,11 @@
-#include "app/run_figures.hpp"
+#include "study/run_figures.hpp"
 
 #include <fmt/format.h>
 
 #include <optional>
 
 #include "analysis/watch_circle.hpp"
-#include "app/sea_run_figures.hpp"
+#include "study/sea_run_figures.hpp"
 #include "core/current_profile.hpp"
 #include "plot/direction_text.hpp"
 #include "plot/plan_figure.hpp"

@@ -1,4 +1,4 @@
-#include "app/parallel_runs.hpp"
+#include "study/parallel_runs.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,10 +9,10 @@
 #include <mutex>
 #include <thread>
 
-#include "app/interrupt.hpp"
-#include "app/progress_bar.hpp"
-#include "app/run_recorder.hpp"
-#include "app/statics_gate.hpp"
+#include "study/interrupt.hpp"
+#include "study/progress_bar.hpp"
+#include "study/run_recorder.hpp"
+#include "study/statics_gate.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
 
@@ -20,7 +20,7 @@ namespace buoysim::app {
 
 namespace {
 
-RunOutcome executeRun(const RunJob& job) {
+RunOutcome executeRun(const RunJob& job, const std::function<bool()>& stopRequested) {
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
   const SceneDef& scene = *job.scene;
@@ -38,7 +38,7 @@ RunOutcome executeRun(const RunJob& job) {
   const FrameSink sink = [&](const Frame& frame) {
     recorder.record(frame);
     if (analysis) analysis->add(frame);
-    return !interruptRequested();
+    return !stopRequested();
   };
   const SimulationResult result = simulate(model, scene.simulation, statics.state, outputGrid(scene.simulation), sink);
   recorder.finish(statics, result);
@@ -79,7 +79,9 @@ unsigned defaultThreadCount() {
 }
 
 std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned threads,
-                                      const std::string& progressLabel) {
+                                      const std::string& progressLabel,
+                                      const std::function<bool()>& stopRequested) {
+  const std::function<bool()> stop = stopRequested ? stopRequested : std::function<bool()>(interruptRequested);
   std::vector<RunOutcome> outcomes(jobs.size());
   if (jobs.empty()) return outcomes;
   const unsigned workers = std::min<unsigned>(threads == 0 ? defaultThreadCount() : threads,
@@ -94,13 +96,13 @@ std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned 
     for (std::size_t position = next.fetch_add(1); position < jobs.size(); position = next.fetch_add(1)) {
       const std::size_t index = order[position];
       RunOutcome& outcome = outcomes[index];
-      if (interruptRequested()) {
+      if (stop()) {
         outcome.status = RunStatus::Interrupted;
         outcome.failure = "interrupted before it started";
       } else {
         // One bad run (a throwing statics or writer) must not take the sweep down with it.
         try {
-          outcome = executeRun(jobs[index]);
+          outcome = executeRun(jobs[index], stop);
         } catch (const std::exception& error) {
           outcome.status = RunStatus::Failed;
           outcome.failure = error.what();

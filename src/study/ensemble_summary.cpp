@@ -1,4 +1,4 @@
-#include "app/ensemble_summary.hpp"
+#include "study/ensemble_summary.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 //   <out>/runs/<run-id>/   timeseries.csv, nodes.csv, summary.json of each run
 //   <out>/sweep.csv        one row per run, ordered by run index
 //   <out>/sweep_shard.json which runs of how many this folder holds (for --merge)
-//   <out>/ensemble.json, ensemble.md   for a sweep over waves.seed (app/ensemble_summary.hpp)
+//   <out>/ensemble.json, ensemble.md   for a sweep over waves.seed (study/ensemble_summary.hpp)
 //
 // Shard i of N (1-based) runs the runs with index = i - 1 (mod N). Merging the folders of
 // all N shards gives a sweep.csv byte-identical to the unsharded one.
@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "app/parallel_runs.hpp"
-#include "app/sweep_file.hpp"
+#include "study/parallel_runs.hpp"
+#include "study/sweep_file.hpp"
 #include "plot/csv_table.hpp"
 
 namespace buoysim::app {
@@ -36,9 +36,10 @@ struct SweepResult {
   std::optional<std::filesystem::path> ensemble;  // ensemble.json, for a sweep over waves.seed
 };
 
-// Runs the shard's runs of sweep on threads (0 = all cores) into outputDir.
+// Runs the shard's runs of sweep on threads (0 = all cores) into outputDir, with a progress
+// bar unless told not to; stopRequested as runInParallel's.
 SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputDir, Shard shard,
-                     unsigned threads);
+                     unsigned threads, bool showProgress = true, const std::function<bool()>& stopRequested = {});
 
 // The rows of sweep.csv for these runs: run, run_id, the varied values, top tension
 // mean/max/min/std in N then lbf, its T_z and Rayleigh MPM (N, lbf), mean anchor tension,

@@ -1,4 +1,4 @@
-#include "app/sweep_file.hpp"
+#include "study/sweep_file.hpp"
 
 #include <algorithm>
 #include <array>

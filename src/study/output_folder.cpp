@@ -1,4 +1,4 @@
-#include "app/output_folder.hpp"
+#include "study/output_folder.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,16 +10,17 @@
 #include <string>
 #include <unistd.h>
 
-#include "app/usage_error.hpp"
+#include "study/usage_error.hpp"
 #include "io/atomic_file.hpp"
 
 namespace buoysim::app {
 
 namespace {
 
-constexpr std::array<std::string_view, 10> kOutputNames{
+constexpr std::array<std::string_view, 11> kOutputNames{
     "summary.json", "timeseries.csv",   "nodes.csv", "statics.json", "statics_profile.csv",
-    "sweep.csv",    "sweep_shard.json", "frames",    "figures",      "runs"};
+    "sweep.csv",    "sweep_shard.json", "frames",    "figures",      "runs",
+    "vtk"};
 
 // A run that cannot write should say so before it spends minutes on the physics.
 void checkWritable(const std::filesystem::path& directory) {

@@ -1,11 +1,11 @@
-#include "run_recorder.hpp"
+#include "study/run_recorder.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 
 #include "analysis/extreme_statistics.hpp"
 #include "analysis/watch_circle.hpp"
-#include "app/statics_gate.hpp"
+#include "study/statics_gate.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -167,9 +167,10 @@ void RunRecorder::writeRows(const Frame& frame) {
 
 nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run,
                                    std::span<const WindowAdjustment> adjustments) {
-  if (outputDir_.empty()) return {};
-  timeseries_->commit();
-  nodes_->commit();
+  if (timeseries_) {
+    timeseries_->commit();
+    nodes_->commit();
+  }
   const double simulated_s = run.endTime_s;
   nlohmann::json warnings = nlohmann::json::array();
   if (maxUtilisation_ > 1.0)
@@ -203,7 +204,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
       {"max_utilisation", maxUtilisation_},
       {"warnings", warnings}};
   addAdjustmentsTo(summary, adjustments);
-  writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
+  if (!outputDir_.empty()) writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
   return summary;
 }
 

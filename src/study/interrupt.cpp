@@ -1,4 +1,4 @@
-#include "interrupt.hpp"
+#include "study/interrupt.hpp"
 
 #include <atomic>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <string_view>
 
-#include "app/usage_error.hpp"
+#include "study/usage_error.hpp"
 
 namespace buoysim::app {
 

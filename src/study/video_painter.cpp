@@ -1,4 +1,4 @@
-#include "app/video_painter.hpp"
+#include "study/video_painter.hpp"
 
 #include <fmt/core.h>
 

@@ -1,4 +1,4 @@
-#include "statics_report.hpp"
+#include "study/statics_report.hpp"
 
 #include <cmath>
 #include <fmt/core.h>

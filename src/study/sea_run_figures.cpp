@@ -1,4 +1,4 @@
-#include "app/sea_run_figures.hpp"
+#include "study/sea_run_figures.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "progress_bar.hpp"
+#include "study/progress_bar.hpp"
 
 #include <algorithm>
 #include <cstdio>

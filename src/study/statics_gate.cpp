@@ -1,10 +1,10 @@
-#include "statics_gate.hpp"
+#include "study/statics_gate.hpp"
 
 #include <fmt/core.h>
 
 #include <stdexcept>
 
-#include "app/statics_report.hpp"
+#include "study/statics_report.hpp"
 
 namespace buoysim::app {
 

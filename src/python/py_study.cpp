@@ -1,0 +1,254 @@
+#include "python/py_study.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+
+#include "analysis/run_analysis.hpp"
+#include "core/model.hpp"
+#include "core/statics.hpp"
+#include "python/py_run.hpp"
+#include "python/py_scene.hpp"
+#include "python/python_interrupt.hpp"
+#include "scene/scene_loader.hpp"
+#include "study/output_folder.hpp"
+#include "study/parallel_runs.hpp"
+#include "study/run_duration.hpp"
+#include "study/run_figures.hpp"
+#include "study/statics_gate.hpp"
+#include "study/sweep_file.hpp"
+#include "study/sweep_runner.hpp"
+#include "study/usage_error.hpp"
+#include "study/video_window.hpp"
+#include "study/vtk_export.hpp"
+
+namespace py = pybind11;
+
+namespace buoysim::python {
+
+namespace {
+
+// A grid over key paths of a loaded scene, as a sweep file's `vary:` (the first key varies
+// slowest), each run the scene file loaded with its overrides, `set`, and the run's values.
+app::SweepDef sweepOverScene(const PyScene& scene, const py::dict& vary, const std::vector<std::string>& set) {
+  app::SweepDef sweep;
+  sweep.path = scene.path;
+  sweep.name = scene.scene.name + "_sweep";
+  sweep.scenePath = scene.path;
+  for (const auto& [key, values] : vary) {
+    app::SweepAxis axis{py::str(key).cast<std::string>(), values.cast<std::vector<double>>()};
+    if (axis.values.empty()) throw py::value_error(fmt::format("vary: no values for '{}'", axis.keyPath));
+    sweep.axes.push_back(std::move(axis));
+  }
+  if (sweep.axes.empty()) throw py::value_error("vary: give at least one key path and its values");
+  std::size_t runCount = 1;
+  for (const app::SweepAxis& axis : sweep.axes) runCount *= axis.values.size();
+  for (std::size_t index = 0; index < runCount; ++index) {
+    app::SweepRun run;
+    run.index = index;
+    run.id = fmt::format("run_{:03}", index);
+    std::vector<std::string> overrides = scene.overrides;
+    overrides.insert(overrides.end(), set.begin(), set.end());
+    std::size_t stride = runCount;
+    for (const app::SweepAxis& axis : sweep.axes) {
+      stride /= axis.values.size();
+      run.values.push_back(axis.values[(index / stride) % axis.values.size()]);
+      overrides.push_back(fmt::format("{}={}", axis.keyPath, run.values.back()));
+    }
+    run.scene = loadScene(scene.path, overrides);
+    run.scene.name = fmt::format("{}_{}", sweep.name, run.id);
+    sweep.runs.push_back(std::move(run));
+  }
+  return sweep;
+}
+
+// sweep.csv as {column: array}: numbers as float arrays (NaN where a run had no samples),
+// run_id and status as lists of str; the lbf columns end in _lbf.
+py::dict tableColumns(const CsvTable& table) {
+  py::dict columns;
+  for (std::size_t c = 0; c < table.columns().size(); ++c) {
+    const std::string& name = table.columns()[c].name;
+    if (name == "run_id" || name == "status") {
+      py::list cells;
+      for (std::size_t r = 0; r < table.rowCount(); ++r) cells.append(table.cell(r, c));
+      columns[py::str(name)] = cells;
+      continue;
+    }
+    py::array_t<double> values(static_cast<py::ssize_t>(table.rowCount()));
+    auto view = values.mutable_unchecked<1>();
+    for (std::size_t r = 0; r < table.rowCount(); ++r)
+      view(static_cast<py::ssize_t>(r)) = table.cell(r, c).empty() ? std::nan("") : table.number(r, c);
+    columns[py::str(name)] = values;
+  }
+  return columns;
+}
+
+py::dict sweep(const py::object& what, const py::object& vary, const py::object& set, unsigned threads,
+               const std::optional<std::string>& outputDir, bool force, bool progress) {
+  const std::vector<std::string> overrides = overridesFrom(set);
+  app::SweepDef definition;
+  if (py::isinstance<py::str>(what) || py::isinstance(what, py::module_::import("pathlib").attr("Path"))) {
+    if (!vary.is_none()) throw py::type_error("sweep: a sweep file names its own vary:; give vary= with a Scene");
+    definition = app::loadSweep(py::str(what).cast<std::string>(), overrides);
+  } else {
+    if (!py::isinstance<py::dict>(vary)) throw py::type_error("sweep: vary= must be a dict {\"key.path\": [values]}");
+    definition = sweepOverScene(what.cast<const PyScene&>(), vary.cast<py::dict>(), overrides);
+  }
+  PythonInterrupt interrupt;
+  const auto stop = [&interrupt] { return interrupt.stopRequested(); };
+  std::optional<CsvTable> table;
+  {
+    const py::gil_scoped_release released;
+    if (outputDir) {
+      app::claimOutputDir(*outputDir, force);
+      const app::SweepResult result = app::runSweep(definition, *outputDir, app::Shard{}, threads, progress, stop);
+      table = CsvTable::read(result.table);
+    } else {
+      std::vector<app::RunJob> jobs;
+      std::vector<const app::SweepRun*> runs;
+      for (const app::SweepRun& run : definition.runs) {
+        jobs.push_back({&run.scene, definition.scenePath, {}, false});
+        runs.push_back(&run);
+      }
+      const std::vector<app::RunOutcome> outcomes =
+          app::runInParallel(jobs, threads, progress ? "sweep " + definition.name : "", stop);
+      table = app::sweepTable(definition, runs, outcomes);
+    }
+  }
+  interrupt.rethrowIfRaised();
+  return tableColumns(*table);
+}
+
+py::dict recordingDict(const RecordingSummary& summary, const std::filesystem::path& path) {
+  py::dict result;
+  result["path"] = path.string();
+  result["frames"] = summary.frames;
+  result["interrupted"] = summary.interrupted;
+  result["frames_per_second"] = summary.framesPerSecond();
+  return result;
+}
+
+py::dict render(const py::object& what, const std::string& path, const py::object& set, double duration_s,
+                const std::optional<std::string>& shaderDir) {
+  RendererOptions options;
+  if (shaderDir) options.shaderDirectory = *shaderDir;
+  // Installed beside the package (cmake --install into sys.prefix); else the renderer's search.
+  const std::filesystem::path installed =
+      std::filesystem::path(py::str(py::module_::import("sys").attr("prefix")).cast<std::string>()) / "share" /
+      "buoysim" / "shaders";
+  if (!shaderDir && !std::getenv("BUOYSIM_SHADER_DIR") && std::filesystem::is_directory(installed))
+    options.shaderDirectory = installed;
+  PythonInterrupt interrupt;
+  const auto stop = [&interrupt] { return interrupt.stopRequested(); };
+  std::optional<app::VideoResult> video;
+  RecorderOutputs outputs;
+  outputs.mp4 = path;
+  if (py::isinstance<PyRun>(what)) {
+    const PyRun& run = what.cast<const PyRun&>();
+    if (duration_s > 0.0) throw py::value_error("render(run): the run's duration is its own; give no duration=");
+    std::vector<std::string> overrides = run.scene.overrides;
+    const std::vector<std::string> more = overridesFrom(set);
+    overrides.insert(overrides.end(), more.begin(), more.end());
+    SceneDef scene = loadScene(run.scene.path, overrides);
+    scene.simulation = run.scene.scene.simulation;  // as run (its duration)
+    const py::gil_scoped_release released;
+    const std::vector<double> times_s = app::recordedVideoTimes(scene.video, run.frames);
+    app::fitTensionScaleTo(scene.video, run.frames);
+    outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
+    const Model model(scene.model);
+    video.emplace(app::renderRecordedFrames(scene, model, run.frames, times_s, outputs, options, stop, {}));
+  } else {
+    const PyScene& given = what.cast<const PyScene&>();
+    std::vector<std::string> overrides = given.overrides;
+    const std::vector<std::string> more = overridesFrom(set);
+    overrides.insert(overrides.end(), more.begin(), more.end());
+    const app::RunScene loaded = app::loadSceneForDuration(given.path, overrides, duration_s, true);
+    const SceneDef& scene = loaded.scene;
+    const py::gil_scoped_release released;
+    const Model model(scene.model);
+    const StaticsResult statics = solveStatics(model);
+    app::requireStartableStatics(model, statics);
+    const std::vector<double> times_s = videoFrameTimes(scene.video, scene.simulation.duration_s);
+    if (times_s.empty())
+      throw app::UsageError(fmt::format("the video window (start {} s, duration {} s) holds no frame of the {} s run",
+                                        scene.video.start_s, scene.video.duration_s, scene.simulation.duration_s));
+    outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
+    video.emplace(app::renderSimulatedWindow(scene, model, statics, times_s, outputs, options, stop, stop, {}));
+  }
+  interrupt.rethrowIfRaised();
+  return recordingDict(video->recording, path);
+}
+
+// The run (simulated now for a scene, without files) whose frames a figure or a file needs.
+py::object runOf(const py::object& what) {
+  if (py::isinstance<PyRun>(what)) return what;
+  return py::module_::import("buoysim._buoysim").attr("simulate")(what);
+}
+
+std::vector<std::string> figures(const py::object& what, const std::string& directory) {
+  const py::object runObject = runOf(what);
+  const PyRun& run = runObject.cast<const PyRun&>();
+  if (run.status != "completed")
+    throw std::runtime_error(fmt::format("figures: the run is {}, not completed: no figures", run.status));
+  std::vector<std::string> written;
+  {
+    const py::gil_scoped_release released;
+    const SceneDef& scene = run.scene.scene;
+    const Model model(scene.model);
+    RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
+    for (const Frame& frame : run.frames) analysis(frame);
+    if (analysis.windowSampleCount() == 0)
+      throw app::UsageError(fmt::format("no samples in the analysis window (t >= {} s): no figures",
+                                        scene.simulation.analysis_start_s));
+    for (const std::filesystem::path& file : app::writeRunFigures(scene, model, analysis, directory))
+      written.push_back(file.string());
+  }
+  return written;
+}
+
+std::string exportVtk(const PyRun& run, const std::string& directory, int every, bool force) {
+  if (every < 1) throw py::value_error("export_vtk: every= must be a whole number >= 1");
+  if (run.frames.empty()) throw py::value_error("export_vtk: the run holds no frame");
+  const SceneDef& scene = run.scene.scene;
+  const std::filesystem::path pvd = std::filesystem::path(directory) / (scene.name + ".pvd");
+  if (!force && std::filesystem::exists(pvd))
+    throw app::UsageError(fmt::format("{} exists: give force=True to replace it", pvd.string()));
+  const py::gil_scoped_release released;
+  const Model model(scene.model);
+  app::VtkExportSettings settings;
+  settings.every = every;
+  app::VtkExport vtk(model, scene.name, run.frames.front(), directory, settings);
+  for (const Frame& frame : run.frames) vtk.add(frame);
+  return vtk.finish().string();
+}
+
+}  // namespace
+
+void bindStudy(py::module_& module) {
+  module.def("sweep", &sweep, py::arg("sweep"), py::kw_only(), py::arg("vary") = py::none(),
+             py::arg("set") = py::none(), py::arg("threads") = 0u, py::arg("output_dir") = py::none(),
+             py::arg("force") = false, py::arg("progress") = false,
+             "Runs a sweep file (a path) or a grid over key paths of a Scene (vary={key.path: [values]}), one run "
+             "per thread on all cores (threads=0) as `buoysim sweep`; returns sweep.csv's columns as a dict. "
+             "output_dir= writes sweep.csv and each run's files there.");
+  module.def("render", &render, py::arg("scene_or_run"), py::arg("path"), py::kw_only(), py::arg("set") = py::none(),
+             py::arg("duration") = 0.0, py::arg("shader_dir") = py::none(),
+             "Renders the scene's video window (simulated in memory, as `buoysim render`) or a Run's frames (as "
+             "`buoysim render --nodes`) into the MP4 at path; set= takes video.* and camera.* keys. Returns "
+             "{path, frames, interrupted, frames_per_second}.");
+  module.def("figures", &figures, py::arg("scene_or_run"), py::arg("directory"),
+             "Writes a run's figures (PNG, SVG, CSV) into directory, as `buoysim figures` writes into figures/; "
+             "a Scene is simulated first. Returns the images' paths.");
+  module.def("export_vtk", &exportVtk, py::arg("run"), py::arg("directory"), py::kw_only(), py::arg("every") = 1,
+             py::arg("force") = false,
+             "Writes the run as ParaView files into directory (line .vtp, buoy .vtp, surface .vts per output time, "
+             "every n-th; <scene>.pvd), as `buoysim simulate --vtk`. Returns the .pvd's path.");
+}
+
+}  // namespace buoysim::python

@@ -1,0 +1,81 @@
+#include "study/video_window.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "analysis/run_analysis.hpp"
+#include "report/report_preview.hpp"
+#include "runs/external_run.hpp"
+#include "study/usage_error.hpp"
+
+namespace buoysim::app {
+
+namespace {
+
+// The smallest 1, 2, 2.5 or 5 x 10^k at least value.
+double niceCeiling(double value) {
+  const double decade = std::pow(10.0, std::floor(std::log10(value)));
+  for (const double factor : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (factor * decade >= value) return factor * decade;
+  return 10.0 * decade;
+}
+
+}  // namespace
+
+VideoResult renderSimulatedWindow(const SceneDef& scene, const Model& model, const StaticsResult& statics,
+                                  const std::vector<double>& times_s, const RecorderOutputs& outputs,
+                                  const RendererOptions& options, const StopRequested& previewStopRequested,
+                                  const StopRequested& stopRequested, const FramesWritten& onFrame) {
+  VideoResult video;
+  video.painter = makePainter(scene, model, statics.frame,
+                              previewReport(model, scene.simulation, statics.state, times_s,
+                                            [&previewStopRequested] { return !previewStopRequested(); }),
+                              options);
+  VideoRecorder recorder(*video.painter.painter, outputs, stopRequested, onFrame);
+  video.run = simulateThroughLastOutput(model, scene.simulation, statics.state, times_s,
+                                        [&recorder](const Frame& frame) { return recorder.addFrame(frame); });
+  video.recording = recorder.finish();
+  return video;
+}
+
+std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<Frame>& frames) {
+  if (frames.empty()) throw UsageError("the run holds no frame to render");
+  const double first_s = frames.front().time_s, last_s = frames.back().time_s;
+  const std::vector<double> all_s = videoFrameTimes(video, last_s);
+  std::vector<double> times_s;
+  std::copy_if(all_s.begin(), all_s.end(), std::back_inserter(times_s), [&](double t) { return t >= first_s - 1e-9; });
+  if (times_s.empty())
+    throw UsageError(fmt::format("the video window (start {} s, duration {} s) holds no time of the run, "
+                                 "which was recorded from {} s to {} s",
+                                 video.start_s, video.duration_s, first_s, last_s));
+  return times_s;
+}
+
+void fitTensionScaleTo(VideoDef& video, const std::vector<Frame>& frames) {
+  if (video.tension_max_N > video.tension_min_N) return;
+  double largest_N = 0.0;
+  for (const Frame& frame : frames)
+    for (const double tension_N : frame.elementTension_N) largest_N = std::max(largest_N, tension_N);
+  video.tension_min_N = 0.0;
+  video.tension_max_N = niceCeiling(std::max(1.05 * largest_N, 10.0));
+}
+
+VideoResult renderRecordedFrames(const SceneDef& scene, const Model& model, const std::vector<Frame>& frames,
+                                 std::span<const double> times_s, const RecorderOutputs& outputs,
+                                 const RendererOptions& options, const StopRequested& stopRequested,
+                                 const FramesWritten& onFrame) {
+  ReportPreview preview(mooringSiteOf(model));
+  for (const double t_s : times_s) preview.add(frameAt(frames, t_s));
+  VideoResult video;
+  video.painter = makePainter(scene, model, frames.front(), std::move(preview), options);
+  VideoRecorder recorder(*video.painter.painter, outputs, stopRequested, onFrame);
+  for (const double t_s : times_s)
+    if (!recorder.addFrame(frameAt(frames, t_s))) break;
+  video.recording = recorder.finish();
+  return video;
+}
+
+}  // namespace buoysim::app
