@@ -41,7 +41,7 @@ namespace {
 
 // The shared body of `render` (record = false) and `run` (record = true).
 int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptions, double duration_s, bool record,
-                bool vtk) {
+                const VtkOptions& vtk) {
   const RunScene loaded = loadRunScene(sceneOptions, videoOptions.overrides(), duration_s, true);
   const SceneDef& scene = loaded.scene;
   const Model model(scene.model);
@@ -86,8 +86,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   std::vector<double> allTimes_s;
   std::merge(grid_s.begin(), grid_s.end(), times_s.begin(), times_s.end(), std::back_inserter(allTimes_s));
   allTimes_s.erase(std::unique(allTimes_s.begin(), allTimes_s.end()), allTimes_s.end());
-  std::unique_ptr<VtkExport> vtkExport;
-  if (vtk) vtkExport = std::make_unique<VtkExport>(model, scene.name, statics.frame, outputDir / "vtk");
+  const std::unique_ptr<VtkExport> vtkExport = vtkExportFor(vtk, model, scene, statics.frame, outputDir);
   const FrameSink analyse = [&analysis, &vtkExport](const Frame& frame) {
     if (vtkExport) vtkExport->add(frame);
     return analysis(frame);
@@ -110,14 +109,14 @@ void addSceneRenderCommand(CLI::App& app, int& exitCode, const char* name, const
   auto sceneOptions = std::make_shared<SceneOptions>();
   auto videoOptions = std::make_shared<VideoOptions>();
   auto duration_s = std::make_shared<double>(0.0);
-  auto vtk = std::make_shared<bool>(false);
+  auto vtk = std::make_shared<VtkOptions>();
   auto external = std::make_shared<ExternalRunOptions>();
   CLI::App* command = app.add_subcommand(name, help);
   // `render --moordyn` takes its scene from the MoorDyn input.
   addSceneOptions(*command, *sceneOptions, record ? SceneArgument::Required : SceneArgument::Optional);
   addVideoOptions(*command, *videoOptions);
   if (record) addDurationOption(*command, *duration_s);
-  if (record) addVtkOption(*command, *vtk);
+  if (record) addVtkOptions(*command, *vtk);
   if (!record) addExternalRunOptions(*command, *external);
   command->callback([sceneOptions, videoOptions, duration_s, vtk, external, record, &exitCode] {
     if (external->given()) {

@@ -50,9 +50,19 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
   fmt::print("wrote {}/timeseries.csv, nodes.csv, summary.json\n", outputDir.string());
 }
 
-void addVtkOption(CLI::App& command, bool& vtk) {
-  command.add_flag("--vtk", vtk, "Also write the run as ParaView files (VTK XML: line, buoy, water surface, .pvd) "
-                                 "into <output>/vtk/");
+void addVtkOptions(CLI::App& command, VtkOptions& options) {
+  command.add_flag("--vtk", options.write,
+                   "Also write the run as ParaView files (VTK XML: line, buoy, water surface, .pvd) into <output>/vtk/");
+  command.add_option("--vtk-every", options.every, "With --vtk: every N-th output time only (default 1: all)")
+      ->check(CLI::PositiveNumber);
+}
+
+std::unique_ptr<VtkExport> vtkExportFor(const VtkOptions& options, const Model& model, const SceneDef& scene,
+                                        const Frame& statics, const std::filesystem::path& outputDir) {
+  if (!options.write) return nullptr;
+  VtkExportSettings settings;
+  settings.every = options.every;
+  return std::make_unique<VtkExport>(model, scene.name, statics, outputDir / "vtk", settings);
 }
 
 int exitCodeFor(const SimulationResult& result) {
@@ -69,12 +79,12 @@ int exitCodeFor(const SimulationResult& result) {
 void addSimulateCommand(CLI::App& app, int& exitCode) {
   auto options = std::make_shared<SceneOptions>();
   auto duration_s = std::make_shared<double>(0.0);
-  auto vtk = std::make_shared<bool>(false);
+  auto vtk = std::make_shared<VtkOptions>();
   CLI::App* command = app.add_subcommand("simulate", "Solve the statics, run the dynamics and write timeseries.csv, "
                                                      "nodes.csv and summary.json");
   addSceneOptions(*command, *options);
   addDurationOption(*command, *duration_s);
-  addVtkOption(*command, *vtk);
+  addVtkOptions(*command, *vtk);
   command->callback([options, duration_s, vtk, &exitCode] {
     const RunScene run = loadRunScene(*options, {}, *duration_s, false);
     const SceneDef& scene = run.scene;
@@ -85,8 +95,7 @@ void addSimulateCommand(CLI::App& app, int& exitCode) {
     printStatics(scene, model, statics);
     requireStartableStatics(model, statics);
     installInterruptHandlers();
-    std::unique_ptr<VtkExport> vtkExport;
-    if (*vtk) vtkExport = std::make_unique<VtkExport>(model, scene.name, statics.frame, outputDir / "vtk");
+    const std::unique_ptr<VtkExport> vtkExport = vtkExportFor(*vtk, model, scene, statics.frame, outputDir);
     const std::vector<double> vtkTimes_s = vtkExport ? outputGrid(scene.simulation) : std::vector<double>{};
     const RecordedRun recorded = simulateAndRecord(
         scene, options->scenePath, model, statics, outputDir, vtkTimes_s,

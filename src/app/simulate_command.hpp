@@ -4,11 +4,13 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 
 #include "study/recorded_run.hpp"
+#include "study/vtk_export.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
@@ -19,8 +21,17 @@ namespace buoysim::app {
 // The one-screen summary on stdout.
 void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir);
 
-// --vtk of `simulate` and `run`: the run as ParaView files into <output>/vtk/ (study/vtk_export).
-void addVtkOption(CLI::App& command, bool& vtk);
+// --vtk [--vtk-every N] of `simulate` and `run`: the run as ParaView files into
+// <output>/vtk/ (study/vtk_export), every N-th output time.
+struct VtkOptions {
+  bool write = false;
+  int every = 1;
+};
+void addVtkOptions(CLI::App& command, VtkOptions& options);
+
+// The exporter when asked for (else null), its surface patch fixed by the statics' frame.
+std::unique_ptr<VtkExport> vtkExportFor(const VtkOptions& options, const Model& model, const SceneDef& scene,
+                                        const Frame& statics, const std::filesystem::path& outputDir);
 
 // Exit code for a finished run: 0, 1 (failed) or 130/143 (interrupted).
 int exitCodeFor(const SimulationResult& result);

@@ -19,11 +19,13 @@ foreach(file ${BUOYSIM_PYTHON_SOURCES})
   configure_file(buoysim/${file} ${BUOYSIM_PYTHON_DIR}/buoysim/${file} COPYONLY)
 endforeach()
 
-# cmake --install: into Python's site-packages of the prefix (a virtual environment's when
-# configured with its python), or BUOYSIM_PYTHON_INSTALL_DIR.
+# cmake --install --prefix VENV: into the virtual environment's site-packages (Python's
+# 'venv' scheme, relative to the prefix: lib/python3.X/site-packages). Elsewhere give the
+# folder, e.g. -DBUOYSIM_PYTHON_INSTALL_DIR=lib/python3/dist-packages for Debian's /usr/local.
 if(NOT DEFINED BUOYSIM_PYTHON_INSTALL_DIR)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c
-                  "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '.', 'base': '.'}))"
+                  "import sysconfig; scheme = 'venv' if 'venv' in sysconfig.get_scheme_names() else 'posix_prefix'; \
+print(sysconfig.get_path('platlib', scheme, vars={'platbase': '.', 'base': '.'}))"
                   OUTPUT_VARIABLE BUOYSIM_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 install(TARGETS _buoysim LIBRARY DESTINATION ${BUOYSIM_PYTHON_INSTALL_DIR}/buoysim)

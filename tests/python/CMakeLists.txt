@@ -2,7 +2,7 @@
 # one ctest entry per file so that they run in parallel, each with the build tree's module on
 # PYTHONPATH and the CLI in BUOYSIM_BINARY for the comparisons.
 set(BUOYSIM_PYTHON_TESTS test_scene test_simulate test_threads_and_interrupts test_vtk_export test_study
-                          test_readme_example)
+                          test_readme_example test_install)
 foreach(test ${BUOYSIM_PYTHON_TESTS})
   if(BUOYSIM_PYTHON_FOUND)
     add_test(NAME python.${test}
@@ -10,7 +10,7 @@ foreach(test ${BUOYSIM_PYTHON_TESTS})
                      --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_${test}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python.${test} PROPERTIES
-                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;BUOYSIM_BINARY=$<TARGET_FILE:buoysim>"
+                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;BUOYSIM_BINARY=$<TARGET_FILE:buoysim>;BUOYSIM_BUILD_DIR=${PROJECT_BINARY_DIR}"
                          TIMEOUT 600)
   else()
     # Configured without pybind11 or Python's headers: reported as skipped, not failed.

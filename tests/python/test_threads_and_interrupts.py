@@ -44,6 +44,26 @@ def test_ctrl_c_raises_keyboard_interrupt_and_leaves_whole_files(tmp_path):
     assert buoysim.simulate(buoysim.load("scenes/paper.yaml"), duration=1).status == "completed"
 
 
+def test_ctrl_c_stops_a_sweep_on_all_its_threads(tmp_path):
+    scene = buoysim.load("scenes/paper.yaml", set={**LONG, "simulation.duration_s": LONG_DURATION_S})
+    timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+    started = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            buoysim.sweep(scene, vary={"waves.height_m": [1.0, 1.5, 2.0]}, threads=2, output_dir=str(tmp_path))
+    finally:
+        timer.cancel()
+    assert time.monotonic() - started < 10
+    header, _, rows = read_csv(tmp_path / "sweep.csv")
+    assert [row[header.index("status")] for row in rows] == ["interrupted"] * 3
+    assert not [p for p in tmp_path.rglob("*") if ".tmp-" in p.name]
+    started_runs = sorted((tmp_path / "runs").iterdir())
+    assert len(started_runs) == 2  # one a thread; the third never started
+    for run in started_runs:  # stopped with whole files
+        assert read_json(run / "summary.json")["run"]["status"] == "interrupted"
+
+
 def test_python_threads_run_while_a_simulation_runs():
     done = threading.Event()
     worker = threading.Thread(target=lambda: (buoysim.simulate(long_scene(), duration=8000), done.set()))
