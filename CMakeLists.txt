@@ -72,7 +72,10 @@ add_subdirectory(src/study)
 add_subdirectory(src/app)
 
 set(BUOYSIM_PYTHON_FOUND OFF)
-if(BUOYSIM_PYTHON)
+if(BUOYSIM_PYTHON AND (BUOYSIM_SANITIZE OR BUOYSIM_FUZZ))
+  # An instrumented extension cannot load into an uninstrumented interpreter.
+  message(STATUS "buoysim: no Python module in a sanitizer or fuzz build")
+elseif(BUOYSIM_PYTHON)
   # Debian's python3 by default, the one its packages (numpy, pytest, vtk9) serve, even when
   # another comes first on PATH; a virtual environment's with -DPython3_EXECUTABLE=venv/bin/python.
   if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -119,6 +119,12 @@ PyRun simulateScene(const PyScene& given, double duration_s, std::optional<bool>
   run.status = toString(recorded.result.status);
   run.failure = recorded.result.failure;
   run.summaryJson = recorded.summary.dump();
+  // The CLI's notes on stderr are Python's warnings; they are in the summary too.
+  for (const app::WindowAdjustment& adjustment : loaded.adjustments)
+    if (PyErr_WarnEx(PyExc_UserWarning, adjustment.reason.c_str(), 1) != 0) throw py::error_already_set();
+  if (run.status == "failed")
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, ("the run failed: " + run.failure).c_str(), 1) != 0)
+      throw py::error_already_set();
   return run;
 }
 

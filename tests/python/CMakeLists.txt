@@ -13,8 +13,8 @@ foreach(test ${BUOYSIM_PYTHON_TESTS})
                          ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;BUOYSIM_BINARY=$<TARGET_FILE:buoysim>;BUOYSIM_BUILD_DIR=${PROJECT_BINARY_DIR}"
                          TIMEOUT 600)
   else()
-    # Configured without pybind11 or Python's headers: reported as skipped, not failed.
-    add_test(NAME python.${test} COMMAND ${CMAKE_COMMAND} -E echo "skipped: no Python module (pybind11-dev python3-dev)")
+    # Configured without pybind11 or Python's headers (or sanitized): reported as skipped, not failed.
+    add_test(NAME python.${test} COMMAND ${CMAKE_COMMAND} -E echo "skipped: no Python module in this build (pybind11-dev, python3-dev; not sanitized)")
     set_tests_properties(python.${test} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
   endif()
 endforeach()

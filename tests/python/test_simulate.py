@@ -28,7 +28,8 @@ def cli_run(binary, tmp_path_factory):
 def module_run(tmp_path_factory):
     directory = tmp_path_factory.mktemp("module")
     scene = buoysim.load("scenes/paper.yaml", set={"waves.height_m": 2})
-    run = buoysim.simulate(scene, duration=DURATION_S, element_tensions=True, output_dir=str(directory))
+    with pytest.warns(UserWarning, match="the statistics start at the end of the wave ramp, 20 s"):
+        run = buoysim.simulate(scene, duration=DURATION_S, element_tensions=True, output_dir=str(directory))
     return run, directory
 
 
