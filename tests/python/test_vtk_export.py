@@ -115,3 +115,15 @@ def test_a_second_export_into_the_same_folder_is_refused(tmp_path):
     with pytest.raises(buoysim.UsageError, match="force=True"):
         buoysim.export_vtk(run, str(tmp_path))
     buoysim.export_vtk(run, str(tmp_path), force=True)
+
+
+def test_run_writes_every_nth_output_time(binary, tmp_path):
+    run_cli(binary, "run", "scenes/paper.yaml", "--duration", 10, "--vtk", "--vtk-every", 5, "--video-start", 8,
+            "--video-duration", 0.4, "--width", 160, "--height", 90, "--msaa", 0, "--fps", 5, "-o", tmp_path)
+    entries = collection(tmp_path / "vtk" / "paper.pvd")
+    assert sorted({t for t, _, _ in entries}) == pytest.approx([0.5 * k for k in range(21)])
+    assert {part for _, part, _ in entries} == {0, 1, 2}
+    _, _, rows = read_csv(tmp_path / "nodes.csv")
+    last = read(vtk.vtkXMLPolyDataReader, [path for t, part, path in entries if part == 0 and t == 10][0])
+    expected = z_up(np.array([float(v) for v in rows[-1][1:]]).reshape(-1, 3))
+    np.testing.assert_allclose(vtk_to_numpy(last.GetPoints().GetData()), expected, rtol=0, atol=1e-8)
