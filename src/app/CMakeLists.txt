@@ -1,7 +1,6 @@
 # The command line: one file per subcommand, on top of the libraries.
 add_library(buoysim_app STATIC
   check_command.cpp
-  duration_option.cpp
   figures_command.cpp
   fit_command.cpp
   fit_evaluator.cpp

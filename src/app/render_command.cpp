@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "app/duration_option.hpp"
 #include "study/interrupt.hpp"
 #include "study/output_folder.hpp"
 #include "study/progress_bar.hpp"

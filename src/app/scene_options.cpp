@@ -1,5 +1,9 @@
 #include "scene_options.hpp"
 
+#include <fmt/core.h>
+
+#include <cstdio>
+
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {
@@ -28,6 +32,25 @@ SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::strin
 std::filesystem::path outputDirFor(const SceneOptions& options, const SceneDef& scene) {
   if (!options.outputDir.empty()) return options.outputDir;
   return std::filesystem::path("output") / scene.name;
+}
+
+void addDurationOption(CLI::App& command, double& duration_s) {
+  command
+      .add_option("--duration", duration_s,
+                  "Simulated seconds (overrides simulation.duration_s; an analysis start or video start from the "
+                  "scene file past it moves inside the run)")
+      ->check(CLI::PositiveNumber);
+}
+
+RunScene loadRunScene(const SceneOptions& options, const std::vector<std::string>& extraOverrides, double duration_s,
+                      bool rendersVideo) {
+  std::vector<std::string> overrides = options.overrides;
+  overrides.insert(overrides.end(), extraOverrides.begin(), extraOverrides.end());
+  RunScene run = loadSceneForDuration(options.scenePath, overrides, duration_s, rendersVideo);
+  // Only for a scene that loaded: a refused one ran nothing that a note could explain.
+  for (const WindowAdjustment& adjustment : run.adjustments)
+    fmt::print(stderr, "buoysim: note: {}\n", adjustment.reason);
+  return run;
 }
 
 }  // namespace buoysim::app

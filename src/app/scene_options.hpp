@@ -8,6 +8,7 @@
 
 #include "scene/scene_def.hpp"
 #include "scene/scene_loader.hpp"
+#include "study/run_duration.hpp"
 
 namespace buoysim::app {
 
@@ -28,10 +29,19 @@ void addSceneOptions(CLI::App& command, SceneOptions& options, SceneArgument sce
 void addForceOption(CLI::App& command, bool& force);
 
 // Loads and validates the scene with the overrides, any extra ones (e.g. the video options)
-// and the adjustment (app/duration_option); throws SceneError on bad input.
+// and the adjustment; throws SceneError on bad input.
 SceneDef loadSceneWith(const SceneOptions& options, const std::vector<std::string>& extraOverrides = {},
                        const SceneAdjustment& adjust = {});
 
 std::filesystem::path outputDirFor(const SceneOptions& options, const SceneDef& scene);
+
+// `--duration S` of `simulate` and `run`; what it does to the scene's windows is
+// study/run_duration.hpp's. Registers --duration; duration_s stays 0 when it is not given.
+void addDurationOption(CLI::App& command, double& duration_s);
+
+// loadSceneForDuration with the options' and the extra overrides; prints
+// "buoysim: note: <reason>" on stderr for each window moved. Throws SceneError on bad input.
+RunScene loadRunScene(const SceneOptions& options, const std::vector<std::string>& extraOverrides, double duration_s,
+                      bool rendersVideo);
 
 }  // namespace buoysim::app

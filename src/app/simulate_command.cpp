@@ -8,7 +8,6 @@
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
-#include "app/duration_option.hpp"
 #include "study/interrupt.hpp"
 #include "study/output_folder.hpp"
 #include "study/run_recorder.hpp"
