@@ -1,0 +1,240 @@
+#include "study/run_recorder.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "analysis/extreme_statistics.hpp"
+#include "analysis/watch_circle.hpp"
+#include "study/statics_gate.hpp"
+#include "io/atomic_file.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace buoysim::app {
+
+namespace {
+
+// The top node's columns name what it is: the buoy (with its draft) or a prescribed top, the
+// fairlead (it has no draft; the line's load on it follows, Z down).
+std::vector<CsvColumn> timeseriesColumns(const Model& model, bool elementTensions) {
+  const bool fairlead = model.prescribedTop();
+  const std::string top = fairlead ? "fairlead" : "buoy";
+  std::vector<CsvColumn> columns{{"time", "s"}, {top + "_x", "m"}, {top + "_y", "m"}, {top + "_z_down", "m"}};
+  if (!fairlead) columns.push_back({"buoy_draft", "m"});
+  columns.insert(columns.end(), {{"surface_elevation", "m"}, {"top_tension", "N"}, {"anchor_tension", "N"}});
+  if (fairlead) columns.insert(columns.end(), {{"fairlead_fx", "N"}, {"fairlead_fy", "N"}, {"fairlead_fz_down", "N"}});
+  if (elementTensions)
+    for (int e = 0; e < model.elementCount(); ++e) columns.push_back({fmt::format("tension_e{}", e), "N"});
+  return columns;
+}
+
+std::vector<CsvColumn> nodeColumns(const Model& model) {
+  std::vector<CsvColumn> columns{{"time", "s"}};
+  for (int i = 0; i <= model.elementCount(); ++i) {
+    columns.push_back({fmt::format("x_{}", i), "m"});
+    columns.push_back({fmt::format("y_{}", i), "m"});
+    columns.push_back({fmt::format("z_down_{}", i), "m"});
+  }
+  return columns;
+}
+
+// A prescribed top's fairlead load {fx, fy, fz_down, magnitude} (N); null for a buoy.
+nlohmann::json fairleadForceJson(const Model& model, const Frame& frame) {
+  if (!model.prescribedTop()) return nullptr;
+  const auto& f = frame.fairleadForce_N;
+  return {{"fx", f[0]}, {"fy", f[1]}, {"fz_down", f[2]}, {"magnitude", std::hypot(f[0], f[1], f[2])}};
+}
+
+}  // namespace
+
+nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window) {
+  if (window.time_s.empty()) return {{"samples", 0}};
+  const WatchCircle circle =
+      computeWatchCircle(window.time_s, window.buoyX_m, window.buoyY_m, model.anchor_m.x(), model.anchor_m.y());
+  return {{"samples", circle.samples},
+          {"max_distance_m", circle.maxDistance_m},
+          {"max_distance_time_s", circle.maxDistanceTime_s},
+          {"mean_x_m", circle.meanX_m},
+          {"mean_y_m", circle.meanY_m},
+          {"mean_offset_m", circle.meanOffset_m},
+          {"mean_bearing_deg", circle.meanBearing_deg},
+          {"radius95_m", circle.radius95_m}};
+}
+
+nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowStatistics& window) {
+  if (!model.prescribedTop()) return nullptr;
+  return {{"magnitude", statisticsJson(window.fairleadMagnitude_N)},
+          {"fx", statisticsJson(window.fairleadComponent_N[0])},
+          {"fy", statisticsJson(window.fairleadComponent_N[1])},
+          {"fz_down", statisticsJson(window.fairleadComponent_N[2])}};
+}
+
+nlohmann::json statisticsJson(const RunningStatistics& statistics) {
+  if (statistics.count() == 0) return {{"samples", 0}};  // no sample in the window: no numbers
+  return {{"samples", statistics.count()},
+          {"mean_N", statistics.mean()},
+          {"max_N", statistics.max()},
+          {"min_N", statistics.min()},
+          {"std_N", statistics.standardDeviation()},
+          {"mean_lbf", toPoundsForce(statistics.mean())},
+          {"max_lbf", toPoundsForce(statistics.max())},
+          {"min_lbf", toPoundsForce(statistics.min())},
+          {"std_lbf", toPoundsForce(statistics.standardDeviation())}};
+}
+
+TensionExtremes tensionExtremes(const TensionWindowStatistics& window, double sampleInterval_s,
+                                double stormDuration_s) {
+  TensionExtremes extremes;
+  extremes.stormDuration_s = stormDuration_s;
+  const Upcrossings crossings = meanUpcrossings(window.topSamples_N, sampleInterval_s);
+  extremes.upcrossings = crossings.count;
+  extremes.zeroUpcrossingPeriod_s = crossings.meanPeriod_s;
+  extremes.mostProbableMaximum_N =
+      window.top_N.count() == 0 ? 0.0
+                                : rayleighMostProbableMaximum(window.top_N.mean(), window.top_N.standardDeviation(),
+                                                              crossings.meanPeriod_s, stormDuration_s);
+  return extremes;
+}
+
+void addExtremesTo(nlohmann::json& statistics, const TensionExtremes& extremes) {
+  if (statistics.value("samples", 0) == 0) return;
+  statistics["upcrossings"] = extremes.upcrossings;
+  statistics["zero_upcrossing_period_s"] = extremes.zeroUpcrossingPeriod_s;
+  statistics["storm_duration_s"] = extremes.stormDuration_s;
+  statistics["mpm_N"] = extremes.mostProbableMaximum_N;
+  statistics["mpm_lbf"] = toPoundsForce(extremes.mostProbableMaximum_N);
+}
+
+TensionExtremes RunRecorder::extremes() const {
+  return tensionExtremes(window_, scene_.simulation.output_dt_s, scene_.analysis.storm_duration_s);
+}
+
+nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
+  const Frame& frame = statics.frame;
+  const HorizontalOffset offset =
+      horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(), frame.nodeY_m.front() - model.anchor_m.y());
+  return {{"converged", statics.converged},
+          {"iterations", statics.iterations},
+          {"residual_N", statics.residual_N},
+          {"tolerance_N", statics.tolerance_N},
+          {"top_tension_N", frame.topTension_N()},
+          {"top_tension_lbf", toPoundsForce(frame.topTension_N())},
+          {"anchor_tension_N", frame.anchorTension_N()},
+          {"anchor_tension_lbf", toPoundsForce(frame.anchorTension_N())},
+          {"buoy_offset_m", offset.distance_m},
+          {"buoy_bearing_deg", offset.bearing_deg},
+          {"buoy_x_m", frame.nodeX_m.front()},
+          {"buoy_y_m", frame.nodeY_m.front()},
+          {"buoy_draft_m", frame.buoyDraft_m},
+          {"elements", model.elementCount()},
+          {"fairlead_force_N", fairleadForceJson(model, frame)},
+          {"problem", staticsProblemJson(staticsProblem(model, statics))}};
+}
+
+RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
+                         const std::filesystem::path& outputDir)
+    : scene_(scene), scenePath_(scenePath), model_(model), outputDir_(outputDir), grid_s_(outputGrid(scene.simulation)) {
+  window_.start_s = scene.simulation.analysis_start_s;
+  window_.end_s = scene.simulation.duration_s;
+  if (outputDir_.empty()) return;
+  ensureDirectory(outputDir_);
+  timeseries_ = std::make_unique<CsvWriter>(outputDir_ / "timeseries.csv",
+                                            timeseriesColumns(model, scene.simulation.element_tensions));
+  nodes_ = std::make_unique<CsvWriter>(outputDir_ / "nodes.csv", nodeColumns(model));
+}
+
+RunRecorder::~RunRecorder() = default;
+
+void RunRecorder::record(const Frame& frame) {
+  constexpr double kTimeTolerance_s = 1e-9;
+  while (nextGridIndex_ < grid_s_.size() && grid_s_[nextGridIndex_] < frame.time_s - kTimeTolerance_s) ++nextGridIndex_;
+  if (nextGridIndex_ >= grid_s_.size() || std::abs(grid_s_[nextGridIndex_] - frame.time_s) > kTimeTolerance_s) return;
+  ++nextGridIndex_;
+
+  if (timeseries_) writeRows(frame);
+  if (frame.time_s >= window_.start_s - kTimeTolerance_s) {
+    window_.top_N.add(frame.topTension_N());
+    window_.topSamples_N.push_back(frame.topTension_N());
+    window_.anchor_N.add(frame.anchorTension_N());
+    window_.buoyDraft_m.add(frame.buoyDraft_m);
+    window_.time_s.push_back(frame.time_s);
+    window_.buoyX_m.push_back(frame.nodeX_m.front());
+    window_.buoyY_m.push_back(frame.nodeY_m.front());
+    const auto& f = frame.fairleadForce_N;
+    for (int c = 0; c < 3; ++c) window_.fairleadComponent_N[c].add(f[c]);
+    window_.fairleadMagnitude_N.add(std::hypot(f[0], f[1], f[2]));
+  }
+  for (int e = 0; e < model_.elementCount(); ++e) {
+    if (model_.law[e] != TensionLaw::Synthetic) continue;
+    const double utilisation = frame.elementTension_N[e] / model_.breakingStrength_N[e];
+    if (utilisation > maxUtilisation_) {
+      maxUtilisation_ = utilisation;
+      maxUtilisationTime_s_ = frame.time_s;
+      maxUtilisationElement_ = e;
+    }
+  }
+}
+
+void RunRecorder::writeRows(const Frame& frame) {
+  // In the order of timeseriesColumns.
+  const bool fairlead = model_.prescribedTop();
+  row_ = {frame.time_s, frame.nodeX_m.front(), frame.nodeY_m.front(), frame.nodeZ_m.front()};
+  if (!fairlead) row_.push_back(frame.buoyDraft_m);
+  row_.insert(row_.end(), {frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()});
+  if (fairlead) row_.insert(row_.end(), frame.fairleadForce_N.begin(), frame.fairleadForce_N.end());
+  if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
+  timeseries_->writeRow(row_);
+
+  row_.assign(1, frame.time_s);
+  for (int i = 0; i < frame.nodeCount(); ++i) {
+    row_.push_back(frame.nodeX_m[i]);
+    row_.push_back(frame.nodeY_m[i]);
+    row_.push_back(frame.nodeZ_m[i]);
+  }
+  nodes_->writeRow(row_);
+}
+
+nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run,
+                                   std::span<const WindowAdjustment> adjustments) {
+  if (timeseries_) {
+    timeseries_->commit();
+    nodes_->commit();
+  }
+  const double simulated_s = run.endTime_s;
+  nlohmann::json warnings = nlohmann::json::array();
+  if (maxUtilisation_ > 1.0)
+    warnings.push_back(fmt::format("element {} passed its breaking strength: T/B_s = {:.3f} at t = {:.2f} s",
+                                   maxUtilisationElement_, maxUtilisation_, maxUtilisationTime_s_));
+  if (!statics.converged)
+    warnings.push_back(fmt::format("statics did not converge: residual {:.3g} N", statics.residual_N));
+  nlohmann::json topTension = statisticsJson(window_.top_N);
+  addExtremesTo(topTension, extremes());
+  nlohmann::json summary = {
+      {"scene", scene_.name},
+      {"scene_file", scenePath_},
+      {"convention", "X, Y horizontal (X north, Y east: +Y is 90 deg clockwise from +X seen from above), Z positive "
+                     "down from the mean surface; directions from +X towards +Y, where the water goes to"},
+      {"parameters", sceneToJson(scene_)},
+      {"statics", staticsJson(model_, statics)},
+      {"run",
+       {{"status", toString(run.status)},
+        {"failure", run.failure},
+        {"end_time_s", simulated_s},
+        {"integrator", toString(scene_.simulation.integrator.method)},
+        {"accepted_steps", run.integrator.acceptedSteps},
+        {"rejected_steps", run.integrator.rejectedSteps},
+        {"rhs_evaluations", run.integrator.rhsEvaluations},
+        {"wall_time_s", run.wallTime_s},
+        {"real_time_factor", run.wallTime_s > 0.0 ? simulated_s / run.wallTime_s : 0.0}}},
+      {"analysis_window_s", {window_.start_s, std::min(window_.end_s, simulated_s)}},
+      {"top_tension", topTension},
+      {"anchor_tension", statisticsJson(window_.anchor_N)},
+      {"fairlead_force", fairleadStatisticsJson(model_, window_)},
+      {"watch_circle", watchCircleJson(model_, window_)},
+      {"max_utilisation", maxUtilisation_},
+      {"warnings", warnings}};
+  addAdjustmentsTo(summary, adjustments);
+  if (!outputDir_.empty()) writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace buoysim::app

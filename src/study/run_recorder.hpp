@@ -1,0 +1,100 @@
+// Records a dynamic run into output/<scene>/: timeseries.csv, nodes.csv and, at the end,
+// summary.json, plus the top- and anchor-tension statistics over the analysis window.
+// Frames not on the time-series grid (e.g. extra video frames) are ignored. With an empty
+// output folder it writes no file and keeps the statistics only (the runs of `fit`).
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "study/run_duration.hpp"
+#include "core/frame.hpp"
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "core/statics.hpp"
+#include "core/statistics.hpp"
+#include "io/csv_writer.hpp"
+#include "scene/scene_def.hpp"
+
+namespace buoysim::app {
+
+struct TensionWindowStatistics {
+  double start_s = 0.0;
+  double end_s = 0.0;
+  RunningStatistics top_N;
+  RunningStatistics anchor_N;
+  std::vector<double> topSamples_N;  // every top-tension sample, for the up-crossings and the MPM
+  RunningStatistics buoyDraft_m;  // s of eq. 26, for constraints on the hull kept dry (`fit`)
+  // A prescribed top: the line's load on the fairlead, its size and components (X, Y, Z down).
+  RunningStatistics fairleadMagnitude_N;
+  std::array<RunningStatistics, 3> fairleadComponent_N;
+  // The buoy's horizontal track over the window, for the watch circle.
+  std::vector<double> time_s, buoyX_m, buoyY_m;
+};
+
+// The top tension's irregular-sea statistics over the window (MODEL.md "Irregular seas"):
+// its mean zero-up-crossing period T_z and the Rayleigh most probable maximum of a storm.
+struct TensionExtremes {
+  int upcrossings = 0;
+  double zeroUpcrossingPeriod_s = 0.0;  // 0 below two up-crossings
+  double stormDuration_s = 0.0;
+  double mostProbableMaximum_N = 0.0;   // mean + sigma sqrt(2 ln(T_s / T_z)); the mean without T_z
+};
+TensionExtremes tensionExtremes(const TensionWindowStatistics& window, double sampleInterval_s,
+                                double stormDuration_s);
+// Adds zero_upcrossing_period_s, upcrossings, storm_duration_s, mpm_N, mpm_lbf to a statisticsJson.
+void addExtremesTo(nlohmann::json& statistics, const TensionExtremes& extremes);
+
+class RunRecorder {
+ public:
+  RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
+              const std::filesystem::path& outputDir);
+  ~RunRecorder();
+
+  // The FrameSink body: writes the frame if it lies on the output grid.
+  void record(const Frame& frame);
+  // Commits the CSVs and writes summary.json (with the windows --duration moved); returns the
+  // summary (also without an output folder, which writes nothing).
+  nlohmann::json finish(const StaticsResult& statics, const SimulationResult& run,
+                        std::span<const WindowAdjustment> adjustments = {});
+
+  const TensionWindowStatistics& statistics() const { return window_; }
+  TensionExtremes extremes() const;
+  double maxUtilisation() const { return maxUtilisation_; }
+  const std::filesystem::path& outputDir() const { return outputDir_; }
+
+ private:
+  void writeRows(const Frame& frame);  // one row of timeseries.csv and of nodes.csv
+
+  const SceneDef& scene_;
+  std::string scenePath_;
+  const Model& model_;
+  std::filesystem::path outputDir_;
+  std::vector<double> grid_s_;
+  size_t nextGridIndex_ = 0;
+  std::unique_ptr<CsvWriter> timeseries_;
+  std::unique_ptr<CsvWriter> nodes_;
+  std::vector<double> row_;
+  TensionWindowStatistics window_;
+  double maxUtilisation_ = 0.0;    // largest T / B_s of any synthetic element at any sample
+  double maxUtilisationTime_s_ = 0.0;
+  int maxUtilisationElement_ = -1;
+};
+
+// JSON of the static equilibrium (shared by `statics` and the run summary).
+nlohmann::json staticsJson(const Model& model, const StaticsResult& statics);
+// The buoy's watch circle over the window: largest distance from the anchor, mean offset
+// (distance, bearing) and the radius about the mean position holding 95 % of the samples.
+nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window);
+// A prescribed top's fairlead load over the window: magnitude, fx, fy, fz_down (null for a buoy).
+nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowStatistics& window);
+// mean/max/min/std in N and lbf.
+nlohmann::json statisticsJson(const RunningStatistics& statistics);
+
+
+}  // namespace buoysim::app
