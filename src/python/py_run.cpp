@@ -24,6 +24,8 @@ namespace buoysim::python {
 
 namespace {
 
+bool prescribedTop(const PyRun& run) { return run.scene.scene.model.top.type == TopType::Prescribed; }
+
 void flatten(PyRun& run) {
   for (const Frame& frame : run.frames) {
     run.time_s.push_back(frame.time_s);
@@ -36,6 +38,9 @@ void flatten(PyRun& run) {
     run.anchorTension_N.push_back(frame.anchorTension_N());
     run.buoyDraft_m.push_back(frame.buoyDraft_m);
     run.surfaceElevation_m.push_back(frame.surfaceElevation_m);
+    if (prescribedTop(run))
+      run.fairleadForce_N.insert(run.fairleadForce_N.end(), frame.fairleadForce_N.begin(),
+                                 frame.fairleadForce_N.end());
     if (run.scene.scene.simulation.element_tensions)
       run.elementTension_N.insert(run.elementTension_N.end(), frame.elementTension_N.begin(),
                                   frame.elementTension_N.end());
@@ -58,15 +63,24 @@ py::dict timeseriesColumns(const py::object& self) {
   const py::ssize_t n = timeCount(run), nodes = nodeCount(run);
   const py::array_t<double> positions = sharedArray(run.nodes_m, {n, nodes, 3}, self);
   const auto column = [&](const std::vector<double>& values) { return sharedArray(values, {n}, self); };
-  py::object buoy = positions[py::make_tuple(py::slice(0, n, 1), 0)];
+  // As timeseries.csv: the top is the buoy (with its draft) or a prescribed top's fairlead.
+  const bool fairlead = prescribedTop(run);
+  const std::string top = fairlead ? "fairlead" : "buoy";
+  py::object topNode = positions[py::make_tuple(py::slice(0, n, 1), 0)];
   columns["time"] = column(run.time_s);
-  columns["buoy_x"] = buoy[py::make_tuple(py::slice(0, n, 1), 0)];
-  columns["buoy_y"] = buoy[py::make_tuple(py::slice(0, n, 1), 1)];
-  columns["buoy_z_down"] = buoy[py::make_tuple(py::slice(0, n, 1), 2)];
-  columns["buoy_draft"] = column(run.buoyDraft_m);
+  columns[py::str(top + "_x")] = topNode[py::make_tuple(py::slice(0, n, 1), 0)];
+  columns[py::str(top + "_y")] = topNode[py::make_tuple(py::slice(0, n, 1), 1)];
+  columns[py::str(top + "_z_down")] = topNode[py::make_tuple(py::slice(0, n, 1), 2)];
+  if (!fairlead) columns["buoy_draft"] = column(run.buoyDraft_m);
   columns["surface_elevation"] = column(run.surfaceElevation_m);
   columns["top_tension"] = column(run.topTension_N);
   columns["anchor_tension"] = column(run.anchorTension_N);
+  if (fairlead) {
+    const py::array_t<double> force = sharedArray(run.fairleadForce_N, {n, 3}, self);
+    columns["fairlead_fx"] = force[py::make_tuple(py::slice(0, n, 1), 0)];
+    columns["fairlead_fy"] = force[py::make_tuple(py::slice(0, n, 1), 1)];
+    columns["fairlead_fz_down"] = force[py::make_tuple(py::slice(0, n, 1), 2)];
+  }
   if (!run.elementTension_N.empty()) {
     const py::array_t<double> tensions = sharedArray(run.elementTension_N, {n, nodes - 1}, self);
     for (py::ssize_t e = 0; e + 1 < nodes; ++e)
@@ -139,7 +153,7 @@ void bindRun(py::module_& module) {
     const char* doc;
   };
   for (const Series& one : {Series{"time", &PyRun::time_s, "(n_times,) s"},
-                            Series{"top_tension", &PyRun::topTension_N, "(n_times,) N, the element at the buoy"},
+                            Series{"top_tension", &PyRun::topTension_N, "(n_times,) N, the element at the top (buoy or fairlead)"},
                             Series{"anchor_tension", &PyRun::anchorTension_N, "(n_times,) N"},
                             Series{"buoy_draft", &PyRun::buoyDraft_m, "(n_times,) m"},
                             Series{"surface_elevation", &PyRun::surfaceElevation_m,
@@ -156,6 +170,14 @@ void bindRun(py::module_& module) {
             return sharedArray(run.nodes_m, {timeCount(run), nodeCount(run), 3}, self);
           },
           "(n_times, n_nodes, 3) X, Y, Z down in m; node 0 the buoy's bottom, the last the anchor")
+      .def_property_readonly(
+          "fairlead_force",
+          [](const py::object& self) -> py::object {
+            const PyRun& run = self.cast<const PyRun&>();
+            if (!prescribedTop(run)) return py::none();
+            return sharedArray(run.fairleadForce_N, {timeCount(run), 3}, self);
+          },
+          "(n_times, 3) N, the line's load on a prescribed top (X, Y, Z down); None for a buoy")
       .def_property_readonly(
           "element_tension",
           [](const py::object& self) -> py::object {

@@ -22,6 +22,7 @@ struct PyRun {
   // Contiguous copies of the frames, shared with numpy.
   std::vector<double> time_s, nodes_m, topTension_N, anchorTension_N, elementTension_N, buoyDraft_m,
       surfaceElevation_m;
+  std::vector<double> fairleadForce_N;  // a prescribed top's: (n_times, 3), Z down; empty for a buoy
 };
 
 void bindRun(pybind11::module_& module);

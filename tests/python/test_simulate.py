@@ -118,3 +118,17 @@ def test_statics_the_line_cannot_carry_refuse_to_start():
     scene = buoysim.load("scenes/paper.yaml", set={"current.speed_m_s": 50})
     with pytest.raises(RuntimeError, match="breaking strength"):
         buoysim.simulate(scene, duration=1)
+
+
+def test_a_prescribed_tops_columns_are_the_files(binary, tmp_path):
+    """A fairlead run: the top's columns named for the fairlead, its load, no draft."""
+    run_cli(binary, "simulate", "scenes/fairlead_airy.yaml", "--duration", 5, "-o", tmp_path / "cli")
+    run = buoysim.simulate(buoysim.load("scenes/fairlead_airy.yaml"), duration=5)
+    header, _, rows = read_csv(tmp_path / "cli" / "timeseries.csv")
+    columns = run.columns()
+    assert list(columns) == header
+    assert "fairlead_fx" in header and "buoy_draft" not in header
+    for c, name in enumerate(header):
+        assert [row[c] for row in rows] == [cli_number(v) for v in columns[name]], name
+    assert run.fairlead_force.shape == (len(run.time), 3)
+    np.testing.assert_array_equal(run.fairlead_force[:, 2], columns["fairlead_fz_down"])
