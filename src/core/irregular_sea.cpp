@@ -5,6 +5,7 @@
 #include "vector_trig.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -79,16 +80,21 @@ double IrregularSea::rampFactor(double t_s) const {
   return 0.5 * (1.0 - std::cos(std::numbers::pi * t_s / ramp_s_));
 }
 
+// Called on every right-hand side (the buoy's draft): the phases go through sinCosMany in
+// blocks on the stack, with no allocation; the sum keeps the components' order.
 double IrregularSea::elevation_m(double x_m, double y_m, double t_s) const {
-  const size_t count = components_.size();
-  std::vector<double> phase(count), sinPsi(count), cosPsi(count);
-  for (size_t j = 0; j < count; ++j) {
-    const WaveComponent& c = components_[j];
-    phase[j] = kx_[j] * x_m + ky_[j] * y_m - c.omega_rad_s * t_s + c.phase_rad;
-  }
-  sinCosMany(phase.data(), count, sinPsi.data(), cosPsi.data());
+  constexpr size_t kBlock = 64;
+  std::array<double, kBlock> phase, sinPsi, cosPsi;
   double eta_m = 0.0;
-  for (size_t j = 0; j < count; ++j) eta_m += components_[j].amplitude_m * cosPsi[j];
+  for (size_t start = 0; start < components_.size(); start += kBlock) {
+    const size_t count = std::min(kBlock, components_.size() - start);
+    for (size_t i = 0; i < count; ++i) {
+      const size_t j = start + i;
+      phase[i] = kx_[j] * x_m + ky_[j] * y_m - components_[j].omega_rad_s * t_s + components_[j].phase_rad;
+    }
+    sinCosMany(phase.data(), count, sinPsi.data(), cosPsi.data());
+    for (size_t i = 0; i < count; ++i) eta_m += components_[start + i].amplitude_m * cosPsi[i];
+  }
   return rampFactor(t_s) * eta_m;
 }
 

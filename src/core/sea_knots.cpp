@@ -95,7 +95,8 @@ const SeaKnotCache::TimePhases& IrregularSea::knotTimePhases(long long k, SeaCac
   cache.knots.nextTime = (cache.knots.nextTime + 1) % cache.knots.times.size();
   const size_t count = k_.size();
   const double t_s = static_cast<double>(k) * knotStep_s_;
-  std::vector<double> phase(count, 0.0);  // the padding's phase is 0
+  std::vector<double>& phase = cache.phase;  // scratch, sized by prepareCache
+  std::fill(phase.begin(), phase.end(), 0.0);  // the padding's phase is 0
   for (size_t j = 0; j < components_.size(); ++j)
     phase[j] = components_[j].phase_rad - components_[j].omega_rad_s * t_s;
   phases.cos.resize(count);
