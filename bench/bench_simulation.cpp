@@ -3,16 +3,20 @@
 // paper's scenes per integrator, each against the same run at a 100x tighter tolerance, and
 // how the cost grows with the number of elements. Prints numbers; asserts nothing.
 //
-//   build/bench_simulation [--quick] [--implicit-only] [--tol RTOL ATOL] [--set KEY=VALUE ...] [--newtons] [scene.yaml ...]
+//   build/bench_simulation [--quick] [--implicit-only] [--tol RTOL ATOL] [--set KEY=VALUE ...] [--newtons]
+//                          [--repeat N] [scene.yaml ...]
 //   e.g. the paper buoy in a 200-component JONSWAP sea (issue 10's target, >= 500x):
 //   build/bench_simulation --quick --implicit-only --tol 7e-6 7e-6 --set 'waves={type: jonswap, height_m: 1, period_s: 10}' scenes/paper.yaml
 //   (default: the paper, Table 1, crossing, twisted and fairlead_airy scenes, BDF2 at 7e-6 (the scenes' default)
 //   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene). --implicit-only leaves
 //   out the Dopri5 runs (for quick A/B comparisons of the implicit method); --set overrides a
 //   scene key in every accuracy run (e.g. --set line.elements=160); --newtons prints each
-//   loose run's statistics in N to 17 digits (for convergence checks).
+//   loose run's statistics in N to 17 digits (for convergence checks); --repeat N times the loose
+//   run N times and prints the median real-time factors with the range (a shared or virtual
+//   machine's speed wanders by 20 % from run to run).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -36,6 +40,8 @@ struct Measured {
   long steps = 0;
   long rhsEvaluations = 0;
   double simulated_s = 0.0;
+  bool completed = false;
+  std::string failure;
 };
 
 Measured run(const SceneDef& scene) {
@@ -54,7 +60,28 @@ Measured run(const SceneDef& scene) {
   measured.steps = result.integrator.acceptedSteps;
   measured.rhsEvaluations = result.integrator.rhsEvaluations;
   measured.simulated_s = result.endTime_s;
+  measured.completed = result.status == RunStatus::Completed;
+  measured.failure = result.failure;
   return measured;
+}
+
+int gRepeat = 1;  // --repeat N: timings of the loose run
+
+struct Timing {
+  double wall = 0.0, cpu = 0.0, lowestWall = 0.0, highestWall = 0.0;  // real-time factors
+};
+
+// The loose run gRepeat times: the median real-time factors (wall, CPU) and the wall range.
+Timing timeRepeated(const SceneDef& scene, const Measured& first) {
+  std::vector<double> wall{first.simulated_s / first.wall_s}, cpu{first.simulated_s / first.cpu_s};
+  for (int i = 1; i < gRepeat; ++i) {
+    const Measured again = run(scene);
+    wall.push_back(again.simulated_s / again.wall_s);
+    cpu.push_back(again.simulated_s / again.cpu_s);
+  }
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2], wall.front(), wall.back()};
 }
 
 bool gPrintNewtons = false;  // --newtons: the loose run's statistics in N to 17 digits
@@ -77,15 +104,24 @@ void compare(const std::string& path, const std::vector<std::string>& overrides,
   const SceneDef loose = loadScene(path, withTolerance(rtol, atol));
   const SceneDef tight = loadScene(path, withTolerance(rtol / 100, atol / 100));
   const Measured a = run(loose);
+  if (!a.completed) {
+    fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  FAILED at t = {:.3f} s: {}\n", path, method, rtol, atol,
+               a.simulated_s, a.failure);
+    return;
+  }
+  const Timing timing = timeRepeated(loose, a);
   const Measured b = run(tight);
   const double worst = std::max({relative(a.top_N.mean(), b.top_N.mean()), relative(a.top_N.max(), b.top_N.max()),
                                  relative(a.top_N.min(), b.top_N.min(), 1e-2 * b.top_N.max()),
                                  relative(a.top_N.standardDeviation(), b.top_N.standardDeviation())});
   fmt::print("{:<28} {:<7} rtol {:7.0e} atol {:7.0e}  RTF {:7.0f} (cpu {:7.0f})  steps {:7d}  f-evals {:8d}  mean {:7.2f} max {:7.2f} min {:7.2f} std {:6.3f} lbf"
              "  worst stat diff vs 100x tighter {:.4f} %  (tight RTF {:.0f})\n",
-             path, method, rtol, atol, a.simulated_s / a.wall_s, a.simulated_s / a.cpu_s, a.steps, a.rhsEvaluations, toPoundsForce(a.top_N.mean()),
+             path, method, rtol, atol, timing.wall, timing.cpu, a.steps, a.rhsEvaluations, toPoundsForce(a.top_N.mean()),
              toPoundsForce(a.top_N.max()), toPoundsForce(a.top_N.min()), toPoundsForce(a.top_N.standardDeviation()),
-             100.0 * worst, b.simulated_s / b.wall_s);
+             100.0 * worst, b.completed ? b.simulated_s / b.wall_s : 0.0);
+  if (gRepeat > 1)
+    fmt::print("  median of {} runs; wall RTF from {:.0f} to {:.0f}\n", gRepeat, timing.lowestWall, timing.highestWall);
+  if (!b.completed) fmt::print("  the tighter run FAILED at t = {:.3f} s: {}\n", b.simulated_s, b.failure);
   if (gPrintNewtons)
     fmt::print("  top tension (N) at rtol {:.0e}: mean {:.17g} max {:.17g} min {:.17g} std {:.17g}\n", rtol,
                a.top_N.mean(), a.top_N.max(), a.top_N.min(), a.top_N.standardDeviation());
@@ -126,6 +162,8 @@ int main(int argc, char** argv) {
       implicitOnly = true;
     } else if (argument == "--newtons") {
       gPrintNewtons = true;
+    } else if (argument == "--repeat" && i + 1 < argc) {
+      gRepeat = std::max(1, std::stoi(argv[++i]));
     } else if (argument == "--set" && i + 1 < argc) {
       overrides.push_back(argv[++i]);
     } else if (argument == "--tol" && i + 2 < argc) {

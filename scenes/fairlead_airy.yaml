@@ -6,7 +6,8 @@
 # 0.5 m/s current. The line sees no wave kinematics (MoorDyn's WaveKin 0): only the current
 # and the fairlead's motion. Morison drag C_dn 1.2 (on d), C_dt 0.008 (on pi d), added mass
 # C_an 1.0, C_at 0; internal damping critical for one element as MoorDyn defines it
-# (BA = -1): C_D = l_e sqrt(EA m) = 1.75 m x sqrt(2e5 N x 0.3 kg/m) = 428.7 N s.
+# (BA = -1): C_D = l_e sqrt(EA m) = 1.75 m x sqrt(2e5 N x 0.3 kg/m) = 428.7 N s, acting at every
+# strain as MoorDyn's does (damping_acts: always; scenes/README.md says what it changes).
 name: fairlead_airy
 description: 70 m buoyant line from a 60 m deep anchor to a fairlead riding the Airy particle path of an H 1 m, T 10 s wave, 0.5 m/s current.
 
@@ -38,14 +39,15 @@ line:
       added_mass_normal: 1.0
       added_mass_axial: 0.0
       damping_Ns: 428.66       # l_e sqrt(EA m), l_e = 70 / 40 m
+      damping_acts: always     # slack or taut, as in MoorDyn (the paper's: while_taut)
 
 simulation:
   duration_s: 600
   output_dt_s: 0.1
   analysis_start_s: 100
-  # 1e-4 keeps the top-tension statistics within 0.07 % of a 100x tighter run (bench_simulation);
+  # 7e-5 keeps the top-tension statistics within 0.04 % of a 100x tighter run (bench_simulation);
   # the snatch at every trough sets the step, not the default tolerance's 7e-6.
-  integrator: {method: bdf2, rtol: 1.0e-4, atol: 1.0e-4}
+  integrator: {method: bdf2, rtol: 7.0e-5, atol: 7.0e-5}
 
 video:  {start_s: 100, duration_s: 30, fps: 30, width: 1280, height: 720, tension_max_N: 1000}
 camera: {preset: side}

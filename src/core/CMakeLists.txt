@@ -44,5 +44,5 @@ target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim
                       SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
                       SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 # The clones of the sea kernels and of the vector sines for AVX-512 and AVX2 must round as the
-# baseline does: no fused multiply-adds (sea_kernel.hpp, vector_trig.hpp, vector_exp.hpp).
+# baseline does: no fused multiply-adds (instruction_clones.hpp).
 set_source_files_properties(sea_kernel.cpp sea_knots.cpp vector_exp.cpp vector_trig.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -18,7 +18,8 @@ namespace {
 // While the element carries T = T_K + C_D strain rate > 0:
 //   d(T t)/dx_{e+1} = t (T_K' t^T / L0 + C_D (P dv)^T / (L L0)) + T P / L,
 //   d(T t)/dv_{e+1} = C_D t t^T / L0,
-// and the negatives by node e. A slack (or compressed, clipped) element has T = 0 around it.
+// and the negatives by node e (T_K' = 0 for a slack element whose damping acts: DampingActs::
+// Always). An element with T = 0 (slack under the paper's law, or clipped) has none.
 void addTensionDerivatives(const Model& model, const Kinematics& kin, std::span<const double> maxStrain,
                            std::span<const double> tension_N, ForceJacobian& jacobian) {
   const int n = model.elementCount();
@@ -120,7 +121,7 @@ void writeAccelerationJacobian(const Model& model, const Kinematics& kin, const 
   for (int i = model.firstFreeNode(); i < n; ++i) {
     const bool directional = model.directionalMass[i] != 0;
     const Mat3 inverseMass = directional ? inverseNodeMass_1_kg(model, kin, i) : Mat3::Identity();
-    const double inverseScalarMass = 1.0 / model.nodeMass_kg[i];
+    const double inverseScalarMass = model.inverseNodeMass_1_kg[i];
     for (int o = 0; o < KinematicMatrix::kNeighbours; ++o) {
       const int j = i - 1 + o;
       if (j < model.firstFreeNode() || j >= n) continue;

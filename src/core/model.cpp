@@ -107,6 +107,7 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
       breakingStrength_N.push_back(segment.breaking_strength_N);
       axialStiffness_N.push_back(segment.axial_stiffness_N);
       damping_Ns.push_back(segment.damping_Ns);
+      dampingActs.push_back(segment.damping_acts);
       const bool morison = segment.drag_model == DragModel::Morison;
       dragModel.push_back(segment.drag_model);
       dragFactor_kg_m2.push_back(0.5 * rho * segment.drag_normal * segment.diameter_m);  // eq. 15-18
@@ -145,6 +146,8 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
     clumpNetWeight_N[node] += (1.0 - 1.0 / clump.specific_gravity) * clump.mass_kg * g;
     clumpDragFactor_kg_m[node] += 0.5 * rho * clump.drag * clump.area_m2;
   }
+  inverseNodeMass_1_kg.resize(nodeMass_kg.size());
+  for (std::size_t i = 0; i < nodeMass_kg.size(); ++i) inverseNodeMass_1_kg[i] = 1.0 / nodeMass_kg[i];
 }
 
 std::vector<std::size_t> Model::clumpNodes() const {

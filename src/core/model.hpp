@@ -68,6 +68,7 @@ struct Model {
   std::vector<double> breakingStrength_N;  // B_s (Synthetic)
   std::vector<double> axialStiffness_N;    // EA (Linear)
   std::vector<double> damping_Ns;          // C_D
+  std::vector<DampingActs> dampingActs;    // while taut (eq. 14) or always (MoorDyn)
   std::vector<DragModel> dragModel;
   std::vector<double> dragFactor_kg_m2;    // 1/2 rho C_n d: drag per unit length / |V|^2 (Morison: / |V_n|^2)
   std::vector<double> axialDragFactor_kg_m2;  // Morison: 1/2 rho C_dt pi d; 0 otherwise
@@ -78,6 +79,7 @@ struct Model {
 
   // Per node, i = 0..n (the anchor's entries are unused by the dynamics).
   std::vector<double> nodeMass_kg;         // M_i incl. added mass, clump and (node 0) buoy
+  std::vector<double> inverseNodeMass_1_kg;  // 1 / M_i (every right-hand side divides by it)
   std::vector<double> clumpNetWeight_N;    // (1 - 1/sigma) m g, +Z down; 0 without clump
   std::vector<double> clumpDragFactor_kg_m;  // 1/2 rho C_d A; 0 without clump
   std::vector<double> nodeArc_m;           // unstretched arc length from the buoy

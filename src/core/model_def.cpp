@@ -493,6 +493,14 @@ const char* toString(DragModel model) {
   return "unknown";
 }
 
+const char* toString(DampingActs acts) {
+  switch (acts) {
+    case DampingActs::WhileTaut: return "while_taut";
+    case DampingActs::Always: return "always";
+  }
+  return "unknown";
+}
+
 const char* toString(IntegratorMethod method) {
   switch (method) {
     case IntegratorMethod::Dopri5: return "dopri5";

@@ -148,6 +148,12 @@ enum class DragModel {
   Morison            // MoorDyn / OrcaFlex: normal C_dn on d, axial C_dt on pi d; added mass C_an, C_at
 };
 
+// When a segment's internal damping T_D = C_D * strain rate (eq. 14) acts.
+enum class DampingActs {
+  WhileTaut,  // the paper's: only while the element is taut; a slack element carries nothing
+  Always      // as MoorDyn's: at every strain, slack or taut (T = max(0, T_K + T_D) under both)
+};
+
 // One segment of the line, listed from the buoy down to the anchor.
 struct SegmentDef {
   std::string name;                     // optional, for reports
@@ -165,6 +171,7 @@ struct SegmentDef {
   double added_mass_normal = 1.0;       // Morison: C_an (normal to the element)
   double added_mass_axial = 0.0;        // Morison: C_at (along the element)
   double damping_Ns = 1000.0;           // C_D, internal damping per unit strain rate (eq. 14)
+  DampingActs damping_acts = DampingActs::WhileTaut;
   bool chain = false;                   // Linear only: the scene called it "chain", not "wire"
 };
 
@@ -239,6 +246,7 @@ const char* toString(TensionLaw law);
 const char* toString(TopType type);
 const char* toString(TopMotionType type);
 const char* toString(DragModel model);
+const char* toString(DampingActs acts);
 const char* toString(IntegratorMethod method);
 const char* toString(WaveType type);
 const char* toString(WaveKinematics rule);

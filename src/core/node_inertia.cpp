@@ -15,7 +15,7 @@ Mat3 nodeMassMatrix_kg(const Model& model, const Kinematics& kin, int node) {
 // M = m I + sum_e c_e t_e t_e^T inverted by Sherman-Morrison, one element's share at a time:
 // (A + c t t^T)^-1 b = A^-1 b - c (A^-1 t)(t^T A^-1 b) / (1 + c t^T A^-1 t), A^-1 of the shares before.
 Vec3 applyInverseMass(const Model& model, const Kinematics& kin, int node, const Vec3& force_N) {
-  const double inverseMass = 1.0 / model.nodeMass_kg[node];
+  const double inverseMass = model.inverseNodeMass_1_kg[node];
   const int n = model.elementCount();
   const int before = node - 1;
   const bool hasBefore = before >= 0 && model.axialAddedMassExcess_kg[before] != 0.0;
@@ -36,7 +36,7 @@ Vec3 applyInverseMass(const Model& model, const Kinematics& kin, int node, const
 }
 
 Vec3 nodeAcceleration_m_s2(const Model& model, const Kinematics& kin, int node, const Vec3& force_N) {
-  if (!model.directionalMass[node]) return force_N * (1.0 / model.nodeMass_kg[node]);
+  if (!model.directionalMass[node]) return force_N * model.inverseNodeMass_1_kg[node];
   return applyInverseMass(model, kin, node, force_N);
 }
 

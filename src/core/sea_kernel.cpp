@@ -1,14 +1,6 @@
 #include "sea_kernel.hpp"
 
-// One clone per instruction set, chosen when the program loads (GCC's function
-// multi-versioning); the file is compiled with -ffp-contract=off (src/core/CMakeLists.txt).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define BUOYSIM_SEA_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#define BUOYSIM_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
-#else
-#define BUOYSIM_SEA_CLONES
-#define BUOYSIM_INDEPENDENT_ITERATIONS
-#endif
+#include "instruction_clones.hpp"
 
 namespace buoysim {
 
@@ -38,7 +30,7 @@ inline double laneTotal(const double (&lane)[kSeaLanes]) {
 
 }  // namespace
 
-BUOYSIM_SEA_CLONES
+BUOYSIM_CLONES
 double seaPhasesAndElevation_m(const SeaComponentArrays& sea, double dx_m, double dy_m, const double* cos0,
                                const double* sin0, const double* timeCos, const double* timeSin, double* cosPsi,
                                double* sinPsi) {
@@ -61,7 +53,7 @@ double seaPhasesAndElevation_m(const SeaComponentArrays& sea, double dx_m, doubl
   return laneTotal(eta);
 }
 
-BUOYSIM_SEA_CLONES
+BUOYSIM_CLONES
 Vec3 seaVelocitySum_m_s(const SeaComponentArrays& sea, double dz_m, const double* decay0, const double* reflect0,
                         const double* cosPsi, const double* sinPsi) {
   double ux[kSeaLanes] = {}, uy[kSeaLanes] = {}, uz[kSeaLanes] = {};

@@ -9,11 +9,7 @@
 #include "sea_kernel.hpp"
 #include "vector_trig.hpp"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define BUOYSIM_KNOT_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define BUOYSIM_KNOT_CLONES
-#endif
+#include "instruction_clones.hpp"
 
 namespace buoysim {
 
@@ -36,7 +32,7 @@ struct KnotInputs {
   const double *cos0, *sin0, *decay0, *reflect0, *timeCos, *timeSin;
 };
 
-BUOYSIM_KNOT_CLONES
+BUOYSIM_CLONES
 void knotSums(const KnotInputs& in, double (&total)[kSums]) {
   const SeaComponentArrays& sea = *in.sea;
   double lanes[kSums][kSeaLanes] = {};

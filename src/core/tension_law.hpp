@@ -50,9 +50,15 @@ double stiffnessSlope_N(const ElementLaw& element, double strain, double maxStra
 // The strain at which a first loading reaches tension_N (virgin curve or EA): statics.
 double firstLoadingStrain(const ElementLaw& element, double tension_N);
 
-// T = max(0, T_K + T_D) with T_D = C_D * strain rate while taut (eq. 14); no compression.
-inline double elementTension_N(const StiffnessTension& stiffness, double damping_Ns, double strainRate_1_s) {
-  if (!stiffness.taut) return 0.0;
+// T = max(0, T_K + T_D), T_D = C_D * strain rate: no compression. DampingActs::WhileTaut (the
+// paper's eq. 14): T_D acts only while the element is taut, and a slack one carries nothing.
+// DampingActs::Always (as MoorDyn damps): T_D acts at every strain, so a slack element that
+// lengthens pulls. The first jumps by C_D * strain rate where an element goes taut; the second
+// is continuous there (T_K's slope changes), which an implicit integrator steps through in far
+// fewer steps.
+inline double elementTension_N(const StiffnessTension& stiffness, double damping_Ns, double strainRate_1_s,
+                               DampingActs acts) {
+  if (acts == DampingActs::WhileTaut && !stiffness.taut) return 0.0;  // slack: nothing
   const double total_N = stiffness.tension_N + damping_Ns * strainRate_1_s;
   return total_N > 0.0 ? total_N : 0.0;
 }

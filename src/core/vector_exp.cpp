@@ -4,13 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-// One clone per instruction set, chosen when the program loads; compiled with
-// -ffp-contract=off (src/core/CMakeLists.txt), so every clone rounds alike.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define BUOYSIM_EXP_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define BUOYSIM_EXP_CLONES
-#endif
+#include "instruction_clones.hpp"
 
 namespace buoysim {
 
@@ -30,7 +24,7 @@ constexpr double kE2 = 1.0 / f(2), kE3 = 1.0 / f(3), kE4 = 1.0 / f(4), kE5 = 1.0
 
 }  // namespace
 
-BUOYSIM_EXP_CLONES
+BUOYSIM_CLONES
 void expMany(const double* x, std::size_t count, double* out) {
   std::uint64_t outside = 0;  // an integer count, so that the check vectorises
   for (std::size_t i = 0; i < count; ++i) outside += !(std::abs(x[i]) <= kVectorExpLimit);

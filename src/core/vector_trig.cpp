@@ -4,13 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-// One clone per instruction set, chosen when the program loads; compiled with
-// -ffp-contract=off (src/core/CMakeLists.txt), so every clone rounds alike.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define BUOYSIM_TRIG_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define BUOYSIM_TRIG_CLONES
-#endif
+#include "instruction_clones.hpp"
 
 namespace buoysim {
 
@@ -34,7 +28,7 @@ constexpr double kC4 = 1.0 / f(4), kC6 = -1.0 / f(6), kC8 = 1.0 / f(8), kC10 = -
 
 }  // namespace
 
-BUOYSIM_TRIG_CLONES
+BUOYSIM_CLONES
 void sinCosMany(const double* angle_rad, std::size_t count, double* sin_out, double* cos_out) {
   std::uint64_t outside = 0;  // an integer count, so that the check vectorises
   for (std::size_t i = 0; i < count; ++i) outside += !(std::abs(angle_rad[i]) <= kVectorTrigLimit_rad);

@@ -108,6 +108,7 @@ SceneDef sceneOfMoorDynLine(const MoorDynInput& input, const MoorDynLine& line, 
   segment.drag_normal = type.dragNormal;
   segment.added_mass = type.addedMassNormal;
   segment.damping_Ns = type.damping > 0.0 ? type.damping : 0.0;
+  segment.damping_acts = DampingActs::Always;  // MoorDyn damps every segment, slack or taut
   scene.model.line.elements = line.segments;
   scene.model.line.segments = {segment};
   scene.model.line.clumps.clear();

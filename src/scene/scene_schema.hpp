@@ -40,6 +40,7 @@ inline const char* sceneWord(CurrentProfileType type) { return toString(type); }
 inline const char* sceneWord(TopType type) { return toString(type); }
 inline const char* sceneWord(TopMotionType type) { return toString(type); }
 inline const char* sceneWord(DragModel model) { return toString(model); }
+inline const char* sceneWord(DampingActs acts) { return toString(acts); }
 constexpr const char* sceneWord(SegmentType type) {
   switch (type) {
     case SegmentType::Synthetic: return "synthetic";
@@ -94,6 +95,10 @@ struct EnumValues<TopMotionType> {
 template <>
 struct EnumValues<DragModel> {
   static constexpr std::array values{DragModel::LoadingFunctions, DragModel::Morison};
+};
+template <>
+struct EnumValues<DampingActs> {
+  static constexpr std::array values{DampingActs::WhileTaut, DampingActs::Always};
 };
 template <>
 struct EnumValues<SegmentType> {
@@ -314,6 +319,7 @@ void describe(S& segment, Field&& field) {
   field("added_mass_normal", segment.added_mass_normal, morison ? kOptional : Need{Need::NotUsed, kMorisonOnly});
   field("added_mass_axial", segment.added_mass_axial, morison ? kOptional : Need{Need::NotUsed, kMorisonOnly});
   field("damping_Ns", segment.damping_Ns);
+  field("damping_acts", segment.damping_acts);
 }
 
 template <class S, class Field>
@@ -471,7 +477,7 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"power_exponent", "-"}, KeyUnit{"friction", "-"},
     KeyUnit{"peak_enhancement", "-"}, KeyUnit{"file", ""},       KeyUnit{"spreading", "-"},
     KeyUnit{"components", "count"}, KeyUnit{"seed", ""},         KeyUnit{"kinematics", ""},
-    KeyUnit{"on_line", ""},       KeyUnit{"kinematics_grid", ""},  KeyUnit{"motion", ""},           KeyUnit{"drag_model", ""},
+    KeyUnit{"on_line", ""},       KeyUnit{"kinematics_grid", ""},  KeyUnit{"motion", ""},           KeyUnit{"drag_model", ""},   KeyUnit{"damping_acts", ""},
     KeyUnit{"drag_axial", "-"},   KeyUnit{"added_mass_normal", "-"}, KeyUnit{"added_mass_axial", "-"},
 
 };

@@ -96,10 +96,13 @@ std::vector<Case> cases() {
   ModelDef fairleadCrossing = fairlead;
   fairleadCrossing.current.direction_deg = 90.0;
   fairleadCrossing.line.segments[0].added_mass_axial = 0.4;
+  // MoorDyn's damping, which acts on the slack elements too (and pushes where they shorten).
+  ModelDef fairleadMoorDyn = fairlead;
+  fairleadMoorDyn.line.segments[0].damping_acts = DampingActs::Always;
   return {{"taut", still, tautVirgin},       {"unloading", still, unloading}, {"slack", still, slack},
           {"seabed", friction, onSeabed},   {"crossing", crossing, tautVirgin}, {"wire", wire, tautVirgin},
           {"fairlead", fairlead, tautVirgin}, {"fairlead crossing", fairleadCrossing, tautVirgin},
-          {"fairlead slack", fairlead, slack}};
+          {"fairlead slack", fairlead, slack},       {"fairlead slack, damping always", fairleadMoorDyn, slack}};
 }
 
 TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {

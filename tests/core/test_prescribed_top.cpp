@@ -191,9 +191,14 @@ TEST(PrescribedTop, EnergyIsConservedOnceTheTopStops) {
 
 // The fairlead_airy system goes slack at every trough and snatches taut at the crest: the
 // peak tension stays finite (a few times the static) and converges as the steps are refined
-// by tightening the tolerance (the snatch's impact is resolved, not a numerical spike).
-TEST(PrescribedTop, SnatchPeakIsFiniteAndConvergesUnderStepRefinement) {
-  const Model model(testing::fairleadModelDef(20));
+// by tightening the tolerance (the snatch's impact is resolved, not a numerical spike), with
+// the paper's damping (taut elements only) and with damping at every strain (as MoorDyn's).
+class SnatchUnderDamping : public ::testing::TestWithParam<DampingActs> {};
+
+TEST_P(SnatchUnderDamping, PeakIsFiniteAndConvergesUnderStepRefinement) {
+  ModelDef def = testing::fairleadModelDef(20);
+  def.line.segments[0].damping_acts = GetParam();
+  const Model model(def);
   const double static_N = solveStatics(model).frame.topTension_N();
   std::vector<double> peaks_N;
   for (double rtol : {1e-4, 1e-5, 1e-6, 1e-7}) {
@@ -206,7 +211,8 @@ TEST(PrescribedTop, SnatchPeakIsFiniteAndConvergesUnderStepRefinement) {
     }
     EXPECT_GT(slack_s, 1.0) << "the line must go slack for a snatch";
     peaks_N.push_back(peak_N);
-    std::printf("snatch: rtol %.0e  peak top tension %.3f N  slack %.2f s of 40 s\n", rtol, peak_N, slack_s);
+    std::printf("snatch, damping %s: rtol %.0e  peak top tension %.3f N  slack %.2f s of 40 s\n",
+                toString(GetParam()), rtol, peak_N, slack_s);
   }
   for (double peak_N : peaks_N) EXPECT_TRUE(std::isfinite(peak_N) && peak_N < 6.0 * static_N) << peak_N;
   const double finest_N = peaks_N.back();
@@ -214,6 +220,10 @@ TEST(PrescribedTop, SnatchPeakIsFiniteAndConvergesUnderStepRefinement) {
     EXPECT_GT(std::abs(peaks_N[i] - finest_N), std::abs(peaks_N[i + 1] - finest_N)) << "refinement " << i;
   EXPECT_LT(std::abs(peaks_N[2] - finest_N), 5e-3 * finest_N);
 }
+
+INSTANTIATE_TEST_SUITE_P(PrescribedTop, SnatchUnderDamping,
+                         ::testing::Values(DampingActs::WhileTaut, DampingActs::Always),
+                         [](const auto& testInfo) { return std::string(toString(testInfo.param)); });
 
 }  // namespace
 }  // namespace buoysim

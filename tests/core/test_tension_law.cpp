@@ -66,7 +66,7 @@ TEST(SyntheticLaw, SlackBelowThePermanentStrain) {
   EXPECT_EQ(slack.tension_N, 0.0);
   EXPECT_FALSE(slack.taut);
   // Damping cannot pull on a slack element either.
-  EXPECT_EQ(elementTension_N(slack, 1000.0, 5.0), 0.0);
+  EXPECT_EQ(elementTension_N(slack, 1000.0, 5.0, DampingActs::WhileTaut), 0.0);
   EXPECT_TRUE(stiffnessTension(kRope, permanent + 1e-6, peakStrain).taut);
 }
 
@@ -120,8 +120,27 @@ TEST(SyntheticLaw, Eq4IsInconsistentAtLowLoads) {
 
 TEST(InternalDamping, AddsToStiffnessAndNeverPushes) {
   const StiffnessTension taut{500.0, true};
-  EXPECT_DOUBLE_EQ(elementTension_N(taut, 1000.0, 0.2), 700.0);   // eq. 14
-  EXPECT_DOUBLE_EQ(elementTension_N(taut, 1000.0, -2.0), 0.0);    // no compression
+  EXPECT_DOUBLE_EQ(elementTension_N(taut, 1000.0, 0.2, DampingActs::WhileTaut), 700.0);  // eq. 14
+  EXPECT_DOUBLE_EQ(elementTension_N(taut, 1000.0, -2.0, DampingActs::WhileTaut), 0.0);   // no compression
+}
+
+// Damping at every strain (as MoorDyn's): a slack element that lengthens pulls with C_D times its
+// strain rate, one that shortens carries nothing (the line never pushes), and the tension is
+// continuous where an element goes taut, where the paper's law jumps by C_D times the rate.
+TEST(InternalDamping, ActingAtEveryStrainPullsWhileSlackAndNeverPushes) {
+  const StiffnessTension taut{500.0, true};
+  const StiffnessTension slack{0.0, false};
+  EXPECT_DOUBLE_EQ(elementTension_N(taut, 1000.0, 0.2, DampingActs::Always), 700.0);
+  EXPECT_DOUBLE_EQ(elementTension_N(taut, 1000.0, -2.0, DampingActs::Always), 0.0);
+  EXPECT_DOUBLE_EQ(elementTension_N(slack, 1000.0, 5.0, DampingActs::Always), 5000.0);
+  EXPECT_DOUBLE_EQ(elementTension_N(slack, 1000.0, -5.0, DampingActs::Always), 0.0);
+  const ElementLaw wire{TensionLaw::Linear, 0.0, 2.0e5};
+  const auto across = [&](DampingActs acts) {  // from strain -1e-12 to +1e-12 at a rate of 0.3/s
+    return elementTension_N(stiffnessTension(wire, 1e-12, 0.0), 1000.0, 0.3, acts) -
+           elementTension_N(stiffnessTension(wire, -1e-12, 0.0), 1000.0, 0.3, acts);
+  };
+  EXPECT_NEAR(across(DampingActs::WhileTaut), 300.0, 1e-6);
+  EXPECT_NEAR(across(DampingActs::Always), 0.0, 1e-6);
 }
 
 }  // namespace

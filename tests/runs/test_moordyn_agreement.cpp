@@ -9,6 +9,10 @@
 // straight 0.02 s secants (so its velocity jumps 50 times a second), starts from a dynamic
 // relaxation converged to 1e-4 and integrates with RK2 at 1 ms; and its Te excludes damping
 // (compared here with buoysim's EA max(strain, 0) of the same segment).
+//
+// MoorDyn damps every segment, slack or taut, and lets that damping push. The scene's damping
+// acts at every strain too (damping_acts: always) but never pushes; the paper's law
+// (while_taut) damps only taut elements. Both must agree with the sample.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,7 +53,9 @@ struct Window {
   RunningStatistics ours, theirs;
 };
 
-TEST(MoorDynAgreement, FairleadAiryMatchesTheMoorDynSample) {
+class MoorDynAgreement : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MoorDynAgreement, FairleadAiryMatchesTheMoorDynSample) {
   const double omega = 2.0 * std::numbers::pi / 10.0;
   const double k = solveDispersion(omega, 60.0, 9.81);
   const SceneDef scene = loadScene(
@@ -57,7 +63,8 @@ TEST(MoorDynAgreement, FairleadAiryMatchesTheMoorDynSample) {
       {"line.elements=20", "line.segments[0].damping_Ns=857.321", "top.motion=sinusoid", "top.ramp_s=20",
        fmt::format("top.x={{amplitude_m: {:.17g}, period_s: 10, phase_deg: 0}}", 0.5 / std::tanh(k * 60.0)),
        "top.z={amplitude_m: 0.5, period_s: 10, phase_deg: -90}", "simulation.duration_s=50", "simulation.analysis_start_s=20",
-       "simulation.output_dt_s=0.02", "simulation.integrator.rtol=1e-7", "simulation.integrator.atol=1e-7"});
+       "simulation.output_dt_s=0.02", "simulation.integrator.rtol=1e-7", "simulation.integrator.atol=1e-7",
+       fmt::format("line.segments[0].damping_acts={}", GetParam())});
   const Model model(scene.model);
   const StaticsResult statics = solveStatics(model);
   ASSERT_TRUE(statics.converged);
@@ -103,6 +110,7 @@ TEST(MoorDynAgreement, FairleadAiryMatchesTheMoorDynSample) {
     load.theirs.add(tension_N);
   }
   const double rms_m = std::sqrt(squaredOffset_m2 / positions);
+  std::printf("damping_acts %s\n", GetParam());
   std::printf("MoorDyn sample, 20-50 s: top segment tension mean %.1f / %.1f N, max %.1f / %.1f N, std %.1f / %.1f N\n",
               top.ours.mean(), top.theirs.mean(), top.ours.max(), top.theirs.max(), top.ours.standardDeviation(),
               top.theirs.standardDeviation());
@@ -110,11 +118,13 @@ TEST(MoorDynAgreement, FairleadAiryMatchesTheMoorDynSample) {
               "largest %.3f m\n",
               load.ours.mean(), load.theirs.mean(), load.ours.max(), load.theirs.max(), load.ours.standardDeviation(),
               load.theirs.standardDeviation(), rms_m, largestOffset_m);
-  // Measured: means 0.5 % (segment) and 1.4 % (load) apart, maxima 0.9-1.0 %, standard
-  // deviations 1.6 % and 0.7 %; nodes 4 cm apart (rms) over 70 m, 0.30 m at worst (the slack
-  // upper line at a trough, where the two drag formulations part most). The tolerances leave
-  // a margin of about 1.5 over those differences, well inside what a modelling error (a drag
-  // coefficient or area off by 10 %, an added mass missing) would move.
+  // Measured, while_taut: means 0.5 % (segment) and 1.4 % (load) apart, maxima 0.9-1.0 %,
+  // standard deviations 1.6 % and 0.7 %; nodes 4.1 cm apart (rms) over 70 m, 0.30 m at worst
+  // (the slack upper line at a trough, where the two drag formulations part most). Always:
+  // means 1.6 % and 1.7 %, maxima 0.8-0.9 %, standard deviations 0.3 % and 0.4 %; nodes 3.6 cm
+  // (rms), 0.20 m at worst. The tolerances leave a margin of 1.2-1.5 over those differences,
+  // well inside what a modelling error (a drag coefficient or area off by 10 %, an added mass
+  // missing) would move.
   for (const Window* window : {&top, &load}) {
     EXPECT_NEAR(window->ours.mean(), window->theirs.mean(), 0.02 * window->theirs.mean());
     EXPECT_NEAR(window->ours.max(), window->theirs.max(), 0.02 * window->theirs.max());
@@ -124,6 +134,9 @@ TEST(MoorDynAgreement, FairleadAiryMatchesTheMoorDynSample) {
   EXPECT_LT(rms_m, 0.06);
   EXPECT_LT(largestOffset_m, 0.45);
 }
+
+INSTANTIATE_TEST_SUITE_P(DampingLaws, MoorDynAgreement, ::testing::Values("while_taut", "always"),
+                         [](const auto& testInfo) { return std::string(testInfo.param); });
 
 }  // namespace
 }  // namespace buoysim

@@ -62,6 +62,17 @@ TEST_F(TopScene, KeysThatDoNotApplyAreErrors) {
                           "takes added_mass_normal and added_mass_axial");
 }
 
+// When the internal damping acts: the paper's law by default, MoorDyn's on request, nothing else.
+TEST_F(TopScene, DampingActsTakesItsTwoWords) {
+  EXPECT_EQ(errorsOf("{type: buoy}"), "loaded");
+  EXPECT_EQ(loaded_.model.line.segments[0].damping_acts, DampingActs::WhileTaut);
+  EXPECT_EQ(errorsOf("{type: buoy}", "{type: synthetic, length_m: 80, damping_acts: always}"), "loaded");
+  EXPECT_EQ(loaded_.model.line.segments[0].damping_acts, DampingActs::Always);
+  EXPECT_EQ(errorsOf("{type: buoy}", "{type: wire, length_m: 70, axial_stiffness_N: 2e5, damping_acts: alway}"),
+            scenePath() + ":4:79: error: line.segments[0].damping_acts: expected one of while_taut, always, found "
+                          "'alway' (did you mean 'always'?)");
+}
+
 TEST_F(TopScene, ValuesAreChecked) {
   EXPECT_EQ(errorsOf("{type: prescribed, mean_z_m: 70, x: {amplitude_m: -1}}"),
             scenePath() + ":2:35: error: top.mean_z_m: the top's mean depth 70 m is at or below the seabed "
