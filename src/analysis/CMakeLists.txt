@@ -2,12 +2,14 @@
 # project, so that plot/ can draw their results without a cycle (buoysim_analysis below
 # links plot for ProfileEnvelope). The watch circle of a buoy track; the vertical plane the
 # profiles are drawn in.
-# Spectral densities (Welch, FFTW) and extreme statistics of sampled signals.
+# Spectral densities (Welch, FFTW) and extreme statistics of sampled signals. Round numbers
+# for scale bars and ticks (the renderer's and the figures').
 add_library(buoysim_analysis_base STATIC
   profile_plane.cpp
   watch_circle.cpp
   spectral_density.cpp
   extreme_statistics.cpp
+  round_numbers.cpp
 )
 target_include_directories(buoysim_analysis_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_analysis_base PRIVATE buoysim_options PkgConfig::FFTW3)

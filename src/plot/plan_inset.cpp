@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/round_numbers.hpp"
 #include "plot/plan_axes.hpp"
 #include "plot/plot_legend.hpp"
 #include "plot/plot_primitives.hpp"
@@ -26,15 +27,6 @@ void validate(const PlanInsetFrame& frame) {
 }
 
 }  // namespace
-
-double scaleBarLength(double maxLength) {
-  if (!(maxLength > 0.0)) return 0.0;
-  const double decade = std::pow(10.0, std::floor(std::log10(maxLength)));
-  double length = decade;
-  for (const double factor : {2.0, 5.0})
-    if (factor * decade <= maxLength) length = factor * decade;
-  return length;
-}
 
 void drawPlanInset(PlotStream& stream, const PageBox& box, AxisRange east_m, AxisRange north_m,
                    const PlanInsetFrame& frame) {
@@ -69,7 +61,7 @@ void drawPlanInset(PlotStream& stream, const PageBox& box, AxisRange east_m, Axi
   pls.box("bc", 0.0, 0, "bc", 0.0, 0);
   stream.setTextHeight(kTextScale * style.fontHeight_px);
   pls.mtex("t", -1.3, 0.04, 0.0, "Plan, N \u2191");
-  const double bar_m = scaleBarLength(kScaleBarShare * x.span());
+  const double bar_m = roundNumberAtMost(kScaleBarShare * x.span());
   const double right = x.max - 0.05 * x.span(), base = y.min + 0.08 * y.span();
   drawSegment(stream, right - bar_m, base, right, base, colour_slot::kInk, style.axisLineWidth * 1.5);
   const std::string label = fmt::format("{:g} m", bar_m);

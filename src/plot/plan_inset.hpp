@@ -29,7 +29,5 @@ struct PlanInsetFrame {
 void drawPlanInset(PlotStream& stream, const PageBox& box, AxisRange east_m, AxisRange north_m,
                    const PlanInsetFrame& frame);
 
-// The round length (1, 2 or 5 x 10^k) at most maxLength, for a scale bar.
-double scaleBarLength(double maxLength);
 
 }  // namespace buoysim

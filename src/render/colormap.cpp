@@ -3,20 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/round_numbers.hpp"
 #include "colour/viridis.hpp"
 
 namespace buoysim {
 
 namespace {
 
-double niceStep(double range, int targetCount) {
-  const double raw = range / std::max(targetCount, 1);
-  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double factor : {1.0, 2.0, 5.0}) {
-    if (factor * decade >= raw) return factor * decade;
-  }
-  return 10.0 * decade;
-}
+double niceStep(double range, int targetCount) { return roundNumberAtLeast(range / std::max(targetCount, 1)); }
 
 }  // namespace
 

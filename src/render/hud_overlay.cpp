@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/round_numbers.hpp"
+
 namespace buoysim {
 
 namespace {
@@ -122,11 +124,7 @@ void HudOverlay::buildScaleBar(const HudReadings& readings, OverlayBatch& batch)
   const double metresPerPixel = readings.metresPerPixel;
   // The round length (1, 2 or 5 x 10^k m) closest below ~140 pixels of a 720-line picture.
   const double wanted_m = 140.0 * unit_px_ * metresPerPixel;
-  const double decade = std::pow(10.0, std::floor(std::log10(wanted_m)));
-  double length_m = decade;
-  for (const double factor : {2.0, 5.0}) {
-    if (factor * decade <= wanted_m) length_m = factor * decade;
-  }
+  const double length_m = roundNumberAtMost(wanted_m);
   const float u = unit_px_;
   const auto length_px = static_cast<float>(length_m / metresPerPixel);
   const float x0 = 30.0f * u, y = static_cast<float>(height_px_) - 26.0f * u;

@@ -6,24 +6,13 @@
 #include <cmath>
 #include <iterator>
 
+#include "analysis/round_numbers.hpp"
 #include "analysis/run_analysis.hpp"
 #include "report/report_preview.hpp"
 #include "runs/external_run.hpp"
 #include "study/usage_error.hpp"
 
 namespace buoysim::app {
-
-namespace {
-
-// The smallest 1, 2, 2.5 or 5 x 10^k at least value.
-double niceCeiling(double value) {
-  const double decade = std::pow(10.0, std::floor(std::log10(value)));
-  for (const double factor : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (factor * decade >= value) return factor * decade;
-  return 10.0 * decade;
-}
-
-}  // namespace
 
 VideoResult renderSimulatedWindow(const SceneDef& scene, const Model& model, const StaticsResult& statics,
                                   const std::vector<double>& times_s, const RecorderOutputs& outputs,
@@ -60,7 +49,7 @@ void fitTensionScaleTo(VideoDef& video, const std::vector<Frame>& frames) {
   for (const Frame& frame : frames)
     for (const double tension_N : frame.elementTension_N) largest_N = std::max(largest_N, tension_N);
   video.tension_min_N = 0.0;
-  video.tension_max_N = niceCeiling(std::max(1.05 * largest_N, 10.0));
+  video.tension_max_N = roundNumberAtLeast(std::max(1.05 * largest_N, 10.0), true);
 }
 
 VideoResult renderRecordedFrames(const SceneDef& scene, const Model& model, const std::vector<Frame>& frames,

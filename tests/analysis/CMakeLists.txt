@@ -1,7 +1,9 @@
-# Computations on plain numbers (no core, no plotting): the watch circle, the profiles' plane.
+# Computations on plain numbers (no core, no plotting): the watch circle, the profiles' plane,
+# round numbers.
 buoysim_add_test(analysis_tests
   test_watch_circle.cpp
   test_profile_plane.cpp
+  test_round_numbers.cpp
 )
 target_link_libraries(analysis_tests PRIVATE buoysim_analysis_base)
 buoysim_add_test(test_extreme_statistics test_extreme_statistics.cpp)
