@@ -101,14 +101,14 @@ const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std
   addSeabedContact(model_, kin_, forces_);
   for (int i = model_.firstFreeNode(); i < model_.elementCount(); ++i)
     acceleration_m_s2_[i] = nodeAcceleration_m_s2(model_, kin_, i, forces_.force_N[i]);
-  if (model_.prescribedTop()) {
-    // What the line does to the fairlead: its pull on the top node less the node's own
-    // (lumped) inertia, which the fairlead must supply to move it as prescribed.
-    const Vec3 topAcceleration_m_s2 = model_.top.at(t_s).acceleration_m_s2;
-    acceleration_m_s2_[0] = topAcceleration_m_s2;
-    fairleadForce_N_ = forces_.force_N[0] - nodeMassMatrix_kg(model_, kin_, 0) * topAcceleration_m_s2;
-  }
   return forces_;
+}
+
+// What the line does to the fairlead: its pull on the top node less the node's own (lumped)
+// inertia, which the fairlead must supply to move it as prescribed. Only frames ask for it.
+Vec3 Dynamics::fairleadForce_N(double t_s) const {
+  if (!model_.prescribedTop()) return Vec3::Zero();
+  return forces_.force_N[0] - nodeMassMatrix_kg(model_, kin_, 0) * model_.top.at(t_s).acceleration_m_s2;
 }
 
 Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, std::span<const double> maxStrain) {
@@ -137,7 +137,7 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
   frame.buoyVelocityY_m_s = kin.velocity_m_s[0].y();
   frame.buoyVelocityZ_m_s = kin.velocity_m_s[0].z();
   frame.buoyDraft_m = dynamics.buoyDraft_m();
-  const Vec3& fairlead_N = dynamics.fairleadForce_N();
+  const Vec3 fairlead_N = dynamics.fairleadForce_N(t_s);
   frame.fairleadForce_N = {fairlead_N.x(), fairlead_N.y(), fairlead_N.z()};
   frame.surfaceElevation_m = dynamics.ocean().elevation_m(kin.position_m[0].x(), kin.position_m[0].y(), t_s);
   return frame;

@@ -35,9 +35,9 @@ class Dynamics {
   const Kinematics& kinematics() const { return kin_; }
   std::span<const double> tension_N() const { return tension_N_; }
   double buoyDraft_m() const { return draft_m_; }
-  // A prescribed top: the line's load on the fairlead (N, Z down), its pull on the top node less
-  // that node's inertia; zero for a buoy.
-  const Vec3& fairleadForce_N() const { return fairleadForce_N_; }
+  // A prescribed top: the line's load on the fairlead (N, Z down) at the state of the last
+  // netForces (at t_s), its pull on the top node less that node's inertia; zero for a buoy.
+  Vec3 fairleadForce_N(double t_s) const;
   const Model& model() const { return model_; }
   const Ocean& ocean() const { return ocean_; }
 
@@ -50,8 +50,7 @@ class Dynamics {
   std::vector<double> tension_N_;
   std::vector<Vec3> weight_N_;  // constant (W - B) per node, +Z down (eq. 22-24)
   ForceJacobian forceJacobian_;
-  std::vector<Vec3> acceleration_m_s2_;  // per node of the last netForces (M a = F; the top's prescribed)
-  Vec3 fairleadForce_N_ = Vec3::Zero();
+  std::vector<Vec3> acceleration_m_s2_;  // per free node of the last netForces (M a = F)
   double draft_m_ = 0.0;
 };
 

@@ -143,14 +143,24 @@ Vec3 IrregularSea::displacement_m(const Vec3& position_m, double t_s) const {
   return rampFactor(t_s) * displacement;
 }
 
+void IrregularSea::timePhases(double t_s, std::vector<double>& scratch, std::vector<double>& cosPhase,
+                              std::vector<double>& sinPhase) const {
+  scratch.assign(k_.size(), 0.0);  // the padding's phase is 0
+  for (size_t j = 0; j < components_.size(); ++j) scratch[j] = components_[j].phase_rad - components_[j].omega_rad_s * t_s;
+  cosPhase.resize(k_.size());
+  sinPhase.resize(k_.size());
+  sinCosMany(scratch.data(), k_.size(), sinPhase.data(), cosPhase.data());
+}
+
+SeaComponentArrays IrregularSea::componentArrays() const {
+  return {kx_.data(),           ky_.data(),           k_.data(),
+          amplitude_m_.data(),  velocityScale_.data(), cosDirection_.data(),
+          sinDirection_.data(), k_.size()};
+}
+
 void IrregularSea::refreshTime(double t_s, SeaCache& cache) const {
   if (cache.timeValid && cache.time_s == t_s) return;
-  const size_t count = components_.size();
-  cache.phase.assign(k_.size(), 0.0);  // the padding's phase is 0
-  for (size_t j = 0; j < count; ++j) cache.phase[j] = components_[j].phase_rad - components_[j].omega_rad_s * t_s;
-  cache.timeCos.resize(k_.size());
-  cache.timeSin.resize(k_.size());
-  sinCosMany(cache.phase.data(), k_.size(), cache.timeSin.data(), cache.timeCos.data());
+  timePhases(t_s, cache.phase, cache.timeCos, cache.timeSin);
   cache.time_s = t_s;
   cache.timeValid = true;
 }
@@ -199,9 +209,7 @@ void IrregularSea::waterVelocities_m_s(std::span<const Vec3> positions_m, double
   const size_t nodes = positions_m.size();
   prepareCache(nodes, cache);
   refreshTime(t_s, cache);
-  const SeaComponentArrays arrays{kx_.data(),           ky_.data(),           k_.data(),
-                                  amplitude_m_.data(),  velocityScale_.data(), cosDirection_.data(),
-                                  sinDirection_.data(), count};
+  const SeaComponentArrays arrays = componentArrays();
   const double ramp = rampFactor(t_s);
   const double g = gridStep_m_;
   for (size_t p = 0; p < nodes; ++p) {

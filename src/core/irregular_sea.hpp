@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "model_def.hpp"
+#include "sea_kernel.hpp"
 #include "sea_knots.hpp"
 #include "vec3.hpp"
 #include "wave_components.hpp"
@@ -79,6 +80,10 @@ class IrregularSea {
   };
   ComponentAt componentAt(size_t j, const Vec3& position_m, double depth_m, double t_s) const;
   void refreshTime(double t_s, SeaCache& cache) const;
+  // cos and sin of the time phases phi_j - omega_j t (0 in the padding), through `scratch`.
+  void timePhases(double t_s, std::vector<double>& scratch, std::vector<double>& cosPhase,
+                  std::vector<double>& sinPhase) const;
+  SeaComponentArrays componentArrays() const;  // the kernel's view of the padded arrays
   // The anchor of node p (grid step `step_m`) for the position, with its factors refreshed;
   // true when it moved.
   bool placeHorizontalAnchor(size_t p, const Vec3& position_m, double step_m, SeaCache& cache) const;

@@ -30,7 +30,7 @@ void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::
   kin.position_m[n] = model.anchor_m;
   kin.velocity_m_s[n] = Vec3::Zero();
   if (model.prescribedTop()) {  // node 0 follows its motion, whatever its (inert) state rows hold
-    const TopKinematics top = model.top.at(t_s);
+    const TopKinematics top = model.top.path(t_s);
     kin.position_m[0] = top.position_m;
     kin.velocity_m_s[0] = top.velocity_m_s;
   }
@@ -56,7 +56,7 @@ void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::
 
 void computeStrains(const Model& model, double t_s, std::span<const double> y, std::span<double> strain) {
   const int n = model.elementCount();
-  const Vec3 top_m = model.prescribedTop() ? model.top.at(t_s).position_m : StateLayout::position(y, 0);
+  const Vec3 top_m = model.prescribedTop() ? model.top.path(t_s).position_m : StateLayout::position(y, 0);
   for (int e = 0; e < n; ++e) {
     const Vec3 lower = e + 1 < n ? StateLayout::position(y, e + 1) : model.anchor_m;
     const double length = elementLength(lower - (e == 0 ? top_m : StateLayout::position(y, e)));

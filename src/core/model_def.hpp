@@ -128,7 +128,7 @@ struct TopTableDef {
 struct TopDef {
   TopType type = TopType::Buoy;
   TopMotionType motion = TopMotionType::Sinusoid;
-  double mean_x_m = 0.0;           // sinusoid, airy_particle: the mean position (statics hold it there)
+  double mean_x_m = 0.0;           // sinusoid, airy_particle: the mean position p0 (the statics hold the top where its motion is at t = 0)
   double mean_y_m = 0.0;
   double mean_z_m = 0.0;           // Z positive down
   AxisSinusoidDef x, y, z;         // sinusoid

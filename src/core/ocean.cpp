@@ -103,6 +103,12 @@ Vec3 Ocean::velocity_m_s(const Vec3& position_m, double t_s) const {
           -aw * decay.vertical * std::sin(phase)};
 }
 
+Ocean::Orbit Ocean::orbit_m(double z_m) const {
+  if (sea_ || amplitude_m_ == 0.0) return {};
+  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, z_m);
+  return {amplitude_m_ * decay.horizontal, amplitude_m_ * decay.vertical};
+}
+
 // eq. 32: particle displacements; zeta at Z = 0 is -eta (Z down).
 Vec3 Ocean::displacement_m(const Vec3& position_m, double t_s) const {
   if (sea_) return sea_->displacement_m(position_m, t_s);

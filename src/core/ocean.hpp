@@ -57,6 +57,13 @@ class Ocean {
 
   // Water particle displacement about its mean position, Z down.
   Vec3 displacement_m(const Vec3& position_m, double t_s) const;
+  // A regular wave's particle orbit at depth Z after the ramp (eq. 32): its semi-axes
+  // a cosh(k(h - Z)) / sinh(kh) along the heading and a sinh(k(h - Z)) / sinh(kh) vertically,
+  // in the overflow-free form velocity_m_s uses; 0 without a regular wave.
+  struct Orbit {
+    double horizontal_m = 0.0, vertical_m = 0.0;
+  };
+  Orbit orbit_m(double z_m) const;
 
   // velocity_m_s at many points at one time (the dynamics' nodes); an irregular sea shares
   // its per-component work between the points (IrregularSea::waterVelocities_m_s).

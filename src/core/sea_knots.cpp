@@ -89,15 +89,7 @@ const SeaKnotCache::TimePhases& IrregularSea::knotTimePhases(long long k, SeaCac
     if (phases.valid && phases.k == k) return phases;
   SeaKnotCache::TimePhases& phases = cache.knots.times[cache.knots.nextTime];
   cache.knots.nextTime = (cache.knots.nextTime + 1) % cache.knots.times.size();
-  const size_t count = k_.size();
-  const double t_s = static_cast<double>(k) * knotStep_s_;
-  std::vector<double>& phase = cache.phase;  // scratch, sized by prepareCache
-  std::fill(phase.begin(), phase.end(), 0.0);  // the padding's phase is 0
-  for (size_t j = 0; j < components_.size(); ++j)
-    phase[j] = components_[j].phase_rad - components_[j].omega_rad_s * t_s;
-  phases.cos.resize(count);
-  phases.sin.resize(count);
-  sinCosMany(phase.data(), count, phases.sin.data(), phases.cos.data());
+  timePhases(static_cast<double>(k) * knotStep_s_, cache.phase, phases.cos, phases.sin);
   phases.k = k;
   phases.valid = true;
   return phases;
@@ -109,9 +101,7 @@ const SeaKnot& IrregularSea::knotAt(size_t p, long long k, long long keep, SeaCa
     if (knot.valid && knot.k == k) return knot;
   SeaKnot& knot = slots[0].valid && slots[0].k == keep ? slots[1] : slots[0];  // keep the pair's other knot
   const size_t count = k_.size();
-  const SeaComponentArrays arrays{kx_.data(),           ky_.data(),           k_.data(),
-                                  amplitude_m_.data(),  velocityScale_.data(), cosDirection_.data(),
-                                  sinDirection_.data(), count};
+  const SeaComponentArrays arrays = componentArrays();
   const SeaKnotCache::TimePhases& phases = knotTimePhases(k, cache);
   const KnotInputs inputs{&arrays,
                           omega_.data(),

@@ -40,7 +40,7 @@ std::vector<double> component(const std::vector<Vec3>& vectors, int axis) {
 TopMotion::TopMotion(const TopDef& def, const Ocean& ocean)
     : prescribed_(def.type == TopType::Prescribed), type_(def.motion), ramp_s_(def.ramp_s) {
   if (!prescribed_) return;
-  staticPosition_m_ = {def.mean_x_m, def.mean_y_m, def.mean_z_m};
+  meanPosition_m_ = {def.mean_x_m, def.mean_y_m, def.mean_z_m};
   switch (type_) {
     case TopMotionType::Sinusoid: {
       const std::array<const AxisSinusoidDef*, 3> axes{&def.x, &def.y, &def.z};
@@ -53,12 +53,10 @@ TopMotion::TopMotion(const TopDef& def, const Ocean& ocean)
     }
     case TopMotionType::AiryParticle: {
       // eq. 32 at the particle's mean position, with the waves' own ramp.
-      const double k = ocean.waveNumber_rad_m(), h = ocean.depth_m();
-      const double a = 0.5 * ocean.waveHeight_m();
-      const double z = std::clamp(staticPosition_m_.z(), 0.0, h);
-      horizontalAmplitude_m_ = a * std::cosh(k * (h - z)) / std::sinh(k * h);
-      verticalAmplitude_m_ = a * std::sinh(k * (h - z)) / std::sinh(k * h);
-      waveNumber_rad_m_ = k;
+      const Ocean::Orbit orbit = ocean.orbit_m(meanPosition_m_.z());
+      horizontalAmplitude_m_ = orbit.horizontal_m;
+      verticalAmplitude_m_ = orbit.vertical_m;
+      waveNumber_rad_m_ = ocean.waveNumber_rad_m();
       omega_rad_s_ = ocean.angularFrequency_rad_s();
       waveHeading_ = ocean.waveHeading();
       ramp_s_ = ocean.rampDuration_s();
@@ -66,7 +64,7 @@ TopMotion::TopMotion(const TopDef& def, const Ocean& ocean)
     }
     case TopMotionType::Table: {
       const TopTableDef& table = def.table;
-      staticPosition_m_ = table.position_m.front();
+      meanPosition_m_ = table.position_m.front();
       tableStart_s_ = table.time_s.front();
       tableEnd_s_ = table.time_s.back();
       for (int c = 0; c < 3; ++c) {
@@ -88,7 +86,7 @@ TopMotion::TopMotion(const TopDef& def, const Ocean& ocean)
   }
 }
 
-TopMotion::Excursion TopMotion::excursion(double t_s) const {
+TopMotion::Excursion TopMotion::excursion(double t_s, bool withAcceleration) const {
   Excursion u;
   switch (type_) {
     case TopMotionType::Sinusoid:
@@ -101,7 +99,7 @@ TopMotion::Excursion TopMotion::excursion(double t_s) const {
       break;
     case TopMotionType::AiryParticle: {
       // xi = -a_h sin(psi) along the heading, zeta = -a_v cos(psi) (Z down), psi = k x.heading - omega t.
-      const double psi = waveNumber_rad_m_ * staticPosition_m_.dot(waveHeading_) - omega_rad_s_ * t_s;
+      const double psi = waveNumber_rad_m_ * meanPosition_m_.dot(waveHeading_) - omega_rad_s_ * t_s;
       const double w = omega_rad_s_, s = std::sin(psi), c = std::cos(psi);
       u.value = -horizontalAmplitude_m_ * s * waveHeading_;
       u.value.z() = -verticalAmplitude_m_ * c;
@@ -115,9 +113,10 @@ TopMotion::Excursion TopMotion::excursion(double t_s) const {
       const double t = std::clamp(t_s, tableStart_s_, tableEnd_s_);
       const bool inside = t_s >= tableStart_s_ && t_s <= tableEnd_s_;
       for (int c = 0; c < 3; ++c) {
-        u.value[c] = tableValue_[c](t) - staticPosition_m_[c];
+        u.value[c] = tableValue_[c](t) - meanPosition_m_[c];
         if (!inside) continue;  // held at the end row, at rest
         u.rate[c] = tableSlope_[c](t);
+        if (!withAcceleration) continue;
         const double before = std::max(t - kSlopeDifference_s, tableStart_s_);
         const double after = std::min(t + kSlopeDifference_s, tableEnd_s_);
         u.acceleration[c] = (tableSlope_[c](after) - tableSlope_[c](before)) / (after - before);
@@ -129,16 +128,20 @@ TopMotion::Excursion TopMotion::excursion(double t_s) const {
 }
 
 // p = p0 + r u, v = r' u + r u', a = r'' u + 2 r' u' + r u''.
-TopKinematics TopMotion::at(double t_s) const {
+TopKinematics TopMotion::kinematics(double t_s, bool withAcceleration) const {
   TopKinematics top;
   if (!prescribed_) return top;
-  const Excursion u = excursion(t_s);
+  const Excursion u = excursion(t_s, withAcceleration);
   const Ramp r = rampAt(t_s, ramp_s_);
-  top.position_m = staticPosition_m_ + r.value * u.value;
+  top.position_m = meanPosition_m_ + r.value * u.value;
   top.velocity_m_s = r.rate_1_s * u.value + r.value * u.rate;
-  top.acceleration_m_s2 = r.acceleration_1_s2 * u.value + 2.0 * r.rate_1_s * u.rate + r.value * u.acceleration;
+  if (withAcceleration)
+    top.acceleration_m_s2 = r.acceleration_1_s2 * u.value + 2.0 * r.rate_1_s * u.rate + r.value * u.acceleration;
   return top;
 }
+
+TopKinematics TopMotion::at(double t_s) const { return kinematics(t_s, true); }
+TopKinematics TopMotion::path(double t_s) const { return kinematics(t_s, false); }
 
 std::vector<DefIssue> validateTopDef(const ModelDef& def) {
   std::vector<DefIssue> issues;

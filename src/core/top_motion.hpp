@@ -35,20 +35,22 @@ class TopMotion {
   TopMotion(const TopDef& def, const Ocean& ocean);
 
   bool prescribed() const { return prescribed_; }
-  // p0: where the statics hold the top (the mean position; a table's first row).
-  const Vec3& staticPosition_m() const { return staticPosition_m_; }
   TopKinematics at(double t_s) const;
+  // Position and velocity only (acceleration left 0): what every right-hand side needs; the
+  // acceleration (a table's costs four more spline slopes) only the fairlead force's inertia.
+  TopKinematics path(double t_s) const;
 
  private:
   // One axis of the excursion u and its first two time derivatives, unramped.
   struct Excursion {
     Vec3 value = Vec3::Zero(), rate = Vec3::Zero(), acceleration = Vec3::Zero();
   };
-  Excursion excursion(double t_s) const;
+  Excursion excursion(double t_s, bool withAcceleration) const;
+  TopKinematics kinematics(double t_s, bool withAcceleration) const;
 
   bool prescribed_ = false;
   TopMotionType type_ = TopMotionType::Sinusoid;
-  Vec3 staticPosition_m_ = Vec3::Zero();
+  Vec3 meanPosition_m_ = Vec3::Zero();  // p0 (a table's first row); the top is at p0 + r u
   double ramp_s_ = 0.0;
   // sinusoid
   Vec3 amplitude_m_ = Vec3::Zero(), angularFrequency_rad_s_ = Vec3::Zero(), phase_rad_ = Vec3::Zero();

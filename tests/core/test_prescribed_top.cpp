@@ -15,6 +15,7 @@
 #include "core/simulation.hpp"
 #include "core/state.hpp"
 #include "core/statics.hpp"
+#include "core/top_motion.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {
@@ -74,6 +75,36 @@ TEST(PrescribedTop, HeldStillKeepsTheStaticFairleadForce) {
 // p(t) = p0 + r(t) A sin(omega t) in X and Z, and a table of q(t) = p0 + A sin(omega t) (with
 // its exact velocities) at steps h, h/2, h/4: the cubic Hermite track errs by O(h^4) in position
 // and O(h^3) in velocity, and the tensions follow.
+// An airy_particle top in deep water (kh ~ 1000, where cosh and sinh overflow) rides the
+// deep-water orbit: a circle of radius a e^{-kZ}, run at omega.
+TEST(PrescribedTop, AiryParticleInDeepWaterRidesTheCircularOrbit) {
+  WaterDef water;
+  water.depth_m = 1000.0;
+  WaveDef waves;
+  waves.type = WaveType::Airy;
+  waves.height_m = 0.2;
+  waves.period_s = 2.0;
+  waves.ramp_s = 0.0;
+  const Ocean ocean(water, waves, CurrentDef{});
+  ASSERT_GT(ocean.waveNumber_rad_m() * water.depth_m, 710.0);
+  TopDef def;
+  def.type = TopType::Prescribed;
+  def.motion = TopMotionType::AiryParticle;
+  def.mean_x_m = 3.0;
+  def.mean_z_m = 0.5;
+  const TopMotion top(def, ocean);
+  const double radius_m = 0.1 * std::exp(-ocean.waveNumber_rad_m() * 0.5);
+  const double omega = ocean.angularFrequency_rad_s();
+  for (double t_s : {0.0, 0.3, 1.1, 7.7}) {
+    const TopKinematics at = top.at(t_s);
+    const Vec3 offset_m = at.position_m - Vec3(3.0, 0.0, 0.5);
+    EXPECT_NEAR(offset_m.norm(), radius_m, 1e-12 * radius_m + 1e-15) << t_s;
+    EXPECT_NEAR(at.velocity_m_s.norm(), omega * radius_m, 1e-12) << t_s;
+    EXPECT_NEAR(at.acceleration_m_s2.norm(), omega * omega * radius_m, 1e-11) << t_s;
+    EXPECT_EQ(top.path(t_s).position_m, at.position_m);
+  }
+}
+
 TEST(PrescribedTop, TableOfASinusoidConvergesToTheSinusoid) {
   ModelDef def = testing::fairleadModelDef(20);
   def.waves.type = WaveType::None;
