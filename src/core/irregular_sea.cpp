@@ -1,6 +1,7 @@
 #include "irregular_sea.hpp"
 
 #include "sea_kernel.hpp"
+#include "startup_ramp.hpp"
 #include "vector_exp.hpp"
 #include "vector_trig.hpp"
 
@@ -74,11 +75,7 @@ double IrregularSea::peakWavenumber_rad_m() const {
 }
 
 // The regular wave's ramp (MODEL.md eq. 31-32 notes), applied to every component.
-double IrregularSea::rampFactor(double t_s) const {
-  if (t_s >= ramp_s_) return 1.0;
-  if (t_s <= 0.0) return 0.0;
-  return 0.5 * (1.0 - std::cos(std::numbers::pi * t_s / ramp_s_));
-}
+double IrregularSea::rampFactor(double t_s) const { return startupRamp(t_s, ramp_s_); }
 
 // Called on every right-hand side (the buoy's draft): the phases go through sinCosMany in
 // blocks on the stack, with no allocation; the sum keeps the components' order.

@@ -1,5 +1,7 @@
 #include "ocean.hpp"
 
+#include "startup_ramp.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -53,9 +55,7 @@ double Ocean::angularFrequency_rad_s() const {
 }
 
 double Ocean::amplitude_m(double t_s) const {
-  if (t_s >= ramp_s_) return amplitude_m_;
-  if (t_s <= 0.0) return 0.0;
-  return amplitude_m_ * 0.5 * (1.0 - std::cos(std::numbers::pi * t_s / ramp_s_));
+  return amplitude_m_ * startupRamp(t_s, ramp_s_);  // a * 1/2 (...) rounds as (a / 2) (...)
 }
 
 double Ocean::elevation_m(double x_m, double y_m, double t_s) const {

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <numbers>
 
+#include "startup_ramp.hpp"
+
 namespace buoysim {
 
 namespace {
@@ -17,17 +19,6 @@ constexpr double kDegree_rad = std::numbers::pi / 180.0;
 constexpr double kSlopeDifference_s = 1e-4;
 constexpr std::size_t kMinAkimaRows = 4;     // boost's makima needs four points
 constexpr std::size_t kMinHermiteRows = 2;
-
-// r(t) = 1/2 (1 - cos(pi t / t_r)) and its derivatives; 1 for t >= t_r (MODEL.md "Ocean").
-struct Ramp {
-  double value = 1.0, rate_1_s = 0.0, acceleration_1_s2 = 0.0;
-};
-Ramp rampAt(double t_s, double ramp_s) {
-  if (t_s >= ramp_s) return {};
-  if (t_s <= 0.0) return {0.0, 0.0, 0.0};
-  const double w = std::numbers::pi / ramp_s;
-  return {0.5 * (1.0 - std::cos(w * t_s)), 0.5 * w * std::sin(w * t_s), 0.5 * w * w * std::cos(w * t_s)};
-}
 
 std::vector<double> component(const std::vector<Vec3>& vectors, int axis) {
   std::vector<double> values(vectors.size());
@@ -132,7 +123,7 @@ TopKinematics TopMotion::kinematics(double t_s, bool withAcceleration) const {
   TopKinematics top;
   if (!prescribed_) return top;
   const Excursion u = excursion(t_s, withAcceleration);
-  const Ramp r = rampAt(t_s, ramp_s_);
+  const StartupRamp r = startupRampWithRates(t_s, ramp_s_);
   top.position_m = meanPosition_m_ + r.value * u.value;
   top.velocity_m_s = r.rate_1_s * u.value + r.value * u.rate;
   if (withAcceleration)

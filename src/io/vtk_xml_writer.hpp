@@ -29,7 +29,6 @@ class VtkXmlFile {
   // under its name, unsynced (io/atomic_file.hpp: the collection that lists it syncs them all).
   void write(const std::filesystem::path& path, const std::string& body, const std::string& dataSetAttributes = {}) const;
 
-  std::size_t appendedBytes() const { return appended_.size(); }
 
  private:
   std::string appendArray(const std::string& name, const char* type, const void* data, std::size_t bytes,

@@ -86,7 +86,6 @@ void VtkExport::writeLine(const Frame& frame, const std::filesystem::path& path)
                                "{}</PointData>\n<CellData Scalars=\"tension\">{}</CellData>\n<Points>{}</Points>\n"
                                "<Lines>{}</Lines>\n</Piece>",
                                nodes, elements, pointData, cellData, points, lines));
-  bytes_ += std::filesystem::file_size(path);
 }
 
 void VtkExport::writeBuoy(const Frame& frame, const std::filesystem::path& path) {
@@ -118,18 +117,21 @@ void VtkExport::writeBuoy(const Frame& frame, const std::filesystem::path& path)
   file.write(path, fmt::format("<FieldData>{}</FieldData>\n<Piece NumberOfPoints=\"{}\" NumberOfPolys=\"{}\">\n"
                                "<Points>{}</Points>\n<Polys>{}</Polys>\n</Piece>",
                                fieldData, points.size() / 3, offsets.size(), pointsArray, polys));
-  bytes_ += std::filesystem::file_size(path);
 }
 
 void VtkExport::writeSurface(const Frame& frame, const std::filesystem::path& path) {
   const int n = settings_.surfacePoints;
   // Single precision: the surface is for the eye, and its files are most of the bytes.
   std::vector<float> points, elevation;
+  // eta on the grid in one call (X fastest there), read transposed.
+  surfaceElevation_m_.resize(static_cast<std::size_t>(n) * n);
+  model_.ocean.elevationGrid_m(surfaceX0_m_, surfaceStep_m_, n, surfaceY0_m_, surfaceStep_m_, n, frame.time_s,
+                               surfaceElevation_m_);
   for (int j = 0; j < n; ++j)      // VTK's i runs fastest: i along x (east = buoysim Y)
     for (int i = 0; i < n; ++i) {
       const double x_m = surfaceX0_m_ + j * surfaceStep_m_;
       const double y_m = surfaceY0_m_ + i * surfaceStep_m_;
-      const double eta_m = model_.ocean.elevation_m(x_m, y_m, frame.time_s);
+      const double eta_m = surfaceElevation_m_[static_cast<std::size_t>(i) * n + j];
       points.insert(points.end(), {static_cast<float>(y_m), static_cast<float>(x_m), static_cast<float>(eta_m)});
       elevation.push_back(static_cast<float>(eta_m));
     }
@@ -142,7 +144,6 @@ void VtkExport::writeSurface(const Frame& frame, const std::filesystem::path& pa
                          "</Piece>",
                          extent, pointData, pointsArray),
              fmt::format("WholeExtent=\"{}\"", extent));
-  bytes_ += std::filesystem::file_size(path);
 }
 
 std::filesystem::path VtkExport::finish() {
@@ -161,7 +162,6 @@ std::filesystem::path VtkExport::finish() {
   const std::filesystem::path path = directory_ / (name_ + ".pvd");
   syncFileSystemOf(directory_);  // the frames' files are durable before the file that lists them
   writeFileAtomically(path, text);
-  bytes_ += text.size();
   return path;
 }
 

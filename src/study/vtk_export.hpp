@@ -38,8 +38,6 @@ class VtkExport {
   // Writes the .pvd of the frames so far and returns its path.
   std::filesystem::path finish();
 
-  std::uintmax_t bytesWritten() const { return bytes_; }
-
  private:
   void writeLine(const Frame& frame, const std::filesystem::path& path);
   void writeBuoy(const Frame& frame, const std::filesystem::path& path);
@@ -52,7 +50,7 @@ class VtkExport {
   double surfaceX0_m_ = 0.0, surfaceY0_m_ = 0.0, surfaceStep_m_ = 1.0;
   long given_ = 0;
   std::vector<double> times_s_;
-  std::uintmax_t bytes_ = 0;
+  std::vector<double> surfaceElevation_m_;  // one frame's grid (Ocean::elevationGrid_m's order)
 };
 
 }  // namespace buoysim::app
