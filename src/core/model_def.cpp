@@ -10,6 +10,8 @@
 #include <numbers>
 #include <string_view>
 
+#include <fmt/format.h>
+
 #include "ocean.hpp"
 #include "top_motion.hpp"
 #include "wave_components.hpp"
@@ -412,6 +414,52 @@ void validateLine(const ModelDef& def, IssueList& issues) {
                std::move(breakPaths));
 }
 
+// The top block: what a TopMotion needs (and, for airy_particle, a regular wave).
+void validateTop(const ModelDef& def, IssueList& issues) {
+  const TopDef& top = def.top;
+  if (top.type != TopType::Prescribed) return;
+  if (!(std::isfinite(top.ramp_s) && top.ramp_s >= 0.0))
+    issues.add("top.ramp_s", fmt::format("expected a ramp time >= 0 (0 = none), found {}", top.ramp_s));
+  if (top.motion != TopMotionType::Table) {
+    issues.finite("top.mean_x_m", top.mean_x_m);
+    issues.finite("top.mean_y_m", top.mean_y_m);
+    if (issues.finite("top.mean_z_m", top.mean_z_m) && !(top.mean_z_m < def.water.depth_m))
+      issues.add("top.mean_z_m",
+                 fmt::format("the top's mean depth {} m is at or below the seabed (water.depth_m = {} m); expected "
+                             "Z < {}",
+                             top.mean_z_m, def.water.depth_m, def.water.depth_m),
+                 {"water.depth_m"});
+  }
+  if (top.motion == TopMotionType::Sinusoid) {
+    const std::array<std::pair<const char*, const AxisSinusoidDef*>, 3> axes{
+        {{"top.x", &top.x}, {"top.y", &top.y}, {"top.z", &top.z}}};
+    for (const auto& [path, axis] : axes) {
+      if (!(std::isfinite(axis->amplitude_m) && axis->amplitude_m >= 0.0))
+        issues.add(std::string(path) + ".amplitude_m",
+                   fmt::format("expected an amplitude >= 0, found {}", axis->amplitude_m));
+      if (!(std::isfinite(axis->period_s) && axis->period_s > 0.0))
+        issues.add(std::string(path) + ".period_s", fmt::format("expected a period > 0, found {}", axis->period_s));
+      issues.finite(std::string(path) + ".phase_deg", axis->phase_deg);
+    }
+  } else if (top.motion == TopMotionType::AiryParticle) {
+    if (def.waves.type != WaveType::Airy)
+      issues.add("top.motion",
+                 fmt::format("an 'airy_particle' top follows the particle of a regular wave: expected waves.type "
+                             "'airy', found '{}'",
+                             toString(def.waves.type)),
+                 {"waves.type"});
+  } else {
+    const TopTableDef& table = top.table;
+    const bool withVelocity = !table.velocity_m_s.empty();
+    const std::size_t needed = withVelocity ? kMinHermiteRows : kMinAkimaRows;
+    // The loader skips this for a file it could not read (it reported that at top.file).
+    if (table.time_s.size() < needed || (withVelocity && table.velocity_m_s.size() != table.time_s.size()))
+      issues.add("top.file", fmt::format("the motion table has {} rows; expected at least {} ({})",
+                                         table.time_s.size(), needed,
+                                         withVelocity ? "with velocities" : "without velocities, for the Akima spline"));
+  }
+}
+
 }  // namespace
 
 std::vector<DefIssue> validateModelDef(const ModelDef& def) {
@@ -425,9 +473,8 @@ std::vector<DefIssue> validateModelDef(const ModelDef& def) {
   issues.positive("seabed.friction_velocity_m_s", def.seabed.friction_velocity_m_s);
   validateBuoy(def.buoy, def.water.density_kg_m3, issues);
   validateLine(def, issues);
-  std::vector<DefIssue> all = issues.take();
-  for (DefIssue& issue : validateTopDef(def)) all.push_back(std::move(issue));
-  return all;
+  validateTop(def, issues);
+  return issues.take();
 }
 
 std::vector<DefIssue> validateSimulationDef(const SimulationDef& def) {

@@ -4,7 +4,6 @@
 #include <boost/math/interpolators/cubic_hermite.hpp>
 #include <boost/math/interpolators/makima.hpp>
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 
 #include "startup_ramp.hpp"
@@ -17,8 +16,6 @@ constexpr double kDegree_rad = std::numbers::pi / 180.0;
 // The table's acceleration (only the fairlead force's inertia term uses it) is the central
 // difference of the interpolant's exact slope over this step.
 constexpr double kSlopeDifference_s = 1e-4;
-constexpr std::size_t kMinAkimaRows = 4;     // boost's makima needs four points
-constexpr std::size_t kMinHermiteRows = 2;
 
 std::vector<double> component(const std::vector<Vec3>& vectors, int axis) {
   std::vector<double> values(vectors.size());
@@ -133,55 +130,5 @@ TopKinematics TopMotion::kinematics(double t_s, bool withAcceleration) const {
 
 TopKinematics TopMotion::at(double t_s) const { return kinematics(t_s, true); }
 TopKinematics TopMotion::path(double t_s) const { return kinematics(t_s, false); }
-
-std::vector<DefIssue> validateTopDef(const ModelDef& def) {
-  std::vector<DefIssue> issues;
-  const TopDef& top = def.top;
-  if (top.type != TopType::Prescribed) return issues;
-  const auto add = [&issues](std::string path, std::string message, std::vector<std::string> dependsOn = {}) {
-    issues.push_back({std::move(path), std::move(message), std::move(dependsOn)});
-  };
-  if (!(std::isfinite(top.ramp_s) && top.ramp_s >= 0.0))
-    add("top.ramp_s", fmt::format("expected a ramp time >= 0 (0 = none), found {}", top.ramp_s));
-  if (top.motion != TopMotionType::Table) {
-    const std::array<std::pair<const char*, double>, 3> mean{
-        {{"top.mean_x_m", top.mean_x_m}, {"top.mean_y_m", top.mean_y_m}, {"top.mean_z_m", top.mean_z_m}}};
-    for (const auto& [path, value] : mean)
-      if (!std::isfinite(value)) add(path, fmt::format("expected a finite number, found {}", value));
-    if (std::isfinite(top.mean_z_m) && !(top.mean_z_m < def.water.depth_m))
-      add("top.mean_z_m",
-          fmt::format("the top's mean depth {} m is at or below the seabed (water.depth_m = {} m); expected Z < {}",
-                      top.mean_z_m, def.water.depth_m, def.water.depth_m),
-          {"water.depth_m"});
-  }
-  if (top.motion == TopMotionType::Sinusoid) {
-    const std::array<std::pair<const char*, const AxisSinusoidDef*>, 3> axes{
-        {{"top.x", &top.x}, {"top.y", &top.y}, {"top.z", &top.z}}};
-    for (const auto& [path, axis] : axes) {
-      if (!(std::isfinite(axis->amplitude_m) && axis->amplitude_m >= 0.0))
-        add(std::string(path) + ".amplitude_m", fmt::format("expected an amplitude >= 0, found {}", axis->amplitude_m));
-      if (!(std::isfinite(axis->period_s) && axis->period_s > 0.0))
-        add(std::string(path) + ".period_s", fmt::format("expected a period > 0, found {}", axis->period_s));
-      if (!std::isfinite(axis->phase_deg))
-        add(std::string(path) + ".phase_deg", fmt::format("expected a finite number, found {}", axis->phase_deg));
-    }
-  } else if (top.motion == TopMotionType::AiryParticle) {
-    if (def.waves.type != WaveType::Airy)
-      add("top.motion",
-          fmt::format("an 'airy_particle' top follows the particle of a regular wave: expected waves.type 'airy', "
-                      "found '{}'",
-                      toString(def.waves.type)),
-          {"waves.type"});
-  } else {
-    const TopTableDef& table = top.table;
-    const bool withVelocity = !table.velocity_m_s.empty();
-    const std::size_t needed = withVelocity ? kMinHermiteRows : kMinAkimaRows;
-    // The loader skips this for a file it could not read (it reported that at top.file).
-    if (table.time_s.size() < needed || (withVelocity && table.velocity_m_s.size() != table.time_s.size()))
-      add("top.file", fmt::format("the motion table has {} rows; expected at least {} ({})", table.time_s.size(),
-                                  needed, withVelocity ? "with velocities" : "without velocities, for the Akima spline"));
-  }
-  return issues;
-}
 
 }  // namespace buoysim

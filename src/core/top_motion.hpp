@@ -31,7 +31,7 @@ struct TopKinematics {
 class TopMotion {
  public:
   TopMotion() = default;  // a free buoy: no prescribed motion
-  // def: a validated TopDef (validateTopDef); ocean: the scene's, for airy_particle.
+  // def: a validated TopDef (validateModelDef); ocean: the scene's, for airy_particle.
   TopMotion(const TopDef& def, const Ocean& ocean);
 
   bool prescribed() const { return prescribed_; }
@@ -62,7 +62,8 @@ class TopMotion {
   double tableStart_s_ = 0.0, tableEnd_s_ = 0.0;
 };
 
-// Checks of the top block: what a TopMotion needs (and, for airy_particle, a regular wave).
-std::vector<DefIssue> validateTopDef(const ModelDef& def);
+// The fewest rows of a motion table: boost's makima needs four points, the Hermite two.
+inline constexpr std::size_t kMinAkimaRows = 4;
+inline constexpr std::size_t kMinHermiteRows = 2;
 
 }  // namespace buoysim
