@@ -17,9 +17,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,6 +26,7 @@
 #include "core/statics.hpp"
 #include "core/statistics.hpp"
 #include "runs/moordyn_run.hpp"
+#include "runs/text_table.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim {
@@ -35,17 +34,18 @@ namespace {
 
 const std::filesystem::path kSample = "tests/data/moordyn";
 
-// The main output file's FAIRTEN1 column (the size of the net force on the fairlead node).
+// The main output file's FAIRTEN1 column (the size of the net force on the fairlead node),
+// after its lines of names and units; a malformed row throws at its file:line:col.
 std::vector<std::pair<double, double>> fairleadTensions(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);  // names
-  std::getline(in, line);  // units
+  const TextTable table(file);
   std::vector<std::pair<double, double>> rows;
-  for (double time_s, tension_N; std::getline(in, line);) {
-    std::istringstream cells(line);
-    if (cells >> time_s >> tension_N) rows.emplace_back(time_s, tension_N);
+  for (int line = 3; line <= table.lineCount(); ++line) {
+    const std::vector<TextField> fields = table.fields(line, FieldSeparator::Blanks);
+    if (fields.empty()) continue;
+    if (fields.size() < 2) table.fail(line, fields.front().column, "expected the time and FAIRTEN1");
+    rows.emplace_back(table.number(line, fields[0], "a time"), table.number(line, fields[1], "a tension"));
   }
+  EXPECT_GE(rows.size(), 500u) << file;  // 0.1-50 s every 0.1 s
   return rows;
 }
 
