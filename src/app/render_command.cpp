@@ -47,12 +47,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   const StaticsResult statics = solveStatics(model);
   if (record) printStatics(scene, model, statics);
   requireStartableStatics(model, statics);
-  const std::vector<double> times_s = videoFrameTimes(scene.video, scene.simulation.duration_s);
-  if (times_s.empty()) {
-    fmt::print(stderr, "buoysim: error: the video window (start {} s, duration {} s) holds no frame of the {} s run\n",
-               scene.video.start_s, scene.video.duration_s, scene.simulation.duration_s);
-    return kExitBadInput;
-  }
+  const std::vector<double> times_s = simulatedVideoTimes(scene);
   const std::filesystem::path outputDir = outputDirFor(sceneOptions, scene);
   claimOutputDir(outputDir, sceneOptions.force);
 

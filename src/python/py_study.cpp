@@ -108,7 +108,7 @@ py::dict sweep(const py::object& what, const py::object& vary, const py::object&
     if (outputDir) {
       app::claimOutputDir(*outputDir, force);
       const app::SweepResult result = app::runSweep(definition, *outputDir, app::Shard{}, threads, progress, stop);
-      table = CsvTable::read(result.table);
+      table = result.rows;
     } else {
       std::vector<app::RunJob> jobs;
       std::vector<const app::SweepRun*> runs;
@@ -174,10 +174,7 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     const Model model(scene.model);
     const StaticsResult statics = solveStatics(model);
     app::requireStartableStatics(model, statics);
-    const std::vector<double> times_s = videoFrameTimes(scene.video, scene.simulation.duration_s);
-    if (times_s.empty())
-      throw app::UsageError(fmt::format("the video window (start {} s, duration {} s) holds no frame of the {} s run",
-                                        scene.video.start_s, scene.video.duration_s, scene.simulation.duration_s));
+    const std::vector<double> times_s = app::simulatedVideoTimes(scene);
     outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
     video.emplace(app::renderSimulatedWindow(scene, model, statics, times_s, outputs, options, stop, stop, {}));
   }

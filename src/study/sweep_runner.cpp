@@ -117,9 +117,9 @@ SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputD
       shard.count > 1 ? fmt::format("sweep {} ({}/{})", sweep.name, shard.index + 1, shard.count) : "sweep " + sweep.name;
   result.outcomes = runInParallel(jobs, threads, showProgress ? label : std::string(), stopRequested);
   result.table = outputDir / kTableName;
-  const CsvTable table = sweepTable(sweep, result.runs, result.outcomes);
-  table.writeAtomically(result.table);
-  result.ensemble = writeEnsembleSummary(table, sweep.name, outputDir);
+  result.rows = sweepTable(sweep, result.runs, result.outcomes);
+  result.rows.writeAtomically(result.table);
+  result.ensemble = writeEnsembleSummary(result.rows, sweep.name, outputDir);
   writeFileAtomically(outputDir / kManifestName, manifest(sweep.name, sweep.runs.size(), indices).dump(2) + "\n");
   return result;
 }

@@ -33,6 +33,7 @@ struct SweepResult {
   std::vector<const SweepRun*> runs;  // the shard's runs, in index order
   std::vector<RunOutcome> outcomes;   // one per run, without its RunAnalysis
   std::filesystem::path table;        // sweep.csv
+  CsvTable rows;                      // what sweep.csv holds
   std::optional<std::filesystem::path> ensemble;  // ensemble.json, for a sweep over waves.seed
 };
 

@@ -30,6 +30,14 @@ VideoResult renderSimulatedWindow(const SceneDef& scene, const Model& model, con
   return video;
 }
 
+std::vector<double> simulatedVideoTimes(const SceneDef& scene) {
+  std::vector<double> times_s = videoFrameTimes(scene.video, scene.simulation.duration_s);
+  if (times_s.empty())
+    throw UsageError(fmt::format("the video window (start {} s, duration {} s) holds no frame of the {} s run",
+                                 scene.video.start_s, scene.video.duration_s, scene.simulation.duration_s));
+  return times_s;
+}
+
 std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<Frame>& frames) {
   if (frames.empty()) throw UsageError("the run holds no frame to render");
   const double first_s = frames.front().time_s, last_s = frames.back().time_s;

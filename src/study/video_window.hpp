@@ -36,6 +36,10 @@ VideoResult renderSimulatedWindow(const SceneDef& scene, const Model& model, con
                                   const RendererOptions& options, const StopRequested& previewStopRequested,
                                   const StopRequested& stopRequested, const FramesWritten& onFrame);
 
+// The video's times within the scene's run (videoFrameTimes); throws UsageError when the video
+// window holds none of them.
+std::vector<double> simulatedVideoTimes(const SceneDef& scene);
+
 // The video's times within a recording (the frames' first to last time); throws UsageError
 // when the video window holds none of them.
 std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<Frame>& frames);
