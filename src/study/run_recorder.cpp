@@ -159,9 +159,11 @@ void RunRecorder::record(const Frame& frame) {
     window_.time_s.push_back(frame.time_s);
     window_.buoyX_m.push_back(frame.nodeX_m.front());
     window_.buoyY_m.push_back(frame.nodeY_m.front());
-    const auto& f = frame.fairleadForce_N;
-    for (int c = 0; c < 3; ++c) window_.fairleadComponent_N[c].add(f[c]);
-    window_.fairleadMagnitude_N.add(std::hypot(f[0], f[1], f[2]));
+    if (model_.prescribedTop()) {  // a buoy has no fairlead force (summary.json: null)
+      const auto& f = frame.fairleadForce_N;
+      for (int c = 0; c < 3; ++c) window_.fairleadComponent_N[c].add(f[c]);
+      window_.fairleadMagnitude_N.add(std::hypot(f[0], f[1], f[2]));
+    }
   }
   for (int e = 0; e < model_.elementCount(); ++e) {
     if (model_.law[e] != TensionLaw::Synthetic) continue;
