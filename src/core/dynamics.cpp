@@ -133,9 +133,6 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
   }
   frame.elementTension_N.assign(dynamics.tension_N().begin(), dynamics.tension_N().end());
   frame.elementStrain = kin.strain;
-  frame.buoyVelocityX_m_s = kin.velocity_m_s[0].x();
-  frame.buoyVelocityY_m_s = kin.velocity_m_s[0].y();
-  frame.buoyVelocityZ_m_s = kin.velocity_m_s[0].z();
   frame.buoyDraft_m = dynamics.buoyDraft_m();
   const Vec3 fairlead_N = dynamics.fairleadForce_N(t_s);
   frame.fairleadForce_N = {fairlead_N.x(), fairlead_N.y(), fairlead_N.z()};

@@ -19,9 +19,6 @@ struct Frame {
   std::vector<double> nodeVelocityZ_m_s;
   std::vector<double> elementTension_N;  // n entries, element e joins node e and e+1
   std::vector<double> elementStrain;     // n entries
-  double buoyVelocityX_m_s = 0.0;
-  double buoyVelocityY_m_s = 0.0;
-  double buoyVelocityZ_m_s = 0.0;
   double buoyDraft_m = 0.0;         // s, clamped to [0, H_b]
   double surfaceElevation_m = 0.0;  // eta at the buoy's (X, Y), positive up
   // A prescribed top: the line's load on the fairlead (X, Y, Z down; N); zero for a buoy.

@@ -104,11 +104,6 @@ FrameSink atTimes(std::vector<double> times_s, FrameSink sink) {
   };
 }
 
-Frame makeFrame(const Model& model, const State& state) {
-  Dynamics dynamics(model, model.ocean);
-  return captureFrame(dynamics, state.time_s, state.y, state.maxStrain);
-}
-
 SimulationResult simulate(const Model& model, const SimulationDef& simulation, const State& initial,
                           std::span<const double> outputTimes_s, const FrameSink& onFrame) {
   const auto wallStart = std::chrono::steady_clock::now();

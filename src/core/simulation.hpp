@@ -48,7 +48,4 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
 SimulationResult simulateThroughLastOutput(const Model& model, const SimulationDef& simulation, const State& initial,
                                            std::span<const double> outputTimes_s, const FrameSink& onFrame);
 
-// The frame of a state: positions, tensions, strains, draft, surface elevation.
-Frame makeFrame(const Model& model, const State& state);
-
 }  // namespace buoysim

@@ -154,8 +154,6 @@ Mp4Encoder::Mp4Encoder(std::filesystem::path target, const Mp4Settings& settings
 
 Mp4Encoder::~Mp4Encoder() = default;
 
-int Mp4Encoder::framesWritten() const { return impl_->frames; }
-
 void Mp4Encoder::write(const RgbaImage& image) {
   Impl& m = *impl_;
   if (m.finished) throw std::runtime_error("MP4 encoder: write after finish");

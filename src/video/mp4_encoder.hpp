@@ -36,7 +36,6 @@ class Mp4Encoder {
   void write(const RgbaImage& image);  // the next frame; its size must match the settings
   // Drain, trailer, close, rename; idempotent. On failure the temporary file is removed.
   void finish();
-  int framesWritten() const;
   const std::filesystem::path& target() const { return target_; }
 
  private:

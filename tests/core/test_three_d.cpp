@@ -41,7 +41,7 @@ RunRecord runScene(const SceneDef& scene) {
   const SimulationResult result =
       simulate(model, scene.simulation, statics.state, outputGrid(scene.simulation), [&](const Frame& frame) {
         for (double y : frame.nodeY_m) record.largestY = std::max(record.largestY, std::abs(y));
-        record.largestY = std::max(record.largestY, std::abs(frame.buoyVelocityY_m_s));
+        record.largestY = std::max(record.largestY, std::abs(frame.nodeVelocityY_m_s.front()));
         if (frame.time_s >= start_s - 1e-9) {
           record.topTension.add(frame.topTension_N());
           record.time_s.push_back(frame.time_s);
