@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/gl.hpp"
 #include "render/video_recorder.hpp"

@@ -12,7 +12,7 @@
 #include <ctime>
 #include <vector>
 
-#include "core/ocean.hpp"
+#include "core/sea/ocean.hpp"
 
 namespace {
 

@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "core/statistics.hpp"
 #include "scene/scene_loader.hpp"
 

@@ -11,8 +11,8 @@
 
 #include "analysis/profile_plane.hpp"
 #include "core/frame.hpp"
-#include "core/model.hpp"
-#include "core/model_def.hpp"
+#include "core/model/model.hpp"
+#include "core/model/model_def.hpp"
 #include "core/statistics.hpp"
 #include "plot/profile_envelope.hpp"
 

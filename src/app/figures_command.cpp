@@ -15,8 +15,8 @@
 #include "app/simulate_command.hpp"
 #include "study/statics_gate.hpp"
 #include "study/statics_report.hpp"
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/fit_file.hpp"
-#include "core/model_def.hpp"
+#include "core/model/model_validation.hpp"
 #include "scene/scene_def.hpp"
 
 namespace buoysim::app {

@@ -11,9 +11,9 @@
 
 #include "study/recorded_run.hpp"
 #include "study/vtk_export.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "scene/scene_def.hpp"
 
 namespace buoysim::app {

@@ -9,8 +9,8 @@
 #include "app/scene_options.hpp"
 #include "study/statics_gate.hpp"
 #include "study/statics_report.hpp"
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "io/atomic_file.hpp"
 
 namespace buoysim::app {

@@ -1,4 +1,4 @@
-#include "simulation.hpp"
+#include "core/simulation.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "dynamics.hpp"
+#include "core/line/dynamics.hpp"
 
 namespace buoysim {
 

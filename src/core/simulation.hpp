@@ -7,10 +7,10 @@
 #include <vector>
 #include <string>
 
-#include "frame.hpp"
-#include "model.hpp"
-#include "ode.hpp"
-#include "state.hpp"
+#include "core/frame.hpp"
+#include "core/model/model.hpp"
+#include "core/solver/ode.hpp"
+#include "core/model/state.hpp"
 
 namespace buoysim {
 

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "bearing.hpp"
+#include "core/bearing.hpp"
 
 namespace buoysim {
 

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <optional>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "python/numpy_views.hpp"
 #include "python/python_interrupt.hpp"
 #include "study/output_folder.hpp"

@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "python/numpy_views.hpp"
 #include "scene/scene_loader.hpp"
 #include "study/run_recorder.hpp"

@@ -11,8 +11,8 @@
 #include <optional>
 
 #include "analysis/run_analysis.hpp"
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "python/py_run.hpp"
 #include "python/py_scene.hpp"
 #include "python/python_interrupt.hpp"

@@ -11,7 +11,7 @@
 
 #include "analysis/watch_circle.hpp"
 #include "core/frame.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/vec3.hpp"
 #include "render/camera.hpp"
 #include "render/colormap.hpp"

@@ -8,7 +8,7 @@
 #include <functional>
 #include <span>
 
-#include "core/ocean.hpp"
+#include "core/sea/ocean.hpp"
 
 namespace buoysim {
 

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "core/frame.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/vec3.hpp"
 #include "render/colormap.hpp"
 #include "render/mesh_data.hpp"

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "plot/profile_envelope.hpp"
 #include "plot/report_panels.hpp"
 #include "render/frame_painter.hpp"

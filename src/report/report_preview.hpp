@@ -16,9 +16,9 @@
 #include "analysis/profile_plane.hpp"
 #include "analysis/watch_circle.hpp"
 #include "core/frame.hpp"
-#include "core/model.hpp"
-#include "core/model_def.hpp"
-#include "core/state.hpp"
+#include "core/model/model.hpp"
+#include "core/model/model_def.hpp"
+#include "core/model/state.hpp"
 #include "core/vec3.hpp"
 #include "plot/plot_axes.hpp"
 

@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "core/dynamics.hpp"
-#include "core/kinematics.hpp"
-#include "core/state.hpp"
+#include "core/line/dynamics.hpp"
+#include "core/line/kinematics.hpp"
+#include "core/model/state.hpp"
 #include "runs/text_table.hpp"
 
 namespace buoysim {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "runs/external_run.hpp"
 
 namespace buoysim {

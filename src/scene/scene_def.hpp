@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/model_def.hpp"
+#include "core/model/model_def.hpp"
 
 namespace buoysim {
 

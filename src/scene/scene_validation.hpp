@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/model/model_validation.hpp"
 #include "scene/scene_def.hpp"
 
 namespace buoysim {

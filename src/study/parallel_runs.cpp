@@ -13,8 +13,8 @@
 #include "study/progress_bar.hpp"
 #include "study/run_recorder.hpp"
 #include "study/statics_gate.hpp"
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 
 namespace buoysim::app {
 

@@ -8,9 +8,9 @@
 #include <span>
 #include <string>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "scene/scene_def.hpp"
 #include "study/run_duration.hpp"
 

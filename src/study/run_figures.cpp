@@ -6,7 +6,7 @@
 
 #include "analysis/watch_circle.hpp"
 #include "study/sea_run_figures.hpp"
-#include "core/current_profile.hpp"
+#include "core/sea/current_profile.hpp"
 #include "plot/direction_text.hpp"
 #include "plot/plan_figure.hpp"
 #include "plot/range_figure.hpp"

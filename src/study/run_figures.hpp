@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "analysis/run_analysis.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "plot/profile_figure.hpp"
 #include "scene/scene_def.hpp"
 

@@ -14,9 +14,9 @@
 
 #include "study/run_duration.hpp"
 #include "core/frame.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "core/statistics.hpp"
 #include "io/csv_writer.hpp"
 #include "scene/scene_def.hpp"

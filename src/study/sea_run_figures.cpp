@@ -9,8 +9,8 @@
 
 #include "analysis/extreme_statistics.hpp"
 #include "analysis/spectral_density.hpp"
-#include "core/wave_components.hpp"
-#include "core/wave_spectrum.hpp"
+#include "core/sea/wave_components.hpp"
+#include "core/sea/wave_spectrum.hpp"
 #include "plot/sea_figures.hpp"
 #include "plot/units.hpp"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "analysis/run_analysis.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "scene/scene_def.hpp"
 
 namespace buoysim::app {

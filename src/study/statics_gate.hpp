@@ -1,5 +1,5 @@
 // Whether the dynamics may start from a static equilibrium: it must have converged, and the
-// line must be able to carry it (core/statics_validity). Every command that starts dynamics
+// line must be able to carry it (core/statics/statics_validity). Every command that starts dynamics
 // (simulate, run, render, figures, sweeps) asks here, so that they all refuse alike, and
 // `statics` reports the same problem.
 #pragma once
@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "core/model.hpp"
-#include "core/statics.hpp"
-#include "core/statics_validity.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
+#include "core/statics/statics_validity.hpp"
 
 namespace buoysim::app {
 

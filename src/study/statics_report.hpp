@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <string>
 
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "scene/scene_def.hpp"
 
 namespace buoysim::app {

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "core/frame.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/video_recorder.hpp"
 #include "report/report_preview.hpp"

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/frame.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/video_recorder.hpp"
 #include "scene/scene_def.hpp"

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "app/simulate_command.hpp"
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/ode.hpp"
+#include "core/solver/ode.hpp"
 
 namespace buoysim::test {
 

@@ -7,8 +7,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim {

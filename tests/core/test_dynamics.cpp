@@ -4,11 +4,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/dynamics.hpp"
-#include "core/model.hpp"
-#include "core/ode.hpp"
-#include "core/state.hpp"
-#include "core/statics.hpp"
+#include "core/line/dynamics.hpp"
+#include "core/model/model.hpp"
+#include "core/solver/ode.hpp"
+#include "core/model/state.hpp"
+#include "core/statics/statics.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {

@@ -12,8 +12,8 @@
 #include <tuple>
 #include <vector>
 
-#include "core/explicit_rk.hpp"
-#include "core/ode.hpp"
+#include "core/solver/explicit_rk.hpp"
+#include "core/solver/ode.hpp"
 #include "integrator_harness.hpp"
 
 // Counts global allocations, to show that the step loop allocates nothing. The replaced

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/cvode_bdf.hpp"
-#include "core/ode.hpp"
+#include "core/solver/cvode_bdf.hpp"
+#include "core/solver/ode.hpp"
 #include "integrator_harness.hpp"
 
 namespace buoysim::test {

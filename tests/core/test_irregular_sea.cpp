@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "analysis/spectral_density.hpp"
-#include "core/irregular_sea.hpp"
-#include "core/ocean.hpp"
-#include "core/wave_components.hpp"
-#include "core/wave_spectrum.hpp"
+#include "core/sea/irregular_sea.hpp"
+#include "core/sea/ocean.hpp"
+#include "core/sea/wave_components.hpp"
+#include "core/sea/wave_spectrum.hpp"
 
 namespace buoysim {
 namespace {

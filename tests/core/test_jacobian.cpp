@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "core/difference_jacobian.hpp"
-#include "core/dynamics.hpp"
-#include "core/kinematic_matrix.hpp"
-#include "core/state.hpp"
-#include "core/statics.hpp"
+#include "core/solver/difference_jacobian.hpp"
+#include "core/line/dynamics.hpp"
+#include "core/solver/kinematic_matrix.hpp"
+#include "core/model/state.hpp"
+#include "core/statics/statics.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/kinematic_matrix.hpp"
+#include "core/solver/kinematic_matrix.hpp"
 
 namespace buoysim {
 namespace {

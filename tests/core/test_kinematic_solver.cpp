@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/ode.hpp"
+#include "core/solver/ode.hpp"
 
 namespace buoysim {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/loading_functions.hpp"
+#include "core/line/loading_functions.hpp"
 
 namespace buoysim {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/model_def.hpp"
+#include "core/model/model_def.hpp"
 
 namespace buoysim::testing {
 

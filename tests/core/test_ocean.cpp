@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/ocean.hpp"
+#include "core/sea/ocean.hpp"
 
 namespace buoysim {
 namespace {

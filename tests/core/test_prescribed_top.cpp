@@ -10,12 +10,12 @@
 #include <numeric>
 #include <vector>
 
-#include "core/dynamics.hpp"
-#include "core/morison_drag.hpp"
+#include "core/line/dynamics.hpp"
+#include "core/line/morison_drag.hpp"
 #include "core/simulation.hpp"
-#include "core/state.hpp"
-#include "core/statics.hpp"
-#include "core/top_motion.hpp"
+#include "core/model/state.hpp"
+#include "core/statics/statics.hpp"
+#include "core/model/top_motion.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {

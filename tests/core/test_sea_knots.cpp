@@ -6,10 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include "core/model.hpp"
-#include "core/ocean.hpp"
+#include "core/model/model.hpp"
+#include "core/sea/ocean.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "core/statistics.hpp"
 #include "scene/scene_loader.hpp"
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "core/statistics.hpp"
 #include "test_models.hpp"
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "core/model.hpp"
-#include "core/statics.hpp"
-#include "core/statics_validity.hpp"
-#include "core/tension_law.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
+#include "core/statics/statics_validity.hpp"
+#include "core/line/tension_law.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <functional>
 
-#include "core/tension_law.hpp"
+#include "core/line/tension_law.hpp"
 
 namespace buoysim {
 namespace {

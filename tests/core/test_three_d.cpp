@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "analysis/watch_circle.hpp"
-#include "core/dynamics.hpp"
+#include "core/line/dynamics.hpp"
 #include "core/simulation.hpp"
-#include "core/state.hpp"
-#include "core/statics.hpp"
+#include "core/model/state.hpp"
+#include "core/statics/statics.hpp"
 #include "core/statistics.hpp"
 #include "scene/scene_loader.hpp"
 #include "test_models.hpp"

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "core/vector_exp.hpp"
+#include "core/sea/simd/vector_exp.hpp"
 
 namespace buoysim {
 namespace {

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "core/vector_trig.hpp"
+#include "core/sea/simd/vector_trig.hpp"
 
 namespace buoysim {
 namespace {

@@ -15,7 +15,7 @@
 #include "app/paper_figures.hpp"
 #include "study/run_figures.hpp"
 #include "app/simulate_command.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "plot/csv_table.hpp"
 #include "plot/units.hpp"
 #include "scene/scene_loader.hpp"

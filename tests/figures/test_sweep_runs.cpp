@@ -5,8 +5,8 @@
 #include <thread>
 
 #include "study/sweep_runner.hpp"
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "core/model/model.hpp"
+#include "core/statics/statics.hpp"
 #include "scene/scene_loader.hpp"
 #include "sweep_fixture.hpp"
 

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace {

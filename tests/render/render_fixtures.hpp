@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/frame.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "scene/scene_def.hpp"
 
 namespace buoysim::test {

@@ -10,9 +10,9 @@
 #include <numbers>
 
 #include "analysis/run_analysis.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "plot/report_panels.hpp"
 #include "plot/units.hpp"
 #include "render/frame_renderer.hpp"

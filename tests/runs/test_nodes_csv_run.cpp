@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "app/simulate_command.hpp"
-#include "core/model.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
+#include "core/statics/statics.hpp"
 #include "runs/nodes_csv_run.hpp"
 #include "runs/run_file_error.hpp"
 #include "scene/scene_loader.hpp"

@@ -1,0 +1,127 @@
+#include "core/line/dynamics.hpp"
+
+#include <algorithm>
+
+#include "core/line/buoy_forces.hpp"
+#include "core/line/drag.hpp"
+#include "core/line/node_inertia.hpp"
+#include "core/line/seabed_contact.hpp"
+#include "core/model/state.hpp"
+#include "core/line/tension_law.hpp"
+
+namespace buoysim {
+
+void computeTensions(const Model& model, const Kinematics& kin, std::span<const double> maxStrain,
+                     std::span<double> tension_N) {
+  const int n = model.elementCount();
+  for (int e = 0; e < n; ++e) {
+    const ElementLaw element{model.law[e], model.breakingStrength_N[e], model.axialStiffness_N[e]};
+    const StiffnessTension stiffness = stiffnessTension(element, kin.strain[e], maxStrain[e]);
+    tension_N[e] = elementTension_N(stiffness, model.damping_Ns[e], kin.strainRate_1_s[e], model.dampingActs[e]);
+  }
+}
+
+void addTensions(const Kinematics& kin, std::span<const double> tension_N, NodeForces& forces) {
+  const int n = static_cast<int>(tension_N.size());
+  for (int e = 0; e < n; ++e) {
+    const Vec3 f_N = tension_N[e] * kin.tangent[e];
+    forces.add(e, f_N);
+    forces.add(e + 1, -f_N);
+  }
+}
+
+Dynamics::Dynamics(const Model& model, const Ocean& ocean)
+    : model_(model), ocean_(ocean), lineOcean_(model.def.waves.on_line ? ocean : ocean.withoutWaves()) {
+  const int n = model.elementCount();
+  kin_.resize(n);
+  forces_.resize(n + 1);
+  tension_N_.assign(n, 0.0);
+  weight_N_.assign(n + 1, Vec3::Zero());
+  for (int e = 0; e < n; ++e) {
+    weight_N_[e].z() += 0.5 * model.netWeight_N[e];
+    weight_N_[e + 1].z() += 0.5 * model.netWeight_N[e];
+  }
+  for (int i = 0; i <= n; ++i) weight_N_[i].z() += model.clumpNetWeight_N[i];
+  forceJacobian_.resize(n, model.firstFreeNode());
+  acceleration_m_s2_.assign(n + 1, Vec3::Zero());
+}
+
+const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std::span<const double> maxStrain) {
+  computeKinematics(model_, lineOcean_, t_s, y, kin_);
+  computeTensions(model_, kin_, maxStrain, tension_N_);
+  std::copy(weight_N_.begin(), weight_N_.end(), forces_.force_N.begin());
+  addTensions(kin_, tension_N_, forces_);
+  addElementDrag(model_, kin_, forces_);
+  addClumpDrag(model_, kin_, forces_);
+  // The buoy's draft follows the sea's surface even when the line's drag ignores the waves.
+  draft_m_ = model_.prescribedTop() ? 0.0 : addBuoyForces(model_, ocean_, t_s, kin_, forces_);
+  addSeabedContact(model_, kin_, forces_);
+  for (int i = model_.firstFreeNode(); i < model_.elementCount(); ++i)
+    acceleration_m_s2_[i] = nodeAcceleration_m_s2(model_, kin_, i, forces_.force_N[i]);
+  return forces_;
+}
+
+// What the line does to the fairlead: its pull on the top node less the node's own (lumped)
+// inertia, which the fairlead must supply to move it as prescribed. Only frames ask for it.
+Vec3 Dynamics::fairleadForce_N(double t_s) const {
+  if (!model_.prescribedTop()) return Vec3::Zero();
+  return forces_.force_N[0] - nodeMassMatrix_kg(model_, kin_, 0) * model_.top.at(t_s).acceleration_m_s2;
+}
+
+Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, std::span<const double> maxStrain) {
+  dynamics.netForces(t_s, y, maxStrain);
+  const Kinematics& kin = dynamics.kinematics();
+  Frame frame;
+  frame.time_s = t_s;
+  const int nodes = static_cast<int>(kin.position_m.size());
+  frame.nodeX_m.resize(nodes);
+  frame.nodeY_m.resize(nodes);
+  frame.nodeZ_m.resize(nodes);
+  frame.nodeVelocityX_m_s.resize(nodes);
+  frame.nodeVelocityY_m_s.resize(nodes);
+  frame.nodeVelocityZ_m_s.resize(nodes);
+  for (int i = 0; i < nodes; ++i) {
+    frame.nodeX_m[i] = kin.position_m[i].x();
+    frame.nodeY_m[i] = kin.position_m[i].y();
+    frame.nodeZ_m[i] = kin.position_m[i].z();
+    frame.nodeVelocityX_m_s[i] = kin.velocity_m_s[i].x();
+    frame.nodeVelocityY_m_s[i] = kin.velocity_m_s[i].y();
+    frame.nodeVelocityZ_m_s[i] = kin.velocity_m_s[i].z();
+  }
+  frame.elementTension_N.assign(dynamics.tension_N().begin(), dynamics.tension_N().end());
+  frame.elementStrain = kin.strain;
+  frame.buoyDraft_m = dynamics.buoyDraft_m();
+  const Vec3 fairlead_N = dynamics.fairleadForce_N(t_s);
+  frame.fairleadForce_N = {fairlead_N.x(), fairlead_N.y(), fairlead_N.z()};
+  frame.surfaceElevation_m = dynamics.ocean().elevation_m(kin.position_m[0].x(), kin.position_m[0].y(), t_s);
+  return frame;
+}
+
+void Dynamics::derivatives(double t_s, std::span<const double> y, std::span<const double> maxStrain,
+                           std::span<double> dydt) {
+  netForces(t_s, y, maxStrain);
+  const int n = model_.elementCount();
+  if (model_.prescribedTop()) {  // inert rows: the top's state stays where the statics left it
+    StateLayout::setPosition(dydt, 0, StateLayout::velocity(y, 0));
+    StateLayout::setVelocity(dydt, 0, Vec3::Zero());
+  }
+  for (int i = model_.firstFreeNode(); i < n; ++i) {
+    StateLayout::setPosition(dydt, i, kin_.velocity_m_s[i]);  // d(position)/dt = velocity
+    StateLayout::setVelocity(dydt, i, acceleration_m_s2_[i]);
+  }
+}
+
+void Dynamics::jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain,
+                        KinematicMatrix& matrix) {
+  if (model_.anyDirectionalMass) {
+    netForces(t_s, y, maxStrain);  // the accelerations, for the directional mass's derivative
+  } else {
+    computeKinematics(model_, lineOcean_, t_s, y, kin_);
+    computeTensions(model_, kin_, maxStrain, tension_N_);
+  }
+  computeForceJacobian(model_, ocean_, t_s, kin_, maxStrain, tension_N_, forceJacobian_);
+  if (model_.anyDirectionalMass) addDirectionalInertiaDerivatives(model_, kin_, acceleration_m_s2_, forceJacobian_);
+  writeAccelerationJacobian(model_, kin_, forceJacobian_, matrix);
+}
+
+}  // namespace buoysim

@@ -1,0 +1,67 @@
+// The right-hand side f(t, y) of the lumped-mass line (eq. 1-2) as a pipeline of stages:
+//   kinematics -> tension -> drag -> weight/buoyancy -> buoy -> seabed -> accelerations.
+// One Dynamics per run (it owns scratch buffers): not shared between threads.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/frame.hpp"
+#include "core/line/jacobian.hpp"
+#include "core/solver/kinematic_matrix.hpp"
+#include "core/line/kinematics.hpp"
+#include "core/model/model.hpp"
+#include "core/line/node_forces.hpp"
+#include "core/sea/ocean.hpp"
+
+namespace buoysim {
+
+class Dynamics {
+ public:
+  // ocean: the model's own for dynamics, or model.ocean.withoutWaves() for statics.
+  Dynamics(const Model& model, const Ocean& ocean);
+
+  // dy/dt with the rope's strain memory frozen at maxStrain.
+  void derivatives(double t_s, std::span<const double> y, std::span<const double> maxStrain, std::span<double> dydt);
+
+  // The v rows of d(dy/dt)/dy at the same point, analytically (jacobian.hpp), into a
+  // zeroed KinematicMatrix of the state's nodes (k = 3).
+  void jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain, KinematicMatrix& matrix);
+
+  // Net force on every node (N), inertia excluded; node n holds the load on the anchor.
+  const NodeForces& netForces(double t_s, std::span<const double> y, std::span<const double> maxStrain);
+
+  // Results of the last evaluation.
+  const Kinematics& kinematics() const { return kin_; }
+  std::span<const double> tension_N() const { return tension_N_; }
+  double buoyDraft_m() const { return draft_m_; }
+  // A prescribed top: the line's load on the fairlead (N, Z down) at the state of the last
+  // netForces (at t_s), its pull on the top node less that node's inertia; zero for a buoy.
+  Vec3 fairleadForce_N(double t_s) const;
+  const Model& model() const { return model_; }
+  const Ocean& ocean() const { return ocean_; }
+
+ private:
+  const Model& model_;
+  Ocean ocean_;
+  Ocean lineOcean_;  // what the line's drag sees: ocean_, or its current alone (waves.on_line false)
+  Kinematics kin_;
+  NodeForces forces_;
+  std::vector<double> tension_N_;
+  std::vector<Vec3> weight_N_;  // constant (W - B) per node, +Z down (eq. 22-24)
+  ForceJacobian forceJacobian_;
+  std::vector<Vec3> acceleration_m_s2_;  // per free node of the last netForces (M a = F)
+  double draft_m_ = 0.0;
+};
+
+// Evaluates the dynamics at (t, y) and records the result as a Frame.
+Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, std::span<const double> maxStrain);
+
+// tension: (model, kinematics, maxStrain) -> element tensions T_K + T_D   [eq. 3-14]
+void computeTensions(const Model& model, const Kinematics& kin, std::span<const double> maxStrain,
+                     std::span<double> tension_N);
+
+// Adds each element's tension to its nodes: pulls node e towards e+1 and back (eq. 1-2).
+void addTensions(const Kinematics& kin, std::span<const double> tension_N, NodeForces& forces);
+
+}  // namespace buoysim

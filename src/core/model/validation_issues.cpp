@@ -1,0 +1,66 @@
+#include "core/model/validation_issues.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+namespace buoysim {
+
+std::string number(double value) {
+  std::array<char, 32> text{};
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+  return std::string(text.data(), result.ptr);
+}
+
+std::string approx(double value) {
+  std::array<char, 32> text{};
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value,
+                                    std::chars_format::general, 4);
+  return std::string(text.data(), result.ptr);
+}
+
+void IssueList::add(FieldRef field, std::string message, const std::vector<FieldRef>& dependsOn) {
+  std::vector<std::string> dependencies;
+  dependencies.reserve(dependsOn.size());
+  for (const FieldRef& other : dependsOn) dependencies.push_back(keyPathOf_(other));
+  issues_.push_back({keyPathOf_(field), std::move(message), std::move(dependencies)});
+}
+
+bool IssueList::finite(const double& member) {
+  if (std::isfinite(member)) return true;
+  add(fieldRef(member), "expected a finite number, found " + number(member));
+  return false;
+}
+
+bool IssueList::positive(const double& member) {
+  if (!finite(member)) return false;
+  if (member > 0.0) return true;
+  add(fieldRef(member), "expected a value > 0, found " + number(member));
+  return false;
+}
+
+bool IssueList::nonNegative(const double& member) {
+  if (!finite(member)) return false;
+  if (member >= 0.0) return true;
+  add(fieldRef(member), "expected a value >= 0, found " + number(member));
+  return false;
+}
+
+namespace {
+
+template <class Def>
+std::string requireKeyPath(const Def& def, FieldRef member, const std::string& prefix) {
+  if (std::optional<std::string> path = keyPathIn(def, member, prefix)) return *path;
+  throw std::logic_error("validation names a value that is no member of the def under validation");
+}
+
+}  // namespace
+
+std::string keyPathOfMember(const ModelDef& def, FieldRef member) { return requireKeyPath(def, member, ""); }
+
+std::string keyPathOfMember(const SimulationDef& def, FieldRef member) {
+  return requireKeyPath(def, member, std::string(kSimulationKey) + ".");
+}
+
+}  // namespace buoysim

@@ -1,0 +1,242 @@
+#include "core/statics/statics.hpp"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/line/dynamics.hpp"
+#include "core/model/state.hpp"
+#include "core/statics/statics_shooting.hpp"
+
+namespace buoysim {
+
+namespace {
+
+// The static problem: net nodal forces F(q) of the free-node coordinates q (perNode() per
+// node, StaticCoordinates), zero velocities, calm water, virgin curve (strain memory 0).
+class StaticProblem {
+ public:
+  StaticProblem(const Model& model, const StaticCoordinates& coordinates)
+      : n_(model.elementCount()),
+        first_(model.firstFreeNode()),
+        coordinates_(coordinates),
+        dynamics_(model, model.ocean.withoutWaves()),
+        y_(model.stateSize(), 0.0),
+        firstLoading_(model.elementCount(), 0.0) {
+    // A prescribed top is held where its motion starts (t = 0): not an unknown.
+    if (first_ > 0) StateLayout::setPosition(y_, 0, model.top.at(0.0).position_m);
+  }
+
+  int perNode() const { return coordinates_.perNode(); }
+  int unknownNodes() const { return n_ - first_; }
+  int unknowns() const { return perNode() * unknownNodes(); }
+
+  // F(q) in the coordinates into force; returns the largest |component| of the full 3-D
+  // net forces (what "converged" means, whatever the coordinates).
+  double forces(const Eigen::VectorXd& q, Eigen::VectorXd& force) {
+    const int k = perNode();
+    for (int j = 0; j < unknownNodes(); ++j) StateLayout::setPosition(y_, first_ + j, coordinates_.position(q.data() + k * j));
+    const NodeForces& f = dynamics_.netForces(0.0, y_, firstLoading_);
+    force.resize(unknowns());
+    double largest_N = 0.0;
+    for (int j = 0; j < unknownNodes(); ++j) {
+      coordinates_.project(f.force_N[first_ + j], force.data() + k * j);
+      largest_N = std::max(largest_N, f.force_N[first_ + j].lpNorm<Eigen::Infinity>());
+    }
+    return std::isfinite(force.sum()) ? largest_N : std::numeric_limits<double>::infinity();
+  }
+
+  // dF/dq by forward differences. Node i's force depends only on nodes i-1..i+1, so the
+  // coordinates of every third node are perturbed together: 3 x perNode evaluations in all.
+  Eigen::SparseMatrix<double> jacobian(const Eigen::VectorXd& q, const Eigen::VectorXd& f0) {
+    const int k = perNode();
+    const int m = unknownNodes();
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<size_t>(3 * k * k * m));
+    Eigen::VectorXd perturbed = q;
+    Eigen::VectorXd f1;
+    for (int colour = 0; colour < 3; ++colour) {
+      for (int axis = 0; axis < k; ++axis) {
+        perturbed = q;
+        for (int j = colour; j < m; j += 3) perturbed[k * j + axis] += step_m(q[k * j + axis]);
+        forces(perturbed, f1);
+        for (int j = colour; j < m; j += 3) {
+          const int column = k * j + axis;
+          const double h = perturbed[column] - q[column];
+          for (int i = std::max(0, j - 1); i <= std::min(m - 1, j + 1); ++i)
+            for (int r = 0; r < k; ++r) entries.emplace_back(k * i + r, column, (f1[k * i + r] - f0[k * i + r]) / h);
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> jac(unknowns(), unknowns());
+    jac.setFromTriplets(entries.begin(), entries.end());
+    return jac;
+  }
+
+  std::span<const double> state() const { return y_; }
+
+ private:
+  static double step_m(double value) { return 1e-9 * (1.0 + std::abs(value)); }
+
+  int n_;
+  int first_;  // the first unknown node: 1 with a prescribed top
+  StaticCoordinates coordinates_;
+  Dynamics dynamics_;
+  std::vector<double> y_;
+  std::vector<double> firstLoading_;
+};
+
+// The horizontal unit vector along the depth-averaged flow: in a plane, its heading or the
+// opposite one (a uniform current of negative speed); +X if the mean flow vanishes.
+Vec3 downstreamHeading(const Model& model, const StaticCoordinates& coordinates) {
+  Vec3 meanFlow = Vec3::Zero();
+  for (int sample = 0; sample <= 20; ++sample)
+    meanFlow += model.ocean.current().velocity_m_s(model.anchor_m.z() * sample / 20.0);
+  if (coordinates.planar) return (meanFlow.dot(coordinates.heading) < 0.0 ? -1.0 : 1.0) * coordinates.heading;
+  const double speed_m_s = horizontalLength(meanFlow);
+  return speed_m_s > 0.0 ? Vec3(meanFlow / speed_m_s) : Vec3(Vec3::UnitX());
+}
+
+// A straight line from the anchor up to a buoy floating at its free draft: unstrained and
+// inclined along the plane's heading when a current will push it sideways; vertical (and
+// slack if the rope is longer than the depth) in still water, where nothing pushes sideways
+// and the line stays in the vertical through the anchor by symmetry. For a 3-D solve the
+// line leans along the surface current.
+Eigen::VectorXd fairleadGuess(const Model& model, const StaticCoordinates& coordinates);
+
+Eigen::VectorXd initialGuess(const Model& model, const StaticCoordinates& coordinates) {
+  const int n = model.elementCount();
+  const int k = coordinates.perNode();
+  if (model.prescribedTop()) return fairleadGuess(model, coordinates);
+  const double freeDraft_m = std::min(model.buoy.height_m, model.buoy.mass_kg * model.ocean.gravity_m_s2() /
+                                                               model.buoy.buoyancyCoeff_N_m);
+  const double totalLength_m = model.nodeArc_m[n];
+  const double rise_m = std::max(model.anchor_m.z() - freeDraft_m, 0.0);
+  const bool reaches = totalLength_m > rise_m;
+  const bool stillWater = model.ocean.current().isCalm();
+  const double offset_m = reaches && !stillWater ? std::sqrt(totalLength_m * totalLength_m - rise_m * rise_m) : 0.0;
+  const Vec3 downstream = downstreamHeading(model, coordinates);
+  const double top_z_m = reaches ? freeDraft_m : model.anchor_m.z() - totalLength_m;
+  Eigen::VectorXd q(k * n);
+  for (int i = 0; i < n; ++i) {
+    const double fraction = model.nodeArc_m[i] / totalLength_m;  // 0 at the buoy
+    const Vec3 point = offset_m * (1.0 - fraction) * downstream +
+                       Vec3(0.0, 0.0, top_z_m + (model.anchor_m.z() - top_z_m) * fraction);
+    coordinates.project(point, q.data() + k * i);
+  }
+  return q;
+}
+
+// A prescribed top: the straight chord from the top to the anchor, bowed sideways along the
+// depth-averaged flow by a parabola that takes up the line's length beyond the chord (a slack
+// straight line would leave the iteration a singular start).
+Eigen::VectorXd fairleadGuess(const Model& model, const StaticCoordinates& coordinates) {
+  const int n = model.elementCount();
+  const int k = coordinates.perNode();
+  const Vec3 top_m = model.top.at(0.0).position_m;
+  const Vec3 chord_m = model.anchor_m - top_m;
+  const double chordLength_m = chord_m.norm();
+  const double lineLength_m = model.nodeArc_m[n];
+  Vec3 side = downstreamHeading(model, coordinates);
+  side -= side.dot(chord_m) / (chordLength_m * chordLength_m) * chord_m;  // normal to the chord
+  side = side.norm() > 1e-9 ? Vec3(side.normalized()) : Vec3(Vec3::UnitZ());
+  // A parabola of sag s over a chord c is sqrt(1 + 16 s^2 / (3 c^2)) c long, to first order.
+  const double excess = std::max(lineLength_m / chordLength_m - 1.0, 0.0);
+  const double sag_m = chordLength_m * std::sqrt(3.0 * excess / 8.0);
+  Eigen::VectorXd q(k * (n - 1));
+  for (int i = 1; i < n; ++i) {
+    const double fraction = model.nodeArc_m[i] / lineLength_m;
+    const Vec3 point = top_m + fraction * chord_m + 4.0 * sag_m * fraction * (1.0 - fraction) * side;
+    coordinates.project(point, q.data() + k * (i - 1));
+  }
+  return q;
+}
+
+}  // namespace
+
+double staticForceScale_N(const Model& model) {
+  double scale_N = model.buoy.buoyancyCoeff_N_m * model.buoy.height_m;
+  for (double weight_N : model.netWeight_N) scale_N += std::abs(weight_N);
+  for (double weight_N : model.clumpNetWeight_N) scale_N += std::abs(weight_N);
+  return scale_N;
+}
+
+// Pseudo-transient continuation (Kelley & Keyes 1998): each iteration solves
+// (mu I - J) dq = F(q), i.e. an implicit-Euler step of the over-damped motion dq/dtau = F,
+// with mu = 1/dtau. mu shrinks as the residual falls (switched evolution relaxation), so the
+// iteration turns into Newton's method near the solution while slack or folded parts of a
+// buoyant line, where J is singular, are carried along by the regularisation.
+StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) {
+  const StaticCoordinates coordinates = staticCoordinatesFor(model);
+  StaticProblem problem(model, coordinates);
+  Eigen::VectorXd q = initialGuess(model, coordinates);
+  // Shooting gives the equilibrium directly when the whole line hangs free of the seabed;
+  // the iteration below then only confirms it (or, with seabed contact, does the work).
+  const bool stillWater = model.ocean.current().isCalm();
+  const auto solution = model.prescribedTop() ? std::nullopt  // shooting varies the buoy's position
+                        : stillWater          ? stillWaterStaticLine(model, coordinates)
+                                              : shootStaticLine(model, coordinates, q.head(coordinates.perNode()));
+  if (solution) q = *solution;
+  const bool shot = solution.has_value();
+  Eigen::VectorXd force, trialForce;
+  double residual_N = problem.forces(q, force);
+  double norm_N = force.norm();
+  double mu_N_m = shot ? 1e-3 : 1e2;
+  constexpr double kMaxMove_m = 2.0;  // per node and iteration: keeps early steps physical
+  Eigen::SparseMatrix<double> identity(problem.unknowns(), problem.unknowns());
+  identity.setIdentity();
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+
+  StaticsResult result;
+  result.tolerance_N = std::max(settings.forceTolerance_N, settings.relativeForceTolerance * staticForceScale_N(model));
+  int iteration = 0;
+  for (; iteration < settings.maxIterations && residual_N > result.tolerance_N; ++iteration) {
+    const Eigen::SparseMatrix<double> jac = problem.jacobian(q, force);
+    bool accepted = false;
+    for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+      solver.compute(mu_N_m * identity - jac);
+      if (solver.info() == Eigen::Success) {
+        Eigen::VectorXd step = solver.solve(force);
+        const double largestMove_m = step.lpNorm<Eigen::Infinity>();
+        if (largestMove_m > kMaxMove_m) step *= kMaxMove_m / largestMove_m;
+        // Backtrack along the step before shortening the pseudo-time step: near a slack
+        // element's kink a full step can overshoot while the direction is still good.
+        for (double fraction = 1.0; fraction >= 0.125 && !accepted; fraction *= 0.5) {
+          const Eigen::VectorXd trial = q + fraction * step;
+          const double trialResidual_N = problem.forces(trial, trialForce);
+          const double trialNorm_N = trialForce.norm();
+          if (!(std::isfinite(trialNorm_N) && trialNorm_N < norm_N)) continue;
+          // Switched evolution relaxation, at least halving the regularisation after a full
+          // step, so that flat directions (weak current, long soft lines) do not crawl.
+          if (fraction == 1.0) mu_N_m *= std::clamp(trialNorm_N / norm_N, 0.1, 0.5);
+          q = trial;
+          force = trialForce;
+          norm_N = trialNorm_N;
+          residual_N = trialResidual_N;
+          accepted = true;
+        }
+        if (accepted) continue;
+      }
+      mu_N_m = std::max(4.0 * mu_N_m, 1e-2);
+    }
+    if (!accepted) break;
+  }
+  residual_N = problem.forces(q, force);
+
+  result.converged = residual_N <= result.tolerance_N;
+  result.iterations = iteration;
+  result.residual_N = residual_N;
+  result.state.time_s = 0.0;
+  result.state.y.assign(problem.state().begin(), problem.state().end());
+  // Dynamics starts from this first loading: every element remembers its static strain.
+  Dynamics dynamics(model, model.ocean.withoutWaves());
+  const std::vector<double> firstLoading(model.elementCount(), 0.0);
+  result.frame = captureFrame(dynamics, 0.0, result.state.y, firstLoading);
+  result.state.maxStrain.resize(model.elementCount());
+  for (int e = 0; e < model.elementCount(); ++e) result.state.maxStrain[e] = std::max(0.0, result.frame.elementStrain[e]);
+  return result;
+}
+
+}  // namespace buoysim

@@ -1,0 +1,36 @@
+// Static equilibrium in the mean current, waves off: the start of every dynamic run.
+#pragma once
+
+#include "core/frame.hpp"
+#include "core/model/model.hpp"
+#include "core/model/state.hpp"
+
+namespace buoysim {
+
+struct StaticsSettings {
+  // Converged when the largest net nodal force is below the larger of forceTolerance_N and
+  // relativeForceTolerance x the system's force scale (staticForceScale_N): a large buoy on
+  // chain carries 1e6 N, whose sums round off near 1e-6 N, so the floor must scale with it.
+  double forceTolerance_N = 1e-6;
+  double relativeForceTolerance = 1e-11;
+  int maxIterations = 2000;
+};
+
+// The forces the statics balance, summed without sign: the buoy hull's full buoyancy
+// (B_Z H_b), and the net weights of the elements and clumps.
+double staticForceScale_N(const Model& model);
+
+struct StaticsResult {
+  bool converged = false;
+  int iterations = 0;
+  double residual_N = 0.0;  // largest net force on any free node at the end
+  double tolerance_N = 0.0;  // what residual_N had to reach (StaticsSettings)
+  State state;              // zero velocities; maxStrain = the static strains (first loading)
+  Frame frame;              // the equilibrium profile and tensions
+};
+
+// Solves on the virgin (first-loading) curve, then sets each element's strain memory to its
+// static strain. Robust for slack and folded buoyant lines (pseudo-transient continuation).
+StaticsResult solveStatics(const Model& model, const StaticsSettings& settings = {});
+
+}  // namespace buoysim

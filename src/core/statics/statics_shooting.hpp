@@ -1,0 +1,30 @@
+// Cable statics by shooting: from a guessed buoy position, march down the line node by node
+// (each element's tension vector follows from the equilibrium of the node above it), and
+// adjust the buoy position until the line ends on the anchor. The classic way to solve a
+// cable's statics; it resolves the long, soft lateral modes of a weakly loaded buoyant line
+// that a Newton iteration on node positions can only crawl through.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "core/model/model.hpp"
+#include "core/statics/static_coordinates.hpp"
+
+namespace buoysim {
+
+// Node coordinates (coordinates.perNode() per free node 0..n-1, interleaved) of the
+// equilibrium in the mean current without waves, or nothing if shooting did not reach the
+// anchor (e.g. seabed contact). guessTop: the buoy's coordinates to start from.
+std::optional<Eigen::VectorXd> shootStaticLine(const Model& model, const StaticCoordinates& coordinates,
+                                               const Eigen::VectorXd& guessTop);
+
+// Still water: every tension vector is vertical and the line lies in the vertical through
+// the anchor. A buoyant part folds back on itself; the shot's end point is then a staircase
+// in the buoy's draft (one step per element turning over at the fold). The draft is found by
+// bisection at the step, and the element at the fold's tip takes up the remaining mismatch
+// by going slack (an exact equilibrium: a slack element carries nothing). Nothing if the
+// line cannot be made to end on the anchor that way. Planar coordinates.
+std::optional<Eigen::VectorXd> stillWaterStaticLine(const Model& model, const StaticCoordinates& coordinates);
+
+}  // namespace buoysim
