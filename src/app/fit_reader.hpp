@@ -1,12 +1,11 @@
-// The fit file's strict YAML reading (app/fit_file): every problem logged at its file,
+// The fit file's reading (app/fit_file): the file through the one strict YAML reader
+// (scene/yaml_file.hpp), then every problem with its keys and values logged at its file,
 // line and column with the scene loader's machinery (did-you-mean for unknown keys), and
 // reading on after each, so that one pass reports them all.
 #pragma once
 
-#include <fstream>
 #include <optional>
 #include <span>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,22 +17,14 @@
 #include "scene/scene_error.hpp"
 #include "scene/suggest.hpp"
 #include "scene/tree_reader.hpp"
-#include "scene/yaml_documents.hpp"
+#include "scene/yaml_file.hpp"
 
 namespace buoysim::app {
 
 using Words = std::span<const std::string_view>;
 
-[[noreturn]] inline void failWith(const SourceLocation& where, std::string message) {
-  throw SceneError({Diagnostic{where, std::move(message)}});
-}
-
-inline std::string readText(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+// The scene file's text, read as the scene loader reads it.
+inline std::string readText(const std::string& path) { return readYamlFileText(path, kSceneFile); }
 
 // Reads the fit file's YAML with every problem logged at its line and column, reading on
 // after each, so that one pass reports them all.
@@ -48,25 +39,7 @@ class FitReader {
   void error(const SourceLocation& where, std::string message) { log_.error(where, std::move(message)); }
   ReadLog& log() { return log_; }
 
-  YAML::Node parse() {
-    if (!std::ifstream(path_, std::ios::binary)) failWith({path_}, "cannot open the fit file");
-    YAML::Node root;
-    try {
-      root = readYamlDocuments(readText(path_)).first;
-    } catch (const YAML::Exception& problem) {
-      // "line.segments[0].length_m" inside {...} reads as the start of a list.
-      const bool flowIndex = problem.msg.find("flow") != std::string::npos;
-      failWith(source_.at(problem.mark),
-               fmt::format("invalid YAML: {}{}", problem.msg,
-                           flowIndex ? " (a key path with [i] inside {...} must be quoted, e.g. "
-                                       "{key: \"line.segments[0].length_m\", ...}, or written in block style)"
-                                     : ""));
-    }
-    if (!root || !root.IsMap())
-      failWith(root ? at(root) : SourceLocation{path_},
-               "expected a mapping with 'name', 'scene', 'parameters' and 'cases'");
-    return root;
-  }
+  YAML::Node parse() { return readYamlFile(path_, kFitFile); }
 
   // Whether node is a mapping whose keys are all in known (each unknown key is logged,
   // with a suggestion when one is close). what names the place in messages.
@@ -75,14 +48,8 @@ class FitReader {
       error(node, fmt::format("{}: expected a mapping, found {}", what, describeNode(node)));
       return false;
     }
-    std::vector<std::string> seen;
     for (const auto& pair : node) {
       const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : std::string();
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-        error(pair.first, fmt::format("duplicate key '{}' in {}", key, what));
-        continue;
-      }
-      seen.push_back(key);
       if (std::find(known.begin(), known.end(), key) != known.end()) continue;
       if (auto suggestion = closestMatch(key, known))
         error(pair.first, fmt::format("unknown key '{}' in {} (did you mean '{}'?)", key, what, *suggestion));
@@ -137,7 +104,8 @@ class FitReader {
     return list;
   }
 
-  // The key paths of a `set:` mapping, each once, with the values written for them.
+  // The key paths of a `set:` mapping (each once: the file's reader refuses a key given
+  // twice), with the values written for them.
   std::vector<FitOverride> overrides(const YAML::Node& node, std::string_view what) {
     std::vector<FitOverride> entries;
     if (!node) return entries;
@@ -147,13 +115,6 @@ class FitReader {
     }
     for (const auto& pair : node) {
       const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : std::string();
-      const auto duplicate =
-          std::find_if(entries.begin(), entries.end(), [&](const FitOverride& entry) { return entry.keyPath == key; });
-      if (duplicate != entries.end()) {
-        error(pair.first, fmt::format("duplicate key path '{}' in {} (first given at {}:{})", key, what,
-                                      duplicate->keyMark.line + 1, duplicate->keyMark.column + 1));
-        continue;
-      }
       entries.push_back({key, pair.first.Mark(), pair.second});
     }
     return entries;

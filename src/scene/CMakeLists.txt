@@ -10,6 +10,7 @@ add_library(buoysim_scene STATIC
   scene_validation.cpp
   scene_json.cpp
   yaml_documents.cpp
+  yaml_file.cpp
   scene_loader.cpp
   data_table_file.cpp
   wave_table_file.cpp

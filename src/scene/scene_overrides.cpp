@@ -11,6 +11,7 @@
 #include "scene/key_path.hpp"
 #include "scene/suggest.hpp"
 #include "scene/tree_reader.hpp"
+#include "scene/yaml_file.hpp"
 
 namespace buoysim {
 
@@ -83,16 +84,22 @@ void applyOverride(std::string_view argument, SceneDef& scene, ReadLog& log) {
   const std::size_t equals = argument.find('=');
   if (equals == std::string_view::npos)
     return log.error(at, "expected key.path=value, e.g. --set waves.height_m=2");
+  const std::string_view keyPath = argument.substr(0, equals);
   std::string problem;
-  const auto steps = parsePath(argument.substr(0, equals), problem);
+  const auto steps = parsePath(keyPath, problem);
   if (!steps) return log.error(at, fmt::format("malformed key path: {}", problem));
-  YAML::Node value;
+  YamlDocuments value;
   try {
-    value = YAML::Load(std::string(argument.substr(equals + 1)));
+    value = readYamlDocuments(std::string(argument.substr(equals + 1)), keyPath);
   } catch (const YAML::Exception& error) {
     return log.error(at, fmt::format("the value is not valid YAML: {}", error.msg));
   }
-  OverrideWalk(reader, log, value, YAML::Mark::null_mark()).apply(scene, *steps, "");
+  for (const DuplicateKey& duplicate : value.duplicateKeys) {
+    const Diagnostic diagnostic = duplicateKeyDiagnostic(duplicate, reader.source());
+    log.error(diagnostic.where, diagnostic.message, keyPath);  // not applied: validation leaves it alone
+  }
+  if (!value.duplicateKeys.empty()) return;
+  OverrideWalk(reader, log, value.first, YAML::Mark::null_mark()).apply(scene, *steps, "");
 }
 
 void applyOverrideNode(std::string_view keyPath, const YAML::Mark& keyMark, const YAML::Node& value,

@@ -16,15 +16,9 @@ bool isDigits(std::string_view text) {
 
 }  // namespace
 
-SourceLocation NodeSource::at(const YAML::Mark& mark) const {
-  if (!hasPositions_ || mark.is_null()) return SourceLocation{name_};
-  return SourceLocation{name_, mark.line + 1, mark.column + 1};
-}
-
 std::vector<TreeReader::Entry> TreeReader::entriesOf(const YAML::Node& mapping, const std::string& path,
                                                      const std::vector<std::string_view>& known) {
   std::vector<Entry> entries;
-  std::vector<Entry> written;  // every key as written, known or not, to find duplicates
   for (const auto& pair : mapping) {
     const YAML::Node& keyNode = pair.first;
     const SourceLocation at = source_.at(keyNode.Mark());
@@ -33,17 +27,8 @@ std::vector<TreeReader::Entry> TreeReader::entriesOf(const YAML::Node& mapping, 
       continue;
     }
     const std::string& key = keyNode.Scalar();
-    const std::string keyPath = childKey(path, key);
-    if (const Entry* first = findEntry(written, key)) {
-      const YAML::Mark firstMark = first->keyNode.Mark();
-      const std::string firstPlace =
-          source_.hasPositions() ? fmt::format(" (first given at {}:{})", firstMark.line + 1, firstMark.column + 1) : "";
-      log_.error(at, fmt::format("duplicate key '{}' {}{}", key, placeOf(path), firstPlace), keyPath);
-      continue;
-    }
-    written.push_back({key, keyNode, pair.second});
     if (std::find(known.begin(), known.end(), key) != known.end()) {
-      entries.push_back(written.back());
+      entries.push_back({key, keyNode, pair.second});
       continue;
     }
     if (isDigits(key)) {

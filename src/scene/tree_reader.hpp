@@ -1,7 +1,8 @@
 // Reads a YAML tree into the scene defs by walking their field tables (scene_schema.hpp).
 // Every problem is logged with its position and reading goes on, so that one pass
-// reports all of them: unknown keys (with a suggestion), duplicate keys, missing required
-// keys, keys that do not apply, and values of the wrong type.
+// reports all of them: unknown keys (with a suggestion), missing required keys, keys that
+// do not apply, and values of the wrong type. (A key given twice is refused before, by the
+// file's reader, scene/yaml_file.hpp, or the --set parser.)
 #pragma once
 
 #include <string>
@@ -14,29 +15,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "scene/key_path.hpp"
+#include "scene/node_source.hpp"
 #include "scene/read_log.hpp"
 #include "scene/scalar_parse.hpp"
 #include "scene/scene_schema.hpp"
 
 namespace buoysim {
-
-// Where nodes come from: a file (each node at its own line and column) or a --set
-// argument (every node at the argument as a whole).
-class NodeSource {
- public:
-  static NodeSource file(std::string path) { return NodeSource(std::move(path), true); }
-  static NodeSource argument(std::string text) { return NodeSource(std::move(text), false); }
-
-  const std::string& name() const { return name_; }
-  bool hasPositions() const { return hasPositions_; }
-  // yaml-cpp marks are 0-based; a null mark (-1) has no position.
-  SourceLocation at(const YAML::Mark& mark) const;
-
- private:
-  NodeSource(std::string name, bool hasPositions) : name_(std::move(name)), hasPositions_(hasPositions) {}
-  std::string name_;
-  bool hasPositions_ = false;
-};
 
 // Whole: the node gives the whole record, required keys are checked.
 // Update: a --set changes only the keys it names in a record already read.
@@ -71,8 +55,8 @@ class TreeReader {
     YAML::Node value;
   };
 
-  // The keys of a mapping, each once: duplicates, unknown keys and keys that are not
-  // words are logged and left out.
+  // The known keys of a mapping: unknown keys and keys that are not words are logged and
+  // left out.
   std::vector<Entry> entriesOf(const YAML::Node& mapping, const std::string& path,
                                const std::vector<std::string_view>& known);
   static const Entry* findEntry(const std::vector<Entry>& entries, std::string_view key);

@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -18,6 +16,7 @@
 #include "scene/scene_validation.hpp"
 #include "scene/suggest.hpp"
 #include "scene/tree_reader.hpp"
+#include "scene/yaml_file.hpp"
 
 namespace buoysim::app {
 
@@ -25,26 +24,6 @@ namespace {
 
 constexpr std::array<std::string_view, 5> kSweepKeys = {"name", "description", "scene", "set", "vary"};
 constexpr std::size_t kMaxAxes = 2;
-
-[[noreturn]] void failWith(const SourceLocation& where, std::string message) {
-  throw SceneError({Diagnostic{where, std::move(message)}});
-}
-
-YAML::Node parseSweepFile(const std::string& path, const NodeSource& source) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) failWith({path}, "cannot open the sweep file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& error) {
-    failWith(source.at(error.mark), fmt::format("invalid YAML: {}", error.msg));
-  }
-  if (!root.IsMap())
-    failWith(source.at(root.Mark()), "expected a mapping with 'name', 'scene' and 'vary'");
-  return root;
-}
 
 // A key path and the node written for it, with where the key was written.
 struct KeyedNode {
@@ -65,14 +44,6 @@ std::vector<KeyedNode> entriesOfMapping(const YAML::Node& mapping, const std::st
     if (!pair.first.IsScalar()) {
       log.error(source.at(pair.first.Mark()), fmt::format("{}: expected a key path, found {}", what,
                                                           describeNode(pair.first)));
-      continue;
-    }
-    const auto duplicate = std::find_if(entries.begin(), entries.end(),
-                                        [&](const KeyedNode& e) { return e.keyPath == pair.first.Scalar(); });
-    if (duplicate != entries.end()) {
-      log.error(source.at(pair.first.Mark()),
-                fmt::format("duplicate key path '{}' in {} (first given at {}:{})", pair.first.Scalar(), what,
-                            duplicate->keyMark.line + 1, duplicate->keyMark.column + 1));
       continue;
     }
     entries.push_back({pair.first.Scalar(), pair.first.Mark(), pair.second});
@@ -156,7 +127,7 @@ std::string unitOfKeyPath(const std::string& keyPath) {
 SweepDef loadSweep(const std::string& path, const std::vector<std::string>& sceneOverrides,
                    const std::string& scenePath) {
   const NodeSource source = NodeSource::file(path);
-  const YAML::Node root = parseSweepFile(path, source);
+  const YAML::Node root = readYamlFile(path, kSweepFile);
   ReadLog log;
   checkTopLevelKeys(root, source, log);
 

@@ -152,6 +152,8 @@ const BadScene kBadScenes[] = {
      "6:16: error: simulation.output_dt_s: expected 0 < output_dt_s <= duration_s = 10, found 20"},
     {"DuplicateKey", "name: test\nwaves:\n  height_m: 1\n  height_m: 2\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
      "4:3: error: duplicate key 'height_m' in waves (first given at 3:3)"},
+    {"DuplicateKeyInAListEntry", "name: test\nline:\n  segments:\n    - {type: synthetic, length_m: 80, length_m: 90}\n",
+     "4:39: error: duplicate key 'length_m' in line.segments[0] (first given at 4:25)"},
     {"YamlSyntaxError", "name: test\nwater: {depth_m: 60\nline: 3\n", "3:5: error: invalid YAML: end of map flow not found"},
     {"BadName", "name: my run\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
      "1:7: error: name: expected a name of letters, digits, '_', '-' and '.' not starting with '.' (it names the "
@@ -298,6 +300,14 @@ TEST_F(SceneFiles, OverrideMalformed) {
             "--set waves.height_m.x=5: error: waves.height_m is a single value: it has no key 'x'");
   EXPECT_EQ(errorsOf(path, {"waves.height_m=[1"}),
             "--set waves.height_m=[1: error: the value is not valid YAML: end of sequence flow not found");
+}
+
+TEST_F(SceneFiles, OverrideWithADuplicateKeyIsRefused) {
+  EXPECT_EQ(errorsOf(write(kValidScene), {"waves={height_m: 1, height_m: 2}"}),
+            "--set waves={height_m: 1, height_m: 2}: error: duplicate key 'height_m' in waves");
+  EXPECT_EQ(errorsOf(write(kValidScene), {"line.segments=[{type: chain, type: wire, length_m: 80}]"}),
+            "--set line.segments=[{type: chain, type: wire, length_m: 80}]: error: duplicate key 'type' in "
+            "line.segments[0]");
 }
 
 TEST_F(SceneFiles, OverrideIsValidatedWhereItWasGiven) {

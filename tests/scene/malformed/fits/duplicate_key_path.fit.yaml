@@ -1,0 +1,11 @@
+name: malformed
+scene: ../../../../scenes/paper.yaml
+set:
+  line.elements: 10
+  line.elements: 20
+parameters:
+  - {key: buoy.mass_kg, bounds: [150, 600]}
+cases:
+  - name: calm
+    targets:
+      - {output: top_tension, statistic: mean, value: 100}

@@ -1,0 +1,2 @@
+- name: malformed
+  scene: ../../../../scenes/paper.yaml

@@ -1,0 +1,9 @@
+name: malformed
+scene: ../../../../scenes/paper.yaml
+vary:
+  current.speed_m_s: [0.5, 1.0]
+---
+name: malformed
+scene: ../../../../scenes/paper.yaml
+vary:
+  current.speed_m_s: [0.5, 1.0]

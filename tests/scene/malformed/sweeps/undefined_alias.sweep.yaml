@@ -1,0 +1,5 @@
+name: malformed
+scene: ../../../../scenes/paper.yaml
+set: *settings
+vary:
+  current.speed_m_s: [0.5, 1.0]
