@@ -63,6 +63,12 @@ std::optional<std::string> closestMatch(std::string_view word,
   return best;
 }
 
+std::string decimalCommaHint(std::string_view key) {
+  const bool digits = !key.empty() && std::all_of(key.begin(), key.end(),
+                                                  [](unsigned char c) { return std::isdigit(c) != 0; });
+  return digits ? " (inside {...} a ',' separates entries: write decimals with '.', e.g. 1.5)" : "";
+}
+
 std::string joinWords(std::span<const std::string_view> words) {
   std::string text;
   for (std::string_view word : words) {

@@ -1,20 +1,10 @@
 #include "scene/tree_reader.hpp"
 
 #include <algorithm>
-#include <cctype>
 
 #include "scene/suggest.hpp"
 
 namespace buoysim {
-
-namespace {
-
-bool isDigits(std::string_view text) {
-  return !text.empty() &&
-         std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
-}
-
-}  // namespace
 
 std::vector<TreeReader::Entry> TreeReader::entriesOf(const YAML::Node& mapping, const std::string& path,
                                                      const std::vector<std::string_view>& known) {
@@ -31,12 +21,9 @@ std::vector<TreeReader::Entry> TreeReader::entriesOf(const YAML::Node& mapping, 
       entries.push_back({key, keyNode, pair.second});
       continue;
     }
-    if (isDigits(key)) {
-      // "{depth_m: 1,5}" reads as depth_m: 1 and a key '5': a decimal comma in a flow mapping.
-      log_.error(at, fmt::format("unknown key '{}' {} (inside {{...}} a ',' separates entries: write decimals "
-                                 "with '.', e.g. 1.5)",
-                                 key, placeOf(path)),
-                 path);
+    if (const std::string hint = decimalCommaHint(key); !hint.empty()) {
+      // Not a misspelt key but a value cut in two: the section's values are not validated.
+      log_.error(at, fmt::format("unknown key '{}' {}{}", key, placeOf(path), hint), path);
     } else if (auto suggestion = closestMatch(key, known)) {
       log_.error(at, fmt::format("unknown key '{}' {} (did you mean '{}'?)", key, placeOf(path), *suggestion));
     } else {

@@ -16,6 +16,7 @@
 
 #include "scene/key_path.hpp"
 #include "scene/scalar_parse.hpp"
+#include "scene/suggest.hpp"
 #include "scene/utf8.hpp"
 
 namespace buoysim {
@@ -97,8 +98,8 @@ Diagnostic duplicateKeyDiagnostic(const DuplicateKey& duplicate, const NodeSourc
       source.hasPositions()
           ? fmt::format(" (first given at {}:{})", duplicate.firstMark.line + 1, duplicate.firstMark.column + 1)
           : "";
-  return {source.at(duplicate.mark),
-          fmt::format("duplicate key '{}' {}{}", duplicate.key, placeOf(duplicate.mappingPath), firstPlace)};
+  return {source.at(duplicate.mark), fmt::format("duplicate key '{}' {}{}{}", duplicate.key, placeOf(duplicate.mappingPath),
+                                                 firstPlace, decimalCommaHint(duplicate.key))};
 }
 
 std::string readYamlFileText(const std::string& path, const YamlFileKind& kind) {

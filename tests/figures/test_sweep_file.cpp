@@ -81,6 +81,15 @@ TEST(SweepFile, InvalidValueFromValidationPointsAtTheSweepFile) {
   EXPECT_NE(message.find("test.sweep.yaml:4:"), std::string::npos) << message;
 }
 
+TEST(SweepFile, DuplicateKeyPathIsRefusedAtItsSecondPlace) {
+  const auto dir = scratchDir("duplicate");
+  const std::string message =
+      errorOf(writeSweepFile(dir, "vary:\n  current.speed_m_s: [0.5]\n  current.speed_m_s: [1.0]\n"));
+  EXPECT_NE(message.find("test.sweep.yaml:5:3: error: duplicate key 'current.speed_m_s' in vary (first given at 4:3)"),
+            std::string::npos)
+      << message;
+}
+
 TEST(SweepFile, YamlSyntaxErrorHasLineColumn) {
   const auto dir = scratchDir("syntax");
   const std::string message = errorOf(writeSweepFile(dir, "vary: {current.speed_m_s: [0.5, 1.0}\n"));

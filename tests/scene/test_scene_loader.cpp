@@ -95,6 +95,10 @@ const BadScene kBadScenes[] = {
      "name: test\nwaves: {height_m: 1,5}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
      "2:21: error: unknown key '5' in waves (inside {...} a ',' separates entries: write decimals with '.', e.g. "
      "1.5)"},
+    {"DecimalCommasInAFlowMapping",
+     "name: test\nwaves: {height_m: 1,5, period_s: 9,5}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:36: error: duplicate key '5' in waves (first given at 2:21) (inside {...} a ',' separates entries: write "
+     "decimals with '.', e.g. 1.5)"},
     {"TrailingLetters", "name: test\nwaves:\n  period_s: 12abc\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
      "3:13: error: waves.period_s: expected a number, found '12abc'"},
     {"NotANumber", "name: test\nwaves:\n  period_s: nan\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
