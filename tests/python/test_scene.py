@@ -8,8 +8,8 @@ import buoysim
 from conftest import cli_number, read_csv, read_json, run_cli
 
 
-def manifest_entries(repo):
-    for line in (repo / "tests/scene/malformed/MANIFEST").read_text().splitlines():
+def manifest_entries(repo, folder=""):
+    for line in (repo / "tests/scene/malformed" / folder / "MANIFEST").read_text().splitlines():
         if line.startswith("#") or not line.strip():
             continue
         name, where, fragment = (part.strip() for part in line.split("|", 2))
@@ -33,6 +33,26 @@ def test_scene_error_is_the_clis_message_with_line_and_column(repo, binary):
         assert cli.stderr.strip() == str(error), name
         checked += 1
     assert checked > 20
+
+
+def test_malformed_sweep_file_error_is_the_clis_message_with_line_and_column(repo, binary, tmp_path):
+    """The sweep files of the malformed-file corpus: buoysim.sweep reads them with the one
+    strict YAML reader the CLI uses, and refuses each with the CLI's message, writing nothing."""
+    checked = 0
+    for name, where, fragment in manifest_entries(repo, "sweeps"):
+        path = f"tests/scene/malformed/sweeps/{name}"
+        with pytest.raises(buoysim.SceneError) as raised:
+            buoysim.sweep(path, output_dir=str(tmp_path / "out"))
+        error = raised.value
+        line, column = (0, 0) if where == "-" else (int(part) for part in where.split(":"))
+        assert (error.file, error.line, error.column) == (path, line, column), name
+        assert fragment in str(error), name
+        cli = run_cli(binary, "sweep", path, "-o", tmp_path / "out", check=False)
+        assert cli.returncode == 2, name
+        assert cli.stderr.strip() == str(error), name
+        assert not (tmp_path / "out").exists(), name
+        checked += 1
+    assert checked >= 15
 
 
 def test_scene_error_is_a_value_error_listing_every_problem():
