@@ -64,9 +64,9 @@ std::string syntaxHint(const std::string& text, const YAML::Exception& error, co
   const std::string_view line = lineAt(text, error.mark);
   const std::string_view indent = line.substr(0, std::min(line.find_first_not_of(" \t"), line.size()));
   if (indent.find('\t') != std::string_view::npos) return " (a tab indents this line: YAML indents with spaces only)";
-  const std::size_t bracket = line.find('[');
-  const bool indexedKeyPath = bracket != std::string_view::npos && bracket > 0 &&
-                              (std::isalnum(static_cast<unsigned char>(line[bracket - 1])) || line[bracket - 1] == '_');
+  bool indexedKeyPath = false;  // a '[' right after a key's letter, as in "segments[0]"
+  for (std::size_t at = line.find('[', 1); at != std::string_view::npos && !indexedKeyPath; at = line.find('[', at + 1))
+    indexedKeyPath = std::isalnum(static_cast<unsigned char>(line[at - 1])) || line[at - 1] == '_';
   if (kind.keyPathKeys && indexedKeyPath && error.msg.find("flow") != std::string::npos)
     return " (a key path with [i] inside {...} must be quoted, e.g. {\"line.segments[0].length_m\": 80}, or "
            "written in block style)";

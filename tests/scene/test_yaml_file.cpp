@@ -113,6 +113,8 @@ TEST(YamlFile, AnUnquotedIndexedKeyPathInBracesIsNamedWhereKeysArePaths) {
   EXPECT_EQ(errorsOf(text, kSweepFile), "f.yaml:2:20: error: invalid YAML: end of map flow not found" + hint);
   EXPECT_EQ(errorsOf(text, kSceneFile), "f.yaml:2:20: error: invalid YAML: end of map flow not found");
   EXPECT_EQ(errorsOf("name: a\nset: {\"line.segments[0].length_m\": 85}\n", kSweepFile), "parsed");
+  EXPECT_EQ(errorsOf("name: a\nset: {line.clumps: [], line.segments[0].length_m: 85}\n", kSweepFile),
+            "f.yaml:2:37: error: invalid YAML: end of map flow not found" + hint);
   // An unclosed brace without a key path is only that.
   EXPECT_EQ(errorsOf("name: a\nset: {a: 1\nb: 2\n", kFitFile), "f.yaml:3:2: error: invalid YAML: end of map flow not found");
 }
