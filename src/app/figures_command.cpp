@@ -21,6 +21,16 @@
 
 namespace buoysim::app {
 
+using study::RecordedRun;
+using study::claimOutputDir;
+using study::installInterruptHandlers;
+using study::interruptExitCode;
+using study::interruptRequested;
+using study::printStatics;
+using study::requireStartableStatics;
+using study::simulateAndRecord;
+using study::writeRunFigures;
+
 namespace {
 
 struct FiguresOptions {

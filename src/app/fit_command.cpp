@@ -20,6 +20,11 @@
 
 namespace buoysim::app {
 
+using study::claimOutputDir;
+using study::installInterruptHandlers;
+using study::interruptExitCode;
+using study::interruptRequested;
+
 namespace {
 
 constexpr const char* kCacheName = "fit_cache.json";

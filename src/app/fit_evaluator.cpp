@@ -19,6 +19,11 @@
 
 namespace buoysim::app {
 
+using study::RunJob;
+using study::RunOutcome;
+using study::interruptRequested;
+using study::runInParallel;
+
 namespace {
 
 constexpr int kCacheVersion = 1;

@@ -5,6 +5,8 @@
 
 namespace buoysim::app {
 
+using study::RunOutcome;
+
 namespace {
 
 std::array<double, 4> statisticsArray(const RunningStatistics& statistics, double scale) {

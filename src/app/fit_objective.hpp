@@ -31,7 +31,7 @@ struct CaseStatistics {
   double value(FitOutput output, FitStatistic statistic) const;
 };
 
-CaseStatistics caseStatisticsOf(const RunOutcome& outcome, double hullHeight_m);
+CaseStatistics caseStatisticsOf(const study::RunOutcome& outcome, double hullHeight_m);
 CaseStatistics failedCase(std::string failure);
 nlohmann::json toJson(const CaseStatistics& statistics);
 CaseStatistics caseStatisticsFromJson(const nlohmann::json& json);

@@ -15,6 +15,8 @@
 
 namespace buoysim::app {
 
+using study::unitOfKeyPath;
+
 namespace {
 
 // A value in the unit the fit file wrote it in.

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   } catch (const buoysim::RunFileError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return checkedStdout(kExitBadInput);
-  } catch (const UsageError& e) {
+  } catch (const buoysim::study::UsageError& e) {
     fmt::print(stderr, "buoysim: error: {}\n", e.what());
     return checkedStdout(kExitBadInput);
   } catch (const std::exception& e) {

@@ -21,6 +21,15 @@
 
 namespace buoysim::app {
 
+using study::RunJob;
+using study::RunOutcome;
+using study::SweepDef;
+using study::SweepRun;
+using study::loadSweep;
+using study::meanProfileSeries;
+using study::runInParallel;
+using study::sweepTable;
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

@@ -36,6 +36,26 @@
 
 namespace buoysim::app {
 
+using study::Painter;
+using study::ProgressBar;
+using study::RecordedRun;
+using study::RunScene;
+using study::UsageError;
+using study::VideoResult;
+using study::VtkExport;
+using study::claimOutputDir;
+using study::installInterruptHandlers;
+using study::interruptRequested;
+using study::makePainter;
+using study::pollInterrupt;
+using study::printStatics;
+using study::printVideoSummary;
+using study::renderSimulatedWindow;
+using study::requireStartableStatics;
+using study::simulateAndRecord;
+using study::simulatedVideoTimes;
+using study::writeRunFigures;
+
 namespace {
 
 // The shared body of `render` (record = false) and `run` (record = true).

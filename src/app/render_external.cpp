@@ -18,6 +18,17 @@
 
 namespace buoysim::app {
 
+using study::ProgressBar;
+using study::UsageError;
+using study::VideoResult;
+using study::claimOutputDir;
+using study::fitTensionScaleTo;
+using study::installInterruptHandlers;
+using study::pollInterrupt;
+using study::printVideoSummary;
+using study::recordedVideoTimes;
+using study::renderRecordedFrames;
+
 namespace {
 
 // The run and the scene it is drawn in, with the command line's overrides applied.

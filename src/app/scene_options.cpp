@@ -8,6 +8,10 @@
 
 namespace buoysim::app {
 
+using study::RunScene;
+using study::WindowAdjustment;
+using study::loadSceneForDuration;
+
 void addSceneOptions(CLI::App& command, SceneOptions& options, SceneArgument scene) {
   CLI::Option* path = command.add_option("scene", options.scenePath, "Scene file (YAML), e.g. scenes/paper.yaml");
   if (scene == SceneArgument::Required) path->required();

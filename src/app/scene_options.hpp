@@ -25,7 +25,7 @@ enum class SceneArgument { Required, Optional };
 void addSceneOptions(CLI::App& command, SceneOptions& options, SceneArgument scene = SceneArgument::Required);
 
 // --force alone, for commands with options of their own (figures, sweep); pass the flag
-// to claimOutputDir (study/output_folder.hpp).
+// to study::claimOutputDir (study/output_folder.hpp).
 void addForceOption(CLI::App& command, bool& force);
 
 // Loads and validates the scene with the overrides, any extra ones (e.g. the video options)
@@ -41,7 +41,7 @@ void addDurationOption(CLI::App& command, double& duration_s);
 
 // loadSceneForDuration with the options' and the extra overrides; prints
 // "buoysim: note: <reason>" on stderr for each window moved. Throws SceneError on bad input.
-RunScene loadRunScene(const SceneOptions& options, const std::vector<std::string>& extraOverrides, double duration_s,
-                      bool rendersVideo);
+study::RunScene loadRunScene(const SceneOptions& options, const std::vector<std::string>& extraOverrides,
+                             double duration_s, bool rendersVideo);
 
 }  // namespace buoysim::app

@@ -18,6 +18,18 @@
 
 namespace buoysim::app {
 
+using study::RecordedRun;
+using study::RunScene;
+using study::VtkExport;
+using study::VtkExportSettings;
+using study::claimOutputDir;
+using study::installInterruptHandlers;
+using study::interruptExitCode;
+using study::interruptRequested;
+using study::printStatics;
+using study::requireStartableStatics;
+using study::simulateAndRecord;
+
 void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir) {
   const auto& run = summary["run"];
   fmt::print("run '{}': {} at t = {:.2f} s, {} steps ({} rejected), {:.2f} s wall, {:.0f}x real time ({})\n",

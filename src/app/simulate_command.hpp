@@ -30,8 +30,9 @@ struct VtkOptions {
 void addVtkOptions(CLI::App& command, VtkOptions& options);
 
 // The exporter when asked for (else null), its surface patch fixed by the statics' frame.
-std::unique_ptr<VtkExport> vtkExportFor(const VtkOptions& options, const Model& model, const SceneDef& scene,
-                                        const Frame& statics, const std::filesystem::path& outputDir);
+std::unique_ptr<study::VtkExport> vtkExportFor(const VtkOptions& options, const Model& model,
+                                               const SceneDef& scene, const Frame& statics,
+                                               const std::filesystem::path& outputDir);
 
 // Exit code for a finished run: 0, 1 (failed) or 130/143 (interrupted).
 int exitCodeFor(const SimulationResult& result);

@@ -15,6 +15,12 @@
 
 namespace buoysim::app {
 
+using study::claimOutputDir;
+using study::printStatics;
+using study::staticsJson;
+using study::staticsProblem;
+using study::writeStaticsProfile;
+
 void addStaticsCommand(CLI::App& app, int& exitCode) {
   auto options = std::make_shared<SceneOptions>();
   CLI::App* command = app.add_subcommand("statics", "Solve the static equilibrium (mean current, no waves) and "

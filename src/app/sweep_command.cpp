@@ -13,6 +13,19 @@
 
 namespace buoysim::app {
 
+using study::RunOutcome;
+using study::Shard;
+using study::SweepDef;
+using study::SweepResult;
+using study::claimOutputDir;
+using study::installInterruptHandlers;
+using study::interruptExitCode;
+using study::interruptRequested;
+using study::loadSweep;
+using study::mergeSweepShards;
+using study::parseShard;
+using study::runSweep;
+
 namespace {
 
 struct SweepOptions {

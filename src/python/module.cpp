@@ -9,7 +9,7 @@
 PYBIND11_MODULE(_buoysim, module) {
   module.doc() = "buoysim: a moored navigation buoy (Driscoll & Nahon 1996), simulated and rendered headlessly";
   // Bad input outside a scene file (an output folder holding another run's outputs).
-  pybind11::register_exception<buoysim::app::UsageError>(module, "UsageError", PyExc_ValueError);
+  pybind11::register_exception<buoysim::study::UsageError>(module, "UsageError", PyExc_ValueError);
   buoysim::python::bindScene(module);
   buoysim::python::bindRun(module);
   buoysim::python::bindStudy(module);

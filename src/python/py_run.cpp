@@ -108,24 +108,24 @@ PyRun simulateScene(const PyScene& given, double duration_s, std::optional<bool>
   run.scene.overrides = given.overrides;
   if (elementTensions)
     run.scene.overrides.push_back(fmt::format("simulation.element_tensions={}", *elementTensions ? "true" : "false"));
-  app::RunScene loaded = app::loadSceneForDuration(run.scene.path, run.scene.overrides, duration_s, false);
+  study::RunScene loaded = study::loadSceneForDuration(run.scene.path, run.scene.overrides, duration_s, false);
   run.scene.scene = loaded.scene;
   const SceneDef& scene = run.scene.scene;
   const std::filesystem::path directory = outputDir ? std::filesystem::path(*outputDir) : std::filesystem::path();
   PythonInterrupt interrupt;
-  app::RecordedRun recorded;
+  study::RecordedRun recorded;
   {
     const py::gil_scoped_release released;
-    if (!directory.empty()) app::claimOutputDir(directory, force);
+    if (!directory.empty()) study::claimOutputDir(directory, force);
     const Model model(scene.model);
     const StaticsResult statics = solveStatics(model);
-    app::requireStartableStatics(model, statics);
+    study::requireStartableStatics(model, statics);
     const std::vector<double> grid_s = outputGrid(scene.simulation);
     const FrameSink keep = [&](const Frame& frame) {
       run.frames.push_back(frame);
       return !interrupt.stopRequested();
     };
-    recorded = app::simulateAndRecord(scene, run.scene.path, model, statics, directory, grid_s, keep,
+    recorded = study::simulateAndRecord(scene, run.scene.path, model, statics, directory, grid_s, keep,
                                       loaded.adjustments, progress);
     flatten(run);
   }
@@ -134,7 +134,7 @@ PyRun simulateScene(const PyScene& given, double duration_s, std::optional<bool>
   run.failure = recorded.result.failure;
   run.summaryJson = recorded.summary.dump();
   // The CLI's notes on stderr are Python's warnings; they are in the summary too.
-  for (const app::WindowAdjustment& adjustment : loaded.adjustments)
+  for (const study::WindowAdjustment& adjustment : loaded.adjustments)
     if (PyErr_WarnEx(PyExc_UserWarning, adjustment.reason.c_str(), 1) != 0) throw py::error_already_set();
   if (run.status == "failed")
     if (PyErr_WarnEx(PyExc_RuntimeWarning, ("the run failed: " + run.failure).c_str(), 1) != 0)

@@ -123,7 +123,7 @@ void bindScene(py::module_& module) {
           const Model model(scene.scene.model);
           const StaticsResult statics = solveStatics(model);
           result.frame = statics.frame;
-          json = app::staticsJson(model, statics).dump();
+          json = study::staticsJson(model, statics).dump();
         }
         result.json = toPython(json);
         return result;

@@ -36,27 +36,27 @@ namespace {
 
 // A grid over key paths of a loaded scene, as a sweep file's `vary:` (the first key varies
 // slowest), each run the scene file loaded with its overrides, `set`, and the run's values.
-app::SweepDef sweepOverScene(const PyScene& scene, const py::dict& vary, const std::vector<std::string>& set) {
-  app::SweepDef sweep;
+study::SweepDef sweepOverScene(const PyScene& scene, const py::dict& vary, const std::vector<std::string>& set) {
+  study::SweepDef sweep;
   sweep.path = scene.path;
   sweep.name = scene.scene.name + "_sweep";
   sweep.scenePath = scene.path;
   for (const auto& [key, values] : vary) {
-    app::SweepAxis axis{py::str(key).cast<std::string>(), values.cast<std::vector<double>>()};
+    study::SweepAxis axis{py::str(key).cast<std::string>(), values.cast<std::vector<double>>()};
     if (axis.values.empty()) throw py::value_error(fmt::format("vary: no values for '{}'", axis.keyPath));
     sweep.axes.push_back(std::move(axis));
   }
   if (sweep.axes.empty()) throw py::value_error("vary: give at least one key path and its values");
   std::size_t runCount = 1;
-  for (const app::SweepAxis& axis : sweep.axes) runCount *= axis.values.size();
+  for (const study::SweepAxis& axis : sweep.axes) runCount *= axis.values.size();
   for (std::size_t index = 0; index < runCount; ++index) {
-    app::SweepRun run;
+    study::SweepRun run;
     run.index = index;
     run.id = fmt::format("run_{:03}", index);
     std::vector<std::string> overrides = scene.overrides;
     overrides.insert(overrides.end(), set.begin(), set.end());
     std::size_t stride = runCount;
-    for (const app::SweepAxis& axis : sweep.axes) {
+    for (const study::SweepAxis& axis : sweep.axes) {
       stride /= axis.values.size();
       run.values.push_back(axis.values[(index / stride) % axis.values.size()]);
       overrides.push_back(fmt::format("{}={}", axis.keyPath, run.values.back()));
@@ -92,10 +92,10 @@ py::dict tableColumns(const CsvTable& table) {
 py::dict sweep(const py::object& what, const py::object& vary, const py::object& set, unsigned threads,
                const std::optional<std::string>& outputDir, bool force, bool progress) {
   const std::vector<std::string> overrides = overridesFrom(set);
-  app::SweepDef definition;
+  study::SweepDef definition;
   if (py::isinstance<py::str>(what) || py::isinstance(what, py::module_::import("pathlib").attr("Path"))) {
     if (!vary.is_none()) throw py::type_error("sweep: a sweep file names its own vary:; give vary= with a Scene");
-    definition = app::loadSweep(py::str(what).cast<std::string>(), overrides);
+    definition = study::loadSweep(py::str(what).cast<std::string>(), overrides);
   } else {
     if (!py::isinstance<py::dict>(vary)) throw py::type_error("sweep: vary= must be a dict {\"key.path\": [values]}");
     definition = sweepOverScene(what.cast<const PyScene&>(), vary.cast<py::dict>(), overrides);
@@ -106,19 +106,19 @@ py::dict sweep(const py::object& what, const py::object& vary, const py::object&
   {
     const py::gil_scoped_release released;
     if (outputDir) {
-      app::claimOutputDir(*outputDir, force);
-      const app::SweepResult result = app::runSweep(definition, *outputDir, app::Shard{}, threads, progress, stop);
+      study::claimOutputDir(*outputDir, force);
+      const study::SweepResult result = study::runSweep(definition, *outputDir, study::Shard{}, threads, progress, stop);
       table = result.rows;
     } else {
-      std::vector<app::RunJob> jobs;
-      std::vector<const app::SweepRun*> runs;
-      for (const app::SweepRun& run : definition.runs) {
+      std::vector<study::RunJob> jobs;
+      std::vector<const study::SweepRun*> runs;
+      for (const study::SweepRun& run : definition.runs) {
         jobs.push_back({&run.scene, definition.scenePath, {}, false});
         runs.push_back(&run);
       }
-      const std::vector<app::RunOutcome> outcomes =
-          app::runInParallel(jobs, threads, progress ? "sweep " + definition.name : "", stop);
-      table = app::sweepTable(definition, runs, outcomes);
+      const std::vector<study::RunOutcome> outcomes =
+          study::runInParallel(jobs, threads, progress ? "sweep " + definition.name : "", stop);
+      table = study::sweepTable(definition, runs, outcomes);
     }
   }
   interrupt.rethrowIfRaised();
@@ -146,7 +146,7 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     options.shaderDirectory = installed;
   PythonInterrupt interrupt;
   const auto stop = [&interrupt] { return interrupt.stopRequested(); };
-  std::optional<app::VideoResult> video;
+  std::optional<study::VideoResult> video;
   RecorderOutputs outputs;
   outputs.mp4 = path;
   if (py::isinstance<PyRun>(what)) {
@@ -158,25 +158,25 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     SceneDef scene = loadScene(run.scene.path, overrides);
     scene.simulation = run.scene.scene.simulation;  // as run (its duration)
     const py::gil_scoped_release released;
-    const std::vector<double> times_s = app::recordedVideoTimes(scene.video, run.frames);
-    app::fitTensionScaleTo(scene.video, run.frames);
+    const std::vector<double> times_s = study::recordedVideoTimes(scene.video, run.frames);
+    study::fitTensionScaleTo(scene.video, run.frames);
     outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
     const Model model(scene.model);
-    video.emplace(app::renderRecordedFrames(scene, model, run.frames, times_s, outputs, options, stop, {}));
+    video.emplace(study::renderRecordedFrames(scene, model, run.frames, times_s, outputs, options, stop, {}));
   } else {
     const PyScene& given = what.cast<const PyScene&>();
     std::vector<std::string> overrides = given.overrides;
     const std::vector<std::string> more = overridesFrom(set);
     overrides.insert(overrides.end(), more.begin(), more.end());
-    const app::RunScene loaded = app::loadSceneForDuration(given.path, overrides, duration_s, true);
+    const study::RunScene loaded = study::loadSceneForDuration(given.path, overrides, duration_s, true);
     const SceneDef& scene = loaded.scene;
     const py::gil_scoped_release released;
     const Model model(scene.model);
     const StaticsResult statics = solveStatics(model);
-    app::requireStartableStatics(model, statics);
-    const std::vector<double> times_s = app::simulatedVideoTimes(scene);
+    study::requireStartableStatics(model, statics);
+    const std::vector<double> times_s = study::simulatedVideoTimes(scene);
     outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
-    video.emplace(app::renderSimulatedWindow(scene, model, statics, times_s, outputs, options, stop, stop, {}));
+    video.emplace(study::renderSimulatedWindow(scene, model, statics, times_s, outputs, options, stop, stop, {}));
   }
   interrupt.rethrowIfRaised();
   return recordingDict(video->recording, path);
@@ -201,9 +201,9 @@ std::vector<std::string> figures(const py::object& what, const std::string& dire
     RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
     for (const Frame& frame : run.frames) analysis(frame);
     if (analysis.windowSampleCount() == 0)
-      throw app::UsageError(fmt::format("no samples in the analysis window (t >= {} s): no figures",
+      throw study::UsageError(fmt::format("no samples in the analysis window (t >= {} s): no figures",
                                         scene.simulation.analysis_start_s));
-    for (const std::filesystem::path& file : app::writeRunFigures(scene, model, analysis, directory))
+    for (const std::filesystem::path& file : study::writeRunFigures(scene, model, analysis, directory))
       written.push_back(file.string());
   }
   return written;
@@ -215,12 +215,12 @@ std::string exportVtk(const PyRun& run, const std::string& directory, int every,
   const SceneDef& scene = run.scene.scene;
   const std::filesystem::path pvd = std::filesystem::path(directory) / (scene.name + ".pvd");
   if (!force && std::filesystem::exists(pvd))
-    throw app::UsageError(fmt::format("{} exists: give force=True to replace it", pvd.string()));
+    throw study::UsageError(fmt::format("{} exists: give force=True to replace it", pvd.string()));
   const py::gil_scoped_release released;
   const Model model(scene.model);
-  app::VtkExportSettings settings;
+  study::VtkExportSettings settings;
   settings.every = every;
-  app::VtkExport vtk(model, scene.name, run.frames.front(), directory, settings);
+  study::VtkExport vtk(model, scene.name, run.frames.front(), directory, settings);
   for (const Frame& frame : run.frames) vtk.add(frame);
   return vtk.finish().string();
 }

@@ -1,7 +1,7 @@
 # The work the front ends orchestrate, below both the command line (src/app) and the Python
 # module (src/python): a recorded run, statics reports, sweeps on a thread pool, a run's
 # figures, the video painter, the interrupt flag and the output folder's safety rules.
-# (The namespace stays buoysim::app for now: the code moved here from src/app unchanged.)
+# (namespace buoysim::study)
 add_library(buoysim_study STATIC
   ensemble_summary.cpp
   interrupt.cpp

@@ -15,7 +15,7 @@
 #include "core/statistics.hpp"
 #include "io/atomic_file.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -124,4 +124,4 @@ std::optional<std::filesystem::path> writeEnsembleSummary(const CsvTable& table,
   return json;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -10,7 +10,7 @@
 
 #include "plot/csv_table.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 inline constexpr const char* kSeedKeyPath = "waves.seed";
 
@@ -19,4 +19,4 @@ inline constexpr const char* kSeedKeyPath = "waves.seed";
 std::optional<std::filesystem::path> writeEnsembleSummary(const CsvTable& sweepTable, const std::string& sweepName,
                                                           const std::filesystem::path& outputDir);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -9,7 +9,7 @@
 
 #include "study/usage_error.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -66,4 +66,4 @@ int interruptExitCode() {
   return signal == 0 ? 0 : 128 + signal;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

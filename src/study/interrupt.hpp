@@ -9,7 +9,7 @@
 // without sleeping or racing it. Read by installInterruptHandlers(); never set it otherwise.
 #pragma once
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // Installs the handlers and reads the test hook; call once, just before the loop.
 void installInterruptHandlers();
@@ -24,4 +24,4 @@ bool pollInterrupt();
 // 130 after SIGINT, 143 after SIGTERM, 0 when no signal arrived.
 int interruptExitCode();
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

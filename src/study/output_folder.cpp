@@ -13,7 +13,7 @@
 #include "study/usage_error.hpp"
 #include "io/atomic_file.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -72,4 +72,4 @@ void claimOutputDir(const std::filesystem::path& outputDir, bool force,
   checkWritable(outputDir);
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // The names buoysim commands write into an output folder: summary.json, timeseries.csv,
 // nodes.csv, statics.json, statics_profile.csv, sweep.csv, sweep_shard.json, any *.mp4,
@@ -30,4 +30,4 @@ std::vector<std::filesystem::path> existingOutputs(const std::filesystem::path& 
 void claimOutputDir(const std::filesystem::path& outputDir, bool force,
                     std::span<const std::string_view> alsoOutputs = {});
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -16,7 +16,7 @@
 #include "core/model.hpp"
 #include "core/statics.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -120,4 +120,4 @@ std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned 
   return outcomes;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -20,7 +20,7 @@
 #include "core/statistics.hpp"
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct RunJob {
   const SceneDef* scene = nullptr;      // outlives the pool
@@ -64,4 +64,4 @@ double estimatedRunCost(const SceneDef& scene);
 // jobs' order.
 std::vector<std::size_t> startOrder(const std::vector<RunJob>& jobs);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -5,7 +5,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 ProgressBar::ProgressBar(std::string label, double total, std::string rateUnit)
     : label_(std::move(label)),
@@ -46,4 +46,4 @@ void ProgressBar::draw(double done) {
   std::fflush(stderr);
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

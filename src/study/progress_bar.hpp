@@ -5,7 +5,7 @@
 #include <chrono>
 #include <string>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 class ProgressBar {
  public:
@@ -29,4 +29,4 @@ class ProgressBar {
   std::chrono::steady_clock::time_point lastDraw_;
 };
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

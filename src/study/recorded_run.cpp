@@ -11,7 +11,7 @@
 #include "study/progress_bar.hpp"
 #include "study/run_recorder.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
                               const StaticsResult& statics, const std::filesystem::path& outputDir,
@@ -58,4 +58,4 @@ RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePat
   return run;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -14,7 +14,7 @@
 #include "scene/scene_def.hpp"
 #include "study/run_duration.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct RecordedRun {
   SimulationResult result;
@@ -31,4 +31,4 @@ RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePat
                               std::span<const double> extraTimes_s = {}, const FrameSink& extraSink = {},
                               std::span<const WindowAdjustment> adjustments = {}, bool showProgress = true);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -7,7 +7,7 @@
 
 #include "scene/scene_loader.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -96,4 +96,4 @@ void addAdjustmentsTo(nlohmann::json& summary, std::span<const WindowAdjustment>
         {"from_s", adjustment.from_s}, {"to_s", adjustment.to_s}, {"reason", adjustment.reason}};
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

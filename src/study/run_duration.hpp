@@ -19,7 +19,7 @@
 
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // One window moved because of --duration.
 struct WindowAdjustment {
@@ -44,4 +44,4 @@ RunScene loadSceneForDuration(const std::string& scenePath, const std::vector<st
 // summary[summaryKey] = {from_s, to_s, reason} for each adjustment.
 void addAdjustmentsTo(nlohmann::json& summary, std::span<const WindowAdjustment> adjustments);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

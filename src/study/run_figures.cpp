@@ -14,7 +14,7 @@
 #include "plot/timeseries_figure.hpp"
 #include "plot/watch_circle_figure.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -218,4 +218,4 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   return images;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

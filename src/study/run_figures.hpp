@@ -15,7 +15,7 @@
 #include "plot/profile_figure.hpp"
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // The conditions of a run for titles: "H = 1 m, T = 10 s, U = 0.30 m/s, 40 elements", with
 // the directions when one is not 0 or the current turns with depth ("H = 1 m, T = 10 s
@@ -34,4 +34,4 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
                                                    const RunAnalysis& analysis,
                                                    const std::filesystem::path& directory);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

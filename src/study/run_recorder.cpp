@@ -9,7 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -239,4 +239,4 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
   return summary;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -21,7 +21,7 @@
 #include "io/csv_writer.hpp"
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct TensionWindowStatistics {
   double start_s = 0.0;
@@ -97,4 +97,4 @@ nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowSta
 nlohmann::json statisticsJson(const RunningStatistics& statistics);
 
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

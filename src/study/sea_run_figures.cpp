@@ -14,7 +14,7 @@
 #include "plot/sea_figures.hpp"
 #include "plot/units.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -122,4 +122,4 @@ std::vector<std::filesystem::path> writeSeaFigures(const SceneDef& scene, const 
   return images;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -10,7 +10,7 @@
 #include "core/model.hpp"
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // Writes wave_spectrum, tension_spectrum and exceedance (.png, .svg, .csv) into directory for
 // a jonswap, spectrum or record sea; nothing for a regular wave or still water. Returns the images.
@@ -18,4 +18,4 @@ std::vector<std::filesystem::path> writeSeaFigures(const SceneDef& scene, const 
                                                    const RunAnalysis& analysis, const std::filesystem::path& directory,
                                                    const std::string& conditions);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

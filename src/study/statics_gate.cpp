@@ -6,7 +6,7 @@
 
 #include "study/statics_report.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 std::optional<StaticsValidityProblem> staticsProblem(const Model& model, const StaticsResult& statics) {
   if (!statics.converged) return std::nullopt;
@@ -42,4 +42,4 @@ void requireStartableStatics(const Model& model, const StaticsResult& statics) {
   if (const auto refusal = staticsRefusal(model, statics)) throw std::runtime_error(*refusal);
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -12,7 +12,7 @@
 #include "core/statics.hpp"
 #include "core/statics_validity.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // What makes a converged equilibrium no answer; nothing for a sound one, and nothing for an
 // unconverged one (whose tensions describe no equilibrium at all).
@@ -27,4 +27,4 @@ std::optional<std::string> staticsRefusal(const Model& model, const StaticsResul
 // Throws std::runtime_error with the refusal, if there is one.
 void requireStartableStatics(const Model& model, const StaticsResult& statics);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

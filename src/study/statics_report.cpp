@@ -6,7 +6,7 @@
 #include "core/statistics.hpp"
 #include "io/csv_writer.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 void writeStaticsProfile(const Model& model, const StaticsResult& statics, const std::filesystem::path& path) {
   CsvWriter csv(path, {{"node", "-"}, {"arc", "m"}, {"x", "m"}, {"y", "m"}, {"z_down", "m"}, {"tension", "N"}, {"strain", "-"}});
@@ -50,4 +50,4 @@ void printStatics(const SceneDef& scene, const Model& model, const StaticsResult
              offset.bearing_deg, frame.buoyDraft_m);
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

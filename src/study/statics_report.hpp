@@ -8,7 +8,7 @@
 #include "core/statics.hpp"
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // One row per node: arc length, position, and the tension/strain of the element below it
 // (the anchor row repeats the last element's).
@@ -19,4 +19,4 @@ std::string residualText(double residual_N);
 
 void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

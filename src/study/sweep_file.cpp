@@ -19,7 +19,7 @@
 #include "scene/suggest.hpp"
 #include "scene/tree_reader.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -219,4 +219,4 @@ SweepDef loadSweep(const std::string& path, const std::vector<std::string>& scen
   return sweep;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

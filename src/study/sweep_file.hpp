@@ -16,7 +16,7 @@
 
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct SweepAxis {
   std::string keyPath;          // e.g. "current.speed_m_s"
@@ -47,4 +47,4 @@ SweepDef loadSweep(const std::string& path, const std::vector<std::string>& scen
 // The unit of a key path from its suffix ("current.speed_m_s" -> "m/s"), "-" if none.
 std::string unitOfKeyPath(const std::string& keyPath);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -13,7 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "plot/units.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -188,4 +188,4 @@ std::filesystem::path mergeSweepShards(const std::vector<std::filesystem::path>&
   return table;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

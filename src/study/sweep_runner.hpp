@@ -19,7 +19,7 @@
 #include "study/sweep_file.hpp"
 #include "plot/csv_table.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct Shard {
   std::size_t index = 0;  // 0-based
@@ -54,4 +54,4 @@ CsvTable sweepTable(const SweepDef& sweep, const std::vector<const SweepRun*>& r
 std::filesystem::path mergeSweepShards(const std::vector<std::filesystem::path>& shardDirs,
                                        const std::filesystem::path& outputDir);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -5,11 +5,11 @@
 
 #include <stdexcept>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

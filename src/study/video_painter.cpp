@@ -7,7 +7,7 @@
 
 #include "report/report_compositor.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 Painter makePainter(const SceneDef& scene, const Model& model, const Frame& reference, ReportPreview preview,
                     RendererOptions options) {
@@ -45,4 +45,4 @@ void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, co
   if (!outputs.pngDirectory.empty()) fmt::print("wrote {}/frame_*.png\n", outputs.pngDirectory.string());
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -13,7 +13,7 @@
 #include "report/report_preview.hpp"
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct Painter {
   std::unique_ptr<FramePainter> painter;
@@ -28,4 +28,4 @@ Painter makePainter(const SceneDef& scene, const Model& model, const Frame& refe
 void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const Painter& painter,
                        const RecordingSummary& summary);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -12,7 +12,7 @@
 #include "runs/external_run.hpp"
 #include "study/usage_error.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 VideoResult renderSimulatedWindow(const SceneDef& scene, const Model& model, const StaticsResult& statics,
                                   const std::vector<double>& times_s, const RecorderOutputs& outputs,
@@ -75,4 +75,4 @@ VideoResult renderRecordedFrames(const SceneDef& scene, const Model& model, cons
   return video;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

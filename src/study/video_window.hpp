@@ -17,7 +17,7 @@
 #include "scene/scene_def.hpp"
 #include "study/video_painter.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct VideoResult {
   Painter painter;             // for printVideoSummary
@@ -54,4 +54,4 @@ VideoResult renderRecordedFrames(const SceneDef& scene, const Model& model, cons
                                  const RendererOptions& options, const StopRequested& stopRequested,
                                  const FramesWritten& onFrame);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -9,7 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/vtk_xml_writer.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -165,4 +165,4 @@ std::filesystem::path VtkExport::finish() {
   return path;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

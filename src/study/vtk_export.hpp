@@ -21,7 +21,7 @@
 #include "core/frame.hpp"
 #include "core/model.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct VtkExportSettings {
   int surfacePoints = 33;  // per side of the surface grid
@@ -53,4 +53,4 @@ class VtkExport {
   std::vector<double> surfaceElevation_m_;  // one frame's grid (Ocean::elevationGrid_m's order)
 };
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

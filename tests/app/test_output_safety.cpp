@@ -11,7 +11,7 @@
 #include "study/output_folder.hpp"
 #include "process_runner.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 namespace {
 
 namespace fs = std::filesystem;
@@ -124,4 +124,4 @@ TEST(OutputFolder, FullDiskIsARuntimeFailureAndLeavesNoFileUnderAFinalName) {
 }
 
 }  // namespace
-}  // namespace buoysim::app
+}  // namespace buoysim::study

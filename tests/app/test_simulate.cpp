@@ -13,6 +13,9 @@
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {
+
+using study::RecordedRun;
+using study::simulateAndRecord;
 namespace {
 
 std::string readFile(const std::filesystem::path& path) {

@@ -22,6 +22,11 @@
 #include "sweep_fixture.hpp"
 
 namespace buoysim::app {
+
+using study::RecordedRun;
+using study::runConditions;
+using study::simulateAndRecord;
+using study::writeRunFigures;
 namespace {
 
 using test::scratchDir;

@@ -12,7 +12,7 @@
 #include "scene/scene_loader.hpp"
 #include "sweep_fixture.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 namespace {
 
 using test::readText;
@@ -78,4 +78,4 @@ TEST(SeedEnsemble, ASweepThatKeepsTheSeedHasNoEnsemble) {
 }
 
 }  // namespace
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -5,7 +5,7 @@
 #include "scene/scene_error.hpp"
 #include "sweep_fixture.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 namespace {
 
 using test::scratchDir;
@@ -89,4 +89,4 @@ TEST(SweepFile, YamlSyntaxErrorHasLineColumn) {
 }
 
 }  // namespace
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -10,7 +10,7 @@
 #include "scene/scene_loader.hpp"
 #include "sweep_fixture.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 namespace {
 
 using test::readText;
@@ -109,4 +109,4 @@ TEST(CoreThreadSafety, ConcurrentRunsOfOneModelMatchASerialRun) {
 }
 
 }  // namespace
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -34,7 +34,7 @@ const RecordedPaperRun& paperRun() {
     result.dir = std::filesystem::temp_directory_path() /
                  (std::string("buoysim_test_nodes_csv_run_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(result.dir);
-    app::simulateAndRecord(result.scene, "scenes/paper.yaml", model, statics, result.dir);
+    study::simulateAndRecord(result.scene, "scenes/paper.yaml", model, statics, result.dir);
     simulate(model, result.scene.simulation, statics.state, outputGrid(result.scene.simulation), [&](const Frame& frame) {
       result.frames.push_back(frame);
       return true;
