@@ -3,28 +3,17 @@ add_library(buoysim_app STATIC
   check_command.cpp
   figures_command.cpp
   fit_command.cpp
-  fit_evaluator.cpp
-  fit_file.cpp
-  fit_objective.cpp
-  fit_report.cpp
-  fit_scenes.cpp
-  fit_search.cpp
-  fit_sensitivity.cpp
-  fitted_scene.cpp
-  paper_figures.cpp
-  paper_reference.cpp
   render_command.cpp
   render_external.cpp
   video_options.cpp
-  scene_parameters.cpp
   scene_options.cpp
   simulate_command.cpp
   statics_command.cpp
   sweep_command.cpp
 )
 target_include_directories(buoysim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_app PUBLIC buoysim_study buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis buoysim_runs CLI11::CLI11 fmt::fmt
-                      nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt_cxx buoysim_options)
+target_link_libraries(buoysim_app PUBLIC buoysim_study buoysim_study_fit buoysim_study_paper buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis buoysim_runs CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json PRIVATE buoysim_options)
 
 add_executable(buoysim main.cpp)
 target_link_libraries(buoysim PRIVATE buoysim_app buoysim_options)

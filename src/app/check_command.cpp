@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "app/scene_parameters.hpp"
+#include "study/scene_parameters.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {

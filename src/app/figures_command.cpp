@@ -9,7 +9,7 @@
 #include "app/commands.hpp"
 #include "study/interrupt.hpp"
 #include "study/output_folder.hpp"
-#include "app/paper_figures.hpp"
+#include "study/paper/paper_figures.hpp"
 #include "study/run_figures.hpp"
 #include "app/scene_options.hpp"
 #include "app/simulate_command.hpp"

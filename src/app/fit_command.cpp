@@ -9,11 +9,11 @@
 #include <optional>
 
 #include "app/commands.hpp"
-#include "app/fit_evaluator.hpp"
-#include "app/fit_file.hpp"
-#include "app/fit_report.hpp"
-#include "app/fit_search.hpp"
-#include "app/fit_sensitivity.hpp"
+#include "study/fit/fit_evaluator.hpp"
+#include "study/fit/fit_file.hpp"
+#include "study/fit/fit_report.hpp"
+#include "study/fit/fit_search.hpp"
+#include "study/fit/fit_sensitivity.hpp"
 #include "study/interrupt.hpp"
 #include "study/output_folder.hpp"
 #include "app/scene_options.hpp"

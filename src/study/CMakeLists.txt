@@ -12,6 +12,7 @@ add_library(buoysim_study STATIC
   run_duration.cpp
   run_figures.cpp
   run_recorder.cpp
+  scene_parameters.cpp
   sea_run_figures.cpp
   statics_gate.cpp
   statics_report.cpp
@@ -25,3 +26,6 @@ target_include_directories(buoysim_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_study PUBLIC buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot
                       buoysim_report buoysim_analysis buoysim_runs fmt::fmt nlohmann_json::nlohmann_json
                       Threads::Threads PRIVATE buoysim_options)
+
+add_subdirectory(fit)
+add_subdirectory(paper)

@@ -36,7 +36,7 @@ add_dependencies(test_cli_load buoysim)
 # `buoysim fit`: the objective, synthetic identifications, sensitivities and constraints on
 # short coarse runs (the library), and the command's refusals and resume (the binary).
 buoysim_add_test(test_fit test_fit.cpp)
-target_link_libraries(test_fit PRIVATE buoysim_app)
+target_link_libraries(test_fit PRIVATE buoysim_study_fit)
 buoysim_add_test(test_fit_command test_fit_command.cpp)
 target_link_libraries(test_fit_command PRIVATE buoysim_process_runner nlohmann_json::nlohmann_json)
 add_dependencies(test_fit_command buoysim)

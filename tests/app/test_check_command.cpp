@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/scene_parameters.hpp"
+#include "study/scene_parameters.hpp"
 #include "process_runner.hpp"
 #include "scene/scene_loader.hpp"
 

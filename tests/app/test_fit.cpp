@@ -13,12 +13,12 @@
 
 #include <fmt/format.h>
 
-#include "app/fit_evaluator.hpp"
-#include "app/fit_file.hpp"
-#include "app/fit_objective.hpp"
-#include "app/fit_search.hpp"
-#include "app/fit_sensitivity.hpp"
-#include "app/fitted_scene.hpp"
+#include "study/fit/fit_evaluator.hpp"
+#include "study/fit/fit_file.hpp"
+#include "study/fit/fit_objective.hpp"
+#include "study/fit/fit_search.hpp"
+#include "study/fit/fit_sensitivity.hpp"
+#include "study/fit/fitted_scene.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {

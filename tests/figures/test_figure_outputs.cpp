@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/paper_figures.hpp"
+#include "study/paper/paper_figures.hpp"
 #include "study/run_figures.hpp"
 #include "app/simulate_command.hpp"
 #include "core/statics.hpp"

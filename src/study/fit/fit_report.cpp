@@ -1,4 +1,4 @@
-#include "app/fit_report.hpp"
+#include "study/fit/fit_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "app/fit_scenes.hpp"
-#include "app/fitted_scene.hpp"
+#include "study/fit/fit_scenes.hpp"
+#include "study/fit/fitted_scene.hpp"
 #include "study/sweep_file.hpp"
 #include "core/statistics.hpp"
 #include "io/atomic_file.hpp"

@@ -1,4 +1,4 @@
-#include "app/paper_reference.hpp"
+#include "study/paper/paper_reference.hpp"
 
 #include <array>
 

@@ -1,4 +1,4 @@
-#include "app/fit_objective.hpp"
+#include "study/fit/fit_objective.hpp"
 
 #include <algorithm>
 #include <cmath>

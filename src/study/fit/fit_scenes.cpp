@@ -1,4 +1,4 @@
-#include "app/fit_scenes.hpp"
+#include "study/fit/fit_scenes.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "app/fitted_scene.hpp"
+#include "study/fit/fitted_scene.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/fit_file.hpp"
+#include "study/fit/fit_file.hpp"
 #include "core/model_def.hpp"
 #include "scene/scene_def.hpp"
 

@@ -13,10 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/fit_evaluator.hpp"
-#include "app/fit_file.hpp"
-#include "app/fit_search.hpp"
-#include "app/fit_sensitivity.hpp"
+#include "study/fit/fit_evaluator.hpp"
+#include "study/fit/fit_file.hpp"
+#include "study/fit/fit_search.hpp"
+#include "study/fit/fit_sensitivity.hpp"
 
 namespace buoysim::app {
 

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "app/fit_file.hpp"
-#include "app/fit_objective.hpp"
+#include "study/fit/fit_file.hpp"
+#include "study/fit/fit_objective.hpp"
 
 namespace buoysim::app {
 

@@ -1,4 +1,4 @@
-#include "app/fit_file.hpp"
+#include "study/fit/fit_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/fit_reader.hpp"
-#include "app/fit_scenes.hpp"
-#include "app/fitted_scene.hpp"
+#include "study/fit/fit_reader.hpp"
+#include "study/fit/fit_scenes.hpp"
+#include "study/fit/fitted_scene.hpp"
 #include "core/statistics.hpp"
 #include "scene/key_path.hpp"
 #include "scene/read_log.hpp"

@@ -1,4 +1,4 @@
-#include "app/fit_evaluator.hpp"
+#include "study/fit/fit_evaluator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include "app/fit_scenes.hpp"
+#include "study/fit/fit_scenes.hpp"
 #include "study/interrupt.hpp"
 #include "study/parallel_runs.hpp"
 #include "io/atomic_file.hpp"

@@ -1,4 +1,4 @@
-#include "app/fit_sensitivity.hpp"
+#include "study/fit/fit_sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
-#include "app/fit_objective.hpp"
+#include "study/fit/fit_objective.hpp"
 
 namespace buoysim::app {
 

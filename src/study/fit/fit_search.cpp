@@ -1,4 +1,4 @@
-#include "app/fit_search.hpp"
+#include "study/fit/fit_search.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/fit_file.hpp"
+#include "study/fit/fit_file.hpp"
 #include "study/parallel_runs.hpp"
 
 namespace buoysim::app {

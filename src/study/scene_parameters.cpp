@@ -1,4 +1,4 @@
-#include "app/scene_parameters.hpp"
+#include "study/scene_parameters.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

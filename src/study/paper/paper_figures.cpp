@@ -1,4 +1,4 @@
-#include "app/paper_figures.hpp"
+#include "study/paper/paper_figures.hpp"
 
 #include <array>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "app/paper_reference.hpp"
+#include "study/paper/paper_reference.hpp"
 #include "study/parallel_runs.hpp"
 #include "study/run_figures.hpp"
 #include "study/sweep_runner.hpp"

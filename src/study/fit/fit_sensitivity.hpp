@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "app/fit_evaluator.hpp"
-#include "app/fit_file.hpp"
+#include "study/fit/fit_evaluator.hpp"
+#include "study/fit/fit_file.hpp"
 
 namespace buoysim::app {
 
