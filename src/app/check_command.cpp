@@ -15,6 +15,10 @@
 
 namespace buoysim::app {
 
+using study::ParameterRow;
+using study::printParameterTable;
+using study::sceneParameters;
+
 namespace {
 
 struct CheckOptions {

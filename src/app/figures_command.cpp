@@ -30,6 +30,9 @@ using study::printStatics;
 using study::requireStartableStatics;
 using study::simulateAndRecord;
 using study::writeRunFigures;
+using study::PaperFiguresOptions;
+using study::PaperFiguresResult;
+using study::writePaperFigures;
 
 namespace {
 

@@ -21,6 +21,20 @@
 namespace buoysim::app {
 
 using study::claimOutputDir;
+using study::FitDef;
+using study::FitEvaluation;
+using study::FitEvaluator;
+using study::FitEvaluatorOptions;
+using study::FitFiles;
+using study::FitOutcome;
+using study::FitStopped;
+using study::ParameterSensitivity;
+using study::PlannedEvaluations;
+using study::computeSensitivity;
+using study::loadFit;
+using study::plannedSearchEvaluations;
+using study::searchFit;
+using study::writeFitOutputs;
 using study::installInterruptHandlers;
 using study::interruptExitCode;
 using study::interruptRequested;

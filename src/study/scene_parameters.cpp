@@ -8,7 +8,7 @@
 #include "scene/key_path.hpp"
 #include "scene/scene_schema.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -96,4 +96,4 @@ void printParameterTable(std::FILE* out, const std::vector<ParameterRow>& rows) 
   for (const ParameterRow& row : rows) line(row.keyPath, row.value, row.unit, row.origin);
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

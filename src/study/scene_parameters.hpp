@@ -9,7 +9,7 @@
 
 #include "scene/scene_loader.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct ParameterRow {
   std::string keyPath;  // "line.segments[0].length_m"
@@ -25,4 +25,4 @@ std::vector<ParameterRow> sceneParameters(const LoadedScene& loaded);
 // The rows as aligned columns: parameter, value, unit, from.
 void printParameterTable(std::FILE* out, const std::vector<ParameterRow>& rows);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

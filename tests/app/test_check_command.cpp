@@ -13,6 +13,8 @@
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {
+using study::ParameterRow;
+using study::sceneParameters;
 namespace {
 
 using test::buoysimExecutable;

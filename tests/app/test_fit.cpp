@@ -21,7 +21,7 @@
 #include "study/fit/fitted_scene.hpp"
 #include "scene/scene_loader.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 namespace {
 
 namespace fs = std::filesystem;
@@ -226,4 +226,4 @@ TEST(FittedScene, WritesValuesInPlaceKeepingCommentsAndLayout) {
 }
 
 }  // namespace
-}  // namespace buoysim::app
+}  // namespace buoysim::study

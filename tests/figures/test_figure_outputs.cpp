@@ -27,6 +27,9 @@ using study::RecordedRun;
 using study::runConditions;
 using study::simulateAndRecord;
 using study::writeRunFigures;
+using study::PaperFiguresOptions;
+using study::PaperFiguresResult;
+using study::writePaperFigures;
 namespace {
 
 using test::scratchDir;
@@ -253,6 +256,9 @@ TEST(PaperFigures, ShortRunsWriteEveryFigureAndTableAndFig7IsAboutQuadratic) {
 }  // namespace buoysim::app
 
 namespace buoysim::app {
+using study::PaperFiguresOptions;
+using study::PaperFiguresResult;
+using study::writePaperFigures;
 namespace {
 
 nlohmann::json readSummary(const std::filesystem::path& path) {

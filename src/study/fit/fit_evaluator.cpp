@@ -17,12 +17,7 @@
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
 
-namespace buoysim::app {
-
-using study::RunJob;
-using study::RunOutcome;
-using study::interruptRequested;
-using study::runInParallel;
+namespace buoysim::study {
 
 namespace {
 
@@ -221,4 +216,4 @@ void FitEvaluator::finishProgress() {
   lineOpen_ = false;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -21,7 +21,7 @@
 #include "study/fit/fit_file.hpp"
 #include "study/fit/fit_objective.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // Which runs an evaluation makes: the global stage's (the fit file's search.global.set
 // applied, e.g. shorter runs) or the full cases.
@@ -100,4 +100,4 @@ class FitEvaluator {
 // Whether every constraint margin is at least -tolerance (relative to its limit).
 bool meetsConstraints(const FitDef& fit, const FitScore& score, double tolerance = 1e-6);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -27,7 +27,7 @@
 #include "scene/tree_reader.hpp"
 #include "scene/yaml_documents.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -479,4 +479,4 @@ FitDef loadFit(const std::string& path, const std::vector<std::string>& sceneOve
   return fit;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

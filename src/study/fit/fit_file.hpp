@@ -33,7 +33,7 @@
 #include "scene/scene_def.hpp"
 #include "scene/scene_error.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // What a target or a constraint reads from a case's run, over its analysis window.
 enum class FitOutput {
@@ -137,4 +137,4 @@ struct FitDef {
 // scene before the file's `set`. Throws SceneError listing every problem.
 FitDef loadFit(const std::string& path, const std::vector<std::string>& sceneOverrides = {});
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

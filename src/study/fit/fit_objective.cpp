@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace buoysim::app {
-
-using study::RunOutcome;
+namespace buoysim::study {
 
 namespace {
 
@@ -110,4 +108,4 @@ FitScore scoreCases(const FitDef& fit, const std::vector<CaseStatistics>& cases)
   return score;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -17,7 +17,7 @@
 #include "study/fit/fit_file.hpp"
 #include "study/parallel_runs.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // What a target or constraint can read from one case's run, over its analysis window.
 struct CaseStatistics {
@@ -31,7 +31,7 @@ struct CaseStatistics {
   double value(FitOutput output, FitStatistic statistic) const;
 };
 
-CaseStatistics caseStatisticsOf(const study::RunOutcome& outcome, double hullHeight_m);
+CaseStatistics caseStatisticsOf(const RunOutcome& outcome, double hullHeight_m);
 CaseStatistics failedCase(std::string failure);
 nlohmann::json toJson(const CaseStatistics& statistics);
 CaseStatistics caseStatisticsFromJson(const nlohmann::json& json);
@@ -55,4 +55,4 @@ FitScore scoreCases(const FitDef& fit, const std::vector<CaseStatistics>& cases)
 // The constraint's value over the worst of its cases (the largest for at_most).
 double constraintValue(const FitConstraint& constraint, const std::vector<CaseStatistics>& cases);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -20,7 +20,7 @@
 #include "scene/tree_reader.hpp"
 #include "scene/yaml_documents.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 using Words = std::span<const std::string_view>;
 
@@ -165,4 +165,4 @@ class FitReader {
   ReadLog& log_;
 };
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -13,9 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "plot/convergence_figure.hpp"
 
-namespace buoysim::app {
-
-using study::unitOfKeyPath;
+namespace buoysim::study {
 
 namespace {
 
@@ -280,4 +278,4 @@ FitFiles writeFitOutputs(const FitOutcome& outcome, const std::filesystem::path&
   return files;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -18,7 +18,7 @@
 #include "study/fit/fit_search.hpp"
 #include "study/fit/fit_sensitivity.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct FitOutcome {
   const FitDef* fit = nullptr;
@@ -40,4 +40,4 @@ std::string fittedSceneText(const FitOutcome& outcome);
 
 FitFiles writeFitOutputs(const FitOutcome& outcome, const std::filesystem::path& outputDir);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

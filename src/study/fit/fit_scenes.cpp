@@ -9,7 +9,7 @@
 #include "scene/scene_overrides.hpp"
 #include "scene/scene_validation.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -58,4 +58,4 @@ std::vector<DefIssue> caseSceneIssues(const FitDef& fit, const FitCase& fitCase,
   return issues;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -11,7 +11,7 @@
 #include "core/model_def.hpp"
 #include "scene/scene_def.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // Every scene value that the parameters set: each parameter's key with its value, then each
 // scaled key with scene value x (parameter / its scene value)^power.
@@ -26,4 +26,4 @@ SceneDef caseSceneAt(const FitDef& fit, const FitCase& fitCase, std::span<const 
 std::vector<DefIssue> caseSceneIssues(const FitDef& fit, const FitCase& fitCase, std::span<const double> values,
                                       std::span<const FitOverride> stageSet);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -235,4 +235,4 @@ FitSearchResult searchFit(const FitDef& fit, FitEvaluator& evaluator) {
   return result;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

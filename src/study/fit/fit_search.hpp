@@ -17,7 +17,7 @@
 #include "study/fit/fit_evaluator.hpp"
 #include "study/fit/fit_file.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct FitSearchResult {
   const FitEvaluation* start = nullptr;  // the full cases at the start values
@@ -42,4 +42,4 @@ struct PlannedEvaluations {
 };
 PlannedEvaluations plannedSearchEvaluations(const FitDef& fit);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -8,7 +8,7 @@
 
 #include "study/fit/fit_objective.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -171,4 +171,4 @@ FitSensitivity computeSensitivity(const FitDef& fit, FitEvaluator& evaluator, co
   return result;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -18,7 +18,7 @@
 #include "study/fit/fit_evaluator.hpp"
 #include "study/fit/fit_file.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct ParameterSensitivity {
   double value = 0.0;
@@ -44,4 +44,4 @@ FitSensitivity sensitivityFromJacobian(const FitDef& fit, const std::vector<doub
                                        const std::vector<double>& residuals,
                                        std::vector<std::vector<double>> weightedJacobian);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

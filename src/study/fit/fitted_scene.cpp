@@ -9,7 +9,7 @@
 #include "scene/key_path.hpp"
 #include "scene/yaml_documents.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 std::optional<ScalarSpan> findScalar(const std::string& text, const std::string& keyPath) {
   std::string problem;
@@ -60,4 +60,4 @@ std::string rewriteScalars(const std::string& text, const std::vector<std::pair<
   return comments + result;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -10,7 +10,7 @@
 
 #include "scene/scene_error.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // Where the value of a key path is written in a scene file's text: the scalar's first
 // character and one past its last, or nothing when the file does not write it.
@@ -26,4 +26,4 @@ std::optional<ScalarSpan> findScalar(const std::string& text, const std::string&
 std::string rewriteScalars(const std::string& text, const std::vector<std::pair<std::string, std::string>>& values,
                            const std::vector<std::string>& header);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

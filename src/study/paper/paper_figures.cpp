@@ -19,16 +19,7 @@
 #include "plot/units.hpp"
 #include "scene/scene_loader.hpp"
 
-namespace buoysim::app {
-
-using study::RunJob;
-using study::RunOutcome;
-using study::SweepDef;
-using study::SweepRun;
-using study::loadSweep;
-using study::meanProfileSeries;
-using study::runInParallel;
-using study::sweepTable;
+namespace buoysim::study {
 
 namespace {
 
@@ -292,4 +283,4 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
   return result;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct PaperFiguresOptions {
   std::filesystem::path scenesDir = "scenes";  // holds the sweep files and Table 1 scenes
@@ -35,4 +35,4 @@ struct PaperFiguresResult {
 
 PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -2,7 +2,7 @@
 
 #include <array>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 std::span<const PaperTable1Case> paperTable1() {
   // Driscoll & Nahon (1996), Table 1, columns mean/max/min/std, each "sim/meas" in lbs.
@@ -33,4 +33,4 @@ std::span<const PaperTable2Value> paperTable2() {
   return kValues;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -7,7 +7,7 @@
 
 #include "plot/sensitivity_figure.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // Table 1: the three validation cases, simulation and field measurement ("sim/meas").
 struct PaperTable1Case {
@@ -31,4 +31,4 @@ struct PaperTable2Value {
 };
 std::span<const PaperTable2Value> paperTable2();
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study
