@@ -1,47 +1,25 @@
 // `buoysim fit FILE.fit.yaml [-o DIR] [--set ...] [--threads K] [--fresh] [--stop-after N]`:
-// identifies the fit file's parameters from its targets (fit_file.hpp, fit_search.hpp) and
-// writes the fitted scene, the report and the convergence figure (fit_report.hpp).
+// identifies the fit file's parameters from its targets (study/fit/fit_run.hpp) and prints
+// the progress line, the answer and the files written.
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "app/commands.hpp"
-#include "study/fit/fit_evaluator.hpp"
-#include "study/fit/fit_file.hpp"
-#include "study/fit/fit_report.hpp"
-#include "study/fit/fit_search.hpp"
-#include "study/fit/fit_sensitivity.hpp"
-#include "study/interrupt.hpp"
-#include "study/output_folder.hpp"
 #include "app/scene_options.hpp"
+#include "study/fit/fit_file.hpp"
+#include "study/fit/fit_progress.hpp"
+#include "study/fit/fit_run.hpp"
+#include "study/interrupt.hpp"
 
 namespace buoysim::app {
 
-using study::claimOutputDir;
-using study::FitDef;
-using study::FitEvaluation;
-using study::FitEvaluator;
-using study::FitEvaluatorOptions;
-using study::FitFiles;
-using study::FitOutcome;
-using study::FitStopped;
-using study::ParameterSensitivity;
-using study::PlannedEvaluations;
-using study::computeSensitivity;
-using study::loadFit;
-using study::plannedSearchEvaluations;
-using study::searchFit;
-using study::writeFitOutputs;
-using study::installInterruptHandlers;
-using study::interruptExitCode;
-using study::interruptRequested;
-
 namespace {
-
-constexpr const char* kCacheName = "fit_cache.json";
 
 struct FitOptions {
   std::string fitPath;
@@ -53,58 +31,80 @@ struct FitOptions {
   std::size_t stopAfter = 0;  // 0: no limit
 };
 
+// The progress line on stderr: redrawn in place on a terminal, else every tenth (and the
+// first) on a line of its own, so that a log keeps a trace without thousands of lines.
+class ProgressLine {
+ public:
+  void show(const std::string& line, std::size_t evaluationNumber) {
+    if (terminal_) {
+      fmt::print(stderr, "\r{:<130}", line);
+      open_ = true;
+    } else if (evaluationNumber % 10 == 0 || evaluationNumber == 1) {
+      fmt::print(stderr, "{}\n", line);
+    }
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (open_) fmt::print(stderr, "\n");
+    open_ = false;
+  }
+
+ private:
+  bool terminal_ = ::isatty(STDERR_FILENO) == 1;
+  bool open_ = false;
+};
+
 int runFit(const FitOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  const FitDef fit = loadFit(options.fitPath, options.overrides);  // every input problem before any run
-  const std::filesystem::path outputDir =
-      options.outputDir.empty() ? std::filesystem::path("output") / fit.name : std::filesystem::path(options.outputDir);
-  claimOutputDir(outputDir, options.force);
-  const std::filesystem::path cachePath = outputDir / kCacheName;
-  if (options.fresh) std::filesystem::remove(cachePath);
-  installInterruptHandlers();
-
-  FitEvaluatorOptions evaluatorOptions;
-  evaluatorOptions.cachePath = cachePath;
-  evaluatorOptions.threads = options.threads;
-  if (options.stopAfter > 0) evaluatorOptions.stopAfterNew = options.stopAfter;
-  const PlannedEvaluations planned = plannedSearchEvaluations(fit);
-  evaluatorOptions.plannedGlobal = planned.global;
-  evaluatorOptions.plannedFull = planned.full;
-  FitEvaluator evaluator(fit, evaluatorOptions);
+  const study::FitDef fit = study::loadFit(options.fitPath, options.overrides);  // every input problem before any run
+  ProgressLine progress;
+  study::FitRunOptions runOptions;
+  runOptions.outputDir =
+      options.outputDir.empty() ? study::defaultFitOutputDir(fit) : std::filesystem::path(options.outputDir);
+  runOptions.force = options.force;
+  runOptions.fresh = options.fresh;
+  runOptions.threads = options.threads;
+  if (options.stopAfter > 0) runOptions.stopAfterNew = options.stopAfter;
+  runOptions.stopRequested = study::pollInterrupt;
+  runOptions.progress = [&](const study::FitProgress& state) {
+    progress.show(study::fitProgressLine(fit, state), state.evaluation->number);
+  };
+  runOptions.started = started;
+  study::FitRun run(fit, runOptions);
+  study::installInterruptHandlers();
+  const study::FitEvaluator& evaluator = run.evaluator();
   if (!evaluator.cacheNote().empty()) fmt::print(stderr, "buoysim: note: {}\n", evaluator.cacheNote());
   if (evaluator.cacheEntriesAtStart() > 0)
     fmt::print(stderr, "buoysim: note: resuming: {} evaluations in {}\n", evaluator.cacheEntriesAtStart(),
-               cachePath.string());
+               run.cachePath().string());
 
-  FitOutcome outcome;
-  outcome.fit = &fit;
-  outcome.evaluator = &evaluator;
+  std::optional<study::FitFiles> files;
   try {
-    outcome.search = searchFit(fit, evaluator);
-    outcome.sensitivity = computeSensitivity(fit, evaluator, *outcome.search.best);
-  } catch (const FitStopped& stop) {
-    evaluator.finishProgress();
-    fmt::print(stderr, "buoysim: fit '{}' {} after {} evaluations ({} new); {} keeps them: the same command resumes\n",
-               fit.name, stop.what(), evaluator.history().size(), evaluator.newEvaluations(), cachePath.string());
-    return interruptRequested() ? interruptExitCode() : kExitOk;
+    files = run.run();
+  } catch (const study::FitStopped& stop) {
+    progress.finish();
+    const bool signalled = study::interruptRequested();
+    fmt::print(stderr, "buoysim: fit '{}' {}{} after {} evaluations ({} new); {} keeps them: the same command resumes\n",
+               fit.name, stop.what(), signalled ? "" : " (--stop-after)", evaluator.history().size(),
+               evaluator.newEvaluations(), run.cachePath().string());
+    return signalled ? study::interruptExitCode() : kExitOk;
   }
-  evaluator.finishProgress();
-  outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const FitFiles files = writeFitOutputs(outcome, outputDir);
+  progress.finish();
 
-  const FitEvaluation& best = *outcome.search.best;
+  const study::FitOutcome& outcome = run.outcome();
+  const study::FitEvaluation& best = *outcome.search.best;
   fmt::print("fit '{}': objective {:.4f} -> {:.4f}{}; {} evaluations ({} new, {} from the cache), {:.0f} s wall\n",
              fit.name, outcome.search.start->score.objective, best.score.objective,
              outcome.search.feasible ? "" : " (constraints NOT met)", evaluator.history().size(),
              evaluator.newEvaluations(), evaluator.cachedEvaluations(), outcome.wall_s);
   for (std::size_t p = 0; p < fit.parameters.size(); ++p) {
-    const ParameterSensitivity& s = outcome.sensitivity.parameters[p];
+    const study::ParameterSensitivity& s = outcome.sensitivity.parameters[p];
     fmt::print("  {} = {:.6g}{}: {}\n", fit.parameters[p].keyPath, best.values[p],
                s.standardError ? fmt::format(" +- {:.2g}", *s.standardError) : std::string(), s.verdict);
   }
-  for (const auto& path : {files.fittedScene, files.reportMarkdown, files.reportJson})
+  for (const auto& path : {files->fittedScene, files->reportMarkdown, files->reportJson})
     fmt::print("wrote {}\n", path.string());
-  for (const auto& path : files.figures) fmt::print("wrote {}\n", path.string());
+  for (const auto& path : files->figures) fmt::print("wrote {}\n", path.string());
   return outcome.search.feasible ? kExitOk : kExitRuntimeFailure;
 }
 

@@ -61,11 +61,7 @@ FitDef writeAndLoad(const fs::path& dir, const std::string& text) {
   return loadFit(path.string());
 }
 
-FitEvaluatorOptions quiet() {
-  FitEvaluatorOptions options;
-  options.progress = false;
-  return options;
-}
+FitEvaluatorOptions quiet() { return FitEvaluatorOptions{}; }
 
 // Each case's four top-tension statistics at the given values, as targets with a 1 %
 // uncertainty, from a fit def whose cases carry one placeholder target each.

@@ -1,6 +1,6 @@
 // `buoysim fit` as a user meets it: bad fit files refused with file:line:col before any run
-// (and no output folder made), and a fit stopped after k evaluations that, started again,
-// reaches the same result with k fewer new evaluations.
+// (and no output folder made), and a fit stopped after k evaluations (--stop-after, Ctrl-C)
+// that, started again, reaches the same result with k fewer new evaluations.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -134,6 +134,39 @@ TEST(FitCommand, ResumesAfterAStopWithThatManyFewerNewEvaluations) {
   for (const char* file : {"fitted.yaml", "fit_report.md", "fit_convergence.png", "fit_convergence.svg",
                            "fit_convergence.csv"})
     EXPECT_TRUE(fs::exists(resumed / file)) << file;
+  EXPECT_EQ(test::readFile(resumed / "fitted.yaml"), test::readFile(dir / "whole" / "fitted.yaml"));
+}
+
+// Ctrl-C, raised by the binary itself at an exact sample of its runs (the test hook of
+// study/interrupt.hpp; one thread, so the count is the same every time): exit 130, the
+// evaluations finished before it in the cache, and the same command resumes from them.
+TEST(FitCommand, CtrlCLeavesTheCacheResumable) {
+  const fs::path dir = test::freshTestDirectory();
+  const fs::path path = writeFit(dir, kSmallFit);
+  const std::string exe = test::buoysimExecutable();
+  const test::ProcessResult whole = test::runProcess({exe, "fit", path.string(), "-o", (dir / "whole").string()});
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  const nlohmann::json wholeReport = readJson(dir / "whole" / "fit_report.json");
+
+  const fs::path resumed = dir / "resumed";
+  test::ProcessOptions interrupt;
+  interrupt.environment = {"BUOYSIM_TEST_RAISE_SIGNAL_AFTER_FRAMES=2000"};
+  const test::ProcessResult stopped = test::runProcess(
+      {exe, "fit", path.string(), "-o", resumed.string(), "--threads", "1"}, interrupt);
+  ASSERT_EQ(stopped.exitCode, 130) << stopped.err;
+  const std::size_t kept = readJson(resumed / "fit_cache.json")["evaluations"].size();
+  ASSERT_GT(kept, 0u);
+  ASSERT_LT(kept, wholeReport["evaluations"]["total"].get<std::size_t>());
+  const std::string said = "interrupted after " + std::to_string(kept) + " evaluations";
+  EXPECT_NE(stopped.err.find(said), std::string::npos) << stopped.err;
+  EXPECT_FALSE(fs::exists(resumed / "fit_report.json"));
+
+  const test::ProcessResult again = test::runProcess({exe, "fit", path.string(), "-o", resumed.string()});
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_NE(again.err.find("resuming: " + std::to_string(kept) + " evaluations"), std::string::npos) << again.err;
+  const nlohmann::json report = readJson(resumed / "fit_report.json");
+  EXPECT_EQ(report["evaluations"]["from_cache"].get<std::size_t>(), kept);
+  EXPECT_EQ(report["parameters"], wholeReport["parameters"]);
   EXPECT_EQ(test::readFile(resumed / "fitted.yaml"), test::readFile(dir / "whole" / "fitted.yaml"));
 }
 

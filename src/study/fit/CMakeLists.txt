@@ -4,7 +4,9 @@ add_library(buoysim_study_fit STATIC
   fit_evaluator.cpp
   fit_file.cpp
   fit_objective.cpp
+  fit_progress.cpp
   fit_report.cpp
+  fit_run.cpp
   fit_scenes.cpp
   fit_search.cpp
   fit_sensitivity.cpp

@@ -3,16 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <fstream>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "study/fit/fit_scenes.hpp"
-#include "study/interrupt.hpp"
 #include "study/parallel_runs.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
@@ -49,13 +46,6 @@ std::string fingerprintOf(const FitDef& fit) {
   return fnv1a(what.dump());
 }
 
-std::string durationText(double seconds) {
-  const auto total = static_cast<long>(std::lround(std::max(0.0, seconds)));
-  if (total >= 3600) return fmt::format("{}h{:02}m", total / 3600, (total / 60) % 60);
-  if (total >= 60) return fmt::format("{}m{:02}s", total / 60, total % 60);
-  return fmt::format("{}s", total);
-}
-
 }  // namespace
 
 bool meetsConstraints(const FitDef& fit, const FitScore& score, double tolerance) {
@@ -71,8 +61,8 @@ FitEvaluator::FitEvaluator(const FitDef& fit, FitEvaluatorOptions options)
     : fit_(fit),
       options_(std::move(options)),
       fingerprint_(fingerprintOf(fit)),
-      terminal_(::isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()) {
+  if (!options_.stopRequested) options_.stopRequested = [] { return false; };
   loadCache();
 }
 
@@ -137,7 +127,7 @@ std::vector<CaseStatistics> FitEvaluator::runCases(std::span<const double> value
   }
   std::vector<RunJob> jobs;
   for (const SceneDef& scene : scenes) jobs.push_back({&scene, fit_.scenePath, {}, false});
-  const std::vector<RunOutcome> outcomes = runInParallel(jobs, options_.threads, "");
+  const std::vector<RunOutcome> outcomes = runInParallel(jobs, options_.threads, "", options_.stopRequested);
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (outcomes[j].status == RunStatus::Interrupted) throw FitStopped("interrupted");
     cases[jobCase[j]] = caseStatisticsOf(outcomes[j], scenes[j].model.buoy.height_m);
@@ -149,7 +139,7 @@ const FitEvaluation& FitEvaluator::evaluate(std::span<const double> values, FitF
                                             const std::string& stage) {
   const std::string key = keyOf(values, fidelity);
   if (const auto asked = asked_.find(key); asked != asked_.end()) return history_[asked->second];
-  if (interruptRequested()) throw FitStopped("interrupted");
+  if (options_.stopRequested()) throw FitStopped("interrupted");
   FitEvaluation evaluation;
   evaluation.number = history_.size() + 1;
   evaluation.fidelity = fidelity;
@@ -160,7 +150,7 @@ const FitEvaluation& FitEvaluator::evaluate(std::span<const double> values, FitF
     evaluation.fromCache = true;
   } else {
     if (options_.stopAfterNew && newEvaluations_ >= *options_.stopAfterNew)
-      throw FitStopped(fmt::format("stopped after {} new evaluations (--stop-after)", newEvaluations_));
+      throw FitStopped(fmt::format("stopped after {} new evaluations", newEvaluations_));
     const auto started = std::chrono::steady_clock::now();
     evaluation.cases = runCases(values, fidelity);
     evaluation.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -177,13 +167,18 @@ const FitEvaluation& FitEvaluator::evaluate(std::span<const double> values, FitF
   ++askedByFidelity_[static_cast<std::size_t>(fidelity)];
   asked_.emplace(key, history_.size());
   history_.push_back(std::move(evaluation));
-  showProgress(history_.back());
+  reportProgress(history_.back());
   return history_.back();
 }
 
-void FitEvaluator::showProgress(const FitEvaluation& evaluation) {
+void FitEvaluator::reportProgress(const FitEvaluation& evaluation) const {
   if (!options_.progress) return;
-  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  FitProgress progress;
+  progress.evaluation = &evaluation;
+  progress.newEvaluations = newEvaluations_;
+  progress.cachedEvaluations = cachedEvaluations();
+  progress.bestFeasibleObjective = bestFeasible_;
+  progress.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   // What is left of each fidelity's plan at its own mean cost (a full run's until a global
   // one has run: the upper bound).
   const auto mean_s = [&](std::size_t f) {
@@ -195,25 +190,9 @@ void FitEvaluator::showProgress(const FitEvaluation& evaluation) {
   const auto left = [&](std::size_t planned, std::size_t f) {
     return static_cast<double>(planned > askedByFidelity_[f] ? planned - askedByFidelity_[f] : 0);
   };
-  const double eta_s = left(options_.plannedGlobal, global) * global_s + left(options_.plannedFull, full) * full_s;
-  const std::string best = bestFeasible_ ? fmt::format("{:.4f}", *bestFeasible_) : std::string("-");
-  const std::string line =
-      fmt::format("fit {}: evaluation {} ({}, {} new, {} cached), objective {:.4f}, best {}, {} elapsed, ETA {}",
-                  fit_.name, evaluation.number, evaluation.stage, newEvaluations_, cachedEvaluations(),
-                  evaluation.score.objective, best, durationText(elapsed_s),
-                  full_s > 0.0 ? durationText(eta_s) : std::string("-"));
-  if (terminal_) {
-    fmt::print(stderr, "\r{:<130}", line);
-    lineOpen_ = true;
-  } else if (evaluation.number % 10 == 0 || evaluation.number == 1) {
-    fmt::print(stderr, "{}\n", line);
-  }
-  std::fflush(stderr);
-}
-
-void FitEvaluator::finishProgress() {
-  if (lineOpen_) fmt::print(stderr, "\n");
-  lineOpen_ = false;
+  if (full_s > 0.0)
+    progress.eta_s = left(options_.plannedGlobal, global) * global_s + left(options_.plannedFull, full) * full_s;
+  options_.progress(progress);
 }
 
 }  // namespace buoysim::study

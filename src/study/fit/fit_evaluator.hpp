@@ -3,7 +3,8 @@
 // constraints. Evaluations are cached by their parameter values (exactly, bit for bit) in
 // <output>/fit_cache.json, rewritten atomically after each new one, so that an interrupted
 // fit started again repeats the same search (NLopt is seeded) and finds its first
-// evaluations there instead of running them.
+// evaluations there instead of running them. The caller says when to stop
+// (stopRequested) and hears of each evaluation (progress); the evaluator prints nothing.
 #pragma once
 
 #include <array>
@@ -11,6 +12,7 @@
 #include <cstddef>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
@@ -20,6 +22,7 @@
 
 #include "study/fit/fit_file.hpp"
 #include "study/fit/fit_objective.hpp"
+#include "study/fit/fit_progress.hpp"
 
 namespace buoysim::study {
 
@@ -38,8 +41,9 @@ struct FitEvaluation {
   double wall_s = 0.0;     // of its runs (0 from the cache)
 };
 
-// Thrown when the evaluator stops the search: a signal (Ctrl-C) or the evaluation limit
-// of --stop-after. Every evaluation finished before it is in the cache.
+// Thrown when the evaluator stops the search: a stop request (Ctrl-C), the evaluation
+// limit (--stop-after) or the progress sink. Every evaluation finished before it is in the
+// cache.
 class FitStopped : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -50,8 +54,11 @@ struct FitEvaluatorOptions {
   unsigned threads = 0;                       // 0: all cores
   std::optional<std::size_t> stopAfterNew;    // stop before running more new evaluations than this
   std::size_t plannedGlobal = 0;              // evaluations planned of each fidelity, for the
-  std::size_t plannedFull = 0;                // progress line's ETA
-  bool progress = true;                       // the progress line on stderr
+  std::size_t plannedFull = 0;                // progress's ETA
+  // Polled before each evaluation and, from every thread, once per sample of its runs;
+  // true stops the fit (FitStopped). Empty: never.
+  std::function<bool()> stopRequested;
+  FitProgressSink progress;                   // after each evaluation; empty: none
 };
 
 class FitEvaluator {
@@ -70,14 +77,13 @@ class FitEvaluator {
   const std::string& cacheNote() const { return cacheNote_; }
   // The best objective so far among evaluations that meet every constraint.
   std::optional<double> bestFeasibleObjective() const { return bestFeasible_; }
-  void finishProgress();
 
  private:
   std::string keyOf(std::span<const double> values, FitFidelity fidelity) const;
   std::vector<CaseStatistics> runCases(std::span<const double> values, FitFidelity fidelity);
   void loadCache();
   void saveCache() const;
-  void showProgress(const FitEvaluation& evaluation);
+  void reportProgress(const FitEvaluation& evaluation) const;
 
   const FitDef& fit_;
   FitEvaluatorOptions options_;
@@ -92,8 +98,6 @@ class FitEvaluator {
   std::size_t cacheEntriesAtStart_ = 0;
   std::string cacheNote_;
   std::optional<double> bestFeasible_;
-  bool terminal_ = false;
-  bool lineOpen_ = false;
   std::chrono::steady_clock::time_point start_;
 };
 
