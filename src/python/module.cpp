@@ -1,6 +1,7 @@
 // The extension module buoysim._buoysim; the package buoysim (buoysim/__init__.py) is its face.
 #include <pybind11/pybind11.h>
 
+#include "python/py_fit.hpp"
 #include "python/py_run.hpp"
 #include "python/py_scene.hpp"
 #include "python/py_study.hpp"
@@ -13,4 +14,5 @@ PYBIND11_MODULE(_buoysim, module) {
   buoysim::python::bindScene(module);
   buoysim::python::bindRun(module);
   buoysim::python::bindStudy(module);
+  buoysim::python::bindFit(module);
 }

@@ -1,5 +1,5 @@
 """buoysim from Python: the scene loader, statics, simulation, sweeps, videos, figures and
-ParaView export of the buoysim command line, calling the same C++ code.
+ParaView export and fits of the buoysim command line, calling the same C++ code.
 
     import buoysim
     scene = buoysim.load("scenes/paper.yaml", set={"waves.height_m": 2})
@@ -18,6 +18,7 @@ from ._buoysim import (  # noqa: F401
     UsageError,
     export_vtk,
     figures,
+    fit,
     load,
     render,
     simulate,
@@ -25,5 +26,5 @@ from ._buoysim import (  # noqa: F401
     sweep,
 )
 
-__all__ = ["Run", "Scene", "SceneError", "Statics", "UsageError", "export_vtk", "figures", "load", "render",
+__all__ = ["Run", "Scene", "SceneError", "Statics", "UsageError", "export_vtk", "figures", "fit", "load", "render",
            "simulate", "statics", "sweep"]
