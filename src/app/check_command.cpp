@@ -16,7 +16,7 @@
 namespace buoysim::app {
 
 using study::ParameterRow;
-using study::printParameterTable;
+using study::parameterTable;
 using study::sceneParameters;
 
 namespace {
@@ -32,7 +32,7 @@ void checkScene(const CheckOptions& options) {
   const auto defaults = std::count_if(rows.begin(), rows.end(), [](const ParameterRow& row) { return row.isDefault; });
   fmt::print("{}: valid scene '{}': {} parameters, {} of them defaults\n", options.scenePath, loaded.scene.name,
              rows.size(), defaults);
-  printParameterTable(stdout, rows);
+  fmt::print("{}", parameterTable(rows));
 }
 
 }  // namespace

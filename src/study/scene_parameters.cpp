@@ -79,7 +79,7 @@ std::vector<ParameterRow> sceneParameters(const LoadedScene& loaded) {
   return walk.take();
 }
 
-void printParameterTable(std::FILE* out, const std::vector<ParameterRow>& rows) {
+std::string parameterTable(const std::vector<ParameterRow>& rows) {
   std::size_t pathWidth = std::string_view("parameter").size();
   std::size_t valueWidth = std::string_view("value").size();
   std::size_t unitWidth = std::string_view("unit").size();
@@ -90,10 +90,11 @@ void printParameterTable(std::FILE* out, const std::vector<ParameterRow>& rows) 
   }
   const auto line = [&](std::string_view path, std::string_view value, std::string_view unit,
                         std::string_view origin) {
-    fmt::print(out, "  {:<{}}  {:<{}}  {:<{}}  {}\n", path, pathWidth, value, valueWidth, unit, unitWidth, origin);
+    return fmt::format("  {:<{}}  {:<{}}  {:<{}}  {}\n", path, pathWidth, value, valueWidth, unit, unitWidth, origin);
   };
-  line("parameter", "value", "unit", "from");
-  for (const ParameterRow& row : rows) line(row.keyPath, row.value, row.unit, row.origin);
+  std::string table = line("parameter", "value", "unit", "from");
+  for (const ParameterRow& row : rows) table += line(row.keyPath, row.value, row.unit, row.origin);
+  return table;
 }
 
 }  // namespace buoysim::study

@@ -3,7 +3,6 @@
 // the value as a scene file would write it, its unit, and where it came from.
 #pragma once
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -22,7 +21,7 @@ struct ParameterRow {
 // In table order; keys that do not apply to a record (EA of a synthetic rope) are left out.
 std::vector<ParameterRow> sceneParameters(const LoadedScene& loaded);
 
-// The rows as aligned columns: parameter, value, unit, from.
-void printParameterTable(std::FILE* out, const std::vector<ParameterRow>& rows);
+// The rows as aligned columns, a line each under a header: parameter, value, unit, from.
+std::string parameterTable(const std::vector<ParameterRow>& rows);
 
 }  // namespace buoysim::study

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct PaperFiguresOptions {
   unsigned threads = 0;                        // 0: all cores
   std::vector<std::string> overrides;          // --set, applied to every scene
   int irregularSeeds = 5;  // Table 1's "ours, irregular": JONSWAP runs per case (0 = none)
+  // Polled by the runs (the front end's Ctrl-C); empty: the run driver's own default.
+  std::function<bool()> stopRequested;
 };
 
 struct PaperFiguresResult {
