@@ -102,72 +102,82 @@ nlohmann::json readJson(const fs::path& path) {
   return nlohmann::json::parse(in);
 }
 
-TEST(FitCommand, ResumesAfterAStopWithThatManyFewerNewEvaluations) {
-  const fs::path dir = test::freshTestDirectory();
-  const fs::path path = writeFit(dir, kSmallFit);
-  const std::string exe = test::buoysimExecutable();
-  const test::ProcessResult whole = test::runProcess({exe, "fit", path.string(), "-o", (dir / "whole").string()});
+// The small fit, run whole into <dir>/whole: what a stopped and resumed one must reach.
+struct WholeFit {
+  fs::path dir;
+  fs::path path;  // the fit file
+  nlohmann::json report;
+};
+
+void runWholeFit(WholeFit& fit) {
+  fit.dir = test::freshTestDirectory();
+  fit.path = writeFit(fit.dir, kSmallFit);
+  const test::ProcessResult whole =
+      test::runProcess({test::buoysimExecutable(), "fit", fit.path.string(), "-o", (fit.dir / "whole").string()});
   ASSERT_EQ(whole.exitCode, 0) << whole.err;
-  const nlohmann::json wholeReport = readJson(dir / "whole" / "fit_report.json");
-  const std::size_t total = wholeReport["evaluations"]["total"].get<std::size_t>();
-  EXPECT_EQ(wholeReport["evaluations"]["new"].get<std::size_t>(), total);
+  fit.report = readJson(fit.dir / "whole" / "fit_report.json");
+}
+
+TEST(FitCommand, ResumesAfterAStopWithThatManyFewerNewEvaluations) {
+  WholeFit fit;
+  ASSERT_NO_FATAL_FAILURE(runWholeFit(fit));
+  const std::string exe = test::buoysimExecutable();
+  const std::size_t total = fit.report["evaluations"]["total"].get<std::size_t>();
+  EXPECT_EQ(fit.report["evaluations"]["new"].get<std::size_t>(), total);
   constexpr std::size_t kStopAfter = 5;
   ASSERT_GT(total, kStopAfter);
 
-  const fs::path resumed = dir / "resumed";
+  const fs::path resumed = fit.dir / "resumed";
   const test::ProcessResult stopped =
-      test::runProcess({exe, "fit", path.string(), "-o", resumed.string(), "--stop-after", std::to_string(kStopAfter)});
+      test::runProcess({exe, "fit", fit.path.string(), "-o", resumed.string(), "--stop-after", std::to_string(kStopAfter)});
   ASSERT_EQ(stopped.exitCode, 0) << stopped.err;
   EXPECT_NE(stopped.err.find("stopped after 5 new evaluations"), std::string::npos) << stopped.err;
   EXPECT_FALSE(fs::exists(resumed / "fit_report.json"));
   EXPECT_TRUE(fs::exists(resumed / "fit_cache.json"));
 
-  const test::ProcessResult again = test::runProcess({exe, "fit", path.string(), "-o", resumed.string()});
+  const test::ProcessResult again = test::runProcess({exe, "fit", fit.path.string(), "-o", resumed.string()});
   ASSERT_EQ(again.exitCode, 0) << again.err;
   EXPECT_NE(again.err.find("resuming: 5 evaluations"), std::string::npos) << again.err;
   const nlohmann::json report = readJson(resumed / "fit_report.json");
   EXPECT_EQ(report["evaluations"]["total"].get<std::size_t>(), total);
   EXPECT_EQ(report["evaluations"]["new"].get<std::size_t>(), total - kStopAfter);
   EXPECT_EQ(report["evaluations"]["from_cache"].get<std::size_t>(), kStopAfter);
-  EXPECT_EQ(report["parameters"][0]["fitted"], wholeReport["parameters"][0]["fitted"]);
-  EXPECT_EQ(report["objective"]["after"], wholeReport["objective"]["after"]);
+  EXPECT_EQ(report["parameters"][0]["fitted"], fit.report["parameters"][0]["fitted"]);
+  EXPECT_EQ(report["objective"]["after"], fit.report["objective"]["after"]);
   for (const char* file : {"fitted.yaml", "fit_report.md", "fit_convergence.png", "fit_convergence.svg",
                            "fit_convergence.csv"})
     EXPECT_TRUE(fs::exists(resumed / file)) << file;
-  EXPECT_EQ(test::readFile(resumed / "fitted.yaml"), test::readFile(dir / "whole" / "fitted.yaml"));
+  EXPECT_EQ(test::readFile(resumed / "fitted.yaml"), test::readFile(fit.dir / "whole" / "fitted.yaml"));
 }
 
 // Ctrl-C, raised by the binary itself at an exact sample of its runs (the test hook of
 // study/interrupt.hpp; one thread, so the count is the same every time): exit 130, the
 // evaluations finished before it in the cache, and the same command resumes from them.
 TEST(FitCommand, CtrlCLeavesTheCacheResumable) {
-  const fs::path dir = test::freshTestDirectory();
-  const fs::path path = writeFit(dir, kSmallFit);
+  WholeFit fit;
+  ASSERT_NO_FATAL_FAILURE(runWholeFit(fit));
   const std::string exe = test::buoysimExecutable();
-  const test::ProcessResult whole = test::runProcess({exe, "fit", path.string(), "-o", (dir / "whole").string()});
-  ASSERT_EQ(whole.exitCode, 0) << whole.err;
-  const nlohmann::json wholeReport = readJson(dir / "whole" / "fit_report.json");
 
-  const fs::path resumed = dir / "resumed";
+  const fs::path resumed = fit.dir / "resumed";
   test::ProcessOptions interrupt;
   interrupt.environment = {"BUOYSIM_TEST_RAISE_SIGNAL_AFTER_FRAMES=2000"};
   const test::ProcessResult stopped = test::runProcess(
-      {exe, "fit", path.string(), "-o", resumed.string(), "--threads", "1"}, interrupt);
+      {exe, "fit", fit.path.string(), "-o", resumed.string(), "--threads", "1"}, interrupt);
   ASSERT_EQ(stopped.exitCode, 130) << stopped.err;
   const std::size_t kept = readJson(resumed / "fit_cache.json")["evaluations"].size();
   ASSERT_GT(kept, 0u);
-  ASSERT_LT(kept, wholeReport["evaluations"]["total"].get<std::size_t>());
+  ASSERT_LT(kept, fit.report["evaluations"]["total"].get<std::size_t>());
   const std::string said = "interrupted after " + std::to_string(kept) + " evaluations";
   EXPECT_NE(stopped.err.find(said), std::string::npos) << stopped.err;
   EXPECT_FALSE(fs::exists(resumed / "fit_report.json"));
 
-  const test::ProcessResult again = test::runProcess({exe, "fit", path.string(), "-o", resumed.string()});
+  const test::ProcessResult again = test::runProcess({exe, "fit", fit.path.string(), "-o", resumed.string()});
   ASSERT_EQ(again.exitCode, 0) << again.err;
   EXPECT_NE(again.err.find("resuming: " + std::to_string(kept) + " evaluations"), std::string::npos) << again.err;
   const nlohmann::json report = readJson(resumed / "fit_report.json");
   EXPECT_EQ(report["evaluations"]["from_cache"].get<std::size_t>(), kept);
-  EXPECT_EQ(report["parameters"], wholeReport["parameters"]);
-  EXPECT_EQ(test::readFile(resumed / "fitted.yaml"), test::readFile(dir / "whole" / "fitted.yaml"));
+  EXPECT_EQ(report["parameters"], fit.report["parameters"]);
+  EXPECT_EQ(test::readFile(resumed / "fitted.yaml"), test::readFile(fit.dir / "whole" / "fitted.yaml"));
 }
 
 }  // namespace
