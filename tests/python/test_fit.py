@@ -151,3 +151,14 @@ def test_ctrl_c_during_the_runs_raises_keyboard_interrupt_and_keeps_what_was_don
     resumed = []
     buoysim.fit(slow, output_dir=tmp_path, stop_after=1, progress=resumed.append)
     assert [event["from_cache"] for event in resumed[:len(seen)]] == [True] * len(seen)
+
+
+def test_a_cache_made_for_another_fit_is_a_warning_and_replaced(cli_fit, tmp_path):
+    path, _ = cli_fit
+    buoysim.fit(path, output_dir=tmp_path, stop_after=2)
+    other = json.loads(json.dumps(SMALL_FIT))
+    other["cases"][0]["set"] = {"current.speed_m_s": 0.6}
+    with pytest.warns(UserWarning, match="made for other cases or parameters: not used"):
+        result = buoysim.fit(other, output_dir=tmp_path, stop_after=1)
+    assert result["stopped"] == "stopped after 1 new evaluations (stop_after)"
+    assert len(read_json(tmp_path / "fit_cache.json")["evaluations"]) == 1
