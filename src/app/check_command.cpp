@@ -10,10 +10,14 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "app/scene_parameters.hpp"
+#include "study/scene_parameters.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {
+
+using study::ParameterRow;
+using study::parameterTable;
+using study::sceneParameters;
 
 namespace {
 
@@ -28,7 +32,7 @@ void checkScene(const CheckOptions& options) {
   const auto defaults = std::count_if(rows.begin(), rows.end(), [](const ParameterRow& row) { return row.isDefault; });
   fmt::print("{}: valid scene '{}': {} parameters, {} of them defaults\n", options.scenePath, loaded.scene.name,
              rows.size(), defaults);
-  printParameterTable(stdout, rows);
+  fmt::print("{}", parameterTable(rows));
 }
 
 }  // namespace

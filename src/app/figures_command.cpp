@@ -9,7 +9,7 @@
 #include "app/commands.hpp"
 #include "study/interrupt.hpp"
 #include "study/output_folder.hpp"
-#include "app/paper_figures.hpp"
+#include "study/paper/paper_figures.hpp"
 #include "study/run_figures.hpp"
 #include "app/scene_options.hpp"
 #include "app/simulate_command.hpp"
@@ -20,6 +20,19 @@
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {
+
+using study::RecordedRun;
+using study::claimOutputDir;
+using study::installInterruptHandlers;
+using study::interruptExitCode;
+using study::interruptRequested;
+using study::printStatics;
+using study::requireStartableStatics;
+using study::simulateAndRecord;
+using study::writeRunFigures;
+using study::PaperFiguresOptions;
+using study::PaperFiguresResult;
+using study::writePaperFigures;
 
 namespace {
 

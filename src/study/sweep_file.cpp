@@ -18,7 +18,7 @@
 #include "scene/tree_reader.hpp"
 #include "scene/yaml_file.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -190,4 +190,4 @@ SweepDef loadSweep(const std::string& path, const std::vector<std::string>& scen
   return sweep;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

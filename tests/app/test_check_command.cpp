@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "app/scene_parameters.hpp"
+#include "study/scene_parameters.hpp"
 #include "process_runner.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim::app {
+using study::ParameterRow;
+using study::sceneParameters;
 namespace {
 
 using test::buoysimExecutable;

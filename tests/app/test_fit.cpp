@@ -13,15 +13,15 @@
 
 #include <fmt/format.h>
 
-#include "app/fit_evaluator.hpp"
-#include "app/fit_file.hpp"
-#include "app/fit_objective.hpp"
-#include "app/fit_search.hpp"
-#include "app/fit_sensitivity.hpp"
-#include "app/fitted_scene.hpp"
+#include "study/fit/fit_evaluator.hpp"
+#include "study/fit/fit_file.hpp"
+#include "study/fit/fit_objective.hpp"
+#include "study/fit/fit_search.hpp"
+#include "study/fit/fit_sensitivity.hpp"
+#include "study/fit/fitted_scene.hpp"
 #include "scene/scene_loader.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 namespace {
 
 namespace fs = std::filesystem;
@@ -61,11 +61,7 @@ FitDef writeAndLoad(const fs::path& dir, const std::string& text) {
   return loadFit(path.string());
 }
 
-FitEvaluatorOptions quiet() {
-  FitEvaluatorOptions options;
-  options.progress = false;
-  return options;
-}
+FitEvaluatorOptions quiet() { return FitEvaluatorOptions{}; }
 
 // Each case's four top-tension statistics at the given values, as targets with a 1 %
 // uncertainty, from a fit def whose cases carry one placeholder target each.
@@ -226,4 +222,4 @@ TEST(FittedScene, WritesValuesInPlaceKeepingCommentsAndLayout) {
 }
 
 }  // namespace
-}  // namespace buoysim::app
+}  // namespace buoysim::study

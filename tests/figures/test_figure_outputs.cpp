@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/paper_figures.hpp"
+#include "study/paper/paper_figures.hpp"
 #include "study/run_figures.hpp"
 #include "app/simulate_command.hpp"
 #include "core/statics/statics.hpp"
@@ -22,6 +22,14 @@
 #include "sweep_fixture.hpp"
 
 namespace buoysim::app {
+
+using study::RecordedRun;
+using study::runConditions;
+using study::simulateAndRecord;
+using study::writeRunFigures;
+using study::PaperFiguresOptions;
+using study::PaperFiguresResult;
+using study::writePaperFigures;
 namespace {
 
 using test::scratchDir;
@@ -248,6 +256,9 @@ TEST(PaperFigures, ShortRunsWriteEveryFigureAndTableAndFig7IsAboutQuadratic) {
 }  // namespace buoysim::app
 
 namespace buoysim::app {
+using study::PaperFiguresOptions;
+using study::PaperFiguresResult;
+using study::writePaperFigures;
 namespace {
 
 nlohmann::json readSummary(const std::filesystem::path& path) {

@@ -13,12 +13,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/fit_evaluator.hpp"
-#include "app/fit_file.hpp"
-#include "app/fit_search.hpp"
-#include "app/fit_sensitivity.hpp"
+#include "study/fit/fit_evaluator.hpp"
+#include "study/fit/fit_file.hpp"
+#include "study/fit/fit_search.hpp"
+#include "study/fit/fit_sensitivity.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct FitOutcome {
   const FitDef* fit = nullptr;
@@ -40,4 +40,4 @@ std::string fittedSceneText(const FitOutcome& outcome);
 
 FitFiles writeFitOutputs(const FitOutcome& outcome, const std::filesystem::path& outputDir);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

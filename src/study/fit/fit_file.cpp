@@ -1,4 +1,4 @@
-#include "app/fit_file.hpp"
+#include "study/fit/fit_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/fit_reader.hpp"
-#include "app/fit_scenes.hpp"
-#include "app/fitted_scene.hpp"
+#include "study/fit/fit_reader.hpp"
+#include "study/fit/fit_scenes.hpp"
+#include "study/fit/fitted_scene.hpp"
 #include "core/statistics.hpp"
 #include "scene/key_path.hpp"
 #include "scene/read_log.hpp"
@@ -27,7 +27,7 @@
 #include "scene/tree_reader.hpp"
 #include "scene/yaml_documents.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -479,4 +479,4 @@ FitDef loadFit(const std::string& path, const std::vector<std::string>& sceneOve
   return fit;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -19,7 +19,7 @@
 #include "scene/tree_reader.hpp"
 #include "scene/yaml_file.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 using Words = std::span<const std::string_view>;
 
@@ -126,4 +126,4 @@ class FitReader {
   ReadLog& log_;
 };
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

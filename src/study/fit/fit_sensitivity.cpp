@@ -1,4 +1,4 @@
-#include "app/fit_sensitivity.hpp"
+#include "study/fit/fit_sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
-#include "app/fit_objective.hpp"
+#include "study/fit/fit_objective.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -171,4 +171,4 @@ FitSensitivity computeSensitivity(const FitDef& fit, FitEvaluator& evaluator, co
   return result;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -1,4 +1,4 @@
-#include "app/fit_search.hpp"
+#include "study/fit/fit_search.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -235,4 +235,4 @@ FitSearchResult searchFit(const FitDef& fit, FitEvaluator& evaluator) {
   return result;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -10,10 +10,11 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 struct PaperFiguresOptions {
   std::filesystem::path scenesDir = "scenes";  // holds the sweep files and Table 1 scenes
@@ -24,6 +25,8 @@ struct PaperFiguresOptions {
   unsigned threads = 0;                        // 0: all cores
   std::vector<std::string> overrides;          // --set, applied to every scene
   int irregularSeeds = 5;  // Table 1's "ours, irregular": JONSWAP runs per case (0 = none)
+  // Polled by the runs (the front end's Ctrl-C); empty: the run driver's own default.
+  std::function<bool()> stopRequested;
 };
 
 struct PaperFiguresResult {
@@ -35,4 +38,4 @@ struct PaperFiguresResult {
 
 PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

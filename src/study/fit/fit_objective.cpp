@@ -1,9 +1,9 @@
-#include "app/fit_objective.hpp"
+#include "study/fit/fit_objective.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -108,4 +108,4 @@ FitScore scoreCases(const FitDef& fit, const std::vector<CaseStatistics>& cases)
   return score;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -14,10 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/fit_file.hpp"
+#include "study/fit/fit_file.hpp"
 #include "study/parallel_runs.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 // What a target or constraint can read from one case's run, over its analysis window.
 struct CaseStatistics {
@@ -55,4 +55,4 @@ FitScore scoreCases(const FitDef& fit, const std::vector<CaseStatistics>& cases)
 // The constraint's value over the worst of its cases (the largest for at_most).
 double constraintValue(const FitConstraint& constraint, const std::vector<CaseStatistics>& cases);
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -1,4 +1,4 @@
-#include "app/fit_report.hpp"
+#include "study/fit/fit_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,14 +6,14 @@
 
 #include <fmt/format.h>
 
-#include "app/fit_scenes.hpp"
-#include "app/fitted_scene.hpp"
+#include "study/fit/fit_scenes.hpp"
+#include "study/fit/fitted_scene.hpp"
 #include "study/sweep_file.hpp"
 #include "core/statistics.hpp"
 #include "io/atomic_file.hpp"
 #include "plot/convergence_figure.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -278,4 +278,4 @@ FitFiles writeFitOutputs(const FitOutcome& outcome, const std::filesystem::path&
   return files;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study

@@ -1,4 +1,4 @@
-#include "app/paper_figures.hpp"
+#include "study/paper/paper_figures.hpp"
 
 #include <array>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "app/paper_reference.hpp"
+#include "study/paper/paper_reference.hpp"
 #include "study/parallel_runs.hpp"
 #include "study/run_figures.hpp"
 #include "study/sweep_runner.hpp"
@@ -19,7 +19,7 @@
 #include "plot/units.hpp"
 #include "scene/scene_loader.hpp"
 
-namespace buoysim::app {
+namespace buoysim::study {
 
 namespace {
 
@@ -250,7 +250,7 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
     for (const SceneDef& scene : run.irregularScenes)
       jobs.push_back({&scene, options.scenePath.empty() ? (options.scenesDir / run.reference->scene).string() : options.scenePath,
                       options.outputDir / "table1" / scene.name, false});
-  std::vector<RunOutcome> outcomes = runInParallel(jobs, options.threads, "paper runs");
+  std::vector<RunOutcome> outcomes = runInParallel(jobs, options.threads, "paper runs", options.stopRequested);
 
   PaperFiguresResult result;
   result.runCount = outcomes.size();
@@ -283,4 +283,4 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
   return result;
 }
 
-}  // namespace buoysim::app
+}  // namespace buoysim::study
