@@ -70,6 +70,7 @@ add_subdirectory(src/plot)
 add_subdirectory(src/report)
 add_subdirectory(src/analysis)
 add_subdirectory(src/study)
+add_subdirectory(src/console)
 add_subdirectory(src/app)
 
 set(BUOYSIM_PYTHON_FOUND OFF)

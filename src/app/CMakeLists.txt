@@ -11,10 +11,12 @@ add_library(buoysim_app STATIC
   fit_search.cpp
   fit_sensitivity.cpp
   fitted_scene.cpp
+  interrupt.cpp
   paper_figures.cpp
   paper_reference.cpp
   render_command.cpp
   render_external.cpp
+  run_printout.cpp
   video_options.cpp
   scene_parameters.cpp
   scene_options.cpp
@@ -23,7 +25,7 @@ add_library(buoysim_app STATIC
   sweep_command.cpp
 )
 target_include_directories(buoysim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_app PUBLIC buoysim_study buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis buoysim_runs CLI11::CLI11 fmt::fmt
+target_link_libraries(buoysim_app PUBLIC buoysim_study buoysim_console buoysim_core buoysim_scene buoysim_io buoysim_render buoysim_plot buoysim_report buoysim_analysis buoysim_runs CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt_cxx buoysim_options)
 
 add_executable(buoysim main.cpp)

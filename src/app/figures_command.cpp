@@ -3,33 +3,25 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include "analysis/run_analysis.hpp"
 #include "app/commands.hpp"
-#include "study/interrupt.hpp"
-#include "study/output_folder.hpp"
+#include "app/interrupt.hpp"
 #include "app/paper_figures.hpp"
-#include "study/run_figures.hpp"
+#include "app/run_printout.hpp"
 #include "app/scene_options.hpp"
 #include "app/simulate_command.hpp"
-#include "study/statics_gate.hpp"
-#include "study/statics_report.hpp"
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "console/progress_bar.hpp"
 #include "scene/scene_loader.hpp"
+#include "study/output_folder.hpp"
+#include "study/recorded_run.hpp"
+#include "study/run_figures.hpp"
+#include "study/run_start.hpp"
 
 namespace buoysim::app {
-
-using study::RecordedRun;
-using study::claimOutputDir;
-using study::installInterruptHandlers;
-using study::interruptExitCode;
-using study::interruptRequested;
-using study::printStatics;
-using study::requireStartableStatics;
-using study::simulateAndRecord;
-using study::writeRunFigures;
 
 namespace {
 
@@ -45,27 +37,22 @@ void printWritten(const std::vector<std::filesystem::path>& files) {
 }
 
 int sceneFigures(const SceneOptions& options) {
-  const SceneDef scene = loadSceneWith(options);
-  const Model model(scene.model);
-  const StaticsResult statics = solveStatics(model);
-  printStatics(scene, model, statics);
-  requireStartableStatics(model, statics);
+  const study::RunScene run = loadRunScene(options, {}, 0.0, false);
+  const SceneDef& scene = run.scene;
+  const study::RunStart start(scene, printStatics);
   const std::filesystem::path outputDir = outputDirFor(options, scene);
-  claimOutputDir(outputDir, options.force);
+  study::claimOutputDir(outputDir, options.force);
   installInterruptHandlers();
   // Every frame of the output grid feeds the analysis as well as the recorder.
-  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
-  const std::vector<double> grid_s = outputGrid(scene.simulation);
-  const RecordedRun run = simulateAndRecord(scene, options.scenePath, model, statics, outputDir, grid_s,
-                                            [&analysis](const Frame& frame) { return analysis(frame); });
-  printRunSummary(scene, run.summary, outputDir);
-  if (run.result.status != RunStatus::Completed) return exitCodeFor(run.result);
-  if (analysis.windowSampleCount() == 0) {
-    fmt::print(stderr, "buoysim: error: no samples in the analysis window (t >= {} s): no figures\n",
-               scene.simulation.analysis_start_s);
-    return kExitBadInput;
-  }
-  printWritten(writeRunFigures(scene, model, analysis, outputDir / "figures"));
+  RunAnalysis analysis = study::runAnalysisFor(scene, start.model);
+  const std::vector<study::FrameConsumer> consumers{study::onOutputGrid(scene, std::ref(analysis))};
+  console::ProgressBar progress;
+  const study::RecordedRun recorded =
+      study::recordRun(start, options.scenePath, outputDir, consumers, signalRunControl(&progress));
+  printRunSummary(scene, recorded.summary, outputDir);
+  if (recorded.result.status != RunStatus::Completed) return exitCodeFor(recorded.result);
+  study::requireFigureSamples(scene, analysis);
+  printWritten(study::writeRunFigures(scene, start.model, analysis, outputDir / "figures"));
   return kExitOk;
 }
 
@@ -79,9 +66,11 @@ int paperFigures(const FiguresOptions& options) {
   paper.outputDir = options.scene.outputDir.empty() ? std::filesystem::path("output") / folder
                                                     : std::filesystem::path(options.scene.outputDir);
   paper.threads = options.threads;
-  claimOutputDir(paper.outputDir, options.scene.force);
+  study::claimOutputDir(paper.outputDir, options.scene.force);
   paper.overrides = options.scene.overrides;
   installInterruptHandlers();
+  console::ProgressBar progress;
+  paper.control = {interruptRequested, {}, &progress};
   const auto start = std::chrono::steady_clock::now();
   const PaperFiguresResult result = writePaperFigures(paper);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -93,7 +82,6 @@ int paperFigures(const FiguresOptions& options) {
 }
 
 }  // namespace
-
 void addFiguresCommand(CLI::App& app, int& exitCode) {
   auto options = std::make_shared<FiguresOptions>();
   CLI::App* command = app.add_subcommand("figures", "Run a scene and write its figures (profile, tension "

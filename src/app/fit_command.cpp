@@ -14,16 +14,13 @@
 #include "app/fit_report.hpp"
 #include "app/fit_search.hpp"
 #include "app/fit_sensitivity.hpp"
-#include "study/interrupt.hpp"
+#include "app/interrupt.hpp"
 #include "study/output_folder.hpp"
 #include "app/scene_options.hpp"
 
 namespace buoysim::app {
 
 using study::claimOutputDir;
-using study::installInterruptHandlers;
-using study::interruptExitCode;
-using study::interruptRequested;
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "app/fit_scenes.hpp"
-#include "study/interrupt.hpp"
+#include "app/interrupt.hpp"
 #include "study/parallel_runs.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
@@ -21,7 +21,6 @@ namespace buoysim::app {
 
 using study::RunJob;
 using study::RunOutcome;
-using study::interruptRequested;
 using study::runInParallel;
 
 namespace {
@@ -142,7 +141,7 @@ std::vector<CaseStatistics> FitEvaluator::runCases(std::span<const double> value
   }
   std::vector<RunJob> jobs;
   for (const SceneDef& scene : scenes) jobs.push_back({&scene, fit_.scenePath, {}, false});
-  const std::vector<RunOutcome> outcomes = runInParallel(jobs, options_.threads, "");
+  const std::vector<RunOutcome> outcomes = runInParallel(jobs, options_.threads, {interruptRequested});
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (outcomes[j].status == RunStatus::Interrupted) throw FitStopped("interrupted");
     cases[jobCase[j]] = caseStatisticsOf(outcomes[j], scenes[j].model.buoy.height_m);

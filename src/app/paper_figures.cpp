@@ -259,7 +259,7 @@ PaperFiguresResult writePaperFigures(const PaperFiguresOptions& options) {
     for (const SceneDef& scene : run.irregularScenes)
       jobs.push_back({&scene, options.scenePath.empty() ? (options.scenesDir / run.reference->scene).string() : options.scenePath,
                       options.outputDir / "table1" / scene.name, false});
-  std::vector<RunOutcome> outcomes = runInParallel(jobs, options.threads, "paper runs");
+  std::vector<RunOutcome> outcomes = runInParallel(jobs, options.threads, options.control, "paper runs");
 
   PaperFiguresResult result;
   result.runCount = outcomes.size();

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "study/run_control.hpp"
+
 namespace buoysim::app {
 
 struct PaperFiguresOptions {
@@ -24,6 +26,7 @@ struct PaperFiguresOptions {
   unsigned threads = 0;                        // 0: all cores
   std::vector<std::string> overrides;          // --set, applied to every scene
   int irregularSeeds = 5;  // Table 1's "ours, irregular": JONSWAP runs per case (0 = none)
+  study::RunControl control;  // the front end's stop and progress sink for the runs
 };
 
 struct PaperFiguresResult {

@@ -3,119 +3,74 @@
 // `buoysim run SCENE`: the same, while also writing everything `simulate` writes.
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "analysis/run_analysis.hpp"
 #include "app/commands.hpp"
-#include "study/interrupt.hpp"
-#include "study/output_folder.hpp"
-#include "study/progress_bar.hpp"
+#include "app/interrupt.hpp"
 #include "app/render_external.hpp"
-#include "study/usage_error.hpp"
-#include "study/run_figures.hpp"
+#include "app/run_printout.hpp"
 #include "app/scene_options.hpp"
 #include "app/simulate_command.hpp"
-#include "study/statics_gate.hpp"
-#include "study/statics_report.hpp"
 #include "app/video_options.hpp"
-#include "study/video_painter.hpp"
-#include "study/video_window.hpp"
-#include "study/vtk_export.hpp"
-#include "core/model.hpp"
-#include "core/simulation.hpp"
-#include "core/statics.hpp"
-#include "io/atomic_file.hpp"
+#include "console/progress_bar.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/video_recorder.hpp"
-#include "report/report_compositor.hpp"
-#include "report/report_preview.hpp"
+#include "study/output_folder.hpp"
+#include "study/recorded_run.hpp"
+#include "study/run_figures.hpp"
+#include "study/run_start.hpp"
+#include "study/usage_error.hpp"
+#include "study/video_window.hpp"
+#include "study/vtk_export.hpp"
 
 namespace buoysim::app {
-
-using study::Painter;
-using study::ProgressBar;
-using study::RecordedRun;
-using study::RunScene;
-using study::UsageError;
-using study::VideoResult;
-using study::VtkExport;
-using study::claimOutputDir;
-using study::installInterruptHandlers;
-using study::interruptRequested;
-using study::makePainter;
-using study::pollInterrupt;
-using study::printStatics;
-using study::printVideoSummary;
-using study::renderSimulatedWindow;
-using study::requireStartableStatics;
-using study::simulateAndRecord;
-using study::simulatedVideoTimes;
-using study::writeRunFigures;
 
 namespace {
 
 // The shared body of `render` (record = false) and `run` (record = true).
 int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptions, double duration_s, bool record,
                 const VtkOptions& vtk) {
-  const RunScene loaded = loadRunScene(sceneOptions, videoOptions.overrides(), duration_s, true);
+  const study::RunScene loaded = loadRunScene(sceneOptions, videoOptions.overrides(), duration_s, true);
   const SceneDef& scene = loaded.scene;
-  const Model model(scene.model);
-  const StaticsResult statics = solveStatics(model);
-  if (record) printStatics(scene, model, statics);
-  requireStartableStatics(model, statics);
-  const std::vector<double> times_s = simulatedVideoTimes(scene);
+  const study::RunStart start(scene, record ? study::StaticsObserver(printStatics) : study::StaticsObserver());
+  const std::vector<double> times_s = study::simulatedVideoTimes(scene);
   const std::filesystem::path outputDir = outputDirFor(sceneOptions, scene);
-  claimOutputDir(outputDir, sceneOptions.force);
+  study::claimOutputDir(outputDir, sceneOptions.force);
 
   installInterruptHandlers();
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;
   const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
+  console::ProgressBar progress;
+  const study::RunControl control = signalRunControl(&progress);
   if (!record) {
-    // One poll per frame; the preview pass only asks.
-    ProgressBar progress("render", static_cast<double>(times_s.size()), "frames/s");
-    const VideoResult video =
-        renderSimulatedWindow(scene, model, statics, times_s, outputs, rendererOptions, interruptRequested,
-                              pollInterrupt, [&progress](int frames) { progress.update(frames); });
+    const study::VideoResult video = study::renderSimulatedWindow(start, times_s, outputs, rendererOptions, control);
     if (video.run.status == RunStatus::Failed) fmt::print(stderr, "buoysim: simulation failed: {}\n", video.run.failure);
-    progress.finish();
     printVideoSummary(scene, outputs, video.painter, video.recording);
     return exitCodeFor(video.run);
   }
-  const Painter painter = makePainter(
-      scene, model, statics.frame,
-      previewReport(model, scene.simulation, statics.state, times_s, [] { return !interruptRequested(); }),
-      rendererOptions);
-  // `run` shows the simulation's progress bar, whose recorder of the outputs polls once per sample.
-  VideoRecorder recorder(*painter.painter, outputs, interruptRequested);
-  const FrameSink drawFrame = [&recorder](const Frame& frame) { return recorder.addFrame(frame); };
-
+  study::VideoOfRun video(start, times_s, outputs, rendererOptions, control);
   // `run` also feeds every sample of the output grid to the run's analysis, for its figures.
-  RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
-  const std::vector<double> grid_s = outputGrid(scene.simulation);
-  std::vector<double> allTimes_s;
-  std::merge(grid_s.begin(), grid_s.end(), times_s.begin(), times_s.end(), std::back_inserter(allTimes_s));
-  allTimes_s.erase(std::unique(allTimes_s.begin(), allTimes_s.end()), allTimes_s.end());
-  const std::unique_ptr<VtkExport> vtkExport = vtkExportFor(vtk, model, scene, statics.frame, outputDir);
-  const FrameSink analyse = [&analysis, &vtkExport](const Frame& frame) {
-    if (vtkExport) vtkExport->add(frame);
-    return analysis(frame);
-  };
-  const FrameSink sinks = [analyseOnGrid = atTimes(grid_s, analyse), drawOnFrames = atTimes(times_s, drawFrame)](
-                              const Frame& frame) { return analyseOnGrid(frame) && drawOnFrames(frame); };
-  const RecordedRun run =
-      simulateAndRecord(scene, sceneOptions.scenePath, model, statics, outputDir, allTimes_s, sinks, loaded.adjustments);
+  RunAnalysis analysis = study::runAnalysisFor(scene, start.model);
+  const std::unique_ptr<study::VtkExport> vtkExport = vtkExportFor(vtk, start, outputDir);
+  std::vector<study::FrameConsumer> consumers;
+  if (vtkExport) consumers.push_back(vtkConsumer(*vtkExport, scene));
+  consumers.push_back(study::onOutputGrid(scene, std::ref(analysis)));
+  consumers.push_back(video.consumer());
+  const study::RecordedRun run =
+      study::recordRun(start, sceneOptions.scenePath, outputDir, consumers, control, loaded.adjustments);
   printRunSummary(scene, run.summary, outputDir);
   if (vtkExport) fmt::print("wrote {} (ParaView)\n", vtkExport->finish().string());
   if (run.result.status == RunStatus::Completed && analysis.windowSampleCount() > 0)
-    for (const std::filesystem::path& file : writeRunFigures(scene, model, analysis, outputDir / "figures"))
+    for (const std::filesystem::path& file : study::writeRunFigures(scene, start.model, analysis, outputDir / "figures"))
       fmt::print("wrote {}\n", file.string());
-  const RecordingSummary summary = recorder.finish();
-  printVideoSummary(scene, outputs, painter, summary);
+  const study::VideoResult recording = video.finish(run.result);
+  printVideoSummary(scene, outputs, recording.painter, recording.recording);
   return exitCodeFor(run.result);
 }
 
@@ -137,7 +92,7 @@ void addSceneRenderCommand(CLI::App& app, int& exitCode, const char* name, const
       exitCode = renderExternalRun(*sceneOptions, *videoOptions, *external);
       return;
     }
-    if (sceneOptions->scenePath.empty()) throw UsageError("render needs a scene file (or --moordyn INPUT LINE.out)");
+    if (sceneOptions->scenePath.empty()) throw study::UsageError("render needs a scene file (or --moordyn INPUT LINE.out)");
     exitCode = renderScene(*sceneOptions, *videoOptions, *duration_s, record, *vtk);
   });
 }

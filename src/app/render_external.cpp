@@ -5,29 +5,19 @@
 #include <memory>
 
 #include "app/commands.hpp"
-#include "study/interrupt.hpp"
-#include "study/output_folder.hpp"
-#include "study/progress_bar.hpp"
-#include "study/usage_error.hpp"
-#include "analysis/run_analysis.hpp"
-#include "study/video_painter.hpp"
-#include "study/video_window.hpp"
+#include "app/interrupt.hpp"
+#include "app/run_printout.hpp"
+#include "console/progress_bar.hpp"
 #include "runs/moordyn_run.hpp"
 #include "runs/nodes_csv_run.hpp"
 #include "scene/scene_loader.hpp"
+#include "study/output_folder.hpp"
+#include "study/usage_error.hpp"
+#include "study/video_window.hpp"
 
 namespace buoysim::app {
 
-using study::ProgressBar;
 using study::UsageError;
-using study::VideoResult;
-using study::claimOutputDir;
-using study::fitTensionScaleTo;
-using study::installInterruptHandlers;
-using study::pollInterrupt;
-using study::printVideoSummary;
-using study::recordedVideoTimes;
-using study::renderRecordedFrames;
 
 namespace {
 
@@ -67,23 +57,22 @@ int renderExternalRun(const SceneOptions& sceneOptions, const VideoOptions& vide
     throw UsageError("--nodes and --moordyn each give a run to render: give one");
   ExternalRun run = loadExternalRun(sceneOptions, videoOptions, external);
   SceneDef& scene = run.scene;
-  const std::vector<double> times_s = recordedVideoTimes(scene.video, run.frames);
-  fitTensionScaleTo(scene.video, run.frames);
+  const std::vector<double> times_s = study::recordedVideoTimes(scene.video, run.frames);
+  study::fitTensionScaleTo(scene.video, run.frames);
   const Model model(scene.model);
   const std::filesystem::path outputDir = outputDirFor(sceneOptions, scene);
-  claimOutputDir(outputDir, sceneOptions.force);
+  study::claimOutputDir(outputDir, sceneOptions.force);
   installInterruptHandlers();
 
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;
   rendererOptions.fairleadTop = run.top == TopKind::Fairlead;
   const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
-  ProgressBar progress("render", static_cast<double>(times_s.size()), "frames/s");
   fmt::print("rendering {} ({} frames recorded from {} s to {} s)\n", run.source, run.frames.size(),
              run.frames.front().time_s, run.frames.back().time_s);
-  const VideoResult video = renderRecordedFrames(scene, model, run.frames, times_s, outputs, rendererOptions,
-                                                 pollInterrupt, [&progress](int frames) { progress.update(frames); });
-  progress.finish();
+  console::ProgressBar progress;
+  const study::VideoResult video = study::renderRecordedFrames(scene, model, run.frames, times_s, outputs,
+                                                               rendererOptions, signalRunControl(&progress));
   printVideoSummary(scene, outputs, video.painter, video.recording);
   return kExitOk;
 }

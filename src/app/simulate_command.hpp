@@ -1,25 +1,17 @@
-// The dynamic run behind `simulate` (and `run`, which also renders): statics, then the
-// integration with every output frame recorded, plus optional extra frames for a consumer.
+// What `simulate` shares with `run` and `figures`: the VTK export's options and the exit
+// code of a finished run.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <span>
-#include <string>
 
-#include "study/recorded_run.hpp"
-#include "study/vtk_export.hpp"
-#include "core/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
-#include "scene/scene_def.hpp"
+#include "study/recorded_run.hpp"
+#include "study/run_start.hpp"
+#include "study/vtk_export.hpp"
 
 namespace buoysim::app {
-
-// The one-screen summary on stdout.
-void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir);
 
 // --vtk [--vtk-every N] of `simulate` and `run`: the run as ParaView files into
 // <output>/vtk/ (study/vtk_export), every N-th output time.
@@ -30,9 +22,11 @@ struct VtkOptions {
 void addVtkOptions(CLI::App& command, VtkOptions& options);
 
 // The exporter when asked for (else null), its surface patch fixed by the statics' frame.
-std::unique_ptr<study::VtkExport> vtkExportFor(const VtkOptions& options, const Model& model,
-                                               const SceneDef& scene, const Frame& statics,
+std::unique_ptr<study::VtkExport> vtkExportFor(const VtkOptions& options, const study::RunStart& start,
                                                const std::filesystem::path& outputDir);
+
+// The exporter as a consumer of every output time of the run.
+study::FrameConsumer vtkConsumer(study::VtkExport& vtkExport, const SceneDef& scene);
 
 // Exit code for a finished run: 0, 1 (failed) or 130/143 (interrupted).
 int exitCodeFor(const SimulationResult& result);

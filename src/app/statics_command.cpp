@@ -4,22 +4,18 @@
 #include <stdexcept>
 
 #include "app/commands.hpp"
-#include "study/output_folder.hpp"
-#include "study/run_recorder.hpp"
+#include "app/run_printout.hpp"
 #include "app/scene_options.hpp"
+#include "study/output_folder.hpp"
 #include "study/statics_gate.hpp"
 #include "study/statics_report.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
-#include "io/atomic_file.hpp"
 
 namespace buoysim::app {
 
 using study::claimOutputDir;
-using study::printStatics;
-using study::staticsJson;
 using study::staticsProblem;
-using study::writeStaticsProfile;
 
 void addStaticsCommand(CLI::App& app, int& exitCode) {
   auto options = std::make_shared<SceneOptions>();
@@ -32,11 +28,7 @@ void addStaticsCommand(CLI::App& app, int& exitCode) {
     claimOutputDir(outputDir, options->force);
     const Model model(scene.model);
     const StaticsResult statics = solveStatics(model);
-    writeStaticsProfile(model, statics, outputDir / "statics_profile.csv");
-    nlohmann::json json = {{"scene", scene.name}, {"scene_file", options->scenePath},
-                           {"convention", "X horizontal (+ with the current), Z positive down from the mean surface"},
-                           {"statics", staticsJson(model, statics)}};
-    writeFileAtomically(outputDir / "statics.json", json.dump(2) + "\n");
+    study::writeStaticsOutputs(scene, options->scenePath, model, statics, outputDir);
     printStatics(scene, model, statics);
     fmt::print("wrote {}/statics_profile.csv, statics.json\n", outputDir.string());
     // The files say what the solver found; an equilibrium the line cannot carry is still a failure.

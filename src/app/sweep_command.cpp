@@ -6,9 +6,10 @@
 #include <stdexcept>
 
 #include "app/commands.hpp"
-#include "study/interrupt.hpp"
-#include "study/output_folder.hpp"
+#include "app/interrupt.hpp"
 #include "app/scene_options.hpp"
+#include "console/progress_bar.hpp"
+#include "study/output_folder.hpp"
 #include "study/sweep_runner.hpp"
 
 namespace buoysim::app {
@@ -18,9 +19,6 @@ using study::Shard;
 using study::SweepDef;
 using study::SweepResult;
 using study::claimOutputDir;
-using study::installInterruptHandlers;
-using study::interruptExitCode;
-using study::interruptRequested;
 using study::loadSweep;
 using study::mergeSweepShards;
 using study::parseShard;
@@ -45,7 +43,8 @@ int runSweepCommand(const SweepOptions& options) {
       options.outputDir.empty() ? std::filesystem::path("output") / sweep.name : std::filesystem::path(options.outputDir);
   claimOutputDir(outputDir, options.force);
   installInterruptHandlers();
-  const SweepResult result = runSweep(sweep, outputDir, shard, options.threads);
+  console::ProgressBar progress;
+  const SweepResult result = runSweep(sweep, outputDir, shard, options.threads, {interruptRequested, {}, &progress});
   std::size_t failed = 0;
   double runWall_s = 0.0;
   for (std::size_t r = 0; r < result.runs.size(); ++r) {

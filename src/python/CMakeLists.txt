@@ -10,7 +10,7 @@ pybind11_add_module(_buoysim MODULE
   py_study.cpp
   python_interrupt.cpp
 )
-target_link_libraries(_buoysim PRIVATE buoysim_study buoysim_options)
+target_link_libraries(_buoysim PRIVATE buoysim_study buoysim_console buoysim_options)
 set_target_properties(_buoysim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${BUOYSIM_PYTHON_DIR}/buoysim)
 
 # The pure-Python part, copied beside the extension at build time.

@@ -8,15 +8,14 @@
 #include <filesystem>
 #include <optional>
 
-#include "core/model.hpp"
+#include "console/progress_bar.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
 #include "python/numpy_views.hpp"
 #include "python/python_interrupt.hpp"
 #include "study/output_folder.hpp"
 #include "study/recorded_run.hpp"
 #include "study/run_duration.hpp"
-#include "study/statics_gate.hpp"
+#include "study/run_start.hpp"
 
 namespace py = pybind11;
 
@@ -113,20 +112,18 @@ PyRun simulateScene(const PyScene& given, double duration_s, std::optional<bool>
   const SceneDef& scene = run.scene.scene;
   const std::filesystem::path directory = outputDir ? std::filesystem::path(*outputDir) : std::filesystem::path();
   PythonInterrupt interrupt;
+  console::ProgressBar progressBar;
   study::RecordedRun recorded;
   {
     const py::gil_scoped_release released;
     if (!directory.empty()) study::claimOutputDir(directory, force);
-    const Model model(scene.model);
-    const StaticsResult statics = solveStatics(model);
-    study::requireStartableStatics(model, statics);
-    const std::vector<double> grid_s = outputGrid(scene.simulation);
-    const FrameSink keep = [&](const Frame& frame) {
+    const study::RunStart start(scene);
+    const std::vector<study::FrameConsumer> keep{study::onOutputGrid(scene, [&run](const Frame& frame) {
       run.frames.push_back(frame);
-      return !interrupt.stopRequested();
-    };
-    recorded = study::simulateAndRecord(scene, run.scene.path, model, statics, directory, grid_s, keep,
-                                      loaded.adjustments, progress);
+      return true;
+    })};
+    recorded = study::recordRun(start, run.scene.path, directory, keep,
+                                interrupt.runControl(progress ? &progressBar : nullptr), loaded.adjustments);
     flatten(run);
   }
   interrupt.rethrowIfRaised();

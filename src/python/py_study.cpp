@@ -11,18 +11,18 @@
 #include <optional>
 
 #include "analysis/run_analysis.hpp"
+#include "console/progress_bar.hpp"
 #include "core/model.hpp"
-#include "core/statics.hpp"
 #include "python/py_run.hpp"
 #include "python/py_scene.hpp"
 #include "python/python_interrupt.hpp"
 #include "scene/scene_loader.hpp"
 #include "study/output_folder.hpp"
-#include "study/parallel_runs.hpp"
 #include "study/run_duration.hpp"
 #include "study/run_figures.hpp"
-#include "study/statics_gate.hpp"
+#include "study/run_start.hpp"
 #include "study/sweep_file.hpp"
+#include "study/sweep_grid.hpp"
 #include "study/sweep_runner.hpp"
 #include "study/usage_error.hpp"
 #include "study/video_window.hpp"
@@ -34,38 +34,16 @@ namespace buoysim::python {
 
 namespace {
 
-// A grid over key paths of a loaded scene, as a sweep file's `vary:` (the first key varies
-// slowest), each run the scene file loaded with its overrides, `set`, and the run's values.
-study::SweepDef sweepOverScene(const PyScene& scene, const py::dict& vary, const std::vector<std::string>& set) {
-  study::SweepDef sweep;
-  sweep.path = scene.path;
-  sweep.name = scene.scene.name + "_sweep";
-  sweep.scenePath = scene.path;
+// vary={key.path: [values]} as the sweep's axes, in the dict's order (the first varies slowest).
+std::vector<study::SweepAxis> axesOf(const py::dict& vary) {
+  std::vector<study::SweepAxis> axes;
   for (const auto& [key, values] : vary) {
     study::SweepAxis axis{py::str(key).cast<std::string>(), values.cast<std::vector<double>>()};
     if (axis.values.empty()) throw py::value_error(fmt::format("vary: no values for '{}'", axis.keyPath));
-    sweep.axes.push_back(std::move(axis));
+    axes.push_back(std::move(axis));
   }
-  if (sweep.axes.empty()) throw py::value_error("vary: give at least one key path and its values");
-  std::size_t runCount = 1;
-  for (const study::SweepAxis& axis : sweep.axes) runCount *= axis.values.size();
-  for (std::size_t index = 0; index < runCount; ++index) {
-    study::SweepRun run;
-    run.index = index;
-    run.id = fmt::format("run_{:03}", index);
-    std::vector<std::string> overrides = scene.overrides;
-    overrides.insert(overrides.end(), set.begin(), set.end());
-    std::size_t stride = runCount;
-    for (const study::SweepAxis& axis : sweep.axes) {
-      stride /= axis.values.size();
-      run.values.push_back(axis.values[(index / stride) % axis.values.size()]);
-      overrides.push_back(fmt::format("{}={}", axis.keyPath, run.values.back()));
-    }
-    run.scene = loadScene(scene.path, overrides);
-    run.scene.name = fmt::format("{}_{}", sweep.name, run.id);
-    sweep.runs.push_back(std::move(run));
-  }
-  return sweep;
+  if (axes.empty()) throw py::value_error("vary: give at least one key path and its values");
+  return axes;
 }
 
 // sweep.csv as {column: array}: numbers as float arrays (NaN where a run had no samples),
@@ -98,28 +76,21 @@ py::dict sweep(const py::object& what, const py::object& vary, const py::object&
     definition = study::loadSweep(py::str(what).cast<std::string>(), overrides);
   } else {
     if (!py::isinstance<py::dict>(vary)) throw py::type_error("sweep: vary= must be a dict {\"key.path\": [values]}");
-    definition = sweepOverScene(what.cast<const PyScene&>(), vary.cast<py::dict>(), overrides);
+    const PyScene& scene = what.cast<const PyScene&>();
+    std::vector<std::string> sceneOverrides = scene.overrides;
+    sceneOverrides.insert(sceneOverrides.end(), overrides.begin(), overrides.end());
+    definition = study::sweepOverScene(scene.path, scene.scene.name, sceneOverrides, axesOf(vary.cast<py::dict>()));
   }
   PythonInterrupt interrupt;
-  const auto stop = [&interrupt] { return interrupt.stopRequested(); };
+  console::ProgressBar progressBar;
   std::optional<CsvTable> table;
   {
     const py::gil_scoped_release released;
-    if (outputDir) {
-      study::claimOutputDir(*outputDir, force);
-      const study::SweepResult result = study::runSweep(definition, *outputDir, study::Shard{}, threads, progress, stop);
-      table = result.rows;
-    } else {
-      std::vector<study::RunJob> jobs;
-      std::vector<const study::SweepRun*> runs;
-      for (const study::SweepRun& run : definition.runs) {
-        jobs.push_back({&run.scene, definition.scenePath, {}, false});
-        runs.push_back(&run);
-      }
-      const std::vector<study::RunOutcome> outcomes =
-          study::runInParallel(jobs, threads, progress ? "sweep " + definition.name : "", stop);
-      table = study::sweepTable(definition, runs, outcomes);
-    }
+    const std::filesystem::path directory = outputDir ? std::filesystem::path(*outputDir) : std::filesystem::path();
+    if (!directory.empty()) study::claimOutputDir(directory, force);
+    table = study::runSweep(definition, directory, study::Shard{}, threads,
+                            interrupt.runControl(progress ? &progressBar : nullptr))
+                .rows;
   }
   interrupt.rethrowIfRaised();
   return tableColumns(*table);
@@ -145,7 +116,7 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
   if (!shaderDir && !std::getenv("BUOYSIM_SHADER_DIR") && std::filesystem::is_directory(installed))
     options.shaderDirectory = installed;
   PythonInterrupt interrupt;
-  const auto stop = [&interrupt] { return interrupt.stopRequested(); };
+  const study::RunControl control = interrupt.runControl(nullptr);
   std::optional<study::VideoResult> video;
   RecorderOutputs outputs;
   outputs.mp4 = path;
@@ -162,7 +133,7 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     study::fitTensionScaleTo(scene.video, run.frames);
     outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
     const Model model(scene.model);
-    video.emplace(study::renderRecordedFrames(scene, model, run.frames, times_s, outputs, options, stop, {}));
+    video.emplace(study::renderRecordedFrames(scene, model, run.frames, times_s, outputs, options, control));
   } else {
     const PyScene& given = what.cast<const PyScene&>();
     std::vector<std::string> overrides = given.overrides;
@@ -171,12 +142,10 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     const study::RunScene loaded = study::loadSceneForDuration(given.path, overrides, duration_s, true);
     const SceneDef& scene = loaded.scene;
     const py::gil_scoped_release released;
-    const Model model(scene.model);
-    const StaticsResult statics = solveStatics(model);
-    study::requireStartableStatics(model, statics);
+    const study::RunStart start(scene);
     const std::vector<double> times_s = study::simulatedVideoTimes(scene);
     outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
-    video.emplace(study::renderSimulatedWindow(scene, model, statics, times_s, outputs, options, stop, stop, {}));
+    video.emplace(study::renderSimulatedWindow(start, times_s, outputs, options, control));
   }
   interrupt.rethrowIfRaised();
   return recordingDict(video->recording, path);
@@ -198,11 +167,9 @@ std::vector<std::string> figures(const py::object& what, const std::string& dire
     const py::gil_scoped_release released;
     const SceneDef& scene = run.scene.scene;
     const Model model(scene.model);
-    RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
+    RunAnalysis analysis = study::runAnalysisFor(scene, model);
     for (const Frame& frame : run.frames) analysis(frame);
-    if (analysis.windowSampleCount() == 0)
-      throw study::UsageError(fmt::format("no samples in the analysis window (t >= {} s): no figures",
-                                        scene.simulation.analysis_start_s));
+    study::requireFigureSamples(scene, analysis);
     for (const std::filesystem::path& file : study::writeRunFigures(scene, model, analysis, directory))
       written.push_back(file.string());
   }

@@ -24,6 +24,10 @@ bool PythonInterrupt::stopRequested() {
   return true;
 }
 
+study::RunControl PythonInterrupt::runControl(study::ProgressSink* progress) {
+  return {[this] { return stopRequested(); }, {}, progress};
+}
+
 void PythonInterrupt::rethrowIfRaised() const {
   if (raised_) std::rethrow_exception(raised_);
 }

@@ -12,6 +12,8 @@
 #include <exception>
 #include <thread>
 
+#include "study/run_control.hpp"
+
 namespace buoysim::python {
 
 class PythonInterrupt {
@@ -21,6 +23,8 @@ class PythonInterrupt {
   bool stopRequested();
   // Call with the GIL held, after the work returned.
   void rethrowIfRaised() const;
+  // stopRequested for study's runs (as the step's stop and as the look), with this sink.
+  study::RunControl runControl(study::ProgressSink* progress);
 
  private:
   std::thread::id caller_;

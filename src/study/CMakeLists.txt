@@ -1,21 +1,25 @@
 # The work the front ends orchestrate, below both the command line (src/app) and the Python
-# module (src/python): a recorded run, statics reports, sweeps on a thread pool, a run's
-# figures, the video painter, the interrupt flag and the output folder's safety rules.
-# (namespace buoysim::study)
+# module (src/python): the one run pipeline (a RunStart past the statics gate, the run driver,
+# a recorded run and its consumers), sweeps on a thread pool, a run's figures, the video
+# windows and the output folder's safety rules. The front ends steer and watch it through a
+# RunControl (a stop callback and a progress sink); nothing here prints or reads a
+# process-wide flag. (namespace buoysim::study)
 add_library(buoysim_study STATIC
   ensemble_summary.cpp
-  interrupt.cpp
   output_folder.cpp
   parallel_runs.cpp
-  progress_bar.cpp
   recorded_run.cpp
+  run_control.cpp
+  run_driver.cpp
   run_duration.cpp
   run_figures.cpp
   run_recorder.cpp
+  run_start.cpp
   sea_run_figures.cpp
   statics_gate.cpp
   statics_report.cpp
   sweep_file.cpp
+  sweep_grid.cpp
   sweep_runner.cpp
   video_painter.cpp
   video_window.cpp

@@ -9,48 +9,35 @@
 #include <mutex>
 #include <thread>
 
-#include "study/interrupt.hpp"
-#include "study/progress_bar.hpp"
-#include "study/run_recorder.hpp"
-#include "study/statics_gate.hpp"
-#include "core/model.hpp"
-#include "core/statics.hpp"
+#include "study/recorded_run.hpp"
+#include "study/run_figures.hpp"
+#include "study/run_start.hpp"
 
 namespace buoysim::study {
 
 namespace {
 
-RunOutcome executeRun(const RunJob& job, const std::function<bool()>& stopRequested) {
+RunOutcome executeRun(const RunJob& job, const RunControl& control) {
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
-  const SceneDef& scene = *job.scene;
-  const Model model(scene.model);
-  const StaticsResult statics = solveStatics(model);
-  if (const auto refusal = staticsRefusal(model, statics)) {
-    outcome.failure = *refusal;
-    return outcome;
-  }
-  RunRecorder recorder(scene, job.scenePath, model, job.outputDir);
+  const RunStart runStart(*job.scene);
   std::shared_ptr<RunAnalysis> analysis;
-  if (job.keepAnalysis)
-    analysis =
-        std::make_shared<RunAnalysis>(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
-  const FrameSink sink = [&](const Frame& frame) {
-    recorder.record(frame);
-    if (analysis) analysis->add(frame);
-    return !stopRequested();
-  };
-  const SimulationResult result = simulate(model, scene.simulation, statics.state, outputGrid(scene.simulation), sink);
-  recorder.finish(statics, result);
-  outcome.status = result.status;
-  outcome.failure = result.failure;
-  outcome.top_N = recorder.statistics().top_N;
-  outcome.anchor_N = recorder.statistics().anchor_N;
-  const TensionExtremes extremes = recorder.extremes();
-  outcome.zeroUpcrossingPeriod_s = extremes.zeroUpcrossingPeriod_s;
-  outcome.mostProbableMaximum_N = extremes.mostProbableMaximum_N;
-  outcome.buoyDraft_m = recorder.statistics().buoyDraft_m;
-  outcome.maxUtilisation = recorder.maxUtilisation();
+  std::vector<FrameConsumer> consumers;
+  if (job.keepAnalysis) {
+    analysis = std::make_shared<RunAnalysis>(runAnalysisFor(*job.scene, runStart.model));
+    consumers.push_back(onOutputGrid(*job.scene, [&analysis](const Frame& frame) { return (*analysis)(frame); }));
+  }
+  // Each run's own progress would garble the pool's; the pool counts runs.
+  const RunControl runControl{control.stopAfterStep, control.stopRequested, nullptr};
+  const RecordedRun run = recordRun(runStart, job.scenePath, job.outputDir, consumers, runControl);
+  outcome.status = run.result.status;
+  outcome.failure = run.result.failure;
+  outcome.top_N = run.top_N;
+  outcome.anchor_N = run.anchor_N;
+  outcome.zeroUpcrossingPeriod_s = run.extremes.zeroUpcrossingPeriod_s;
+  outcome.mostProbableMaximum_N = run.extremes.mostProbableMaximum_N;
+  outcome.buoyDraft_m = run.buoyDraft_m;
+  outcome.maxUtilisation = run.maxUtilisation;
   outcome.analysis = std::move(analysis);
   outcome.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
@@ -78,10 +65,8 @@ unsigned defaultThreadCount() {
   return cores == 0 ? 1 : cores;
 }
 
-std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned threads,
-                                      const std::string& progressLabel,
-                                      const std::function<bool()>& stopRequested) {
-  const std::function<bool()> stop = stopRequested ? stopRequested : std::function<bool()>(interruptRequested);
+std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned threads, const RunControl& control,
+                                      const std::string& progressLabel) {
   std::vector<RunOutcome> outcomes(jobs.size());
   if (jobs.empty()) return outcomes;
   const unsigned workers = std::min<unsigned>(threads == 0 ? defaultThreadCount() : threads,
@@ -90,19 +75,19 @@ std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned 
   std::atomic<std::size_t> next{0};
   std::mutex progressMutex;
   std::size_t finished = 0;
-  ProgressBar progress(progressLabel, static_cast<double>(jobs.size()), "runs/s");
+  ProgressReport progress(control.progress, progressLabel, static_cast<double>(jobs.size()), "runs/s");
 
   const auto work = [&] {
     for (std::size_t position = next.fetch_add(1); position < jobs.size(); position = next.fetch_add(1)) {
       const std::size_t index = order[position];
       RunOutcome& outcome = outcomes[index];
-      if (stop()) {
+      if (control.stopAsked()) {
         outcome.status = RunStatus::Interrupted;
         outcome.failure = "interrupted before it started";
       } else {
-        // One bad run (a throwing statics or writer) must not take the sweep down with it.
+        // One bad run (a refused statics, a throwing writer) must not take the others down.
         try {
-          outcome = executeRun(jobs[index], stop);
+          outcome = executeRun(jobs[index], control);
         } catch (const std::exception& error) {
           outcome.status = RunStatus::Failed;
           outcome.failure = error.what();

@@ -1,8 +1,7 @@
-// Many independent runs on a pool of std::threads, one run per thread at a time, with a
-// progress bar over runs. Each run solves its statics, simulates and records its outputs
-// (timeseries.csv, nodes.csv, summary.json) into its own folder and, when its job asks,
-// keeps a RunAnalysis for figures. Results come back in the order of the jobs, whatever the
-// thread timing.
+// Many independent runs on a pool of std::threads, one run per thread at a time, with their
+// progress counted in runs. Each run is a recorded run (study/recorded_run.hpp) into its own
+// folder and, when its job asks, keeps a RunAnalysis for figures. Results come back in the
+// order of the jobs, whatever the thread timing.
 // Runs are started costliest first (by estimatedRunCost), so that the last run to finish is
 // a short one and the threads finish together (longest-processing-time-first scheduling).
 // Safe because the Model is const and simulate() keeps all mutable state per call.
@@ -10,7 +9,6 @@
 
 #include <cstddef>
 #include <filesystem>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +17,7 @@
 #include "core/simulation.hpp"
 #include "core/statistics.hpp"
 #include "scene/scene_def.hpp"
+#include "study/run_control.hpp"
 
 namespace buoysim::study {
 
@@ -45,12 +44,13 @@ struct RunOutcome {
   std::shared_ptr<const RunAnalysis> analysis;  // null unless the job kept it and the run started
 };
 
-// threads = 0: all cores; an empty progressLabel draws no progress bar. Polls the interrupt
-// flag, or stopRequested when given (from every thread, once per sample); runs not started
-// after a stop are reported Interrupted.
-std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned threads,
-                                      const std::string& progressLabel,
-                                      const std::function<bool()>& stopRequested = {});
+// threads = 0: all cores. control's stopAfterStep is asked by every thread once per sample
+// (it must be thread-safe); runs not started after a stop (stopAsked) are reported
+// Interrupted. A run that throws (its statics refused, a file that cannot be written) is
+// reported Failed with the reason, and the others go on. Progress: progressLabel, the runs
+// finished of jobs.size(), in runs/s.
+std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned threads, const RunControl& control,
+                                      const std::string& progressLabel = "runs");
 
 unsigned defaultThreadCount();
 

@@ -1,60 +1,51 @@
-// The dynamic run every front end records: statics given, the integration with each output
-// frame recorded, extra frames for a consumer, stopping on an interrupt or the consumer's word.
 #include "study/recorded_run.hpp"
 
 #include <algorithm>
-#include <exception>
 #include <iterator>
-#include <stdexcept>
 
-#include "study/interrupt.hpp"
-#include "study/progress_bar.hpp"
-#include "study/run_recorder.hpp"
+#include "study/run_driver.hpp"
 
 namespace buoysim::study {
 
-RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
-                              const StaticsResult& statics, const std::filesystem::path& outputDir,
-                              std::span<const double> extraTimes_s, const FrameSink& extraSink,
-                              std::span<const WindowAdjustment> adjustments, bool showProgress) {
-  RunRecorder recorder(scene, scenePath, model, outputDir);
-  const std::vector<double> grid_s = outputGrid(scene.simulation);
-  std::vector<double> times_s;
-  std::merge(grid_s.begin(), grid_s.end(), extraTimes_s.begin(), extraTimes_s.end(), std::back_inserter(times_s));
-  times_s.erase(std::unique(times_s.begin(), times_s.end()), times_s.end());
+FrameConsumer onOutputGrid(const SceneDef& scene, FrameSink sink) {
+  return {outputGrid(scene.simulation), std::move(sink)};
+}
 
-  ProgressBar progress(showProgress ? "simulate" : "", scene.simulation.duration_s, "x real time");
-  const FrameSink extra =
-      extraSink ? atTimes(std::vector<double>(extraTimes_s.begin(), extraTimes_s.end()), extraSink) : FrameSink{};
-  double lastFrame_s = 0.0;
-  // An error of the sink (a file that cannot be written, an encoder) stops the run and is
-  // rethrown below; anything else thrown from inside simulate() is the numerics failing.
-  std::exception_ptr sinkError;
+RecordedRun recordRun(const RunStart& start, const std::string& scenePath, const std::filesystem::path& outputDir,
+                      std::span<const FrameConsumer> consumers, const RunControl& control,
+                      std::span<const WindowAdjustment> adjustments) {
+  const SceneDef& scene = start.scene;
+  RunRecorder recorder(scene, scenePath, start.model, outputDir);
+  std::vector<double> times_s = outputGrid(scene.simulation);
+  std::vector<FrameSink> sinks;
+  for (const FrameConsumer& consumer : consumers) {
+    std::vector<double> merged;
+    std::merge(times_s.begin(), times_s.end(), consumer.times_s.begin(), consumer.times_s.end(),
+               std::back_inserter(merged));
+    merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+    times_s = std::move(merged);
+    sinks.push_back(atTimes(consumer.times_s, consumer.sink));
+  }
+
+  ProgressReport progress(control.progress, "simulate", scene.simulation.duration_s, "x real time");
   const FrameSink sink = [&](const Frame& frame) {
-    try {
-      recorder.record(frame);
-      lastFrame_s = frame.time_s;
-      const bool keepGoing = !extra || extra(frame);
-      progress.update(frame.time_s);
-      return !pollInterrupt() && keepGoing;
-    } catch (...) {
-      sinkError = std::current_exception();
-      return false;
-    }
+    recorder.record(frame);
+    const bool keepGoing = std::all_of(sinks.begin(), sinks.end(), [&frame](const FrameSink& consumer) {
+      return consumer(frame);
+    });
+    progress.update(frame.time_s);
+    return !control.stepStops() && keepGoing;
   };
   RecordedRun run;
-  try {
-    run.result = simulate(model, scene.simulation, statics.state, times_s, sink);
-  } catch (const std::exception& error) {
-    if (sinkError) std::rethrow_exception(sinkError);
-    // The frames so far are valid; the run is reported failed, as a divergence is.
-    run.result.status = RunStatus::Failed;
-    run.result.failure = error.what();
-    run.result.endTime_s = lastFrame_s;
-  }
-  if (sinkError) std::rethrow_exception(sinkError);
+  run.result = driveRun(start, times_s, sink);
   progress.finish();
-  run.summary = recorder.finish(statics, run.result, adjustments);
+  run.summary = recorder.finish(start.statics, run.result, adjustments);
+  const TensionWindowStatistics& window = recorder.statistics();
+  run.top_N = window.top_N;
+  run.anchor_N = window.anchor_N;
+  run.buoyDraft_m = window.buoyDraft_m;
+  run.extremes = recorder.extremes();
+  run.maxUtilisation = recorder.maxUtilisation();
   return run;
 }
 

@@ -1,34 +1,51 @@
-// The dynamic run behind `simulate`, `run`, `figures` and Python's buoysim.simulate: from the
-// statics, the integration with every output frame recorded, plus optional extra frames for
-// a consumer.
+// The recorded run of every front end (simulate, run, figures, sweeps and fits on a pool;
+// Python's simulate and sweep): from a RunStart, the integration with every frame of the
+// output grid recorded (timeseries.csv, nodes.csv, summary.json; no file without an output
+// folder) and the frames each consumer asks for delivered to it.
 #pragma once
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
+#include <vector>
 
-#include "core/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
-#include "scene/scene_def.hpp"
+#include "core/statistics.hpp"
+#include "study/run_control.hpp"
 #include "study/run_duration.hpp"
+#include "study/run_recorder.hpp"
+#include "study/run_start.hpp"
 
 namespace buoysim::study {
+
+// Something fed a run's frames at its own times (merged with the output grid): a video, a
+// run's analysis, a VTK export, Python's arrays. Its sink returning false stops the run.
+struct FrameConsumer {
+  std::vector<double> times_s;  // sorted
+  FrameSink sink;
+};
+
+// A consumer of every frame of the scene's output grid.
+FrameConsumer onOutputGrid(const SceneDef& scene, FrameSink sink);
 
 struct RecordedRun {
   SimulationResult result;
   nlohmann::json summary;
+  // Over the analysis window: what a sweep's table and a fit's objective read.
+  RunningStatistics top_N;
+  RunningStatistics anchor_N;
+  RunningStatistics buoyDraft_m;
+  TensionExtremes extremes;
+  double maxUtilisation = 0.0;
 };
 
-// Simulates from the static equilibrium, writing timeseries.csv, nodes.csv and summary.json
-// into outputDir. extraTimes_s (sorted) are delivered to extraSink as well, merged in time
-// order with the output grid (a time on both goes to both). The windows --duration moved go
-// into the summary. Polls the interrupt flag; extraSink returning false stops the run too
-// (Interrupted). A progress bar on stderr when it is a terminal and showProgress.
-RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
-                              const StaticsResult& statics, const std::filesystem::path& outputDir,
-                              std::span<const double> extraTimes_s = {}, const FrameSink& extraSink = {},
-                              std::span<const WindowAdjustment> adjustments = {}, bool showProgress = true);
+// Runs and records as above (study/run_driver.hpp says how it ends). Each consumer gets
+// its frames after the recorder, in the order given; control's stop is asked after each
+// sample, its progress told the simulated time ("simulate", x real time). The windows
+// --duration moved go into the summary.
+RecordedRun recordRun(const RunStart& start, const std::string& scenePath, const std::filesystem::path& outputDir,
+                      std::span<const FrameConsumer> consumers, const RunControl& control,
+                      std::span<const WindowAdjustment> adjustments = {});
 
 }  // namespace buoysim::study

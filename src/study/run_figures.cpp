@@ -13,6 +13,7 @@
 #include "plot/tension_profile_figure.hpp"
 #include "plot/timeseries_figure.hpp"
 #include "plot/watch_circle_figure.hpp"
+#include "study/usage_error.hpp"
 
 namespace buoysim::study {
 
@@ -118,6 +119,16 @@ ProfileSeries meanProfileSeries(std::string label, const Model& model, const Pla
   if (withEnvelope && !profile.envelope.empty()) series.envelope = profile.envelope;
   series.clumpNodes = model.clumpNodes();
   return series;
+}
+
+RunAnalysis runAnalysisFor(const SceneDef& scene, const Model& model) {
+  return RunAnalysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
+}
+
+void requireFigureSamples(const SceneDef& scene, const RunAnalysis& analysis) {
+  if (analysis.windowSampleCount() == 0)
+    throw UsageError(fmt::format("no samples in the analysis window (t >= {} s): no figures",
+                                 scene.simulation.analysis_start_s));
 }
 
 std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const Model& model,

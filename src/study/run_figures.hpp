@@ -27,6 +27,14 @@ std::string runConditions(const SceneDef& scene);
 ProfileSeries meanProfileSeries(std::string label, const Model& model, const PlaneProfile& profile,
                                 bool withEnvelope);
 
+// The analysis a run's figures are drawn from: over the scene's analysis window, about the
+// model's mooring site. Fed every frame of the output grid.
+RunAnalysis runAnalysisFor(const SceneDef& scene, const Model& model);
+
+// Throws UsageError "no samples in the analysis window (t >= S s): no figures" when the
+// analysis holds none (a run shorter than its analysis start).
+void requireFigureSamples(const SceneDef& scene, const RunAnalysis& analysis);
+
 // Writes profile, tension_profile, tension_timeseries, tension_range, watch_circle and,
 // when the line leaves the profiles' plane, plan (.png, .svg, .csv) into directory, with
 // profile_plane.csv (the plane and how far the line strays from it); returns the images.

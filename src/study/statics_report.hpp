@@ -1,4 +1,5 @@
-// The static equilibrium as a profile CSV and as lines on stdout.
+// The outputs of `statics`: the static equilibrium as a profile CSV and as JSON (the command
+// line prints it: app/run_printout).
 #pragma once
 
 #include <filesystem>
@@ -14,9 +15,12 @@ namespace buoysim::study {
 // (the anchor row repeats the last element's).
 void writeStaticsProfile(const Model& model, const StaticsResult& statics, const std::filesystem::path& path);
 
+// statics_profile.csv and statics.json (the scene, its file, the axes' convention and
+// staticsJson) in outputDir.
+void writeStaticsOutputs(const SceneDef& scene, const std::string& scenePath, const Model& model,
+                         const StaticsResult& statics, const std::filesystem::path& outputDir);
+
 // "1.23e-07 N", or "not finite" for a solve that diverged.
 std::string residualText(double residual_N);
-
-void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics);
 
 }  // namespace buoysim::study

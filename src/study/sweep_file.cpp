@@ -18,6 +18,7 @@
 #include "scene/scene_validation.hpp"
 #include "scene/suggest.hpp"
 #include "scene/tree_reader.hpp"
+#include "study/sweep_grid.hpp"
 
 namespace buoysim::study {
 
@@ -181,29 +182,19 @@ SweepDef loadSweep(const std::string& path, const std::vector<std::string>& scen
     failWith(source.at(root["scene"].Mark()), fmt::format("scene: no scene file at '{}'", sweep.scenePath));
   const SceneDef base = loadScene(sweep.scenePath, sceneOverrides);
 
-  std::size_t runCount = 1;
-  for (const SweepAxis& axis : sweep.axes) runCount *= axis.values.size();
-  for (std::size_t index = 0; index < runCount; ++index) {
-    SweepRun run;
-    run.index = index;
-    run.id = fmt::format("run_{:03}", index);
-    run.scene = base;
+  sweep.runs = sweepGrid(sweep.name, sweep.axes, [&](const std::vector<std::size_t>& positions,
+                                                     const std::string& runName) {
+    SceneDef runScene = base;
     for (const KeyedNode& entry : setEntries)
-      applyOverrideNode(entry.keyPath, entry.keyMark, entry.value, path, run.scene, log);
-    // The first axis varies slowest: index = i0 * n1 + i1.
-    std::size_t stride = runCount;
-    for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-      stride /= sweep.axes[a].values.size();
-      const std::size_t position = (index / stride) % sweep.axes[a].values.size();
-      run.values.push_back(sweep.axes[a].values[position]);
-      applyOverrideNode(varyEntries[a].keyPath, varyEntries[a].keyMark, varyEntries[a].value[position], path,
-                        run.scene, log);
-    }
-    run.scene.name = fmt::format("{}_{}", sweep.name, run.id);
-    for (const DefIssue& issue : validateSceneDef(run.scene))
+      applyOverrideNode(entry.keyPath, entry.keyMark, entry.value, path, runScene, log);
+    for (std::size_t a = 0; a < sweep.axes.size(); ++a)
+      applyOverrideNode(varyEntries[a].keyPath, varyEntries[a].keyMark, varyEntries[a].value[positions[a]], path,
+                        runScene, log);
+    runScene.name = runName;
+    for (const DefIssue& issue : validateSceneDef(runScene))
       log.error(log.locate(issue.keyPath, path), fmt::format("{}: {}", issue.keyPath, issue.message));
-    sweep.runs.push_back(std::move(run));
-  }
+    return runScene;
+  });
   if (!log.empty()) {
     // Each run meets the same problems with `set` and the key paths, and a value that is
     // not a number is also refused by the scene's reader: report one problem per place.

@@ -102,7 +102,8 @@ CsvTable sweepTable(const SweepDef& sweep, const std::vector<const SweepRun*>& r
 }
 
 SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputDir, Shard shard, unsigned threads,
-                     bool showProgress, const std::function<bool()>& stopRequested) {
+                     const RunControl& control) {
+  const bool writes = !outputDir.empty();
   SweepResult result;
   std::vector<RunJob> jobs;
   std::vector<std::size_t> indices;
@@ -111,13 +112,15 @@ SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputD
     result.runs.push_back(&run);
     indices.push_back(run.index);
     // The table needs the statistics only; analyses would grow the memory with every run.
-    jobs.push_back({&run.scene, sweep.scenePath, outputDir / "runs" / run.id, /*keepAnalysis=*/false});
+    jobs.push_back({&run.scene, sweep.scenePath, writes ? outputDir / "runs" / run.id : std::filesystem::path(),
+                    /*keepAnalysis=*/false});
   }
   const std::string label =
       shard.count > 1 ? fmt::format("sweep {} ({}/{})", sweep.name, shard.index + 1, shard.count) : "sweep " + sweep.name;
-  result.outcomes = runInParallel(jobs, threads, showProgress ? label : std::string(), stopRequested);
-  result.table = outputDir / kTableName;
+  result.outcomes = runInParallel(jobs, threads, control, label);
   result.rows = sweepTable(sweep, result.runs, result.outcomes);
+  if (!writes) return result;
+  result.table = outputDir / kTableName;
   result.rows.writeAtomically(result.table);
   result.ensemble = writeEnsembleSummary(result.rows, sweep.name, outputDir);
   writeFileAtomically(outputDir / kManifestName, manifest(sweep.name, sweep.runs.size(), indices).dump(2) + "\n");

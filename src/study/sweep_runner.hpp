@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "study/parallel_runs.hpp"
+#include "study/run_control.hpp"
 #include "study/sweep_file.hpp"
 #include "plot/csv_table.hpp"
 
@@ -32,15 +33,16 @@ Shard parseShard(const std::string& text);
 struct SweepResult {
   std::vector<const SweepRun*> runs;  // the shard's runs, in index order
   std::vector<RunOutcome> outcomes;   // one per run, without its RunAnalysis
-  std::filesystem::path table;        // sweep.csv
+  std::filesystem::path table;        // sweep.csv (none without an output folder)
   CsvTable rows;                      // what sweep.csv holds
   std::optional<std::filesystem::path> ensemble;  // ensemble.json, for a sweep over waves.seed
 };
 
-// Runs the shard's runs of sweep on threads (0 = all cores) into outputDir, with a progress
-// bar unless told not to; stopRequested as runInParallel's.
+// Runs the shard's runs of sweep on threads (0 = all cores) into outputDir, control as
+// runInParallel's (its progress labelled "sweep <name>", with the shard). An empty outputDir
+// writes no file: the table is only returned (Python's sweep without output_dir).
 SweepResult runSweep(const SweepDef& sweep, const std::filesystem::path& outputDir, Shard shard,
-                     unsigned threads, bool showProgress = true, const std::function<bool()>& stopRequested = {});
+                     unsigned threads, const RunControl& control);
 
 // The rows of sweep.csv for these runs: run, run_id, the varied values, top tension
 // mean/max/min/std in N then lbf, its T_z and Rayleigh MPM (N, lbf), mean anchor tension,

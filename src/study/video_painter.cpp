@@ -1,7 +1,5 @@
 #include "study/video_painter.hpp"
 
-#include <fmt/core.h>
-
 #include <string>
 #include <utility>
 
@@ -27,22 +25,6 @@ Painter makePainter(const SceneDef& scene, const Model& model, const Frame& refe
     result.painter = std::move(renderer);
   }
   return result;
-}
-
-void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const Painter& painter,
-                       const RecordingSummary& summary) {
-  const std::string layout =
-      scene.video.layout == VideoLayout::Report
-          ? fmt::format(", report layout: 3-D view {}x{} + panels", painter.view->width(), painter.view->height())
-          : std::string();
-  fmt::print("rendered {} frames ({}x{}{}, {}x MSAA, {:g} fps = {:.1f} s of video): {:.1f} s drawing and encoding "
-             "({:.1f} frames/s), {:.1f} s wall with the simulation\n",
-             summary.frames, painter.painter->width(), painter.painter->height(), layout, painter.view->samples(),
-             scene.video.fps, summary.frames / scene.video.fps, summary.renderTime_s, summary.framesPerSecond(),
-             summary.wallTime_s);
-  if (summary.interrupted) fmt::print("  interrupted: the video stops early but is complete and playable\n");
-  if (!outputs.mp4.empty()) fmt::print("wrote {}\n", outputs.mp4.string());
-  if (!outputs.pngDirectory.empty()) fmt::print("wrote {}/frame_*.png\n", outputs.pngDirectory.string());
 }
 
 }  // namespace buoysim::study

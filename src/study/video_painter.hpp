@@ -1,7 +1,7 @@
 // What draws a video's frames: the 3-D view alone, or (video.layout: report) the compositor
 // with its panels. Both after the preview pass over the video window (report/report_preview),
 // which tells the camera where the buoy goes and the plan view its watch circle, and fixes
-// the report panels' trace and axes; and what `render` and `run` print once it is done.
+// the report panels' trace and axes.
 #pragma once
 
 #include <memory>
@@ -24,8 +24,5 @@ struct Painter {
 // equilibrium, or a recorded run's first frame).
 Painter makePainter(const SceneDef& scene, const Model& model, const Frame& reference, ReportPreview preview,
                     RendererOptions options);
-
-void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const Painter& painter,
-                       const RecordingSummary& summary);
 
 }  // namespace buoysim::study

@@ -10,23 +10,56 @@
 #include "analysis/run_analysis.hpp"
 #include "report/report_preview.hpp"
 #include "runs/external_run.hpp"
+#include "study/run_driver.hpp"
 #include "study/usage_error.hpp"
 
 namespace buoysim::study {
 
-VideoResult renderSimulatedWindow(const SceneDef& scene, const Model& model, const StaticsResult& statics,
-                                  const std::vector<double>& times_s, const RecorderOutputs& outputs,
-                                  const RendererOptions& options, const StopRequested& previewStopRequested,
-                                  const StopRequested& stopRequested, const FramesWritten& onFrame) {
+namespace {
+
+// The painter of a simulated window, after its preview pass from the statics.
+Painter previewedPainter(const RunStart& start, const std::vector<double>& times_s, const RendererOptions& options,
+                         const RunControl& control) {
+  return makePainter(start.scene, start.model, start.statics.frame,
+                     previewReport(start.model, start.scene.simulation, start.statics.state, times_s,
+                                   [&control] { return !control.stopAsked(); }),
+                     options);
+}
+
+}  // namespace
+
+VideoResult renderSimulatedWindow(const RunStart& start, const std::vector<double>& times_s,
+                                  const RecorderOutputs& outputs, const RendererOptions& options,
+                                  const RunControl& control) {
+  ProgressReport progress(control.progress, "render", static_cast<double>(times_s.size()), "frames/s");
   VideoResult video;
-  video.painter = makePainter(scene, model, statics.frame,
-                              previewReport(model, scene.simulation, statics.state, times_s,
-                                            [&previewStopRequested] { return !previewStopRequested(); }),
-                              options);
-  VideoRecorder recorder(*video.painter.painter, outputs, stopRequested, onFrame);
-  video.run = simulateThroughLastOutput(model, scene.simulation, statics.state, times_s,
-                                        [&recorder](const Frame& frame) { return recorder.addFrame(frame); });
+  video.painter = previewedPainter(start, times_s, options, control);
+  VideoRecorder recorder(
+      *video.painter.painter, outputs, [&control] { return control.stepStops(); },
+      [&progress](int written) { progress.update(written); });
+  video.run = driveRun(start, times_s, [&recorder](const Frame& frame) { return recorder.addFrame(frame); },
+                       RunLength::ThroughLastTime);
   video.recording = recorder.finish();
+  progress.finish();
+  return video;
+}
+
+VideoOfRun::VideoOfRun(const RunStart& start, std::vector<double> times_s, const RecorderOutputs& outputs,
+                       const RendererOptions& options, const RunControl& control)
+    : times_s_(std::move(times_s)),
+      painter_(previewedPainter(start, times_s_, options, control)),
+      // The run's samples ask the stop that counts; a frame only looks.
+      recorder_(*painter_.painter, outputs, [control] { return control.stopAsked(); }) {}
+
+FrameConsumer VideoOfRun::consumer() {
+  return {times_s_, [this](const Frame& frame) { return recorder_.addFrame(frame); }};
+}
+
+VideoResult VideoOfRun::finish(const SimulationResult& run) {
+  VideoResult video;
+  video.recording = recorder_.finish();
+  video.run = run;
+  video.painter = std::move(painter_);
   return video;
 }
 
@@ -62,16 +95,19 @@ void fitTensionScaleTo(VideoDef& video, const std::vector<Frame>& frames) {
 
 VideoResult renderRecordedFrames(const SceneDef& scene, const Model& model, const std::vector<Frame>& frames,
                                  std::span<const double> times_s, const RecorderOutputs& outputs,
-                                 const RendererOptions& options, const StopRequested& stopRequested,
-                                 const FramesWritten& onFrame) {
+                                 const RendererOptions& options, const RunControl& control) {
+  ProgressReport progress(control.progress, "render", static_cast<double>(times_s.size()), "frames/s");
   ReportPreview preview(mooringSiteOf(model));
   for (const double t_s : times_s) preview.add(frameAt(frames, t_s));
   VideoResult video;
   video.painter = makePainter(scene, model, frames.front(), std::move(preview), options);
-  VideoRecorder recorder(*video.painter.painter, outputs, stopRequested, onFrame);
+  VideoRecorder recorder(
+      *video.painter.painter, outputs, [&control] { return control.stepStops(); },
+      [&progress](int written) { progress.update(written); });
   for (const double t_s : times_s)
     if (!recorder.addFrame(frameAt(frames, t_s))) break;
   video.recording = recorder.finish();
+  progress.finish();
   return video;
 }
 

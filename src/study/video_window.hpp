@@ -1,40 +1,54 @@
-// The two ways a video is drawn, shared by `render`, `render --nodes/--moordyn` and Python's
-// buoysim.render: a scene's video window simulated in memory from its statics, and a recorded
-// run's frames (interpolated at the video's times). Both after the preview pass over the
-// window (study/video_painter), both stopping when stopRequested says so after a frame.
+// The ways a video is drawn, shared by `render`, `run`, `render --nodes/--moordyn` and
+// Python's buoysim.render: a scene's video window simulated in memory from its statics, the
+// same window drawn from a recorded run's frames as they come (`run`), and a recording's
+// frames (interpolated at the video's times). Each after the preview pass over the window
+// (study/video_painter), which asks control.stopAsked; the frames ask control.stepStops
+// after each, except beside a recorded run, whose samples ask it.
 #pragma once
 
-#include <functional>
 #include <span>
 #include <vector>
 
 #include "core/frame.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
-#include "core/statics.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/video_recorder.hpp"
 #include "scene/scene_def.hpp"
+#include "study/recorded_run.hpp"
+#include "study/run_control.hpp"
+#include "study/run_start.hpp"
 #include "study/video_painter.hpp"
 
 namespace buoysim::study {
 
 struct VideoResult {
-  Painter painter;             // for printVideoSummary
+  Painter painter;             // for the front end's summary (its size, MSAA)
   SimulationResult run;        // the in-memory simulation (none for a recorded run)
   RecordingSummary recording;
 };
 
-using StopRequested = std::function<bool()>;
-using FramesWritten = std::function<void(int frames)>;
+// `render SCENE`: simulates through the last of times_s (videoFrameTimes) and draws each,
+// its progress in frames ("render", frames/s).
+VideoResult renderSimulatedWindow(const RunStart& start, const std::vector<double>& times_s,
+                                  const RecorderOutputs& outputs, const RendererOptions& options,
+                                  const RunControl& control);
 
-// `render SCENE`: simulates through the last of times_s (videoFrameTimes) and draws each.
-// The preview pass asks previewStopRequested (a query that counts no frame), the frames
-// stopRequested.
-VideoResult renderSimulatedWindow(const SceneDef& scene, const Model& model, const StaticsResult& statics,
-                                  const std::vector<double>& times_s, const RecorderOutputs& outputs,
-                                  const RendererOptions& options, const StopRequested& previewStopRequested,
-                                  const StopRequested& stopRequested, const FramesWritten& onFrame);
+// `run SCENE`: the video window drawn from the frames of a recorded run (study/recorded_run),
+// as one of its consumers.
+class VideoOfRun {
+ public:
+  VideoOfRun(const RunStart& start, std::vector<double> times_s, const RecorderOutputs& outputs,
+             const RendererOptions& options, const RunControl& control);
+  FrameConsumer consumer();
+  // Commits the video (after the run); the result's run is the recorded run's.
+  VideoResult finish(const SimulationResult& run);
+
+ private:
+  std::vector<double> times_s_;
+  Painter painter_;
+  VideoRecorder recorder_;
+};
 
 // The video's times within the scene's run (videoFrameTimes); throws UsageError when the video
 // window holds none of them.
@@ -48,10 +62,10 @@ std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<
 // knows only its statics; a recording knows all its tensions).
 void fitTensionScaleTo(VideoDef& video, const std::vector<Frame>& frames);
 
-// `render --nodes`, `render --moordyn`, buoysim.render(run): draws frameAt(frames, t) for t in times_s.
+// `render --nodes`, `render --moordyn`, buoysim.render(run): draws frameAt(frames, t) for t in
+// times_s, its progress in frames.
 VideoResult renderRecordedFrames(const SceneDef& scene, const Model& model, const std::vector<Frame>& frames,
                                  std::span<const double> times_s, const RecorderOutputs& outputs,
-                                 const RendererOptions& options, const StopRequested& stopRequested,
-                                 const FramesWritten& onFrame);
+                                 const RendererOptions& options, const RunControl& control);
 
 }  // namespace buoysim::study

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "app/simulate_command.hpp"
+#include "study/recorded_run.hpp"
+#include "study/run_start.hpp"
 #include "core/model.hpp"
 #include "core/statics.hpp"
 #include "scene/scene_loader.hpp"
@@ -15,7 +17,6 @@
 namespace buoysim::app {
 
 using study::RecordedRun;
-using study::simulateAndRecord;
 namespace {
 
 std::string readFile(const std::filesystem::path& path) {
@@ -34,12 +35,11 @@ ShortRun runScene(const std::string& path, const std::string& tag, std::vector<s
   overrides.push_back("simulation.duration_s=30");
   overrides.push_back("simulation.analysis_start_s=10");
   const SceneDef scene = loadScene(path, overrides);
-  const Model model(scene.model);
-  const StaticsResult statics = solveStatics(model);
+  const study::RunStart start(scene);
   ShortRun result;
   result.dir = std::filesystem::temp_directory_path() / ("buoysim_test_simulate_" + tag);
   std::filesystem::remove_all(result.dir);
-  result.run = simulateAndRecord(scene, path, model, statics, result.dir);
+  result.run = study::recordRun(start, path, result.dir, {}, {});
   return result;
 }
 

@@ -15,6 +15,8 @@
 #include "app/paper_figures.hpp"
 #include "study/run_figures.hpp"
 #include "app/simulate_command.hpp"
+#include "study/recorded_run.hpp"
+#include "study/run_start.hpp"
 #include "core/statics.hpp"
 #include "plot/csv_table.hpp"
 #include "plot/units.hpp"
@@ -25,7 +27,6 @@ namespace buoysim::app {
 
 using study::RecordedRun;
 using study::runConditions;
-using study::simulateAndRecord;
 using study::writeRunFigures;
 namespace {
 
@@ -48,19 +49,17 @@ struct ShortRun {
 ShortRun runFigures(const std::string& scenePath, const std::vector<std::string>& overrides,
                     const std::filesystem::path& dir) {
   const SceneDef scene = loadScene(scenePath, overrides);
-  const Model model(scene.model);
-  const StaticsResult statics = solveStatics(model);
+  const study::RunStart start(scene);
   const AnalysisWindow window = analysisWindowFor(scene.simulation, scene.model.waves);
-  ShortRun run{scene, RunAnalysis(window, mooringSiteOf(model)), {}, {}};
-  const std::vector<double> grid_s = outputGrid(scene.simulation);
-  const RecordedRun recorded =
-      simulateAndRecord(scene, scenePath, model, statics, dir, grid_s, [&run, &window](const Frame& frame) {
-        if (frame.time_s >= window.envelopeStart_s - 1e-9 && frame.time_s <= window.end_s + 1e-9)
-          run.envelopeOfX.include(frame.nodeX_m, frame.nodeZ_m);
-        return run.analysis(frame);
-      });
+  ShortRun run{scene, RunAnalysis(window, mooringSiteOf(start.model)), {}, {}};
+  const std::vector<study::FrameConsumer> consumers{study::onOutputGrid(scene, [&run, &window](const Frame& frame) {
+    if (frame.time_s >= window.envelopeStart_s - 1e-9 && frame.time_s <= window.end_s + 1e-9)
+      run.envelopeOfX.include(frame.nodeX_m, frame.nodeZ_m);
+    return run.analysis(frame);
+  })};
+  const RecordedRun recorded = study::recordRun(start, scenePath, dir, consumers, {});
   EXPECT_EQ(recorded.result.status, RunStatus::Completed) << recorded.result.failure;
-  run.images = writeRunFigures(scene, model, run.analysis, dir / "figures");
+  run.images = writeRunFigures(scene, start.model, run.analysis, dir / "figures");
   return run;
 }
 

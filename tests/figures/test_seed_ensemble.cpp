@@ -26,7 +26,7 @@ constexpr const char* kShortSea =
 TEST(SeedEnsemble, EachSeedIsItsRunAloneAndTheEnsembleFitsTheirMaxima) {
   const auto dir = scratchDir("seeds");
   const SweepDef sweep = loadSweep(writeSweepFile(dir, std::string(kShortSea) + "vary:\n  waves.seed: [1, 2, 3]\n").string());
-  const SweepResult result = runSweep(sweep, dir / "sweep", Shard{}, 2);
+  const SweepResult result = runSweep(sweep, dir / "sweep", Shard{}, 2, {});
   for (const RunOutcome& outcome : result.outcomes) ASSERT_EQ(outcome.status, RunStatus::Completed) << outcome.failure;
 
   // Seed 2 run alone, twice, through the same code path as a single run.
@@ -37,7 +37,7 @@ TEST(SeedEnsemble, EachSeedIsItsRunAloneAndTheEnsembleFitsTheirMaxima) {
                                                          "waves.seed=2"});
   const std::vector<RunJob> jobs{{&alone, "scenes/paper.yaml", dir / "alone_a", false},
                                  {&alone, "scenes/paper.yaml", dir / "alone_b", false}};
-  runInParallel(jobs, 2, "alone");
+  runInParallel(jobs, 2, {}, "alone");
   const std::string seed2 = readText(dir / "sweep" / "runs" / "run_001" / "timeseries.csv");
   EXPECT_EQ(readText(dir / "alone_a" / "timeseries.csv"), seed2);
   EXPECT_EQ(readText(dir / "alone_b" / "timeseries.csv"), seed2);
@@ -72,7 +72,7 @@ TEST(SeedEnsemble, ASweepThatKeepsTheSeedHasNoEnsemble) {
       writeSweepFile(dir, "set:\n  simulation.duration_s: 20\n  simulation.analysis_start_s: 5\n  line.elements: 10\n"
                           "vary:\n  waves.height_m: [0.5, 1.0]\n")
           .string());
-  const SweepResult result = runSweep(sweep, dir / "sweep", Shard{}, 2);
+  const SweepResult result = runSweep(sweep, dir / "sweep", Shard{}, 2, {});
   EXPECT_FALSE(result.ensemble.has_value());
   EXPECT_FALSE(std::filesystem::exists(dir / "sweep" / "ensemble.json"));
 }

@@ -28,8 +28,8 @@ SweepDef smallSweep(const std::filesystem::path& dir) {
 TEST(SweepRuns, ParallelRunsGiveTheSerialNumbers) {
   const auto dir = scratchDir("parallel");
   const SweepDef sweep = smallSweep(dir);
-  const SweepResult serial = runSweep(sweep, dir / "serial", Shard{}, 1);
-  const SweepResult parallel = runSweep(sweep, dir / "parallel", Shard{}, 2);
+  const SweepResult serial = runSweep(sweep, dir / "serial", Shard{}, 1, {});
+  const SweepResult parallel = runSweep(sweep, dir / "parallel", Shard{}, 2, {});
   for (const RunOutcome& outcome : parallel.outcomes) ASSERT_EQ(outcome.status, RunStatus::Completed) << outcome.failure;
   const std::string table = readText(serial.table);
   EXPECT_EQ(table, readText(parallel.table));
@@ -43,9 +43,9 @@ TEST(SweepRuns, ParallelRunsGiveTheSerialNumbers) {
 TEST(SweepRuns, MergedShardsEqualTheUnshardedSweepByteForByte) {
   const auto dir = scratchDir("shards");
   const SweepDef sweep = smallSweep(dir);
-  const SweepResult whole = runSweep(sweep, dir / "whole", Shard{}, 2);
-  const SweepResult first = runSweep(sweep, dir / "shard1", parseShard("1/2"), 1);
-  const SweepResult second = runSweep(sweep, dir / "shard2", parseShard("2/2"), 1);
+  const SweepResult whole = runSweep(sweep, dir / "whole", Shard{}, 2, {});
+  const SweepResult first = runSweep(sweep, dir / "shard1", parseShard("1/2"), 1, {});
+  const SweepResult second = runSweep(sweep, dir / "shard2", parseShard("2/2"), 1, {});
   ASSERT_EQ(first.runs.size(), 2u);
   EXPECT_EQ(first.runs[1]->index, 2u);  // index = i - 1 (mod N)
   EXPECT_EQ(second.runs[0]->index, 1u);

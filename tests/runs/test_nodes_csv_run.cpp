@@ -14,6 +14,8 @@
 #include "runs/nodes_csv_run.hpp"
 #include "runs/run_file_error.hpp"
 #include "scene/scene_loader.hpp"
+#include "study/recorded_run.hpp"
+#include "study/run_start.hpp"
 
 namespace buoysim {
 namespace {
@@ -34,7 +36,7 @@ const RecordedPaperRun& paperRun() {
     result.dir = std::filesystem::temp_directory_path() /
                  (std::string("buoysim_test_nodes_csv_run_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(result.dir);
-    study::simulateAndRecord(result.scene, "scenes/paper.yaml", model, statics, result.dir);
+    study::recordRun(study::RunStart(result.scene), "scenes/paper.yaml", result.dir, {}, {});
     simulate(model, result.scene.simulation, statics.state, outputGrid(result.scene.simulation), [&](const Frame& frame) {
       result.frames.push_back(frame);
       return true;

@@ -1,37 +1,39 @@
-#include "study/progress_bar.hpp"
+#include "console/progress_bar.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <fmt/core.h>
 #include <unistd.h>
 
-namespace buoysim::study {
-
-ProgressBar::ProgressBar(std::string label, double total, std::string rateUnit)
-    : label_(std::move(label)),
-      total_(total),
-      rateUnit_(std::move(rateUnit)),
-      enabled_(!label_.empty() && ::isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()),
-      lastDraw_(start_) {}
+namespace buoysim::console {
 
 ProgressBar::~ProgressBar() {
-  if (enabled_ && !finished_) fmt::print(stderr, "\n");
+  if (shown_) fmt::print(stderr, "\n");
 }
 
-void ProgressBar::update(double done) {
-  if (!enabled_) return;
+void ProgressBar::begin(const std::string& label, double total, const std::string& rateUnit) {
+  if (shown_) end(false);
+  label_ = label;
+  total_ = total;
+  rateUnit_ = rateUnit;
+  shown_ = !label_.empty() && ::isatty(STDERR_FILENO) == 1;
+  start_ = std::chrono::steady_clock::now();
+  lastDraw_ = start_;
+}
+
+void ProgressBar::advance(double done) {
+  if (!shown_) return;
   const auto now = std::chrono::steady_clock::now();
   if (now - lastDraw_ < std::chrono::milliseconds(100)) return;
   lastDraw_ = now;
   draw(done);
 }
 
-void ProgressBar::finish() {
-  if (!enabled_ || finished_) return;
-  draw(total_);
+void ProgressBar::end(bool completed) {
+  if (!shown_) return;
+  if (completed) draw(total_);
   fmt::print(stderr, "\n");
-  finished_ = true;
+  shown_ = false;
 }
 
 void ProgressBar::draw(double done) {
@@ -46,4 +48,4 @@ void ProgressBar::draw(double done) {
   std::fflush(stderr);
 }
 
-}  // namespace buoysim::study
+}  // namespace buoysim::console

@@ -1,4 +1,4 @@
-#include "study/interrupt.hpp"
+#include "app/interrupt.hpp"
 
 #include <atomic>
 #include <charconv>
@@ -9,7 +9,7 @@
 
 #include "study/usage_error.hpp"
 
-namespace buoysim::study {
+namespace buoysim::app {
 
 namespace {
 
@@ -31,12 +31,13 @@ void readTestHook() {
   long frames = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), frames);
   if (error != std::errc() || end != text.data() + text.size() || frames < 1)
-    throw UsageError(fmt::format("BUOYSIM_TEST_RAISE_SIGNAL_AFTER_FRAMES: expected a whole number >= 1, found '{}'",
-                                 text));
+    throw study::UsageError(
+        fmt::format("BUOYSIM_TEST_RAISE_SIGNAL_AFTER_FRAMES: expected a whole number >= 1, found '{}'", text));
   const char* name = std::getenv("BUOYSIM_TEST_RAISE_SIGNAL");
   const std::string_view signalName = name == nullptr ? "INT" : name;
   if (signalName != "INT" && signalName != "TERM")
-    throw UsageError(fmt::format("BUOYSIM_TEST_RAISE_SIGNAL: expected INT or TERM, found '{}'", signalName));
+    throw study::UsageError(
+        fmt::format("BUOYSIM_TEST_RAISE_SIGNAL: expected INT or TERM, found '{}'", signalName));
   signalToRaise.store(signalName == "INT" ? SIGINT : SIGTERM);
   raiseAfterPolls.store(frames);
 }
@@ -66,4 +67,8 @@ int interruptExitCode() {
   return signal == 0 ? 0 : 128 + signal;
 }
 
-}  // namespace buoysim::study
+study::RunControl signalRunControl(study::ProgressSink* progress) {
+  return {pollInterrupt, interruptRequested, progress};
+}
+
+}  // namespace buoysim::app

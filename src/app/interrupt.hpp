@@ -9,7 +9,9 @@
 // without sleeping or racing it. Read by installInterruptHandlers(); never set it otherwise.
 #pragma once
 
-namespace buoysim::study {
+#include "study/run_control.hpp"
+
+namespace buoysim::app {
 
 // Installs the handlers and reads the test hook; call once, just before the loop.
 void installInterruptHandlers();
@@ -24,4 +26,8 @@ bool pollInterrupt();
 // 130 after SIGINT, 143 after SIGTERM, 0 when no signal arrived.
 int interruptExitCode();
 
-}  // namespace buoysim::study
+// What a command gives study's runs: pollInterrupt after each sample or frame,
+// interruptRequested for a look that counts none, and its progress sink.
+study::RunControl signalRunControl(study::ProgressSink* progress);
+
+}  // namespace buoysim::app

@@ -1,0 +1,95 @@
+#include "app/run_printout.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <string>
+
+#include "core/simulation.hpp"
+#include "core/statistics.hpp"
+#include "study/statics_report.hpp"
+
+namespace buoysim::app {
+
+void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics) {
+  const Frame& frame = statics.frame;
+  const CurrentProfile& current = model.ocean.current();
+  fmt::print("statics of '{}': {} elements, current {:.3g} m/s towards {:.1f} deg ({} profile), depth {:.4g} m\n",
+             scene.name, model.elementCount(), current.surfaceSpeed_m_s(), current.surfaceDirection_deg(),
+             toString(current.type()), model.ocean.depth_m());
+  fmt::print("  {} after {} iterations, residual {} (tolerance {:.2e} N)\n",
+             statics.converged ? "converged" : "NOT CONVERGED", statics.iterations,
+             study::residualText(statics.residual_N), statics.tolerance_N);
+  fmt::print("  top tension     {:10.1f} N  {:8.1f} lbf\n", frame.topTension_N(), toPoundsForce(frame.topTension_N()));
+  fmt::print("  anchor tension  {:10.1f} N  {:8.1f} lbf\n", frame.anchorTension_N(),
+             toPoundsForce(frame.anchorTension_N()));
+  const HorizontalOffset offset = horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(),
+                                                   frame.nodeY_m.front() - model.anchor_m.y());
+  if (model.prescribedTop()) {
+    const auto& f = frame.fairleadForce_N;
+    fmt::print("  fairlead at     ({:.2f}, {:.2f}, {:.2f}) m (Z down), load ({:.1f}, {:.1f}, {:.1f}) N\n",
+               frame.nodeX_m.front(), frame.nodeY_m.front(), frame.nodeZ_m.front(), f[0], f[1], f[2]);
+    return;
+  }
+  fmt::print("  buoy offset     {:10.2f} m   bearing {:.1f} deg   draft {:.3f} m\n", offset.distance_m,
+             offset.bearing_deg, frame.buoyDraft_m);
+}
+
+void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir) {
+  const auto& run = summary["run"];
+  fmt::print("run '{}': {} at t = {:.2f} s, {} steps ({} rejected), {:.2f} s wall, {:.0f}x real time ({})\n",
+             scene.name, run["status"].get<std::string>(), run["end_time_s"].get<double>(),
+             run["accepted_steps"].get<long>(), run["rejected_steps"].get<long>(), run["wall_time_s"].get<double>(),
+             run["real_time_factor"].get<double>(), run["integrator"].get<std::string>());
+  // Why a run stopped goes to stderr too, where pipelines and logs look for it.
+  const std::string status = run["status"].get<std::string>();
+  if (status == toString(RunStatus::Failed))
+    fmt::print(stderr, "buoysim: error: the run failed: {}\n", run["failure"].get<std::string>());
+  if (status == toString(RunStatus::Interrupted))
+    fmt::print(stderr, "buoysim: interrupted at t = {:.2f} s; the outputs so far are complete and the summary says "
+               "'interrupted'\n", run["end_time_s"].get<double>());
+  const auto& window = summary["analysis_window_s"];
+  const auto& top = summary["top_tension"];
+  if (top["samples"].get<long>() > 0) {
+    fmt::print("  top tension over t = {:.0f}-{:.0f} s ({} samples):\n", window[0].get<double>(),
+               window[1].get<double>(), top["samples"].get<long>());
+    fmt::print("              mean        max        min        std\n");
+    fmt::print("    N   {:10.1f} {:10.1f} {:10.1f} {:10.2f}\n", top["mean_N"].get<double>(), top["max_N"].get<double>(),
+               top["min_N"].get<double>(), top["std_N"].get<double>());
+    fmt::print("    lbf {:10.1f} {:10.1f} {:10.1f} {:10.2f}\n", top["mean_lbf"].get<double>(),
+               top["max_lbf"].get<double>(), top["min_lbf"].get<double>(), top["std_lbf"].get<double>());
+    if (const auto& fairlead = summary["fairlead_force"]; fairlead.is_object()) {
+      const auto& size = fairlead["magnitude"];
+      fmt::print("  fairlead load |F| N {:6.1f} {:10.1f} {:10.1f} {:10.2f}\n", size["mean_N"].get<double>(),
+                 size["max_N"].get<double>(), size["min_N"].get<double>(), size["std_N"].get<double>());
+    }
+  } else {
+    fmt::print("  no samples in the analysis window (t >= {:.0f} s)\n", window[0].get<double>());
+  }
+  const bool anyBreakingStrength = std::any_of(scene.model.line.segments.begin(), scene.model.line.segments.end(),
+                                               [](const SegmentDef& s) { return s.law == TensionLaw::Synthetic; });
+  if (anyBreakingStrength)
+    fmt::print("  max utilisation T/B_s = {:.3f}\n", summary["max_utilisation"].get<double>());
+  else  // chain and wire segments carry EA, not a breaking strength: no utilisation to give
+    fmt::print("  max utilisation T/B_s: none (no segment has a breaking strength)\n");
+  for (const auto& warning : summary["warnings"]) fmt::print("  WARNING: {}\n", warning.get<std::string>());
+  fmt::print("wrote {}/timeseries.csv, nodes.csv, summary.json\n", outputDir.string());
+}
+
+void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const study::Painter& painter,
+                       const RecordingSummary& summary) {
+  const std::string layout =
+      scene.video.layout == VideoLayout::Report
+          ? fmt::format(", report layout: 3-D view {}x{} + panels", painter.view->width(), painter.view->height())
+          : std::string();
+  fmt::print("rendered {} frames ({}x{}{}, {}x MSAA, {:g} fps = {:.1f} s of video): {:.1f} s drawing and encoding "
+             "({:.1f} frames/s), {:.1f} s wall with the simulation\n",
+             summary.frames, painter.painter->width(), painter.painter->height(), layout, painter.view->samples(),
+             scene.video.fps, summary.frames / scene.video.fps, summary.renderTime_s, summary.framesPerSecond(),
+             summary.wallTime_s);
+  if (summary.interrupted) fmt::print("  interrupted: the video stops early but is complete and playable\n");
+  if (!outputs.mp4.empty()) fmt::print("wrote {}\n", outputs.mp4.string());
+  if (!outputs.pngDirectory.empty()) fmt::print("wrote {}/frame_*.png\n", outputs.pngDirectory.string());
+}
+
+}  // namespace buoysim::app
