@@ -50,7 +50,8 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   const study::RunControl control = signalRunControl(&progress);
   if (!record) {
     const study::VideoResult video = study::renderSimulatedWindow(start, times_s, outputs, rendererOptions, control);
-    if (video.run.status == RunStatus::Failed) fmt::print(stderr, "buoysim: simulation failed: {}\n", video.run.failure);
+    if (video.run.status == RunStatus::Failed)
+      fmt::print(stderr, "buoysim: simulation failed: {}\n", video.run.failure);
     printVideoSummary(scene, outputs, video.painter, video.recording);
     return exitCodeFor(video.run);
   }
@@ -67,7 +68,8 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   printRunSummary(scene, run.summary, outputDir);
   if (vtkExport) fmt::print("wrote {} (ParaView)\n", vtkExport->finish().string());
   if (run.result.status == RunStatus::Completed && analysis.windowSampleCount() > 0)
-    for (const std::filesystem::path& file : study::writeRunFigures(scene, start.model, analysis, outputDir / "figures"))
+    for (const std::filesystem::path& file :
+         study::writeRunFigures(scene, start.model, analysis, outputDir / "figures"))
       fmt::print("wrote {}\n", file.string());
   const study::VideoResult recording = video.finish(run.result);
   printVideoSummary(scene, outputs, recording.painter, recording.recording);
@@ -92,7 +94,8 @@ void addSceneRenderCommand(CLI::App& app, int& exitCode, const char* name, const
       exitCode = renderExternalRun(*sceneOptions, *videoOptions, *external);
       return;
     }
-    if (sceneOptions->scenePath.empty()) throw study::UsageError("render needs a scene file (or --moordyn INPUT LINE.out)");
+    if (sceneOptions->scenePath.empty())
+      throw study::UsageError("render needs a scene file (or --moordyn INPUT LINE.out)");
     exitCode = renderScene(*sceneOptions, *videoOptions, *duration_s, record, *vtk);
   });
 }

@@ -4,5 +4,6 @@ buoysim_add_test(figures_tests
   test_sweep_runs.cpp
   test_figure_outputs.cpp
   test_seed_ensemble.cpp
+  test_run_control.cpp
 )
 target_link_libraries(figures_tests PRIVATE buoysim_app)
