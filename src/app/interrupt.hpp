@@ -1,4 +1,5 @@
-// SIGINT / SIGTERM become a flag that long loops poll, so that a run stops after the current
+// The command line's SIGINT / SIGTERM become a flag that its commands hand to study's long
+// loops as their stop callback (study/run_control.hpp), so that a run stops after the current
 // sample or frame and still closes its files properly. A second signal is not caught: it
 // ends the process at once (a user pressing Ctrl-C twice means it), which still leaves no
 // partial file under a final name (io/atomic_file.hpp).
