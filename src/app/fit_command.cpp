@@ -11,11 +11,11 @@
 #include <optional>
 
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/scene_options.hpp"
 #include "study/fit/fit_file.hpp"
 #include "study/fit/fit_progress.hpp"
 #include "study/fit/fit_run.hpp"
-#include "study/interrupt.hpp"
 
 namespace buoysim::app {
 
@@ -65,13 +65,13 @@ int runFit(const FitOptions& options) {
   runOptions.fresh = options.fresh;
   runOptions.threads = options.threads;
   if (options.stopAfter > 0) runOptions.stopAfterNew = options.stopAfter;
-  runOptions.stopRequested = study::pollInterrupt;
+  runOptions.stopRequested = pollInterrupt;
   runOptions.progress = [&](const study::FitProgress& state) {
     progress.show(study::fitProgressLine(fit, state), state.evaluation->number);
   };
   runOptions.started = started;
   study::FitRun run(fit, runOptions);
-  study::installInterruptHandlers();
+  installInterruptHandlers();
   const study::FitEvaluator& evaluator = run.evaluator();
   if (!evaluator.cacheNote().empty()) fmt::print(stderr, "buoysim: note: {}\n", evaluator.cacheNote());
   if (evaluator.cacheEntriesAtStart() > 0)
@@ -83,11 +83,11 @@ int runFit(const FitOptions& options) {
     files = run.run();
   } catch (const study::FitStopped& stop) {
     progress.finish();
-    const bool signalled = study::interruptRequested();
+    const bool signalled = interruptRequested();
     fmt::print(stderr, "buoysim: fit '{}' {}{} after {} evaluations ({} new); {} keeps them: the same command resumes\n",
                fit.name, stop.what(), signalled ? "" : " (--stop-after)", evaluator.history().size(),
                evaluator.newEvaluations(), run.cachePath().string());
-    return signalled ? study::interruptExitCode() : kExitOk;
+    return signalled ? interruptExitCode() : kExitOk;
   }
   progress.finish();
 

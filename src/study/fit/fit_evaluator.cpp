@@ -127,7 +127,7 @@ std::vector<CaseStatistics> FitEvaluator::runCases(std::span<const double> value
   }
   std::vector<RunJob> jobs;
   for (const SceneDef& scene : scenes) jobs.push_back({&scene, fit_.scenePath, {}, false});
-  const std::vector<RunOutcome> outcomes = runInParallel(jobs, options_.threads, "", options_.stopRequested);
+  const std::vector<RunOutcome> outcomes = runInParallel(jobs, options_.threads, RunControl(options_.stopRequested));
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     if (outcomes[j].status == RunStatus::Interrupted) throw FitStopped("interrupted");
     cases[jobCase[j]] = caseStatisticsOf(outcomes[j], scenes[j].model.buoy.height_m);

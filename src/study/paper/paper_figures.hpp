@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "study/run_control.hpp"
+
 namespace buoysim::study {
 
 struct PaperFiguresOptions {
@@ -25,8 +27,7 @@ struct PaperFiguresOptions {
   unsigned threads = 0;                        // 0: all cores
   std::vector<std::string> overrides;          // --set, applied to every scene
   int irregularSeeds = 5;  // Table 1's "ours, irregular": JONSWAP runs per case (0 = none)
-  // Polled by the runs (the front end's Ctrl-C); empty: the run driver's own default.
-  std::function<bool()> stopRequested;
+  RunControl control;  // the front end's stop and progress sink for the runs
 };
 
 struct PaperFiguresResult {

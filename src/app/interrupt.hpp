@@ -1,4 +1,5 @@
-// SIGINT / SIGTERM become a flag that long loops poll, so that a run stops after the current
+// The command line's SIGINT / SIGTERM become a flag that its commands hand to study's long
+// loops as their stop callback (study/run_control.hpp), so that a run stops after the current
 // sample or frame and still closes its files properly. A second signal is not caught: it
 // ends the process at once (a user pressing Ctrl-C twice means it), which still leaves no
 // partial file under a final name (io/atomic_file.hpp).
@@ -9,7 +10,9 @@
 // without sleeping or racing it. Read by installInterruptHandlers(); never set it otherwise.
 #pragma once
 
-namespace buoysim::study {
+#include "study/run_control.hpp"
+
+namespace buoysim::app {
 
 // Installs the handlers and reads the test hook; call once, just before the loop.
 void installInterruptHandlers();
@@ -24,4 +27,8 @@ bool pollInterrupt();
 // 130 after SIGINT, 143 after SIGTERM, 0 when no signal arrived.
 int interruptExitCode();
 
-}  // namespace buoysim::study
+// What a command gives study's runs: pollInterrupt after each sample or frame,
+// interruptRequested for a look that counts none, and its progress sink.
+study::RunControl signalRunControl(study::ProgressSink* progress);
+
+}  // namespace buoysim::app
