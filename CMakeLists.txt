@@ -31,6 +31,14 @@ if(BUOYSIM_SANITIZE)
   target_link_options(buoysim_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Code that runs once per run, figure or command, not once per integration step: -O2 in a
+# Release build. Its template-heavy files (CLI11, nlohmann-json, yaml-cpp, the field tables)
+# compile about a third faster than at -O3 and run no slower, since none of it loops hot; the
+# physics (core), the renderer, the encoder and the analysis keep -O3. Neither level changes
+# a floating-point result (no -ffast-math): every output stays byte-identical.
+add_library(buoysim_cold_code INTERFACE)
+target_compile_options(buoysim_cold_code INTERFACE $<$<CONFIG:Release>:-O2>)
+
 if(BUOYSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "BUOYSIM_FUZZ needs clang with libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++ "

@@ -1,7 +1,7 @@
 # One test executable per area; every test is registered with ctest.
 function(buoysim_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE buoysim_options GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE buoysim_options buoysim_cold_code GTest::gtest_main)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
