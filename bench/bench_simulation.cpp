@@ -26,7 +26,7 @@
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace {

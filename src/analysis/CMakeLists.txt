@@ -2,9 +2,11 @@
 # project, so that plot/ can draw their results without a cycle (buoysim_analysis below
 # links plot for ProfileEnvelope). The watch circle of a buoy track; the vertical plane the
 # profiles are drawn in.
-# Spectral densities (Welch, FFTW) and extreme statistics of sampled signals. Round numbers
-# for scale bars and ticks (the renderer's and the figures').
+# Running statistics (mean, extremes, std), spectral densities (Welch, FFTW) and extreme
+# statistics of sampled signals. Round numbers for scale bars and ticks (the renderer's and
+# the figures').
 add_library(buoysim_analysis_base STATIC
+  statistics.cpp
   profile_plane.cpp
   watch_circle.cpp
   spectral_density.cpp

@@ -13,7 +13,7 @@
 #include "core/frame.hpp"
 #include "core/model.hpp"
 #include "core/model_def.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "plot/profile_envelope.hpp"
 
 namespace buoysim {

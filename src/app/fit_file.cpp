@@ -16,7 +16,7 @@
 #include "app/fit_reader.hpp"
 #include "app/fit_scenes.hpp"
 #include "app/fitted_scene.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "scene/key_path.hpp"
 #include "scene/read_log.hpp"
 #include "scene/scalar_parse.hpp"

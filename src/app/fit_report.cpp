@@ -9,7 +9,7 @@
 #include "app/fit_scenes.hpp"
 #include "app/fitted_scene.hpp"
 #include "study/sweep_file.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "io/atomic_file.hpp"
 #include "plot/convergence_figure.hpp"
 

@@ -23,7 +23,6 @@ add_library(buoysim_core STATIC
   static_coordinates.cpp
   statics_validity.cpp
   simulation.cpp
-  statistics.cpp
   ode.cpp
   integrator_factory.cpp
   explicit_rk.cpp

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/extreme_statistics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "io/atomic_file.hpp"
 
 namespace buoysim::app {

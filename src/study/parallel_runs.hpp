@@ -17,7 +17,7 @@
 
 #include "analysis/run_analysis.hpp"
 #include "core/simulation.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "scene/scene_def.hpp"
 
 namespace buoysim::app {

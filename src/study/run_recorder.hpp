@@ -17,7 +17,7 @@
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "io/csv_writer.hpp"
 #include "scene/scene_def.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fmt/core.h>
 
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "io/csv_writer.hpp"
 
 namespace buoysim::app {

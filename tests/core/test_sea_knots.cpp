@@ -10,7 +10,7 @@
 #include "core/ocean.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace buoysim {

@@ -5,7 +5,7 @@
 
 #include "core/model.hpp"
 #include "core/statics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {

@@ -14,7 +14,7 @@
 #include "core/simulation.hpp"
 #include "core/state.hpp"
 #include "core/statics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "scene/scene_loader.hpp"
 #include "test_models.hpp"
 

@@ -24,7 +24,7 @@
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "runs/moordyn_run.hpp"
 #include "runs/text_table.hpp"
 #include "scene/scene_loader.hpp"
