@@ -9,14 +9,6 @@ namespace buoysim {
 
 namespace {
 
-// Frames sit on an output grid of exact multiples of dt; a tolerance keeps a sample that
-// the grid's rounding puts a hair outside the window's ends.
-constexpr double kTimeTolerance_s = 1.0e-9;
-
-bool within(double time_s, double start_s, double end_s) {
-  return time_s >= start_s - kTimeTolerance_s && time_s <= end_s + kTimeTolerance_s;
-}
-
 std::vector<double> meanOf(const std::vector<double>& sums, std::size_t count) {
   std::vector<double> mean(sums.size());
   if (count == 0) return {};
@@ -47,7 +39,8 @@ MooringSite mooringSiteOf(const Model& model) {
   return site;
 }
 
-RunAnalysis::RunAnalysis(AnalysisWindow window, MooringSite site) : window_(window), site_(site) {
+RunAnalysis::RunAnalysis(AnalysisWindow window, MooringSite site)
+    : window_(window), site_(site), track_(window.statistics()), envelope_(window.envelope(), true) {
   if (!(window.start_s <= window.end_s))
     throw std::invalid_argument("RunAnalysis: the analysis window must start before it ends");
 }
@@ -58,16 +51,12 @@ bool RunAnalysis::operator()(const Frame& frame) {
 }
 
 void RunAnalysis::add(const Frame& frame) {
-  time_s_.push_back(frame.time_s);
-  topTension_N_.push_back(frame.topTension_N());
-  anchorTension_N_.push_back(frame.anchorTension_N());
-  if (!within(frame.time_s, window_.start_s, window_.end_s)) return;
+  run_.add(frame);
+  if (!window_.statistics().contains(frame.time_s)) return;
 
   const std::size_t elements = frame.elementTension_N.size();
   const std::size_t nodes = frame.nodeX_m.size();
-  if (nodes == 0 || frame.nodeY_m.size() != nodes || frame.nodeZ_m.size() != nodes)
-    throw std::invalid_argument("RunAnalysis: a frame needs one X, Y and Z per node");
-  if (windowSamples_ == 0) {
+  if (track_.empty()) {
     elementTension_.assign(elements, RunningStatistics{});
     sumNodeX_m_.assign(nodes, 0.0);
     sumNodeY_m_.assign(nodes, 0.0);
@@ -83,15 +72,8 @@ void RunAnalysis::add(const Frame& frame) {
   }
   topStatistics_.add(frame.topTension_N());
   anchorStatistics_.add(frame.anchorTension_N());
-  ++windowSamples_;
-  trackTime_s_.push_back(frame.time_s);
-  trackX_m_.push_back(frame.nodeX_m.front());
-  trackY_m_.push_back(frame.nodeY_m.front());
-  if (within(frame.time_s, window_.envelopeStart_s, window_.end_s)) {
-    envelopeX_m_.insert(envelopeX_m_.end(), frame.nodeX_m.begin(), frame.nodeX_m.end());
-    envelopeY_m_.insert(envelopeY_m_.end(), frame.nodeY_m.begin(), frame.nodeY_m.end());
-    envelopeZ_m_.insert(envelopeZ_m_.end(), frame.nodeZ_m.begin(), frame.nodeZ_m.end());
-  }
+  track_.add(frame);
+  envelope_.add(frame);  // when its window, the end of this one, holds the frame
 }
 
 std::vector<double> RunAnalysis::elementMinTension_N() const {
@@ -112,9 +94,9 @@ std::vector<double> RunAnalysis::elementMaxTension_N() const {
   return values;
 }
 
-std::vector<double> RunAnalysis::meanNodeX_m() const { return meanOf(sumNodeX_m_, windowSamples_); }
-std::vector<double> RunAnalysis::meanNodeY_m() const { return meanOf(sumNodeY_m_, windowSamples_); }
-std::vector<double> RunAnalysis::meanNodeZ_m() const { return meanOf(sumNodeZ_m_, windowSamples_); }
+std::vector<double> RunAnalysis::meanNodeX_m() const { return meanOf(sumNodeX_m_, track_.size()); }
+std::vector<double> RunAnalysis::meanNodeY_m() const { return meanOf(sumNodeY_m_, track_.size()); }
+std::vector<double> RunAnalysis::meanNodeZ_m() const { return meanOf(sumNodeZ_m_, track_.size()); }
 
 PlaneProfile RunAnalysis::planeProfile() const {
   PlaneProfile profile;
@@ -134,7 +116,7 @@ PlaneProfile RunAnalysis::planeProfile() const {
   profile.maxAbsOffPlaneMean_m = maxAbsOffPlane_m;
 
   const std::size_t nodes = sumNodeX_m_.size();
-  const std::span<const double> x_m(envelopeX_m_), y_m(envelopeY_m_), z_m(envelopeZ_m_);
+  const std::span<const double> x_m(envelope_.nodeX_m()), y_m(envelope_.nodeY_m()), z_m(envelope_.nodeZ_m());
   for (std::size_t first = 0; nodes > 0 && first < x_m.size(); first += nodes) {
     const PlaneCoordinates frame =
         planeCoordinates(profile.plane, x_m.subspan(first, nodes), y_m.subspan(first, nodes));

@@ -9,11 +9,13 @@
 #include <cstddef>
 #include <vector>
 
+#include "analysis/frame_track.hpp"
 #include "analysis/profile_plane.hpp"
 #include "core/frame.hpp"
 #include "core/model.hpp"
 #include "core/model_def.hpp"
 #include "analysis/statistics.hpp"
+#include "analysis/time_window.hpp"
 #include "plot/profile_envelope.hpp"
 
 namespace buoysim {
@@ -22,6 +24,9 @@ struct AnalysisWindow {
   double start_s = 100.0;          // statistics and mean profile over [start_s, end_s]
   double end_s = 600.0;
   double envelopeStart_s = 590.0;  // the envelope over [envelopeStart_s, end_s]
+
+  TimeWindow statistics() const { return {start_s, end_s}; }
+  TimeWindow envelope() const { return {envelopeStart_s, end_s}; }
 };
 
 // The project's window (analysis_start_s to the end of the run) with the envelope over
@@ -66,12 +71,12 @@ class RunAnalysis {
   void add(const Frame& frame);
 
   const AnalysisWindow& window() const { return window_; }
-  std::size_t windowSampleCount() const { return windowSamples_; }
+  std::size_t windowSampleCount() const { return track_.size(); }
 
   // Whole run, one entry per frame.
-  const std::vector<double>& time_s() const { return time_s_; }
-  const std::vector<double>& topTension_N() const { return topTension_N_; }
-  const std::vector<double>& anchorTension_N() const { return anchorTension_N_; }
+  const std::vector<double>& time_s() const { return run_.time_s(); }
+  const std::vector<double>& topTension_N() const { return run_.topTension_N(); }
+  const std::vector<double>& anchorTension_N() const { return run_.anchorTension_N(); }
 
   // Over the window; element e joins node e and e + 1.
   const std::vector<RunningStatistics>& elementTension() const { return elementTension_; }
@@ -87,9 +92,9 @@ class RunAnalysis {
   std::vector<double> meanNodeZ_m() const;
 
   // The buoy's horizontal track (node 0) over the window, one entry per window sample.
-  const std::vector<double>& trackTime_s() const { return trackTime_s_; }
-  const std::vector<double>& trackX_m() const { return trackX_m_; }
-  const std::vector<double>& trackY_m() const { return trackY_m_; }
+  const std::vector<double>& trackTime_s() const { return track_.time_s(); }
+  const std::vector<double>& trackX_m() const { return track_.buoyX_m(); }
+  const std::vector<double>& trackY_m() const { return track_.buoyY_m(); }
 
   const MooringSite& site() const { return site_; }
   // The plane through the anchor and the buoy's mean position (+X, or the site's fallback,
@@ -99,25 +104,18 @@ class RunAnalysis {
  private:
   AnalysisWindow window_;
   MooringSite site_;
-  std::vector<double> time_s_;
-  std::vector<double> topTension_N_;
-  std::vector<double> anchorTension_N_;
+  FrameTrack run_;    // every frame
+  FrameTrack track_;  // the frames of the window
   std::vector<RunningStatistics> elementTension_;
   RunningStatistics topStatistics_;
   RunningStatistics anchorStatistics_;
   std::vector<double> sumNodeX_m_;
   std::vector<double> sumNodeY_m_;
   std::vector<double> sumNodeZ_m_;
-  std::size_t windowSamples_ = 0;
-  std::vector<double> trackTime_s_;
-  std::vector<double> trackX_m_;
-  std::vector<double> trackY_m_;
-  // The node positions of every frame of the envelope window, frame after frame: the
-  // envelope is taken in the plane, which the mean position fixes only at the end (a wave
-  // period of frames; the whole window without waves).
-  std::vector<double> envelopeX_m_;
-  std::vector<double> envelopeY_m_;
-  std::vector<double> envelopeZ_m_;
+  // Every node of every frame of the envelope window: the envelope is taken in the plane,
+  // which the mean position fixes only at the end (a wave period of frames; the whole window
+  // without waves).
+  FrameTrack envelope_;
 };
 
 }  // namespace buoysim

@@ -26,6 +26,7 @@
 #include "study/video_window.hpp"
 #include "study/vtk_export.hpp"
 #include "core/model.hpp"
+#include "analysis/time_cursor.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
 #include "io/atomic_file.hpp"
@@ -77,9 +78,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   // `run` also feeds every sample of the output grid to the run's analysis, for its figures.
   RunAnalysis analysis(analysisWindowFor(scene.simulation, scene.model.waves), mooringSiteOf(model));
   const std::vector<double> grid_s = outputGrid(scene.simulation);
-  std::vector<double> allTimes_s;
-  std::merge(grid_s.begin(), grid_s.end(), times_s.begin(), times_s.end(), std::back_inserter(allTimes_s));
-  allTimes_s.erase(std::unique(allTimes_s.begin(), allTimes_s.end()), allTimes_s.end());
+  const std::vector<double> allTimes_s = mergedFrameTimes(grid_s, times_s);
   const std::unique_ptr<VtkExport> vtkExport = vtkExportFor(vtk, model, scene, statics.frame, outputDir);
   const FrameSink analyse = [&analysis, &vtkExport](const Frame& frame) {
     if (vtkExport) vtkExport->add(frame);

@@ -89,21 +89,6 @@ std::vector<double> outputGrid(const SimulationDef& simulation) {
   return times;
 }
 
-FrameSink atTimes(std::vector<double> times_s, FrameSink sink) {
-  struct Cursor {
-    std::vector<double> times_s;
-    size_t next = 0;
-  };
-  auto cursor = std::make_shared<Cursor>(Cursor{std::move(times_s), 0});
-  return [cursor, sink = std::move(sink)](const Frame& frame) {
-    std::vector<double>& times = cursor->times_s;
-    while (cursor->next < times.size() && times[cursor->next] < frame.time_s) ++cursor->next;
-    if (cursor->next >= times.size() || times[cursor->next] != frame.time_s) return true;
-    ++cursor->next;
-    return sink(frame);
-  };
-}
-
 Frame makeFrame(const Model& model, const State& state) {
   Dynamics dynamics(model, model.ocean);
   return captureFrame(dynamics, state.time_s, state.y, state.maxStrain);

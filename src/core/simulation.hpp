@@ -29,10 +29,6 @@ struct SimulationResult {
 // Interrupted).
 using FrameSink = std::function<bool(const Frame&)>;
 
-// A sink that passes on only the frames at the given sorted times (frames arrive in time
-// order; others are accepted and dropped). Copies share one cursor.
-FrameSink atTimes(std::vector<double> times_s, FrameSink sink);
-
 // Output times k * output_dt_s for k = 0 .. duration/output_dt (the time-series grid).
 std::vector<double> outputGrid(const SimulationDef& simulation);
 

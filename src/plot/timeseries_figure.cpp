@@ -43,14 +43,13 @@ double windowEnd(const TensionTimeSeriesFigure& figure) {
 
 std::vector<Series> seriesOf(const TensionTimeSeriesFigure& figure) {
   std::vector<Series> series;
-  const double end = windowEnd(figure);
+  const TimeWindow window{figure.analysisStart_s, windowEnd(figure)};
   series.push_back({figure.topName, "Tension at the " + figure.topName, kTopSlot, toKilonewtons(figure.topTension_N),
-                    windowStatistics(figure.time_s, figure.topTension_N, figure.analysisStart_s, end)});
+                    windowStatistics(figure.time_s, figure.topTension_N, window)});
   if (!figure.anchorTension_N.empty()) {
     series.push_back({"anchor", "Tension at the anchor", kAnchorSlot,
                       toKilonewtons(figure.anchorTension_N),
-                      windowStatistics(figure.time_s, figure.anchorTension_N,
-                                       figure.analysisStart_s, end)});
+                      windowStatistics(figure.time_s, figure.anchorTension_N, window)});
   }
   return series;
 }
@@ -155,37 +154,6 @@ void draw(PlotStream& stream, const TensionTimeSeriesFigure& figure) {
 }
 
 }  // namespace
-
-WindowStatistics windowStatistics(const std::vector<double>& time_s,
-                                  const std::vector<double>& value_N, double start_s,
-                                  double end_s) {
-  WindowStatistics st;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < time_s.size() && i < value_N.size(); ++i) {
-    if (time_s[i] < start_s || time_s[i] > end_s) continue;
-    const double v = value_N[i];
-    if (st.sampleCount == 0 || v > st.max_N) {
-      st.max_N = v;
-      st.timeOfMax_s = time_s[i];
-    }
-    if (st.sampleCount == 0 || v < st.min_N) {
-      st.min_N = v;
-      st.timeOfMin_s = time_s[i];
-    }
-    sum += v;
-    ++st.sampleCount;
-  }
-  if (st.sampleCount == 0) throw std::invalid_argument("window statistics: no sample in window");
-  const double n = static_cast<double>(st.sampleCount);
-  st.mean_N = sum / n;
-  double sumSquares = 0.0;  // second pass: no cancellation when std << mean
-  for (std::size_t i = 0; i < time_s.size() && i < value_N.size(); ++i) {
-    if (time_s[i] < start_s || time_s[i] > end_s) continue;
-    sumSquares += (value_N[i] - st.mean_N) * (value_N[i] - st.mean_N);
-  }
-  st.std_N = std::sqrt(sumSquares / n);
-  return st;
-}
 
 FigureFiles writeTensionTimeSeriesFigure(const FigureOutput& output,
                                          const TensionTimeSeriesFigure& figure) {

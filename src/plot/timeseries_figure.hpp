@@ -1,11 +1,13 @@
 // Tension against time at the buoy (and optionally the anchor) for one run, with the
-// analysis window shaded and its mean, maximum and minimum marked.
+// analysis window shaded and its mean, maximum and minimum marked (analysis/statistics'
+// windowStatistics).
 #pragma once
 
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "analysis/statistics.hpp"
 #include "plot/figure_writer.hpp"
 
 namespace buoysim {
@@ -19,21 +21,6 @@ struct TensionTimeSeriesFigure {
   double analysisStart_s = 100.0;
   double analysisEnd_s = std::numeric_limits<double>::infinity();  // to the end of the run
 };
-
-// Statistics of one series over the analysis window.
-struct WindowStatistics {
-  double mean_N = 0.0;
-  double max_N = 0.0;
-  double min_N = 0.0;
-  double std_N = 0.0;  // population standard deviation
-  double timeOfMax_s = 0.0;
-  double timeOfMin_s = 0.0;
-  std::size_t sampleCount = 0;
-};
-// Throws std::invalid_argument if no sample lies in [start_s, end_s].
-WindowStatistics windowStatistics(const std::vector<double>& time_s,
-                                  const std::vector<double>& value_N, double start_s,
-                                  double end_s);
 
 // Writes <name>.png/.svg, <name>.csv (time_s, top_tension_kN, anchor_tension_kN) and
 // <name>_stats.csv (series, statistic, value_kN, time_s) with the marked statistics.

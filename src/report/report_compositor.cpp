@@ -6,6 +6,8 @@
 #include <span>
 #include <utility>
 
+#include "analysis/time_window.hpp"
+
 namespace buoysim {
 
 namespace {
@@ -86,7 +88,7 @@ const RgbaImage& ReportCompositor::render(const Frame& frame) {
   plan.trackX_m = preview_.buoyX_m();
   plan.trackY_m = preview_.buoyY_m();
   plan.trackNow = static_cast<std::size_t>(
-      std::upper_bound(previewTimes_s.begin(), previewTimes_s.end(), frame.time_s + 1e-9) - previewTimes_s.begin());
+      std::upper_bound(previewTimes_s.begin(), previewTimes_s.end(), frame.time_s + kTimeTolerance_s) - previewTimes_s.begin());
   plan.anchorX_m = plane_.anchorX_m;
   plan.anchorY_m = plane_.anchorY_m;
   if (!preview_.empty()) panelFrame.plan = &plan;

@@ -17,41 +17,33 @@ constexpr double kTensionPadding = 0.1;    // of the trace's span, either side
 constexpr double kMinTensionSpan_kN = 0.1;  // a nearly constant trace still gets an axis
 }  // namespace
 
-ReportPreview::ReportPreview(MooringSite site) : site_(site) {}
+ReportPreview::ReportPreview(MooringSite site) : site_(site), frames_(TimeWindow{}, true) {}
 
 void ReportPreview::add(const Frame& frame) {
-  if (frame.nodeX_m.empty()) return;
-  if (frame.nodeY_m.size() != frame.nodeX_m.size())
-    throw std::invalid_argument("report preview: a frame needs one Y per X");
-  nodeX_m_.insert(nodeX_m_.end(), frame.nodeX_m.begin(), frame.nodeX_m.end());
-  nodeY_m_.insert(nodeY_m_.end(), frame.nodeY_m.begin(), frame.nodeY_m.end());
-  buoyX_m_.push_back(frame.nodeX_m.front());
-  buoyY_m_.push_back(frame.nodeY_m.front());
-  buoyZ_m_.push_back(frame.nodeZ_m.front());
-  time_s_.push_back(frame.time_s);
-  topTension_N_.push_back(frame.topTension_N());
+  if (!frame.nodeX_m.empty()) frames_.add(frame);
 }
 
 ProfilePlane ReportPreview::plane() const {
-  if (time_s_.empty()) return profilePlaneThrough(site_, site_.anchorX_m, site_.anchorY_m);
-  const auto frames = static_cast<double>(time_s_.size());
+  if (frames_.empty()) return profilePlaneThrough(site_, site_.anchorX_m, site_.anchorY_m);
+  const auto frames = static_cast<double>(frames_.size());
   const auto mean = [frames](const std::vector<double>& values) {
     return std::accumulate(values.begin(), values.end(), 0.0) / frames;
   };
-  return profilePlaneThrough(site_, mean(buoyX_m_), mean(buoyY_m_));
+  return profilePlaneThrough(site_, mean(frames_.buoyX_m()), mean(frames_.buoyY_m()));
 }
 
 AxisRange ReportPreview::along_m() const {
-  if (nodeX_m_.empty()) return {0.0, 0.0};
+  if (frames_.empty()) return {0.0, 0.0};
   const ProfilePlane profilePlane = plane();
-  const std::vector<double> along_m = planeCoordinates(profilePlane, nodeX_m_, nodeY_m_).along_m;
+  const std::vector<double> along_m = planeCoordinates(profilePlane, frames_.nodeX_m(), frames_.nodeY_m()).along_m;
   const auto [low, high] = std::minmax_element(along_m.begin(), along_m.end());
   return {*low, *high};
 }
 
 AxisRange ReportPreview::tension_kN() const {
-  if (topTension_N_.empty()) return {0.0, 1.0};
-  const auto [low, high] = std::minmax_element(topTension_N_.begin(), topTension_N_.end());
+  const std::vector<double>& topTension_N = frames_.topTension_N();
+  if (topTension_N.empty()) return {0.0, 1.0};
+  const auto [low, high] = std::minmax_element(topTension_N.begin(), topTension_N.end());
   const double low_kN = kilonewtonsFromNewtons(*low);
   const double high_kN = kilonewtonsFromNewtons(*high);
   const double middle_kN = 0.5 * (low_kN + high_kN);
@@ -77,22 +69,26 @@ AxisRange planRange(const std::vector<double>& values, double anchor_m, double p
 }  // namespace
 
 AxisRange ReportPreview::planEast_m() const {
-  const AxisRange east = planRange(nodeY_m_, site_.anchorY_m, 0.0), north = planRange(nodeX_m_, site_.anchorX_m, 0.0);
-  return planRange(nodeY_m_, site_.anchorY_m, kPlanPadding * std::max({east.span(), north.span(), 1.0}));
+  const std::vector<double>&x_m = frames_.nodeX_m(), &y_m = frames_.nodeY_m();
+  const AxisRange east = planRange(y_m, site_.anchorY_m, 0.0), north = planRange(x_m, site_.anchorX_m, 0.0);
+  return planRange(y_m, site_.anchorY_m, kPlanPadding * std::max({east.span(), north.span(), 1.0}));
 }
 
 AxisRange ReportPreview::planNorth_m() const {
-  const AxisRange east = planRange(nodeY_m_, site_.anchorY_m, 0.0), north = planRange(nodeX_m_, site_.anchorX_m, 0.0);
-  return planRange(nodeX_m_, site_.anchorX_m, kPlanPadding * std::max({east.span(), north.span(), 1.0}));
+  const std::vector<double>&x_m = frames_.nodeX_m(), &y_m = frames_.nodeY_m();
+  const AxisRange east = planRange(y_m, site_.anchorY_m, 0.0), north = planRange(x_m, site_.anchorX_m, 0.0);
+  return planRange(x_m, site_.anchorX_m, kPlanPadding * std::max({east.span(), north.span(), 1.0}));
 }
 
 std::vector<Vec3> ReportPreview::buoyExtremes_m() const {
   std::vector<Vec3> extremes;
-  if (time_s_.empty()) return extremes;
-  const auto at = [this](std::size_t i) { return Vec3(buoyX_m_[i], buoyY_m_[i], buoyZ_m_[i]); };
+  if (frames_.empty()) return extremes;
+  const auto at = [this](std::size_t i) {
+    return Vec3(frames_.buoyX_m()[i], frames_.buoyY_m()[i], frames_.buoyZ_m()[i]);
+  };
   const auto furthest = [&](const auto& reach) {
     std::size_t best = 0;
-    for (std::size_t i = 1; i < time_s_.size(); ++i)
+    for (std::size_t i = 1; i < frames_.size(); ++i)
       if (reach(at(i)) > reach(at(best))) best = i;
     extremes.push_back(at(best));
   };
@@ -109,8 +105,9 @@ std::vector<Vec3> ReportPreview::buoyExtremes_m() const {
 
 std::optional<WatchCircle> ReportPreview::watchCircle() const {
   // Frame times increase strictly (videoFrameTimes), as computeWatchCircle needs.
-  if (time_s_.empty()) return std::nullopt;
-  return computeWatchCircle(time_s_, buoyX_m_, buoyY_m_, site_.anchorX_m, site_.anchorY_m);
+  if (frames_.empty()) return std::nullopt;
+  return computeWatchCircle(frames_.time_s(), frames_.buoyX_m(), frames_.buoyY_m(), site_.anchorX_m,
+                            site_.anchorY_m);
 }
 
 ReportPreview previewReport(const Model& model, const SimulationDef& simulation, const State& start,

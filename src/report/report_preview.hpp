@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "analysis/frame_track.hpp"
 #include "analysis/profile_plane.hpp"
 #include "analysis/watch_circle.hpp"
 #include "core/frame.hpp"
@@ -29,12 +30,13 @@ class ReportPreview {
   // site: the anchor, and the heading for a buoy on its vertical (mooringSiteOf).
   explicit ReportPreview(MooringSite site = {});
 
-  // Keeps the frame's horizontal node positions and appends its top tension to the trace.
+  // Keeps the frame's node positions and appends its top tension to the trace (a frame
+  // without nodes is passed over).
   void add(const Frame& frame);
 
-  const std::vector<double>& time_s() const { return time_s_; }
-  const std::vector<double>& topTension_N() const { return topTension_N_; }
-  bool empty() const { return time_s_.empty(); }
+  const std::vector<double>& time_s() const { return frames_.time_s(); }
+  const std::vector<double>& topTension_N() const { return frames_.topTension_N(); }
+  bool empty() const { return frames_.empty(); }
   // Through the anchor and the buoy's mean position over the window (the site's fallback
   // before any frame).
   ProfilePlane plane() const;
@@ -48,8 +50,8 @@ class ReportPreview {
   AxisRange planEast_m() const;
   AxisRange planNorth_m() const;
   // The buoy's track (node 0) over the window, frame by frame.
-  const std::vector<double>& buoyX_m() const { return buoyX_m_; }
-  const std::vector<double>& buoyY_m() const { return buoyY_m_; }
+  const std::vector<double>& buoyX_m() const { return frames_.buoyX_m(); }
+  const std::vector<double>& buoyY_m() const { return frames_.buoyY_m(); }
   // Node 0 (X, Y, Z down) at the frames where the buoy reaches furthest in each of eight
   // horizontal directions and highest and lowest: a few points that hold the track (none
   // before any frame).
@@ -59,15 +61,9 @@ class ReportPreview {
 
  private:
   MooringSite site_;
-  std::vector<double> time_s_;
-  std::vector<double> topTension_N_;
-  // Every node of every frame, frame after frame: s needs the plane, which the mean fixes
-  // only at the end (a minute of video is about a megabyte).
-  std::vector<double> nodeX_m_;
-  std::vector<double> nodeY_m_;
-  std::vector<double> buoyX_m_;
-  std::vector<double> buoyY_m_;
-  std::vector<double> buoyZ_m_;
+  // Every node of every frame: s needs the plane, which the mean fixes only at the end (a
+  // minute of video is about a megabyte).
+  FrameTrack frames_;
 };
 
 // Simulates from start through the frame times and gathers the preview. Stops early, with

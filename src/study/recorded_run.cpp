@@ -7,6 +7,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "analysis/time_cursor.hpp"
 #include "study/interrupt.hpp"
 #include "study/progress_bar.hpp"
 #include "study/run_recorder.hpp"
@@ -19,9 +20,7 @@ RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePat
                               std::span<const WindowAdjustment> adjustments, bool showProgress) {
   RunRecorder recorder(scene, scenePath, model, outputDir);
   const std::vector<double> grid_s = outputGrid(scene.simulation);
-  std::vector<double> times_s;
-  std::merge(grid_s.begin(), grid_s.end(), extraTimes_s.begin(), extraTimes_s.end(), std::back_inserter(times_s));
-  times_s.erase(std::unique(times_s.begin(), times_s.end()), times_s.end());
+  const std::vector<double> times_s = mergedFrameTimes(grid_s, extraTimes_s);
 
   ProgressBar progress(showProgress ? "simulate" : "", scene.simulation.duration_s, "x real time");
   const FrameSink extra =

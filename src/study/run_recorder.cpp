@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "analysis/extreme_statistics.hpp"
+#include "analysis/time_window.hpp"
 #include "analysis/watch_circle.hpp"
 #include "study/statics_gate.hpp"
 #include "io/atomic_file.hpp"
@@ -132,7 +133,7 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
 
 RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
                          const std::filesystem::path& outputDir)
-    : scene_(scene), scenePath_(scenePath), model_(model), outputDir_(outputDir), grid_s_(outputGrid(scene.simulation)) {
+    : scene_(scene), scenePath_(scenePath), model_(model), outputDir_(outputDir), grid_(outputGrid(scene.simulation)) {
   window_.start_s = scene.simulation.analysis_start_s;
   window_.end_s = scene.simulation.duration_s;
   if (outputDir_.empty()) return;
@@ -145,13 +146,10 @@ RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, co
 RunRecorder::~RunRecorder() = default;
 
 void RunRecorder::record(const Frame& frame) {
-  constexpr double kTimeTolerance_s = 1e-9;
-  while (nextGridIndex_ < grid_s_.size() && grid_s_[nextGridIndex_] < frame.time_s - kTimeTolerance_s) ++nextGridIndex_;
-  if (nextGridIndex_ >= grid_s_.size() || std::abs(grid_s_[nextGridIndex_] - frame.time_s) > kTimeTolerance_s) return;
-  ++nextGridIndex_;
+  if (!grid_.take(frame.time_s)) return;
 
   if (timeseries_) writeRows(frame);
-  if (frame.time_s >= window_.start_s - kTimeTolerance_s) {
+  if (TimeWindow{window_.start_s, window_.end_s}.contains(frame.time_s)) {
     window_.top_N.add(frame.topTension_N());
     window_.topSamples_N.push_back(frame.topTension_N());
     window_.anchor_N.add(frame.anchorTension_N());

@@ -18,6 +18,7 @@
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
 #include "analysis/statistics.hpp"
+#include "analysis/time_cursor.hpp"
 #include "io/csv_writer.hpp"
 #include "scene/scene_def.hpp"
 
@@ -75,8 +76,7 @@ class RunRecorder {
   std::string scenePath_;
   const Model& model_;
   std::filesystem::path outputDir_;
-  std::vector<double> grid_s_;
-  size_t nextGridIndex_ = 0;
+  TimeCursor grid_;  // the time-series grid's times not yet recorded
   std::unique_ptr<CsvWriter> timeseries_;
   std::unique_ptr<CsvWriter> nodes_;
   std::vector<double> row_;

@@ -76,7 +76,7 @@ std::vector<std::filesystem::path> writeSeaFigures(const SceneDef& scene, const 
   const std::vector<double> meanX_m = analysis.meanNodeX_m(), meanY_m = analysis.meanNodeY_m();
   std::vector<double> elevation_m, tension_kN;
   for (std::size_t i = 0; i < time_s.size(); ++i) {
-    if (time_s[i] < window.start_s - 1e-9 || time_s[i] > window.end_s + 1e-9) continue;
+    if (!window.statistics().contains(time_s[i])) continue;
     elevation_m.push_back(model.ocean.elevation_m(meanX_m.front(), meanY_m.front(), time_s[i]));
     tension_kN.push_back(kilonewtonsFromNewtons(analysis.topTension_N()[i]));
   }

@@ -8,6 +8,7 @@
 
 #include "analysis/round_numbers.hpp"
 #include "analysis/run_analysis.hpp"
+#include "analysis/time_window.hpp"
 #include "report/report_preview.hpp"
 #include "runs/external_run.hpp"
 #include "study/usage_error.hpp"
@@ -43,7 +44,7 @@ std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<
   const double first_s = frames.front().time_s, last_s = frames.back().time_s;
   const std::vector<double> all_s = videoFrameTimes(video, last_s);
   std::vector<double> times_s;
-  std::copy_if(all_s.begin(), all_s.end(), std::back_inserter(times_s), [&](double t) { return t >= first_s - 1e-9; });
+  std::copy_if(all_s.begin(), all_s.end(), std::back_inserter(times_s), [&](double t) { return TimeWindow{.start_s = first_s}.contains(t); });
   if (times_s.empty())
     throw UsageError(fmt::format("the video window (start {} s, duration {} s) holds no time of the run, "
                                  "which was recorded from {} s to {} s",

@@ -8,3 +8,6 @@ buoysim_add_test(analysis_tests
 target_link_libraries(analysis_tests PRIVATE buoysim_analysis_base)
 buoysim_add_test(test_extreme_statistics test_extreme_statistics.cpp)
 target_link_libraries(test_extreme_statistics PRIVATE buoysim_analysis_base)
+# The time window's one rule and the frame collectors over it (with core's Frame).
+buoysim_add_test(test_time_window test_time_window.cpp)
+target_link_libraries(test_time_window PRIVATE buoysim_analysis)

@@ -36,7 +36,7 @@ TEST(TensionTimeSeriesFigure, WritesFilesWithThePlottedSeriesAndStatistics) {
               figure.anchorTension_N[i] / 1000.0);
   }
 
-  const WindowStatistics top = windowStatistics(figure.time_s, figure.topTension_N, 100.0, 600.0);
+  const WindowStatistics top = windowStatistics(figure.time_s, figure.topTension_N, {100.0, 600.0});
   const CsvTable stats = CsvTable::read(files.tables.at(1));
   ASSERT_GE(stats.rowCount(), 4u);
   EXPECT_EQ(stats.cell(0, 0), "buoy");
@@ -50,13 +50,13 @@ TEST(TensionTimeSeriesFigure, WritesFilesWithThePlottedSeriesAndStatistics) {
 TEST(WindowStatistics, MatchesHandComputedValues) {
   const std::vector<double> t = {0, 1, 2, 3, 4};
   const std::vector<double> v = {100, 1, 2, 3, 6};
-  const WindowStatistics st = windowStatistics(t, v, 1.0, 4.0);
+  const WindowStatistics st = windowStatistics(t, v, {1.0, 4.0});
   EXPECT_EQ(st.sampleCount, 4u);
   EXPECT_DOUBLE_EQ(st.mean_N, 3.0);
   EXPECT_DOUBLE_EQ(st.std_N, std::sqrt(3.5));
   EXPECT_EQ(st.max_N, 6.0);
   EXPECT_EQ(st.timeOfMin_s, 1.0);
-  EXPECT_THROW(windowStatistics(t, v, 10.0, 20.0), std::invalid_argument);
+  EXPECT_THROW(windowStatistics(t, v, {10.0, 20.0}), std::invalid_argument);
 }
 
 TEST(TensionRangeFigure, WritesFilesWithThePlottedRange) {
