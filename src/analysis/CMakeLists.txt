@@ -1,13 +1,13 @@
 # Computations on plain numbers (spans in, values out) that depend on nothing else in the
-# project, so that plot/ can draw their results without a cycle (buoysim_analysis below
-# links plot for ProfileEnvelope). The watch circle of a buoy track; the vertical plane the
-# profiles are drawn in.
+# project, so that plot/ and render/ can draw their results: the watch circle of a buoy track;
+# the vertical plane the profiles are drawn in and the envelope of the profiles over a window.
 # Running statistics (mean, extremes, std), spectral densities (Welch, FFTW) and extreme
 # statistics of sampled signals. Round numbers for scale bars and ticks (the renderer's and
 # the figures').
 add_library(buoysim_analysis_base STATIC
   statistics.cpp
   profile_plane.cpp
+  profile_envelope.cpp
   watch_circle.cpp
   spectral_density.cpp
   extreme_statistics.cpp
@@ -26,5 +26,4 @@ add_library(buoysim_analysis STATIC
   run_analysis.cpp
 )
 target_include_directories(buoysim_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_analysis PUBLIC buoysim_analysis_base buoysim_core buoysim_plot
-                      PRIVATE buoysim_options)
+target_link_libraries(buoysim_analysis PUBLIC buoysim_analysis_base buoysim_core PRIVATE buoysim_options)

@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "analysis/frame_track.hpp"
+#include "analysis/profile_envelope.hpp"
 #include "analysis/profile_plane.hpp"
+#include "analysis/statistics.hpp"
+#include "analysis/time_window.hpp"
 #include "core/frame.hpp"
 #include "core/model.hpp"
 #include "core/model_def.hpp"
-#include "analysis/statistics.hpp"
-#include "analysis/time_window.hpp"
-#include "plot/profile_envelope.hpp"
 
 namespace buoysim {
 

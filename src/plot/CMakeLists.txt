@@ -10,7 +10,6 @@ add_library(buoysim_plot STATIC
   plot_legend.cpp
   plot_primitives.cpp
   figure_writer.cpp
-  profile_envelope.cpp
   profile_drawing.cpp
   profile_figure.cpp
   colour_scale.cpp

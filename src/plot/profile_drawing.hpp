@@ -12,7 +12,7 @@
 #include "analysis/profile_plane.hpp"
 #include "plot/plot_axes.hpp"
 #include "plot/plot_legend.hpp"
-#include "plot/profile_envelope.hpp"
+#include "analysis/profile_envelope.hpp"
 
 namespace buoysim {
 

@@ -22,7 +22,7 @@
 #include "plot/plan_inset.hpp"
 #include "plot/plot_axes.hpp"
 #include "plot/profile_drawing.hpp"
-#include "plot/profile_envelope.hpp"
+#include "analysis/profile_envelope.hpp"
 
 namespace buoysim {
 

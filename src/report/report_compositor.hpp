@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/model.hpp"
-#include "plot/profile_envelope.hpp"
+#include "analysis/profile_envelope.hpp"
 #include "plot/report_panels.hpp"
 #include "render/frame_painter.hpp"
 #include "render/frame_renderer.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "plot/figure_writer.hpp"
-#include "plot/profile_envelope.hpp"
+#include "analysis/profile_envelope.hpp"
 
 namespace buoysim::test {
 

@@ -1,4 +1,4 @@
-#include "plot/profile_envelope.hpp"
+#include "analysis/profile_envelope.hpp"
 
 #include <algorithm>
 #include <array>
