@@ -18,6 +18,7 @@
 #include "core/statics.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/gl.hpp"
+#include "render/render_settings.hpp"
 #include "render/video_recorder.hpp"
 #include "report/report_compositor.hpp"
 #include "video/mp4_encoder.hpp"
@@ -49,19 +50,20 @@ std::vector<Frame> simulateFrames(const Model& model, const StaticsResult& stati
 }
 
 enum class Stage { Draw, Readback, Png, Mp4 };
+enum class Layout { Plain, Report };
+constexpr double kPanelFraction = 0.4;  // the scenes' default video.panel_fraction
 
 std::unique_ptr<FramePainter> makePainter(const Model& model, const Frame& reference, const std::vector<Frame>& frames,
-                                          const VideoDef& video) {
-  if (video.layout == VideoLayout::Plain)
-    return std::make_unique<FrameRenderer>(model, video, CameraDef{}, "paper", reference);
+                                          const RenderSettings& picture, Layout layout) {
+  if (layout == Layout::Plain) return std::make_unique<FrameRenderer>(model, picture, "paper", reference);
   ReportPreview preview;
   for (const Frame& frame : frames) preview.add(frame);
-  return std::make_unique<ReportCompositor>(model, video, CameraDef{}, "paper", reference, std::move(preview));
+  return std::make_unique<ReportCompositor>(model, picture, kPanelFraction, "paper", reference, std::move(preview));
 }
 
-double measure(const Model& model, const Frame& reference, const std::vector<Frame>& frames, const VideoDef& video,
-               Stage stage, const std::filesystem::path& scratch) {
-  const std::unique_ptr<FramePainter> painter = makePainter(model, reference, frames, video);
+double measure(const Model& model, const Frame& reference, const std::vector<Frame>& frames,
+               const RenderSettings& picture, Layout layout, Stage stage, const std::filesystem::path& scratch) {
+  const std::unique_ptr<FramePainter> painter = makePainter(model, reference, frames, picture, layout);
   auto* renderer = dynamic_cast<FrameRenderer*>(painter.get());
   if (stage == Stage::Draw && renderer == nullptr) return -1.0;  // not separable
   // Warm-up: llvmpipe compiles shader variants on first use.
@@ -91,15 +93,14 @@ double measure(const Model& model, const Frame& reference, const std::vector<Fra
 
 void writeSamples(const Model& model, const Frame& reference, const std::vector<Frame>& frames,
                   const std::filesystem::path& directory) {
-  const std::pair<const char*, CameraPreset> presets[] = {{"perspective", CameraPreset::Perspective},
-                                                          {"side", CameraPreset::Side},
-                                                          {"top", CameraPreset::Top},
-                                                          {"follow", CameraPreset::Follow}};
+  const std::pair<const char*, ViewPreset> presets[] = {{"perspective", ViewPreset::Perspective},
+                                                        {"side", ViewPreset::Side},
+                                                        {"top", ViewPreset::Top},
+                                                        {"follow", ViewPreset::Follow}};
   for (const auto& [name, preset] : presets) {
-    CameraDef camera;
-    camera.preset = preset;
-    VideoDef video;
-    FrameRenderer renderer(model, video, camera, "Driscoll & Nahon (1996) moored buoy", reference);
+    RenderSettings picture;
+    picture.camera.preset = preset;
+    FrameRenderer renderer(model, picture, "Driscoll & Nahon (1996) moored buoy", reference);
     RecorderOutputs outputs;
     outputs.pngDirectory = directory / name;
     VideoRecorder recorder(renderer, outputs);
@@ -133,16 +134,15 @@ int main(int argc, char** argv) {
              "+mp4");
   for (const auto& [width, height] : {std::pair{1280, 720}, {1920, 1080}}) {
     if (!only.empty() && only != fmt::format("{}x{}", width, height)) continue;
-    for (const auto& [layout, msaa] : {std::pair{VideoLayout::Plain, 4}, {VideoLayout::Plain, 0}, {VideoLayout::Report, 4}}) {
-      VideoDef video;
-      video.width = width;
-      video.height = height;
-      video.msaa = msaa;
-      video.layout = layout;
+    for (const auto& [layout, msaa] : {std::pair{Layout::Plain, 4}, {Layout::Plain, 0}, {Layout::Report, 4}}) {
+      RenderSettings picture;
+      picture.width_px = width;
+      picture.height_px = height;
+      picture.msaa = msaa;
       fmt::print("{:>10} {:>7} {:>5}", fmt::format("{}x{}", width, height),
-                 layout == VideoLayout::Plain ? "plain" : "report", msaa);
+                 layout == Layout::Plain ? "plain" : "report", msaa);
       for (const Stage stage : {Stage::Draw, Stage::Readback, Stage::Png, Stage::Mp4}) {
-        const double framesPerSecond = measure(model, statics.frame, frames, video, stage, scratch);
+        const double framesPerSecond = measure(model, statics.frame, frames, picture, layout, stage, scratch);
         if (framesPerSecond < 0.0)
           fmt::print(" {:>8}", "-");
         else

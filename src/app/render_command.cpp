@@ -14,6 +14,7 @@
 #include "study/interrupt.hpp"
 #include "study/output_folder.hpp"
 #include "study/progress_bar.hpp"
+#include "study/render_settings_from_scene.hpp"
 #include "app/render_external.hpp"
 #include "study/usage_error.hpp"
 #include "study/run_figures.hpp"
@@ -55,7 +56,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   installInterruptHandlers();
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;
-  const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
+  const RecorderOutputs outputs = study::recorderOutputsFor(scene, outputDir);
   if (!record) {
     // One poll per frame; the preview pass only asks.
     ProgressBar progress("render", static_cast<double>(times_s.size()), "frames/s");

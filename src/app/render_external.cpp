@@ -8,6 +8,7 @@
 #include "study/interrupt.hpp"
 #include "study/output_folder.hpp"
 #include "study/progress_bar.hpp"
+#include "study/render_settings_from_scene.hpp"
 #include "study/usage_error.hpp"
 #include "analysis/run_analysis.hpp"
 #include "study/video_painter.hpp"
@@ -66,7 +67,7 @@ int renderExternalRun(const SceneOptions& sceneOptions, const VideoOptions& vide
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;
   rendererOptions.fairleadTop = run.top == TopKind::Fairlead;
-  const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
+  const RecorderOutputs outputs = study::recorderOutputsFor(scene, outputDir);
   ProgressBar progress("render", static_cast<double>(times_s.size()), "frames/s");
   fmt::print("rendering {} ({} frames recorded from {} s to {} s)\n", run.source, run.frames.size(),
              run.frames.front().time_s, run.frames.back().time_s);

@@ -20,6 +20,7 @@
 #include "study/output_folder.hpp"
 #include "study/parallel_runs.hpp"
 #include "study/run_duration.hpp"
+#include "study/render_settings_from_scene.hpp"
 #include "study/run_figures.hpp"
 #include "study/statics_gate.hpp"
 #include "study/sweep_file.hpp"
@@ -160,7 +161,7 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     const py::gil_scoped_release released;
     const std::vector<double> times_s = app::recordedVideoTimes(scene.video, run.frames);
     app::fitTensionScaleTo(scene.video, run.frames);
-    outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
+    outputs.mp4Settings = study::recorderOutputsFor(scene, {}).mp4Settings;
     const Model model(scene.model);
     video.emplace(app::renderRecordedFrames(scene, model, run.frames, times_s, outputs, options, stop, {}));
   } else {
@@ -175,7 +176,7 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     const StaticsResult statics = solveStatics(model);
     app::requireStartableStatics(model, statics);
     const std::vector<double> times_s = app::simulatedVideoTimes(scene);
-    outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
+    outputs.mp4Settings = study::recorderOutputsFor(scene, {}).mp4Settings;
     video.emplace(app::renderSimulatedWindow(scene, model, statics, times_s, outputs, options, stop, stop, {}));
   }
   interrupt.rethrowIfRaised();

@@ -84,16 +84,16 @@ Eigen::Vector3f CameraView::skyDirection(float ndcX, float ndcY) const {
   return (forward + right * (ndcX * tanHalfFovY * aspect) + up * (ndcY * tanHalfFovY)).normalized();
 }
 
-CameraRig::CameraRig(const CameraDef& def, const SystemBounds& bounds, int width_px, int height_px,
+CameraRig::CameraRig(const CameraSettings& def, const SystemBounds& bounds, int width_px, int height_px,
                      double buoyHeight_m)
     : def_(def),
       bounds_(bounds),
       aspect_(static_cast<float>(width_px) / static_cast<float>(height_px)),
       buoyHeight_m_(buoyHeight_m) {
   target_m_ = bounds.centre_m();
-  if (!def.auto_target) target_m_ = {static_cast<float>(def.target_x_m), static_cast<float>(-def.target_z_m), 0.0f};
+  if (!def.autoTarget) target_m_ = {static_cast<float>(def.targetX_m), static_cast<float>(-def.targetZ_down_m), 0.0f};
   distance_m_ = def.distance_m > 0.0 ? def.distance_m : static_cast<double>(bounds.size_m().norm());
-  if (def.preset == CameraPreset::Perspective && def.distance_m <= 0.0) frameAutomatically();
+  if (def.preset == ViewPreset::Perspective && def.distance_m <= 0.0) frameAutomatically();
 }
 
 CameraView CameraRig::orbit(const Eigen::Vector3f& target_m, double distance_m) const {
@@ -171,20 +171,20 @@ void CameraRig::frameAutomatically() {
 
 CameraView CameraRig::viewAt(const Eigen::Vector3f& buoyCentre_m) const {
   switch (def_.preset) {
-    case CameraPreset::Side: {
+    case ViewPreset::Side: {
       // Seen from the east (+z), X to the right: the paper's X-Z plane.
       CameraView view = orthographicView(-Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY());
       view.section = true;
       return view;
     }
-    case CameraPreset::Top:
+    case ViewPreset::Top:
       // Straight down, north (+x) up the picture and east (+z) to the right.
       return orthographicView(-Eigen::Vector3f::UnitY(), Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitX());
-    case CameraPreset::Follow: {
+    case ViewPreset::Follow: {
       const double distance_m = def_.distance_m > 0.0 ? def_.distance_m : 8.0 * buoyHeight_m_ + 12.0;
       return orbit(buoyCentre_m, distance_m);
     }
-    case CameraPreset::Perspective:
+    case ViewPreset::Perspective:
       break;
   }
   return orbit(target_m_, distance_m_);

@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "render/render_settings.hpp"
 #include "render/system_bounds.hpp"
-#include "scene/scene_def.hpp"
 
 namespace buoysim {
 
@@ -41,10 +41,9 @@ struct CameraView {
 
 class CameraRig {
  public:
-  CameraRig(const CameraDef& def, const SystemBounds& bounds, int width_px, int height_px, double buoyHeight_m);
+  CameraRig(const CameraSettings& camera, const SystemBounds& bounds, int width_px, int height_px, double buoyHeight_m);
   // The view of one frame; the follow preset orbits the buoy's centre.
   CameraView viewAt(const Eigen::Vector3f& buoyCentre_m) const;
-  const CameraDef& def() const { return def_; }
 
  private:
   CameraView orbit(const Eigen::Vector3f& target_m, double distance_m) const;
@@ -53,7 +52,7 @@ class CameraRig {
                               const Eigen::Vector3f& up) const;
   void frameAutomatically();
 
-  CameraDef def_;
+  CameraSettings def_;
   SystemBounds bounds_;
   float aspect_;
   double buoyHeight_m_;

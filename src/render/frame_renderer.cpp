@@ -90,8 +90,8 @@ struct SkyVertex {
 int evenPixels(int pixels) { return std::max(16, pixels - pixels % 2); }
 
 struct FrameRenderer::Gpu {
-  Gpu(const Model& model, const VideoDef& video, const CameraDef& camera, const SystemBounds& bounds,
-      const SurfaceField& surface, const TensionScale& scale, const RendererOptions& options)
+  Gpu(const Model& model, const RenderSettings& settings, const SystemBounds& bounds, const SurfaceField& surface,
+      const TensionScale& scale, const RendererOptions& options)
       : shaderDirectory(findShaderDirectory(options.shaderDirectory)),
         sky(shaderDirectory, "sky.vert", "sky.frag"),
         water(shaderDirectory, "water.vert", "water.frag"),
@@ -99,8 +99,8 @@ struct FrameRenderer::Gpu {
         object(shaderDirectory, "object.vert", "object.frag"),
         overlay(shaderDirectory, "overlay.vert", "overlay.frag"),
         upscale(shaderDirectory, "upscale.vert", "upscale.frag"),
-        target(evenPixels(video.width), evenPixels(video.height), std::min(video.msaa, context.maxSamples()),
-               kBackgroundScale),
+        target(evenPixels(settings.width_px), evenPixels(settings.height_px),
+               std::min(settings.msaa, context.maxSamples()), kBackgroundScale),
         skyMesh(sizeof(SkyVertex), {{2, offsetof(SkyVertex, ndc)}, {3, offsetof(SkyVertex, direction)}}),
         screenQuad(2 * sizeof(float), {{2, 0}}),
         seaMesh(GpuMesh::forMeshVertices()),
@@ -116,7 +116,7 @@ struct FrameRenderer::Gpu {
         ripples(kRippleTexels, kRippleSlope, kRippleRange),
         surfaceTexture(patch.size(), GL_RGBA32F, GL_RGBA, GL_FLOAT, GL_CLAMP_TO_EDGE, GL_LINEAR_MIPMAP_LINEAR),
         rippleTexture(kRippleTexels, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_REPEAT, kPatternFilter),
-        rig(camera, bounds, target.width(), target.height(), model.buoy.height_m) {
+        rig(settings.camera, bounds, target.width(), target.height(), model.buoy.height_m) {
     // The surface grid never changes: the shaders lift it to the patch's elevation.
     MeshData grid;
     waterMesh.build(grid);
@@ -218,8 +218,8 @@ struct FrameRenderer::Gpu {
   std::vector<std::vector<std::uint8_t>> rippleLevels;
 };
 
-FrameRenderer::FrameRenderer(const Model& model, const VideoDef& video, const CameraDef& camera,
-                             const std::string& title, const Frame& reference, const RendererOptions& options)
+FrameRenderer::FrameRenderer(const Model& model, const RenderSettings& settings, const std::string& title,
+                             const Frame& reference, const RendererOptions& options)
     : model_(model),
       title_(title),
       surface_(options.surface ? *options.surface : oceanSurface(model.ocean)),
@@ -229,13 +229,13 @@ FrameRenderer::FrameRenderer(const Model& model, const VideoDef& video, const Ca
   std::vector<Eigen::Vector3f> extremes;
   for (const Vec3& bottom_m : options.buoyExtremes_m) extremes.push_back(worldPoint(bottom_m));
   bounds_ = systemBounds(model, reference, surface_.amplitude_m, extremes);
-  if (video.tension_max_N > video.tension_min_N) {
-    scale_ = {video.tension_min_N, video.tension_max_N};
+  if (settings.tensionScale) {
+    scale_ = *settings.tensionScale;
   } else {
     const auto& tensions = reference.elementTension_N;
     scale_ = TensionScale::automatic(tensions.empty() ? 0.0 : *std::max_element(tensions.begin(), tensions.end()));
   }
-  gpu_ = std::make_unique<Gpu>(model, video, camera, bounds_, surface_, scale_, options);
+  gpu_ = std::make_unique<Gpu>(model, settings, bounds_, surface_, scale_, options);
   image_ = RgbaImage(gpu_->target.width(), gpu_->target.height());
 }
 

@@ -17,9 +17,9 @@
 #include "render/colormap.hpp"
 #include "render/frame_painter.hpp"
 #include "render/hud_overlay.hpp"
+#include "render/render_settings.hpp"
 #include "render/surface_field.hpp"
 #include "render/system_bounds.hpp"
-#include "scene/scene_def.hpp"
 #include "video/rgba_image.hpp"
 
 namespace buoysim {
@@ -43,10 +43,10 @@ int evenPixels(int pixels);
 
 class FrameRenderer final : public FramePainter {
  public:
-  // `reference` (normally the static equilibrium) fixes the framing and, unless the video
-  // gives one, the tension scale, for the whole video. Throws RenderError.
-  FrameRenderer(const Model& model, const VideoDef& video, const CameraDef& camera, const std::string& title,
-                const Frame& reference, const RendererOptions& options = {});
+  // `reference` (normally the static equilibrium) fixes the framing and, unless the settings
+  // give one, the tension scale, for the whole video. Throws RenderError.
+  FrameRenderer(const Model& model, const RenderSettings& settings, const std::string& title, const Frame& reference,
+                const RendererOptions& options = {});
   ~FrameRenderer() override;
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;

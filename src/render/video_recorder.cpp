@@ -1,31 +1,8 @@
 #include "render/video_recorder.hpp"
 
-#include <cmath>
 #include <system_error>
 
 namespace buoysim {
-
-std::vector<double> videoFrameTimes(const VideoDef& video, double simulationDuration_s) {
-  std::vector<double> times_s;
-  if (!(video.fps > 0.0)) return times_s;
-  const double end_s = video.duration_s < 0.0 ? simulationDuration_s
-                                              : std::min(video.start_s + video.duration_s, simulationDuration_s);
-  // Frame k shows t = start + k / fps and lasts 1 / fps, so the video lasts exactly its
-  // window; the tolerance keeps a frame that rounding would drop.
-  const auto count = static_cast<long>(std::floor((end_s - video.start_s) * video.fps + 1e-6));
-  for (long k = 0; k < count; ++k) times_s.push_back(video.start_s + static_cast<double>(k) / video.fps);
-  return times_s;
-}
-
-RecorderOutputs recorderOutputsFor(const SceneDef& scene, const std::filesystem::path& outputDirectory) {
-  RecorderOutputs outputs;
-  if (scene.video.mp4) outputs.mp4 = outputDirectory / (scene.name + ".mp4");
-  if (scene.video.png) outputs.pngDirectory = outputDirectory / "frames";
-  outputs.mp4Settings.fps = scene.video.fps;
-  outputs.mp4Settings.crf = scene.video.crf;
-  outputs.mp4Settings.preset = scene.video.preset;
-  return outputs;
-}
 
 VideoRecorder::VideoRecorder(FramePainter& painter, const RecorderOutputs& outputs,
                              std::function<bool()> stopRequested, std::function<void(int)> onFrame)

@@ -11,16 +11,10 @@
 
 #include "core/frame.hpp"
 #include "render/frame_painter.hpp"
-#include "scene/scene_def.hpp"
 #include "video/mp4_encoder.hpp"
 #include "video/png_sequence_writer.hpp"
 
 namespace buoysim {
-
-// The exact times of a scene's video frames: start + k / fps for as many frames as fit the
-// video's duration (a negative duration runs to the end of the simulation), clipped to the
-// simulated interval.
-std::vector<double> videoFrameTimes(const VideoDef& video, double simulationDuration_s);
 
 struct RecorderOutputs {
   std::filesystem::path mp4;           // empty: no MP4
@@ -28,9 +22,6 @@ struct RecorderOutputs {
   Mp4Settings mp4Settings;             // size is taken from the painter
   int pngThreads = 2;
 };
-
-// output/<scene>/<scene>.mp4 and output/<scene>/frames/, as the scene's video block asks.
-RecorderOutputs recorderOutputsFor(const SceneDef& scene, const std::filesystem::path& outputDirectory);
 
 struct RecordingSummary {
   int frames = 0;

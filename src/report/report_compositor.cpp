@@ -12,10 +12,10 @@ namespace buoysim {
 
 namespace {
 
-VideoDef viewPart(const VideoDef& video, const ReportSplit& split) {
-  VideoDef view = video;
-  view.width = split.view_px;
-  view.height = split.height_px;
+RenderSettings viewPart(const RenderSettings& frame, const ReportSplit& split) {
+  RenderSettings view = frame;
+  view.width_px = split.view_px;
+  view.height_px = split.height_px;
   return view;
 }
 
@@ -45,20 +45,20 @@ ReportPanelsDef panelsDef(const ReportSplit& split, const Model& model, const Re
 
 }  // namespace
 
-ReportSplit reportSplit(const VideoDef& video) {
+ReportSplit reportSplit(const RenderSettings& frame, double panelFraction) {
   ReportSplit split;
-  const int width_px = evenPixels(video.width);
-  split.height_px = evenPixels(video.height);
-  split.panels_px = evenPixels(static_cast<int>(std::lround(width_px * video.panel_fraction)));
+  const int width_px = evenPixels(frame.width_px);
+  split.height_px = evenPixels(frame.height_px);
+  split.panels_px = evenPixels(static_cast<int>(std::lround(width_px * panelFraction)));
   split.view_px = width_px - split.panels_px;
   return split;
 }
 
-ReportCompositor::ReportCompositor(const Model& model, const VideoDef& video, const CameraDef& camera,
+ReportCompositor::ReportCompositor(const Model& model, const RenderSettings& frame, double panelFraction,
                                    const std::string& title, const Frame& reference, ReportPreview preview,
                                    const RendererOptions& options)
-    : split_(reportSplit(video)),
-      view_(model, viewPart(video, split_), camera, title, reference, options),
+    : split_(reportSplit(frame, panelFraction)),
+      view_(model, viewPart(frame, split_), title, reference, options),
       preview_(std::move(preview)),
       plane_(preview_.plane()),
       panels_(panelsDef(split_, model, preview_, plane_, options.fairleadTop || model.prescribedTop())),

@@ -21,25 +21,27 @@
 #include "plot/report_panels.hpp"
 #include "render/frame_painter.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/render_settings.hpp"
 #include "report/report_preview.hpp"
-#include "scene/scene_def.hpp"
 
 namespace buoysim {
 
-// How the frame's width is shared: panels of panel_fraction of the width (even, so that
+// How the frame's width is shared: panels of panelFraction of the width (even, so that
 // both parts suit yuv420p), the 3-D view the rest.
 struct ReportSplit {
   int view_px = 0;
   int panels_px = 0;
   int height_px = 0;
 };
-ReportSplit reportSplit(const VideoDef& video);
+ReportSplit reportSplit(const RenderSettings& frame, double panelFraction);
 
 class ReportCompositor final : public FramePainter {
  public:
-  // As FrameRenderer's, plus the preview of the video window. Throws RenderError (the 3-D
-  // view) or std::invalid_argument / std::runtime_error (the panels).
-  ReportCompositor(const Model& model, const VideoDef& video, const CameraDef& camera, const std::string& title,
+  // As FrameRenderer's for the whole frame (the 3-D view takes its share of the width),
+  // plus the panels' share of the width (video.panel_fraction) and the preview of the video
+  // window. Throws RenderError (the 3-D view) or std::invalid_argument / std::runtime_error
+  // (the panels).
+  ReportCompositor(const Model& model, const RenderSettings& frame, double panelFraction, const std::string& title,
                    const Frame& reference, ReportPreview preview, const RendererOptions& options = {});
 
   // The 3-D view of frame with the panels beside it; widens the envelope so far by frame.

@@ -9,6 +9,7 @@ add_library(buoysim_study STATIC
   parallel_runs.cpp
   progress_bar.cpp
   recorded_run.cpp
+  render_settings_from_scene.cpp
   run_duration.cpp
   run_figures.cpp
   run_recorder.cpp

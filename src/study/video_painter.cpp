@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "report/report_compositor.hpp"
+#include "study/render_settings_from_scene.hpp"
 
 namespace buoysim::app {
 
@@ -16,13 +17,14 @@ Painter makePainter(const SceneDef& scene, const Model& model, const Frame& refe
   options.watchCircle = preview.watchCircle();
   options.fairleadTop = options.fairleadTop || model.prescribedTop();  // a fairlead marker, no buoy
   Painter result;
+  const RenderSettings settings = study::renderSettingsFor(scene);
   if (scene.video.layout == VideoLayout::Report) {
-    auto compositor = std::make_unique<ReportCompositor>(model, scene.video, scene.camera, title, reference,
-                                                         std::move(preview), options);
+    auto compositor = std::make_unique<ReportCompositor>(model, settings, scene.video.panel_fraction, title,
+                                                         reference, std::move(preview), options);
     result.view = &compositor->view();
     result.painter = std::move(compositor);
   } else {
-    auto renderer = std::make_unique<FrameRenderer>(model, scene.video, scene.camera, title, reference, options);
+    auto renderer = std::make_unique<FrameRenderer>(model, settings, title, reference, options);
     result.view = renderer.get();
     result.painter = std::move(renderer);
   }

@@ -11,6 +11,7 @@
 #include "analysis/time_window.hpp"
 #include "report/report_preview.hpp"
 #include "runs/external_run.hpp"
+#include "study/render_settings_from_scene.hpp"
 #include "study/usage_error.hpp"
 
 namespace buoysim::app {
@@ -32,7 +33,7 @@ VideoResult renderSimulatedWindow(const SceneDef& scene, const Model& model, con
 }
 
 std::vector<double> simulatedVideoTimes(const SceneDef& scene) {
-  std::vector<double> times_s = videoFrameTimes(scene.video, scene.simulation.duration_s);
+  std::vector<double> times_s = study::videoFrameTimes(scene.video, scene.simulation.duration_s);
   if (times_s.empty())
     throw UsageError(fmt::format("the video window (start {} s, duration {} s) holds no frame of the {} s run",
                                  scene.video.start_s, scene.video.duration_s, scene.simulation.duration_s));
@@ -42,7 +43,7 @@ std::vector<double> simulatedVideoTimes(const SceneDef& scene) {
 std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<Frame>& frames) {
   if (frames.empty()) throw UsageError("the run holds no frame to render");
   const double first_s = frames.front().time_s, last_s = frames.back().time_s;
-  const std::vector<double> all_s = videoFrameTimes(video, last_s);
+  const std::vector<double> all_s = study::videoFrameTimes(video, last_s);
   std::vector<double> times_s;
   std::copy_if(all_s.begin(), all_s.end(), std::back_inserter(times_s), [&](double t) { return TimeWindow{.start_s = first_s}.contains(t); });
   if (times_s.empty())

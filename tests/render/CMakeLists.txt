@@ -19,3 +19,8 @@ buoysim_add_test(test_video
 )
 target_link_libraries(test_video PRIVATE buoysim_render buoysim_video PkgConfig::RENDER_TEST_FFMPEG
                       PkgConfig::RENDER_TEST_STB)
+
+# A scene's video: and camera: blocks turned into the renderer's and the recorder's settings
+# (study/render_settings_from_scene): the renderer itself takes no scene.
+buoysim_add_test(test_render_settings test_render_settings.cpp)
+target_link_libraries(test_render_settings PRIVATE buoysim_study)

@@ -7,7 +7,7 @@
 
 #include "core/frame.hpp"
 #include "core/model.hpp"
-#include "scene/scene_def.hpp"
+#include "render/render_settings.hpp"
 
 namespace buoysim::test {
 
@@ -46,16 +46,19 @@ inline Frame syntheticFrame(const Model& model, double time_s, double topTension
   return frame;
 }
 
-// The video block of a small, fast test render.
-inline VideoDef testVideo(int width = 640, int height = 360, int msaa = 4) {
-  VideoDef video;
-  video.width = width;
-  video.height = height;
-  video.msaa = msaa;
-  video.fps = 10.0;
-  video.tension_min_N = 0.0;
-  video.tension_max_N = 1000.0;
-  return video;
+// The picture of a small, fast test render: a fixed colour scale, the default camera.
+inline RenderSettings testPicture(int width = 640, int height = 360, int msaa = 4,
+                                  ViewPreset preset = ViewPreset::Perspective) {
+  RenderSettings settings;
+  settings.width_px = width;
+  settings.height_px = height;
+  settings.msaa = msaa;
+  settings.tensionScale = TensionScale{0.0, 1000.0};
+  settings.camera.preset = preset;
+  return settings;
 }
+
+// The frame rate of the test videos.
+inline constexpr double kTestFps = 10.0;
 
 }  // namespace buoysim::test

@@ -36,7 +36,7 @@ constexpr float kFreeLeft = -0.92f, kFreeRight = 0.74f, kFreeBottom = -0.92f, kF
 TEST(Camera, AutomaticPerspectiveFramingShowsTheWholeSystemWhicheverWayItLies) {
   for (const double heading : {0.0, 90.0, 200.0}) {
     for (const double azimuth : {45.0, -60.0, 0.0, 135.0}) {
-      CameraDef def;
+      CameraSettings def;
       def.azimuth_deg = azimuth;
       const SystemBounds bounds = paperBounds(heading);
       const CameraRig rig(def, bounds, 1280, 720, 4.0);
@@ -66,7 +66,7 @@ TEST(Camera, AutomaticPerspectiveFramingShowsTheWholeSystemWhicheverWayItLies) {
 // it is drawn large enough to see it heave.
 TEST(Camera, DefaultPerspectiveShowsTheBuoyLarge) {
   const SystemBounds bounds = paperBounds();
-  const CameraRig rig(CameraDef{}, bounds, 1280, 720, 4.0);
+  const CameraRig rig(CameraSettings{}, bounds, 1280, 720, 4.0);
   const CameraView view = rig.viewAt(Eigen::Vector3f::Zero());
   const Eigen::Vector3f buoyTop(55.0f, 4.0f, 0.0f), buoyBottom(55.0f, 0.0f, 0.0f);
   const float hull_px = (view.toPixel(buoyTop, 1280, 720) - view.toPixel(buoyBottom, 1280, 720)).norm();
@@ -75,8 +75,8 @@ TEST(Camera, DefaultPerspectiveShowsTheBuoyLarge) {
 }
 
 TEST(Camera, PlanViewHasNorthUpAndEastRight) {
-  CameraDef def;
-  def.preset = CameraPreset::Top;
+  CameraSettings def;
+  def.preset = ViewPreset::Top;
   const SystemBounds bounds = paperBounds(30.0);
   const CameraRig rig(def, bounds, 1280, 720, 4.0);
   const CameraView view = rig.viewAt(Eigen::Vector3f::Zero());
@@ -104,8 +104,8 @@ TEST(Camera, PlanViewHasNorthUpAndEastRight) {
 }
 
 TEST(Camera, SideViewIsTheXZPlaneWithXRightAndDepthDown) {
-  CameraDef def;
-  def.preset = CameraPreset::Side;
+  CameraSettings def;
+  def.preset = ViewPreset::Side;
   const CameraRig rig(def, paperBounds(), 1280, 720, 4.0);
   const CameraView view = rig.viewAt(Eigen::Vector3f::Zero());
   EXPECT_TRUE(view.orthographic);
@@ -122,8 +122,8 @@ TEST(Camera, SideViewIsTheXZPlaneWithXRightAndDepthDown) {
 }
 
 TEST(Camera, FollowPresetKeepsTheBuoyInTheMiddle) {
-  CameraDef def;
-  def.preset = CameraPreset::Follow;
+  CameraSettings def;
+  def.preset = ViewPreset::Follow;
   const CameraRig rig(def, paperBounds(), 1280, 720, 4.0);
   for (const float x : {10.0f, 55.0f}) {
     const Eigen::Vector3f buoy(x, 1.5f, 0.0f);
@@ -132,10 +132,10 @@ TEST(Camera, FollowPresetKeepsTheBuoyInTheMiddle) {
 }
 
 TEST(Camera, ExplicitTargetAndDistanceAreHonoured) {
-  CameraDef def;
-  def.auto_target = false;
-  def.target_x_m = 20.0;
-  def.target_z_m = 10.0;  // 10 m deep
+  CameraSettings def;
+  def.autoTarget = false;
+  def.targetX_m = 20.0;
+  def.targetZ_down_m = 10.0;  // 10 m deep
   def.distance_m = 150.0;
   const CameraRig rig(def, paperBounds(), 1280, 720, 4.0);
   const CameraView view = rig.viewAt(Eigen::Vector3f::Zero());
@@ -145,7 +145,7 @@ TEST(Camera, ExplicitTargetAndDistanceAreHonoured) {
 }
 
 TEST(Camera, HorizonIsAboveTheCentreWhenLookingDown) {
-  CameraDef def;
+  CameraSettings def;
   def.elevation_deg = 20.0;
   const CameraRig rig(def, paperBounds(), 1280, 720, 4.0);
   const CameraView view = rig.viewAt(Eigen::Vector3f::Zero());

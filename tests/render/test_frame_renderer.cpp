@@ -22,12 +22,6 @@ using test::distance;
 using test::pixelAt;
 using test::Rgb;
 
-CameraDef cameraWith(CameraPreset preset) {
-  CameraDef camera;
-  camera.preset = preset;
-  return camera;
-}
-
 class FrameRendererTest : public ::testing::Test {
  protected:
   Model model{test::paperModelDef()};
@@ -35,7 +29,7 @@ class FrameRendererTest : public ::testing::Test {
 };
 
 TEST_F(FrameRendererTest, SkyAboveAndWaterBelowTheHorizon) {
-  FrameRenderer renderer(model, test::testVideo(), cameraWith(CameraPreset::Perspective), "test", frame);
+  FrameRenderer renderer(model, test::testPicture(640, 360, 4, ViewPreset::Perspective), "test", frame);
   const RgbaImage& image = renderer.render(frame);
   const CameraView view = renderer.viewOf(frame);
   const double horizon_px = 0.5 * (1.0 - view.horizonNdcY()) * image.height;
@@ -54,7 +48,7 @@ TEST_F(FrameRendererTest, SkyAboveAndWaterBelowTheHorizon) {
 }
 
 TEST_F(FrameRendererTest, BuoyIsWhereItsProjectionSays) {
-  FrameRenderer renderer(model, test::testVideo(), cameraWith(CameraPreset::Follow), "test", frame);
+  FrameRenderer renderer(model, test::testPicture(640, 360, 4, ViewPreset::Follow), "test", frame);
   const RgbaImage& image = renderer.render(frame);
   const CameraView view = renderer.viewOf(frame);
   // Half-way up the part of the hull above the water, facing the camera.
@@ -78,7 +72,7 @@ TEST_F(FrameRendererTest, BuoyIsWhereItsProjectionSays) {
 // midpoint is much closer to its colour-map colour than the water next to it is.
 TEST_F(FrameRendererTest, RopeIsDrawnAlongItsProjectedPath) {
   const Frame bright = test::syntheticFrame(model, 130.0, 900.0, 900.0);
-  FrameRenderer renderer(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Side), "test", bright);
+  FrameRenderer renderer(model, test::testPicture(1280, 720, 4, ViewPreset::Side), "test", bright);
   const RgbaImage& image = renderer.render(bright);
   const CameraView view = renderer.viewOf(bright);
   const Rgb expected = test::toRgb(renderer.tensionScale().colour(900.0));
@@ -97,7 +91,7 @@ TEST_F(FrameRendererTest, RopeIsDrawnAlongItsProjectedPath) {
 }
 
 TEST_F(FrameRendererTest, ColourBarShowsTheMapFromLowToHigh) {
-  FrameRenderer renderer(model, test::testVideo(), cameraWith(CameraPreset::Perspective), "test", frame);
+  FrameRenderer renderer(model, test::testPicture(640, 360, 4, ViewPreset::Perspective), "test", frame);
   const RgbaImage& image = renderer.render(frame);
   const PixelRect& bar = renderer.colourBar();
   const double x = 0.5 * (bar.x0 + bar.x1);
@@ -108,9 +102,9 @@ TEST_F(FrameRendererTest, ColourBarShowsTheMapFromLowToHigh) {
 }
 
 TEST_F(FrameRendererTest, SameFrameGivesIdenticalPixels) {
-  FrameRenderer first(model, test::testVideo(), cameraWith(CameraPreset::Perspective), "test", frame);
+  FrameRenderer first(model, test::testPicture(640, 360, 4, ViewPreset::Perspective), "test", frame);
   const RgbaImage a = first.render(frame);
-  FrameRenderer second(model, test::testVideo(), cameraWith(CameraPreset::Perspective), "test", frame);
+  FrameRenderer second(model, test::testPicture(640, 360, 4, ViewPreset::Perspective), "test", frame);
   const RgbaImage b = second.render(frame);
   EXPECT_TRUE(a.pixels == b.pixels);
   EXPECT_TRUE(first.render(frame).pixels == a.pixels);
@@ -121,7 +115,7 @@ TEST_F(FrameRendererTest, SameFrameGivesIdenticalPixels) {
 TEST_F(FrameRendererTest, HigherTensionMovesTheRopeUpTheColourMap) {
   const Frame low = test::syntheticFrame(model, 130.0, 150.0, 150.0);
   const Frame high = test::syntheticFrame(model, 130.0, 850.0, 850.0);
-  FrameRenderer renderer(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Side), "test", low);
+  FrameRenderer renderer(model, test::testPicture(1280, 720, 4, ViewPreset::Side), "test", low);
   const RgbaImage lowImage = renderer.render(low);
   const RgbaImage highImage = renderer.render(high);
   const CameraView view = renderer.viewOf(low);
@@ -161,8 +155,8 @@ TEST_F(FrameRendererTest, SeabedShowsThroughTheWater) {
   deepDef.line.segments.front().length_m = 800.0;
   const Model deepModel(deepDef);
   const Frame deepFrame = test::syntheticFrame(deepModel, 130.0);
-  FrameRenderer shallow(model, test::testVideo(), cameraWith(CameraPreset::Top), "test", frame);
-  FrameRenderer deep(deepModel, test::testVideo(), cameraWith(CameraPreset::Top), "test", deepFrame);
+  FrameRenderer shallow(model, test::testPicture(640, 360, 4, ViewPreset::Top), "test", frame);
+  FrameRenderer deep(deepModel, test::testPicture(640, 360, 4, ViewPreset::Top), "test", deepFrame);
   const RgbaImage shallowImage = shallow.render(frame);
   const RgbaImage deepImage = deep.render(deepFrame);
   const CameraView view = shallow.viewOf(frame);
@@ -184,7 +178,7 @@ TEST_F(FrameRendererTest, SeabedShowsThroughTheWater) {
 // the buoy's hull and foam show at its place, and the anchor block stands out on the sand
 // in its contact shadow.
 TEST_F(FrameRendererTest, TopViewShowsTheBuoyAndTheAnchorWhereTheyMust) {
-  FrameRenderer renderer(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Top), "test", frame);
+  FrameRenderer renderer(model, test::testPicture(1280, 720, 4, ViewPreset::Top), "test", frame);
   const RgbaImage& image = renderer.render(frame);
   const CameraView view = renderer.viewOf(frame);
   const int w = image.width, h = image.height;
@@ -215,14 +209,14 @@ TEST_F(FrameRendererTest, TopViewShowsTheBuoyAndTheAnchorWhereTheyMust) {
 // sits in the reference frame is still inside the picture: in the plan view 60 m west of
 // the anchor, in the perspective view right under the camera that frames the reference.
 TEST_F(FrameRendererTest, FramingHoldsTheBuoysExtremes) {
-  for (const CameraPreset preset : {CameraPreset::Perspective, CameraPreset::Top}) {
-    FrameRenderer plain(model, test::testVideo(640, 360), cameraWith(preset), "test", frame);
+  for (const ViewPreset preset : {ViewPreset::Perspective, ViewPreset::Top}) {
+    FrameRenderer plain(model, test::testPicture(640, 360, 4, preset), "test", frame);
     const CameraView plainView = plain.viewOf(frame);
-    const Vec3 swung = preset == CameraPreset::Top ? Vec3(20.0, -60.0, 0.45)
-                                                   : Vec3(plainView.eye_m.x(), plainView.eye_m.z(), 0.45);
+    const Vec3 swung = preset == ViewPreset::Top ? Vec3(20.0, -60.0, 0.45)
+                                                 : Vec3(plainView.eye_m.x(), plainView.eye_m.z(), 0.45);
     RendererOptions options;
     options.buoyExtremes_m = {swung};
-    FrameRenderer widened(model, test::testVideo(640, 360), cameraWith(preset), "test", frame, options);
+    FrameRenderer widened(model, test::testPicture(640, 360, 4, preset), "test", frame, options);
     const auto inPicture = [&](const CameraView& view) {
       const Eigen::Vector4f clip = view.clipFromWorld * worldPoint(swung).homogeneous();
       const Eigen::Vector2f ndc = view.toNdc(worldPoint(swung));
@@ -244,8 +238,8 @@ TEST_F(FrameRendererTest, TopViewDrawsTheWatchCircleOnTheWater) {
   circle.radius95_m = 5.0;
   RendererOptions options;
   options.watchCircle = circle;
-  FrameRenderer without(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Top), "test", frame);
-  FrameRenderer with(model, test::testVideo(1280, 720), cameraWith(CameraPreset::Top), "test", frame, options);
+  FrameRenderer without(model, test::testPicture(1280, 720, 4, ViewPreset::Top), "test", frame);
+  FrameRenderer with(model, test::testPicture(1280, 720, 4, ViewPreset::Top), "test", frame, options);
   const RgbaImage plain = without.render(frame);
   const RgbaImage& marked = with.render(frame);
   const std::string picture = test::savedForInspection(marked, "watch_circle_top");
@@ -278,7 +272,7 @@ TEST_F(FrameRendererTest, TopViewDrawsTheWatchCircleOnTheWater) {
 }
 
 TEST_F(FrameRendererTest, OddSizesAreMadeEven) {
-  FrameRenderer renderer(model, test::testVideo(321, 241, 0), cameraWith(CameraPreset::Side), "test", frame);
+  FrameRenderer renderer(model, test::testPicture(321, 241, 0, ViewPreset::Side), "test", frame);
   EXPECT_EQ(renderer.width(), 320);
   EXPECT_EQ(renderer.height(), 240);
   EXPECT_EQ(renderer.render(frame).pixels.size(), 320u * 240u * 4u);

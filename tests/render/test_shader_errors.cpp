@@ -19,7 +19,7 @@ std::string renderErrorOf(const RendererOptions& options) {
   const Model model(test::paperModelDef());
   const Frame frame = test::syntheticFrame(model, 0.0);
   try {
-    FrameRenderer renderer(model, test::testVideo(64, 64, 0), CameraDef{}, "test", frame, options);
+    FrameRenderer renderer(model, test::testPicture(64, 64, 0), "test", frame, options);
   } catch (const RenderError& e) {
     return e.what();
   }

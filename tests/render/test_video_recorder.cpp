@@ -1,5 +1,5 @@
-// The frame loop: frame times, both outputs at once, and a stop request that still leaves
-// a valid, shorter MP4.
+// The frame loop: both outputs at once, and a stop request that still leaves a valid,
+// shorter MP4. (A scene's frame times and outputs: tests/render/test_render_settings.cpp.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,20 +11,6 @@
 
 namespace buoysim {
 namespace {
-
-TEST(VideoFrameTimes, ExactTimesInsideTheWindow) {
-  VideoDef video;
-  video.start_s = 120.0;
-  video.duration_s = 60.0;
-  video.fps = 30.0;
-  const auto times = videoFrameTimes(video, 600.0);
-  ASSERT_EQ(times.size(), 1800u);
-  EXPECT_DOUBLE_EQ(times.front(), 120.0);
-  EXPECT_NEAR(times.back(), 120.0 + 1799.0 / 30.0, 1e-12);
-  EXPECT_EQ(videoFrameTimes(video, 150.0).size(), 900u) << "clipped to the simulation";
-  video.duration_s = -1.0;
-  EXPECT_EQ(videoFrameTimes(video, 130.0).size(), 300u) << "negative duration: to the end";
-}
 
 class VideoRecorderTest : public ::testing::Test {
  protected:
@@ -40,11 +26,10 @@ class VideoRecorderTest : public ::testing::Test {
 
 TEST_F(VideoRecorderTest, StopRequestEndsAfterTheCurrentFrameWithAValidMp4) {
   const Frame reference = test::syntheticFrame(model, 0.0);
-  const VideoDef video = test::testVideo(320, 180, 0);
-  FrameRenderer renderer(model, video, CameraDef{}, "test", reference);
+  FrameRenderer renderer(model, test::testPicture(320, 180, 0), "test", reference);
   RecorderOutputs outputs;
   outputs.mp4 = directory / "stopped.mp4";
-  outputs.mp4Settings.fps = video.fps;
+  outputs.mp4Settings.fps = test::kTestFps;
   outputs.mp4Settings.preset = "ultrafast";
   int written = 0;
   bool stop = false;
@@ -53,7 +38,7 @@ TEST_F(VideoRecorderTest, StopRequestEndsAfterTheCurrentFrameWithAValidMp4) {
   for (int k = 0; k < 50; ++k) {
     if (k == 6) stop = true;  // as if SIGINT arrived while frame 7 was being drawn
     ++delivered;
-    if (!recorder.addFrame(test::syntheticFrame(model, 100.0 + k / video.fps))) break;
+    if (!recorder.addFrame(test::syntheticFrame(model, 100.0 + k / test::kTestFps))) break;
   }
   const RecordingSummary summary = recorder.finish();
   EXPECT_EQ(delivered, 7);
@@ -62,24 +47,21 @@ TEST_F(VideoRecorderTest, StopRequestEndsAfterTheCurrentFrameWithAValidMp4) {
   EXPECT_TRUE(summary.interrupted);
   const test::Mp4Facts facts = test::probeMp4(outputs.mp4);
   EXPECT_EQ(facts.decodedFrames, 7);
-  EXPECT_NEAR(facts.streamDuration_s, 7 / video.fps, 1e-6);
+  EXPECT_NEAR(facts.streamDuration_s, 7 / test::kTestFps, 1e-6);
   EXPECT_EQ(facts.width, 320);
   EXPECT_GT(facts.firstFrameMeanLuma, 30.0) << "the picture is not black";
 }
 
 TEST_F(VideoRecorderTest, WritesMp4AndPngSequenceTogether) {
-  SceneDef scene;
-  scene.name = "both";
-  scene.video = test::testVideo(160, 90, 0);
-  scene.video.png = true;
-  scene.video.preset = "ultrafast";
-  const RecorderOutputs outputs = recorderOutputsFor(scene, directory);
-  EXPECT_EQ(outputs.mp4, directory / "both.mp4");
-  EXPECT_EQ(outputs.pngDirectory, directory / "frames");
+  RecorderOutputs outputs;
+  outputs.mp4 = directory / "both.mp4";
+  outputs.pngDirectory = directory / "frames";
+  outputs.mp4Settings.fps = test::kTestFps;
+  outputs.mp4Settings.preset = "ultrafast";
   const Frame reference = test::syntheticFrame(model, 0.0);
-  FrameRenderer renderer(model, scene.video, scene.camera, "both", reference);
+  FrameRenderer renderer(model, test::testPicture(160, 90, 0), "both", reference);
   VideoRecorder recorder(renderer, outputs);
-  for (int k = 0; k < 4; ++k) recorder.addFrame(test::syntheticFrame(model, k / scene.video.fps));
+  for (int k = 0; k < 4; ++k) recorder.addFrame(test::syntheticFrame(model, k / test::kTestFps));
   EXPECT_EQ(recorder.finish().frames, 4);
   EXPECT_EQ(test::probeMp4(outputs.mp4).decodedFrames, 4);
   EXPECT_TRUE(std::filesystem::exists(outputs.pngDirectory / "frame_000004.png"));

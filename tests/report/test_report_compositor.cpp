@@ -25,14 +25,11 @@ namespace {
 
 using test::paperModelDef;
 using test::syntheticFrame;
-using test::testVideo;
+using test::testPicture;
 
-VideoDef reportVideo() {
-  VideoDef video = testVideo(800, 400);
-  video.layout = VideoLayout::Report;
-  video.panel_fraction = 0.4;
-  return video;
-}
+// The whole frame of a report video, and the panels' share of its width.
+RenderSettings reportFrame() { return testPicture(800, 400); }
+constexpr double kPanelFraction = 0.4;
 
 ReportPreview previewOf(const Model& model, int frames) {
   ReportPreview preview;
@@ -62,15 +59,14 @@ std::array<int, 4> differingBox(const RgbaImage& a, const RgbaImage& b, int x0, 
 }
 
 TEST(ReportSplit, SharesTheWidthInEvenParts) {
-  VideoDef video = reportVideo();
-  ReportSplit split = reportSplit(video);
+  RenderSettings picture = reportFrame();
+  ReportSplit split = reportSplit(picture, kPanelFraction);
   EXPECT_EQ(split.panels_px, 320);
   EXPECT_EQ(split.view_px, 480);
   EXPECT_EQ(split.height_px, 400);
-  video.width = 1281;  // made even first, as the renderer does
-  video.height = 721;
-  video.panel_fraction = 0.33;
-  split = reportSplit(video);
+  picture.width_px = 1281;  // made even first, as the renderer does
+  picture.height_px = 721;
+  split = reportSplit(picture, 0.33);
   EXPECT_EQ(split.view_px + split.panels_px, 1280);
   EXPECT_EQ(split.panels_px % 2, 0);
   EXPECT_NEAR(split.panels_px, 0.33 * 1280, 2.0);
@@ -80,14 +76,13 @@ TEST(ReportSplit, SharesTheWidthInEvenParts) {
 TEST(ReportCompositor, LeftPartIsThePlainViewAtTheSplitWidth) {
   const Model model(paperModelDef());
   const Frame reference = syntheticFrame(model, 0.0);
-  const VideoDef video = reportVideo();
-  ReportCompositor compositor(model, video, CameraDef{}, "report", reference, previewOf(model, 10));
+  const RenderSettings picture = reportFrame();
+  ReportCompositor compositor(model, picture, kPanelFraction, "report", reference, previewOf(model, 10));
   ASSERT_EQ(compositor.width(), 800);
   ASSERT_EQ(compositor.height(), 400);
-  VideoDef plain = video;
-  plain.layout = VideoLayout::Plain;
-  plain.width = compositor.split().view_px;
-  FrameRenderer renderer(model, plain, CameraDef{}, "report", reference);
+  RenderSettings plain = picture;
+  plain.width_px = compositor.split().view_px;
+  FrameRenderer renderer(model, plain, "report", reference);
   const Frame frame = syntheticFrame(model, 124.0, 660.0);
   const RgbaImage& composite = compositor.render(frame);
   const RgbaImage& alone = renderer.render(frame);
@@ -100,8 +95,8 @@ TEST(ReportCompositor, LeftPartIsThePlainViewAtTheSplitWidth) {
 TEST(ReportCompositor, PanelsFillTheStripAndFollowTheFrame) {
   const Model model(paperModelDef());
   const Frame reference = syntheticFrame(model, 0.0);
-  const VideoDef video = reportVideo();
-  ReportCompositor compositor(model, video, CameraDef{}, "report", reference, previewOf(model, 10));
+  const RenderSettings picture = reportFrame();
+  ReportCompositor compositor(model, picture, kPanelFraction, "report", reference, previewOf(model, 10));
   const int x0 = compositor.split().view_px, x1 = compositor.width(), h = compositor.height();
   const RgbaImage early = compositor.render(syntheticFrame(model, 121.0, 540.0));
 
@@ -123,7 +118,7 @@ TEST(ReportCompositor, PanelsFillTheStripAndFollowTheFrame) {
   const RgbaImage late = compositor.render(syntheticFrame(model, 128.0, 820.0));
   EXPECT_GT(differingPixels(early, late, x0, x1, static_cast<int>(0.6 * h), h), 200);
   EXPECT_GT(differingPixels(early, late, x0, x1, 0, static_cast<int>(0.6 * h)), 50);
-  ReportCompositor fresh(model, video, CameraDef{}, "report", reference, previewOf(model, 10));
+  ReportCompositor fresh(model, picture, kPanelFraction, "report", reference, previewOf(model, 10));
   EXPECT_EQ(differingPixels(early, fresh.render(syntheticFrame(model, 121.0, 540.0)), 0, x1, 0, h), 0);
 }
 
@@ -131,7 +126,7 @@ TEST(ReportCompositor, PanelsFillTheStripAndFollowTheFrame) {
 TEST(ReportCompositor, OneFrameVideoDraws) {
   const Model model(paperModelDef());
   const Frame reference = syntheticFrame(model, 0.0);
-  ReportCompositor compositor(model, reportVideo(), CameraDef{}, "report", reference, previewOf(model, 1));
+  ReportCompositor compositor(model, reportFrame(), kPanelFraction, "report", reference, previewOf(model, 1));
   const RgbaImage& image = compositor.render(syntheticFrame(model, 120.0, 500.0));
   EXPECT_EQ(image.width, 800);
   EXPECT_EQ(image.pixel(image.width - 1, 0)[3], 255);
@@ -180,8 +175,8 @@ TEST(ReportPreview, ProfilePanelIsInThePlaneThroughTheAnchorAndTheMeanBuoy) {
   EXPECT_NEAR(along60.along_m().high(), 55.0, 1e-9);
 
   const Frame reference = syntheticFrame(model, 0.0);
-  ReportCompositor straight(model, reportVideo(), CameraDef{}, "report", reference, alongX);
-  ReportCompositor turnedLine(model, reportVideo(), CameraDef{}, "report", reference, along60);
+  ReportCompositor straight(model, reportFrame(), kPanelFraction, "report", reference, alongX);
+  ReportCompositor turnedLine(model, reportFrame(), kPanelFraction, "report", reference, along60);
   EXPECT_NEAR(turnedLine.profilePlane().heading_deg(), 60.0, 1e-9);
   const RgbaImage a = straight.render(syntheticFrame(model, 124.0, 660.0));
   const RgbaImage b = turnedLine.render(turned(syntheticFrame(model, 124.0, 660.0), 60.0));
