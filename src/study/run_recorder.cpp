@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include "analysis/extreme_statistics.hpp"
-#include "analysis/time_window.hpp"
 #include "analysis/watch_circle.hpp"
 #include "study/statics_gate.hpp"
 #include "io/atomic_file.hpp"
@@ -48,9 +47,10 @@ nlohmann::json fairleadForceJson(const Model& model, const Frame& frame) {
 }  // namespace
 
 nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window) {
-  if (window.time_s.empty()) return {{"samples", 0}};
+  const FrameTrack& track = window.samples;
+  if (track.empty()) return {{"samples", 0}};
   const WatchCircle circle =
-      computeWatchCircle(window.time_s, window.buoyX_m, window.buoyY_m, model.anchor_m.x(), model.anchor_m.y());
+      computeWatchCircle(track.time_s(), track.buoyX_m(), track.buoyY_m(), model.anchor_m.x(), model.anchor_m.y());
   return {{"samples", circle.samples},
           {"max_distance_m", circle.maxDistance_m},
           {"max_distance_time_s", circle.maxDistanceTime_s},
@@ -86,7 +86,7 @@ TensionExtremes tensionExtremes(const TensionWindowStatistics& window, double sa
                                 double stormDuration_s) {
   TensionExtremes extremes;
   extremes.stormDuration_s = stormDuration_s;
-  const Upcrossings crossings = meanUpcrossings(window.topSamples_N, sampleInterval_s);
+  const Upcrossings crossings = meanUpcrossings(window.samples.topTension_N(), sampleInterval_s);
   extremes.upcrossings = crossings.count;
   extremes.zeroUpcrossingPeriod_s = crossings.meanPeriod_s;
   extremes.mostProbableMaximum_N =
@@ -134,8 +134,7 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
 RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
                          const std::filesystem::path& outputDir)
     : scene_(scene), scenePath_(scenePath), model_(model), outputDir_(outputDir), grid_(outputGrid(scene.simulation)) {
-  window_.start_s = scene.simulation.analysis_start_s;
-  window_.end_s = scene.simulation.duration_s;
+  window_.samples = FrameTrack(TimeWindow{scene.simulation.analysis_start_s, scene.simulation.duration_s});
   if (outputDir_.empty()) return;
   ensureDirectory(outputDir_);
   timeseries_ = std::make_unique<CsvWriter>(outputDir_ / "timeseries.csv",
@@ -149,14 +148,10 @@ void RunRecorder::record(const Frame& frame) {
   if (!grid_.take(frame.time_s)) return;
 
   if (timeseries_) writeRows(frame);
-  if (TimeWindow{window_.start_s, window_.end_s}.contains(frame.time_s)) {
+  if (window_.samples.add(frame)) {
     window_.top_N.add(frame.topTension_N());
-    window_.topSamples_N.push_back(frame.topTension_N());
     window_.anchor_N.add(frame.anchorTension_N());
     window_.buoyDraft_m.add(frame.buoyDraft_m);
-    window_.time_s.push_back(frame.time_s);
-    window_.buoyX_m.push_back(frame.nodeX_m.front());
-    window_.buoyY_m.push_back(frame.nodeY_m.front());
     if (model_.prescribedTop()) {  // a buoy has no fairlead force (summary.json: null)
       const auto& f = frame.fairleadForce_N;
       for (int c = 0; c < 3; ++c) window_.fairleadComponent_N[c].add(f[c]);
@@ -206,6 +201,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
                                    maxUtilisationElement_, maxUtilisation_, maxUtilisationTime_s_));
   if (!statics.converged)
     warnings.push_back(fmt::format("statics did not converge: residual {:.3g} N", statics.residual_N));
+  const TimeWindow& window = window_.samples.window();
   nlohmann::json topTension = statisticsJson(window_.top_N);
   addExtremesTo(topTension, extremes());
   nlohmann::json summary = {
@@ -225,7 +221,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
         {"rhs_evaluations", run.integrator.rhsEvaluations},
         {"wall_time_s", run.wallTime_s},
         {"real_time_factor", run.wallTime_s > 0.0 ? simulated_s / run.wallTime_s : 0.0}}},
-      {"analysis_window_s", {window_.start_s, std::min(window_.end_s, simulated_s)}},
+      {"analysis_window_s", {window.start_s, std::min(window.end_s, simulated_s)}},
       {"top_tension", topTension},
       {"anchor_tension", statisticsJson(window_.anchor_N)},
       {"fairlead_force", fairleadStatisticsJson(model_, window_)},

@@ -17,6 +17,7 @@
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics.hpp"
+#include "analysis/frame_track.hpp"
 #include "analysis/statistics.hpp"
 #include "analysis/time_cursor.hpp"
 #include "io/csv_writer.hpp"
@@ -25,17 +26,15 @@
 namespace buoysim::app {
 
 struct TensionWindowStatistics {
-  double start_s = 0.0;
-  double end_s = 0.0;
+  // The samples of the window, analysis_start_s to the end of the run: their top tensions for
+  // the up-crossings and the MPM, the buoy's horizontal track for the watch circle.
+  FrameTrack samples;
   RunningStatistics top_N;
   RunningStatistics anchor_N;
-  std::vector<double> topSamples_N;  // every top-tension sample, for the up-crossings and the MPM
   RunningStatistics buoyDraft_m;  // s of eq. 26, for constraints on the hull kept dry (`fit`)
   // A prescribed top: the line's load on the fairlead, its size and components (X, Y, Z down).
   RunningStatistics fairleadMagnitude_N;
   std::array<RunningStatistics, 3> fairleadComponent_N;
-  // The buoy's horizontal track over the window, for the watch circle.
-  std::vector<double> time_s, buoyX_m, buoyY_m;
 };
 
 // The top tension's irregular-sea statistics over the window (MODEL.md "Irregular seas"):
