@@ -3,7 +3,6 @@
 // `buoysim run SCENE`: the same, while also writing everything `simulate` writes.
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <memory>

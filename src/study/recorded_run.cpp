@@ -2,9 +2,7 @@
 // frame recorded, extra frames for a consumer, stopping on an interrupt or the consumer's word.
 #include "study/recorded_run.hpp"
 
-#include <algorithm>
 #include <exception>
-#include <iterator>
 #include <stdexcept>
 
 #include "analysis/time_cursor.hpp"

@@ -23,7 +23,8 @@ struct RecordedRun {
 
 // Simulates from the static equilibrium, writing timeseries.csv, nodes.csv and summary.json
 // into outputDir. extraTimes_s (sorted) are delivered to extraSink as well, merged in time
-// order with the output grid (a time on both goes to both). The windows --duration moved go
+// order with the output grid (a time on both, to analysis/time_window's tolerance, goes to
+// both as the grid's frame: mergedFrameTimes). The windows --duration moved go
 // into the summary. Polls the interrupt flag; extraSink returning false stops the run too
 // (Interrupted). A progress bar on stderr when it is a terminal and showProgress.
 RecordedRun simulateAndRecord(const SceneDef& scene, const std::string& scenePath, const Model& model,
