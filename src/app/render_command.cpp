@@ -12,6 +12,7 @@
 #include "analysis/run_analysis.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "study/render_settings_from_scene.hpp"
 #include "app/render_external.hpp"
 #include "app/run_printout.hpp"
 #include "app/scene_options.hpp"
@@ -45,7 +46,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
   installInterruptHandlers();
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;
-  const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
+  const RecorderOutputs outputs = study::recorderOutputsFor(scene, outputDir);
   console::ProgressBar progress;
   const study::RunControl control = signalRunControl(&progress);
   if (!record) {

@@ -8,6 +8,7 @@
 #include "app/interrupt.hpp"
 #include "app/run_printout.hpp"
 #include "console/progress_bar.hpp"
+#include "study/render_settings_from_scene.hpp"
 #include "runs/moordyn_run.hpp"
 #include "runs/nodes_csv_run.hpp"
 #include "scene/scene_loader.hpp"
@@ -67,7 +68,7 @@ int renderExternalRun(const SceneOptions& sceneOptions, const VideoOptions& vide
   RendererOptions rendererOptions;
   rendererOptions.shaderDirectory = videoOptions.shaderDir;
   rendererOptions.fairleadTop = run.top == TopKind::Fairlead;
-  const RecorderOutputs outputs = recorderOutputsFor(scene, outputDir);
+  const RecorderOutputs outputs = study::recorderOutputsFor(scene, outputDir);
   fmt::print("rendering {} ({} frames recorded from {} s to {} s)\n", run.source, run.frames.size(),
              run.frames.front().time_s, run.frames.back().time_s);
   console::ProgressBar progress;

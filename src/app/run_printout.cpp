@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/simulation.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "study/statics_report.hpp"
 
 namespace buoysim::app {

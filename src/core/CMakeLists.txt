@@ -48,7 +48,6 @@ add_library(buoysim_core STATIC
   solver/serial_vector_operations.cpp
   # the run: Model + integrator -> Frames
   simulation.cpp
-  statistics.cpp
 )
 target_include_directories(buoysim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim_options Boost::headers PkgConfig::FFTW3

@@ -89,21 +89,6 @@ std::vector<double> outputGrid(const SimulationDef& simulation) {
   return times;
 }
 
-FrameSink atTimes(std::vector<double> times_s, FrameSink sink) {
-  struct Cursor {
-    std::vector<double> times_s;
-    size_t next = 0;
-  };
-  auto cursor = std::make_shared<Cursor>(Cursor{std::move(times_s), 0});
-  return [cursor, sink = std::move(sink)](const Frame& frame) {
-    std::vector<double>& times = cursor->times_s;
-    while (cursor->next < times.size() && times[cursor->next] < frame.time_s) ++cursor->next;
-    if (cursor->next >= times.size() || times[cursor->next] != frame.time_s) return true;
-    ++cursor->next;
-    return sink(frame);
-  };
-}
-
 SimulationResult simulate(const Model& model, const SimulationDef& simulation, const State& initial,
                           std::span<const double> outputTimes_s, const FrameSink& onFrame) {
   const auto wallStart = std::chrono::steady_clock::now();

@@ -19,6 +19,7 @@
 #include "scene/scene_loader.hpp"
 #include "study/output_folder.hpp"
 #include "study/run_duration.hpp"
+#include "study/render_settings_from_scene.hpp"
 #include "study/run_figures.hpp"
 #include "study/run_start.hpp"
 #include "study/sweep_file.hpp"
@@ -131,7 +132,7 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     const py::gil_scoped_release released;
     const std::vector<double> times_s = study::recordedVideoTimes(scene.video, run.frames);
     study::fitTensionScaleTo(scene.video, run.frames);
-    outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
+    outputs.mp4Settings = study::recorderOutputsFor(scene, {}).mp4Settings;
     const Model model(scene.model);
     video.emplace(study::renderRecordedFrames(scene, model, run.frames, times_s, outputs, options, control));
   } else {
@@ -144,7 +145,7 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     const py::gil_scoped_release released;
     const study::RunStart start(scene);
     const std::vector<double> times_s = study::simulatedVideoTimes(scene);
-    outputs.mp4Settings = recorderOutputsFor(scene, {}).mp4Settings;
+    outputs.mp4Settings = study::recorderOutputsFor(scene, {}).mp4Settings;
     video.emplace(study::renderSimulatedWindow(start, times_s, outputs, options, control));
   }
   interrupt.rethrowIfRaised();

@@ -9,6 +9,7 @@ add_library(buoysim_study STATIC
   output_folder.cpp
   parallel_runs.cpp
   recorded_run.cpp
+  render_settings_from_scene.cpp
   run_control.cpp
   run_driver.cpp
   run_duration.cpp

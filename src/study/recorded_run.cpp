@@ -1,8 +1,8 @@
 #include "study/recorded_run.hpp"
 
 #include <algorithm>
-#include <iterator>
 
+#include "analysis/time_cursor.hpp"
 #include "study/run_driver.hpp"
 
 namespace buoysim::study {
@@ -19,11 +19,8 @@ RecordedRun recordRun(const RunStart& start, const std::string& scenePath, const
   std::vector<double> times_s = outputGrid(scene.simulation);
   std::vector<FrameSink> sinks;
   for (const FrameConsumer& consumer : consumers) {
-    std::vector<double> merged;
-    std::merge(times_s.begin(), times_s.end(), consumer.times_s.begin(), consumer.times_s.end(),
-               std::back_inserter(merged));
-    merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
-    times_s = std::move(merged);
+    // A consumer's time within the tolerance of one already asked for takes that frame.
+    times_s = mergedFrameTimes(times_s, consumer.times_s);
     sinks.push_back(atTimes(consumer.times_s, consumer.sink));
   }
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/simulation.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "study/run_control.hpp"
 #include "study/run_duration.hpp"
 #include "study/run_recorder.hpp"
@@ -41,7 +41,9 @@ struct RecordedRun {
 };
 
 // Runs and records as above (study/run_driver.hpp says how it ends). Each consumer gets
-// its frames after the recorder, in the order given; control's stop is asked after each
+// its frames after the recorder, in the order given (a consumer's time within
+// analysis/time_window's tolerance of an earlier one's, or of the grid's, gets that frame:
+// mergedFrameTimes); control's stop is asked after each
 // sample, its progress told the simulated time ("simulate", x real time). The windows
 // --duration moved go into the summary.
 RecordedRun recordRun(const RunStart& start, const std::string& scenePath, const std::filesystem::path& outputDir,

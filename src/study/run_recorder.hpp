@@ -17,24 +17,24 @@
 #include "core/model/model.hpp"
 #include "core/simulation.hpp"
 #include "core/statics/statics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/frame_track.hpp"
+#include "analysis/statistics.hpp"
+#include "analysis/time_cursor.hpp"
 #include "io/csv_writer.hpp"
 #include "scene/scene_def.hpp"
 
 namespace buoysim::study {
 
 struct TensionWindowStatistics {
-  double start_s = 0.0;
-  double end_s = 0.0;
+  // The samples of the window, analysis_start_s to the end of the run: their top tensions for
+  // the up-crossings and the MPM, the buoy's horizontal track for the watch circle.
+  FrameTrack samples;
   RunningStatistics top_N;
   RunningStatistics anchor_N;
-  std::vector<double> topSamples_N;  // every top-tension sample, for the up-crossings and the MPM
   RunningStatistics buoyDraft_m;  // s of eq. 26, for constraints on the hull kept dry (`fit`)
   // A prescribed top: the line's load on the fairlead, its size and components (X, Y, Z down).
   RunningStatistics fairleadMagnitude_N;
   std::array<RunningStatistics, 3> fairleadComponent_N;
-  // The buoy's horizontal track over the window, for the watch circle.
-  std::vector<double> time_s, buoyX_m, buoyY_m;
 };
 
 // The top tension's irregular-sea statistics over the window (MODEL.md "Irregular seas"):
@@ -75,8 +75,7 @@ class RunRecorder {
   std::string scenePath_;
   const Model& model_;
   std::filesystem::path outputDir_;
-  std::vector<double> grid_s_;
-  size_t nextGridIndex_ = 0;
+  TimeCursor grid_;  // the time-series grid's times not yet recorded
   std::unique_ptr<CsvWriter> timeseries_;
   std::unique_ptr<CsvWriter> nodes_;
   std::vector<double> row_;

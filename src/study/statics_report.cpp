@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/core.h>
 
+#include "analysis/statistics.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "study/run_recorder.hpp"

@@ -8,9 +8,11 @@
 
 #include "analysis/round_numbers.hpp"
 #include "analysis/run_analysis.hpp"
+#include "analysis/time_window.hpp"
 #include "report/report_preview.hpp"
 #include "runs/external_run.hpp"
 #include "study/run_driver.hpp"
+#include "study/render_settings_from_scene.hpp"
 #include "study/usage_error.hpp"
 
 namespace buoysim::study {
@@ -64,7 +66,7 @@ VideoResult VideoOfRun::finish(const SimulationResult& run) {
 }
 
 std::vector<double> simulatedVideoTimes(const SceneDef& scene) {
-  std::vector<double> times_s = videoFrameTimes(scene.video, scene.simulation.duration_s);
+  std::vector<double> times_s = study::videoFrameTimes(scene.video, scene.simulation.duration_s);
   if (times_s.empty())
     throw UsageError(fmt::format("the video window (start {} s, duration {} s) holds no frame of the {} s run",
                                  scene.video.start_s, scene.video.duration_s, scene.simulation.duration_s));
@@ -74,9 +76,9 @@ std::vector<double> simulatedVideoTimes(const SceneDef& scene) {
 std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<Frame>& frames) {
   if (frames.empty()) throw UsageError("the run holds no frame to render");
   const double first_s = frames.front().time_s, last_s = frames.back().time_s;
-  const std::vector<double> all_s = videoFrameTimes(video, last_s);
+  const std::vector<double> all_s = study::videoFrameTimes(video, last_s);
   std::vector<double> times_s;
-  std::copy_if(all_s.begin(), all_s.end(), std::back_inserter(times_s), [&](double t) { return t >= first_s - 1e-9; });
+  std::copy_if(all_s.begin(), all_s.end(), std::back_inserter(times_s), [&](double t) { return TimeWindow{.start_s = first_s}.contains(t); });
   if (times_s.empty())
     throw UsageError(fmt::format("the video window (start {} s, duration {} s) holds no time of the run, "
                                  "which was recorded from {} s to {} s",

@@ -14,7 +14,7 @@
 #include "core/simulation.hpp"
 #include "core/model/state.hpp"
 #include "core/statics/statics.hpp"
-#include "core/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "scene/scene_loader.hpp"
 #include "test_models.hpp"
 
