@@ -23,9 +23,8 @@ AnalysisWindow analysisWindowFor(const SimulationDef& simulation, const WaveDef&
   AnalysisWindow window;
   window.start_s = simulation.analysis_start_s;
   window.end_s = simulation.duration_s;
-  const bool hasWaves = waves.type != WaveType::None && waves.height_m > 0.0;
   const double lastPeriodStart_s = window.end_s - waves.period_s;
-  window.envelopeStart_s = hasWaves && lastPeriodStart_s > window.start_s ? lastPeriodStart_s : window.start_s;
+  window.envelopeStart_s = hasWaves(waves) && lastPeriodStart_s > window.start_s ? lastPeriodStart_s : window.start_s;
   return window;
 }
 

@@ -31,8 +31,6 @@ std::string sweptText(const AnalysisWindow& window) {
   return window.envelopeStart_s > window.start_s ? "the last wave period" : "the analysis window";
 }
 
-bool hasWaves(const WaveDef& waves) { return waves.type != WaveType::None && waves.height_m > 0.0; }
-
 // Where the waves and the surface current go, for the watch circle's arrows: none without
 // waves, none for a still surface.
 struct Directions {

@@ -65,6 +65,9 @@ struct WaveDef {
   ElevationRecordDef record;
 };
 
+// Whether the def asks for any waves: a sea type and a height (for an irregular sea, H_s).
+inline bool hasWaves(const WaveDef& waves) { return waves.type != WaveType::None && waves.height_m > 0.0; }
+
 enum class CurrentProfileType {
   Uniform,  // speed_m_s towards direction_deg at every depth (the paper's current, eq. 21)
   Power,    // U(Z) = speed_m_s ((h - Z) / h)^(1 / power_exponent): speed_m_s at the surface
