@@ -34,7 +34,7 @@ class KeyPathFinder {
   template <class Record>
   void walk(const Record& record, const std::string& prefix) {
     describe(record, [this, &prefix](std::string_view key, const auto& member, Need = kOptional) {
-      visit(prefix + std::string(key), member);
+      this->visit(prefix + std::string(key), member);
     });
   }
 
