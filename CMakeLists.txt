@@ -38,6 +38,15 @@ endif()
 # a floating-point result (no -ffast-math): every output stays byte-identical.
 add_library(buoysim_cold_code INTERFACE)
 target_compile_options(buoysim_cold_code INTERFACE $<$<CONFIG:Release>:-O2>)
+# The same libraries compile in batches of files (a unity build), so that the heavy headers
+# they share (CLI11, nlohmann-json, yaml-cpp, fmt, the field tables) are parsed once a batch.
+option(BUOYSIM_UNITY "Compile the once-per-run libraries in unity batches (a faster build)" ON)
+function(buoysim_cold_library target)
+  target_link_libraries(${target} PRIVATE buoysim_cold_code)
+  if(BUOYSIM_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+  endif()
+endfunction()
 
 if(BUOYSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-${BUOYSIM_FUZZ_SECONDS:-60}}"
 
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DBUOYSIM_FUZZ=ON -DBUOYSIM_TESTS=OFF -DBUOYSIM_BENCH=OFF > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
+  -DBUOYSIM_FUZZ=ON -DBUOYSIM_TESTS=OFF -DBUOYSIM_BENCH=OFF -DBUOYSIM_UNITY=OFF > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
 rm -f build-fuzz.log
 cmake --build build-fuzz -j "$(nproc)" --target fuzz_scene_loader
 

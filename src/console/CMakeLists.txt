@@ -5,4 +5,4 @@ add_library(buoysim_console STATIC
 )
 target_include_directories(buoysim_console PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_console PUBLIC buoysim_study fmt::fmt PRIVATE buoysim_options)
-target_link_libraries(buoysim_console PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_console)

@@ -7,4 +7,4 @@ add_library(buoysim_io STATIC
 )
 target_include_directories(buoysim_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_io PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB buoysim_options)
-target_link_libraries(buoysim_io PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_io)

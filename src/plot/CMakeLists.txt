@@ -31,4 +31,4 @@ add_library(buoysim_plot STATIC
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_plot PUBLIC buoysim_io buoysim_analysis_base PkgConfig::PLPLOT Threads::Threads
                       PRIVATE buoysim_colour buoysim_options fmt::fmt)
-target_link_libraries(buoysim_plot PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_plot)

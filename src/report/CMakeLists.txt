@@ -6,4 +6,4 @@ add_library(buoysim_report STATIC
 target_include_directories(buoysim_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_report PUBLIC buoysim_core buoysim_render buoysim_plot buoysim_analysis
                       PRIVATE buoysim_options)
-target_link_libraries(buoysim_report PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_report)

@@ -9,4 +9,4 @@ add_library(buoysim_runs STATIC
 )
 target_include_directories(buoysim_runs PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_runs PUBLIC buoysim_core buoysim_scene fmt::fmt PRIVATE buoysim_options)
-target_link_libraries(buoysim_runs PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_runs)

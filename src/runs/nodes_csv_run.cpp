@@ -19,7 +19,7 @@ struct NodesColumns {
   std::vector<std::size_t> tension;   // element 0, 1, ... or empty
 };
 
-NodesColumns columnsOf(const TextTable& table, int nodes) {
+NodesColumns nodesColumnsOf(const TextTable& table, int nodes) {
   const std::vector<TextField> names = table.fields(1, FieldSeparator::Comma);
   if (names.empty() || names.front().text != "time")
     table.fail(1, 1, "expected the header of a buoysim nodes.csv, starting with 'time'");
@@ -60,7 +60,7 @@ ExternalRun readNodesCsvRun(const std::filesystem::path& nodesFile, const SceneD
   const TextTable table(nodesFile);
   if (table.lineCount() < 1) table.fail(1, 1, "expected the header of a buoysim nodes.csv");
   const int nodes = scene.model.line.elements + 1;
-  const NodesColumns columns = columnsOf(table, nodes);
+  const NodesColumns columns = nodesColumnsOf(table, nodes);
   const std::size_t width = table.fields(1, FieldSeparator::Comma).size();
   ExternalRun run;
   run.scene = scene;

@@ -20,4 +20,4 @@ target_include_directories(buoysim_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_scene
   PUBLIC buoysim_core yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE buoysim_options)
-target_link_libraries(buoysim_scene PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_scene)

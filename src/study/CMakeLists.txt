@@ -34,4 +34,4 @@ target_link_libraries(buoysim_study PUBLIC buoysim_core buoysim_scene buoysim_io
 
 add_subdirectory(fit)
 add_subdirectory(paper)
-target_link_libraries(buoysim_study PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_study)

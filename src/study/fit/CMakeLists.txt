@@ -15,4 +15,4 @@ add_library(buoysim_study_fit STATIC
 target_include_directories(buoysim_study_fit PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_study_fit PUBLIC buoysim_study fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE NLopt::nlopt_cxx buoysim_options)
-target_link_libraries(buoysim_study_fit PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_study_fit)

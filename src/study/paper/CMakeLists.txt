@@ -6,4 +6,4 @@ add_library(buoysim_study_paper STATIC
 )
 target_include_directories(buoysim_study_paper PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_study_paper PUBLIC buoysim_study fmt::fmt PRIVATE buoysim_options)
-target_link_libraries(buoysim_study_paper PRIVATE buoysim_cold_code)
+buoysim_cold_library(buoysim_study_paper)
