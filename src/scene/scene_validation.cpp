@@ -4,14 +4,11 @@
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <iterator>
-#include <optional>
-#include <stdexcept>
 #include <string_view>
 
 #include <fmt/format.h>
 
-#include "core/model/key_paths.hpp"
+#include "core/model/validation_issues.hpp"
 #include "scene/scene_schema.hpp"
 #include "scene/suggest.hpp"
 
@@ -34,19 +31,17 @@ constexpr int kMinReportPart_px = 160;
 constexpr double kMaxOutputSamples = 1.0e7;
 constexpr double kMaxVideoFrames = 1.0e7;
 
-// Each issue names a member of the scene, whose key path the field tables give.
+// Each issue names a member of the scene, whose key path the field tables give; the scene's
+// own checks format their numbers with fmt, the model's (IssueList's) with to_chars.
 class SceneIssues {
  public:
-  explicit SceneIssues(const SceneDef& scene) : scene_(scene) {}
+  explicit SceneIssues(const SceneDef& scene)
+      : list_([&scene](FieldRef member) { return requireKeyPathIn(scene, member); }) {}
 
   void add(FieldRef field, std::string message, const std::vector<FieldRef>& dependsOn = {}) {
-    std::vector<std::string> dependencies;
-    for (const FieldRef& other : dependsOn) dependencies.push_back(keyPathOf(other));
-    issues_.push_back({keyPathOf(field), std::move(message), std::move(dependencies)});
+    list_.add(field, std::move(message), dependsOn);
   }
-  void append(std::vector<DefIssue> more) {
-    issues_.insert(issues_.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
-  }
+  void append(std::vector<DefIssue> more) { list_.append(std::move(more)); }
 
   // value within [low, high], both finite.
   template <class Number>
@@ -59,16 +54,10 @@ class SceneIssues {
     if (!std::isfinite(member)) add(fieldRef(member), fmt::format("expected a finite number, found {}", member));
   }
 
-  std::vector<DefIssue> take() { return std::move(issues_); }
+  std::vector<DefIssue> take() { return list_.take(); }
 
  private:
-  std::string keyPathOf(FieldRef member) const {
-    if (std::optional<std::string> path = keyPathIn(scene_, member)) return *path;
-    throw std::logic_error("scene validation names a value that is no member of the scene");
-  }
-
-  const SceneDef& scene_;
-  std::vector<DefIssue> issues_;
+  IssueList list_;
 };
 
 // The name becomes the directory output/<name>/: one path component, portable characters.

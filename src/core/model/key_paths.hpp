@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <typeindex>
@@ -81,6 +82,14 @@ std::optional<std::string> keyPathIn(const Record& root, FieldRef target, const 
   detail::KeyPathFinder finder(target);
   finder.walk(root, prefix);
   return finder.found();
+}
+
+// keyPathIn's path; throws std::logic_error when target is none of root's members (a check
+// that names a copy or a derived value instead of the def's own member).
+template <class Record>
+std::string requireKeyPathIn(const Record& root, FieldRef target, const std::string& prefix = "") {
+  if (std::optional<std::string> path = keyPathIn(root, target, prefix)) return *path;
+  throw std::logic_error("a check names a value that is no member of the def it checks");
 }
 
 }  // namespace buoysim

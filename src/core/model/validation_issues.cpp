@@ -3,7 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <stdexcept>
+#include <iterator>
 
 namespace buoysim {
 
@@ -27,6 +27,10 @@ void IssueList::add(FieldRef field, std::string message, const std::vector<Field
   issues_.push_back({keyPathOf_(field), std::move(message), std::move(dependencies)});
 }
 
+void IssueList::append(std::vector<DefIssue> more) {
+  issues_.insert(issues_.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+}
+
 bool IssueList::finite(const double& member) {
   if (std::isfinite(member)) return true;
   add(fieldRef(member), "expected a finite number, found " + number(member));
@@ -47,20 +51,10 @@ bool IssueList::nonNegative(const double& member) {
   return false;
 }
 
-namespace {
-
-template <class Def>
-std::string requireKeyPath(const Def& def, FieldRef member, const std::string& prefix) {
-  if (std::optional<std::string> path = keyPathIn(def, member, prefix)) return *path;
-  throw std::logic_error("validation names a value that is no member of the def under validation");
-}
-
-}  // namespace
-
-std::string keyPathOfMember(const ModelDef& def, FieldRef member) { return requireKeyPath(def, member, ""); }
+std::string keyPathOfMember(const ModelDef& def, FieldRef member) { return requireKeyPathIn(def, member); }
 
 std::string keyPathOfMember(const SimulationDef& def, FieldRef member) {
-  return requireKeyPath(def, member, std::string(kSimulationKey) + ".");
+  return requireKeyPathIn(def, member, std::string(kSimulationKey) + ".");
 }
 
 }  // namespace buoysim

@@ -32,6 +32,9 @@ class IssueList {
   // Coefficients that may be switched off with 0 (drag, added mass, damping).
   bool nonNegative(const double& member);
 
+  // Issues found elsewhere (validateModelDef's, for a whole scene), already named.
+  void append(std::vector<DefIssue> more);
+
   std::size_t size() const { return issues_.size(); }
   std::vector<DefIssue> take() { return std::move(issues_); }
 
@@ -40,8 +43,7 @@ class IssueList {
   std::vector<DefIssue> issues_;
 };
 
-// The key path of a member of def; throws std::logic_error when it is none (a validation
-// that names a copy or a derived value instead of the def's own member).
+// The key path of a member of def (requireKeyPathIn: a logic error when it is none).
 std::string keyPathOfMember(const ModelDef& def, FieldRef member);
 std::string keyPathOfMember(const SimulationDef& def, FieldRef member);
 
