@@ -27,6 +27,7 @@ add_library(buoysim_core STATIC
   line/morison_drag.cpp
   line/buoy_forces.cpp
   line/seabed_contact.cpp
+  line/sinker_contact.cpp
   line/node_inertia.cpp
   line/dynamics.cpp
   line/jacobian.cpp

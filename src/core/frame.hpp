@@ -23,6 +23,10 @@ struct Frame {
   double surfaceElevation_m = 0.0;  // eta at the buoy's (X, Y), positive up
   // A prescribed top: the line's load on the fairlead (X, Y, Z down; N); zero for a buoy.
   std::array<double, 3> fairleadForce_N{0.0, 0.0, 0.0};
+  // A sinker (node n): the distance it has been dragged over the bed so far, and the bed's
+  // normal push on it (0 while the line lifts it off). Zero for a fixed anchor.
+  double sinkerDragDistance_m = 0.0;
+  double sinkerBedForce_N = 0.0;
 
   double topTension_N() const { return elementTension_N.empty() ? 0.0 : elementTension_N.front(); }
   double anchorTension_N() const { return elementTension_N.empty() ? 0.0 : elementTension_N.back(); }

@@ -99,6 +99,9 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   // Outputs inside a step see the memory the step itself was integrated with.
   std::vector<double> stepMaxStrain = maxStrain;
   std::vector<double> strain(n, 0.0);
+  SinkerMemory sinker = initial.sinker;  // the same rule for a sinker's friction history
+  dynamics.setSinkerMemory(sinker);
+  frameDynamics.setSinkerMemory(sinker);
 
   OdeProblem problem;
   problem.dimension = model.stateSize();
@@ -119,6 +122,12 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
     computeStrains(model, t_s, y, strain);
     checkState(model, t_s, y, strain);
     for (int e = 0; e < n; ++e) maxStrain[e] = std::max(maxStrain[e], strain[e]);
+    if (model.hasSinker) {
+      frameDynamics.setSinkerMemory(sinker);
+      const int s = model.sinkerNode();
+      sinker = sinkerMemoryAfterStep(model, sinker, StateLayout::position(y, s), StateLayout::velocity(y, s));
+      dynamics.setSinkerMemory(sinker);
+    }
   };
   const OutputCallback onOutput = [&](double t_s, std::span<const double> y) {
     return onFrame(captureFrame(frameDynamics, t_s, y, stepMaxStrain));

@@ -140,6 +140,11 @@ void readOptions(const TextTable& table, const Section& section, MoorDynInput& i
       input.density_kg_m3 = positive(table, line, f[0], "a water density in kg/m^3");
     } else if (name == "g" || name == "gravity") {
       input.gravity_m_s2 = positive(table, line, f[0], "gravity in m/s^2");
+    } else if (name == "kBot" || name == "kbot") {
+      input.seabedStiffness_Pa_m = positive(table, line, f[0], "a seabed stiffness in Pa/m");
+    } else if (name == "cBot" || name == "cbot") {
+      input.seabedDamping_Pa_s_m = table.number(line, f[0], "a seabed damping in Pa s/m");
+      if (input.seabedDamping_Pa_s_m < 0.0) table.fail(line, f[0].column, "expected a seabed damping >= 0 in Pa s/m");
     } else if (name == "Currents") {
       input.steadyCurrents = table.number(line, f[0], "a current mode") != 0.0;
     }

@@ -1,6 +1,6 @@
 // The parts of a MoorDyn v2 input file that describe what a line output shows: the line
 // types, points and lines, and the options for the water (depth, density, gravity, whether a
-// steady current profile was read). MoorDyn's frame: z UP, z = 0 the still-water level, the
+// steady current profile was read) and the seabed (kBot, cBot). MoorDyn's frame: z UP, z = 0 the still-water level, the
 // seabed at z = -WtrDpth. Sections are the lines of dashes with a title ("LINE TYPES",
 // "POINTS", "LINES", "OPTIONS"); each table section has a line of column names and one of
 // units before its rows. Anything not understood is a RunFileError at file:line:col, never
@@ -51,6 +51,9 @@ struct MoorDynInput {
   double density_kg_m3 = 1025.0;
   double gravity_m_s2 = 9.80665;
   bool steadyCurrents = false;  // Currents 1: current_profile.txt beside the input
+  // The seabed on each node's contact area d l (MoorDyn's defaults when not given).
+  double seabedStiffness_Pa_m = 3.0e6;    // kBot
+  double seabedDamping_Pa_s_m = 3.0e5;    // cBot
 
   const MoorDynLineType& lineType(const std::string& name) const;  // throws std::out_of_range
   const MoorDynPoint& point(int id) const;

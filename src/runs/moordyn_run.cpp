@@ -80,6 +80,8 @@ SceneDef sceneOfMoorDynLine(const MoorDynInput& input, const MoorDynLine& line, 
   scene.model.water = {input.depth_m, input.density_kg_m3, input.gravity_m_s2};
   scene.model.waves.type = WaveType::None;
   scene.model.current.speed_m_s = 0.0;
+  scene.model.seabed.stiffness_Pa_m = input.seabedStiffness_Pa_m;  // both on the contact area d l
+  scene.model.seabed.damping_Pa_s_m = input.seabedDamping_Pa_s_m;
   const std::filesystem::path profile = input.file.parent_path() / "current_profile.txt";
   if (input.steadyCurrents && std::filesystem::exists(profile)) {
     scene.model.current.profile = CurrentProfileType::Table;

@@ -24,6 +24,7 @@ inline const char* sceneWord(WaveKinematics rule) { return toString(rule); }
 inline const char* sceneWord(IntegratorMethod method) { return toString(method); }
 inline const char* sceneWord(CurrentProfileType type) { return toString(type); }
 inline const char* sceneWord(TopType type) { return toString(type); }
+inline const char* sceneWord(AnchorType type) { return toString(type); }
 inline const char* sceneWord(TopMotionType type) { return toString(type); }
 inline const char* sceneWord(DragModel model) { return toString(model); }
 inline const char* sceneWord(DampingActs acts) { return toString(acts); }
@@ -73,6 +74,10 @@ struct EnumValues<CurrentProfileType> {
 template <>
 struct EnumValues<TopType> {
   static constexpr std::array values{TopType::Buoy, TopType::Prescribed};
+};
+template <>
+struct EnumValues<AnchorType> {
+  static constexpr std::array values{AnchorType::Fixed, AnchorType::Sinker};
 };
 template <>
 struct EnumValues<TopMotionType> {
@@ -161,7 +166,7 @@ template <class S, class Field>
 void describe(S& scene, Field&& field) {
   field("name", scene.name, kRequired);
   field("description", scene.description);
-  describe(scene.model, field);  // water, waves, current, seabed, top, buoy, line
+  describe(scene.model, field);  // water, waves, current, seabed, anchor, top, buoy, line
   field(kSimulationKey, scene.simulation);
   field("analysis", scene.analysis);
   field("video", scene.video);
@@ -179,6 +184,7 @@ struct KeyUnit {
 
 // Longest first, so that "_kg_m3" wins over "_m3" and "_m_s" over "_s".
 inline constexpr std::array kUnitSuffixes{
+    KeyUnit{"_Pa_s_m", "Pa s/m"}, KeyUnit{"_Pa_m", "Pa/m"},
     KeyUnit{"_kg_m3", "kg/m^3"}, KeyUnit{"_m_s2", "m/s^2"}, KeyUnit{"_kg_m", "kg/m"}, KeyUnit{"_m_s", "m/s"},
     KeyUnit{"_Hz", "Hz"},
     KeyUnit{"_N_m", "N/m"},      KeyUnit{"_deg", "deg"},    KeyUnit{"_Ns", "N s"},    KeyUnit{"_m2", "m^2"},
@@ -195,7 +201,7 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"elements", "count"}, KeyUnit{"fps", "1/s"},           KeyUnit{"width", "px"},
     KeyUnit{"height", "px"},      KeyUnit{"msaa", "samples"},      KeyUnit{"crf", "-"},
     KeyUnit{"layout", ""},        KeyUnit{"panel_fraction", "-"},  KeyUnit{"profile", ""},
-    KeyUnit{"power_exponent", "-"}, KeyUnit{"friction", "-"},
+    KeyUnit{"power_exponent", "-"}, KeyUnit{"friction", "-"},  KeyUnit{"damping_ratio", "-"},
     KeyUnit{"peak_enhancement", "-"}, KeyUnit{"file", ""},       KeyUnit{"spreading", "-"},
     KeyUnit{"components", "count"}, KeyUnit{"seed", ""},         KeyUnit{"kinematics", ""},
     KeyUnit{"on_line", ""},       KeyUnit{"kinematics_grid", ""},  KeyUnit{"motion", ""},           KeyUnit{"drag_model", ""},   KeyUnit{"damping_acts", ""},

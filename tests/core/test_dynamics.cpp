@@ -33,7 +33,7 @@ double mechanicalEnergy_J(const Model& model, std::span<const double> y) {
     if (i > 0) weight_N += 0.5 * model.netWeight_N[i - 1];
     weight_N += 0.5 * model.netWeight_N[i];
     energy -= weight_N * z(i);  // weight acts in +Z
-    if (z(i) > model.anchor_m.z()) energy += 0.5 * model.seabedStiffness_N_m * std::pow(z(i) - model.anchor_m.z(), 2);
+    if (z(i) > model.anchor_m.z()) energy += 0.5 * model.def.seabed.stiffness_N_m * std::pow(z(i) - model.anchor_m.z(), 2);
   }
   energy -= model.buoy.mass_kg * g * z(0);
   const double draft = std::clamp(z(0), 0.0, model.buoy.height_m);

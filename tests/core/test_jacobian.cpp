@@ -28,6 +28,7 @@ struct Case {
   ModelDef def;
   // Changes the static state (y, maxStrain) into the state under test.
   void (*shape)(const Model& model, std::vector<double>& y, std::vector<double>& maxStrain);
+  SinkerMemory sinker = {};  // a sinker's friction history (its hold point)
 };
 
 // Velocities that differ from node to node, so that strain rates, drag and friction all vary.
@@ -82,6 +83,44 @@ void onSeabed(const Model& model, std::vector<double>& y, std::vector<double>&) 
   EXPECT_GE(resting, 4) << "the wire should rest on the seabed";
 }
 
+// Nodes on the bed moving into it and out of it in turn: the damping acts on the first only.
+void intoAndOutOfTheBed(const Model& model, std::vector<double>& y, std::vector<double>& maxStrain) {
+  onSeabed(model, y, maxStrain);
+  for (int i = 0; i < model.freeNodeCount(); ++i) {
+    Vec3 v = StateLayout::velocity(y, i);
+    v.z() = (i % 3 == 0 ? -1.0 : 1.0) * (0.02 + std::abs(v.z()));
+    StateLayout::setVelocity(y, i, v);
+  }
+}
+
+// The sinker barely moving sideways: the bed's spring and damping ask less than mu N of it.
+void sinkerCreeping(const Model& model, std::vector<double>& y, std::vector<double>& maxStrain) {
+  intoAndOutOfTheBed(model, y, maxStrain);
+  const int s = model.sinkerNode();
+  const Vec3 v = StateLayout::velocity(y, s);
+  StateLayout::setVelocity(y, s, {1e-3, -5e-4, v.z()});
+}
+
+// A sinker, per node and per area: held by the bed (near its static place) and dragged (its
+// hold point 1 m behind it, so that the spring asks far more than mu N).
+ModelDef sinkerModelDef(bool perArea) {
+  ModelDef def = testing::wireModelDef(20);
+  def.current.speed_m_s = 0.3;
+  def.seabed.friction = 0.6;
+  if (perArea) {
+    def.seabed.stiffness_Pa_m = 3.0e6;
+    def.seabed.damping_Pa_s_m = 3.0e5;
+  } else {
+    def.seabed.damping_ratio = 0.5;
+  }
+  def.anchor.type = AnchorType::Sinker;
+  def.anchor.mass_kg = 500.0;
+  def.anchor.friction = 0.7;
+  def.anchor.footprint_m2 = perArea ? 0.5 : 0.0;
+  def.anchor.area_m2 = 0.3;
+  return def;
+}
+
 std::vector<Case> cases() {
   ModelDef still = testing::paperModelDef(0.3, 0.0);
   ModelDef crossing = still;
@@ -99,10 +138,24 @@ std::vector<Case> cases() {
   // MoorDyn's damping, which acts on the slack elements too (and pushes where they shorten).
   ModelDef fairleadMoorDyn = fairlead;
   fairleadMoorDyn.line.segments[0].damping_acts = DampingActs::Always;
-  return {{"taut", still, tautVirgin},       {"unloading", still, unloading}, {"slack", still, slack},
+  ModelDef damped = friction;
+  damped.seabed.stiffness_Pa_m = 3.0e6;  // MoorDyn's kBot and cBot on each node's d l
+  damped.seabed.damping_Pa_s_m = 3.0e5;
+  ModelDef dampedRatio = friction;
+  dampedRatio.seabed.damping_ratio = 0.8;
+  const SinkerMemory draggedBack{-1.0, 0.0, 0.0};
+  std::vector<Case> sinkers = {{"sinker held, per node", sinkerModelDef(false), sinkerCreeping},
+                               {"sinker held, per area", sinkerModelDef(true), sinkerCreeping},
+                               {"sinker dragged, per node", sinkerModelDef(false), intoAndOutOfTheBed, draggedBack},
+                               {"sinker dragged, per area", sinkerModelDef(true), intoAndOutOfTheBed, draggedBack}};
+  std::vector<Case> all = {{"taut", still, tautVirgin},       {"unloading", still, unloading}, {"slack", still, slack},
           {"seabed", friction, onSeabed},   {"crossing", crossing, tautVirgin}, {"wire", wire, tautVirgin},
           {"fairlead", fairlead, tautVirgin}, {"fairlead crossing", fairleadCrossing, tautVirgin},
-          {"fairlead slack", fairlead, slack},       {"fairlead slack, damping always", fairleadMoorDyn, slack}};
+          {"fairlead slack", fairlead, slack},       {"fairlead slack, damping always", fairleadMoorDyn, slack},
+          {"seabed per area, damped", damped, intoAndOutOfTheBed},
+          {"seabed per node, damping ratio", dampedRatio, intoAndOutOfTheBed}};
+  all.insert(all.end(), sinkers.begin(), sinkers.end());
+  return all;
 }
 
 TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {
@@ -119,6 +172,7 @@ TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {
     c.shape(model, y, maxStrain);
 
     Dynamics dynamics(model, model.ocean);
+    dynamics.setSinkerMemory(c.sinker);
     const double t_s = kTestTime_s;
     const int n = model.freeNodeCount();
     KinematicMatrix analytic(n, 3), difference(n, 3);
@@ -131,6 +185,14 @@ TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {
     std::vector<double> f0(y.size()), perturbed(y.size()), f1(y.size());
     rhs(t_s, y, f0);
     ASSERT_TRUE(differenceKinematicJacobian(rhs, t_s, y, f0, difference, perturbed, f1));
+    if (model.hasSinker) {  // the state is in the branch the case names
+      const int s = model.sinkerNode();
+      const bool dragged = c.sinker.holdX_m != 0.0;
+      EXPECT_EQ(sinkerContact(model, c.sinker, StateLayout::position(y, s), StateLayout::velocity(y, s),
+                              SinkerFriction::Limited)
+                    .sliding,
+                dragged);
+    }
 
     // Entries are compared with the scale of their row's position or velocity blocks (the
     // rope's stiffness dwarfs the drag's position terms). Forward differences are good to
@@ -148,7 +210,11 @@ TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {
       for (int column = 0; column < size; ++column) {
         const bool positionColumn = column % 6 < 3;
         const double scale = positionColumn ? positionScale : velocityScale;
-        const double tolerance = positionColumn ? 1e-5 : 1e-3;
+        // A sinker stands millimetres from X = Y = 0, where the quotients' step (1.5e-8 x its
+        // floor of 1e-3 m) leaves round-off of ~5e-5 of the scale.
+        const bool nearZero = positionColumn && model.hasSinker && column / 6 == model.sinkerNode() &&
+                              std::abs(y[column]) < 1e-2;
+        const double tolerance = positionColumn ? (nearZero ? 2e-4 : 1e-5) : 1e-3;
         const double a = analytic.element(row, column), d = difference.element(row, column);
         const double error = std::abs(a - d) / (scale + 1e-12);
         worst = std::max(worst, error);

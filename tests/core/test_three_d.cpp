@@ -246,7 +246,7 @@ TEST(SeabedFriction, OpposesSlidingWithMuTimesTheNormalForce) {
   const Model model(def);
   const double depth_m = model.anchor_m.z();
   const double penetration_m = 0.002;
-  const double normal_N = model.seabedStiffness_N_m * penetration_m;
+  const double normal_N = def.seabed.stiffness_N_m * penetration_m;
   auto frictionAt = [&](const Vec3& velocity_m_s) {
     // Node 2 on the seabed; the others placed so that every element is slack (no tension).
     std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
@@ -336,7 +336,7 @@ DraggedChain dragChainSideways(double friction) {
     if (penetration_m <= 0.0) continue;
     ++outcome.grounded;
     outcome.groundedShiftY_m = std::max(outcome.groundedShiftY_m, std::abs(last.nodeY_m[i] - first.nodeY_m[i]));
-    const double capacity_N = friction * loads.seabedStiffness_N_m * penetration_m;
+    const double capacity_N = friction * def.seabed.stiffness_N_m * penetration_m;
     if (friction > 0.0)
       outcome.worstPullOverCapacity =
           std::max(outcome.worstPullOverCapacity, horizontalLength(forces.force_N[i]) / capacity_N);

@@ -58,13 +58,17 @@ class MoorDynAgreement : public ::testing::TestWithParam<const char*> {};
 TEST_P(MoorDynAgreement, FairleadAiryMatchesTheMoorDynSample) {
   const double omega = 2.0 * std::numbers::pi / 10.0;
   const double k = solveDispersion(omega, 60.0, 9.81);
-  const SceneDef scene = loadScene(
+  SceneDef scene = loadScene(
       "scenes/fairlead_airy.yaml",
       {"line.elements=20", "line.segments[0].damping_Ns=857.321", "top.motion=sinusoid", "top.ramp_s=20",
        fmt::format("top.x={{amplitude_m: {:.17g}, period_s: 10, phase_deg: 0}}", 0.5 / std::tanh(k * 60.0)),
        "top.z={amplitude_m: 0.5, period_s: 10, phase_deg: -90}", "simulation.duration_s=50", "simulation.analysis_start_s=20",
        "simulation.output_dt_s=0.02", "simulation.integrator.rtol=1e-7", "simulation.integrator.atol=1e-7",
        fmt::format("line.segments[0].damping_acts={}", GetParam())});
+  // The sample's own seabed (kBot, cBot on each node's d l), as a MoorDyn replay reads it.
+  const MoorDynInput input = readMoorDynInput(kSample / "line_sample.txt");
+  scene.model.seabed.stiffness_Pa_m = input.seabedStiffness_Pa_m;
+  scene.model.seabed.damping_Pa_s_m = input.seabedDamping_Pa_s_m;
   const Model model(scene.model);
   const StaticsResult statics = solveStatics(model);
   ASSERT_TRUE(statics.converged);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/model/model.hpp"
 #include "runs/moordyn_run.hpp"
 #include "runs/run_file_error.hpp"
 
@@ -43,6 +44,16 @@ TEST(MoorDynInput, ReadsTheSystemOfTheSample) {
   EXPECT_DOUBLE_EQ(profile.front().depth_m, 0.0);
   EXPECT_DOUBLE_EQ(profile.back().depth_m, 60.0);
   EXPECT_DOUBLE_EQ(profile.back().ux_m_s, 0.5);
+  // The seabed per unit contact area, which the scene of a replay keeps in the same units.
+  EXPECT_DOUBLE_EQ(input.seabedStiffness_Pa_m, 3.0e6);
+  EXPECT_DOUBLE_EQ(input.seabedDamping_Pa_s_m, 3.0e5);
+  const SceneDef scene = sceneOfMoorDynLine(input, *input.line(1), 50.0);
+  EXPECT_DOUBLE_EQ(scene.model.seabed.stiffness_Pa_m, 3.0e6);
+  EXPECT_DOUBLE_EQ(scene.model.seabed.damping_Pa_s_m, 3.0e5);
+  // On the sample's 3.5 m segments of 20 mm rope: 3e6 x 0.02 x 3.5 = 2.1e5 N/m per inner node.
+  const Model model(scene.model);
+  EXPECT_NEAR(model.seabedStiffness_N_m[5], 3.0e6 * 0.02 * 3.5, 1e-6);
+  EXPECT_NEAR(model.seabedDamping_Ns_m[5], 3.0e5 * 0.02 * 3.5, 1e-6);
 }
 
 TEST(MoorDynRun, LineOutputBecomesFramesFromTheFairleadDownToTheAnchor) {
@@ -154,6 +165,13 @@ TEST(MoorDynRun, OtherFilesAreRefusedAtFileLineColumn) {
   input.replace(input.find("WtrDpth"), 7, "Depthxx");
   const auto noDepth = writeFile("nodepth.txt", input);
   EXPECT_NE(messageOf([&] { readMoorDynInput(noDepth); }).find("no water depth (WtrDpth)"), std::string::npos);
+  // A seabed damping below zero, at its line and column.
+  std::string negative = input;
+  negative.replace(negative.find("3.0e5      cBot"), 5, "-3e05");
+  const auto badDamping = writeFile("cbot.txt", negative);
+  const std::string dampingMessage = messageOf([&] { readMoorDynInput(badDamping); });
+  EXPECT_NE(dampingMessage.find(badDamping.string() + ":26:1: error: expected a seabed damping >= 0"), std::string::npos)
+      << dampingMessage;
 }
 
 }  // namespace

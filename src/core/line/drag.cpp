@@ -112,8 +112,7 @@ void addElementDrag(const Model& model, const Kinematics& kin, NodeForces& force
 }
 
 void addClumpDrag(const Model& model, const Kinematics& kin, NodeForces& forces) {
-  const int n = model.elementCount();
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < model.freeNodeCount(); ++i) {
     const double factor = model.clumpDragFactor_kg_m[i];
     if (factor == 0.0) continue;
     const Vec3 v = kin.waterVelocity_m_s[i] - kin.velocity_m_s[i];

@@ -31,7 +31,8 @@ ElementDragDerivatives lineElementDragDerivatives(const Model& model, const Kine
 // adds: half of each element's normal + tangential drag to each of its nodes.
 void addElementDrag(const Model& model, const Kinematics& kin, NodeForces& forces);
 
-// reads: kin (node velocities, water velocity); adds: 1/2 rho C_d A |V| V at clump nodes.
+// reads: kin (node velocities, water velocity); adds: 1/2 rho C_d A |V| V at clump nodes
+// and on a sinker.
 void addClumpDrag(const Model& model, const Kinematics& kin, NodeForces& forces);
 
 // d(clump drag)/d(node velocity) = -factor (|W| I + W W^T / |W|), W the water's velocity

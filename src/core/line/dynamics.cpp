@@ -42,7 +42,8 @@ Dynamics::Dynamics(const Model& model, const Ocean& ocean)
     weight_N_[e + 1].z() += 0.5 * model.netWeight_N[e];
   }
   for (int i = 0; i <= n; ++i) weight_N_[i].z() += model.clumpNetWeight_N[i];
-  forceJacobian_.resize(n, model.firstFreeNode());
+  if (model.hasSinker) weight_N_[n].z() += model.sinker.netWeight_N;
+  forceJacobian_.resize(model.freeNodeCount(), model.firstFreeNode());
   acceleration_m_s2_.assign(n + 1, Vec3::Zero());
 }
 
@@ -56,7 +57,11 @@ const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std
   // The buoy's draft follows the sea's surface even when the line's drag ignores the waves.
   draft_m_ = model_.prescribedTop() ? 0.0 : addBuoyForces(model_, ocean_, t_s, kin_, forces_);
   addSeabedContact(model_, kin_, forces_);
-  for (int i = model_.firstFreeNode(); i < model_.elementCount(); ++i)
+  if (model_.hasSinker) {
+    const int s = model_.sinkerNode();
+    addSinkerContact(model_, sinkerMemory_, sinkerFriction_, kin_.position_m[s], kin_.velocity_m_s[s], forces_);
+  }
+  for (int i = model_.firstFreeNode(); i < model_.freeNodeCount(); ++i)
     acceleration_m_s2_[i] = nodeAcceleration_m_s2(model_, kin_, i, forces_.force_N[i]);
   return forces_;
 }
@@ -94,13 +99,22 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
   const Vec3 fairlead_N = dynamics.fairleadForce_N(t_s);
   frame.fairleadForce_N = {fairlead_N.x(), fairlead_N.y(), fairlead_N.z()};
   frame.surfaceElevation_m = dynamics.ocean().elevation_m(kin.position_m[0].x(), kin.position_m[0].y(), t_s);
+  const Model& model = dynamics.model();
+  if (model.hasSinker) {  // the drag so far: the memory's, and the slide since it was last moved
+    const int s = model.sinkerNode();
+    const SinkerMemory& memory = dynamics.sinkerMemory();
+    const SinkerMemory now = sinkerMemoryAfterStep(model, memory, kin.position_m[s], kin.velocity_m_s[s]);
+    frame.sinkerDragDistance_m = now.slid_m;
+    frame.sinkerBedForce_N =
+        sinkerContact(model, memory, kin.position_m[s], kin.velocity_m_s[s], SinkerFriction::Limited).normal_N;
+  }
   return frame;
 }
 
 void Dynamics::derivatives(double t_s, std::span<const double> y, std::span<const double> maxStrain,
                            std::span<double> dydt) {
   netForces(t_s, y, maxStrain);
-  const int n = model_.elementCount();
+  const int n = model_.freeNodeCount();
   if (model_.prescribedTop()) {  // inert rows: the top's state stays where the statics left it
     StateLayout::setPosition(dydt, 0, StateLayout::velocity(y, 0));
     StateLayout::setVelocity(dydt, 0, Vec3::Zero());
@@ -120,6 +134,12 @@ void Dynamics::jacobian(double t_s, std::span<const double> y, std::span<const d
     computeTensions(model_, kin_, maxStrain, tension_N_);
   }
   computeForceJacobian(model_, ocean_, t_s, kin_, maxStrain, tension_N_, forceJacobian_);
+  if (model_.hasSinker) {
+    const int s = model_.sinkerNode();
+    const SinkerContactDerivatives sinker = sinkerContactDerivatives(
+        model_, sinkerMemory_, kin_.position_m[s], kin_.velocity_m_s[s], sinkerFriction_);
+    forceJacobian_.add(s, s, sinker.byPosition, sinker.byVelocity);
+  }
   if (model_.anyDirectionalMass) addDirectionalInertiaDerivatives(model_, kin_, acceleration_m_s2_, forceJacobian_);
   writeAccelerationJacobian(model_, kin_, forceJacobian_, matrix);
 }

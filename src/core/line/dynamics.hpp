@@ -12,6 +12,7 @@
 #include "core/line/kinematics.hpp"
 #include "core/model/model.hpp"
 #include "core/line/node_forces.hpp"
+#include "core/line/sinker_contact.hpp"
 #include "core/sea/ocean.hpp"
 
 namespace buoysim {
@@ -41,6 +42,12 @@ class Dynamics {
   const Model& model() const { return model_; }
   const Ocean& ocean() const { return ocean_; }
 
+  // A sinker's friction history for the evaluations that follow (simulation.cpp keeps it),
+  // and whether its friction is limited to mu N (dynamics) or not (statics).
+  void setSinkerMemory(const SinkerMemory& memory) { sinkerMemory_ = memory; }
+  const SinkerMemory& sinkerMemory() const { return sinkerMemory_; }
+  void setSinkerFriction(SinkerFriction friction) { sinkerFriction_ = friction; }
+
  private:
   const Model& model_;
   Ocean ocean_;
@@ -52,6 +59,8 @@ class Dynamics {
   ForceJacobian forceJacobian_;
   std::vector<Vec3> acceleration_m_s2_;  // per free node of the last netForces (M a = F)
   double draft_m_ = 0.0;
+  SinkerMemory sinkerMemory_;
+  SinkerFriction sinkerFriction_ = SinkerFriction::Limited;
 };
 
 // Evaluates the dynamics at (t, y) and records the result as a Frame.

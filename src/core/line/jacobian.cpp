@@ -65,17 +65,20 @@ void addElementDragDerivatives(const Model& model, const Kinematics& kin, ForceJ
   }
 }
 
-// Clump drag, the buoy (node 0) and seabed contact act on one node each.
+// Clump (and sinker) drag, the buoy (node 0) and seabed contact act on one node each; the
+// sinker's contact, which needs its friction history, is added by Dynamics::jacobian.
 void addNodeDerivatives(const Model& model, const Ocean& ocean, double t_s, const Kinematics& kin,
                         ForceJacobian& jacobian) {
   const int n = model.elementCount();
   const Mat3 none = Mat3::Zero();
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < model.freeNodeCount(); ++i)
     if (model.clumpDragFactor_kg_m[i] != 0.0)
       jacobian.add(i, i, none,
                    clumpDragByNodeVelocity(model.clumpDragFactor_kg_m[i],
                                            kin.waterVelocity_m_s[i] - kin.velocity_m_s[i]));
-    const SeabedContactDerivatives seabed = seabedContactDerivatives(model, kin.position_m[i], kin.velocity_m_s[i]);
+  for (int i = 0; i < n; ++i) {
+    const SeabedContactDerivatives seabed =
+        seabedContactDerivatives(model, i, kin.position_m[i], kin.velocity_m_s[i]);
     jacobian.add(i, i, seabed.byPosition, seabed.byVelocity);
   }
   if (model.prescribedTop()) return;  // no buoy; node 0's rows are inert

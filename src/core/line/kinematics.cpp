@@ -23,12 +23,14 @@ void Kinematics::resize(int elements) {
 void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::span<const double> y,
                        Kinematics& kin) {
   const int n = model.elementCount();
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < model.freeNodeCount(); ++i) {
     kin.position_m[i] = StateLayout::position(y, i);
     kin.velocity_m_s[i] = StateLayout::velocity(y, i);
   }
-  kin.position_m[n] = model.anchor_m;
-  kin.velocity_m_s[n] = Vec3::Zero();
+  if (!model.hasSinker) {
+    kin.position_m[n] = model.anchor_m;
+    kin.velocity_m_s[n] = Vec3::Zero();
+  }
   if (model.prescribedTop()) {  // node 0 follows its motion, whatever its (inert) state rows hold
     const TopKinematics top = model.top.path(t_s);
     kin.position_m[0] = top.position_m;
@@ -58,7 +60,7 @@ void computeStrains(const Model& model, double t_s, std::span<const double> y, s
   const int n = model.elementCount();
   const Vec3 top_m = model.prescribedTop() ? model.top.path(t_s).position_m : StateLayout::position(y, 0);
   for (int e = 0; e < n; ++e) {
-    const Vec3 lower = e + 1 < n ? StateLayout::position(y, e + 1) : model.anchor_m;
+    const Vec3 lower = e + 1 < model.freeNodeCount() ? StateLayout::position(y, e + 1) : model.anchor_m;
     const double length = elementLength(lower - (e == 0 ? top_m : StateLayout::position(y, e)));
     strain[e] = (length - model.restLength_m[e]) / model.restLength_m[e];
   }

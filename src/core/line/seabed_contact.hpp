@@ -1,5 +1,6 @@
-// The seabed stage of the right-hand side (eq. 29): a spring under every node below Z = h,
-// with optional regularised Coulomb friction, and its derivatives for the Jacobian.
+// The seabed stage of the right-hand side (eq. 29): a spring under every line node below
+// Z = h, with optional damping and regularised Coulomb friction, and its derivatives for the
+// Jacobian. The sinker's contact, which holds instead of creeping, is sinker_contact.hpp.
 #pragma once
 
 #include "core/line/kinematics.hpp"
@@ -9,7 +10,18 @@
 
 namespace buoysim {
 
-// seabed: a node below Z = h is pushed up by N = K_F (Z - h) (eq. 29) and, with friction
+// The bed's push on a node penetrating by p = Z - h > 0 with vertical velocity v_Z (Z down):
+// N = K p + c max(v_Z, 0) (eq. 29; the damping only against motion into the bed, as MoorDyn's
+// cBot and OrcaFlex's seabed damping act), 0 off the bed.
+inline double seabedNormalForce_N(double stiffness_N_m, double damping_Ns_m, double penetration_m,
+                                  double verticalVelocity_m_s) {
+  if (!(penetration_m > 0.0)) return 0.0;
+  const double spring_N = stiffness_N_m * penetration_m;
+  return verticalVelocity_m_s > 0.0 && damping_Ns_m != 0.0 ? spring_N + damping_Ns_m * verticalVelocity_m_s
+                                                            : spring_N;
+}
+
+// seabed: a node below Z = h is pushed up by N (seabedNormalForce_N) and, with friction
 // mu > 0, held back by -mu N v_h / max(|v_h|, v_c) (Coulomb, regularised below v_c).
 void addSeabedContact(const Model& model, const Kinematics& kin, NodeForces& forces);
 
@@ -18,6 +30,7 @@ struct SeabedContactDerivatives {
   Mat3 byPosition = Mat3::Zero();  // N/m
   Mat3 byVelocity = Mat3::Zero();  // kg/s
 };
-SeabedContactDerivatives seabedContactDerivatives(const Model& model, const Vec3& position_m, const Vec3& velocity_m_s);
+SeabedContactDerivatives seabedContactDerivatives(const Model& model, int node, const Vec3& position_m,
+                                                  const Vec3& velocity_m_s);
 
 }  // namespace buoysim

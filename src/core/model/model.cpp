@@ -79,7 +79,6 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
   buoy.buoyancyCoeff_N_m = rho * g * buoy.waterplaneArea_m2;  // eq. 25
   buoy.dragX = def.buoy.drag_x;
   buoy.dragZ = def.buoy.drag_z;
-  seabedStiffness_N_m = def.seabed.stiffness_N_m;
   seabedFriction = def.seabed.friction;
   seabedFrictionVelocity_m_s = def.seabed.friction_velocity_m_s;
   anchor_m = {0.0, 0.0, def.water.depth_m};
@@ -148,14 +147,53 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
     clumpNetWeight_N[node] += (1.0 - 1.0 / clump.specific_gravity) * clump.mass_kg * g;
     clumpDragFactor_kg_m[node] += 0.5 * rho * clump.drag * clump.area_m2;
   }
+  if (def.anchor.type == AnchorType::Sinker) {
+    hasSinker = true;
+    const AnchorDef& block = def.anchor;
+    sinker.mass_kg = block.mass_kg;
+    sinker.netWeight_N = (1.0 - 1.0 / block.specific_gravity) * block.mass_kg * g;
+    sinker.dragFactor_kg_m = 0.5 * rho * block.drag * block.area_m2;
+    sinker.friction = block.friction;
+    nodeMass_kg[n] += block.mass_kg;
+    clumpDragFactor_kg_m[n] += sinker.dragFactor_kg_m;  // drag like a clump's (drag.hpp)
+  }
+  setSeabedContact();
   inverseNodeMass_1_kg.resize(nodeMass_kg.size());
   for (std::size_t i = 0; i < nodeMass_kg.size(); ++i) inverseNodeMass_1_kg[i] = 1.0 / nodeMass_kg[i];
+}
+
+// Each node's share of the bed: per node, the paper's K_F; per unit area, k on the contact
+// area 1/2 (d_{e-1} L_{e-1} + d_e L_e) of the node's half elements (MoorDyn's kBot on d l).
+// A damping ratio zeta gives c = 2 zeta sqrt(K M) with the node's mass M (added mass included).
+void Model::setSeabedContact() {
+  const SeabedDef& bed = def.seabed;
+  const bool perArea = bed.stiffness_Pa_m != 0.0;
+  const int n = elementCount();
+  const auto dampingOf = [&](double stiffness_N_m, double area_m2, double mass_kg) {
+    if (bed.damping_ratio != 0.0) return 2.0 * bed.damping_ratio * std::sqrt(stiffness_N_m * mass_kg);
+    return bed.damping_Pa_s_m * area_m2;
+  };
+  seabedStiffness_N_m.assign(n + 1, 0.0);
+  seabedDamping_Ns_m.assign(n + 1, 0.0);
+  for (int i = 0; i < n; ++i) {
+    double area_m2 = 0.5 * diameter_m[i] * restLength_m[i];
+    if (i > 0) area_m2 += 0.5 * diameter_m[i - 1] * restLength_m[i - 1];
+    seabedStiffness_N_m[i] = perArea ? bed.stiffness_Pa_m * area_m2 : bed.stiffness_N_m;
+    seabedDamping_Ns_m[i] = dampingOf(seabedStiffness_N_m[i], area_m2, nodeMass_kg[i]);
+  }
+  if (!hasSinker) return;
+  const double footprint_m2 = def.anchor.footprint_m2;
+  sinker.contactStiffness_N_m = perArea ? bed.stiffness_Pa_m * footprint_m2 : bed.stiffness_N_m;
+  sinker.contactDamping_Ns_m = dampingOf(sinker.contactStiffness_N_m, footprint_m2, nodeMass_kg[n]);
+  sinker.shearStiffness_N_m = sinker.contactStiffness_N_m;
+  sinker.shearDamping_Ns_m = sinker.contactDamping_Ns_m;
 }
 
 std::vector<std::size_t> Model::clumpNodes() const {
   std::vector<std::size_t> nodes;
   for (std::size_t i = 0; i < clumpNetWeight_N.size(); ++i)
-    if (clumpNetWeight_N[i] != 0.0 || clumpDragFactor_kg_m[i] != 0.0) nodes.push_back(i);
+    if ((clumpNetWeight_N[i] != 0.0 || clumpDragFactor_kg_m[i] != 0.0) && !(hasSinker && int(i) == sinkerNode()))
+      nodes.push_back(i);
   return nodes;
 }
 

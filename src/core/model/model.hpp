@@ -3,7 +3,8 @@
 // from a validated ModelDef; never changed afterwards (the mutable part is State).
 //
 // Numbering: element e (0-based, e = 0..n-1) joins node e to node e+1. Node 0 is the buoy
-// (the paper's node 1), node n the anchor fixed at (0, 0, h). Free nodes: 0..n-1.
+// (the paper's node 1), node n the anchor fixed at (0, 0, h), or the sinker, which is free.
+// Free nodes: 0..n-1, and n with a sinker.
 #pragma once
 
 #include <cstddef>
@@ -40,25 +41,41 @@ struct BuoyModel {
   double dragZ = 0.0;
 };
 
+// A sinker at node n (AnchorDef): a block on the seabed with its submerged weight, its own
+// contact spring and damping under its footprint, and friction that holds it until the pull
+// reaches mu N (sinker_contact.hpp).
+struct SinkerModel {
+  double mass_kg = 0.0;
+  double netWeight_N = 0.0;            // (1 - 1/sigma) m g, +Z down
+  double dragFactor_kg_m = 0.0;        // 1/2 rho C_d A of its frontal area
+  double contactStiffness_N_m = 0.0;   // K of its base on the bed (k x footprint, or the per-node K_F)
+  double contactDamping_Ns_m = 0.0;    // c of its base against motion into the bed
+  double shearStiffness_N_m = 0.0;     // the bed's shear spring holding the base (= K)
+  double shearDamping_Ns_m = 0.0;      // its damping (= c)
+  double friction = 0.0;               // mu of its base
+};
+
 struct Model {
   explicit Model(const ModelDef& def);
 
   ModelDef def;  // as given (after defaults), for reports
   Ocean ocean;
   BuoyModel buoy;
-  double seabedStiffness_N_m = 0.0;
   double seabedFriction = 0.0;              // mu; 0 = no friction
   double seabedFrictionVelocity_m_s = 0.01; // v_c of the regularised friction
   Vec3 anchor_m = Vec3::Zero();             // (0, 0, h)
   TopMotion top;                            // prescribed (a fairlead) or none (the free buoy)
+  bool hasSinker = false;                   // node n is a sinker (a free node), not a fixed anchor
+  SinkerModel sinker;                       // hasSinker only
 
   // Node 0 follows top (no buoy, no dynamic unknowns of its own: its state rows are inert).
   bool prescribedTop() const { return top.prescribed(); }
   int firstFreeNode() const { return prescribedTop() ? 1 : 0; }
 
   int elementCount() const { return static_cast<int>(restLength_m.size()); }
-  int freeNodeCount() const { return elementCount(); }
-  int stateSize() const { return 6 * elementCount(); }  // StateLayout::kPerNode per free node
+  int freeNodeCount() const { return elementCount() + (hasSinker ? 1 : 0); }
+  int stateSize() const { return 6 * freeNodeCount(); }  // StateLayout::kPerNode per free node
+  int sinkerNode() const { return elementCount(); }      // hasSinker only
 
   // Per element, e = 0..n-1.
   std::vector<double> restLength_m;      // L0
@@ -84,12 +101,20 @@ struct Model {
   std::vector<double> clumpNetWeight_N;    // (1 - 1/sigma) m g, +Z down; 0 without clump
   std::vector<double> clumpDragFactor_kg_m;  // 1/2 rho C_d A; 0 without clump
   std::vector<double> nodeArc_m;           // unstretched arc length from the buoy
+  // The seabed under each line node (eq. 29): its spring K_i (the per-node K_F, or k d_i l_i
+  // on the node's contact area) and damping c_i against motion into the bed. Node n's are
+  // unused (the anchor is fixed, or the sinker has its own).
+  std::vector<double> seabedStiffness_N_m;
+  std::vector<double> seabedDamping_Ns_m;
   // Whether a node's mass depends on direction (an adjacent element has axialAddedMassExcess_kg).
   std::vector<char> directionalMass;
   bool anyDirectionalMass = false;
 
   // The nodes that carry a clump weight, in order down the line (for drawings).
   std::vector<std::size_t> clumpNodes() const;
+
+ private:
+  void setSeabedContact();
 };
 
 }  // namespace buoysim

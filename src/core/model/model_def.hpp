@@ -89,10 +89,32 @@ struct CurrentDef {
   std::vector<CurrentRowDef> table;  // Table: depths increasing from 0 to h
 };
 
+// The seabed's normal contact, on every node below Z = h (eq. 29, generalised). Its stiffness is
+// given one of two ways: the paper's spring per node (stiffness_N_m), or a pressure per metre of
+// penetration on the node's contact area d x its share of line length (stiffness_Pa_m, MoorDyn's
+// kBot), which does not change with the element count. Damping acts only while a node penetrates
+// and only against its velocity into the bed.
 struct SeabedDef {
+  double stiffness_Pa_m = 0.0;   // k per unit contact area (Pa/m); 0 = not given: the per-node spring
   double stiffness_N_m = 1.0e5;  // K_F, vertical spring per node below Z = h (eq. 29)
-  double friction = 0.0;         // mu, Coulomb friction against the normal force K_F (Z - h); 0 = off
+  double damping_ratio = 0.0;    // zeta: c = 2 zeta sqrt(K M) of each node on its spring; 0 = none
+  double damping_Pa_s_m = 0.0;   // c per unit contact area (Pa s/m, MoorDyn's cBot); per-area beds only
+  double friction = 0.0;         // mu, Coulomb friction against the normal force; 0 = off
   double friction_velocity_m_s = 0.01;  // v_c: below it the friction grows linearly with speed
+};
+
+// The line's bottom end: fixed at (0, 0, h), or a sinker, a block lying on the seabed that the
+// line can drag and lift (MODEL.md "Seabed and anchor"; issue 25).
+enum class AnchorType { Fixed, Sinker };
+
+struct AnchorDef {
+  AnchorType type = AnchorType::Fixed;
+  double mass_kg = 0.0;            // sinker: in air (required)
+  double specific_gravity = 2.4;   // sinker: relative to the water (concrete 2.4, cast iron 7.2)
+  double friction = 0.0;           // sinker: mu of its base on the bed (required)
+  double footprint_m2 = 0.0;       // sinker: its base's area on the bed (a per-area seabed's contact area)
+  double area_m2 = 0.0;            // sinker: frontal area for its drag 1/2 rho C_d A |V| V
+  double drag = 1.2;               // sinker: C_d on area_m2
 };
 
 // The buoy: a vertical cylinder whose bottom is node 1 (eq. 25-28).
@@ -201,6 +223,7 @@ struct ModelDef {
   WaveDef waves;
   CurrentDef current;
   SeabedDef seabed;
+  AnchorDef anchor;
   BuoyDef buoy;
   TopDef top;
   LineDef line;

@@ -20,6 +20,14 @@ const char* toString(TopType type) {
   return "unknown";
 }
 
+const char* toString(AnchorType type) {
+  switch (type) {
+    case AnchorType::Fixed: return "fixed";
+    case AnchorType::Sinker: return "sinker";
+  }
+  return "unknown";
+}
+
 const char* toString(TopMotionType type) {
   switch (type) {
     case TopMotionType::Sinusoid: return "sinusoid";

@@ -7,6 +7,7 @@ namespace buoysim {
 // Scoped enums have int as their fixed underlying type, so they can be declared here.
 enum class TensionLaw;
 enum class TopType;
+enum class AnchorType;
 enum class TopMotionType;
 enum class DragModel;
 enum class DampingActs;
@@ -16,6 +17,7 @@ enum class CurrentProfileType;
 
 const char* toString(TensionLaw law);
 const char* toString(TopType type);
+const char* toString(AnchorType type);
 const char* toString(TopMotionType type);
 const char* toString(DragModel model);
 const char* toString(DampingActs acts);

@@ -138,9 +138,38 @@ void describe(S& current, Field&& field) {
 template <class S, class Field>
   requires RecordOf<S, SeabedDef>
 void describe(S& seabed, Field&& field) {
-  field("stiffness_N_m", seabed.stiffness_N_m);
+  field("stiffness_Pa_m", seabed.stiffness_Pa_m);
+  // Read after 'stiffness_Pa_m', so a reader knows which way the stiffness is given.
+  const bool perArea = seabed.stiffness_Pa_m != 0.0;
+  field("stiffness_N_m", seabed.stiffness_N_m,
+        perArea ? Need{Need::NotUsed, "the stiffness is already given per unit area (stiffness_Pa_m); give one of the two"}
+                : kOptional);
+  field("damping_ratio", seabed.damping_ratio);
+  field("damping_Pa_s_m", seabed.damping_Pa_s_m,
+        seabed.damping_ratio != 0.0
+            ? Need{Need::NotUsed, "the damping is already given as a share of critical (damping_ratio); give one of the two"}
+        : perArea ? kOptional
+                  : Need{Need::NotUsed, "a damping per unit area goes with a stiffness per unit area (stiffness_Pa_m); "
+                                        "with stiffness_N_m give damping_ratio"});
   field("friction", seabed.friction);
   field("friction_velocity_m_s", seabed.friction_velocity_m_s);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, AnchorDef>
+void describe(S& anchor, Field&& field) {
+  field("type", anchor.type);
+  // Read after 'type', so a reader knows which keys apply when it gets here.
+  const bool sinker = anchor.type == AnchorType::Sinker;
+  const auto forSinker = [sinker](Need need) {
+    return sinker ? need : Need{Need::NotUsed, "a 'fixed' anchor is a point; the block's keys are for 'type: sinker'"};
+  };
+  field("mass_kg", anchor.mass_kg, forSinker(kRequired));
+  field("specific_gravity", anchor.specific_gravity, forSinker(kOptional));
+  field("friction", anchor.friction, forSinker(kRequired));
+  field("footprint_m2", anchor.footprint_m2, forSinker(kOptional));
+  field("area_m2", anchor.area_m2, forSinker(kOptional));
+  field("drag", anchor.drag, forSinker(kOptional));
 }
 
 template <class S, class Field>
@@ -270,6 +299,7 @@ void describe(S& model, Field&& field) {
   field("waves", model.waves);
   field("current", model.current);
   field("seabed", model.seabed);
+  field("anchor", model.anchor);
   field("top", model.top);
   field("buoy", model.buoy,
         model.top.type == TopType::Prescribed

@@ -53,6 +53,42 @@ void validateBuoy(const BuoyDef& buoy, const WaterDef& water, IssueList& issues)
              {fieldRef(buoy.diameter_m), fieldRef(buoy.height_m), fieldRef(water.density_kg_m3)});
 }
 
+// The stiffness is given per node or per unit area (exactly one: the field table refuses the
+// other key); stiffness_Pa_m = 0 is "not given". The damping keys exclude each other likewise.
+void validateSeabed(const SeabedDef& seabed, IssueList& issues) {
+  issues.nonNegative(seabed.stiffness_Pa_m);
+  issues.positive(seabed.stiffness_N_m);
+  issues.nonNegative(seabed.damping_ratio);
+  issues.nonNegative(seabed.damping_Pa_s_m);
+  issues.nonNegative(seabed.friction);
+  issues.positive(seabed.friction_velocity_m_s);
+}
+
+void validateAnchor(const ModelDef& def, IssueList& issues) {
+  const AnchorDef& anchor = def.anchor;
+  if (anchor.type != AnchorType::Sinker) return;
+  issues.positive(anchor.mass_kg);
+  if (issues.finite(anchor.specific_gravity) && !(anchor.specific_gravity > 1.0))
+    issues.add(fieldRef(anchor.specific_gravity),
+               "expected a specific gravity > 1 (a sinker heavier than the water), found " +
+                   number(anchor.specific_gravity));
+  issues.nonNegative(anchor.friction);
+  issues.nonNegative(anchor.area_m2);
+  issues.nonNegative(anchor.drag);
+  if (!issues.nonNegative(anchor.footprint_m2)) return;
+  const bool perArea = def.seabed.stiffness_Pa_m != 0.0;
+  if (perArea && anchor.footprint_m2 == 0.0)
+    issues.add(fieldRef(anchor.footprint_m2),
+               "expected the sinker's base area > 0: the seabed's stiffness is per unit area (seabed.stiffness_Pa_m) "
+               "and acts on it",
+               {fieldRef(def.seabed.stiffness_Pa_m)});
+  if (!perArea && anchor.footprint_m2 != 0.0)
+    issues.add(fieldRef(anchor.footprint_m2),
+               "does not apply: the seabed's stiffness is per node (seabed.stiffness_N_m), and the sinker, one node, "
+               "gets that spring; give seabed.stiffness_Pa_m for a contact per unit area",
+               {fieldRef(def.seabed.stiffness_N_m)});
+}
+
 // Returns whether every length is usable, so that line-wide checks can rely on the sum.
 bool validateSegment(const SegmentDef& segment, IssueList& issues) {
   const bool lengthValid = issues.positive(segment.length_m);
@@ -216,9 +252,8 @@ std::vector<DefIssue> validateModelDef(const ModelDef& def) {
   validateWaves(def, waterValid, issues);
   issues.finite(def.waves.direction_deg);
   validateCurrent(def, waterValid, issues);
-  issues.positive(def.seabed.stiffness_N_m);
-  issues.nonNegative(def.seabed.friction);
-  issues.positive(def.seabed.friction_velocity_m_s);
+  validateSeabed(def.seabed, issues);
+  validateAnchor(def, issues);
   validateBuoy(def.buoy, def.water, issues);
   validateLine(def, issues);
   validateTop(def, issues);

@@ -40,12 +40,21 @@ struct StateLayout {
   }
 };
 
+// A sinker's friction history (sinker_contact.hpp): where the bed holds the base, and how far it has slid. Changed
+// only between accepted steps, like the rope's strain memory.
+struct SinkerMemory {
+  double holdX_m = 0.0;
+  double holdY_m = 0.0;
+  double slid_m = 0.0;  // total drag distance: the length of the hold point's path
+};
+
 struct State {
   double time_s = 0.0;
   std::vector<double> y;  // see StateLayout
   // Largest strain each element has reached (hysteresis memory, eq. 4-10). History, not
   // an ODE state: changed only between accepted integration steps.
   std::vector<double> maxStrain;
+  SinkerMemory sinker;  // with a sinker: where the bed holds it, and how far it has slid
 
   Vec3 position_m(const Model& model, int node) const;  // node n = anchor
   Vec3 velocity_m_s(const Model& model, int node) const;

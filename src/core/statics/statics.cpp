@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/line/dynamics.hpp"
+#include "core/line/sinker_contact.hpp"
 #include "core/model/state.hpp"
 #include "core/statics/statics_shooting.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 class StaticProblem {
  public:
   StaticProblem(const Model& model, const StaticCoordinates& coordinates)
-      : n_(model.elementCount()),
+      : n_(model.freeNodeCount()),
         first_(model.firstFreeNode()),
         coordinates_(coordinates),
         dynamics_(model, model.ocean.withoutWaves()),
@@ -27,6 +28,9 @@ class StaticProblem {
         firstLoading_(model.elementCount(), 0.0) {
     // A prescribed top is held where its motion starts (t = 0): not an unknown.
     if (first_ > 0) StateLayout::setPosition(y_, 0, model.top.at(0.0).position_m);
+    // A sinker is held by the bed's shear spring about its place, without friction's limit:
+    // the statics find the pull, and sinkerHolding compares it with mu N.
+    dynamics_.setSinkerFriction(SinkerFriction::Unlimited);
   }
 
   int perNode() const { return coordinates_.perNode(); }
@@ -82,6 +86,7 @@ class StaticProblem {
 
   int n_;
   int first_;  // the first unknown node: 1 with a prescribed top
+  // n_: the free nodes (the line's n, and the sinker with one)
   StaticCoordinates coordinates_;
   Dynamics dynamics_;
   std::vector<double> y_;
@@ -154,12 +159,36 @@ Eigen::VectorXd fairleadGuess(const Model& model, const StaticCoordinates& coord
   return q;
 }
 
+// A sinker's place to start from: on the anchor's vertical, pressed into the bed by its weight.
+Eigen::VectorXd withSinker(const Model& model, const StaticCoordinates& coordinates, const Eigen::VectorXd& line) {
+  if (!model.hasSinker) return line;
+  const int k = coordinates.perNode();
+  Eigen::VectorXd q(line.size() + k);
+  q.head(line.size()) = line;
+  const double penetration_m = model.sinker.netWeight_N / model.sinker.contactStiffness_N_m;
+  coordinates.project(model.anchor_m + Vec3(0.0, 0.0, penetration_m), q.data() + line.size());
+  return q;
+}
+
+SinkerHolding sinkerHolding(const Model& model, std::span<const double> y) {
+  const int s = model.sinkerNode();
+  const SinkerContact contact = sinkerContact(model, SinkerMemory{}, StateLayout::position(y, s),
+                                              Vec3::Zero(), SinkerFriction::Unlimited);
+  SinkerHolding holding;
+  holding.pull_N = contact.shearDemand_N;
+  holding.bedForce_N = contact.normal_N;
+  holding.capacity_N = model.sinker.friction * contact.normal_N;
+  holding.holds = holding.pull_N <= holding.capacity_N;
+  return holding;
+}
+
 }  // namespace
 
 double staticForceScale_N(const Model& model) {
   double scale_N = model.buoy.buoyancyCoeff_N_m * model.buoy.height_m;
   for (double weight_N : model.netWeight_N) scale_N += std::abs(weight_N);
   for (double weight_N : model.clumpNetWeight_N) scale_N += std::abs(weight_N);
+  if (model.hasSinker) scale_N += model.sinker.netWeight_N;
   return scale_N;
 }
 
@@ -179,6 +208,7 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
                         : stillWater          ? stillWaterStaticLine(model, coordinates)
                                               : shootStaticLine(model, coordinates, q.head(coordinates.perNode()));
   if (solution) q = *solution;
+  q = withSinker(model, coordinates, q);
   const bool shot = solution.has_value();
   Eigen::VectorXd force, trialForce;
   double residual_N = problem.forces(q, force);
@@ -234,6 +264,7 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   Dynamics dynamics(model, model.ocean.withoutWaves());
   const std::vector<double> firstLoading(model.elementCount(), 0.0);
   result.frame = captureFrame(dynamics, 0.0, result.state.y, firstLoading);
+  if (model.hasSinker) result.sinker = sinkerHolding(model, result.state.y);
   result.state.maxStrain.resize(model.elementCount());
   for (int e = 0; e < model.elementCount(); ++e) result.state.maxStrain[e] = std::max(0.0, result.frame.elementStrain[e]);
   return result;

@@ -1,6 +1,8 @@
 // Static equilibrium in the mean current, waves off: the start of every dynamic run.
 #pragma once
 
+#include <optional>
+
 #include "core/frame.hpp"
 #include "core/model/model.hpp"
 #include "core/model/state.hpp"
@@ -20,6 +22,16 @@ struct StaticsSettings {
 // (B_Z H_b), and the net weights of the elements and clumps.
 double staticForceScale_N(const Model& model);
 
+// Whether the bed holds a sinker in the statics: the horizontal pull its base must carry
+// against the friction mu N the bed can give under the normal force N (its submerged weight
+// less the line's upward pull). The sinker drags when pull_N > capacity_N.
+struct SinkerHolding {
+  double pull_N = 0.0;
+  double bedForce_N = 0.0;   // N
+  double capacity_N = 0.0;   // mu N
+  bool holds = true;
+};
+
 struct StaticsResult {
   bool converged = false;
   int iterations = 0;
@@ -27,6 +39,7 @@ struct StaticsResult {
   double tolerance_N = 0.0;  // what residual_N had to reach (StaticsSettings)
   State state;              // zero velocities; maxStrain = the static strains (first loading)
   Frame frame;              // the equilibrium profile and tensions
+  std::optional<SinkerHolding> sinker;  // with a sinker
 };
 
 // Solves on the virgin (first-loading) curve, then sets each element's strain memory to its
