@@ -201,6 +201,37 @@ const BadScene kBadScenes[] = {
      "2:20: error: current.profile: expected one of uniform, power, table, found 'powr' (did you mean 'power'?)"},
     {"SeabedFrictionMustNotBeNegative", "name: t\nseabed: {friction: -1}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
      "2:20: error: seabed.friction: expected a value >= 0, found -1"},
+    // The seabed's stiffness per node or per unit area, never both; its damping likewise.
+    {"SeabedStiffnessGivenTwice", "name: t\nseabed: {stiffness_N_m: 1.0e5, stiffness_Pa_m: 3.0e6}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:10: error: key 'stiffness_N_m' does not apply in seabed: the stiffness is already given per unit area "
+     "(stiffness_Pa_m); give one of the two"},
+    {"SeabedDampingPerAreaNeedsAStiffnessPerArea", "name: t\nseabed: {damping_Pa_s_m: 3.0e5}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:10: error: key 'damping_Pa_s_m' does not apply in seabed: a damping per unit area goes with a stiffness per "
+     "unit area (stiffness_Pa_m); with stiffness_N_m give damping_ratio"},
+    {"SeabedDampingGivenTwice",
+     "name: t\nseabed: {stiffness_Pa_m: 3.0e6, damping_ratio: 0.5, damping_Pa_s_m: 3.0e5}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:53: error: key 'damping_Pa_s_m' does not apply in seabed: the damping is already given as a share of critical "
+     "(damping_ratio); give one of the two"},
+    {"SeabedStiffnessPerAreaMustNotBeNegative", "name: t\nseabed: {stiffness_Pa_m: -3}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:26: error: seabed.stiffness_Pa_m: expected a value >= 0, found -3"},
+    // A sinker's keys, where they apply and what they must be.
+    {"FixedAnchorHasNoMass", "name: t\nanchor: {type: fixed, mass_kg: 2000}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:23: error: key 'mass_kg' does not apply in anchor: a 'fixed' anchor is a point; the block's keys are for "
+     "'type: sinker'"},
+    {"SinkerNeedsItsMass", "name: t\nanchor: {type: sinker, friction: 0.6}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:9: error: missing required key 'mass_kg' in anchor"},
+    {"SinkerHeavierThanWater", "name: t\nanchor: {type: sinker, mass_kg: 500, friction: 0.6, specific_gravity: 0.9}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:71: error: anchor.specific_gravity: expected a specific gravity > 1 (a sinker heavier than the water), found 0.9"},
+    {"SinkerFootprintNeedsAPerAreaSeabed",
+     "name: t\nanchor: {type: sinker, mass_kg: 500, friction: 0.6, footprint_m2: 1.2}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:67: error: anchor.footprint_m2: does not apply: the seabed's stiffness is per node (seabed.stiffness_N_m), and "
+     "the sinker, one node, gets that spring; give seabed.stiffness_Pa_m for a contact per unit area"},
+    {"SinkerOnAPerAreaSeabedNeedsItsFootprint",
+     "name: t\nseabed: {stiffness_Pa_m: 3.0e6}\nanchor: {type: sinker, mass_kg: 500, friction: 0.6}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "3:9: error: anchor.footprint_m2: expected the sinker's base area > 0: the seabed's stiffness is per unit area "
+     "(seabed.stiffness_Pa_m) and acts on it"},
+    {"UnknownAnchorTypeSuggests", "name: t\nanchor: {type: sinkr}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "2:16: error: anchor.type: expected one of fixed, sinker, found 'sinkr' (did you mean 'sinker'?)"},
     {"WaveDirectionMustBeFinite", "name: t\nwaves: {direction_deg: .nan}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
      "2:24: error: waves.direction_deg: expected a finite number, found '.nan'"},
 };
