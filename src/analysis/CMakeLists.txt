@@ -19,11 +19,13 @@ target_link_libraries(buoysim_analysis_base PRIVATE buoysim_options PkgConfig::F
 # Over a run's frames: the frames a window of time holds (one rule, time_window.hpp), picked
 # at given times (time_cursor) or kept (frame_track), and the accumulators for figures and
 # sweeps: statistics per element, mean profile (in its plane), buoy track, envelope and
-# tension traces. Plain data in, plain data out (no plotting).
+# tension traces; a sinker's drag, displacement and lift-off (sinker_track). Plain data in,
+# plain data out (no plotting).
 add_library(buoysim_analysis STATIC
   frame_track.cpp
   time_cursor.cpp
   run_analysis.cpp
+  sinker_track.cpp
 )
 target_include_directories(buoysim_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_analysis PUBLIC buoysim_analysis_base buoysim_core PRIVATE buoysim_options)

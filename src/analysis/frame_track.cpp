@@ -25,6 +25,8 @@ bool FrameTrack::add(const Frame& frame) {
   buoyX_m_.push_back(frame.nodeX_m.front());
   buoyY_m_.push_back(frame.nodeY_m.front());
   buoyZ_m_.push_back(frame.nodeZ_m.front());
+  bottomX_m_.push_back(frame.nodeX_m.back());
+  bottomY_m_.push_back(frame.nodeY_m.back());
   return true;
 }
 

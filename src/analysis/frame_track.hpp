@@ -1,8 +1,8 @@
 // The frames of a run that a time window holds, kept frame after frame as plain numbers: the
-// time, the top and anchor tensions, the top node's position (the buoy's, or the fairlead's)
-// and, when asked, every node's position. The one frame collector behind the run's analysis
-// (its traces, the buoy's track, the frames of the envelope) and the video's preview pass
-// (report/report_preview).
+// time, the top and anchor tensions, the top node's position (the buoy's, or the fairlead's),
+// the bottom node's horizontal position (a sinker's track) and, when asked, every node's
+// position. The one frame collector behind the run's analysis (its traces, the buoy's track,
+// the frames of the envelope) and the video's preview pass (report/report_preview).
 #pragma once
 
 #include <cstddef>
@@ -34,6 +34,9 @@ class FrameTrack {
   const std::vector<double>& buoyX_m() const { return buoyX_m_; }
   const std::vector<double>& buoyY_m() const { return buoyY_m_; }
   const std::vector<double>& buoyZ_m() const { return buoyZ_m_; }
+  // Node n (X, Y): a sinker's track; a fixed anchor's stays put.
+  const std::vector<double>& bottomX_m() const { return bottomX_m_; }
+  const std::vector<double>& bottomY_m() const { return bottomY_m_; }
   // With keepNodes: nodeCount() values per frame, frame after frame; empty otherwise.
   std::size_t nodeCount() const { return nodeCount_; }
   const std::vector<double>& nodeX_m() const { return nodeX_m_; }
@@ -50,6 +53,8 @@ class FrameTrack {
   std::vector<double> buoyX_m_;
   std::vector<double> buoyY_m_;
   std::vector<double> buoyZ_m_;
+  std::vector<double> bottomX_m_;
+  std::vector<double> bottomY_m_;
   std::vector<double> nodeX_m_;
   std::vector<double> nodeY_m_;
   std::vector<double> nodeZ_m_;

@@ -1,9 +1,9 @@
 // What the figures of one run need, accumulated frame by frame (a FrameSink): tension
 // statistics per element over the analysis window (the range graph), the time-averaged
-// node positions (the mean profile), the buoy's track (the watch circle), the envelope of
-// the profiles over the last wave period of the window, and the top and anchor tension
-// traces of the whole run. The profiles are drawn in the vertical plane through the anchor
-// and the buoy's mean position (analysis/profile_plane.hpp): planeProfile().
+// node positions (the mean profile), the buoy's and a sinker's tracks (the watch circle), the
+// envelope of the profiles over the last wave period of the window, and the top and anchor
+// tension traces of the whole run. The profiles are drawn in the vertical plane through the
+// anchor and the buoy's mean position (analysis/profile_plane.hpp): planeProfile().
 #pragma once
 
 #include <cstddef>
@@ -95,6 +95,9 @@ class RunAnalysis {
   const std::vector<double>& trackTime_s() const { return track_.time_s(); }
   const std::vector<double>& trackX_m() const { return track_.buoyX_m(); }
   const std::vector<double>& trackY_m() const { return track_.buoyY_m(); }
+  // The bottom node's (node n) over the same samples: a sinker's track.
+  const std::vector<double>& bottomTrackX_m() const { return track_.bottomX_m(); }
+  const std::vector<double>& bottomTrackY_m() const { return track_.bottomY_m(); }
 
   const MooringSite& site() const { return site_; }
   // The plane through the anchor and the buoy's mean position (+X, or the site's fallback,

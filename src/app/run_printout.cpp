@@ -3,13 +3,52 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/simulation.hpp"
 #include "analysis/statistics.hpp"
+#include "plot/units.hpp"
 #include "study/statics_report.hpp"
 
 namespace buoysim::app {
+
+namespace {
+
+// "0.149 kN", "1.23 kN", "11.4 kN", "123 kN": three figures or whole kilonewtons.
+std::string kilonewtonsText(double force_N) {
+  const double force_kN = kilonewtonsFromNewtons(force_N);
+  const double size_kN = std::abs(force_kN);
+  const int decimals = size_kN >= 100.0 ? 0 : size_kN >= 10.0 ? 1 : size_kN >= 1.0 ? 2 : 3;
+  return fmt::format("{:.{}f} kN", force_kN, decimals);
+}
+
+// Whether the bed holds the sinker against the line's pull in the statics (mu N its limit).
+std::string sinkerHoldingText(const SinkerHolding& holding) {
+  const std::string pull = kilonewtonsText(holding.pull_N), capacity = kilonewtonsText(holding.capacity_N);
+  if (holding.holds)
+    return fmt::format("holds, pull {} of its {} friction capacity (mu N, N = {})", pull, capacity,
+                       kilonewtonsText(holding.bedForce_N));
+  if (holding.bedForce_N == 0.0)
+    return fmt::format("would drag: the line lifts it off the bed (N = 0), nothing holds its pull of {}", pull);
+  return fmt::format("would drag: pull {} exceeds its friction capacity {} by {} (mu N, N = {})", pull, capacity,
+                     kilonewtonsText(holding.pull_N - holding.capacity_N), kilonewtonsText(holding.bedForce_N));
+}
+
+// How far the sinker slid and strayed over the run, and how often the line lifted it off.
+void printSinkerRun(const nlohmann::json& sinker) {
+  if (sinker["drag_distance_m"].is_null()) return;  // no frame recorded
+  fmt::print("  sinker: dragged {:.3g} m over the run", sinker["drag_distance_m"].get<double>());
+  if (!sinker["window_drag_distance_m"].is_null())
+    fmt::print(" ({:.3g} m in the analysis window)", sinker["window_drag_distance_m"].get<double>());
+  fmt::print(", at most {:.3g} m from its static place (t = {:.2f} s)", sinker["max_displacement_m"].get<double>(),
+             sinker["max_displacement_time_s"].get<double>());
+  if (!sinker["lifted_fraction"].is_null())
+    fmt::print("; off the bed in {:.1f} % of the window's samples", 100.0 * sinker["lifted_fraction"].get<double>());
+  fmt::print("\n");
+}
+
+}  // namespace
 
 void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics) {
   const Frame& frame = statics.frame;
@@ -23,6 +62,7 @@ void printStatics(const SceneDef& scene, const Model& model, const StaticsResult
   fmt::print("  top tension     {:10.1f} N  {:8.1f} lbf\n", frame.topTension_N(), toPoundsForce(frame.topTension_N()));
   fmt::print("  anchor tension  {:10.1f} N  {:8.1f} lbf\n", frame.anchorTension_N(),
              toPoundsForce(frame.anchorTension_N()));
+  if (statics.sinker) fmt::print("  sinker: {}\n", sinkerHoldingText(*statics.sinker));
   const HorizontalOffset offset = horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(),
                                                    frame.nodeY_m.front() - model.anchor_m.y());
   if (model.prescribedTop()) {
@@ -72,6 +112,7 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
     fmt::print("  max utilisation T/B_s = {:.3f}\n", summary["max_utilisation"].get<double>());
   else  // chain and wire segments carry EA, not a breaking strength: no utilisation to give
     fmt::print("  max utilisation T/B_s: none (no segment has a breaking strength)\n");
+  if (summary.contains("sinker")) printSinkerRun(summary["sinker"]);
   for (const auto& warning : summary["warnings"]) fmt::print("  WARNING: {}\n", warning.get<std::string>());
   fmt::print("wrote {}/timeseries.csv, nodes.csv, summary.json\n", outputDir.string());
 }

@@ -13,11 +13,12 @@
 
 namespace buoysim::app {
 
-// The static equilibrium: convergence, top and anchor tension, the buoy's offset or the
-// fairlead's load.
+// The static equilibrium: convergence, top and anchor tension, whether the bed holds a
+// sinker, the buoy's offset or the fairlead's load.
 void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics);
 
-// The one-screen summary of a recorded run (its summary.json).
+// The one-screen summary of a recorded run (its summary.json), with a sinker's drag and
+// largest displacement.
 void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir);
 
 // The frames drawn, their size and speed, and the files written.

@@ -20,6 +20,8 @@ constexpr int kTrackSlot = colour_slot::kFamilyFirst;     // blue
 constexpr std::size_t kWaveColour = 1;                    // family orange
 constexpr std::size_t kCurrentColour = 2;                 // family bluish green
 constexpr int kMeanSlot = colour_slot::kFamilyFirst + 3;  // reddish purple
+constexpr int kSinkerSlot = colour_slot::kFamilyFirst + 5;  // vermillion
+constexpr double kSinkerMarkScale = 0.8;  // its start and end marks, beside the anchor's square
 constexpr double kTrackWidth = 0.4;  // of the style's line width: a dense track stays legible
 constexpr double kCircleWidth = 0.8;
 constexpr int kCircleSegments = 360;
@@ -68,6 +70,10 @@ void validate(const WatchCircleFigure& figure) {
   if (n == 0 || figure.x_m.size() != n || figure.y_m.size() != n) {
     throw std::invalid_argument("watch circle figure: need >= 1 time and one x and y per time");
   }
+  if (figure.sinkerY_m.size() != figure.sinkerX_m.size() ||
+      (!figure.sinkerX_m.empty() && figure.sinkerX_m.size() != n)) {
+    throw std::invalid_argument("watch circle figure: a sinker's track needs one x and y per time");
+  }
   if (figure.circle.samples != static_cast<long long>(n)) {
     throw std::invalid_argument("watch circle figure: the circle was computed from " +
                                 std::to_string(figure.circle.samples) + " samples, the track has " +
@@ -84,10 +90,20 @@ void validate(const WatchCircleFigure& figure) {
   }
 }
 
+bool hasSinker(const WatchCircleFigure& figure) { return !figure.sinkerX_m.empty(); }
+
 CsvTable trackTable(const WatchCircleFigure& figure) {
-  CsvTable table({{"time_s", "s"}, {"x_north_m", "m"}, {"y_east_m", "m"}});
+  std::vector<CsvColumn> columns = {{"time_s", "s"}, {"x_north_m", "m"}, {"y_east_m", "m"}};
+  if (hasSinker(figure)) {
+    columns.insert(columns.end(), {{"sinker_x_north_m", "m"}, {"sinker_y_east_m", "m"}});
+  }
+  CsvTable table(std::move(columns));
+  std::vector<double> row;
   for (std::size_t i = 0; i < figure.time_s.size(); ++i) {
-    const double row[] = {figure.time_s[i], figure.x_m[i], figure.y_m[i]};
+    row = {figure.time_s[i], figure.x_m[i], figure.y_m[i]};
+    if (hasSinker(figure)) {
+      row.insert(row.end(), {figure.sinkerX_m[i], figure.sinkerY_m[i]});
+    }
     table.addNumericRow(row);
   }
   return table;
@@ -133,6 +149,13 @@ std::vector<LegendEntry> legendOf(const WatchCircleFigure& figure, const FigureS
                 kCircleWidth * style.lineWidth),
       lineEntry("Max. distance from the anchor, " + metresText(c.maxDistance_m), colour_slot::kInk,
                 kCircleWidth * style.lineWidth, line_style::kLongDash)};
+  if (hasSinker(figure)) {  // after the buoy's track
+    entries.insert(
+        entries.begin() + 2,
+        {lineEntry("Sinker track", kSinkerSlot, kCircleWidth * style.lineWidth),
+         symbolEntry("Sinker at the start", kSinkerSlot, marker::kOpenDiamond, kSinkerMarkScale),
+         symbolEntry("Sinker at the end", kSinkerSlot, marker::kDiamond, kSinkerMarkScale)});
+  }
   if (figure.waveDirection_deg) {
     entries.push_back(lineEntry("Waves → " + degreesText(*figure.waveDirection_deg),
                                 palette::familySlot(kWaveColour), style.lineWidth));
@@ -179,8 +202,8 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
   PlanLayout layout;
   layout.heading = planHeading(style);
   // A square frame, top left: the circle about the anchor fills it.
-  layout.axes = planAxes(style, {padded(rangeOf({east, figure.y_m}), 0.06),
-                                 padded(rangeOf({north, figure.x_m}), 0.06),
+  layout.axes = planAxes(style, {padded(rangeOf({east, figure.y_m, figure.sinkerY_m}), 0.06),
+                                 padded(rangeOf({north, figure.x_m, figure.sinkerX_m}), 0.06),
                                  {},
                                  legend_px,
                                  layout.heading.top_px});
@@ -308,6 +331,16 @@ void drawTrack(PlotStream& stream, const WatchCircleFigure& figure, const Polyli
   drawMarkers(stream, meanEast, meanNorth, marker::kCircle, kMeanSlot, meanMarkerScale);
 }
 
+// A sinker's track, over the anchor's square it starts on, and its first and last place.
+void drawSinkerTrack(PlotStream& stream, const WatchCircleFigure& figure) {
+  drawPolyline(stream, figure.sinkerY_m, figure.sinkerX_m, kSinkerSlot,
+               kCircleWidth * stream.style().lineWidth);
+  const double startEast[] = {figure.sinkerY_m.front()}, startNorth[] = {figure.sinkerX_m.front()};
+  drawMarkers(stream, startEast, startNorth, marker::kOpenDiamond, kSinkerSlot, kSinkerMarkScale);
+  const double endEast[] = {figure.sinkerY_m.back()}, endNorth[] = {figure.sinkerX_m.back()};
+  drawMarkers(stream, endEast, endNorth, marker::kDiamond, kSinkerSlot, kSinkerMarkScale);
+}
+
 // The track, its mean and its 95 % circle about the mean, on a white card over the plot.
 void drawZoom(PlotStream& stream, const Zoom& zoom, const WatchCircleFigure& figure) {
   plstream& pls = stream.pls();
@@ -390,6 +423,7 @@ void draw(PlotStream& stream, const WatchCircleFigure& figure) {
   const double anchorEast[] = {figure.anchorY_m}, anchorNorth[] = {figure.anchorX_m};
   drawMarkers(stream, anchorEast, anchorNorth, marker::kSquare, colour_slot::kInk);
   drawTrack(stream, figure, circleAbout(figure.anchorX_m, figure.anchorY_m, c.maxDistance_m), 1.0);
+  if (hasSinker(figure)) drawSinkerTrack(stream, figure);
   finishAxes(stream, spec);
   if (const std::optional<Zoom> zoom = zoomOf(spec, figure)) drawZoom(stream, *zoom, figure);
 

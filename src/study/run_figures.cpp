@@ -195,6 +195,10 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   watch.anchorX_m = model.anchor_m.x();
   watch.anchorY_m = model.anchor_m.y();
   watch.circle = computeWatchCircle(watch.time_s, watch.x_m, watch.y_m, watch.anchorX_m, watch.anchorY_m);
+  if (model.hasSinker) {
+    watch.sinkerX_m = analysis.bottomTrackX_m();
+    watch.sinkerY_m = analysis.bottomTrackY_m();
+  }
   watch.waveDirection_deg = directions.waves_deg;
   watch.currentDirection_deg = directions.surfaceCurrent_deg;
   append(images, writeWatchCircleFigure({directory, kWatchCircleFigureName, {}}, watch));

@@ -22,6 +22,9 @@ std::vector<CsvColumn> timeseriesColumns(const Model& model, bool elementTension
   if (!fairlead) columns.push_back({"buoy_draft", "m"});
   columns.insert(columns.end(), {{"surface_elevation", "m"}, {"top_tension", "N"}, {"anchor_tension", "N"}});
   if (fairlead) columns.insert(columns.end(), {{"fairlead_fx", "N"}, {"fairlead_fy", "N"}, {"fairlead_fz_down", "N"}});
+  if (model.hasSinker)
+    columns.insert(columns.end(), {{"sinker_x", "m"}, {"sinker_y", "m"}, {"sinker_z_down", "m"},
+                                   {"sinker_drag_distance", "m"}, {"sinker_bed_force", "N"}});
   if (elementTensions)
     for (int e = 0; e < model.elementCount(); ++e) columns.push_back({fmt::format("tension_e{}", e), "N"});
   return columns;
@@ -113,28 +116,52 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
   const Frame& frame = statics.frame;
   const HorizontalOffset offset =
       horizontalOffset(frame.nodeX_m.front() - model.anchor_m.x(), frame.nodeY_m.front() - model.anchor_m.y());
-  return {{"converged", statics.converged},
-          {"iterations", statics.iterations},
-          {"residual_N", statics.residual_N},
-          {"tolerance_N", statics.tolerance_N},
-          {"top_tension_N", frame.topTension_N()},
-          {"top_tension_lbf", toPoundsForce(frame.topTension_N())},
-          {"anchor_tension_N", frame.anchorTension_N()},
-          {"anchor_tension_lbf", toPoundsForce(frame.anchorTension_N())},
-          {"buoy_offset_m", offset.distance_m},
-          {"buoy_bearing_deg", offset.bearing_deg},
-          {"buoy_x_m", frame.nodeX_m.front()},
-          {"buoy_y_m", frame.nodeY_m.front()},
-          {"buoy_draft_m", frame.buoyDraft_m},
-          {"elements", model.elementCount()},
-          {"fairlead_force_N", fairleadForceJson(model, frame)},
-          {"problem", staticsProblemJson(staticsProblem(model, statics))}};
+  nlohmann::json json = {{"converged", statics.converged},
+                         {"iterations", statics.iterations},
+                         {"residual_N", statics.residual_N},
+                         {"tolerance_N", statics.tolerance_N},
+                         {"top_tension_N", frame.topTension_N()},
+                         {"top_tension_lbf", toPoundsForce(frame.topTension_N())},
+                         {"anchor_tension_N", frame.anchorTension_N()},
+                         {"anchor_tension_lbf", toPoundsForce(frame.anchorTension_N())},
+                         {"buoy_offset_m", offset.distance_m},
+                         {"buoy_bearing_deg", offset.bearing_deg},
+                         {"buoy_x_m", frame.nodeX_m.front()},
+                         {"buoy_y_m", frame.nodeY_m.front()},
+                         {"buoy_draft_m", frame.buoyDraft_m},
+                         {"elements", model.elementCount()},
+                         {"fairlead_force_N", fairleadForceJson(model, frame)},
+                         {"problem", staticsProblemJson(staticsProblem(model, statics))}};
+  if (statics.sinker) json["sinker"] = sinkerHoldingJson(*statics.sinker);
+  return json;
+}
+
+nlohmann::json sinkerHoldingJson(const SinkerHolding& holding) {
+  return {{"pull_N", holding.pull_N},
+          {"capacity_N", holding.capacity_N},
+          {"bed_force_N", holding.bedForce_N},
+          {"holds", holding.holds}};
+}
+
+nlohmann::json sinkerJson(const StaticsResult& statics, const SinkerMotion& motion) {
+  const nlohmann::json none;  // a value of the run, or of the window, without a frame in it
+  const bool run = motion.frames > 0, window = motion.windowSamples > 0;
+  const auto& p = motion.finalPosition_m;
+  return {{"statics", statics.sinker ? sinkerHoldingJson(*statics.sinker) : none},
+          {"drag_distance_m", run ? nlohmann::json(motion.dragDistance_m) : none},
+          {"max_displacement_m", run ? nlohmann::json(motion.maxDisplacement_m) : none},
+          {"max_displacement_time_s", run ? nlohmann::json(motion.maxDisplacementTime_s) : none},
+          {"final_position_m", run ? nlohmann::json{p[0], p[1], p[2]} : none},
+          {"samples", motion.windowSamples},
+          {"window_drag_distance_m", window ? nlohmann::json(motion.windowDragDistance_m) : none},
+          {"lifted_fraction", window ? nlohmann::json(motion.liftedFraction) : none}};
 }
 
 RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, const Model& model,
                          const std::filesystem::path& outputDir)
     : scene_(scene), scenePath_(scenePath), model_(model), outputDir_(outputDir), grid_(outputGrid(scene.simulation)) {
   window_.samples = FrameTrack(TimeWindow{scene.simulation.analysis_start_s, scene.simulation.duration_s});
+  if (model.hasSinker) sinker_.emplace(window_.samples.window());
   if (outputDir_.empty()) return;
   ensureDirectory(outputDir_);
   timeseries_ = std::make_unique<CsvWriter>(outputDir_ / "timeseries.csv",
@@ -148,6 +175,7 @@ void RunRecorder::record(const Frame& frame) {
   if (!grid_.take(frame.time_s)) return;
 
   if (timeseries_) writeRows(frame);
+  if (sinker_) sinker_->add(frame);
   if (window_.samples.add(frame)) {
     window_.top_N.add(frame.topTension_N());
     window_.anchor_N.add(frame.anchorTension_N());
@@ -176,6 +204,9 @@ void RunRecorder::writeRows(const Frame& frame) {
   if (!fairlead) row_.push_back(frame.buoyDraft_m);
   row_.insert(row_.end(), {frame.surfaceElevation_m, frame.topTension_N(), frame.anchorTension_N()});
   if (fairlead) row_.insert(row_.end(), frame.fairleadForce_N.begin(), frame.fairleadForce_N.end());
+  if (model_.hasSinker)
+    row_.insert(row_.end(), {frame.nodeX_m.back(), frame.nodeY_m.back(), frame.nodeZ_m.back(),
+                             frame.sinkerDragDistance_m, frame.sinkerBedForce_N});
   if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
   timeseries_->writeRow(row_);
 
@@ -228,6 +259,10 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
       {"watch_circle", watchCircleJson(model_, window_)},
       {"max_utilisation", maxUtilisation_},
       {"warnings", warnings}};
+  if (sinker_) {
+    const Frame& rest = statics.frame;  // the sinker's static place: the last node
+    summary["sinker"] = sinkerJson(statics, sinker_->motion(rest.nodeX_m.back(), rest.nodeY_m.back()));
+  }
   addAdjustmentsTo(summary, adjustments);
   if (!outputDir_.empty()) writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
   return summary;

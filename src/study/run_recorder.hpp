@@ -1,5 +1,7 @@
 // Records a dynamic run into output/<scene>/: timeseries.csv, nodes.csv and, at the end,
-// summary.json, plus the top- and anchor-tension statistics over the analysis window.
+// summary.json, plus the top- and anchor-tension statistics over the analysis window. With a
+// sinker, its position, drag distance and bed force in timeseries.csv, and its motion and
+// holding in summary.json ("sinker").
 // Frames not on the time-series grid (e.g. extra video frames) are ignored. With an empty
 // output folder it writes no file and keeps the statistics only (the runs of `fit`).
 #pragma once
@@ -7,6 +9,7 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -18,6 +21,7 @@
 #include "core/simulation.hpp"
 #include "core/statics/statics.hpp"
 #include "analysis/frame_track.hpp"
+#include "analysis/sinker_track.hpp"
 #include "analysis/statistics.hpp"
 #include "analysis/time_cursor.hpp"
 #include "io/csv_writer.hpp"
@@ -80,13 +84,22 @@ class RunRecorder {
   std::unique_ptr<CsvWriter> nodes_;
   std::vector<double> row_;
   TensionWindowStatistics window_;
+  std::optional<SinkerTrack> sinker_;  // with a sinker: every frame of the grid
   double maxUtilisation_ = 0.0;    // largest T / B_s of any synthetic element at any sample
   double maxUtilisationTime_s_ = 0.0;
   int maxUtilisationElement_ = -1;
 };
 
-// JSON of the static equilibrium (shared by `statics` and the run summary).
+// JSON of the static equilibrium (shared by `statics` and the run summary); with a sinker,
+// "sinker": sinkerHoldingJson.
 nlohmann::json staticsJson(const Model& model, const StaticsResult& statics);
+// Whether the bed holds a sinker in the statics: pull_N, capacity_N (mu N), bed_force_N (N), holds.
+nlohmann::json sinkerHoldingJson(const SinkerHolding& holding);
+// A sinker's run: drag_distance_m (in all, at the last frame), window_drag_distance_m,
+// max_displacement_m (horizontal, from its static place, over the run) and its time,
+// final_position_m [X, Y, Z down], samples and lifted_fraction of the window (null without a
+// window sample), and its holding in the statics ("statics": sinkerHoldingJson).
+nlohmann::json sinkerJson(const StaticsResult& statics, const SinkerMotion& motion);
 // The buoy's watch circle over the window: largest distance from the anchor, mean offset
 // (distance, bearing) and the radius about the mean position holding 95 % of the samples.
 nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window);

@@ -1,12 +1,15 @@
 // The one rule for windows of time: inclusive ends with one tolerance, the cursor that picks
 // frames at wanted times, the merge of the output grid with a video's times, and the frame
-// collector behind the run's analysis and the video's preview.
+// collector behind the run's analysis and the video's preview; a sinker's motion over a run.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include "analysis/frame_track.hpp"
+#include "analysis/sinker_track.hpp"
 #include "analysis/time_cursor.hpp"
 #include "analysis/time_window.hpp"
 
@@ -90,6 +93,8 @@ TEST(FrameTrack, KeepsTheFramesOfItsWindow) {
   EXPECT_EQ(track.buoyX_m(), (std::vector<double>{10.0, 20.0}));
   EXPECT_EQ(track.buoyY_m(), (std::vector<double>{-1.0, -2.0}));
   EXPECT_EQ(track.buoyZ_m(), (std::vector<double>{0.0, 0.0}));
+  EXPECT_EQ(track.bottomX_m(), (std::vector<double>{12.0, 22.0}));  // node n: a sinker's track
+  EXPECT_EQ(track.bottomY_m(), (std::vector<double>{-1.0, -2.0}));
   EXPECT_TRUE(track.nodeX_m().empty()) << "the top node only unless asked";
 }
 
@@ -104,6 +109,44 @@ TEST(FrameTrack, KeepsEveryNodeFrameAfterFrameWhenAsked) {
   Frame withoutY = frameAt(4.0);
   withoutY.nodeY_m.clear();
   EXPECT_THROW(track.add(withoutY), std::invalid_argument);
+}
+
+// A sinker (the last node) 5 m from its static place at t = 1 s, dragged 0.25 m within the
+// window of t = 2-4 s, lifted off the bed at t = 3 s in it and at t = 5 s after it.
+TEST(SinkerTrack, DragAndLiftOverTheWindowAndDisplacementOverTheRun) {
+  const struct {
+    double time_s, x_m, y_m, dragDistance_m, bedForce_N;
+  } samples[] = {{0.0, 1.0, 2.0, 0.0, 900.0}, {1.0, 4.0, 6.0, 0.1, 800.0},  // 5 m away at t = 1
+                 {2.0, 1.5, 2.0, 0.5, 700.0}, {3.0, 1.75, 2.0, 0.75, 0.0},
+                 {4.0, 1.75, 2.0, 0.75, 600.0}, {5.0, 1.75, 2.0, 0.9, 0.0}};
+  SinkerTrack track(TimeWindow{2.0, 4.0});
+  for (const auto& sample : samples) {
+    Frame frame = frameAt(sample.time_s);
+    frame.nodeX_m.back() = sample.x_m;
+    frame.nodeY_m.back() = sample.y_m;
+    frame.nodeZ_m.back() = 60.1;
+    frame.sinkerDragDistance_m = sample.dragDistance_m;
+    frame.sinkerBedForce_N = sample.bedForce_N;
+    track.add(frame);
+  }
+  const SinkerMotion motion = track.motion(1.0, 2.0);
+  EXPECT_EQ(motion.frames, 6);
+  EXPECT_EQ(motion.dragDistance_m, 0.9) << "the last frame's";
+  EXPECT_EQ(motion.maxDisplacement_m, 5.0);
+  EXPECT_EQ(motion.maxDisplacementTime_s, 1.0);
+  EXPECT_EQ(motion.finalPosition_m, (std::array<double, 3>{1.75, 2.0, 60.1}));
+  EXPECT_EQ(motion.windowSamples, 3);
+  EXPECT_EQ(motion.windowDragDistance_m, 0.75 - 0.5) << "t = 4 s less t = 2 s";
+  EXPECT_DOUBLE_EQ(motion.liftedFraction, 1.0 / 3.0) << "off the bed at t = 3 s; t = 5 s is after the window";
+  EXPECT_EQ(track.motion(1.75, 2.0).maxDisplacement_m, std::hypot(4.0 - 1.75, 4.0));
+
+  Frame withoutZ = frameAt(6.0);
+  withoutZ.nodeZ_m.pop_back();
+  EXPECT_THROW(track.add(withoutZ), std::invalid_argument);
+  const SinkerMotion none = SinkerTrack(TimeWindow{10.0, 20.0}).motion(0.0, 0.0);
+  EXPECT_EQ(none.frames, 0);
+  EXPECT_EQ(none.windowSamples, 0);
+  EXPECT_EQ(none.liftedFraction, 0.0);
 }
 
 }  // namespace

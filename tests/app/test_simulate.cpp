@@ -1,12 +1,20 @@
-// The simulate pipeline end to end: outputs, their format, and determinism.
+// The simulate pipeline end to end: outputs, their format, and determinism; a sinker's
+// columns, summary and printout checked against the files and the statics' own balance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "app/run_printout.hpp"
 #include "app/simulate_command.hpp"
 #include "study/recorded_run.hpp"
 #include "study/run_start.hpp"
@@ -125,6 +133,227 @@ TEST(Simulate, ElementTensionsAreWrittenOnRequest) {
   std::getline(in, header);
   EXPECT_NE(header.find("tension_e0,"), std::string::npos);
   EXPECT_NE(header.find("tension_e39"), std::string::npos);
+}
+
+// A CSV with a header and a units line, its data as numbers, columns by name.
+struct Table {
+  std::vector<std::string> names, units;
+  std::vector<std::vector<double>> rows;
+
+  std::size_t index(const std::string& name) const {
+    const auto found = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(found, names.end()) << "no column " << name;
+    return static_cast<std::size_t>(found - names.begin());
+  }
+  std::vector<double> column(const std::string& name) const {
+    const std::size_t c = index(name);
+    std::vector<double> values;
+    for (const auto& row : rows) values.push_back(row.at(c));
+    return values;
+  }
+};
+
+Table readTable(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  Table table;
+  std::getline(in, line);
+  table.names = csvFields(line);
+  std::getline(in, line);
+  table.units = csvFields(line);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (const std::string& field : csvFields(line)) row.push_back(std::stod(field));
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+nlohmann::json readSummary(const ShortRun& run) {
+  return nlohmann::json::parse(readFile(run.dir / "summary.json"));
+}
+
+// A 2 t concrete block (N ~ 11.4 kN, mu N ~ 8 kN) under the paper's line, which pulls it with
+// ~0.12 kN: it holds. A 100 kg one with mu = 0.2 (mu N ~ 0.1 kN) is dragged.
+const std::vector<std::string> kHeldSinker = {"anchor.type=sinker", "anchor.mass_kg=2000", "anchor.friction=0.7"};
+const std::vector<std::string> kDraggedSinker = {"anchor.type=sinker", "anchor.mass_kg=100", "anchor.friction=0.2"};
+
+const std::vector<std::string> kSinkerColumns = {"sinker_x", "sinker_y", "sinker_z_down", "sinker_drag_distance",
+                                                 "sinker_bed_force"};
+
+// The sinker (the last node) of every row of nodes.csv, and its largest horizontal distance
+// from a place.
+struct NodesTrack {
+  std::vector<double> x_m, y_m, z_m;
+  double maxDistanceFrom(double x0_m, double y0_m) const {
+    double largest_m = 0.0;
+    for (std::size_t i = 0; i < x_m.size(); ++i)
+      largest_m = std::max(largest_m, std::hypot(x_m[i] - x0_m, y_m[i] - y0_m));
+    return largest_m;
+  }
+};
+NodesTrack lastNodeOf(const Table& nodes, int lastNode) {
+  return {nodes.column(fmt::format("x_{}", lastNode)), nodes.column(fmt::format("y_{}", lastNode)),
+          nodes.column(fmt::format("z_down_{}", lastNode))};
+}
+
+TEST(Simulate, FixedAnchorWritesNoSinkerColumnsOrKeys) {
+  const ShortRun run = runPaperScene("fixed_anchor");
+  const Table series = readTable(run.dir / "timeseries.csv");
+  for (const std::string& name : series.names) EXPECT_EQ(name.find("sinker"), std::string::npos) << name;
+  const nlohmann::json summary = readSummary(run);
+  EXPECT_FALSE(summary.contains("sinker"));
+  EXPECT_FALSE(summary["statics"].contains("sinker"));
+  EXPECT_EQ(summary["statics"].dump().find("sinker"), std::string::npos);
+}
+
+// Held far below mu N: not a millimetre of drag, never off the bed, and only the bed spring's
+// give (~1 mm for 0.1 kN on its 1e5 N/m) as the waves tug.
+TEST(Simulate, HeldSinkerWritesItsColumnsAndStaysPut) {
+  const ShortRun run = runPaperScene("sinker_held", kHeldSinker);
+  ASSERT_EQ(run.run.result.status, RunStatus::Completed) << run.run.result.failure;
+  const Table series = readTable(run.dir / "timeseries.csv");
+  const std::vector<std::string> tail(series.names.end() - 5, series.names.end());
+  EXPECT_EQ(tail, kSinkerColumns) << "after the fixed columns";
+  EXPECT_EQ(std::vector<std::string>(series.units.end() - 5, series.units.end()),
+            (std::vector<std::string>{"m", "m", "m", "m", "N"}));
+  ASSERT_EQ(series.rows.size(), 301u);
+
+  const SceneDef scene = loadScene("scenes/paper.yaml", kHeldSinker);
+  const Model model(scene.model);
+  const StaticsResult statics = solveStatics(model);
+  const Frame& rest = statics.frame;
+  const Table nodes = readTable(run.dir / "nodes.csv");
+  const NodesTrack sinker = lastNodeOf(nodes, model.sinkerNode());
+  // The columns are the sinker's: nodes.csv's last node.
+  EXPECT_EQ(series.column("sinker_x"), sinker.x_m);
+  EXPECT_EQ(series.column("sinker_z_down"), sinker.z_m);
+  for (double drag_m : series.column("sinker_drag_distance")) ASSERT_EQ(drag_m, 0.0);
+  for (double bed_N : series.column("sinker_bed_force")) ASSERT_GT(bed_N, 10.0e3);
+  for (double z_m : sinker.z_m) ASSERT_GT(z_m, model.anchor_m.z()) << "pressed into the bed";
+
+  const nlohmann::json s = readSummary(run)["sinker"];
+  EXPECT_EQ(s["drag_distance_m"].get<double>(), 0.0);
+  EXPECT_EQ(s["window_drag_distance_m"].get<double>(), 0.0);
+  EXPECT_EQ(s["samples"].get<long>(), 201);
+  EXPECT_EQ(s["lifted_fraction"].get<double>(), 0.0);
+  const double maxDisplacement_m = s["max_displacement_m"].get<double>();
+  EXPECT_GT(maxDisplacement_m, 1.0e-5) << "the waves tug it";
+  EXPECT_LT(maxDisplacement_m, 3.0e-3);
+  // From its static place, not from the anchor's point: the CSV's 10 figures.
+  EXPECT_NEAR(maxDisplacement_m, sinker.maxDistanceFrom(rest.nodeX_m.back(), rest.nodeY_m.back()), 1e-11);
+  EXPECT_GT(std::abs(maxDisplacement_m - sinker.maxDistanceFrom(model.anchor_m.x(), model.anchor_m.y())), 1e-4);
+  const std::vector<double> last = nodes.rows.back();
+  ASSERT_EQ(s["final_position_m"].size(), 3u);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(s["final_position_m"][k].get<double>(), last.at(1 + 3 * model.sinkerNode() + k), 1e-8) << k;
+  EXPECT_TRUE(s["statics"]["holds"].get<bool>());
+}
+
+// The statics' holding against the line's own balance, on the steel wire (no drag on the
+// line: the bottom element's tension alone pulls the block): the pull is its horizontal
+// part, N is the block's weight and half the element's, less its vertical part.
+TEST(Simulate, SinkerStaticsBalanceTheBottomElementsTension) {
+  const std::vector<std::string> overrides = {"anchor.type=sinker", "anchor.mass_kg=1000", "anchor.friction=0.6",
+                                              "simulation.duration_s=2", "simulation.analysis_start_s=1"};
+  const ShortRun run = runScene("scenes/linear_wire.yaml", "sinker_wire", overrides);
+  ASSERT_EQ(run.run.result.status, RunStatus::Completed) << run.run.result.failure;
+  const Model model(loadScene("scenes/linear_wire.yaml", overrides).model);
+  const Frame& rest = solveStatics(model).frame;
+  const int n = model.elementCount();
+  const double dx = rest.nodeX_m[n] - rest.nodeX_m[n - 1], dy = rest.nodeY_m[n] - rest.nodeY_m[n - 1];
+  const double dz = rest.nodeZ_m[n] - rest.nodeZ_m[n - 1];
+  const double tension_N = rest.elementTension_N.back();
+  const double length_m = std::hypot(dx, dy, dz);
+  const double horizontal_N = tension_N * std::hypot(dx, dy) / length_m;
+  const double upward_N = tension_N * dz / length_m;  // the block below the node above it
+  ASSERT_GT(horizontal_N, 100.0);
+
+  const nlohmann::json summary = readSummary(run);
+  const nlohmann::json holding = summary["sinker"]["statics"];
+  const double pull_N = holding["pull_N"].get<double>(), bed_N = holding["bed_force_N"].get<double>();
+  EXPECT_NEAR(pull_N, horizontal_N, 1e-6 * horizontal_N);
+  EXPECT_NEAR(bed_N, model.sinker.netWeight_N + 0.5 * model.netWeight_N.back() - upward_N, 1e-6 * bed_N);
+  EXPECT_NEAR(holding["capacity_N"].get<double>(), 0.6 * bed_N, 1e-9 * bed_N);
+  EXPECT_TRUE(holding["holds"].get<bool>());
+  EXPECT_EQ(summary["statics"]["sinker"], holding) << "`statics` writes the same holding";
+  // The first row is the statics: the bed pushes as hard.
+  const Table series = readTable(run.dir / "timeseries.csv");
+  EXPECT_NEAR(series.rows.front().at(series.index("sinker_bed_force")), bed_N, 1e-8 * bed_N);
+  EXPECT_EQ(summary["sinker"]["lifted_fraction"].get<double>(), 0.0);
+}
+
+// Pulled past mu N, the block slides with each wave: its drag distance only grows, summary.json
+// reports the last row's and the part since the window opened, and it ends about as far from
+// its static place as it slid (the bed spring's give aside).
+TEST(Simulate, DraggedSinkerReportsItsDragDistance) {
+  const ShortRun run = runPaperScene("sinker_dragged", kDraggedSinker);
+  ASSERT_EQ(run.run.result.status, RunStatus::Completed) << run.run.result.failure;
+  const nlohmann::json s = readSummary(run)["sinker"];
+  EXPECT_FALSE(s["statics"]["holds"].get<bool>());
+  EXPECT_GT(s["statics"]["pull_N"].get<double>(), s["statics"]["capacity_N"].get<double>());
+
+  const Table series = readTable(run.dir / "timeseries.csv");
+  const std::vector<double> time_s = series.column("time"), drag_m = series.column("sinker_drag_distance");
+  EXPECT_TRUE(std::is_sorted(drag_m.begin(), drag_m.end())) << "a distance slid only grows";
+  const double windowStart_m = drag_m.at(100);  // t = 10 s, the window's first sample
+  ASSERT_NEAR(time_s.at(100), 10.0, 1e-9);
+  EXPECT_GT(drag_m.back(), 0.5);
+  EXPECT_NEAR(s["drag_distance_m"].get<double>(), drag_m.back(), 1e-9 * drag_m.back());
+  EXPECT_NEAR(s["window_drag_distance_m"].get<double>(), drag_m.back() - windowStart_m, 1e-9 * drag_m.back());
+  EXPECT_GT(windowStart_m, 0.0);
+
+  const Model model(loadScene("scenes/paper.yaml", kDraggedSinker).model);
+  const Frame& rest = solveStatics(model).frame;
+  const NodesTrack sinker = lastNodeOf(readTable(run.dir / "nodes.csv"), model.sinkerNode());
+  const double maxDisplacement_m = s["max_displacement_m"].get<double>();
+  EXPECT_NEAR(maxDisplacement_m, sinker.maxDistanceFrom(rest.nodeX_m.back(), rest.nodeY_m.back()), 1e-9);
+  // Dragged along +X, towards the buoy: the slip less a few millimetres of spring.
+  EXPECT_NEAR(maxDisplacement_m, drag_m.back(), 0.01);
+  EXPECT_GT(s["final_position_m"][0].get<double>(), 0.5);
+}
+
+std::string printed(const std::function<void()>& print) {
+  testing::internal::CaptureStdout();
+  print();
+  std::fflush(stdout);
+  return testing::internal::GetCapturedStdout();
+}
+
+TEST(Simulate, PrintoutSaysWhetherTheSinkerHoldsAndHowFarItWasDragged) {
+  for (const auto& overrides : {kHeldSinker, kDraggedSinker}) {
+    const ShortRun run = runPaperScene("sinker_printout", overrides);
+    const SceneDef scene = loadScene("scenes/paper.yaml", overrides);
+    const Model model(scene.model);
+    const StaticsResult statics = solveStatics(model);
+    const SinkerHolding& holding = statics.sinker.value();
+    const std::string text = printed([&] { printStatics(scene, model, statics); });
+    // Three decimals below 1 kN (the pulls, and all of the dragged block's); the held block's
+    // 7.95 kN of capacity under 11.4 kN with fewer.
+    const auto kN = [](double force_N) { return fmt::format("{:.3f} kN", force_N / 1000.0); };
+    const std::string expected =
+        holding.holds ? fmt::format("  sinker: holds, pull {} of its {:.2f} kN friction capacity (mu N, N = {:.1f} kN)",
+                                    kN(holding.pull_N), holding.capacity_N / 1000.0, holding.bedForce_N / 1000.0)
+                      : fmt::format("  sinker: would drag: pull {} exceeds its friction capacity {} by {} (mu N, N = {})",
+                                    kN(holding.pull_N), kN(holding.capacity_N),
+                                    kN(holding.pull_N - holding.capacity_N), kN(holding.bedForce_N));
+    EXPECT_NE(text.find(expected), std::string::npos) << text;
+
+    const nlohmann::json summary = readSummary(run);
+    const std::string end = printed([&] { printRunSummary(scene, summary, run.dir); });
+    const nlohmann::json& s = summary["sinker"];
+    EXPECT_NE(end.find(fmt::format("  sinker: dragged {:.3g} m over the run ({:.3g} m in the analysis window), at most "
+                                   "{:.3g} m from its static place",
+                                   s["drag_distance_m"].get<double>(), s["window_drag_distance_m"].get<double>(),
+                                   s["max_displacement_m"].get<double>())),
+              std::string::npos)
+        << end;
+  }
+  const ShortRun fixed = runPaperScene("fixed_printout");
+  const SceneDef scene = loadScene("scenes/paper.yaml", {});
+  const Model model(scene.model);
+  EXPECT_EQ(printed([&] { printStatics(scene, model, solveStatics(model)); }).find("sinker"), std::string::npos);
+  EXPECT_EQ(printed([&] { printRunSummary(scene, readSummary(fixed), fixed.dir); }).find("sinker"), std::string::npos);
 }
 
 }  // namespace

@@ -109,6 +109,8 @@ TEST(RunFigures, EveryFigureIsWrittenAndItsCsvHoldsThePlottedData) {
   const CsvTable track = CsvTable::read(dir / "figures" / "watch_circle.csv");
   EXPECT_EQ(track.numericColumn("time_s"), analysis.trackTime_s());
   EXPECT_EQ(track.numericColumn("x_north_m"), analysis.trackX_m());
+  EXPECT_FALSE(hasColumn(track, "sinker_x_north_m")) << "a fixed anchor has no track";
+  EXPECT_EQ(track.columns().size(), 3u);
   const CsvTable watch = CsvTable::read(dir / "figures" / "watch_circle_summary.csv");
   EXPECT_EQ(watch.number(0, watch.columnIndex("wave_towards_deg")), 0.0);
   EXPECT_EQ(watch.number(0, watch.columnIndex("current_towards_deg")), 0.0);
@@ -179,6 +181,40 @@ TEST(RunFigures, TwistedLineGetsAPlan) {
   // The line bows to the right of the plane (towards the seabed current's 90°, east).
   const std::vector<double> off = plan.numericColumn("off_plane_m");
   EXPECT_GT(*std::max_element(off.begin(), off.end()), 1.0);
+}
+
+// A sinker dragged towards the buoy (a 100 kg block, mu = 0.2, against the line's ~0.12 kN):
+// the watch circle draws its track beside the buoy's, and its CSV holds it, the sinker's
+// rows of nodes.csv over the window.
+TEST(RunFigures, WatchCircleDrawsASinkersTrack) {
+  const auto dir = scratchDir("run_figures_sinker");
+  const ShortRun run = runFigures("scenes/paper.yaml",
+                                  {"simulation.duration_s=30", "simulation.analysis_start_s=10", "line.elements=12",
+                                   "anchor.type=sinker", "anchor.mass_kg=100", "anchor.friction=0.2"},
+                                  dir);
+  ASSERT_EQ(run.images.size(), 10u);
+  const CsvTable nodes = CsvTable::read(dir / "nodes.csv");
+  std::vector<double> windowX_m, windowY_m;
+  const std::vector<double> time_s = nodes.numericColumn("time");
+  const std::vector<double> x_m = nodes.numericColumn("x_12"), y_m = nodes.numericColumn("y_12");
+  for (std::size_t i = 0; i < time_s.size(); ++i) {
+    if (time_s[i] < 10.0 - 1e-9) continue;
+    windowX_m.push_back(x_m[i]);
+    windowY_m.push_back(y_m[i]);
+  }
+  const CsvTable track = CsvTable::read(dir / "figures" / "watch_circle.csv");
+  ASSERT_TRUE(hasColumn(track, "sinker_x_north_m"));
+  EXPECT_EQ(track.columns()[track.columnIndex("sinker_y_east_m")].unit, "m");
+  EXPECT_EQ(track.rowCount(), windowX_m.size());
+  const std::vector<double> sinkerX_m = track.numericColumn("sinker_x_north_m");
+  const std::vector<double> sinkerY_m = track.numericColumn("sinker_y_east_m");
+  ASSERT_EQ(sinkerX_m.size(), windowX_m.size());
+  for (std::size_t i = 0; i < sinkerX_m.size(); ++i) {  // nodes.csv has 10 figures
+    EXPECT_NEAR(sinkerX_m[i], windowX_m[i], 1e-9 * std::max(1.0, std::abs(windowX_m[i]))) << i;
+    EXPECT_NEAR(sinkerY_m[i], windowY_m[i], 1e-9) << i;
+  }
+  EXPECT_GT(sinkerX_m.back() - sinkerX_m.front(), 0.1) << "dragged towards the buoy (+X) in the window";
+  EXPECT_EQ(track.numericColumn("x_north_m"), run.analysis.trackX_m()) << "the buoy's track as before";
 }
 
 TEST(RunConditions, DirectionsWhenNotAlongXAndTheSurfaceSpeed) {

@@ -1,6 +1,6 @@
 // The watch-circle figure: its files and tables, and its pixels read back: the circle is
-// round (one metre as long across as up), north is up and east right, and the arrows
-// point where the water goes.
+// round (one metre as long across as up), north is up and east right, the arrows point
+// where the water goes, and a sinker's track is a second line in its own colour.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -260,6 +260,51 @@ TEST(WatchCircleFigure, ArrowsPointWhereTheWaterGoes) {
   }
 }
 
+// A sinker dragged 12 m from the anchor towards bearing_deg, over the buoy's times.
+WatchCircleFigure withSinkerDragged(WatchCircleFigure figure, double bearing_deg) {
+  for (std::size_t k = 0; k < figure.time_s.size(); ++k) {
+    const double dragged_m =
+        12.0 * static_cast<double>(k) / static_cast<double>(figure.time_s.size() - 1);
+    figure.sinkerX_m.push_back(figure.anchorX_m + dragged_m * std::cos(radians(bearing_deg)));
+    figure.sinkerY_m.push_back(figure.anchorY_m + dragged_m * std::sin(radians(bearing_deg)));
+  }
+  return figure;
+}
+
+// A sinker's track is drawn in vermillion, which no other line of the figure has, the way it
+// went (north-west: up and left), and its CSV columns come with it; without a sinker, neither.
+TEST(WatchCircleFigure, ASinkersTrackIsASecondLineInItsOwnColour) {
+  const WatchCircleFigure fixed = circlingBuoy(30.0, 45.0, 4.0);
+  const WatchCircleFigure northWest = withSinkerDragged(fixed, 315.0);
+  const FigureFiles files =
+      writeWatchCircleFigure(test::figureOutput("watch_circle_sinker", "watch_circle"), northWest);
+  const CsvTable track = CsvTable::read(files.tables.at(0));
+  ASSERT_EQ(track.columns().size(), 5u);
+  EXPECT_EQ(track.columns()[3].name, "sinker_x_north_m");
+  EXPECT_EQ(track.columns()[4].name, "sinker_y_east_m");
+  EXPECT_EQ(track.columns()[4].unit, "m");
+  EXPECT_EQ(track.numericColumn("sinker_x_north_m"), northWest.sinkerX_m);
+  EXPECT_EQ(track.numericColumn("sinker_y_east_m"), northWest.sinkerY_m);
+  const FigureFiles fixedFiles =
+      writeWatchCircleFigure(test::figureOutput("watch_circle_fixed", "watch_circle"), fixed);
+  EXPECT_EQ(CsvTable::read(fixedFiles.tables.at(0)).columns().size(), 3u);
+
+  const Rgb kSinkerColour = palette::family(5);
+  const Image without = readPng(fixedFiles.images.at(0));
+  const std::vector<bool> none = maskOf(without, kSinkerColour, 40);
+  EXPECT_EQ(std::count(none.begin(), none.end(), true), 0);
+  const Image a = readPng(files.images.at(0));
+  const Image b = drawnPng("watch_circle_sinker_se", withSinkerDragged(fixed, 135.0));
+  const Box up = largestComponent(a, maskOf(a, kSinkerColour, 40));
+  const Box down = largestComponent(b, maskOf(b, kSinkerColour, 40));
+  for (const Box& line : {up, down}) {
+    EXPECT_GT(line.width(), 60) << "12 m on a page of ~70 m";
+    EXPECT_NEAR(line.width(), line.height(), 6) << "a diagonal";
+  }
+  EXPECT_LT(up.x1, down.x0 + 10) << "north-west is left of south-east";
+  EXPECT_LT(up.y1, down.y0 + 10) << "and above it";
+}
+
 TEST(WatchCircleFigure, RejectsInconsistentInput) {
   const FigureOutput output = test::figureOutput("watch_circle_bad", "watch_circle");
   WatchCircleFigure ragged = circlingBuoy(10.0, 0.0, 2.0);
@@ -272,6 +317,13 @@ TEST(WatchCircleFigure, RejectsInconsistentInput) {
   EXPECT_THROW(writeWatchCircleFigure(output, stale), std::invalid_argument);
   WatchCircleFigure empty;
   EXPECT_THROW(writeWatchCircleFigure(output, empty), std::invalid_argument);
+  WatchCircleFigure shortSinker = circlingBuoy(10.0, 0.0, 2.0);
+  shortSinker.sinkerX_m.assign(shortSinker.time_s.size() - 1, 0.0);
+  shortSinker.sinkerY_m.assign(shortSinker.time_s.size() - 1, 0.0);
+  EXPECT_THROW(writeWatchCircleFigure(output, shortSinker), std::invalid_argument);
+  WatchCircleFigure raggedSinker = circlingBuoy(10.0, 0.0, 2.0);
+  raggedSinker.sinkerX_m.assign(raggedSinker.time_s.size(), 0.0);
+  EXPECT_THROW(writeWatchCircleFigure(output, raggedSinker), std::invalid_argument);
   WatchCircleFigure badDirection = circlingBuoy(10.0, 0.0, 2.0);
   badDirection.currentDirection_deg = std::nan("");
   EXPECT_THROW(writeWatchCircleFigure(output, badDirection), std::invalid_argument);
