@@ -27,8 +27,9 @@ waves:
 current:
   speed_m_s: 0.30          # uniform, +X
 
-seabed:
-  stiffness_N_m: 1.0e5
+seabed:                    # per unit contact area (d x the node's share of line): mesh independent
+  stiffness_Pa_m: 3.0e6    # MoorDyn's default kBot, a firm sandy bed; 2.2e5 N/m on a 2 m node of 36 mm rope
+  damping_ratio: 1.0       # OrcaFlex's default seabed damping: 100 % of each node's critical damping
 
 buoy:                      # small spar navigation buoy
   mass_kg: 300

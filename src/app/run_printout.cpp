@@ -91,7 +91,7 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
   const auto& window = summary["analysis_window_s"];
   const auto& top = summary["top_tension"];
   if (top["samples"].get<long>() > 0) {
-    fmt::print("  top tension over t = {:.0f}-{:.0f} s ({} samples):\n", window[0].get<double>(),
+    fmt::print("  top tension over t = {:g}-{:g} s ({} samples):\n", window[0].get<double>(),
                window[1].get<double>(), top["samples"].get<long>());
     fmt::print("              mean        max        min        std\n");
     fmt::print("    N   {:10.1f} {:10.1f} {:10.1f} {:10.2f}\n", top["mean_N"].get<double>(), top["max_N"].get<double>(),

@@ -24,6 +24,7 @@ namespace buoysim::python {
 namespace {
 
 bool prescribedTop(const PyRun& run) { return run.scene.scene.model.top.type == TopType::Prescribed; }
+bool hasSinker(const PyRun& run) { return run.scene.scene.model.anchor.type == AnchorType::Sinker; }
 
 void flatten(PyRun& run) {
   for (const Frame& frame : run.frames) {
@@ -40,6 +41,10 @@ void flatten(PyRun& run) {
     if (prescribedTop(run))
       run.fairleadForce_N.insert(run.fairleadForce_N.end(), frame.fairleadForce_N.begin(),
                                  frame.fairleadForce_N.end());
+    if (hasSinker(run)) {
+      run.sinkerDragDistance_m.push_back(frame.sinkerDragDistance_m);
+      run.sinkerBedForce_N.push_back(frame.sinkerBedForce_N);
+    }
     if (run.scene.scene.simulation.element_tensions)
       run.elementTension_N.insert(run.elementTension_N.end(), frame.elementTension_N.begin(),
                                   frame.elementTension_N.end());
@@ -79,6 +84,14 @@ py::dict timeseriesColumns(const py::object& self) {
     columns["fairlead_fx"] = force[py::make_tuple(py::slice(0, n, 1), 0)];
     columns["fairlead_fy"] = force[py::make_tuple(py::slice(0, n, 1), 1)];
     columns["fairlead_fz_down"] = force[py::make_tuple(py::slice(0, n, 1), 2)];
+  }
+  if (hasSinker(run)) {  // the line's last node, and its drag and bed force
+    py::object sinkerNode = positions[py::make_tuple(py::slice(0, n, 1), nodes - 1)];
+    columns["sinker_x"] = sinkerNode[py::make_tuple(py::slice(0, n, 1), 0)];
+    columns["sinker_y"] = sinkerNode[py::make_tuple(py::slice(0, n, 1), 1)];
+    columns["sinker_z_down"] = sinkerNode[py::make_tuple(py::slice(0, n, 1), 2)];
+    columns["sinker_drag_distance"] = column(run.sinkerDragDistance_m);
+    columns["sinker_bed_force"] = column(run.sinkerBedForce_N);
   }
   if (!run.elementTension_N.empty()) {
     const py::array_t<double> tensions = sharedArray(run.elementTension_N, {n, nodes - 1}, self);

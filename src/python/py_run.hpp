@@ -23,6 +23,7 @@ struct PyRun {
   std::vector<double> time_s, nodes_m, topTension_N, anchorTension_N, elementTension_N, buoyDraft_m,
       surfaceElevation_m;
   std::vector<double> fairleadForce_N;  // a prescribed top's: (n_times, 3), Z down; empty for a buoy
+  std::vector<double> sinkerDragDistance_m, sinkerBedForce_N;  // a sinker's; empty for a fixed anchor
 };
 
 void bindRun(pybind11::module_& module);

@@ -143,12 +143,11 @@ nlohmann::json sinkerHoldingJson(const SinkerHolding& holding) {
           {"holds", holding.holds}};
 }
 
-nlohmann::json sinkerJson(const StaticsResult& statics, const SinkerMotion& motion) {
+nlohmann::json sinkerJson(const SinkerMotion& motion) {
   const nlohmann::json none;  // a value of the run, or of the window, without a frame in it
   const bool run = motion.frames > 0, window = motion.windowSamples > 0;
   const auto& p = motion.finalPosition_m;
-  return {{"statics", statics.sinker ? sinkerHoldingJson(*statics.sinker) : none},
-          {"drag_distance_m", run ? nlohmann::json(motion.dragDistance_m) : none},
+  return {{"drag_distance_m", run ? nlohmann::json(motion.dragDistance_m) : none},
           {"max_displacement_m", run ? nlohmann::json(motion.maxDisplacement_m) : none},
           {"max_displacement_time_s", run ? nlohmann::json(motion.maxDisplacementTime_s) : none},
           {"final_position_m", run ? nlohmann::json{p[0], p[1], p[2]} : none},
@@ -261,7 +260,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
       {"warnings", warnings}};
   if (sinker_) {
     const Frame& rest = statics.frame;  // the sinker's static place: the last node
-    summary["sinker"] = sinkerJson(statics, sinker_->motion(rest.nodeX_m.back(), rest.nodeY_m.back()));
+    summary["sinker"] = sinkerJson(sinker_->motion(rest.nodeX_m.back(), rest.nodeY_m.back()));
   }
   addAdjustmentsTo(summary, adjustments);
   if (!outputDir_.empty()) writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");

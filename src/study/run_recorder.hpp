@@ -98,8 +98,8 @@ nlohmann::json sinkerHoldingJson(const SinkerHolding& holding);
 // A sinker's run: drag_distance_m (in all, at the last frame), window_drag_distance_m,
 // max_displacement_m (horizontal, from its static place, over the run) and its time,
 // final_position_m [X, Y, Z down], samples and lifted_fraction of the window (null without a
-// window sample), and its holding in the statics ("statics": sinkerHoldingJson).
-nlohmann::json sinkerJson(const StaticsResult& statics, const SinkerMotion& motion);
+// window sample). Its holding in the statics is the statics section's (staticsJson).
+nlohmann::json sinkerJson(const SinkerMotion& motion);
 // The buoy's watch circle over the window: largest distance from the anchor, mean offset
 // (distance, bearing) and the radius about the mean position holding 95 % of the samples.
 nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window);

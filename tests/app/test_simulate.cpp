@@ -247,7 +247,7 @@ TEST(Simulate, HeldSinkerWritesItsColumnsAndStaysPut) {
   ASSERT_EQ(s["final_position_m"].size(), 3u);
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(s["final_position_m"][k].get<double>(), last.at(1 + 3 * model.sinkerNode() + k), 1e-8) << k;
-  EXPECT_TRUE(s["statics"]["holds"].get<bool>());
+  EXPECT_TRUE(readSummary(run)["statics"]["sinker"]["holds"].get<bool>());
 }
 
 // The statics' holding against the line's own balance, on the steel wire (no drag on the
@@ -270,13 +270,13 @@ TEST(Simulate, SinkerStaticsBalanceTheBottomElementsTension) {
   ASSERT_GT(horizontal_N, 100.0);
 
   const nlohmann::json summary = readSummary(run);
-  const nlohmann::json holding = summary["sinker"]["statics"];
+  const nlohmann::json holding = summary["statics"]["sinker"];
   const double pull_N = holding["pull_N"].get<double>(), bed_N = holding["bed_force_N"].get<double>();
   EXPECT_NEAR(pull_N, horizontal_N, 1e-6 * horizontal_N);
   EXPECT_NEAR(bed_N, model.sinker.netWeight_N + 0.5 * model.netWeight_N.back() - upward_N, 1e-6 * bed_N);
   EXPECT_NEAR(holding["capacity_N"].get<double>(), 0.6 * bed_N, 1e-9 * bed_N);
   EXPECT_TRUE(holding["holds"].get<bool>());
-  EXPECT_EQ(summary["statics"]["sinker"], holding) << "`statics` writes the same holding";
+  EXPECT_FALSE(summary["sinker"].contains("statics")) << "the holding is written once, with the statics";
   // The first row is the statics: the bed pushes as hard.
   const Table series = readTable(run.dir / "timeseries.csv");
   EXPECT_NEAR(series.rows.front().at(series.index("sinker_bed_force")), bed_N, 1e-8 * bed_N);
@@ -290,11 +290,13 @@ TEST(Simulate, DraggedSinkerReportsItsDragDistance) {
   const ShortRun run = runPaperScene("sinker_dragged", kDraggedSinker);
   ASSERT_EQ(run.run.result.status, RunStatus::Completed) << run.run.result.failure;
   const nlohmann::json s = readSummary(run)["sinker"];
-  EXPECT_FALSE(s["statics"]["holds"].get<bool>());
-  EXPECT_GT(s["statics"]["pull_N"].get<double>(), s["statics"]["capacity_N"].get<double>());
+  const nlohmann::json holding = readSummary(run)["statics"]["sinker"];
+  EXPECT_FALSE(holding["holds"].get<bool>());
+  EXPECT_GT(holding["pull_N"].get<double>(), holding["capacity_N"].get<double>());
 
   const Table series = readTable(run.dir / "timeseries.csv");
   const std::vector<double> time_s = series.column("time"), drag_m = series.column("sinker_drag_distance");
+  EXPECT_EQ(drag_m.front(), 0.0) << "at the start it has not been dragged yet";
   EXPECT_TRUE(std::is_sorted(drag_m.begin(), drag_m.end())) << "a distance slid only grows";
   const double windowStart_m = drag_m.at(100);  // t = 10 s, the window's first sample
   ASSERT_NEAR(time_s.at(100), 10.0, 1e-9);

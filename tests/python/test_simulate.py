@@ -132,3 +132,18 @@ def test_a_prescribed_tops_columns_are_the_files(binary, tmp_path):
         assert [row[c] for row in rows] == [cli_number(v) for v in columns[name]], name
     assert run.fairlead_force.shape == (len(run.time), 3)
     np.testing.assert_array_equal(run.fairlead_force[:, 2], columns["fairlead_fz_down"])
+
+
+def test_a_sinkers_columns_are_the_files(binary, tmp_path):
+    """With a sinker, timeseries.csv gains its track, drag and bed force; columns() the same."""
+    sinker = {"anchor.type": "sinker", "anchor.mass_kg": 2000, "anchor.friction": 0.7}
+    run_cli(binary, "simulate", "scenes/paper.yaml", "--duration", 5,
+            *[arg for key, value in sinker.items() for arg in ("--set", f"{key}={value}")], "-o", tmp_path / "cli")
+    run = buoysim.simulate(buoysim.load("scenes/paper.yaml", set=sinker), duration=5)
+    header, _, rows = read_csv(tmp_path / "cli" / "timeseries.csv")
+    columns = run.columns()
+    assert list(columns) == header
+    assert header[-5:] == ["sinker_x", "sinker_y", "sinker_z_down", "sinker_drag_distance", "sinker_bed_force"]
+    for c, name in enumerate(header):
+        assert [row[c] for row in rows] == [cli_number(v) for v in columns[name]], name
+    np.testing.assert_array_equal(columns["sinker_x"], run.nodes[:, -1, 0])

@@ -261,10 +261,19 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   result.state.time_s = 0.0;
   result.state.y.assign(problem.state().begin(), problem.state().end());
   // Dynamics starts from this first loading: every element remembers its static strain.
+  if (model.hasSinker) {
+    result.sinker = sinkerHolding(model, result.state.y);
+    // A block the bed cannot hold starts at the limit: its hold point where the spring carries
+    // mu N, not dragged yet; the dynamics then slide it.
+    const int s = model.sinkerNode();
+    result.state.sinker =
+        sinkerMemoryAfterStep(model, SinkerMemory{}, StateLayout::position(result.state.y, s), Vec3::Zero());
+    result.state.sinker.slid_m = 0.0;
+  }
   Dynamics dynamics(model, model.ocean.withoutWaves());
+  dynamics.setSinkerMemory(result.state.sinker);
   const std::vector<double> firstLoading(model.elementCount(), 0.0);
   result.frame = captureFrame(dynamics, 0.0, result.state.y, firstLoading);
-  if (model.hasSinker) result.sinker = sinkerHolding(model, result.state.y);
   result.state.maxStrain.resize(model.elementCount());
   for (int e = 0; e < model.elementCount(); ++e) result.state.maxStrain[e] = std::max(0.0, result.frame.elementStrain[e]);
   return result;

@@ -37,7 +37,8 @@ struct StaticsResult {
   int iterations = 0;
   double residual_N = 0.0;  // largest net force on any free node at the end
   double tolerance_N = 0.0;  // what residual_N had to reach (StaticsSettings)
-  State state;              // zero velocities; maxStrain = the static strains (first loading)
+  State state;              // zero velocities; maxStrain = the static strains (first loading);
+                            // a sinker's hold point where it is held (at the limit if it would drag)
   Frame frame;              // the equilibrium profile and tensions
   std::optional<SinkerHolding> sinker;  // with a sinker
 };
