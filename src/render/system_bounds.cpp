@@ -33,7 +33,8 @@ SystemBounds systemBounds(const Model& model, const Frame& reference, double wav
   const float reach_m = 0.5f * static_cast<float>(model.buoy.diameter_m) + amplitude_m;
   const float top_m =
       static_cast<float>(model.buoy.height_m + model.buoy.mastHeight_m) + 0.3f + amplitude_m;  // + the lamp
-  const auto addBuoyAt = [&](const Eigen::Vector3f& bottom) {
+  // By value: the first call's bottom is an element of `points`, which the pushes reallocate.
+  const auto addBuoyAt = [&](const Eigen::Vector3f bottom) {
     for (const float dx : {-1.0f, 1.0f}) {
       for (const float dz : {-1.0f, 1.0f}) {
         const Eigen::Vector3f across(dx, 0.0f, dz);
