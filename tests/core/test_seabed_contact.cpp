@@ -23,6 +23,18 @@ namespace {
 
 constexpr double kGravity_m_s2 = 9.81;
 
+// A BDF2 run of the whole duration, statistics from t = 0, tight enough to measure the physics.
+SimulationDef tightRun(double duration_s, double outputStep_s, double rtol, double atol) {
+  SimulationDef simulation;
+  simulation.duration_s = duration_s;
+  simulation.output_dt_s = outputStep_s;
+  simulation.analysis_start_s = 0.0;
+  simulation.integrator.method = IntegratorMethod::Bdf2;
+  simulation.integrator.rtol = rtol;
+  simulation.integrator.atol = atol;
+  return simulation;
+}
+
 // A 1 t concrete block (specific gravity 2.4, mu 0.5) on a 10 m bed, pulled along it through
 // a light 10 m wire (EA 1e5 N) by a top that moves away at ~7.9 mm/s (a 400 s sinusoid of
 // 0.5 m): the pull climbs at ~78 N/s, slowly against the block's 10 rad/s on the bed's spring.
@@ -68,13 +80,7 @@ TEST(Sinker, PulledAlongTheBedStartsSlidingAtMuTimesItsSubmergedWeight) {
   const double submergedWeight_N = (1.0 - 1.0 / 2.4) * 1000.0 * kGravity_m_s2;
   const double limit_N = 0.5 * submergedWeight_N;  // 2861 N
 
-  SimulationDef simulation;
-  simulation.duration_s = 50.0;
-  simulation.output_dt_s = 0.02;
-  simulation.analysis_start_s = 0.0;
-  simulation.integrator.method = IntegratorMethod::Bdf2;
-  simulation.integrator.rtol = 1e-7;
-  simulation.integrator.atol = 1e-7;
+  const SimulationDef simulation = tightRun(50.0, 0.02, 1e-7, 1e-7);
   double onsetPull_N = -1.0, largestHeldPull_N = 0.0, heldOffset_m = 0.0, finalDrag_m = 0.0;
   double finalSinkerX_m = 0.0, finalTopX_m = 0.0;
   const SimulationResult result = simulate(model, simulation, statics.state, outputGrid(simulation), [&](const Frame& f) {
@@ -182,13 +188,7 @@ DropOutcome dropChain(double dampingRatio) {
   EXPECT_TRUE(rest.converged);
   DropOutcome outcome;
   outcome.restEnergy_J = energyOf(model, rest.frame);
-  SimulationDef simulation;
-  simulation.duration_s = 10.0;
-  simulation.output_dt_s = 0.005;
-  simulation.analysis_start_s = 0.0;
-  simulation.integrator.method = IntegratorMethod::Bdf2;
-  simulation.integrator.rtol = 1e-7;
-  simulation.integrator.atol = 1e-8;
+  const SimulationDef simulation = tightRun(10.0, 0.005, 1e-7, 1e-8);
   const SimulationResult result = simulate(model, simulation, start, outputGrid(simulation), [&](const Frame& f) {
     const double energy_J = energyOf(model, f);
     if (f.time_s == 0.0) outcome.startEnergy_J = energy_J;
