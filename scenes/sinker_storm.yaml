@@ -96,5 +96,6 @@ video:
   width: 1280
   height: 720
   title: "Navigation buoy on a sinker in a storm"
+  tension_max_N: 12000       # the colour scale: the snatches reach ~10.5 kN at the sinker
 
 camera: {preset: perspective, azimuth_deg: -60, elevation_deg: 12, distance_m: 0, fov_deg: 40, auto_target: true}
