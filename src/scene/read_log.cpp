@@ -28,6 +28,13 @@ SourceLocation ReadLog::locate(std::string_view keyPath, const std::string& fall
     if (const auto found = origins_.find(path); found != origins_.end()) return found->second;
     if (path.empty()) return SourceLocation{fallbackSource};
     path = parentPath(path);
+    if (path.empty() || origins_.contains(path)) continue;
+    // A record written only through its keys (--set anchor.type=sinker): where the first was.
+    for (const std::string_view separator : {".", "["}) {
+      const std::string prefix = path + std::string(separator);
+      if (const auto child = origins_.lower_bound(prefix); child != origins_.end() && child->first.starts_with(prefix))
+        return child->second;
+    }
   }
 }
 

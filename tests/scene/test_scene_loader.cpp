@@ -351,6 +351,14 @@ TEST_F(SceneFiles, OverrideIsValidatedWhereItWasGiven) {
             "the line, which is 80 m long; expected 0 <= at_m < 80");
 }
 
+// A section the file does not have, made by --set: its problems are placed at that --set.
+TEST_F(SceneFiles, OverrideThatMakesASinkerIsValidatedWhereItWasGiven) {
+  EXPECT_EQ(errorsOf(write(kValidScene), {"anchor.type=sinker"}),
+            "--set anchor.type=sinker: error: anchor.mass_kg: expected a value > 0, found 0");
+  const SceneDef scene = loadScene(write(kValidScene), {"anchor.type=sinker", "anchor.mass_kg=2000", "anchor.friction=0.6"});
+  EXPECT_EQ(scene.model.anchor.type, AnchorType::Sinker);
+}
+
 TEST_F(SceneFiles, OverrideOfTheLawThenNeedsItsStiffness) {
   const std::string path = write(kValidScene);
   EXPECT_EQ(errorsOf(path, {"line.segments[0].type=chain"}),
