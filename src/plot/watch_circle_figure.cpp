@@ -92,6 +92,16 @@ void validate(const WatchCircleFigure& figure) {
 
 bool hasSinker(const WatchCircleFigure& figure) { return !figure.sinkerX_m.empty(); }
 
+// How far the sinker went from where the track starts: drawn at the chart's scale, a drag of a
+// few decimetres hides under the anchor's square, so the legend says it.
+double sinkerExcursion_m(const WatchCircleFigure& figure) {
+  double largest_m = 0.0;
+  for (std::size_t i = 0; i < figure.sinkerX_m.size(); ++i)
+    largest_m = std::max(largest_m, std::hypot(figure.sinkerX_m[i] - figure.sinkerX_m.front(),
+                                               figure.sinkerY_m[i] - figure.sinkerY_m.front()));
+  return largest_m;
+}
+
 CsvTable trackTable(const WatchCircleFigure& figure) {
   std::vector<CsvColumn> columns = {{"time_s", "s"}, {"x_north_m", "m"}, {"y_east_m", "m"}};
   if (hasSinker(figure)) {
@@ -152,7 +162,8 @@ std::vector<LegendEntry> legendOf(const WatchCircleFigure& figure, const FigureS
   if (hasSinker(figure)) {  // after the buoy's track
     entries.insert(
         entries.begin() + 2,
-        {lineEntry("Sinker track", kSinkerSlot, kCircleWidth * style.lineWidth),
+        {lineEntry("Sinker track: at most " + metresText(sinkerExcursion_m(figure)) + " from its start", kSinkerSlot,
+                   kCircleWidth * style.lineWidth),
          symbolEntry("Sinker at the start", kSinkerSlot, marker::kOpenDiamond, kSinkerMarkScale),
          symbolEntry("Sinker at the end", kSinkerSlot, marker::kDiamond, kSinkerMarkScale)});
   }
