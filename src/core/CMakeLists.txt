@@ -42,6 +42,7 @@ add_library(buoysim_core STATIC
   solver/integrator_factory.cpp
   solver/explicit_rk.cpp
   solver/cvode_bdf.cpp
+  solver/generalized_alpha.cpp
   solver/kinematic_block_solver.cpp
   solver/kinematic_matrix.cpp
   solver/kinematic_sunmatrix.cpp

@@ -68,6 +68,8 @@ IntegratorSettings settingsFor(const IntegratorDef& def) {
   settings.atol = def.atol;
   settings.maxStep_s = def.max_step_s;
   settings.minStep_s = def.min_step_s;
+  settings.fixedStep_s = def.step_s;
+  settings.rhoInfinity = def.rho_infinity;
   return settings;
 }
 

@@ -98,7 +98,7 @@ struct EnumValues<SegmentType> {
 template <>
 struct EnumValues<IntegratorMethod> {
   static constexpr std::array values{IntegratorMethod::Dopri5, IntegratorMethod::CashKarp,
-                                     IntegratorMethod::Bdf2};
+                                     IntegratorMethod::Bdf2, IntegratorMethod::GeneralizedAlpha};
 };
 template <>
 struct EnumValues<CameraPreset> {

@@ -10,8 +10,8 @@ buoysim_add_test(test_dynamics test_dynamics.cpp)
 target_link_libraries(test_dynamics PRIVATE buoysim_core)
 # Explicit Runge-Kutta specifics, and every method through makeIntegrator; one executable,
 # so that scripts/ci.sh's sanitized list (test_integrators) covers both.
-buoysim_add_test(test_integrators test_explicit_rk.cpp test_integrators.cpp)
-target_link_libraries(test_integrators PRIVATE buoysim_core)
+buoysim_add_test(test_integrators test_explicit_rk.cpp test_integrators.cpp test_generalized_alpha.cpp)
+target_link_libraries(test_integrators PRIVATE buoysim_core buoysim_analysis_base)
 buoysim_add_test(test_catenary test_catenary.cpp)
 target_link_libraries(test_catenary PRIVATE buoysim_core buoysim_scene)
 buoysim_add_test(test_kinematic_solver test_kinematic_solver.cpp)

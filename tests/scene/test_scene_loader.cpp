@@ -232,6 +232,13 @@ const BadScene kBadScenes[] = {
      "(seabed.stiffness_Pa_m) and acts on it"},
     {"UnknownAnchorTypeSuggests", "name: t\nanchor: {type: sinkr}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
      "2:16: error: anchor.type: expected one of fixed, sinker, found 'sinkr' (did you mean 'sinker'?)"},
+    // The fixed-step method's keys, and only with it.
+    {"StepOnlyForGeneralizedAlpha", "name: t\nsimulation:\n  integrator: {method: bdf2, step_s: 0.001}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "3:30: error: key 'step_s' does not apply in simulation.integrator: it is a setting of 'method: generalized_alpha'"},
+    {"RhoInfinityWithinZeroAndOne",
+     "name: t\nsimulation:\n  integrator: {method: generalized_alpha, rho_infinity: 1.2}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
+     "3:57: error: simulation.integrator.rho_infinity: expected a spectral radius 0 <= rho_infinity <= 1 (1: no "
+     "numerical damping), found 1.2"},
     {"WaveDirectionMustBeFinite", "name: t\nwaves: {direction_deg: .nan}\nline:\n  segments: [{type: synthetic, length_m: 80}]\n",
      "2:24: error: waves.direction_deg: expected a finite number, found '.nan'"},
 };

@@ -275,10 +275,16 @@ template <class S, class Field>
   requires RecordOf<S, IntegratorDef>
 void describe(S& integrator, Field&& field) {
   field("method", integrator.method);
+  // Read after 'method', so a reader knows which keys apply when it gets here.
+  const bool fixedStep = integrator.method == IntegratorMethod::GeneralizedAlpha;
+  constexpr std::string_view kAlphaOnly = "it is a setting of 'method: generalized_alpha'";
   field("rtol", integrator.rtol);
   field("atol", integrator.atol);
-  field("max_step_s", integrator.max_step_s);
+  field("max_step_s", integrator.max_step_s,
+        fixedStep ? Need{Need::NotUsed, "a generalized_alpha run takes steps of step_s"} : kOptional);
   field("min_step_s", integrator.min_step_s);
+  field("step_s", integrator.step_s, fixedStep ? kOptional : Need{Need::NotUsed, kAlphaOnly});
+  field("rho_infinity", integrator.rho_infinity, fixedStep ? kOptional : Need{Need::NotUsed, kAlphaOnly});
 }
 
 template <class S, class Field>

@@ -280,13 +280,21 @@ std::vector<DefIssue> validateSimulationDef(const SimulationDef& def) {
   const IntegratorDef& integrator = def.integrator;
   issues.positive(integrator.rtol);
   issues.positive(integrator.atol);
-  const bool maxValid = issues.positive(integrator.max_step_s);
+  const bool fixedStep = integrator.method == IntegratorMethod::GeneralizedAlpha;
+  // A fixed-step run's bound is its step; min_step_s bounds the halvings of a hard step.
+  const double& upper = fixedStep ? integrator.step_s : integrator.max_step_s;
+  const bool maxValid = issues.positive(upper);
   const bool minValid = issues.positive(integrator.min_step_s);
-  if (maxValid && minValid && integrator.min_step_s >= integrator.max_step_s)
+  if (maxValid && minValid && integrator.min_step_s >= upper)
     issues.add(fieldRef(integrator.min_step_s),
-               "expected min_step_s < max_step_s = " + number(integrator.max_step_s) +
-                   ", found " + number(integrator.min_step_s),
-               {fieldRef(integrator.max_step_s)});
+               fmt::format("expected min_step_s < {} = {}, found {}", fixedStep ? "step_s" : "max_step_s",
+                           number(upper), number(integrator.min_step_s)),
+               {fieldRef(upper)});
+  if (fixedStep && issues.finite(integrator.rho_infinity) &&
+      !(integrator.rho_infinity >= 0.0 && integrator.rho_infinity <= 1.0))
+    issues.add(fieldRef(integrator.rho_infinity),
+               "expected a spectral radius 0 <= rho_infinity <= 1 (1: no numerical damping), found " +
+                   number(integrator.rho_infinity));
   return issues.take();
 }
 

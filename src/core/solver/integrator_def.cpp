@@ -7,6 +7,7 @@ const char* toString(IntegratorMethod method) {
     case IntegratorMethod::Dopri5: return "dopri5";
     case IntegratorMethod::CashKarp: return "cashkarp";
     case IntegratorMethod::Bdf2: return "bdf2";
+    case IntegratorMethod::GeneralizedAlpha: return "generalized_alpha";
   }
   return "unknown";
 }

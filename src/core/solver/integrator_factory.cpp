@@ -5,6 +5,7 @@
 
 #include "core/solver/cvode_bdf.hpp"
 #include "core/solver/explicit_rk.hpp"
+#include "core/solver/generalized_alpha.hpp"
 #include "core/solver/ode.hpp"
 
 namespace buoysim {
@@ -18,6 +19,8 @@ std::unique_ptr<Integrator> makeIntegrator(const OdeProblem& problem, const Inte
       return std::make_unique<ExplicitRungeKutta>(problem, settings, cashKarp54(), cashKarpController());
     case IntegratorMethod::Bdf2:
       return std::make_unique<CvodeBdf>(problem, settings);
+    case IntegratorMethod::GeneralizedAlpha:
+      return std::make_unique<GeneralizedAlpha>(problem, settings);
   }
   throw std::invalid_argument("makeIntegrator: unknown integrator method " +
                               std::to_string(static_cast<int>(settings.method)));

@@ -8,6 +8,9 @@
 
 #include <cmath>
 #include <new>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace buoysim {
@@ -30,6 +33,13 @@ struct Content {
   std::vector<Block, Eigen::aligned_allocator<Block>> mvqDiag, mvqLower, mvqUpper;  // M_vq(i, i), (i, i-1), (i, i+1)
   std::vector<BlockVector, Eigen::aligned_allocator<BlockVector>> work;
   long lastFlag = 0;
+
+  void resize(int blockCount) {
+    blocks = blockCount;
+    for (auto* blocksOf : {&pivotInverse, &lower, &upper, &mvqDiag, &mvqLower, &mvqUpper})
+      blocksOf->assign(blocks, Block::Zero());
+    work.assign(blocks, BlockVector::Zero());
+  }
 };
 
 template <int K>
@@ -88,15 +98,12 @@ sunindextype lastFlag(SUNLinearSolver solver) {
   return content<K>(solver)->lastFlag;
 }
 
+// Factors M's reduced matrix into c; 0, or the 1-based block whose pivot is singular (-1 for
+// unusable q rows).
 template <int K>
-int setup(SUNLinearSolver solver, SUNMatrix matrix) {
-  Content<K>& c = *content<K>(solver);
+long factorReduced(Content<K>& c, const KinematicMatrix& a) {
   using Block = typename Content<K>::Block;
-  const KinematicMatrix& a = kinematicMatrixOf(matrix);
-  if (!(a.qq != 0.0 && std::isfinite(a.qq) && std::isfinite(a.qv))) {
-    c.lastFlag = 1;
-    return SUNLS_LUFACT_FAIL;
-  }
+  if (!(a.qq != 0.0 && std::isfinite(a.qq) && std::isfinite(a.qv))) return -1;
   // q rows qq x_q + qv x_v = b_q: x_q = (b_q - qv x_v) / qq, and gamma = -qv / qq (M = I - gamma J
   // has qq = 1, qv = -gamma).
   c.qqInverse = 1.0 / a.qq;
@@ -109,21 +116,23 @@ int setup(SUNLinearSolver solver, SUNMatrix matrix) {
       diagonal -= c.lower[i] * c.upper[i - 1];
     }
     c.upper[i] = i + 1 < c.blocks ? reducedBlock(a, c, i, 2, c.mvqUpper[i]) : Block::Zero();
-    if (!invertBlock<K>(diagonal, c.pivotInverse[i])) {
-      c.lastFlag = i + 1;
-      return SUNLS_LUFACT_FAIL;  // recoverable: CVODE retries with a smaller step
-    }
+    if (!invertBlock<K>(diagonal, c.pivotInverse[i])) return i + 1;
   }
-  c.lastFlag = 0;
-  return SUNLS_SUCCESS;
+  return 0;
 }
 
 template <int K>
-int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+int setup(SUNLinearSolver solver, SUNMatrix matrix) {
   Content<K>& c = *content<K>(solver);
+  const long flag = factorReduced<K>(c, kinematicMatrixOf(matrix));
+  c.lastFlag = flag < 0 ? 1 : flag;
+  return flag == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;  // recoverable: CVODE retries with a smaller step
+}
+
+// Solves M x = b with the factors in c (x and b full 2kN vectors; they may not alias).
+template <int K>
+void solveFactored(Content<K>& c, const double* rhs, double* out) {
   using BlockVector = typename Content<K>::BlockVector;
-  const double* rhs = N_VGetArrayPointer(b);
-  double* out = N_VGetArrayPointer(x);
   auto qPart = [&](const double* v, int i) { return Eigen::Map<const BlockVector>(v + 2 * K * i); };
   auto vPart = [&](const double* v, int i) { return Eigen::Map<const BlockVector>(v + 2 * K * i + K); };
   // Forward: y_i = r_i - L_i y_{i-1}, with r_i = b_v - M_vq b_q / qq over the block's neighbours.
@@ -144,6 +153,11 @@ int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype
     v = c.work[i];
     q = c.qqInverse * qPart(rhs, i) + c.gamma * c.work[i];
   }
+}
+
+template <int K>
+int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+  solveFactored<K>(*content<K>(solver), N_VGetArrayPointer(b), N_VGetArrayPointer(x));
   return SUNLS_SUCCESS;
 }
 
@@ -165,10 +179,7 @@ SUNLinearSolver makeSolver(int blocks, SUNContext context) {
     SUNLinSolFreeEmpty(solver);
     return nullptr;
   }
-  c->blocks = blocks;
-  for (auto* blocksOf : {&c->pivotInverse, &c->lower, &c->upper, &c->mvqDiag, &c->mvqLower, &c->mvqUpper})
-    blocksOf->assign(blocks, Content<K>::Block::Zero());
-  c->work.assign(blocks, Content<K>::BlockVector::Zero());
+  c->resize(blocks);
   solver->content = c;
   solver->ops->gettype = getType;
   solver->ops->getid = getId;
@@ -181,6 +192,39 @@ SUNLinearSolver makeSolver(int blocks, SUNContext context) {
 }
 
 }  // namespace
+
+struct KinematicBlockFactorisation::Factors {
+  std::variant<Content<1>, Content<2>, Content<3>> content;
+};
+
+KinematicBlockFactorisation::KinematicBlockFactorisation(int blocks, int half) : factors_(std::make_unique<Factors>()) {
+  if (blocks < 1 || half < 1 || half > 3)
+    throw std::invalid_argument("kinematic block factorisation: expected blocks >= 1 and 1 <= half <= 3");
+  if (half == 1) factors_->content.emplace<Content<1>>();
+  if (half == 2) factors_->content.emplace<Content<2>>();
+  if (half == 3) factors_->content.emplace<Content<3>>();
+  std::visit([blocks](auto& c) { c.resize(blocks); }, factors_->content);
+}
+
+KinematicBlockFactorisation::~KinematicBlockFactorisation() = default;
+
+bool KinematicBlockFactorisation::factor(const KinematicMatrix& matrix) {
+  return std::visit(
+      [&matrix](auto& c) {
+        constexpr int K = std::remove_reference_t<decltype(c)>::half;
+        return factorReduced<K>(c, matrix) == 0;
+      },
+      factors_->content);
+}
+
+void KinematicBlockFactorisation::solve(const double* b, double* x) {
+  std::visit(
+      [b, x](auto& c) {
+        constexpr int K = std::remove_reference_t<decltype(c)>::half;
+        solveFactored<K>(c, b, x);
+      },
+      factors_->content);
+}
 
 SUNLinearSolver makeKinematicBlockSolver(int blocks, int blockHalf, SUNContext context) {
   if (blocks < 1) return nullptr;

@@ -13,7 +13,29 @@
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
 
+#include <memory>
+
+#include "core/solver/kinematic_matrix.hpp"
+
 namespace buoysim {
+
+// The same factorisation for a caller that is not CVODE (the generalised-alpha integrator):
+// factor a Newton matrix M held in a KinematicMatrix (q rows qq I, qv I), then solve M x = b
+// for full 2kN vectors, as often as needed.
+class KinematicBlockFactorisation {
+ public:
+  KinematicBlockFactorisation(int blocks, int half);  // half = k, 1 to 3
+  ~KinematicBlockFactorisation();
+  KinematicBlockFactorisation(const KinematicBlockFactorisation&) = delete;
+  KinematicBlockFactorisation& operator=(const KinematicBlockFactorisation&) = delete;
+
+  bool factor(const KinematicMatrix& matrix);  // false: a singular or non-finite pivot
+  void solve(const double* b, double* x);      // x = M^-1 b; x and b must not alias
+
+ private:
+  struct Factors;
+  std::unique_ptr<Factors> factors_;
+};
 
 // Creates the solver for `blocks` blocks of 2 * blockHalf unknowns each. Free with SUNLinSolFree.
 SUNLinearSolver makeKinematicBlockSolver(int blocks, int blockHalf, SUNContext context);

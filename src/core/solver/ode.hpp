@@ -79,6 +79,10 @@ struct IntegratorSettings {
   double maxStep_s = 0.0;      // 0 = unbounded
   double minStep_s = 1e-12;    // a step size below this throws StepSizeError
   long maxSteps = 100000000;   // total internal steps before giving up (throws StepSizeError)
+  // The generalised-alpha method's fixed step and spectral radius at infinity
+  // (generalized_alpha.hpp); unused by the others.
+  double fixedStep_s = 0.0;
+  double rhoInfinity = 0.8;
   // false: every step is initialStep_s long (the last one ends at the final output) and
   // accepted without error control, through the same step code; explicit methods only
   // (convergence-order tests). Bdf2 rejects it.
