@@ -1,6 +1,10 @@
 # Benchmarks: programs that print numbers (never pass/fail). Run from the project root.
-add_executable(bench_simulation bench_simulation.cpp)
-target_link_libraries(bench_simulation PRIVATE buoysim_core buoysim_scene buoysim_analysis_base buoysim_options)
+# Real-time factors and convergence tables (`bench_simulation --help`), and where one run's
+# steps go (`--profile`).
+add_executable(bench_simulation bench_simulation.cpp convergence_table.cpp measured_run.cpp step_profile.cpp
+               machine_load.cpp)
+target_link_libraries(bench_simulation PRIVATE buoysim_core buoysim_scene buoysim_analysis CLI11::CLI11 fmt::fmt
+                      buoysim_options)
 set_target_properties(bench_simulation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Renderer and video writers, frames/s (`bench_render`, `--only 1280x720`, `--samples DIR`).

@@ -2,8 +2,8 @@
 # project, so that plot/ and render/ can draw their results: the watch circle of a buoy track;
 # the vertical plane the profiles are drawn in and the envelope of the profiles over a window.
 # Running statistics (mean, extremes, std), spectral densities (Welch, FFTW) and extreme
-# statistics of sampled signals. Round numbers for scale bars and ticks (the renderer's and
-# the figures').
+# statistics of sampled signals; the maxima of a signal per cycle of a periodic excitation.
+# Round numbers for scale bars and ticks (the renderer's and the figures').
 add_library(buoysim_analysis_base STATIC
   statistics.cpp
   profile_plane.cpp
@@ -11,6 +11,7 @@ add_library(buoysim_analysis_base STATIC
   watch_circle.cpp
   spectral_density.cpp
   extreme_statistics.cpp
+  cycle_maxima.cpp
   round_numbers.cpp
 )
 target_include_directories(buoysim_analysis_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -19,13 +20,15 @@ target_link_libraries(buoysim_analysis_base PRIVATE buoysim_options PkgConfig::F
 # Over a run's frames: the frames a window of time holds (one rule, time_window.hpp), picked
 # at given times (time_cursor) or kept (frame_track), and the accumulators for figures and
 # sweeps: statistics per element, mean profile (in its plane), buoy track, envelope and
-# tension traces; a sinker's drag, displacement and lift-off (sinker_track). Plain data in,
-# plain data out (no plotting).
+# tension traces; a sinker's drag, displacement and lift-off (sinker_track); the period of a
+# prescribed top's periodic motion (top_motion_period). Plain data in, plain data out (no
+# plotting).
 add_library(buoysim_analysis STATIC
   frame_track.cpp
   time_cursor.cpp
   run_analysis.cpp
   sinker_track.cpp
+  top_motion_period.cpp
 )
 target_include_directories(buoysim_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_analysis PUBLIC buoysim_analysis_base buoysim_core PRIVATE buoysim_options)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/simulation.hpp"
 #include "analysis/statistics.hpp"
@@ -46,6 +47,20 @@ void printSinkerRun(const nlohmann::json& sinker) {
   if (!sinker["lifted_fraction"].is_null())
     fmt::print("; off the bed in {:.1f} % of the window's samples", 100.0 * sinker["lifted_fraction"].get<double>());
   fmt::print("\n");
+}
+
+// A periodic top motion's snatch load: the mean of |F|'s largest value in each whole period.
+void printCycleMaxima(const nlohmann::json& fairlead) {
+  if (!fairlead.contains("cycle_maxima_N")) return;  // the motion has no period
+  const auto maxima = fairlead["cycle_maxima_N"].get<std::vector<double>>();
+  const double period_s = fairlead["cycle_period_s"].get<double>();
+  if (maxima.empty()) {
+    fmt::print("  fairlead load: no whole motion period ({:g} s) in the analysis window\n", period_s);
+    return;
+  }
+  const auto [lowest, highest] = std::minmax_element(maxima.begin(), maxima.end());
+  fmt::print("  fairlead load: mean of the {} cycle maxima (period {:g} s) {:.1f} N, from {:.1f} to {:.1f} N\n",
+             maxima.size(), period_s, fairlead["mean_cycle_maximum_N"].get<double>(), *lowest, *highest);
 }
 
 }  // namespace
@@ -102,6 +117,7 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
       const auto& size = fairlead["magnitude"];
       fmt::print("  fairlead load |F| N {:6.1f} {:10.1f} {:10.1f} {:10.2f}\n", size["mean_N"].get<double>(),
                  size["max_N"].get<double>(), size["min_N"].get<double>(), size["std_N"].get<double>());
+      printCycleMaxima(fairlead);
     }
   } else {
     fmt::print("  no samples in the analysis window (t >= {:.0f} s)\n", window[0].get<double>());

@@ -92,7 +92,8 @@ std::vector<double> outputGrid(const SimulationDef& simulation) {
 }
 
 SimulationResult simulate(const Model& model, const SimulationDef& simulation, const State& initial,
-                          std::span<const double> outputTimes_s, const FrameSink& onFrame) {
+                          std::span<const double> outputTimes_s, const FrameSink& onFrame,
+                          const SimulationHooks& hooks) {
   const auto wallStart = std::chrono::steady_clock::now();
   const int n = model.elementCount();
   Dynamics dynamics(model, model.ocean);
@@ -123,6 +124,7 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
     stepMaxStrain = maxStrain;
     computeStrains(model, t_s, y, strain);
     checkState(model, t_s, y, strain);
+    if (hooks.onAcceptedStep) hooks.onAcceptedStep(StepProbe{t_s, y, strain});
     for (int e = 0; e < n; ++e) maxStrain[e] = std::max(maxStrain[e], strain[e]);
     if (model.hasSinker) {
       frameDynamics.setSinkerMemory(sinker);

@@ -29,15 +29,31 @@ struct SimulationResult {
 // Interrupted).
 using FrameSink = std::function<bool(const Frame&)>;
 
+// What an observer of the integration sees after each accepted step: the step's end time, the
+// state there (StateLayout) and every element's strain at it, the ones the hysteresis memory
+// was just updated with. Valid during the call only.
+struct StepProbe {
+  double time_s = 0.0;
+  std::span<const double> y;
+  std::span<const double> strain;  // n entries, element e joins node e and e + 1
+};
+
+// Optional observers of a run (bench_simulation --profile); none by default. They see the
+// run, they do not steer it: a run with them takes the same steps as without.
+struct SimulationHooks {
+  std::function<void(const StepProbe&)> onAcceptedStep;  // after the step's divergence check
+};
+
 // Output times k * output_dt_s for k = 0 .. duration/output_dt (the time-series grid).
 std::vector<double> outputGrid(const SimulationDef& simulation);
 
 // Integrates from `initial` (its time_s is the start) and calls onFrame at each of the
 // increasing outputTimes_s (exact times, from dense output), up to simulation.duration_s.
 // Divergence (non-finite or absurd state) ends the run as Failed with the node, time and
-// quantity in `failure`; frames already delivered stay valid.
+// quantity in `failure`; frames already delivered stay valid. `hooks` are called as they say.
 SimulationResult simulate(const Model& model, const SimulationDef& simulation, const State& initial,
-                          std::span<const double> outputTimes_s, const FrameSink& onFrame);
+                          std::span<const double> outputTimes_s, const FrameSink& onFrame,
+                          const SimulationHooks& hooks = {});
 
 // simulate() stopped at the last output time instead of simulation.duration_s: for callers
 // that want frames only (a video window), nothing after the last one is integrated.

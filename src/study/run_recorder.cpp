@@ -1,9 +1,12 @@
 #include "study/run_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
+#include "analysis/cycle_maxima.hpp"
 #include "analysis/extreme_statistics.hpp"
+#include "analysis/top_motion_period.hpp"
 #include "analysis/watch_circle.hpp"
 #include "study/statics_gate.hpp"
 #include "io/atomic_file.hpp"
@@ -64,12 +67,22 @@ nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics
           {"radius95_m", circle.radius95_m}};
 }
 
-nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowStatistics& window) {
+nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowStatistics& window, double windowEnd_s) {
   if (!model.prescribedTop()) return nullptr;
-  return {{"magnitude", statisticsJson(window.fairleadMagnitude_N)},
-          {"fx", statisticsJson(window.fairleadComponent_N[0])},
-          {"fy", statisticsJson(window.fairleadComponent_N[1])},
-          {"fz_down", statisticsJson(window.fairleadComponent_N[2])}};
+  nlohmann::json json = {{"magnitude", statisticsJson(window.fairleadMagnitude_N)},
+                         {"fx", statisticsJson(window.fairleadComponent_N[0])},
+                         {"fy", statisticsJson(window.fairleadComponent_N[1])},
+                         {"fz_down", statisticsJson(window.fairleadComponent_N[2])}};
+  const std::optional<double> period_s = periodicTopMotionPeriod_s(model.def.top);
+  if (!period_s) return json;
+  const TimeWindow cycleWindow{window.samples.window().start_s, std::min(window.samples.window().end_s, windowEnd_s)};
+  const CycleMaxima cycles =
+      cycleMaxima(window.samples.time_s(), window.fairleadMagnitudeSeries_N, *period_s, cycleWindow);
+  json["cycle_period_s"] = *period_s;
+  json["cycle_maxima_N"] = cycles.maximum;
+  json["cycle_maxima_time_s"] = cycles.maximumTime_s;
+  json["mean_cycle_maximum_N"] = cycles.count() == 0 ? nlohmann::json() : nlohmann::json(cycles.meanMaximum());
+  return json;
 }
 
 nlohmann::json statisticsJson(const RunningStatistics& statistics) {
@@ -182,7 +195,9 @@ void RunRecorder::record(const Frame& frame) {
     if (model_.prescribedTop()) {  // a buoy has no fairlead force (summary.json: null)
       const auto& f = frame.fairleadForce_N;
       for (int c = 0; c < 3; ++c) window_.fairleadComponent_N[c].add(f[c]);
-      window_.fairleadMagnitude_N.add(std::hypot(f[0], f[1], f[2]));
+      const double magnitude_N = std::hypot(f[0], f[1], f[2]);
+      window_.fairleadMagnitude_N.add(magnitude_N);
+      window_.fairleadMagnitudeSeries_N.push_back(magnitude_N);
     }
   }
   for (int e = 0; e < model_.elementCount(); ++e) {
@@ -254,7 +269,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
       {"analysis_window_s", {window.start_s, std::min(window.end_s, simulated_s)}},
       {"top_tension", topTension},
       {"anchor_tension", statisticsJson(window_.anchor_N)},
-      {"fairlead_force", fairleadStatisticsJson(model_, window_)},
+      {"fairlead_force", fairleadStatisticsJson(model_, window_, simulated_s)},
       {"watch_circle", watchCircleJson(model_, window_)},
       {"max_utilisation", maxUtilisation_},
       {"warnings", warnings}};

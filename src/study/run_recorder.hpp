@@ -36,9 +36,11 @@ struct TensionWindowStatistics {
   RunningStatistics top_N;
   RunningStatistics anchor_N;
   RunningStatistics buoyDraft_m;  // s of eq. 26, for constraints on the hull kept dry (`fit`)
-  // A prescribed top: the line's load on the fairlead, its size and components (X, Y, Z down).
+  // A prescribed top: the line's load on the fairlead, its size and components (X, Y, Z down),
+  // and its size at each of the window's samples (the cycle maxima of a periodic motion).
   RunningStatistics fairleadMagnitude_N;
   std::array<RunningStatistics, 3> fairleadComponent_N;
+  std::vector<double> fairleadMagnitudeSeries_N;  // one per sample of `samples`
 };
 
 // The top tension's irregular-sea statistics over the window (MODEL.md "Irregular seas"):
@@ -104,7 +106,11 @@ nlohmann::json sinkerJson(const SinkerMotion& motion);
 // (distance, bearing) and the radius about the mean position holding 95 % of the samples.
 nlohmann::json watchCircleJson(const Model& model, const TensionWindowStatistics& window);
 // A prescribed top's fairlead load over the window: magnitude, fx, fy, fz_down (null for a buoy).
-nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowStatistics& window);
+// A periodic top motion (analysis/top_motion_period.hpp) adds the largest |F| in each whole
+// period of the motion inside the window, which ends at windowEnd_s (where the run ended):
+// cycle_period_s, cycle_maxima_N, cycle_maxima_time_s and mean_cycle_maximum_N (null without
+// a whole cycle).
+nlohmann::json fairleadStatisticsJson(const Model& model, const TensionWindowStatistics& window, double windowEnd_s);
 // mean/max/min/std in N and lbf.
 nlohmann::json statisticsJson(const RunningStatistics& statistics);
 

@@ -11,3 +11,6 @@ target_link_libraries(test_extreme_statistics PRIVATE buoysim_analysis_base)
 # The time window's one rule and the frame collectors over it (with core's Frame).
 buoysim_add_test(test_time_window test_time_window.cpp)
 target_link_libraries(test_time_window PRIVATE buoysim_analysis)
+# The maxima per whole period of a periodic excitation, and a prescribed top's period.
+buoysim_add_test(test_cycle_maxima test_cycle_maxima.cpp)
+target_link_libraries(test_cycle_maxima PRIVATE buoysim_analysis)

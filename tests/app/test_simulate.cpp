@@ -358,5 +358,57 @@ TEST(Simulate, PrintoutSaysWhetherTheSinkerHoldsAndHowFarItWasDragged) {
   EXPECT_EQ(printed([&] { printRunSummary(scene, readSummary(fixed), fixed.dir); }).find("sinker"), std::string::npos);
 }
 
+// A prescribed top on a circle (snap_chain, coarse and short): summary.json's fairlead_force
+// carries the largest |F| in each whole period of the motion inside the window and their mean,
+// as timeseries.csv's fairlead columns give them; the partial period at the window's start
+// (3-5 s) is left out. The printout gives the mean in one line. A top whose motion is not a
+// sinusoid (airy_particle) has no cycle keys.
+TEST(Simulate, PeriodicTopReportsTheFairleadForcesCycleMaxima) {
+  const std::string path = "scenes/snap_chain.yaml";
+  const SceneDef scene =
+      loadScene(path, {"line.elements=12", "simulation.duration_s=10", "simulation.analysis_start_s=3"});
+  ShortRun run;
+  run.dir = std::filesystem::temp_directory_path() / "buoysim_test_simulate_cycle_maxima";
+  std::filesystem::remove_all(run.dir);
+  run.run = study::recordRun(study::RunStart(scene), path, run.dir, {}, {});
+  ASSERT_EQ(run.run.result.status, RunStatus::Completed) << run.run.result.failure;
+  const nlohmann::json summary = readSummary(run);
+  const nlohmann::json& fairlead = summary["fairlead_force"];
+  ASSERT_TRUE(fairlead.contains("cycle_maxima_N")) << fairlead.dump(2);
+  EXPECT_EQ(fairlead["cycle_period_s"].get<double>(), 2.5);
+
+  // The whole periods of the window are [5, 7.5) and [7.5, 10): the largest |F| of each.
+  const Table table = readTable(run.dir / "timeseries.csv");
+  const std::vector<double> t = table.column("time"), fx = table.column("fairlead_fx"),
+                            fy = table.column("fairlead_fy"), fz = table.column("fairlead_fz_down");
+  std::vector<double> expected(2, 0.0);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 5.0 - 1e-9 || t[i] >= 10.0 - 1e-9) continue;
+    double& largest = expected[t[i] < 7.5 - 1e-9 ? 0 : 1];
+    largest = std::max(largest, std::hypot(fx[i], fy[i], fz[i]));
+  }
+  const auto maxima = fairlead["cycle_maxima_N"].get<std::vector<double>>();
+  ASSERT_EQ(maxima.size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_GT(expected[c], 0.0);
+    EXPECT_NEAR(maxima[c], expected[c], 1e-8 * expected[c]) << c;  // the CSV's 10 digits
+  }
+  const double mean_N = fairlead["mean_cycle_maximum_N"].get<double>();
+  EXPECT_NEAR(mean_N, 0.5 * (expected[0] + expected[1]), 1e-8 * mean_N);
+  EXPECT_EQ(fairlead["cycle_maxima_time_s"].size(), 2u);
+  EXPECT_LE(*std::max_element(maxima.begin(), maxima.end()), fairlead["magnitude"]["max_N"].get<double>());
+
+  const std::string text = printed([&] { printRunSummary(scene, summary, run.dir); });
+  EXPECT_NE(text.find(fmt::format("  fairlead load: mean of the 2 cycle maxima (period 2.5 s) {:.1f} N", mean_N)),
+            std::string::npos)
+      << text;
+
+  const std::string airyPath = "scenes/fairlead_airy.yaml";
+  const SceneDef airy = loadScene(airyPath, {"simulation.duration_s=4", "simulation.analysis_start_s=1"});
+  const study::RecordedRun airyRun = study::recordRun(study::RunStart(airy), airyPath, {}, {}, {});
+  ASSERT_TRUE(airyRun.summary["fairlead_force"].is_object());
+  EXPECT_FALSE(airyRun.summary["fairlead_force"].contains("cycle_maxima_N"));
+}
+
 }  // namespace
 }  // namespace buoysim::app
