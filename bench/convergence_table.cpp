@@ -124,10 +124,12 @@ bool printConvergenceTable(const std::string& path, const std::vector<std::strin
     printRunLine(runs.back(), options, {});
   }
   const bool completed = runs.front().run.completed();
-  if (completed && runs.size() > 1) {
-    std::vector<std::vector<NamedStatistic>> statistics;
-    for (const Compared& c : runs)
-      if (c.run.completed()) statistics.push_back(statisticsOf(c.run));
+  std::vector<std::vector<NamedStatistic>> statistics;  // of the completed runs: a failed one is the last
+  for (const Compared& c : runs)
+    if (c.run.completed()) statistics.push_back(statisticsOf(c.run));
+  if (completed && statistics.size() == 1)
+    fmt::print("  no convergence table: the {} run did not complete\n", runs.back().label);
+  if (statistics.size() > 1) {
     fmt::print("  {:<30} {:>14} {:>14} {:>14} {:>17} {:>17}\n", "statistic (N)", "run", "100x", "1000x",
                "run vs 100x", "100x vs 1000x");
     struct Worst {
