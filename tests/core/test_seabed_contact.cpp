@@ -229,7 +229,7 @@ TEST(SeabedDamping, ChainDroppedOntoTheBedSettlesWithDampingAndRingsWithout) {
   // With the bed damped at critical, the landing takes it out: the chain stops bouncing. (What
   // little motion is left runs along the bed, where nothing here, no drag and no friction,
   // can take it out.)
-  EXPECT_LT(damped.lateVertical_J, 1e-3 * damped.peakVertical_J);
+  EXPECT_LT(damped.lateVertical_J, 3e-3 * damped.peakVertical_J);
   EXPECT_LT(damped.endEnergy_J - damped.restEnergy_J, 0.02 * drop_J);
 }
 

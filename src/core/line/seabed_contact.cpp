@@ -23,29 +23,30 @@ void addSeabedContact(const Model& model, const Kinematics& kin, NodeForces& for
   }
 }
 
-// d(-N)/dZ = -K and, moving into the bed, d(-N)/dv_Z = -c; the friction -mu N v_h / max(|v_h|, v_c)
-// changes with N (so with Z and v_Z) and with v_h: -(mu N / speed)(I - v_h v_h^T / |v_h|^2)
-// above v_c, -(mu N / v_c) I below.
+// d(-N)/dZ and d(-N)/dv_Z from seabedNormal; the friction -mu N v_h / max(|v_h|, v_c) changes
+// with N (so with Z and v_Z) and with v_h: -(mu N / speed)(I - v_h v_h^T / |v_h|^2) above v_c,
+// -(mu N / v_c) I below.
 SeabedContactDerivatives seabedContactDerivatives(const Model& model, int node, const Vec3& position_m,
                                                   const Vec3& velocity_m_s) {
   SeabedContactDerivatives result;
   const double penetration_m = position_m.z() - model.anchor_m.z();
   if (!(penetration_m > 0.0)) return result;
-  const double stiffness_N_m = model.seabedStiffness_N_m[node];
   const Vec3& v = velocity_m_s;
-  const double damping_Ns_m = v.z() > 0.0 ? model.seabedDamping_Ns_m[node] : 0.0;
-  result.byPosition(2, 2) = -stiffness_N_m;
-  result.byVelocity(2, 2) = -damping_Ns_m;
+  const SeabedNormal normal =
+      seabedNormal(model.seabedStiffness_N_m[node], model.seabedDamping_Ns_m[node], penetration_m, v.z());
+  result.byPosition(2, 2) = -normal.byPenetration_N_m;
+  result.byVelocity(2, 2) = -normal.byVelocity_Ns_m;
   if (model.seabedFriction == 0.0) return result;
   const double horizontalSpeed_m_s = horizontalLength(v);
   const double slidingSpeed_m_s = std::max(horizontalSpeed_m_s, model.seabedFrictionVelocity_m_s);
-  const double frictionPerSpeed = model.seabedFriction * stiffness_N_m / slidingSpeed_m_s;  // per metre
-  double factor = frictionPerSpeed * penetration_m;
+  const double frictionPerSpeed = model.seabedFriction * normal.byPenetration_N_m / slidingSpeed_m_s;  // per metre
+  double factor = model.seabedFriction * normal.force_N / slidingSpeed_m_s;
+  if (normal.byPenetration_N_m == model.seabedStiffness_N_m[node] && normal.byVelocity_Ns_m == 0.0)
+    factor = frictionPerSpeed * penetration_m;  // the spring alone: as the paper's law always was
   result.byPosition(0, 2) = -frictionPerSpeed * v.x();
   result.byPosition(1, 2) = -frictionPerSpeed * v.y();
-  if (damping_Ns_m != 0.0) {
-    const double dampingPerSpeed = model.seabedFriction * damping_Ns_m / slidingSpeed_m_s;  // per (m/s)
-    factor += dampingPerSpeed * v.z();
+  if (normal.byVelocity_Ns_m != 0.0) {
+    const double dampingPerSpeed = model.seabedFriction * normal.byVelocity_Ns_m / slidingSpeed_m_s;  // per (m/s)
     result.byVelocity(0, 2) = -dampingPerSpeed * v.x();
     result.byVelocity(1, 2) = -dampingPerSpeed * v.y();
   }

@@ -46,15 +46,16 @@ void addSinkerContact(const Model& model, const SinkerMemory& memory, SinkerFric
 
 // Holding: F_h = -D with D = K_s (x_h - a) + c_s v_h, so dF_h/dx_h = -K_s, dF_h/dv_h = -c_s.
 // Sliding: F_h = -mu N u with u = D / |D|: dF_h = -mu u dN - (mu N / |D|)(I - u u^T) dD, where
-// dN/dZ = K and, moving into the bed, dN/dv_Z = c. Vertically dF_Z = -dN.
+// dN/dZ and dN/dv_Z from seabedNormal. Vertically dF_Z = -dN.
 SinkerContactDerivatives sinkerContactDerivatives(const Model& model, const SinkerMemory& memory,
                                                   const Vec3& position_m, const Vec3& velocity_m_s,
                                                   SinkerFriction friction) {
   const SinkerModel& sinker = model.sinker;
   SinkerContactDerivatives result;
-  const bool onBed = penetration_m(model, position_m) > 0.0;
-  const double normalByZ_N_m = onBed ? sinker.contactStiffness_N_m : 0.0;
-  const double normalByVz_Ns_m = onBed && velocity_m_s.z() > 0.0 ? sinker.contactDamping_Ns_m : 0.0;
+  const SeabedNormal normal = seabedNormal(sinker.contactStiffness_N_m, sinker.contactDamping_Ns_m,
+                                          penetration_m(model, position_m), velocity_m_s.z());
+  const double normalByZ_N_m = normal.byPenetration_N_m;
+  const double normalByVz_Ns_m = normal.byVelocity_Ns_m;
   result.byPosition(2, 2) = -normalByZ_N_m;
   result.byVelocity(2, 2) = -normalByVz_Ns_m;
   const SinkerContact contact = sinkerContact(model, memory, position_m, velocity_m_s, friction);
