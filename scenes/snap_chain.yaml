@@ -62,5 +62,5 @@ simulation:
   analysis_start_s: 17.5         # the last five periods
   integrator: {method: bdf2, rtol: 1.0e-5, atol: 1.0e-5}
 
-video:  {start_s: 17.5, duration_s: 12.5, fps: 30, width: 1280, height: 720}
+video:  {start_s: 17.5, duration_s: 12.5, fps: 30, width: 1280, height: 720, tension_max_N: 600}  # the snatches reach ~520 N
 camera: {preset: side}

@@ -283,8 +283,9 @@ void FrameRenderer::draw(const Frame& frame) {
   // writes no depth: submerged objects, drawn next, apply the water's optics themselves.
   if (view.section) {
     const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
+    const float lowest_m = view.eye_m.y() - 1.05f * view.orthoHalfHeight_m;
     g.waterMesh.buildSection(frame.time_s, depth_m, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m,
-                             -100.0f, g.sectionData);
+                             lowest_m, -100.0f, g.sectionData);
     g.setShared(g.section, view, depth_m, anchor, anchorShadow_m);
     g.sectionMesh.upload(g.sectionData);
     g.sectionMesh.draw();

@@ -66,12 +66,12 @@ void WaterMesh::build(MeshData& mesh) const {
   }
 }
 
-void WaterMesh::buildSection(double t_s, double depth_m, double xMin_m, double xMax_m, float behind_m,
-                             MeshData& mesh) const {
+void WaterMesh::buildSection(double t_s, double depth_m, double xMin_m, double xMax_m, double yMin_m,
+                             float behind_m, MeshData& mesh) const {
   // Moderate cells, not a strip of slivers (PLATFORM.md): 64 columns by 8 rows.
   constexpr int kColumns = 64, kRows = 8;
   mesh.clear();
-  const double bottom_m = -1.5 * depth_m;
+  const double bottom_m = std::min(-1.5 * depth_m, yMin_m);
   const Eigen::Vector3f towardsViewer = Eigen::Vector3f::UnitZ();
   for (int i = 0; i <= kColumns; ++i) {
     const double x = xMin_m + (xMax_m - xMin_m) * i / kColumns;

@@ -21,8 +21,10 @@ class WaterMesh {
   // The flat grid at y = 0 into `mesh`.
   void build(MeshData& mesh) const;
   // The side view's cut through the sea at z = behind_m: from the surface at time t down
-  // below the seabed (the section shader colours water and sand), over [xMin, xMax].
-  void buildSection(double t_s, double depth_m, double xMin_m, double xMax_m, float behind_m, MeshData& mesh) const;
+  // below the seabed (the section shader colours water and sand), over [xMin, xMax], and at
+  // least down to yMin_m (the view's lower edge: a wide, shallow scene sees far below its bed).
+  void buildSection(double t_s, double depth_m, double xMin_m, double xMax_m, double yMin_m, float behind_m,
+                    MeshData& mesh) const;
   // The side view's water line: a ribbon thickness_m tall centred on the surface, at
   // z = front_m. Drawn anti-aliased over the single-sampled section, it is the crisp
   // boundary between sea and sky.

@@ -132,7 +132,7 @@ TEST_F(WaterMeshTest, GridIsModerateFixedAndReachesTheHorizon) {
 
 TEST_F(WaterMeshTest, SectionFollowsTheFieldAlongItsCut) {
   MeshData section;
-  water.buildSection(61.0, model.ocean.depth_m(), -20.0, 80.0, -100.0f, section);
+  water.buildSection(61.0, model.ocean.depth_m(), -20.0, 80.0, -40.0, -100.0f, section);
   int tops = 0;
   for (std::size_t v = 0; v < section.vertices.size(); v += 9) {  // the first of each column's 9
     const MeshVertex& top = section.vertices[v];
@@ -141,6 +141,15 @@ TEST_F(WaterMeshTest, SectionFollowsTheFieldAlongItsCut) {
     ++tops;
   }
   EXPECT_EQ(tops, 65);
+  // Down to 1.5 depths below the surface, or to the view's lower edge if that is lower.
+  const auto lowest = [](const MeshData& mesh) {
+    float y = 0.0f;
+    for (const MeshVertex& vertex : mesh.vertices) y = std::min(y, vertex.position[1]);
+    return y;
+  };
+  EXPECT_FLOAT_EQ(lowest(section), static_cast<float>(-1.5 * model.ocean.depth_m()));
+  water.buildSection(61.0, model.ocean.depth_m(), -20.0, 80.0, -500.0, -100.0f, section);
+  EXPECT_FLOAT_EQ(lowest(section), -500.0f);
 }
 
 TEST(GradedCoordinates, DenseInsideGrowingOutside) {
