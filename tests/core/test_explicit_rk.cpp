@@ -17,7 +17,8 @@
 #include "integrator_harness.hpp"
 
 // Counts global allocations, to show that the step loop allocates nothing. The replaced
-// operators pair malloc with free; noinline keeps them whole so that tools which replace
+// operators (the nothrow forms too, which the kinematic block solver uses: a sanitizer's own
+// nothrow new would otherwise meet this free) pair malloc with free; noinline keeps them whole so that tools which replace
 // them again (valgrind) see matching pairs, and GCC's pairing check cannot see through them.
 namespace {
 std::atomic<long> gAllocations{0};
@@ -29,8 +30,13 @@ std::atomic<long> gAllocations{0};
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
+[[gnu::noinline]] void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  ++gAllocations;
+  return std::malloc(size == 0 ? 1 : size);
+}
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 #pragma GCC diagnostic pop
 
 namespace buoysim::test {
