@@ -103,10 +103,10 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
   if (model.hasSinker) {  // the drag so far: the memory's, and the slide since it was last moved
     const int s = model.sinkerNode();
     const SinkerMemory& memory = dynamics.sinkerMemory();
-    const SinkerMemory now = sinkerMemoryAfterStep(model, memory, kin.position_m[s], kin.velocity_m_s[s]);
-    frame.sinkerDragDistance_m = now.slid_m;
-    frame.sinkerBedForce_N =
-        sinkerContact(model, memory, kin.position_m[s], kin.velocity_m_s[s], SinkerFriction::Limited).normal_N;
+    const SinkerContact contact =
+        sinkerContact(model, memory, kin.position_m[s], kin.velocity_m_s[s], SinkerFriction::Limited);
+    frame.sinkerDragDistance_m = sinkerMemoryAfterStep(model, memory, kin.position_m[s], kin.velocity_m_s[s], contact).slid_m;
+    frame.sinkerBedForce_N = contact.normal_N;
   }
   return frame;
 }

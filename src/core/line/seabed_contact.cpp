@@ -40,13 +40,13 @@ SeabedContactDerivatives seabedContactDerivatives(const Model& model, int node, 
   const double horizontalSpeed_m_s = horizontalLength(v);
   const double slidingSpeed_m_s = std::max(horizontalSpeed_m_s, model.seabedFrictionVelocity_m_s);
   const double frictionPerSpeed = model.seabedFriction * normal.byPenetration_N_m / slidingSpeed_m_s;  // per metre
-  double factor = model.seabedFriction * normal.force_N / slidingSpeed_m_s;
-  if (normal.byPenetration_N_m == model.seabedStiffness_N_m[node] && normal.byVelocity_Ns_m == 0.0)
-    factor = frictionPerSpeed * penetration_m;  // the spring alone: as the paper's law always was
+  // mu N / speed, with N = dN/dp p + dN/dv_Z v_Z (exact in each branch of seabedNormal).
+  double factor = frictionPerSpeed * penetration_m;
   result.byPosition(0, 2) = -frictionPerSpeed * v.x();
   result.byPosition(1, 2) = -frictionPerSpeed * v.y();
   if (normal.byVelocity_Ns_m != 0.0) {
     const double dampingPerSpeed = model.seabedFriction * normal.byVelocity_Ns_m / slidingSpeed_m_s;  // per (m/s)
+    factor += dampingPerSpeed * v.z();
     result.byVelocity(0, 2) = -dampingPerSpeed * v.x();
     result.byVelocity(1, 2) = -dampingPerSpeed * v.y();
   }

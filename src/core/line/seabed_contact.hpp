@@ -17,7 +17,7 @@ namespace buoysim {
 // force has no jump of c v_Z at a landing (a jump at every landing link stalls an adaptive
 // integrator at its minimum step), and the bed never pulls.
 struct SeabedNormal {
-  double force_N = 0.0;
+  double force_N = 0.0;             // = byPenetration p + byVelocity v_Z in every case
   double byPenetration_N_m = 0.0;  // dN/dp
   double byVelocity_Ns_m = 0.0;    // dN/dv_Z
 };

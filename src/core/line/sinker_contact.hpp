@@ -25,8 +25,11 @@ enum class SinkerFriction { Limited, Unlimited };
 
 struct SinkerContact {
   double normal_N = 0.0;           // N >= 0
+  double normalByPenetration_N_m = 0.0;  // dN/dZ
+  double normalByVelocity_Ns_m = 0.0;    // dN/dv_Z
   Vec3 force_N = Vec3::Zero();     // the bed's force on the block: (F_h, -N), Z down
   double shearDemand_N = 0.0;      // |K_s (x_h - a) + c_s v_h|: what the spring asks of friction
+  Vec3 demandDirection = Vec3::Zero();  // that demand's unit vector (0 without one)
   bool sliding = false;            // the demand exceeds mu N (or the block is lifted off)
 };
 
@@ -50,5 +53,8 @@ SinkerContactDerivatives sinkerContactDerivatives(const Model& model, const Sink
 // spring's demand is exactly mu N when it was above, and the move added to the drag distance.
 SinkerMemory sinkerMemoryAfterStep(const Model& model, const SinkerMemory& memory, const Vec3& position_m,
                                    const Vec3& velocity_m_s);
+// The same from the limited contact already evaluated at that state.
+SinkerMemory sinkerMemoryAfterStep(const Model& model, const SinkerMemory& memory, const Vec3& position_m,
+                                   const Vec3& velocity_m_s, const SinkerContact& contact);
 
 }  // namespace buoysim

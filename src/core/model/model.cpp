@@ -185,8 +185,6 @@ void Model::setSeabedContact() {
   const double footprint_m2 = def.anchor.footprint_m2;
   sinker.contactStiffness_N_m = perArea ? bed.stiffness_Pa_m * footprint_m2 : bed.stiffness_N_m;
   sinker.contactDamping_Ns_m = dampingOf(sinker.contactStiffness_N_m, footprint_m2, nodeMass_kg[n]);
-  sinker.shearStiffness_N_m = sinker.contactStiffness_N_m;
-  sinker.shearDamping_Ns_m = sinker.contactDamping_Ns_m;
 }
 
 std::vector<std::size_t> Model::clumpNodes() const {

@@ -49,9 +49,8 @@ struct SinkerModel {
   double netWeight_N = 0.0;            // (1 - 1/sigma) m g, +Z down
   double dragFactor_kg_m = 0.0;        // 1/2 rho C_d A of its frontal area
   double contactStiffness_N_m = 0.0;   // K of its base on the bed (k x footprint, or the per-node K_F)
-  double contactDamping_Ns_m = 0.0;    // c of its base against motion into the bed
-  double shearStiffness_N_m = 0.0;     // the bed's shear spring holding the base (= K)
-  double shearDamping_Ns_m = 0.0;      // its damping (= c)
+  double contactDamping_Ns_m = 0.0;    // c of its base against motion into the bed; the bed's
+                                       // shear spring holding the base has the same K and c
   double friction = 0.0;               // mu of its base
 };
 
