@@ -11,12 +11,12 @@ namespace buoysim {
 namespace {
 
 // A matrix with distinct entries everywhere in its structure.
-KinematicMatrix filled(int blocks, int half, double seed) {
-  KinematicMatrix m(blocks, half);
+KinematicMatrix filled(int blocks, int half, double seed, bool headReach = false) {
+  KinematicMatrix m(blocks, half, headReach);
   m.qq = 0.5 + seed;
   m.qv = -1.5 * seed;
   for (int i = 0; i < blocks; ++i)
-    for (int o = 0; o < KinematicMatrix::kNeighbours; ++o) {
+    for (int o = 0; o < m.neighbours(i); ++o) {
       const int j = i - 1 + o;
       if (j < 0 || j >= blocks) continue;
       for (int e = 0; e < half * half; ++e) {
@@ -50,11 +50,22 @@ TEST(KinematicMatrix, QRowsAreScalarMultiplesOfTheIdentity) {
   EXPECT_EQ(m.element(6 + 4, 6 * 3), 0.0);      // block 1 does not reach block 3
 }
 
+TEST(KinematicMatrix, AHeadReachCouplesBlockZeroToBlockTwoOnly) {
+  const KinematicMatrix m = filled(4, 3, 0.2, true);
+  EXPECT_EQ(m.element(3, 2 * 6), m.vq(0, KinematicMatrix::kHeadReach)[0]);      // v row of block 0, q of block 2
+  EXPECT_EQ(m.element(5, 2 * 6 + 5), m.vv(0, KinematicMatrix::kHeadReach)[8]);  // its last entry
+  EXPECT_NE(m.element(5, 2 * 6 + 5), 0.0);
+  EXPECT_EQ(m.element(2 * 6 + 3, 0), 0.0);  // block 2 does not reach back to block 0
+  EXPECT_EQ(m.element(3, 3 * 6), 0.0);      // nor block 0 to block 3
+}
+
 TEST(KinematicMatrix, OperationsMatchTheDenseForm) {
-  for (int half : {1, 2, 3}) {
+  for (int variant = 0; variant < 6; ++variant) {
+    const int half = 1 + variant % 3;
+    const bool headReach = variant >= 3;
     const int blocks = 5;
-    KinematicMatrix a = filled(blocks, half, 0.3);
-    const KinematicMatrix b = filled(blocks, half, 1.1);
+    KinematicMatrix a = filled(blocks, half, 0.3, headReach);
+    const KinematicMatrix b = filled(blocks, half, 1.1, headReach);
     const int n = a.dimension();
     const std::vector<double> denseA = dense(a), denseB = dense(b);
 
@@ -67,7 +78,7 @@ TEST(KinematicMatrix, OperationsMatchTheDenseForm) {
       EXPECT_NEAR(y[r], expected, 1e-13) << "row " << r;
     }
 
-    KinematicMatrix scaled(blocks, half);
+    KinematicMatrix scaled(blocks, half, headReach);
     scaled.copyFrom(a);
     scaled.scaleAddIdentity(-0.7);
     std::vector<double> expected = denseA;

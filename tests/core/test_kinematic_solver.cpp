@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/solver/kinematic_block_solver.hpp"
+#include "core/solver/kinematic_matrix.hpp"
 #include "core/solver/ode.hpp"
 
 namespace buoysim {
@@ -12,13 +14,16 @@ namespace {
 
 // A chain of masses in 2-D with stiff springs to their neighbours and to fixed ends, and a
 // soft nonlinear pull; state per mass [x, z, vx, vz]. Stiffness ratio ~1e4.
-OdeProblem springChain(int masses, int blockSize) {
+// With headReach, mass 0 also hangs from mass 2 by a spring that acts on mass 0 alone (as a
+// rigid body at the head of a line feels the pull of the line's first free node).
+OdeProblem springChain(int masses, int blockSize, bool headReach = false) {
   OdeProblem problem;
   problem.dimension = 4 * masses;
-  problem.lowerBandwidth = 7;
-  problem.upperBandwidth = 7;
+  problem.lowerBandwidth = headReach ? 11 : 7;
+  problem.upperBandwidth = headReach ? 11 : 7;
   problem.kinematicBlockSize = blockSize;
-  problem.rhs = [masses](double t, std::span<const double> y, std::span<double> dydt) {
+  problem.kinematicHeadReach = headReach && blockSize > 0;
+  problem.rhs = [masses, headReach](double t, std::span<const double> y, std::span<double> dydt) {
     const double stiffness = 4.0e4, damping = 2.0, pull = 1.0;
     for (int i = 0; i < masses; ++i) {
       for (int c = 0; c < 2; ++c) {
@@ -29,6 +34,7 @@ OdeProblem springChain(int masses, int blockSize) {
         dydt[4 * i + c] = velocity;
         dydt[4 * i + 2 + c] = stiffness * (left + right - 2.0 * here) - damping * velocity -
                               pull * std::sin(here) + (c == 0 ? std::cos(0.7 * t) : 0.0);
+        if (headReach && i == 0) dydt[2 + c] += 2.0e4 * (y[8 + c] - here);
       }
     }
   };
@@ -75,6 +81,19 @@ TEST(KinematicBlockSolver, AgreesWithTheBandSolverAndTheReference) {
   EXPECT_NEAR(static_cast<double>(blockSteps), static_cast<double>(bandSteps), 0.05 * static_cast<double>(bandSteps));
 }
 
+TEST(KinematicBlockSolver, AHeadReachAgreesWithTheBandSolver) {
+  const int masses = 10;
+  long blockSteps = 0, bandSteps = 0;
+  const std::vector<double> block =
+      finalState(springChain(masses, 2, true), IntegratorMethod::Bdf2, 1e-7, &blockSteps);
+  const std::vector<double> band = finalState(springChain(masses, 0, true), IntegratorMethod::Bdf2, 1e-7, &bandSteps);
+  const std::vector<double> reference =
+      finalState(springChain(masses, 0, true), IntegratorMethod::Dopri5, 1e-11, nullptr);
+  const double bandError = maxDifference(band, reference);
+  EXPECT_LT(maxDifference(block, band), 0.2 * bandError);
+  EXPECT_NEAR(static_cast<double>(blockSteps), static_cast<double>(bandSteps), 0.05 * static_cast<double>(bandSteps));
+}
+
 TEST(KinematicBlockSolver, ErrorFallsWithTheTolerance) {
   const int masses = 12;
   const OdeProblem problem = springChain(masses, 2);
@@ -82,6 +101,52 @@ TEST(KinematicBlockSolver, ErrorFallsWithTheTolerance) {
   const double loose = maxDifference(finalState(problem, IntegratorMethod::Bdf2, 1e-5, nullptr), reference);
   const double tight = maxDifference(finalState(problem, IntegratorMethod::Bdf2, 1e-8, nullptr), reference);
   EXPECT_LT(tight, 0.05 * loose);
+}
+
+// A Newton matrix I - gamma J of a chain with general v-row blocks (diagonally dominant, as for
+// the small gamma of accurate steps), with or without a head reach.
+KinematicMatrix newtonMatrix(int blocks, int half, bool headReach, double gamma) {
+  KinematicMatrix m(blocks, half, headReach);
+  m.qq = 1.0;
+  m.qv = -gamma;
+  for (int i = 0; i < blocks; ++i)
+    for (int o = 0; o < m.neighbours(i); ++o) {
+      const int j = i - 1 + o;
+      if (j < 0 || j >= blocks) continue;
+      for (int e = 0; e < half * half; ++e) {
+        const bool diagonal = o == 1 && e % (half + 1) == 0;
+        m.vq(i, o)[e] = -gamma * 40.0 * std::sin(0.37 * (i + 3 * o + 11 * e) + 0.2);
+        m.vv(i, o)[e] = (diagonal ? 1.0 : 0.0) - gamma * 9.0 * std::cos(0.53 * (i + 5 * o + 7 * e));
+      }
+    }
+  return m;
+}
+
+TEST(KinematicBlockFactorisation, SolvesChainsWithAndWithoutAHeadReach) {
+  for (int variant = 0; variant < 6; ++variant) {
+    const int half = 1 + variant % 3;
+    const bool headReach = variant >= 3;
+    const int blocks = 7;
+    const KinematicMatrix m = newtonMatrix(blocks, half, headReach, 0.02);
+    const int n = m.dimension();
+    std::vector<double> b(n), x(n), mx(n);
+    for (int r = 0; r < n; ++r) b[r] = std::cos(0.7 * r) + 0.1 * r;
+    KinematicBlockFactorisation factorisation(blocks, half, headReach);
+    ASSERT_TRUE(factorisation.factor(m));
+    factorisation.solve(b.data(), x.data());
+    m.multiply(x.data(), mx.data());
+    // The head reach's block is far from negligible: leaving it out of the elimination
+    // leaves residuals of order 0.1.
+    if (headReach) {
+      EXPECT_GT(std::abs(m.vq(0, KinematicMatrix::kHeadReach)[0]), 0.1);
+    }
+    for (int r = 0; r < n; ++r) EXPECT_NEAR(mx[r], b[r], 1e-12) << "half " << half << " row " << r;
+  }
+}
+
+TEST(KinematicBlockFactorisation, RefusesAMatrixOfAnotherShape) {
+  KinematicBlockFactorisation factorisation(5, 3, false);
+  EXPECT_FALSE(factorisation.factor(newtonMatrix(5, 3, true, 0.02)));
 }
 
 }  // namespace

@@ -283,8 +283,9 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
   if (kinematic) {
     if (problem_.kinematicJacobian) context.kinematicJacobian = &problem_.kinematicJacobian;
     const int blocks = static_cast<int>(n) / (2 * problem_.kinematicBlockSize);
-    matrix.reset(makeKinematicSunMatrix(blocks, problem_.kinematicBlockSize, sundials.get()));
-    if (matrix) solver.reset(makeKinematicBlockSolver(blocks, problem_.kinematicBlockSize, sundials.get()));
+    const bool reach = problem_.kinematicHeadReach;
+    matrix.reset(makeKinematicSunMatrix(blocks, problem_.kinematicBlockSize, reach, sundials.get()));
+    if (matrix) solver.reset(makeKinematicBlockSolver(blocks, problem_.kinematicBlockSize, reach, sundials.get()));
   } else if (usesBandSolver()) {
     // CVODE's difference-quotient band Jacobian needs only lower + upper + 1 RHS calls.
     const auto upper =

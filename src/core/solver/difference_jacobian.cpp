@@ -31,7 +31,9 @@ bool differenceKinematicJacobian(const RhsFunction& rhs, double t_s, std::span<c
       for (int j = colour; j < blocks; j += 3) {
         const int column = width * j + component;
         const double increment = perturbed[column] - y[column];
-        for (int i = std::max(0, j - 1); i <= std::min(blocks - 1, j + 1); ++i) {
+        // The rows that depend on block j: its neighbours, and block 0 for j = 2 with a head reach.
+        const int first = jacobian.headReach() && j == 2 ? 0 : std::max(0, j - 1);
+        for (int i = first; i <= std::min(blocks - 1, j + 1); ++i) {
           double* block = positionColumn ? jacobian.vq(i, j - i + 1) : jacobian.vv(i, j - i + 1);
           for (int r = 0; r < k; ++r) {
             const int row = width * i + k + r;

@@ -1,7 +1,8 @@
 // The Jacobian of a second-order block chain (OdeProblem::kinematicBlockSize) by forward
 // differences of the right-hand side: dq/dt = v gives the q rows exactly (qq = 0, qv = 1);
 // the v rows come from perturbing one component of every third block at once (a block
-// couples only to its neighbours), 3 * 2k RHS calls for the whole matrix. What the implicit
+// couples only to its neighbours, and block 0 of a head reach to block 2, whose colours differ),
+// 3 * 2k RHS calls for the whole matrix. What the implicit
 // method uses without an analytic Jacobian, and the reference analytic ones are tested against.
 #pragma once
 

@@ -32,9 +32,10 @@ bool allFinite(const std::vector<double>& values) {
 // Vectors in the state's layout, blocks [q (k), v (k)]; the accelerations a live in the v
 // slots of theirs (their q slots stay 0).
 struct GeneralizedAlpha::Workspace {
-  Workspace(int n, int blocks, int half, ErrorMeasure errorMeasure)
+  Workspace(int n, int blocks, int half, bool headReach, ErrorMeasure errorMeasure)
       : y(n), yNew(n), acceleration(n, 0.0), accelerationNew(n, 0.0), accelerationOld(n, 0.0), yStar(n), dydt(n), b(n, 0.0), delta(n),
-        correction(n), yOut(n), jacobian(blocks, half), newton(blocks, half), factorisation(blocks, half),
+        correction(n), yOut(n), jacobian(blocks, half, headReach),
+        newton(blocks, half, headReach), factorisation(blocks, half, headReach),
         measure(std::move(errorMeasure)), k(half) {}
   std::vector<double> y, yNew, acceleration, accelerationNew, accelerationOld, yStar, dydt, b, delta, correction, yOut;
   double previousStep_s = 0.0;  // the last accepted step, whose start accelerationOld holds
@@ -113,7 +114,7 @@ bool GeneralizedAlpha::attemptStep(Workspace& ws, double t_s, double h_s) {
     ws.newton.qq = 1.0;
     ws.newton.qv = -cv;
     for (int i = 0; i < blocks; ++i) {
-      for (int o = 0; o < KinematicMatrix::kNeighbours; ++o) {
+      for (int o = 0; o < ws.jacobian.neighbours(i); ++o) {
         const double *jq = ws.jacobian.vq(i, o), *jv = ws.jacobian.vv(i, o);
         double *mq = ws.newton.vq(i, o), *mv = ws.newton.vv(i, o);
         for (int e = 0; e < k * k; ++e) {
@@ -184,7 +185,7 @@ double GeneralizedAlpha::integrate(double t0_s, std::span<const double> y0, std:
   const double tEnd_s = outputTimes_s.back();
 
   const int k = problem_.kinematicBlockSize;
-  Workspace ws(n, n / (2 * k), k, ErrorMeasure(problem_.errorGroupOf, n, settings_.rtol, settings_.atol));
+  Workspace ws(n, n / (2 * k), k, problem_.kinematicHeadReach, ErrorMeasure(problem_.errorGroupOf, n, settings_.rtol, settings_.atol));
   std::copy(y0.begin(), y0.end(), ws.y.begin());
   problem_.rhs(t0_s, ws.y, ws.dydt);  // a_0 = f(t_0, q_0, v_0)
   ++stats_.rhsEvaluations;

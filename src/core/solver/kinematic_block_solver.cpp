@@ -32,10 +32,15 @@ struct Content {
   std::vector<Block, Eigen::aligned_allocator<Block>> pivotInverse, lower, upper;
   std::vector<Block, Eigen::aligned_allocator<Block>> mvqDiag, mvqLower, mvqUpper;  // M_vq(i, i), (i, i-1), (i, i+1)
   std::vector<BlockVector, Eigen::aligned_allocator<BlockVector>> work;
+  // A head reach (KinematicMatrix): S_02, and M_vq(0, 2) for the right-hand side. Eliminating
+  // block 0 from block 1's rows then changes S_12 by -L_1 S_02 and fills in nothing else.
+  bool headReach = false;
+  Block headFar = Block::Zero(), mvqHeadFar = Block::Zero();
   long lastFlag = 0;
 
-  void resize(int blockCount) {
+  void resize(int blockCount, bool reach) {
     blocks = blockCount;
+    headReach = reach;
     for (auto* blocksOf : {&pivotInverse, &lower, &upper, &mvqDiag, &mvqLower, &mvqUpper})
       blocksOf->assign(blocks, Block::Zero());
     work.assign(blocks, BlockVector::Zero());
@@ -104,6 +109,7 @@ template <int K>
 long factorReduced(Content<K>& c, const KinematicMatrix& a) {
   using Block = typename Content<K>::Block;
   if (!(a.qq != 0.0 && std::isfinite(a.qq) && std::isfinite(a.qv))) return -1;
+  if (a.headReach() != c.headReach || a.blocks() != c.blocks) return -1;
   // q rows qq x_q + qv x_v = b_q: x_q = (b_q - qv x_v) / qq, and gamma = -qv / qq (M = I - gamma J
   // has qq = 1, qv = -gamma).
   c.qqInverse = 1.0 / a.qq;
@@ -116,6 +122,8 @@ long factorReduced(Content<K>& c, const KinematicMatrix& a) {
       diagonal -= c.lower[i] * c.upper[i - 1];
     }
     c.upper[i] = i + 1 < c.blocks ? reducedBlock(a, c, i, 2, c.mvqUpper[i]) : Block::Zero();
+    if (c.headReach && i == 0) c.headFar = reducedBlock(a, c, 0, KinematicMatrix::kHeadReach, c.mvqHeadFar);
+    if (c.headReach && i == 1) c.upper[1] -= c.lower[1] * c.headFar;
     if (!invertBlock<K>(diagonal, c.pivotInverse[i])) return i + 1;
   }
   return 0;
@@ -140,12 +148,14 @@ void solveFactored(Content<K>& c, const double* rhs, double* out) {
     BlockVector r = vPart(rhs, i) - c.mvqDiag[i] * qPart(rhs, i);
     if (i > 0) r -= c.mvqLower[i] * qPart(rhs, i - 1) + c.lower[i] * c.work[i - 1];
     if (i + 1 < c.blocks) r -= c.mvqUpper[i] * qPart(rhs, i + 1);
+    if (c.headReach && i == 0) r -= c.mvqHeadFar * qPart(rhs, 2);
     c.work[i] = r;
   }
   // Backward: x_v,i = D_i^-1 (y_i - S_{i,i+1} x_v,i+1); then x_q = b_q / qq + gamma x_v.
   for (int i = c.blocks - 1; i >= 0; --i) {
     BlockVector y = c.work[i];
     if (i + 1 < c.blocks) y -= c.upper[i] * c.work[i + 1];
+    if (c.headReach && i == 0) y -= c.headFar * c.work[2];
     c.work[i] = c.pivotInverse[i] * y;
   }
   for (int i = 0; i < c.blocks; ++i) {
@@ -171,7 +181,7 @@ int freeSolver(SUNLinearSolver solver) {
 }
 
 template <int K>
-SUNLinearSolver makeSolver(int blocks, SUNContext context) {
+SUNLinearSolver makeSolver(int blocks, bool headReach, SUNContext context) {
   SUNLinearSolver solver = SUNLinSolNewEmpty(context);
   if (solver == nullptr) return nullptr;
   auto* c = new (std::nothrow) Content<K>;
@@ -179,7 +189,7 @@ SUNLinearSolver makeSolver(int blocks, SUNContext context) {
     SUNLinSolFreeEmpty(solver);
     return nullptr;
   }
-  c->resize(blocks);
+  c->resize(blocks, headReach);
   solver->content = c;
   solver->ops->gettype = getType;
   solver->ops->getid = getId;
@@ -197,13 +207,15 @@ struct KinematicBlockFactorisation::Factors {
   std::variant<Content<1>, Content<2>, Content<3>> content;
 };
 
-KinematicBlockFactorisation::KinematicBlockFactorisation(int blocks, int half) : factors_(std::make_unique<Factors>()) {
-  if (blocks < 1 || half < 1 || half > 3)
-    throw std::invalid_argument("kinematic block factorisation: expected blocks >= 1 and 1 <= half <= 3");
+KinematicBlockFactorisation::KinematicBlockFactorisation(int blocks, int half, bool headReach)
+    : factors_(std::make_unique<Factors>()) {
+  if (blocks < (headReach ? 3 : 1) || half < 1 || half > 3)
+    throw std::invalid_argument(
+        "kinematic block factorisation: expected blocks >= 1 (3 with a head reach) and 1 <= half <= 3");
   if (half == 1) factors_->content.emplace<Content<1>>();
   if (half == 2) factors_->content.emplace<Content<2>>();
   if (half == 3) factors_->content.emplace<Content<3>>();
-  std::visit([blocks](auto& c) { c.resize(blocks); }, factors_->content);
+  std::visit([blocks, headReach](auto& c) { c.resize(blocks, headReach); }, factors_->content);
 }
 
 KinematicBlockFactorisation::~KinematicBlockFactorisation() = default;
@@ -226,12 +238,12 @@ void KinematicBlockFactorisation::solve(const double* b, double* x) {
       factors_->content);
 }
 
-SUNLinearSolver makeKinematicBlockSolver(int blocks, int blockHalf, SUNContext context) {
-  if (blocks < 1) return nullptr;
+SUNLinearSolver makeKinematicBlockSolver(int blocks, int blockHalf, bool headReach, SUNContext context) {
+  if (blocks < (headReach ? 3 : 1)) return nullptr;
   switch (blockHalf) {
-    case 1: return makeSolver<1>(blocks, context);
-    case 2: return makeSolver<2>(blocks, context);
-    case 3: return makeSolver<3>(blocks, context);
+    case 1: return makeSolver<1>(blocks, headReach, context);
+    case 2: return makeSolver<2>(blocks, headReach, context);
+    case 3: return makeSolver<3>(blocks, headReach, context);
     default: return nullptr;
   }
 }

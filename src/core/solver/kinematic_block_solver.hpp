@@ -24,7 +24,8 @@ namespace buoysim {
 // for full 2kN vectors, as often as needed.
 class KinematicBlockFactorisation {
  public:
-  KinematicBlockFactorisation(int blocks, int half);  // half = k, 1 to 3
+  // half = k, 1 to 3; headReach as the matrices it will factor (KinematicMatrix).
+  KinematicBlockFactorisation(int blocks, int half, bool headReach = false);
   ~KinematicBlockFactorisation();
   KinematicBlockFactorisation(const KinematicBlockFactorisation&) = delete;
   KinematicBlockFactorisation& operator=(const KinematicBlockFactorisation&) = delete;
@@ -37,7 +38,8 @@ class KinematicBlockFactorisation {
   std::unique_ptr<Factors> factors_;
 };
 
-// Creates the solver for `blocks` blocks of 2 * blockHalf unknowns each. Free with SUNLinSolFree.
-SUNLinearSolver makeKinematicBlockSolver(int blocks, int blockHalf, SUNContext context);
+// Creates the solver for `blocks` blocks of 2 * blockHalf unknowns each, with or without a head
+// reach (KinematicMatrix). Free with SUNLinSolFree.
+SUNLinearSolver makeKinematicBlockSolver(int blocks, int blockHalf, bool headReach, SUNContext context);
 
 }  // namespace buoysim

@@ -5,9 +5,11 @@
 
 namespace buoysim {
 
-KinematicMatrix::KinematicMatrix(int blocks, int half) : blocks_(blocks), half_(half) {
+KinematicMatrix::KinematicMatrix(int blocks, int half, bool headReach)
+    : blocks_(blocks), half_(half), headReach_(headReach) {
   if (blocks < 1 || half < 1) throw std::invalid_argument("KinematicMatrix: blocks and half must be positive");
-  values_.assign(static_cast<size_t>(kNeighbours * 2 * half * half * blocks), 0.0);
+  if (headReach && blocks < 3) throw std::invalid_argument("KinematicMatrix: a head reach needs at least 3 blocks");
+  values_.assign(static_cast<size_t>((kNeighbours * blocks + (headReach ? 1 : 0)) * 2 * half * half), 0.0);
 }
 
 void KinematicMatrix::setZero() {
@@ -45,7 +47,7 @@ void KinematicMatrix::multiply(const double* x, double* y) const {
     for (int r = 0; r < k; ++r) yq[r] = qq * xq[r] + qv * xq[k + r];
     double* yv = yq + k;
     std::fill(yv, yv + k, 0.0);
-    for (int o = 0; o < kNeighbours; ++o) {
+    for (int o = 0; o < neighbours(i); ++o) {
       const int j = i - 1 + o;
       if (j < 0 || j >= blocks_) continue;
       const double* q = vq(i, o);
@@ -66,7 +68,7 @@ double KinematicMatrix::element(int row, int column) const {
     return c < half_ ? qq : qv;
   }
   const int o = j - i + 1;
-  if (o < 0 || o >= kNeighbours) return 0.0;
+  if (o < 0 || o >= neighbours(i)) return 0.0;
   const double* block = c < half_ ? vq(i, o) : vv(i, o);
   return block[(r - half_) * half_ + c % half_];
 }

@@ -7,6 +7,9 @@
 // That set is closed under the operations CVODE's direct linear solver interface performs
 // (zero, copy, c A + I, c A + B), so it is stored as two scalars plus 6 k^2 numbers per
 // block: a quarter of the 6-by-6-block band storage for k = 3. No SUNDIALS type appears here.
+// With a head reach, block 0's v rows also depend on block 2 (o = 3): a rigid body at the head
+// of the chain (its orientation in block 0, its padeye in block 1) carries the pull of the
+// element from its padeye to the line's first free node (block 2), through its mass matrix.
 #pragma once
 
 #include <vector>
@@ -17,19 +20,25 @@ class KinematicMatrix {
  public:
   // Blocks: o = 0, 1, 2 for the neighbour j = i - 1 + o.
   static constexpr int kNeighbours = 3;
+  // o = 3 at i = 0 with a head reach: block 0 by block 2.
+  static constexpr int kHeadReach = 3;
 
-  KinematicMatrix(int blocks, int half);
+  KinematicMatrix(int blocks, int half, bool headReach = false);
 
   int blocks() const { return blocks_; }
   int half() const { return half_; }
   int dimension() const { return 2 * half_ * blocks_; }
+  bool headReach() const { return headReach_; }
+  // The neighbour slots o = 0 .. neighbours(i) - 1 of block i's rows.
+  int neighbours(int i) const { return i == 0 && headReach_ ? kNeighbours + 1 : kNeighbours; }
 
   // The q rows' two scalars (see above).
   double qq = 0.0;
   double qv = 0.0;
 
   // d(dv_i/dt)/dq_j and d(dv_i/dt)/dv_j for j = i - 1 + o: k-by-k, row-major. The blocks
-  // beyond the chain's ends (o = 0 at i = 0, o = 2 at i = N-1) stay zero.
+  // beyond the chain's ends (o = 0 at i = 0, o = 2 at i = N-1) stay zero. o = kHeadReach
+  // only at i = 0 of a matrix with a head reach (and at least 3 blocks).
   double* vq(int i, int o) { return &values_[offset(i, o)]; }
   double* vv(int i, int o) { return &values_[offset(i, o) + half_ * half_]; }
   const double* vq(int i, int o) const { return &values_[offset(i, o)]; }
@@ -44,10 +53,13 @@ class KinematicMatrix {
   double element(int row, int column) const;
 
  private:
-  int offset(int i, int o) const { return (kNeighbours * i + o) * 2 * half_ * half_; }
+  int offset(int i, int o) const {
+    return (o == kHeadReach ? kNeighbours * blocks_ : kNeighbours * i + o) * 2 * half_ * half_;
+  }
 
   int blocks_;
   int half_;
+  bool headReach_;
   std::vector<double> values_;
 };
 

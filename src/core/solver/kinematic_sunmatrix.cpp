@@ -10,7 +10,7 @@ SUNMatrix_ID getId(SUNMatrix) { return SUNMATRIX_CUSTOM; }
 
 SUNMatrix clone(SUNMatrix a) {
   const KinematicMatrix& m = kinematicMatrixOf(a);
-  return makeKinematicSunMatrix(m.blocks(), m.half(), a->sunctx);
+  return makeKinematicSunMatrix(m.blocks(), m.half(), m.headReach(), a->sunctx);
 }
 
 void destroy(SUNMatrix a) {
@@ -47,18 +47,18 @@ int multiply(SUNMatrix a, N_Vector x, N_Vector y) {
 
 int space(SUNMatrix a, long* realWords, long* integerWords) {
   const KinematicMatrix& m = kinematicMatrixOf(a);
-  *realWords = 2 + KinematicMatrix::kNeighbours * 2L * m.half() * m.half() * m.blocks();
+  *realWords = 2 + (KinematicMatrix::kNeighbours * m.blocks() + (m.headReach() ? 1 : 0)) * 2L * m.half() * m.half();
   *integerWords = 2;
   return SUNMAT_SUCCESS;
 }
 
 }  // namespace
 
-SUNMatrix makeKinematicSunMatrix(int blocks, int half, SUNContext context) {
+SUNMatrix makeKinematicSunMatrix(int blocks, int half, bool headReach, SUNContext context) {
   SUNMatrix matrix = SUNMatNewEmpty(context);
   if (matrix == nullptr) return nullptr;
   try {
-    matrix->content = new KinematicMatrix(blocks, half);
+    matrix->content = new KinematicMatrix(blocks, half, headReach);
   } catch (...) {  // out of memory or an empty shape: no exception may cross into C
     SUNMatFreeEmpty(matrix);
     return nullptr;

@@ -11,7 +11,7 @@
 namespace buoysim {
 
 // nullptr if out of memory. Free with SUNMatDestroy.
-SUNMatrix makeKinematicSunMatrix(int blocks, int half, SUNContext context);
+SUNMatrix makeKinematicSunMatrix(int blocks, int half, bool headReach, SUNContext context);
 
 // The matrix inside a SUNMatrix made by makeKinematicSunMatrix (or cloned from one).
 KinematicMatrix& kinematicMatrixOf(SUNMatrix matrix);

@@ -36,6 +36,9 @@ struct OdeProblem {
   // band matrix, assembled in a KinematicMatrix, and forms the Jacobian with
   // kinematicJacobian if given, else with 3 * 2k difference quotients.
   int kinematicBlockSize = 0;
+  // With kinematicBlockSize: block 0's dv/dt also depends on block 2 (KinematicMatrix's head
+  // reach: a rigid body at the head of the chain). Needs at least 3 blocks.
+  bool kinematicHeadReach = false;
   KinematicJacobianFunction kinematicJacobian;
   // How the step control measures errors (ErrorGroups); empty = component by component.
   std::vector<int> errorGroupOf;
