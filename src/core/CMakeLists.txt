@@ -17,6 +17,7 @@ add_library(buoysim_core STATIC
   sea/sea_kernel.cpp
   sea/sea_knots.cpp
   sea/current_profile.cpp
+  sea/wind.cpp
   sea/simd/vector_exp.cpp
   sea/simd/vector_trig.cpp
   # line/: the right-hand side's stages and their Jacobian
@@ -31,6 +32,11 @@ add_library(buoysim_core STATIC
   line/node_inertia.cpp
   line/dynamics.cpp
   line/jacobian.cpp
+  # body/: a spar buoy as a rigid body (its shape, pose, loads and equations of motion)
+  body/spar_model.cpp
+  body/spar_pose.cpp
+  body/spar_loads.cpp
+  body/spar_motion.cpp
   # statics/: the static equilibrium and whether the line can carry it
   statics/statics.cpp
   statics/statics_shooting.cpp

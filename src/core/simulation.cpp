@@ -5,9 +5,12 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 
+#include "core/body/spar_pose.hpp"
 #include "core/line/dynamics.hpp"
+#include "core/model/state.hpp"
 
 namespace buoysim {
 
@@ -16,6 +19,7 @@ namespace {
 // Past these the state is not physics any more but a diverging integration.
 constexpr double kAbsurdStrain = 1.0;        // 100 % stretch
 constexpr double kAbsurdSpeed_m_s = 100.0;
+constexpr double kCapsizeTilt_rad = 80.0 * std::numbers::pi / 180.0;
 
 class DivergenceError : public std::runtime_error {
  public:
@@ -24,7 +28,18 @@ class DivergenceError : public std::runtime_error {
 };
 
 // Stops the run with the node or element, the time and the quantity that went wrong.
-void checkState(const Model& model, double t_s, std::span<const double> y, std::span<const double> strain) {
+void checkState(const Model& model, double t_s, std::span<const double> state, std::span<const double> strain) {
+  const std::span<const double> y = lineState(model, state);
+  if (model.hasSpar) {  // the attitude's angles are singular at a pitch of 90 degrees (spar_pose.hpp)
+    const double cosTilt = std::cos(state[SparStateLayout::kRoll]) * std::cos(state[SparStateLayout::kPitch]);
+    if (!(cosTilt > std::cos(kCapsizeTilt_rad)))
+      throw DivergenceError(fmt::format("the spar capsized at t = {:.6f} s: its axis is tilted {:.1f} deg from the "
+                                        "vertical (roll {} rad, pitch {} rad); the run stops beyond {:.0f} deg",
+                                        t_s, std::acos(std::clamp(cosTilt, -1.0, 1.0)) * 180.0 / std::numbers::pi,
+                                        state[SparStateLayout::kRoll], state[SparStateLayout::kPitch],
+                                        kCapsizeTilt_rad * 180.0 / std::numbers::pi),
+                            t_s);
+  }
   static constexpr const char* kQuantity[] = {"X position", "Y position", "Z position",
                                               "X velocity", "Y velocity", "Z velocity"};
   for (int i = 0; i < model.freeNodeCount(); ++i) {
@@ -48,15 +63,24 @@ void checkState(const Model& model, double t_s, std::span<const double> y, std::
 // The step control measures each node's horizontal position and velocity as vectors (and
 // its Z apart): invariant under rotations about the vertical, and a scene whose Y stays 0 is
 // stepped exactly as the 2-D model was (ErrorMeasure).
+// A spar's roll and pitch are one group (its tilt), its yaw another, and their rates likewise.
 std::vector<int> stateErrorGroups(const Model& model) {
   using L = StateLayout;
   std::vector<int> groupOf(static_cast<size_t>(model.stateSize()));
+  const int headGroups = model.hasSpar ? 4 : 0;
+  if (model.hasSpar) {
+    using H = SparStateLayout;
+    groupOf[H::kRoll] = groupOf[H::kPitch] = 0;
+    groupOf[H::kYaw] = 1;
+    groupOf[H::kRates + H::kRoll] = groupOf[H::kRates + H::kPitch] = 2;
+    groupOf[H::kRates + H::kYaw] = 3;
+  }
   for (int i = 0; i < model.freeNodeCount(); ++i) {
-    int* node = &groupOf[L::kPerNode * i];
-    node[L::kX] = node[L::kY] = 4 * i;
-    node[L::kZ] = 4 * i + 1;
-    node[L::kVX] = node[L::kVY] = 4 * i + 2;
-    node[L::kVZ] = 4 * i + 3;
+    int* node = &groupOf[model.lineStateOffset() + L::kPerNode * i];
+    node[L::kX] = node[L::kY] = headGroups + 4 * i;
+    node[L::kZ] = headGroups + 4 * i + 1;
+    node[L::kVX] = node[L::kVY] = headGroups + 4 * i + 2;
+    node[L::kVZ] = headGroups + 4 * i + 3;
   }
   return groupOf;
 }
@@ -108,16 +132,21 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
 
   OdeProblem problem;
   problem.dimension = model.stateSize();
-  problem.lowerBandwidth = StateLayout::kBandwidth;
-  problem.upperBandwidth = StateLayout::kBandwidth;
+  // A spar's head block reaches the line's node 1, two blocks on (KinematicMatrix's head reach).
+  const int bandwidth = model.hasSpar ? 3 * StateLayout::kPerNode - 1 : StateLayout::kBandwidth;
+  problem.lowerBandwidth = bandwidth;
+  problem.upperBandwidth = bandwidth;
   problem.kinematicBlockSize = StateLayout::kPerNode / 2;  // [X, Y, Z, dX/dt, dY/dt, dZ/dt] per node
+  problem.kinematicHeadReach = model.hasSpar;
   problem.errorGroupOf = stateErrorGroups(model);
   problem.rhs = [&](double t_s, std::span<const double> y, std::span<double> dydt) {
     dynamics.derivatives(t_s, y, maxStrain, dydt);
   };
-  problem.kinematicJacobian = [&](double t_s, std::span<const double> y, KinematicMatrix& jacobian) {
-    dynamics.jacobian(t_s, y, maxStrain, jacobian);
-  };
+  // A spar's Jacobian is formed by differences of the whole right-hand side (3 x 6 calls).
+  if (!model.hasSpar)
+    problem.kinematicJacobian = [&](double t_s, std::span<const double> y, KinematicMatrix& jacobian) {
+      dynamics.jacobian(t_s, y, maxStrain, jacobian);
+    };
   // Hysteresis memory changes on accepted steps only. At the step's end the tension is
   // unchanged by the update (the elastic line meets the virgin curve at the new maximum).
   const StepCallback onStep = [&](double t_s, std::span<const double> y) {
@@ -129,7 +158,8 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
     if (model.hasSinker) {
       frameDynamics.setSinkerMemory(sinker);
       const int s = model.sinkerNode();
-      sinker = sinkerMemoryAfterStep(model, sinker, StateLayout::position(y, s), StateLayout::velocity(y, s));
+      const std::span<const double> line = lineState(model, y);
+      sinker = sinkerMemoryAfterStep(model, sinker, StateLayout::position(line, s), StateLayout::velocity(line, s));
       dynamics.setSinkerMemory(sinker);
     }
   };

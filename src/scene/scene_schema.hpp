@@ -25,6 +25,8 @@ inline const char* sceneWord(IntegratorMethod method) { return toString(method);
 inline const char* sceneWord(CurrentProfileType type) { return toString(type); }
 inline const char* sceneWord(TopType type) { return toString(type); }
 inline const char* sceneWord(AnchorType type) { return toString(type); }
+inline const char* sceneWord(BuoyModelType model) { return toString(model); }
+inline const char* sceneWord(WindProfileType profile) { return toString(profile); }
 inline const char* sceneWord(TopMotionType type) { return toString(type); }
 inline const char* sceneWord(DragModel model) { return toString(model); }
 inline const char* sceneWord(DampingActs acts) { return toString(acts); }
@@ -74,6 +76,14 @@ struct EnumValues<CurrentProfileType> {
 template <>
 struct EnumValues<TopType> {
   static constexpr std::array values{TopType::Buoy, TopType::Prescribed};
+};
+template <>
+struct EnumValues<WindProfileType> {
+  static constexpr std::array values{WindProfileType::Uniform, WindProfileType::Power};
+};
+template <>
+struct EnumValues<BuoyModelType> {
+  static constexpr std::array values{BuoyModelType::Point, BuoyModelType::Spar};
 };
 template <>
 struct EnumValues<AnchorType> {
@@ -206,6 +216,7 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"components", "count"}, KeyUnit{"seed", ""},         KeyUnit{"kinematics", ""},
     KeyUnit{"on_line", ""},       KeyUnit{"kinematics_grid", ""},  KeyUnit{"motion", ""},           KeyUnit{"drag_model", ""},   KeyUnit{"damping_acts", ""},
     KeyUnit{"drag_axial", "-"},   KeyUnit{"added_mass_normal", "-"}, KeyUnit{"added_mass_axial", "-"},
+    KeyUnit{"model", ""},
 
 };
 

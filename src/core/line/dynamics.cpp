@@ -1,6 +1,7 @@
 #include "core/line/dynamics.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "core/line/buoy_forces.hpp"
 #include "core/line/drag.hpp"
@@ -55,15 +56,32 @@ const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std
   addElementDrag(model_, kin_, forces_);
   addClumpDrag(model_, kin_, forces_);
   // The buoy's draft follows the sea's surface even when the line's drag ignores the waves.
-  draft_m_ = model_.prescribedTop() ? 0.0 : addBuoyForces(model_, ocean_, t_s, kin_, forces_);
+  if (model_.hasSpar) {
+    draft_m_ = addSparLoads(t_s, y);
+  } else {
+    draft_m_ = model_.prescribedTop() ? 0.0 : addBuoyForces(model_, ocean_, t_s, kin_, forces_);
+  }
   addSeabedContact(model_, kin_, forces_);
   if (model_.hasSinker) {
     const int s = model_.sinkerNode();
     addSinkerContact(model_, sinkerMemory_, sinkerFriction_, kin_.position_m[s], kin_.velocity_m_s[s], forces_);
   }
-  for (int i = model_.firstFreeNode(); i < model_.freeNodeCount(); ++i)
+  for (int i = model_.hasSpar ? 1 : model_.firstFreeNode(); i < model_.freeNodeCount(); ++i)
     acceleration_m_s2_[i] = nodeAcceleration_m_s2(model_, kin_, i, forces_.force_N[i]);
   return forces_;
+}
+
+double Dynamics::addSparLoads(double t_s, std::span<const double> y) {
+  sparPose_ = buoysim::sparPose(model_.spar, y.subspan(0, SparStateLayout::kSize), kin_.position_m[0],
+                                kin_.velocity_m_s[0]);
+  sparLoad_ = buoysim::sparLoad(model_.spar, ocean_, model_.wind, t_s, sparPose_);
+  const Vec3 linePull_N = forces_.force_N[0];
+  const SparAcceleration acceleration =
+      sparAcceleration(model_.spar, sparPose_, sparLoad_, linePull_N, model_.nodeMass_kg[0]);
+  acceleration_m_s2_[0] = acceleration.padeye_m_s2;
+  sparAngleAcceleration_rad_s2_ = acceleration.angles_rad_s2;
+  forces_.force_N[0] += sparLoad_.load.head<3>();
+  return sparLoad_.waterline_m;
 }
 
 // What the line does to the fairlead: its pull on the top node less the node's own (lumped)
@@ -115,18 +133,28 @@ void Dynamics::derivatives(double t_s, std::span<const double> y, std::span<cons
                            std::span<double> dydt) {
   netForces(t_s, y, maxStrain);
   const int n = model_.freeNodeCount();
+  if (model_.hasSpar) {  // the head block: the angles' rates and accelerations
+    using L = SparStateLayout;
+    for (int c = 0; c < 3; ++c) {
+      dydt[c] = y[L::kRates + c];
+      dydt[L::kRates + c] = sparAngleAcceleration_rad_s2_[c];
+    }
+  }
+  const std::span<double> line = lineState(model_, dydt);
   if (model_.prescribedTop()) {  // inert rows: the top's state stays where the statics left it
-    StateLayout::setPosition(dydt, 0, StateLayout::velocity(y, 0));
-    StateLayout::setVelocity(dydt, 0, Vec3::Zero());
+    StateLayout::setPosition(line, 0, StateLayout::velocity(y, 0));
+    StateLayout::setVelocity(line, 0, Vec3::Zero());
   }
   for (int i = model_.firstFreeNode(); i < n; ++i) {
-    StateLayout::setPosition(dydt, i, kin_.velocity_m_s[i]);  // d(position)/dt = velocity
-    StateLayout::setVelocity(dydt, i, acceleration_m_s2_[i]);
+    StateLayout::setPosition(line, i, kin_.velocity_m_s[i]);  // d(position)/dt = velocity
+    StateLayout::setVelocity(line, i, acceleration_m_s2_[i]);
   }
 }
 
 void Dynamics::jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain,
                         KinematicMatrix& matrix) {
+  if (model_.hasSpar)
+    throw std::logic_error("Dynamics::jacobian: a spar's Jacobian is formed by differences (simulation.cpp)");
   if (model_.anyDirectionalMass) {
     netForces(t_s, y, maxStrain);  // the accelerations, for the directional mass's derivative
   } else {

@@ -1,11 +1,14 @@
 // The right-hand side f(t, y) of the lumped-mass line (eq. 1-2) as a pipeline of stages:
 //   kinematics -> tension -> drag -> weight/buoyancy -> buoy -> seabed -> accelerations.
+// A spar buoy (core/body) takes the point buoy's stage: its loads and its equations of motion
+// with the line's pull on its padeye, node 0, whose acceleration and the attitude's are its.
 // One Dynamics per run (it owns scratch buffers): not shared between threads.
 #pragma once
 
 #include <span>
 #include <vector>
 
+#include "core/body/spar_motion.hpp"
 #include "core/frame.hpp"
 #include "core/line/jacobian.hpp"
 #include "core/solver/kinematic_matrix.hpp"
@@ -29,13 +32,17 @@ class Dynamics {
   // zeroed KinematicMatrix of the state's nodes (k = 3).
   void jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain, KinematicMatrix& matrix);
 
-  // Net force on every node (N), inertia excluded; node n holds the load on the anchor.
+  // Net force on every node (N), inertia excluded; node n holds the load on the anchor. With a
+  // spar, node 0's is the line's pull and the spar's own loads (its inertia excluded).
   const NodeForces& netForces(double t_s, std::span<const double> y, std::span<const double> maxStrain);
 
   // Results of the last evaluation.
   const Kinematics& kinematics() const { return kin_; }
   std::span<const double> tension_N() const { return tension_N_; }
-  double buoyDraft_m() const { return draft_m_; }
+  double buoyDraft_m() const { return draft_m_; }  // a spar's: the axis's wet length
+  // A spar's pose and loads at the last netForces (hasSpar only).
+  const SparPose& sparPose() const { return sparPose_; }
+  const SparLoad& sparLoad() const { return sparLoad_; }
   // A prescribed top: the line's load on the fairlead (N, Z down) at the state of the last
   // netForces (at t_s), its pull on the top node less that node's inertia; zero for a buoy.
   Vec3 fairleadForce_N(double t_s) const;
@@ -59,8 +66,15 @@ class Dynamics {
   ForceJacobian forceJacobian_;
   std::vector<Vec3> acceleration_m_s2_;  // per free node of the last netForces (M a = F)
   double draft_m_ = 0.0;
+  SparPose sparPose_;
+  SparLoad sparLoad_;
+  Vec3 sparAngleAcceleration_rad_s2_ = Vec3::Zero();
   SinkerMemory sinkerMemory_;
   SinkerFriction sinkerFriction_ = SinkerFriction::Limited;
+
+  // The spar's stage of netForces: its loads onto node 0, and the accelerations of node 0 and
+  // of the attitude from its equations of motion. Returns the axis's wet length.
+  double addSparLoads(double t_s, std::span<const double> y);
 };
 
 // Evaluates the dynamics at (t, y) and records the result as a Frame.

@@ -20,9 +20,10 @@ void Kinematics::resize(int elements) {
   for (auto* elementField : {&length_m, &strain, &strainRate_1_s}) elementField->assign(elements, 0.0);
 }
 
-void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::span<const double> y,
+void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::span<const double> state,
                        Kinematics& kin) {
   const int n = model.elementCount();
+  const std::span<const double> y = lineState(model, state);
   for (int i = 0; i < model.freeNodeCount(); ++i) {
     kin.position_m[i] = StateLayout::position(y, i);
     kin.velocity_m_s[i] = StateLayout::velocity(y, i);
@@ -56,8 +57,9 @@ void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::
   }
 }
 
-void computeStrains(const Model& model, double t_s, std::span<const double> y, std::span<double> strain) {
+void computeStrains(const Model& model, double t_s, std::span<const double> state, std::span<double> strain) {
   const int n = model.elementCount();
+  const std::span<const double> y = lineState(model, state);
   const Vec3 top_m = model.prescribedTop() ? model.top.path(t_s).position_m : StateLayout::position(y, 0);
   for (int e = 0; e < n; ++e) {
     const Vec3 lower = e + 1 < model.freeNodeCount() ? StateLayout::position(y, e + 1) : model.anchor_m;

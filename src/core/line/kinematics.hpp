@@ -24,7 +24,8 @@ struct Kinematics {
   void resize(int elements);
 };
 
-// reads: model geometry (and a prescribed top's motion at t_s), ocean, y (StateLayout);
+// reads: model geometry (and a prescribed top's motion at t_s), ocean, y (StateLayout, after a
+// spar's head block);
 // writes: every field of kin.
 void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::span<const double> y,
                        Kinematics& kin);

@@ -67,6 +67,9 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
   if (std::vector<DefIssue> issues = validateModelDef(def); !issues.empty()) throw ModelError(std::move(issues));
 
   ocean = Ocean(def.water, def.waves, def.current);
+  wind = Wind(def.wind);
+  hasSpar = def.top.type == TopType::Buoy && def.buoy.model == BuoyModelType::Spar;
+  if (hasSpar) spar = makeSparModel(def.buoy, def.water.density_kg_m3);
   const double rho = def.water.density_kg_m3;
   const double g = def.water.gravity_m_s2;
 
@@ -137,7 +140,7 @@ Model::Model(const ModelDef& modelDef) : def(modelDef) {
     nodeArc_m[e + 1] = arcStart_m[e] + restLength_m[e];
   }
   anyDirectionalMass = std::find(directionalMass.begin(), directionalMass.end(), 1) != directionalMass.end();
-  if (!prescribedTop()) nodeMass_kg[0] += buoy.mass_kg + buoy.addedMass_kg;
+  if (!prescribedTop() && !hasSpar) nodeMass_kg[0] += buoy.mass_kg + buoy.addedMass_kg;
   for (const ClumpDef& clump : def.line.clumps) {
     const auto nearest = std::min_element(nodeArc_m.begin(), nodeArc_m.end(), [&](double a, double b) {
       return std::abs(a - clump.at_m) < std::abs(b - clump.at_m);

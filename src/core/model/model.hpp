@@ -16,6 +16,8 @@
 #include "core/model/model_validation.hpp"
 #include "core/sea/ocean.hpp"
 #include "core/model/top_motion.hpp"
+#include "core/body/spar_model.hpp"
+#include "core/sea/wind.hpp"
 
 namespace buoysim {
 
@@ -66,6 +68,12 @@ struct Model {
   TopMotion top;                            // prescribed (a fairlead) or none (the free buoy)
   bool hasSinker = false;                   // node n is a sinker (a free node), not a fixed anchor
   SinkerModel sinker;                       // hasSinker only
+  // A spar buoy (buoy.model: spar): a rigid body whose padeye is node 0. Its attitude is the
+  // state's head block (spar_pose.hpp), before the line's nodes; the point buoy's fields and
+  // node 0's buoy mass are then unused.
+  bool hasSpar = false;
+  SparModel spar;                           // hasSpar only
+  Wind wind;
 
   // Node 0 follows top (no buoy, no dynamic unknowns of its own: its state rows are inert).
   bool prescribedTop() const { return top.prescribed(); }
@@ -73,7 +81,9 @@ struct Model {
 
   int elementCount() const { return static_cast<int>(restLength_m.size()); }
   int freeNodeCount() const { return elementCount() + (hasSinker ? 1 : 0); }
-  int stateSize() const { return 6 * freeNodeCount(); }  // StateLayout::kPerNode per free node
+  // StateLayout::kPerNode per free node, after a spar's head block.
+  int stateSize() const { return 6 * freeNodeCount() + lineStateOffset(); }
+  int lineStateOffset() const { return hasSpar ? 6 : 0; }  // where node 0's block starts in y
   int sinkerNode() const { return elementCount(); }      // hasSinker only
 
   // Per element, e = 0..n-1.

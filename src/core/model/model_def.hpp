@@ -74,6 +74,21 @@ enum class CurrentProfileType {
   Table     // rows of (depth, speed, direction), linear in depth, constant beyond the ends
 };
 
+// The wind over the sea (issue 21): it loads a spar's dry strips and superstructure.
+enum class WindProfileType {
+  Uniform,  // speed_m_s at every height above the mean surface
+  Power     // U(z) = speed_m_s (z / reference_height_m)^power_exponent, z the height above the mean surface
+};
+
+struct WindDef {
+  double speed_m_s = 0.0;               // at reference_height_m; 0 = no wind
+  double direction_deg = 0.0;           // where the air goes TO, from +X towards +Y (as the current)
+  double reference_height_m = 10.0;     // the meteorological standard height
+  WindProfileType profile = WindProfileType::Uniform;
+  double power_exponent = 0.12;         // over open sea (DNV-RP-C205 3.2.2: 0.12; API RP 2A: 1/8)
+  double air_density_kg_m3 = 1.225;     // ISA at sea level
+};
+
 // One row of a tabulated current profile.
 struct CurrentRowDef {
   double depth_m = 0.0;        // Z, positive down from the mean surface
@@ -117,8 +132,37 @@ struct AnchorDef {
   double drag = 1.2;               // sinker: C_d on area_m2
 };
 
-// The buoy: a vertical cylinder whose bottom is node 1 (eq. 25-28).
+// The buoy's model (MODEL.md "The buoy as a rigid body"; issue 21): the paper's point, which
+// translates and never tilts, or a spar, a rigid stack of coaxial cylinders with six degrees
+// of freedom.
+enum class BuoyModelType { Point, Spar };
+
+// One cylinder of a spar, numbered from the keel up (Morison coefficients on its diameter).
+struct CylinderDef {
+  double length_m = 0.0;
+  double diameter_m = 0.0;
+  double drag_normal = 1.2;        // C_dn across the axis, on D per metre of strip
+  double drag_axial = 1.0;         // C_da of the faces at its bottom (and of a step in diameter)
+  double added_mass_normal = 1.0;  // C_an across the axis, on rho pi D^2 / 4 per metre
+  double added_mass_axial = 1.0;   // C_aa of its bottom face, on rho D^3 / 6 (half a disk's)
+};
+
+// The dry windage above the hull (tower, day-mark, lantern), as one drag area.
+struct SuperstructureDef {
+  double area_m2 = 0.0;
+  double drag = 1.0;
+  double centre_m = 0.0;  // height of the centre of pressure above the keel
+};
+
+// The lantern: where it is, and the half-angle about the horizontal its beam covers.
+struct LightDef {
+  double height_m = 0.0;                 // above the keel
+  double vertical_divergence_deg = 10.0;  // shows at the horizon while the tilt is at most this
+};
+
+// The buoy: a vertical cylinder whose bottom is node 1 (eq. 25-28), or a spar (BuoyModelType).
 struct BuoyDef {
+  BuoyModelType model = BuoyModelType::Point;
   double mass_kg = 300.0;         // m_b
   double diameter_m = 1.0;        // D_b
   double height_m = 4.0;          // H_b: draft is clamped to [0, H_b]
@@ -126,6 +170,15 @@ struct BuoyDef {
   double drag_z = 1.2;            // C_Z on the waterplane area
   double added_mass_kg = 0.0;     // paper: none
   double mast_height_m = 1.5;     // above the cylinder top; drawing only
+  // A spar's (model: spar); heights are along the axis above the keel.
+  std::vector<CylinderDef> cylinders;
+  double centre_of_mass_m = 0.0;
+  double radius_of_gyration_m = 0.0;      // k_t: pitch and roll about the centre of mass
+  double yaw_radius_of_gyration_m = 0.0;  // k_a: about the axis
+  double padeye_m = 0.0;                  // where the line is shackled (may be 0, or below the keel on a bridle)
+  double strip_length_m = 0.25;           // the longest strip the hull is cut into for its loads
+  SuperstructureDef superstructure;
+  LightDef light;
 };
 
 // What the line's top node is (MODEL.md "Node equation"; issue 13): the free buoy of the paper,
@@ -222,6 +275,7 @@ struct ModelDef {
   WaterDef water;
   WaveDef waves;
   CurrentDef current;
+  WindDef wind;
   SeabedDef seabed;
   AnchorDef anchor;
   BuoyDef buoy;

@@ -28,6 +28,22 @@ const char* toString(AnchorType type) {
   return "unknown";
 }
 
+const char* toString(WindProfileType profile) {
+  switch (profile) {
+    case WindProfileType::Uniform: return "uniform";
+    case WindProfileType::Power: return "power";
+  }
+  return "unknown";
+}
+
+const char* toString(BuoyModelType model) {
+  switch (model) {
+    case BuoyModelType::Point: return "point";
+    case BuoyModelType::Spar: return "spar";
+  }
+  return "unknown";
+}
+
 const char* toString(TopMotionType type) {
   switch (type) {
     case TopMotionType::Sinusoid: return "sinusoid";

@@ -8,6 +8,8 @@ namespace buoysim {
 enum class TensionLaw;
 enum class TopType;
 enum class AnchorType;
+enum class BuoyModelType;
+enum class WindProfileType;
 enum class TopMotionType;
 enum class DragModel;
 enum class DampingActs;
@@ -18,6 +20,8 @@ enum class CurrentProfileType;
 const char* toString(TensionLaw law);
 const char* toString(TopType type);
 const char* toString(AnchorType type);
+const char* toString(BuoyModelType model);
+const char* toString(WindProfileType profile);
 const char* toString(TopMotionType type);
 const char* toString(DragModel model);
 const char* toString(DampingActs acts);

@@ -136,6 +136,18 @@ void describe(S& current, Field&& field) {
 }
 
 template <class S, class Field>
+  requires RecordOf<S, WindDef>
+void describe(S& wind, Field&& field) {
+  field("speed_m_s", wind.speed_m_s);
+  field("direction_deg", wind.direction_deg);
+  field("reference_height_m", wind.reference_height_m);
+  field("profile", wind.profile);
+  field("power_exponent", wind.power_exponent,
+        wind.profile == WindProfileType::Power ? kOptional : Need{Need::NotUsed, "power_exponent is for 'profile: power'"});
+  field("air_density_kg_m3", wind.air_density_kg_m3);
+}
+
+template <class S, class Field>
   requires RecordOf<S, SeabedDef>
 void describe(S& seabed, Field&& field) {
   field("stiffness_Pa_m", seabed.stiffness_Pa_m);
@@ -173,15 +185,59 @@ void describe(S& anchor, Field&& field) {
 }
 
 template <class S, class Field>
+  requires RecordOf<S, CylinderDef>
+void describe(S& cylinder, Field&& field) {
+  field("length_m", cylinder.length_m, kRequired);
+  field("diameter_m", cylinder.diameter_m, kRequired);
+  field("drag_normal", cylinder.drag_normal);
+  field("drag_axial", cylinder.drag_axial);
+  field("added_mass_normal", cylinder.added_mass_normal);
+  field("added_mass_axial", cylinder.added_mass_axial);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, SuperstructureDef>
+void describe(S& superstructure, Field&& field) {
+  field("area_m2", superstructure.area_m2, kRequired);
+  field("drag", superstructure.drag);
+  field("centre_m", superstructure.centre_m, kRequired);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, LightDef>
+void describe(S& light, Field&& field) {
+  field("height_m", light.height_m, kRequired);
+  field("vertical_divergence_deg", light.vertical_divergence_deg);
+}
+
+template <class S, class Field>
   requires RecordOf<S, BuoyDef>
 void describe(S& buoy, Field&& field) {
+  field("model", buoy.model);
+  // Read after 'model', so a reader knows which keys apply when it gets here.
+  const bool spar = buoy.model == BuoyModelType::Spar;
+  const Need pointOnly = spar ? Need{Need::NotUsed, "a spar takes its shape from its cylinders; this key is for "
+                                                    "'model: point'"}
+                              : kOptional;
+  const auto sparOnly = [spar](Need need) {
+    return spar ? need : Need{Need::NotUsed, "this key is for 'model: spar'; the point buoy is one cylinder "
+                                             "(diameter_m, height_m)"};
+  };
   field("mass_kg", buoy.mass_kg);
-  field("diameter_m", buoy.diameter_m);
-  field("height_m", buoy.height_m);
-  field("drag_x", buoy.drag_x);
-  field("drag_z", buoy.drag_z);
-  field("added_mass_kg", buoy.added_mass_kg);
-  field("mast_height_m", buoy.mast_height_m);
+  field("diameter_m", buoy.diameter_m, pointOnly);
+  field("height_m", buoy.height_m, pointOnly);
+  field("drag_x", buoy.drag_x, pointOnly);
+  field("drag_z", buoy.drag_z, pointOnly);
+  field("added_mass_kg", buoy.added_mass_kg, pointOnly);
+  field("mast_height_m", buoy.mast_height_m, pointOnly);
+  field("cylinders", buoy.cylinders, sparOnly(kRequired));
+  field("centre_of_mass_m", buoy.centre_of_mass_m, sparOnly(kRequired));
+  field("radius_of_gyration_m", buoy.radius_of_gyration_m, sparOnly(kRequired));
+  field("yaw_radius_of_gyration_m", buoy.yaw_radius_of_gyration_m, sparOnly(kRequired));
+  field("padeye_m", buoy.padeye_m, sparOnly(kOptional));
+  field("strip_length_m", buoy.strip_length_m, sparOnly(kOptional));
+  field("superstructure", buoy.superstructure, sparOnly(kOptional));
+  field("light", buoy.light, sparOnly(kOptional));
 }
 
 template <class S, class Field>
@@ -304,6 +360,7 @@ void describe(S& model, Field&& field) {
   field("water", model.water);
   field("waves", model.waves);
   field("current", model.current);
+  field("wind", model.wind);
   field("seabed", model.seabed);
   field("anchor", model.anchor);
   field("top", model.top);

@@ -30,7 +30,59 @@ bool validateWater(const WaterDef& water, IssueList& issues) {
   return depthValid && gravityValid;
 }
 
+// A spar (MODEL.md "The buoy as a rigid body"): its cylinders, mass properties and fittings,
+// and that it floats.
+void validateSpar(const BuoyDef& buoy, const WaterDef& water, IssueList& issues) {
+  const bool massValid = issues.positive(buoy.mass_kg);
+  if (buoy.cylinders.empty()) {
+    issues.add(fieldRef(buoy.cylinders), "expected at least one cylinder (from the keel up), found none");
+    return;
+  }
+  bool shapeValid = true;
+  double length_m = 0.0, volume_m3 = 0.0;
+  for (const CylinderDef& cylinder : buoy.cylinders) {
+    shapeValid = issues.positive(cylinder.length_m) && shapeValid;
+    shapeValid = issues.positive(cylinder.diameter_m) && shapeValid;
+    for (const double* coefficient : {&cylinder.drag_normal, &cylinder.drag_axial, &cylinder.added_mass_normal,
+                                      &cylinder.added_mass_axial})
+      issues.nonNegative(*coefficient);
+    length_m += cylinder.length_m;
+    volume_m3 += std::numbers::pi * cylinder.diameter_m * cylinder.diameter_m / 4.0 * cylinder.length_m;
+  }
+  const std::string hull = shapeValid ? " (the hull's cylinders are " + number(length_m) + " m long)" : "";
+  if (issues.finite(buoy.centre_of_mass_m) && shapeValid &&
+      !(buoy.centre_of_mass_m >= 0.0 && buoy.centre_of_mass_m <= length_m))
+    issues.add(fieldRef(buoy.centre_of_mass_m),
+               "expected a height above the keel within the hull, 0 to " + number(length_m) + " m, found " +
+                   number(buoy.centre_of_mass_m),
+               {fieldRef(buoy.cylinders)});
+  issues.positive(buoy.radius_of_gyration_m);
+  issues.positive(buoy.yaw_radius_of_gyration_m);
+  issues.finite(buoy.padeye_m);
+  issues.positive(buoy.strip_length_m);
+  issues.nonNegative(buoy.superstructure.area_m2);
+  issues.nonNegative(buoy.superstructure.drag);
+  issues.finite(buoy.superstructure.centre_m);
+  issues.finite(buoy.light.height_m);
+  if (issues.finite(buoy.light.vertical_divergence_deg) &&
+      !(buoy.light.vertical_divergence_deg > 0.0 && buoy.light.vertical_divergence_deg < 90.0))
+    issues.add(fieldRef(buoy.light.vertical_divergence_deg),
+               "expected a half-angle of the beam about the horizontal, 0 < angle < 90 deg, found " +
+                   number(buoy.light.vertical_divergence_deg) + hull);
+  if (!(massValid && shapeValid && water.density_kg_m3 > 0.0)) return;
+  const double displaced_kg = water.density_kg_m3 * volume_m3;
+  if (buoy.mass_kg < displaced_kg) return;
+  issues.add(fieldRef(buoy.mass_kg),
+             "a spar of " + number(buoy.mass_kg) + " kg sinks: fully submerged its cylinders displace only " +
+                 approx(displaced_kg) + " kg of water",
+             {fieldRef(buoy.cylinders), fieldRef(water.density_kg_m3)});
+}
+
 void validateBuoy(const BuoyDef& buoy, const WaterDef& water, IssueList& issues) {
+  if (buoy.model == BuoyModelType::Spar) {
+    validateSpar(buoy, water, issues);
+    return;
+  }
   const double density_kg_m3 = water.density_kg_m3;
   const bool massValid = issues.positive(buoy.mass_kg);
   const bool diameterValid = issues.positive(buoy.diameter_m);
@@ -51,6 +103,17 @@ void validateBuoy(const BuoyDef& buoy, const WaterDef& water, IssueList& issues)
                                  number(buoy.diameter_m) + " m, height " +
                                  number(buoy.height_m) + " m)",
              {fieldRef(buoy.diameter_m), fieldRef(buoy.height_m), fieldRef(water.density_kg_m3)});
+}
+
+void validateWind(const WindDef& wind, IssueList& issues) {
+  issues.nonNegative(wind.speed_m_s);
+  issues.finite(wind.direction_deg);
+  issues.positive(wind.reference_height_m);
+  if (wind.profile == WindProfileType::Power && issues.finite(wind.power_exponent) &&
+      !(wind.power_exponent > 0.0 && wind.power_exponent < 1.0))
+    issues.add(fieldRef(wind.power_exponent),
+               "expected a power-law exponent 0 < alpha < 1 (0.12 over open sea), found " + number(wind.power_exponent));
+  issues.positive(wind.air_density_kg_m3);
 }
 
 // The stiffness is given per node or per unit area (exactly one: the field table refuses the
@@ -169,14 +232,22 @@ void validateLine(const ModelDef& def, IssueList& issues) {
 
   // The buoy's bottom (node 1) can rise no higher than H_b below the surface while the
   // buoy still floats; a shorter line holds it under water. (A prescribed top stretches it.)
-  const double reach_m = def.water.depth_m - def.buoy.height_m;
-  if (def.top.type == TopType::Buoy && lineLength_m < reach_m) {
+  // A spar's padeye, upright and just awash, is its hull's length less the padeye's height down.
+  const bool spar = def.buoy.model == BuoyModelType::Spar;
+  double submergedPadeye_m = def.buoy.height_m;
+  if (spar) {
+    submergedPadeye_m = -def.buoy.padeye_m;
+    for (const CylinderDef& cylinder : def.buoy.cylinders) submergedPadeye_m += cylinder.length_m;
+  }
+  const double reach_m = def.water.depth_m - submergedPadeye_m;
+  if (def.top.type == TopType::Buoy && std::isfinite(reach_m) && lineLength_m < reach_m) {
     std::vector<FieldRef> reachInputs = lengths;
-    reachInputs.insert(reachInputs.end(), {fieldRef(def.water.depth_m), fieldRef(def.buoy.height_m)});
+    reachInputs.insert(reachInputs.end(),
+                       {fieldRef(def.water.depth_m), spar ? fieldRef(def.buoy.cylinders) : fieldRef(def.buoy.height_m)});
+    const std::string what = spar ? "water.depth_m - (the hull's length - buoy.padeye_m)" : "water.depth_m - buoy.height_m";
     issues.add(fieldRef(line.segments),
-               "the line is " + number(lineLength_m) + " m long (unstretched), shorter than " +
-                   "water.depth_m - buoy.height_m = " + number(def.water.depth_m) + " - " +
-                   number(def.buoy.height_m) + " = " + number(reach_m) +
+               "the line is " + number(lineLength_m) + " m long (unstretched), shorter than " + what + " = " +
+                   number(def.water.depth_m) + " - " + number(submergedPadeye_m) + " = " + number(reach_m) +
                    " m: the buoy could not reach the surface",
                reachInputs);
   }
@@ -252,6 +323,7 @@ std::vector<DefIssue> validateModelDef(const ModelDef& def) {
   validateWaves(def, waterValid, issues);
   issues.finite(def.waves.direction_deg);
   validateCurrent(def, waterValid, issues);
+  validateWind(def.wind, issues);
   validateSeabed(def.seabed, issues);
   validateAnchor(def, issues);
   validateBuoy(def.buoy, def.water, issues);

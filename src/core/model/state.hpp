@@ -40,6 +40,20 @@ struct StateLayout {
   }
 };
 
+// The line's part of the state (node 0 on): all of it, or what follows a spar's head block.
+inline std::span<const double> lineState(const Model& model, std::span<const double> y) {
+  return y.subspan(static_cast<std::size_t>(model.lineStateOffset()));
+}
+inline std::span<double> lineState(const Model& model, std::span<double> y) {
+  return y.subspan(static_cast<std::size_t>(model.lineStateOffset()));
+}
+inline std::span<double> lineState(const Model& model, std::vector<double>& y) {
+  return lineState(model, std::span<double>(y));
+}
+inline std::span<const double> lineState(const Model& model, const std::vector<double>& y) {
+  return lineState(model, std::span<const double>(y));
+}
+
 // A sinker's friction history (sinker_contact.hpp): where the bed holds the base, and how far it has slid. Changed
 // only between accepted steps, like the rope's strain memory.
 struct SinkerMemory {

@@ -127,6 +127,31 @@ Vec3 IrregularSea::velocity_m_s(const Vec3& position_m, double t_s) const {
   return rampFactor(t_s) * velocity;
 }
 
+// eq. 32 differentiated once more in time (the ramp's slow change left out), and the dynamic
+// pressure p_d / rho = g a cosh(k(h - Z')) / cosh(kh) cos psi = (omega^2 / k) a x the horizontal
+// decay cos psi, by the dispersion relation omega^2 = g k tanh(kh); Z' stretched as the velocity.
+IrregularSea::Motion IrregularSea::motion(const Vec3& position_m, double t_s) const {
+  const double depth_m = kinematicDepth_m(position_m.z(), elevation_m(position_m.x(), position_m.y(), t_s));
+  Motion motion;
+  for (size_t j = 0; j < components_.size(); ++j) {
+    const ComponentAt at = componentAt(j, position_m, depth_m, t_s);
+    const double a = components_[j].amplitude_m, w = components_[j].omega_rad_s;
+    const double cosPsi = std::cos(at.psi), sinPsi = std::sin(at.psi);
+    const double horizontalSpeed = a * w * at.horizontal * cosPsi;
+    const double horizontalAcceleration = a * w * w * at.horizontal * sinPsi;
+    motion.velocity_m_s += Vec3(horizontalSpeed * cosDirection_[j], horizontalSpeed * sinDirection_[j],
+                                -a * w * at.vertical * sinPsi);
+    motion.acceleration_m_s2 += Vec3(horizontalAcceleration * cosDirection_[j],
+                                     horizontalAcceleration * sinDirection_[j], a * w * w * at.vertical * cosPsi);
+    motion.pressure_m2_s2 += w * w / k_[j] * a * at.horizontal * cosPsi;
+  }
+  const double ramp = rampFactor(t_s);
+  motion.velocity_m_s *= ramp;
+  motion.acceleration_m_s2 *= ramp;
+  motion.pressure_m2_s2 *= ramp;
+  return motion;
+}
+
 // eq. 32 summed: xi along each theta_j, zeta (Z down) = -eta at the surface.
 Vec3 IrregularSea::displacement_m(const Vec3& position_m, double t_s) const {
   const double depth_m = std::clamp(position_m.z(), 0.0, depth_m_);

@@ -59,6 +59,14 @@ class IrregularSea {
   // Wave velocity (no current) at a point, each component summed straight from its formula.
   Vec3 velocity_m_s(const Vec3& position_m, double t_s) const;
   Vec3 displacement_m(const Vec3& position_m, double t_s) const;
+  // The waves' acceleration (no current) and dynamic pressure over the density (m^2/s^2) at a
+  // point, each component summed from its formula (what a rigid body's strips and faces feel).
+  struct Motion {
+    Vec3 velocity_m_s = Vec3::Zero();
+    Vec3 acceleration_m_s2 = Vec3::Zero();
+    double pressure_m2_s2 = 0.0;
+  };
+  Motion motion(const Vec3& position_m, double t_s) const;
   // The depth the kinematics are evaluated at: Wheeler h (Z + eta) / (h + eta), or Z; in [0, h].
   double kinematicDepth_m(double z_m, double elevation_m) const;
 

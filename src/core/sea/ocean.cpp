@@ -103,6 +103,31 @@ Vec3 Ocean::velocity_m_s(const Vec3& position_m, double t_s) const {
           -aw * decay.vertical * std::sin(phase)};
 }
 
+// eq. 32 and its time derivative (dpsi/dt = -omega; the ramp's slow change left out); the
+// dynamic pressure rho g a cosh(k(h - Z)) / cosh(kh) cos psi, written rho (omega^2 / k) a x the
+// horizontal decay by the dispersion relation.
+Ocean::WaterMotion Ocean::waterMotion(const Vec3& position_m, double t_s) const {
+  WaterMotion motion;
+  const Vec3 current_m_s = current_.velocity_m_s(position_m.z());
+  if (sea_) {
+    const IrregularSea::Motion waves = sea_->motion(position_m, t_s);
+    return {current_m_s + waves.velocity_m_s, waves.acceleration_m_s2, density_kg_m3_ * waves.pressure_m2_s2};
+  }
+  motion.velocity_m_s = current_m_s;
+  if (amplitude_m_ == 0.0) return motion;
+  const double a = amplitude_m(t_s);
+  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, position_m.z());
+  const double phase = phase_rad(position_m.x(), position_m.y(), t_s);
+  const double cosPhase = std::cos(phase), sinPhase = std::sin(phase);
+  const double aw = a * omega_rad_s_, aww = aw * omega_rad_s_;
+  motion.velocity_m_s += Vec3(aw * decay.horizontal * cosPhase * heading_.x(), aw * decay.horizontal * cosPhase * heading_.y(),
+                              -aw * decay.vertical * sinPhase);
+  motion.acceleration_m_s2 = {aww * decay.horizontal * sinPhase * heading_.x(),
+                              aww * decay.horizontal * sinPhase * heading_.y(), aww * decay.vertical * cosPhase};
+  motion.dynamicPressure_Pa = density_kg_m3_ * aww / k_rad_m_ * decay.horizontal * cosPhase;
+  return motion;
+}
+
 Ocean::Orbit Ocean::orbit_m(double z_m) const {
   if (sea_ || amplitude_m_ == 0.0) return {};
   const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, z_m);

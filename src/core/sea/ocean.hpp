@@ -55,6 +55,16 @@ class Ocean {
   // Water velocity (waves + current) at a point; kinematics evaluated at max(Z, 0).
   Vec3 velocity_m_s(const Vec3& position_m, double t_s) const;
 
+  // The water's velocity (waves + current), acceleration and the waves' dynamic pressure at a
+  // point, kinematics at max(Z, 0) (a regular wave) or stretched (irregular): what a rigid
+  // body's strips (Froude-Krylov) and faces feel. The current is steady.
+  struct WaterMotion {
+    Vec3 velocity_m_s = Vec3::Zero();
+    Vec3 acceleration_m_s2 = Vec3::Zero();
+    double dynamicPressure_Pa = 0.0;
+  };
+  WaterMotion waterMotion(const Vec3& position_m, double t_s) const;
+
   // Water particle displacement about its mean position, Z down.
   Vec3 displacement_m(const Vec3& position_m, double t_s) const;
   // A regular wave's particle orbit at depth Z after the ramp (eq. 32): its semi-axes

@@ -10,6 +10,7 @@
 #include "core/line/sinker_contact.hpp"
 #include "core/model/state.hpp"
 #include "core/statics/statics_shooting.hpp"
+#include "core/body/spar_pose.hpp"
 
 namespace buoysim {
 
@@ -20,13 +21,14 @@ namespace {
 class StaticProblem {
  public:
   StaticProblem(const Model& model, const StaticCoordinates& coordinates)
-      : n_(model.freeNodeCount()),
+      : model_(model),
+        n_(model.freeNodeCount()),
         first_(model.firstFreeNode()),
         coordinates_(coordinates),
         dynamics_(model, model.ocean.withoutWaves()),
         y_(model.stateSize(), 0.0),
         firstLoading_(model.elementCount(), 0.0) {
-    // A prescribed top is held where its motion starts (t = 0): not an unknown.
+    // A prescribed top is held where its motion starts (t = 0): not an unknown (no spar then).
     if (first_ > 0) StateLayout::setPosition(y_, 0, model.top.at(0.0).position_m);
     // A sinker is held by the bed's shear spring about its place, without friction's limit:
     // the statics find the pull, and sinkerHolding compares it with mu N.
@@ -41,7 +43,9 @@ class StaticProblem {
   // net forces (what "converged" means, whatever the coordinates).
   double forces(const Eigen::VectorXd& q, Eigen::VectorXd& force) {
     const int k = perNode();
-    for (int j = 0; j < unknownNodes(); ++j) StateLayout::setPosition(y_, first_ + j, coordinates_.position(q.data() + k * j));
+    const std::span<double> line = lineState(model_, y_);
+    for (int j = 0; j < unknownNodes(); ++j) StateLayout::setPosition(line, first_ + j, coordinates_.position(q.data() + k * j));
+    if (model_.hasSpar) balanceSparAttitude();
     const NodeForces& f = dynamics_.netForces(0.0, y_, firstLoading_);
     force.resize(unknowns());
     double largest_N = 0.0;
@@ -84,6 +88,42 @@ class StaticProblem {
  private:
   static double step_m(double value) { return 1e-9 * (1.0 + std::abs(value)); }
 
+  // A spar's attitude for its padeye where it is: the roll and pitch (yaw 0) at which its own
+  // loads have no moment about the padeye, where the line pulls. Newton's method on the two
+  // horizontal moments, from the last attitude; the padeye's net force then includes the
+  // loads at that attitude, so that the outer iteration sees a function of the nodes alone.
+  void balanceSparAttitude() {
+    const Vec3 padeye_m = StateLayout::position(lineState(model_, y_), 0);
+    const auto moment = [&](const Eigen::Vector2d& angles) {
+      const double head[SparStateLayout::kSize] = {angles.x(), angles.y(), 0.0, 0.0, 0.0, 0.0};
+      const SparPose pose = sparPose(model_.spar, head, padeye_m, Vec3::Zero());
+      const SparLoad load = sparLoad(model_.spar, dynamics_.ocean(), model_.wind, 0.0, pose);
+      return Eigen::Vector2d(load.load[3], load.load[4]);
+    };
+    const double scale_Nm = model_.spar.mass_kg * model_.ocean.gravity_m_s2() * model_.spar.length_m;
+    Eigen::Vector2d angles = sparAttitude_rad_;
+    Eigen::Vector2d m = moment(angles);
+    for (int iteration = 0; iteration < 50 && m.lpNorm<Eigen::Infinity>() > 1e-12 * scale_Nm; ++iteration) {
+      Eigen::Matrix2d slope;
+      for (int c = 0; c < 2; ++c) {
+        Eigen::Vector2d perturbed = angles;
+        perturbed[c] += 1e-7;
+        slope.col(c) = (moment(perturbed) - m) / 1e-7;
+      }
+      Eigen::Vector2d step = slope.fullPivLu().solve(-m);
+      if (!step.allFinite()) break;
+      const double largest = step.lpNorm<Eigen::Infinity>();
+      if (largest > 0.1) step *= 0.1 / largest;  // at most ~6 degrees per step
+      angles += step;
+      m = moment(angles);
+    }
+    sparAttitude_rad_ = angles;
+    y_[SparStateLayout::kRoll] = angles.x();
+    y_[SparStateLayout::kPitch] = angles.y();
+  }
+
+  const Model& model_;
+  Eigen::Vector2d sparAttitude_rad_ = Eigen::Vector2d::Zero();
   int n_;
   int first_;  // the first unknown node: 1 with a prescribed top
   // n_: the free nodes (the line's n, and the sinker with one)
@@ -111,12 +151,25 @@ Vec3 downstreamHeading(const Model& model, const StaticCoordinates& coordinates)
 // line leans along the surface current.
 Eigen::VectorXd fairleadGuess(const Model& model, const StaticCoordinates& coordinates);
 
+// The wet length of an upright spar that floats its own mass: from the keel up, cylinder by
+// cylinder, until the displaced water weighs as much (the whole hull if it cannot).
+double sparFreeDraft_m(const Model& model) {
+  double remaining_m3 = model.spar.mass_kg / model.ocean.density_kg_m3();
+  for (const SparCylinder& cylinder : model.spar.cylinders) {
+    const double volume_m3 = cylinder.area_m2 * (cylinder.top_m - cylinder.base_m);
+    if (remaining_m3 <= volume_m3) return cylinder.base_m + remaining_m3 / cylinder.area_m2;
+    remaining_m3 -= volume_m3;
+  }
+  return model.spar.length_m;
+}
+
 Eigen::VectorXd initialGuess(const Model& model, const StaticCoordinates& coordinates) {
   const int n = model.elementCount();
   const int k = coordinates.perNode();
   if (model.prescribedTop()) return fairleadGuess(model, coordinates);
-  const double freeDraft_m = std::min(model.buoy.height_m, model.buoy.mass_kg * model.ocean.gravity_m_s2() /
-                                                               model.buoy.buoyancyCoeff_N_m);
+  const double freeDraft_m = model.hasSpar ? sparFreeDraft_m(model) - model.spar.padeye_m
+                                           : std::min(model.buoy.height_m, model.buoy.mass_kg * model.ocean.gravity_m_s2() /
+                                                                               model.buoy.buoyancyCoeff_N_m);
   const double totalLength_m = model.nodeArc_m[n];
   const double rise_m = std::max(model.anchor_m.z() - freeDraft_m, 0.0);
   const bool reaches = totalLength_m > rise_m;
@@ -172,7 +225,7 @@ Eigen::VectorXd withSinker(const Model& model, const StaticCoordinates& coordina
 
 SinkerHolding sinkerHolding(const Model& model, std::span<const double> y) {
   const int s = model.sinkerNode();
-  const SinkerContact contact = sinkerContact(model, SinkerMemory{}, StateLayout::position(y, s),
+  const SinkerContact contact = sinkerContact(model, SinkerMemory{}, StateLayout::position(lineState(model, y), s),
                                               Vec3::Zero(), SinkerFriction::Unlimited);
   SinkerHolding holding;
   holding.pull_N = contact.shearDemand_N;
@@ -185,7 +238,8 @@ SinkerHolding sinkerHolding(const Model& model, std::span<const double> y) {
 }  // namespace
 
 double staticForceScale_N(const Model& model) {
-  double scale_N = model.buoy.buoyancyCoeff_N_m * model.buoy.height_m;
+  double scale_N = model.hasSpar ? model.ocean.density_kg_m3() * model.ocean.gravity_m_s2() * model.spar.volume_m3
+                                 : model.buoy.buoyancyCoeff_N_m * model.buoy.height_m;
   for (double weight_N : model.netWeight_N) scale_N += std::abs(weight_N);
   for (double weight_N : model.clumpNetWeight_N) scale_N += std::abs(weight_N);
   if (model.hasSinker) scale_N += model.sinker.netWeight_N;
@@ -204,7 +258,8 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   // Shooting gives the equilibrium directly when the whole line hangs free of the seabed;
   // the iteration below then only confirms it (or, with seabed contact, does the work).
   const bool stillWater = model.ocean.current().isCalm();
-  const auto solution = model.prescribedTop() ? std::nullopt  // shooting varies the buoy's position
+  // (a point buoy's: a spar's attitude is balanced within the iteration instead).
+  const auto solution = model.prescribedTop() || model.hasSpar ? std::nullopt  // shooting varies the buoy's position
                         : stillWater          ? stillWaterStaticLine(model, coordinates)
                                               : shootStaticLine(model, coordinates, q.head(coordinates.perNode()));
   if (solution) q = *solution;
@@ -267,7 +322,8 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
     // mu N, not dragged yet; the dynamics then slide it.
     const int s = model.sinkerNode();
     result.state.sinker =
-        sinkerMemoryAfterStep(model, SinkerMemory{}, StateLayout::position(result.state.y, s), Vec3::Zero());
+        sinkerMemoryAfterStep(model, SinkerMemory{}, StateLayout::position(lineState(model, result.state.y), s),
+                              Vec3::Zero());
     result.state.sinker.slid_m = 0.0;
   }
   Dynamics dynamics(model, model.ocean.withoutWaves());

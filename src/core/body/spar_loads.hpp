@@ -1,0 +1,47 @@
+// The loads on a spar from the water, the air and gravity (MODEL.md "The buoy as a rigid
+// body"), strip by strip like OrcaFlex's spar buoy, as a force and a moment about the padeye,
+// with the added mass the water's strips and faces carry.
+//   - hydrostatics: rho g (pi D^2 / 4) ds upward on every wet strip at the strip, which
+//     integrates the hydrostatic pressure on a closed cylinder, plus the waterplane moment
+//     rho g (pi D_wl^4 / 64) sin(tilt) of the pierced cylinder, which strips on the axis miss
+//     (the I_wp / V term of GM);
+//   - per wet strip, Morison: normal drag 1/2 rho C_dn D |w_n| w_n ds, Froude-Krylov with the
+//     added mass's share of the water's acceleration rho (pi D^2 / 4)(1 + C_an) du_n/dt ds, and
+//     the added mass rho C_an (pi D^2 / 4) ds across the axis;
+//   - per wet face: axial drag 1/2 rho C_da A_f |w_a| w_a, the waves' dynamic pressure p_d A_f
+//     along the axis (Froude-Krylov in heave), axial added mass C_aa rho |D^3 - d^3| / 6 and
+//     its share of the water's axial acceleration;
+//   - per dry strip, the wind's normal drag 1/2 rho_air C_dn D |w_n| w_n ds, and on the
+//     superstructure 1/2 rho_air C_s A_s |w| w at its centre height;
+//   - the weight m g at the centre of mass.
+// A strip is wet when its axis point is below the surface at that point. The waterline is where
+// the axis pierces the surface, found by fixed-point iteration on the surface's elevation
+// there (3 steps: the surface's slope under a spar, k a < 0.2, contracts it by that much each);
+// the strip that holds it is cut there, so that the loads vary smoothly with the pose. Water
+// kinematics are the sea's at the strip's midpoint (Wheeler or clamp, as for the line).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/body/spar_pose.hpp"
+#include "core/sea/ocean.hpp"
+#include "core/sea/wind.hpp"
+
+namespace buoysim {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+struct SparLoad {
+  Vec6 load = Vec6::Zero();            // force (N) and moment (N m) about the padeye
+  Mat6 addedMass = Mat6::Zero();       // about the padeye, on (padeye acceleration, angular acceleration)
+  double waterline_m = 0.0;            // height of the axis's waterline above the keel, in [0, L]
+  double submergedVolume_m3 = 0.0;     // of the hull, by strips on the axis
+};
+
+SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const Wind& wind, double t_s, const SparPose& pose);
+
+// Adds a force at the axis point of offset d from the padeye to a load about the padeye.
+void addPointForce(Vec6& load, const Vec3& offset_m, const Vec3& force_N);
+
+}  // namespace buoysim
