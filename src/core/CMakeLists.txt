@@ -37,6 +37,7 @@ add_library(buoysim_core STATIC
   body/spar_pose.cpp
   body/spar_loads.cpp
   body/spar_motion.cpp
+  body/spar_attitude.cpp
   # statics/: the static equilibrium and whether the line can carry it
   statics/statics.cpp
   statics/statics_shooting.cpp

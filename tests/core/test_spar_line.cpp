@@ -80,7 +80,7 @@ TEST(SparOnLine, StaticsHeelDownstreamAndAreTheDynamicsRest) {
 }
 
 TEST(SparOnLine, RunsInWavesAndPitchesWithThem) {
-  const Model model(sparOnChain(0.3, 1.0));
+  const Model model(sparOnChain(0.5, 1.0));
   const StaticsResult statics = solveStatics(model);
   ASSERT_TRUE(statics.converged);
   SimulationDef simulation;
@@ -99,26 +99,13 @@ TEST(SparOnLine, RunsInWavesAndPitchesWithThem) {
         return true;
       });
   ASSERT_EQ(run.status, RunStatus::Completed) << run.failure;
-  // It heaves with the 1 m wave, by less than the wave (its heave period, 2.5 s, is well below 6 s).
-  EXPECT_GT(largestZ - smallestZ, 0.5);
-  EXPECT_LT(largestZ - smallestZ, 1.5);
+  // Its heave period (2.5 s) is well below the wave's 6 s: it follows the 1 m wave, a little more
+  // than the wave near its keel (the Froude-Krylov pressure there is 0.86 of the surface's,
+  // amplified by (1 - (T_n / T)^2)^-1 = 1.2). Counting the instantaneous surface's head twice,
+  // in the strips' buoyancy and the keel's pressure, doubled it (2.25 m).
+  EXPECT_GT(largestZ - smallestZ, 0.8);
+  EXPECT_LT(largestZ - smallestZ, 1.3);
 }
 
 }  // namespace
 }  // namespace buoysim
-namespace buoysim { namespace {
-TEST(SparOnLineDebug, Residuals) {
-  for (double current : {0.0, 0.5, -0.5}) {
-  ModelDef point = sparOnChain(std::abs(current), 0.0);
-  if (current < 0) { point.buoy = BuoyDef{}; point.buoy.mass_kg = 1500; point.buoy.diameter_m = 1.2; point.buoy.height_m = 6; }
-  const Model model(point);
-  const StaticsResult statics = solveStatics(model);
-  std::cerr << "current " << current << " converged " << statics.converged << " it " << statics.iterations << " res " << statics.residual_N << "\n";
-  Dynamics d(model, model.ocean.withoutWaves());
-  std::vector<double> ms(model.elementCount(), 0.0);
-  const NodeForces& f = d.netForces(0.0, statics.state.y, ms);
-  for (int i = 0; i < 4; ++i) std::cerr << " F" << i << " " << f.force_N[i].transpose() << " at " << statics.state.position_m(model, i).transpose() << "\n";
-  if (current >= 0) std::cerr << " angles " << statics.state.y[0] << " " << statics.state.y[1] << " moment " << d.sparLoad().load.tail<3>().transpose() << " wl " << d.sparLoad().waterline_m << "\n";
-  }
-}
-}}

@@ -99,10 +99,14 @@ SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const Wind& wind, d
 
   for (const SparFace& face : spar.faces) {
     if (!(face.height_m < waterline_m)) continue;
-    const Ocean::WaterMotion water = ocean.waterMotion(pose.point_m(face.height_m), t_s);
+    const Vec3 point_m = pose.point_m(face.height_m);
+    const Ocean::WaterMotion water = ocean.waterMotion(point_m, t_s);
     const double wa = (water.velocity_m_s - pose.pointVelocity_m_s(face.height_m)).dot(e);
+    // The strips' buoyancy already carries the hydrostatic head of the instantaneous surface,
+    // rho g eta: the face adds the rest of the wave's pressure, p_d - rho g eta.
+    const double pressure_Pa = water.dynamicPressure_Pa - rho * g * ocean.elevation_m(point_m.x(), point_m.y(), t_s);
     const double axialForce_N = 0.5 * rho * face.dragAxial * face.area_m2 * std::abs(wa) * wa +
-                                face.facing * water.dynamicPressure_Pa * face.area_m2 +
+                                face.facing * pressure_Pa * face.area_m2 +
                                 face.addedMass_kg * water.acceleration_m_s2.dot(e);
     addPointForce(result.load, pose.offset_m(face.height_m), axialForce_N * e);
     addPointMass(result.addedMass, pose.offset_m(face.height_m), face.addedMass_kg * e * e.transpose());

@@ -8,9 +8,11 @@
 //   - per wet strip, Morison: normal drag 1/2 rho C_dn D |w_n| w_n ds, Froude-Krylov with the
 //     added mass's share of the water's acceleration rho (pi D^2 / 4)(1 + C_an) du_n/dt ds, and
 //     the added mass rho C_an (pi D^2 / 4) ds across the axis;
-//   - per wet face: axial drag 1/2 rho C_da A_f |w_a| w_a, the waves' dynamic pressure p_d A_f
-//     along the axis (Froude-Krylov in heave), axial added mass C_aa rho |D^3 - d^3| / 6 and
-//     its share of the water's axial acceleration;
+//   - per wet face: axial drag 1/2 rho C_da A_f |w_a| w_a, the waves' dynamic pressure along
+//     the axis (Froude-Krylov in heave) beyond the instantaneous surface's head that the strips'
+//     buoyancy carries, (p_d - rho g eta) A_f, so that buoyancy and face together give the
+//     linear wave's p_d A_f; axial added mass C_aa rho |D^3 - d^3| / 6 and its share of the
+//     water's axial acceleration;
 //   - per dry strip, the wind's normal drag 1/2 rho_air C_dn D |w_n| w_n ds, and on the
 //     superstructure 1/2 rho_air C_s A_s |w| w at its centre height;
 //   - the weight m g at the centre of mass.

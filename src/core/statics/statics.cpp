@@ -10,7 +10,7 @@
 #include "core/line/sinker_contact.hpp"
 #include "core/model/state.hpp"
 #include "core/statics/statics_shooting.hpp"
-#include "core/body/spar_pose.hpp"
+#include "core/body/spar_attitude.hpp"
 
 namespace buoysim {
 
@@ -88,38 +88,15 @@ class StaticProblem {
  private:
   static double step_m(double value) { return 1e-9 * (1.0 + std::abs(value)); }
 
-  // A spar's attitude for its padeye where it is: the roll and pitch (yaw 0) at which its own
-  // loads have no moment about the padeye, where the line pulls. Newton's method on the two
-  // horizontal moments, from the last attitude; the padeye's net force then includes the
-  // loads at that attitude, so that the outer iteration sees a function of the nodes alone.
+  // A spar's attitude for its padeye where it is (spar_attitude.hpp), from the last one; the
+  // padeye's net force then includes the loads at that attitude, so that the iteration sees a
+  // function of the nodes alone.
   void balanceSparAttitude() {
     const Vec3 padeye_m = StateLayout::position(lineState(model_, y_), 0);
-    const auto moment = [&](const Eigen::Vector2d& angles) {
-      const double head[SparStateLayout::kSize] = {angles.x(), angles.y(), 0.0, 0.0, 0.0, 0.0};
-      const SparPose pose = sparPose(model_.spar, head, padeye_m, Vec3::Zero());
-      const SparLoad load = sparLoad(model_.spar, dynamics_.ocean(), model_.wind, 0.0, pose);
-      return Eigen::Vector2d(load.load[3], load.load[4]);
-    };
-    const double scale_Nm = model_.spar.mass_kg * model_.ocean.gravity_m_s2() * model_.spar.length_m;
-    Eigen::Vector2d angles = sparAttitude_rad_;
-    Eigen::Vector2d m = moment(angles);
-    for (int iteration = 0; iteration < 50 && m.lpNorm<Eigen::Infinity>() > 1e-12 * scale_Nm; ++iteration) {
-      Eigen::Matrix2d slope;
-      for (int c = 0; c < 2; ++c) {
-        Eigen::Vector2d perturbed = angles;
-        perturbed[c] += 1e-7;
-        slope.col(c) = (moment(perturbed) - m) / 1e-7;
-      }
-      Eigen::Vector2d step = slope.fullPivLu().solve(-m);
-      if (!step.allFinite()) break;
-      const double largest = step.lpNorm<Eigen::Infinity>();
-      if (largest > 0.1) step *= 0.1 / largest;  // at most ~6 degrees per step
-      angles += step;
-      m = moment(angles);
-    }
-    sparAttitude_rad_ = angles;
-    y_[SparStateLayout::kRoll] = angles.x();
-    y_[SparStateLayout::kPitch] = angles.y();
+    sparAttitude_rad_ =
+        buoysim::balanceSparAttitude(model_.spar, dynamics_.ocean(), model_.wind, padeye_m, sparAttitude_rad_).angles_rad;
+    y_[SparStateLayout::kRoll] = sparAttitude_rad_.x();
+    y_[SparStateLayout::kPitch] = sparAttitude_rad_.y();
   }
 
   const Model& model_;
@@ -258,8 +235,7 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   // Shooting gives the equilibrium directly when the whole line hangs free of the seabed;
   // the iteration below then only confirms it (or, with seabed contact, does the work).
   const bool stillWater = model.ocean.current().isCalm();
-  // (a point buoy's: a spar's attitude is balanced within the iteration instead).
-  const auto solution = model.prescribedTop() || model.hasSpar ? std::nullopt  // shooting varies the buoy's position
+  const auto solution = model.prescribedTop() ? std::nullopt  // shooting varies the buoy's position
                         : stillWater          ? stillWaterStaticLine(model, coordinates)
                                               : shootStaticLine(model, coordinates, q.head(coordinates.perNode()));
   if (solution) q = *solution;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/body/spar_attitude.hpp"
 #include "core/line/buoy_forces.hpp"
 #include "core/line/drag.hpp"
 #include "core/line/tension_law.hpp"
@@ -13,6 +14,13 @@
 namespace buoysim {
 
 namespace {
+
+// What the buoy itself puts on node 0 at rest there: the point buoy's load (eq. 25-28), or a
+// spar's at the attitude it takes for that padeye (spar_attitude.hpp).
+Vec3 topLoad_N(const Model& model, const Ocean& calm, const Vec3& position_m, const Vec3& water_m_s) {
+  if (model.hasSpar) return balanceSparAttitude(model.spar, calm, model.wind, position_m).load.load.head<3>();
+  return buoyLoad(model, calm, 0.0, position_m, Vec3::Zero(), water_m_s).force_N;
+}
 
 // Marches from the buoy at top_m to the end of the line; positions receives the nodes.
 // Node e's balance: F_e = F_{e-1} - (external force on node e), F_e = T_e t_e of element e.
@@ -35,7 +43,7 @@ Vec3 march(const Model& model, const Ocean& calm, const Vec3& top_m, std::vector
     known.z() = known.z() + model.clumpNetWeight_N[e] + 0.5 * model.netWeight_N[e];
     if (e > 0) known.z() += 0.5 * model.netWeight_N[e - 1];
     known += (model.clumpDragFactor_kg_m[e] * water_m_s) * horizontalLength(water_m_s);
-    if (e == 0) known += buoyLoad(model, calm, 0.0, position, Vec3::Zero(), water_m_s).force_N;
+    if (e == 0) known += topLoad_N(model, calm, position, water_m_s);
     const ElementLaw law{model.law[e], model.breakingStrength_N[e], model.axialStiffness_N[e]};
     Vec3 halfDrag = Vec3::Zero();
     Vec3 force, direction, lowerWater_m_s = water_m_s;
@@ -137,7 +145,9 @@ std::optional<Eigen::VectorXd> stillWaterStaticLine(const Model& model, const St
   const int n = model.elementCount();
   std::vector<Vec3> line;
   auto endMiss_m = [&](double topZ_m) { return march(model, calm, {0.0, 0.0, topZ_m}, line).z() - model.anchor_m.z(); };
-  double shallow_m = 0.0, deep_m = model.buoy.height_m;
+  // From awash to the buoy under water: a point buoy's cylinder, or a spar's hull below its padeye.
+  double shallow_m = 0.0, deep_m = model.hasSpar ? model.spar.length_m - model.spar.padeye_m : model.buoy.height_m;
+  if (model.hasSpar) shallow_m = -model.spar.padeye_m;
   const double shallowMiss = endMiss_m(shallow_m), deepMiss = endMiss_m(deep_m);
   if (!std::isfinite(shallowMiss) || !std::isfinite(deepMiss) || (shallowMiss > 0.0) == (deepMiss > 0.0))
     return std::nullopt;
