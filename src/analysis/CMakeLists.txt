@@ -4,6 +4,7 @@
 # Running statistics (mean, extremes, std), spectral densities (Welch, FFTW) and extreme
 # statistics of sampled signals; the maxima of a signal per cycle of a periodic excitation.
 # Round numbers for scale bars and ticks (the renderer's and the figures').
+# Fatigue: rainflow counting (ASTM E1049-85), T-N curves (API RP 2SK) and Miner's damage.
 add_library(buoysim_analysis_base STATIC
   statistics.cpp
   profile_plane.cpp
@@ -13,9 +14,12 @@ add_library(buoysim_analysis_base STATIC
   extreme_statistics.cpp
   cycle_maxima.cpp
   round_numbers.cpp
+  rainflow.cpp
+  tn_curve.cpp
+  fatigue_damage.cpp
 )
 target_include_directories(buoysim_analysis_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_analysis_base PRIVATE buoysim_options PkgConfig::FFTW3)
+target_link_libraries(buoysim_analysis_base PRIVATE buoysim_options PkgConfig::FFTW3 fmt::fmt)
 
 # Over a run's frames: the frames a window of time holds (one rule, time_window.hpp), picked
 # at given times (time_cursor) or kept (frame_track), and the accumulators for figures and
