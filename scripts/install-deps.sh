@@ -11,7 +11,8 @@ packages=(
   libplplot-dev plplot-driver-cairo libcairo2-dev
   libgtest-dev libbenchmark-dev
   libfftw3-dev zlib1g-dev
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-vtk9 python3-matplotlib python3-venv
+  libssl-dev libxml2-dev chromium
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-vtk9 python3-matplotlib python3-venv python3-distributed
   clang libclang-rt-14-dev
 )
 

@@ -10,3 +10,33 @@ buoysim_add_test(test_report_video test_report_video.cpp ${PROJECT_SOURCE_DIR}/t
 target_link_libraries(test_report_video PRIVATE buoysim_process_runner PkgConfig::REPORT_TEST_FFMPEG)
 target_include_directories(test_report_video PRIVATE ${PROJECT_SOURCE_DIR}/tests/render ${PROJECT_SOURCE_DIR}/tests/app)
 add_dependencies(test_report_video buoysim)
+
+# The report document: escaping, digests, inline SVG, the document's order and refusals, the
+# PDF (headless Chromium), and the sample report the browser harness loads.
+add_library(buoysim_sample_report STATIC sample_report.cpp)
+target_link_libraries(buoysim_sample_report PUBLIC buoysim_report_document buoysim_plot buoysim_video
+                      buoysim_analysis_base PRIVATE buoysim_options buoysim_cold_code)
+buoysim_add_test(test_report_document test_report_document.cpp)
+target_link_libraries(test_report_document PRIVATE buoysim_sample_report)
+
+add_executable(sample_report sample_report_main.cpp)
+target_link_libraries(sample_report PRIVATE buoysim_sample_report nlohmann_json::nlohmann_json buoysim_options
+                      buoysim_cold_code)
+
+# The report in a real browser: headless Chromium, driven over its DevTools pipe by
+# report_browser_check.py, loads the sample report from disk (and hand-made reports that each
+# break one assertion); the screenshot stays in artefacts/.
+# Debian's python3, whose python3-pytest the packages install, as the top level chooses it.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME report.browser
+           COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_report_browser.py -q
+                   -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_browser
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report.browser PROPERTIES
+                       ENVIRONMENT "BUOYSIM_SAMPLE_REPORT=$<TARGET_FILE:sample_report>;BUOYSIM_REPORT_ARTEFACTS=${CMAKE_CURRENT_BINARY_DIR}/artefacts"
+                       TIMEOUT 300)
+endif()
