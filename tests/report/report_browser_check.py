@@ -17,8 +17,9 @@ loaded page, not as a script inside the report. Findings, each a failure when it
                blob:, about:): a self-contained report makes none
   figures      every <figure>'s content (svg, img, video, canvas) has a rendered width and
                height above zero; with --figures, there are that many figures holding an svg
-  videos       every <video>'s metadata loads (no media error) and its duration matches the
-               report's data-duration-s (and --video-duration when given) within 2 %
+  videos       every <video>'s metadata loads (no media error), it plays to its end (muted, at
+               16 times its speed: the whole file is there), and its duration matches the report's data-duration-s (and
+               --video-duration when given) within 2 % or a frame at 12 fps
   verdicts     the verdict table (table.verdicts) has --checks rows in its body
 
 Prints the findings as JSON and exits 1 when any check fails (2 when Chromium cannot run).
@@ -63,11 +64,25 @@ PAGE_PROBE = r"""
     video.addEventListener('error', done, {once: true});
     setTimeout(() => resolve({duration_s: null, error: 'timeout', width: 0, height: 0}), 20000);
   });
+  // The whole video plays (muted, 16 times as fast: 60 s of video in about 4 s) to its end:
+  // a file cut short has the right duration in its header but stops with a decode error.
+  const playThrough = video => new Promise(resolve => {
+    const done = ended => { video.pause(); resolve({ended, stopped_at_s: video.currentTime,
+                                                    frames: video.getVideoPlaybackQuality().totalVideoFrames}); };
+    video.addEventListener('ended', () => done(true), {once: true});
+    video.addEventListener('error', () => done(false), {once: true});
+    setTimeout(() => done(false), 10000 + 1000 * video.duration / 16);
+    video.muted = true;
+    video.playbackRate = 16;
+    video.play().catch(() => done(false));
+  });
   const videos = [];
   for (const video of document.querySelectorAll('video')) {
     const found = await metadata(video);
     const declared = video.dataset.durationS;
-    videos.push({...found, declared_s: declared === undefined ? null : Number(declared)});
+    const played = found.error === null ? await playThrough(video) : {ended: false, stopped_at_s: 0, frames: 0};
+    video.currentTime = 0;
+    videos.push({...found, ...played, declared_s: declared === undefined ? null : Number(declared)});
   }
   // The first frame on screen before the screenshot (not a pass/fail condition).
   await Promise.all([...document.querySelectorAll('video')].map(video => video.readyState >= 4 || video.error ? 0 :
@@ -283,6 +298,9 @@ def check_report(report, checks, video_duration_s=None, figures=None, screenshot
         if video["error"] is not None:
             failures.append(("videos", f"video {number} did not load its metadata (media error {video['error']})"))
             continue
+        if not video["ended"]:
+            failures.append(("videos", f"video {number} stops at {video['stopped_at_s']:g} s instead of playing "
+                                       "to its end"))
         wanted = [value for value in (video["declared_s"], video_duration_s) if value is not None]
         if not wanted:
             failures.append(("videos", f"video {number} declares no duration (data-duration-s)"))

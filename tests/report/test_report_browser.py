@@ -2,8 +2,8 @@
 (report_browser_check.py). The sample report (the sample_report program, written into the
 build tree's artefacts/ with its screenshot) must pass every check; hand-made reports, each
 with one defect, show that each check can fail: a console error, an uncaught exception, a
-zero-size figure, a video of the wrong duration, a video that does not load, a verdict row too
-few, and a request over the network.
+zero-size figure, a video of the wrong duration, a video that does not load, one cut short, a
+verdict row too few, and a request over the network.
 """
 
 import base64
@@ -59,6 +59,7 @@ def test_sample_report_in_chromium(sample):
         assert figure["width"] > 600 and figure["height"] > 300, figure
     assert page["videos"][0]["duration_s"] == pytest.approx(4.0, abs=0.05)
     assert (page["videos"][0]["width"], page["videos"][0]["height"]) == (480, 270)
+    assert page["videos"][0]["ended"] and page["videos"][0]["frames"] == 48  # 4 s at 12 frames a second
     width, height = png_size(screenshot)
     assert width == 1280 and height > 2500, (width, height)
 
@@ -69,8 +70,11 @@ def hand_made(directory, video, defect=None):
                    for i in range(2 if defect == "missing_row" else 3))
     figure_style = ' style="width:0;height:0"' if defect == "zero_size_figure" else ""
     declared = 7.5 if defect == "wrong_duration" else 4
-    source = ("data:video/mp4;base64," + base64.b64encode(b"not an mp4 at all" * 50).decode()
-              if defect == "broken_video" else "data:video/mp4;base64," + base64.b64encode(video).decode())
+    if defect == "broken_video":
+        video = b"not an mp4 at all" * 50
+    elif defect == "cut_video":
+        video = video[:len(video) // 3]  # the header (faststart) and the first frames only
+    source = "data:video/mp4;base64," + base64.b64encode(video).decode()
     extra = {"console_error": "<script>console.error('deliberate error for the harness')</script>",
              "uncaught_exception": "<script>null.property</script>",
              "network": '<img alt="" src="http://127.0.0.1:9/fetched.png">'}.get(defect, "")
@@ -97,6 +101,7 @@ def test_a_hand_made_report_without_defects_passes(sample, browser, tmp_path):
     ("zero_size_figure", {"figures"}, "figure 1 (svg) is drawn 0 x 0 px"),
     ("wrong_duration", {"videos"}, "lasts 4 s, not 7.5 s"),
     ("broken_video", {"videos", "console"}, "did not load its metadata"),
+    ("cut_video", {"videos", "console"}, "instead of playing to its end"),
     ("missing_row", {"verdicts"}, "2 rows for 3 checks"),
     ("network", {"network", "console"}, "fetched http://127.0.0.1:9/fetched.png"),
 ])
