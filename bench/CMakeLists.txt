@@ -16,3 +16,10 @@ set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 add_executable(bench_sea bench_sea.cpp)
 target_link_libraries(bench_sea PRIVATE buoysim_core buoysim_options)
 set_target_properties(bench_sea PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The assessment's steps after its runs: rainflow + Miner over the elements' records, SVG
+# figures, report.html with a video, and its PDF (`bench_report --help`).
+add_executable(bench_report bench_report.cpp machine_load.cpp)
+target_link_libraries(bench_report PRIVATE buoysim_analysis_base buoysim_plot buoysim_report_document CLI11::CLI11
+                      fmt::fmt buoysim_options)
+set_target_properties(bench_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

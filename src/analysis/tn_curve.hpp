@@ -15,7 +15,7 @@
 //   baldt_kenter_link    Baldt and Kenter connecting links    M 3.0   K 178
 //   six_strand_rope      six-strand wire rope (IWRC)          M 4.09  log10 K = 3.20 - 2.79 L_m
 //   spiral_strand_rope   spiral strand wire rope              M 5.05  log10 K = 3.25 - 3.43 L_m
-// README.md ("Fatigue: rainflow counting and T-N curves") says which of these could be checked
+// README.md ("Fatigue: rainflow counting, T-N curves, Miner's damage") says which of these could be checked
 // against a second source.
 // API TR 2FC-2 (2020) advises against the wire-rope curves above tension ranges of 50 % of
 // the breaking strength (fretting shortens the life below the curve); this is not applied here.

@@ -6,13 +6,13 @@
 #include <cctype>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
-#include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include <fmt/format.h>
 
@@ -177,12 +177,16 @@ void requireIdPrefix(const std::string& prefix) {
 std::string inlineSvg(std::string_view svgText, const InlineSvgOptions& options) {
   requireIdPrefix(options.idPrefix);
   if (svgText.size() > static_cast<std::size_t>(INT_MAX)) throw std::invalid_argument("figure SVG: too large");
+  // libxml2's global state, set up once before the first parse (xmlInitParser is not reentrant).
+  static std::once_flag initialised;
+  std::call_once(initialised, xmlInitParser);
   std::unique_ptr<xmlParserCtxt, ParserContextDeleter> context(xmlNewParserCtxt());
   if (!context) throw std::runtime_error("figure SVG: libxml2 could not make a parser");
-  // No network, no entities expanded from a DTD, no messages on stderr: the error is thrown.
+  // No network, no entities expanded from a DTD, no messages on stderr (the error is thrown),
+  // and no limit on a text's length: a curve of a million points is one long path attribute.
   std::unique_ptr<xmlDoc, DocumentDeleter> document(
       xmlCtxtReadMemory(context.get(), svgText.data(), static_cast<int>(svgText.size()), "figure.svg", "UTF-8",
-                        XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
+                        XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_HUGE));
   if (!document) {
     const xmlError* error = xmlCtxtGetLastError(context.get());
     std::string message = error != nullptr && error->message != nullptr ? error->message : "unreadable";

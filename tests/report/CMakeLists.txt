@@ -31,7 +31,11 @@ if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 endif()
 find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND)
+if(BUOYSIM_SANITIZE OR BUOYSIM_FUZZ)
+  # The sanitizer job builds only its own suites, not sample_report: reported as skipped.
+  add_test(NAME report.browser COMMAND ${CMAKE_COMMAND} -E echo "skipped: not in a sanitizer or fuzz build")
+  set_tests_properties(report.browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+elseif(Python3_Interpreter_FOUND)
   add_test(NAME report.browser
            COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_report_browser.py -q
                    -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_browser
