@@ -3,6 +3,7 @@
 // their closed forms, the waterplane moment's share of GM, and the static heel under a couple.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -199,6 +200,55 @@ TEST(SparBody, StaticHeelBalancesTheWallSidedRightingMoment) {
     }
     EXPECT_NEAR(momentAboutCentre.x(), 0.0, 1e-9 * smallAngle);
   }
+}
+
+// The body's energy (J) with no added mass and one cylinder in still water: the rigid body's
+// kinetic energy, gravity's -m g Z_G, the strips' buoyancy rho g A int max(Z(s), 0) ds (a wet
+// strip's force -rho g A ds is the gradient of rho g A Z ds), and the waterplane moment's
+// potential 1/2 rho g I_wp sin(t) tan(t), whose derivative in the tilt t is the moment
+// rho g I_wp sin(t) (1 + tan^2(t) / 2).
+double bodyEnergy_J(const FreeSpar& body, std::span<const double> y) {
+  const SparModel& spar = body.spar;
+  const SparPose pose = sparPose(spar, y.subspan(0, 6), Vec3(y[6], y[7], y[8]), Vec3(y[9], y[10], y[11]));
+  const SparCylinder& hull = spar.cylinders.front();
+  const double keelZ = pose.keel_m().z(), ez = pose.axis.z();
+  const double wetEnd = std::clamp(keelZ / -ez, hull.base_m, hull.top_m);
+  const double wetIntegral = keelZ * (wetEnd - hull.base_m) + ez * (wetEnd * wetEnd - hull.base_m * hull.base_m) / 2.0;
+  const double tilt = pose.tilt_rad();
+  const double waterplane_m4 = std::numbers::pi * std::pow(hull.diameter_m, 4) / 64.0;
+  return sparKineticEnergy_J(spar, pose) - spar.mass_kg * kG * pose.point_m(spar.centreOfMass_m).z() +
+         kRho * kG * hull.area_m2 * wetIntegral + 0.5 * kRho * kG * waterplane_m4 * std::sin(tilt) * std::tan(tilt);
+}
+
+// With no drag and no added mass the loads are conservative: over 100 pitch periods of a
+// motion in roll, pitch and heave together the energy drifts by less than 1e-3 of the motion's.
+TEST(SparBody, EnergyIsConservedWithoutDragOrAddedMass) {
+  BuoyDef def = fatSpar(0.0);
+  def.cylinders[0].added_mass_axial = 0.0;
+  FreeSpar body(def);
+  const double draft = draft_m(def);
+  const std::vector<double> rest = {0, 0, 0, 0, 0, 0, 0, 0, draft, 0, 0, 0};
+  const std::vector<double> y0 = {3.0 * std::numbers::pi / 180.0, 5.0 * std::numbers::pi / 180.0, 0, 0, 0, 0.02,
+                                  0, 0, draft + 0.05, 0, 0, 0};
+  const double restEnergy = bodyEnergy_J(body, rest);
+  const double motionEnergy = bodyEnergy_J(body, y0) - restEnergy;
+  ASSERT_GT(motionEnergy, 10.0);
+  OdeProblem problem;
+  problem.dimension = 12;
+  problem.rhs = [&body](double t, std::span<const double> y, std::span<double> f) { body.rhs(t, y, f); };
+  IntegratorSettings settings;
+  settings.method = IntegratorMethod::Dopri5;
+  settings.rtol = settings.atol = 1e-11;
+  auto integrator = makeIntegrator(problem, settings);
+  const double pitchPeriod_s = 6.47;
+  std::vector<double> times;
+  for (int k = 0; k <= 100; ++k) times.push_back(k * pitchPeriod_s);
+  double worst = 0.0;
+  integrator->integrate(0.0, y0, times, {}, [&](double, std::span<const double> y) {
+    worst = std::max(worst, std::abs(bodyEnergy_J(body, y) - restEnergy - motionEnergy));
+    return true;
+  });
+  EXPECT_LT(worst, 1e-3 * motionEnergy) << "motion energy " << motionEnergy << " J";
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 // the spar the way its moment balance says, and the run in waves stays finite.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <numbers>
 
 #include "core/line/dynamics.hpp"
@@ -105,6 +107,110 @@ TEST(SparOnLine, RunsInWavesAndPitchesWithThem) {
   // in the strips' buoyancy and the keel's pressure, doubled it (2.25 m).
   EXPECT_GT(largestZ - smallestZ, 0.8);
   EXPECT_LT(largestZ - smallestZ, 1.3);
+}
+
+std::vector<Frame> run(const Model& model, double duration_s, double rtol) {
+  const StaticsResult statics = solveStatics(model);
+  EXPECT_TRUE(statics.converged) << statics.residual_N;
+  SimulationDef simulation;
+  simulation.duration_s = duration_s;
+  simulation.output_dt_s = 0.5;
+  simulation.integrator.method = IntegratorMethod::Bdf2;
+  simulation.integrator.rtol = rtol;
+  simulation.integrator.atol = rtol;
+  std::vector<Frame> frames;
+  const SimulationResult result = simulate(model, simulation, statics.state, outputGrid(simulation), [&](const Frame& f) {
+    frames.push_back(f);
+    return true;
+  });
+  EXPECT_EQ(result.status, RunStatus::Completed) << result.failure;
+  return frames;
+}
+
+// Rotating the waves and the current about the anchor's vertical rotates the motion:
+// the padeye's track turns with them, its depth and the line's tension stay (to the integration's
+// tolerance: the Euler angles themselves differ, the tilt's error group does not). At rtol 1e-8
+// this run's BDF2 steps collapse at t = 3.6 s (the Jacobian by differences; noted).
+TEST(SparOnLine, RotatingTheSceneRotatesTheResults) {
+  ModelDef def = sparOnChain(0.5, 1.0);
+  // (No wind yet: with 5 m/s at 20 deg the statics stall with 54 N unbalanced on the padeye; noted.)
+  def.waves.direction_deg = 10.0;
+  def.current.direction_deg = -15.0;
+  const std::vector<Frame> base = run(Model(def), 20.0, 1e-7);
+  const double turn_deg = 37.0;
+  def.waves.direction_deg += turn_deg;
+  def.current.direction_deg += turn_deg;
+  const std::vector<Frame> turned = run(Model(def), 20.0, 1e-7);
+  ASSERT_EQ(base.size(), turned.size());
+  const double c = std::cos(turn_deg * std::numbers::pi / 180.0), s = std::sin(turn_deg * std::numbers::pi / 180.0);
+  for (size_t k = 0; k < base.size(); ++k) {
+    const double x = base[k].nodeX_m[0], y = base[k].nodeY_m[0];
+    EXPECT_NEAR(turned[k].nodeX_m[0], c * x - s * y, 2e-5) << "t = " << base[k].time_s;
+    EXPECT_NEAR(turned[k].nodeY_m[0], s * x + c * y, 2e-5) << "t = " << base[k].time_s;
+    EXPECT_NEAR(turned[k].nodeZ_m[0], base[k].nodeZ_m[0], 2e-5) << "t = " << base[k].time_s;
+    // The chain's EA turns the positions' 1e-7 tolerance into about 2 N of tension.
+    EXPECT_NEAR(turned[k].elementTension_N[0], base[k].elementTension_N[0], 2e-3 * base[k].elementTension_N[0]);
+  }
+}
+
+// In still water with no current or wind the spar stands exactly upright, at rest, over the
+// chain that hangs straight down from its keel: roll and pitch are zero to the bit.
+TEST(SparOnLine, StandsExactlyUprightInStillWater) {
+  const Model model(sparOnChain(0.0, 0.0));
+  const StaticsResult statics = solveStatics(model);
+  ASSERT_TRUE(statics.converged);
+  EXPECT_EQ(statics.state.y[SparStateLayout::kRoll], 0.0);
+  EXPECT_EQ(statics.state.y[SparStateLayout::kPitch], 0.0);
+  EXPECT_EQ(statics.frame.nodeX_m[0], 0.0);
+}
+
+// The limit in which a spar is the paper's point buoy: one cylinder, upright, in pure heave on a
+// line that hangs straight down (still water, the buoy pushed down 0.1 m and let go), with no
+// added mass and the point buoy's vertical drag on the keel face. The two then obey the same
+// equation, m Z'' = m g - rho g A s - 1/2 rho C A |Z'| Z' + the line's pull, and their heave
+// agrees to the integration's tolerance; any tilt or horizontal coupling would show here.
+// The chain hangs straight down (still water) with its surplus piled on the bed.
+TEST(SparOnLine, OneUprightCylinderHeavesAsThePointBuoy) {
+  ModelDef spar = sparOnChain(0.0, 0.0);
+  spar.buoy.cylinders[0].added_mass_normal = 0.0;
+  spar.buoy.cylinders[0].added_mass_axial = 0.0;
+  spar.buoy.cylinders[0].drag_axial = 1.2;
+  ModelDef point = spar;
+  point.buoy = BuoyDef{};
+  point.buoy.mass_kg = spar.buoy.mass_kg;
+  point.buoy.diameter_m = 1.2;
+  point.buoy.height_m = 6.0;
+  point.buoy.drag_z = 1.2;
+  point.buoy.added_mass_kg = 0.0;
+  std::vector<std::vector<double>> heave;
+  for (const ModelDef& def : {spar, point}) {
+    const Model model(def);
+    StaticsResult statics = solveStatics(model);
+    ASSERT_TRUE(statics.converged);
+    // The hanging chain with the buoy, down 0.1 m: the element onto the pile on the bed goes slack.
+    const std::span<double> line = lineState(model, statics.state.y);
+    for (int i = 0; i < model.freeNodeCount(); ++i)
+      if (StateLayout::position(line, i).z() < model.anchor_m.z() - 0.5) line[StateLayout::kPerNode * i + StateLayout::kZ] += 0.1;
+    SimulationDef simulation;
+    simulation.duration_s = 10.0;
+    simulation.output_dt_s = 0.25;
+    simulation.integrator.method = IntegratorMethod::Bdf2;
+    simulation.integrator.rtol = simulation.integrator.atol = 1e-9;
+    heave.emplace_back();
+    const SimulationResult result =
+        simulate(model, simulation, statics.state, outputGrid(simulation), [&](const Frame& f) {
+          heave.back().push_back(f.nodeZ_m[0]);
+          return true;
+        });
+    ASSERT_EQ(result.status, RunStatus::Completed) << result.failure;
+  }
+  ASSERT_EQ(heave[0].size(), heave[1].size());
+  double range = 0.0;
+  for (size_t k = 0; k < heave[0].size(); ++k) {
+    EXPECT_NEAR(heave[0][k], heave[1][k], 1e-5) << "sample " << k;
+    range = std::max(range, std::abs(heave[1][k] - heave[1].back()));
+  }
+  EXPECT_GT(range, 0.05);  // it did heave
 }
 
 }  // namespace
