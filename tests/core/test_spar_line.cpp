@@ -127,19 +127,22 @@ std::vector<Frame> run(const Model& model, double duration_s, double rtol) {
   return frames;
 }
 
-// Rotating the waves and the current about the anchor's vertical rotates the motion:
+// Rotating the waves, the current and the wind about the anchor's vertical rotates the motion:
 // the padeye's track turns with them, its depth and the line's tension stay (to the integration's
 // tolerance: the Euler angles themselves differ, the tilt's error group does not). At rtol 1e-8
 // this run's BDF2 steps collapse at t = 3.6 s (the Jacobian by differences; noted).
 TEST(SparOnLine, RotatingTheSceneRotatesTheResults) {
   ModelDef def = sparOnChain(0.5, 1.0);
-  // (No wind yet: with 5 m/s at 20 deg the statics stall with 54 N unbalanced on the padeye; noted.)
+  def.line.segments[0].length_m = 25.0;  // none of it on the bed, where a frictionless chain has no lateral stiffness
+  def.wind.speed_m_s = 5.0;  // 4.6 m of the 1.2 m hull stand dry: 15 m/s would heel it by 60 deg
+  def.wind.direction_deg = 20.0;  // across the current: the statics must leave its plane
   def.waves.direction_deg = 10.0;
   def.current.direction_deg = -15.0;
   const std::vector<Frame> base = run(Model(def), 20.0, 1e-7);
   const double turn_deg = 37.0;
   def.waves.direction_deg += turn_deg;
   def.current.direction_deg += turn_deg;
+  def.wind.direction_deg += turn_deg;
   const std::vector<Frame> turned = run(Model(def), 20.0, 1e-7);
   ASSERT_EQ(base.size(), turned.size());
   const double c = std::cos(turn_deg * std::numbers::pi / 180.0), s = std::sin(turn_deg * std::numbers::pi / 180.0);

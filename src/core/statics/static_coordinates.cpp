@@ -14,10 +14,22 @@ bool topInPlane(const Model& model, const Vec3& heading) {
   return across_m <= 1e-12 * (1.0 + horizontalLength(top_m));
 }
 
+// The wind blows a spar along its own direction: in the plane only if it blows along it.
+bool windInPlane(const Model& model, const Vec3& heading) {
+  if (!model.hasSpar || !model.wind.blows()) return true;
+  const Vec3 wind = model.wind.velocity_m_s(Vec3(0.0, 0.0, -1.0));
+  return std::abs(wind.x() * heading.y() - wind.y() * heading.x()) <= 1e-12 * horizontalLength(wind);
+}
+
 }  // namespace
 
 StaticCoordinates staticCoordinatesFor(const Model& model) {
   const CurrentProfile& current = model.ocean.current();
+  if (current.isCalm() && model.hasSpar && model.wind.blows()) {
+    // Still water under a wind: the plane of the wind.
+    const Vec3 wind = model.wind.velocity_m_s(Vec3(0.0, 0.0, -1.0));
+    return {true, Vec3(wind / horizontalLength(wind))};
+  }
   if (current.isCalm()) {
     // Still water: the plane through the anchor and a prescribed top (+X for a buoy).
     const Vec3 top_m = model.prescribedTop() ? model.top.at(0.0).position_m : Vec3::Zero();
@@ -26,7 +38,7 @@ StaticCoordinates staticCoordinatesFor(const Model& model) {
   }
   if (current.hasOneDirection()) {
     const Vec3 heading = horizontalHeading(current.direction_rad());
-    if (topInPlane(model, heading)) return {true, heading};
+    if (topInPlane(model, heading) && windInPlane(model, heading)) return {true, heading};
   }
   return {false, Vec3::UnitX()};
 }
