@@ -38,6 +38,7 @@ add_library(buoysim_core STATIC
   body/spar_loads.cpp
   body/spar_motion.cpp
   body/spar_attitude.cpp
+  body/spar_frame.cpp
   # statics/: the static equilibrium and whether the line can carry it
   statics/statics.cpp
   statics/statics_shooting.cpp

@@ -61,6 +61,17 @@ TEST(SparOnLine, StaticsHeelDownstreamAndAreTheDynamicsRest) {
   const Vec3 axis = -eulerRotation(Vec3(statics.state.y[0], pitch, 0.0)).col(2);
   EXPECT_GT(axis.x(), 0.01);
   EXPECT_NEAR(axis.y(), 0.0, 1e-9);
+  // The frame's account of it: tilt and heel direction from the axis, the deck's (the hull's
+  // top, 6 m) rim R sin(tilt) below its centre, (6 - s_wl) cos(tilt) above the calm surface.
+  ASSERT_TRUE(statics.frame.spar.has_value());
+  const Frame::Spar& report = *statics.frame.spar;
+  const double tilt = std::acos(-axis.z());
+  EXPECT_NEAR(report.tilt_deg, tilt * 180.0 / std::numbers::pi, 1e-9);
+  EXPECT_NEAR(report.heelDirection_deg, 0.0, 1e-9);  // downstream, +X
+  const double waterline_m = statics.frame.buoyDraft_m;
+  EXPECT_NEAR(report.freeboard_m, (6.0 - waterline_m) * std::cos(tilt) - 0.6 * std::sin(tilt), 1e-9);
+  EXPECT_NEAR(report.wettedFraction, waterline_m / 6.0, 1e-12);
+  EXPECT_TRUE(report.lightVisible);
 
   SimulationDef simulation;
   simulation.duration_s = 20.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/body/spar_frame.hpp"
 #include "core/line/buoy_forces.hpp"
 #include "core/line/drag.hpp"
 #include "core/line/node_inertia.hpp"
@@ -118,6 +119,8 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
   frame.fairleadForce_N = {fairlead_N.x(), fairlead_N.y(), fairlead_N.z()};
   frame.surfaceElevation_m = dynamics.ocean().elevation_m(kin.position_m[0].x(), kin.position_m[0].y(), t_s);
   const Model& model = dynamics.model();
+  if (model.hasSpar)
+    frame.spar = sparFrame(model.spar, dynamics.ocean(), t_s, dynamics.sparPose(), dynamics.sparLoad());
   if (model.hasSinker) {  // the drag so far: the memory's, and the slide since it was last moved
     const int s = model.sinkerNode();
     const SinkerMemory& memory = dynamics.sinkerMemory();
