@@ -32,6 +32,7 @@ add_library(buoysim_analysis STATIC
   time_cursor.cpp
   run_analysis.cpp
   sinker_track.cpp
+  spar_track.cpp
   top_motion_period.cpp
 )
 target_include_directories(buoysim_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -49,6 +49,19 @@ void printSinkerRun(const nlohmann::json& sinker) {
   fmt::print("\n");
 }
 
+// A spar's attitude over the window: its tilt, its deck's freeboard and its light.
+void printSparRun(const nlohmann::json& spar) {
+  if (spar.value("samples", 0) == 0) return;  // no frame in the window
+  const nlohmann::json& tilt = spar["tilt_deg"];
+  fmt::print("  spar: tilt mean {:.2f} deg, max {:.2f} deg (t = {:.2f} s, leaning towards {:.0f} deg), MPM {:.2f} deg\n",
+             tilt["mean"].get<double>(), tilt["max"].get<double>(), tilt["max_time_s"].get<double>(),
+             tilt["max_heel_direction_deg"].get<double>(), tilt["mpm"].get<double>());
+  fmt::print("  spar: least freeboard {:.2f} m (t = {:.2f} s), awash {:.1f} s; the light misses the horizon in "
+             "{:.1f} % of the window\n",
+             spar["min_freeboard_m"].get<double>(), spar["min_freeboard_time_s"].get<double>(),
+             spar["awash_time_s"].get<double>(), 100.0 * spar["light_hidden_fraction"].get<double>());
+}
+
 // A periodic top motion's snatch load: the mean of |F|'s largest value in each whole period.
 void printCycleMaxima(const nlohmann::json& fairlead) {
   if (!fairlead.contains("cycle_maxima_N")) return;  // the motion has no period
@@ -129,6 +142,7 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
   else  // chain and wire segments carry EA, not a breaking strength: no utilisation to give
     fmt::print("  max utilisation T/B_s: none (no segment has a breaking strength)\n");
   if (summary.contains("sinker")) printSinkerRun(summary["sinker"]);
+  if (summary.contains("spar")) printSparRun(summary["spar"]);
   for (const auto& warning : summary["warnings"]) fmt::print("  WARNING: {}\n", warning.get<std::string>());
   fmt::print("wrote {}/timeseries.csv, nodes.csv, summary.json\n", outputDir.string());
 }

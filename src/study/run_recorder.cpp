@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 
 #include "analysis/cycle_maxima.hpp"
 #include "analysis/extreme_statistics.hpp"
@@ -28,6 +29,13 @@ std::vector<CsvColumn> timeseriesColumns(const Model& model, bool elementTension
   if (model.hasSinker)
     columns.insert(columns.end(), {{"sinker_x", "m"}, {"sinker_y", "m"}, {"sinker_z_down", "m"},
                                    {"sinker_drag_distance", "m"}, {"sinker_bed_force", "N"}});
+  // A spar (Frame::Spar): its Euler angles as core/body/spar_pose.hpp defines them (roll about X,
+  // pitch about Y, yaw about Z down, applied yaw first), the light's elevation in the nautical
+  // sense (the lantern's height above the water) and 1 while its beam reaches the horizon.
+  if (model.hasSpar)
+    columns.insert(columns.end(), {{"spar_tilt", "deg"}, {"spar_heel_direction", "deg"}, {"spar_roll", "deg"},
+                                   {"spar_pitch", "deg"}, {"spar_yaw", "deg"}, {"spar_freeboard", "m"},
+                                   {"spar_wetted_fraction", "-"}, {"light_elevation", "m"}, {"light_visible", "-"}});
   if (elementTensions)
     for (int e = 0; e < model.elementCount(); ++e) columns.push_back({fmt::format("tension_e{}", e), "N"});
   return columns;
@@ -156,6 +164,25 @@ nlohmann::json sinkerHoldingJson(const SinkerHolding& holding) {
           {"holds", holding.holds}};
 }
 
+nlohmann::json sparJson(const SparMotion& motion) {
+  if (motion.windowSamples == 0) return {{"samples", 0}};
+  return {{"samples", motion.windowSamples},
+          {"tilt_deg",
+           {{"mean", motion.tilt_deg.mean()},
+            {"max", motion.tilt_deg.max()},
+            {"max_time_s", motion.maxTiltTime_s},
+            {"max_heel_direction_deg", motion.maxTiltHeelDirection_deg},
+            {"std", motion.tilt_deg.standardDeviation()},
+            {"upcrossings", motion.tiltUpcrossings},
+            {"zero_upcrossing_period_s", motion.tiltZeroUpcrossingPeriod_s},
+            {"mpm", motion.mostProbableMaximumTilt_deg}}},
+          {"min_freeboard_m", motion.minFreeboard_m},
+          {"min_freeboard_time_s", motion.minFreeboardTime_s},
+          {"awash_time_s", motion.awashTime_s},
+          {"light_hidden_fraction", motion.lightHiddenFraction},
+          {"max_wetted_fraction", motion.maxWettedFraction}};
+}
+
 nlohmann::json sinkerJson(const SinkerMotion& motion) {
   const nlohmann::json none;  // a value of the run, or of the window, without a frame in it
   const bool run = motion.frames > 0, window = motion.windowSamples > 0;
@@ -174,6 +201,7 @@ RunRecorder::RunRecorder(const SceneDef& scene, const std::string& scenePath, co
     : scene_(scene), scenePath_(scenePath), model_(model), outputDir_(outputDir), grid_(outputGrid(scene.simulation)) {
   window_.samples = FrameTrack(TimeWindow{scene.simulation.analysis_start_s, scene.simulation.duration_s});
   if (model.hasSinker) sinker_.emplace(window_.samples.window());
+  if (model.hasSpar) spar_.emplace(window_.samples.window());
   if (outputDir_.empty()) return;
   ensureDirectory(outputDir_);
   timeseries_ = std::make_unique<CsvWriter>(outputDir_ / "timeseries.csv",
@@ -188,6 +216,7 @@ void RunRecorder::record(const Frame& frame) {
 
   if (timeseries_) writeRows(frame);
   if (sinker_) sinker_->add(frame);
+  if (spar_) spar_->add(frame);
   if (window_.samples.add(frame)) {
     window_.top_N.add(frame.topTension_N());
     window_.anchor_N.add(frame.anchorTension_N());
@@ -221,6 +250,13 @@ void RunRecorder::writeRows(const Frame& frame) {
   if (model_.hasSinker)
     row_.insert(row_.end(), {frame.nodeX_m.back(), frame.nodeY_m.back(), frame.nodeZ_m.back(),
                              frame.sinkerDragDistance_m, frame.sinkerBedForce_N});
+  if (frame.spar) {
+    const Frame::Spar& spar = *frame.spar;
+    constexpr double kDeg = 180.0 / std::numbers::pi;
+    row_.insert(row_.end(), {spar.tilt_deg, spar.heelDirection_deg, spar.angles_rad[0] * kDeg, spar.angles_rad[1] * kDeg,
+                             spar.angles_rad[2] * kDeg, spar.freeboard_m, spar.wettedFraction, spar.lightHeight_m,
+                             spar.lightVisible ? 1.0 : 0.0});
+  }
   if (scene_.simulation.element_tensions) row_.insert(row_.end(), frame.elementTension_N.begin(), frame.elementTension_N.end());
   timeseries_->writeRow(row_);
 
@@ -277,6 +313,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
     const Frame& rest = statics.frame;  // the sinker's static place: the last node
     summary["sinker"] = sinkerJson(sinker_->motion(rest.nodeX_m.back(), rest.nodeY_m.back()));
   }
+  if (spar_) summary["spar"] = sparJson(spar_->motion(scene_.simulation.output_dt_s, scene_.analysis.storm_duration_s));
   addAdjustmentsTo(summary, adjustments);
   if (!outputDir_.empty()) writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
   return summary;

@@ -22,6 +22,7 @@
 #include "core/statics/statics.hpp"
 #include "analysis/frame_track.hpp"
 #include "analysis/sinker_track.hpp"
+#include "analysis/spar_track.hpp"
 #include "analysis/statistics.hpp"
 #include "analysis/time_cursor.hpp"
 #include "io/csv_writer.hpp"
@@ -53,6 +54,9 @@ struct TensionExtremes {
 };
 TensionExtremes tensionExtremes(const TensionWindowStatistics& window, double sampleInterval_s,
                                 double stormDuration_s);
+// A spar's summary.json "spar": its tilt's statistics in the window (mean, max with time and heel
+// direction, std, MPM), the least freeboard, the time awash and the light's hidden share.
+nlohmann::json sparJson(const SparMotion& motion);
 // Adds zero_upcrossing_period_s, upcrossings, storm_duration_s, mpm_N, mpm_lbf to a statisticsJson.
 void addExtremesTo(nlohmann::json& statistics, const TensionExtremes& extremes);
 
@@ -87,6 +91,7 @@ class RunRecorder {
   std::vector<double> row_;
   TensionWindowStatistics window_;
   std::optional<SinkerTrack> sinker_;  // with a sinker: every frame of the grid
+  std::optional<SparTrack> spar_;      // with a spar: every frame of the grid
   double maxUtilisation_ = 0.0;    // largest T / B_s of any synthetic element at any sample
   double maxUtilisationTime_s_ = 0.0;
   int maxUtilisationElement_ = -1;
