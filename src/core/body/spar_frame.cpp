@@ -26,9 +26,8 @@ Frame::Spar sparFrame(const SparModel& spar, const Ocean& ocean, double t_s, con
   }
   const double tilt_rad = pose.tilt_rad();
   frame.tilt_deg = tilt_rad * 180.0 / std::numbers::pi;
-  // In [0, 360), as the watch circle's bearings; 0 when upright.
-  const double bearing = horizontalLength(e) > 0.0 ? bearing_deg(e.x(), e.y()) : 0.0;
-  frame.heelDirection_deg = bearing < 0.0 ? bearing + 360.0 : bearing + 0.0;  // + 0.0: no -0
+  // In [0, 360) as bearing_deg gives it, 0 when upright; + 0.0 turns atan2's -0 into 0.
+  frame.heelDirection_deg = (horizontalLength(e) > 0.0 ? bearing_deg(e.x(), e.y()) : 0.0) + 0.0;
   // The rim's lowest point: from the deck's centre, the radius along the downward slope of the
   // deck's plane, i.e. along the horizontal heel direction projected onto that plane.
   const SparCylinder& deck = sparDeck(spar);
