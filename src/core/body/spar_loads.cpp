@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace buoysim {
 
@@ -24,21 +25,34 @@ void addPointMass(Mat6& mass, const Vec3& offset_m, const Mat3& tensor_kg) {
   mass.bottomRightCorner<3, 3>() -= d * tensor_kg * d;
 }
 
-// Where the axis pierces the surface, as a height above the keel (unclamped); the surface's
-// elevation is taken where the axis is at the current estimate.
-double axisWaterline_m(const Ocean& ocean, double t_s, const SparPose& pose) {
+// Where the axis pierces the surface: its height above the keel (unclamped) and the surface's
+// elevation there, taken where the axis is at the current estimate.
+struct AxisWaterline {
+  double height_m = 0.0;
+  double elevation_m = 0.0;
+};
+AxisWaterline axisWaterline(const Ocean& ocean, double t_s, const SparPose& pose) {
   const Vec3 keel_m = pose.keel_m();
   const double rise = -pose.axis.z();  // > 0 while the spar floats upright-ish
-  if (!(rise > 1e-6)) return keel_m.z() > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
-  double s_m = keel_m.z() / rise;  // the mean surface's
+  if (!(rise > 1e-6)) return {keel_m.z() > 0.0 ? std::numeric_limits<double>::infinity() : 0.0, 0.0};
+  AxisWaterline waterline{keel_m.z() / rise, 0.0};  // the mean surface's
   for (int iteration = 0; iteration < 3; ++iteration) {
-    const Vec3 p = keel_m + s_m * pose.axis;
-    s_m = (keel_m.z() + ocean.elevation_m(p.x(), p.y(), t_s)) / rise;
+    const Vec3 p = keel_m + waterline.height_m * pose.axis;
+    waterline.elevation_m = ocean.elevation_m(p.x(), p.y(), t_s);
+    waterline.height_m = (keel_m.z() + waterline.elevation_m) / rise;
   }
-  return s_m;
+  return waterline;
 }
 
 Vec3 normalPart(const Vec3& v, const Vec3& axis) { return v - v.dot(axis) * axis; }
+
+// The water's motion at one axis point, stretched as the strips' (Ocean::waterMotionsAlongAxis).
+Ocean::WaterMotion axisPointMotion(const Ocean& ocean, double t_s, const SparPose& pose, const AxisWaterline& waterline,
+                                   double s_m) {
+  Ocean::WaterMotion water;
+  ocean.waterMotionsAlongAxis(pose.keel_m(), pose.axis, s_m, 0.0, t_s, waterline.elevation_m, {&water, 1});
+  return water;
+}
 
 }  // namespace
 
@@ -52,7 +66,9 @@ SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const Wind& wind, d
   const double rho = ocean.density_kg_m3(), g = ocean.gravity_m_s2();
   const Vec3& e = pose.axis;
   const Mat3 normalProjector = Mat3::Identity() - e * e.transpose();
-  const double waterline_m = axisWaterline_m(ocean, t_s, pose);
+  const AxisWaterline waterline = axisWaterline(ocean, t_s, pose);
+  const double waterline_m = waterline.height_m;
+  thread_local std::vector<Ocean::WaterMotion> stripWater;  // the wet strips' (no allocation per call)
   result.waterline_m = std::clamp(waterline_m, 0.0, spar.length_m);
 
   addPointForce(result.load, pose.offset_m(spar.centreOfMass_m), Vec3(0.0, 0.0, spar.mass_kg * g));
@@ -74,12 +90,19 @@ SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const Wind& wind, d
       result.load.tail<3>() += rho * g * secondMoment_m4 * (1.0 + 0.5 * tan2) * e.cross(-Vec3::UnitZ());
     }
     const double strip_m = (cylinder.top_m - cylinder.base_m) / cylinder.strips;
+    // The strips wholly under water, at their midpoints, in one call along the axis.
+    const int wholeWet = static_cast<int>(std::clamp(std::floor((waterline_m - cylinder.base_m) / strip_m), 0.0,
+                                                     static_cast<double>(cylinder.strips)));
+    stripWater.resize(static_cast<std::size_t>(wholeWet));
+    ocean.waterMotionsAlongAxis(pose.keel_m(), e, cylinder.base_m + 0.5 * strip_m, strip_m, t_s, waterline.elevation_m,
+                                stripWater);
     for (int i = 0; i < cylinder.strips; ++i) {
       const double a_m = cylinder.base_m + i * strip_m, b_m = a_m + strip_m;
-      const double wetEnd_m = std::clamp(waterline_m, a_m, b_m);
+      const double wetEnd_m = i < wholeWet ? b_m : std::clamp(waterline_m, a_m, b_m);
       if (wetEnd_m > a_m) {  // the strip's wet part
         const double length_m = wetEnd_m - a_m, s_m = 0.5 * (a_m + wetEnd_m);
-        const Ocean::WaterMotion water = ocean.waterMotion(pose.point_m(s_m), t_s);
+        const Ocean::WaterMotion water =
+            i < wholeWet ? stripWater[static_cast<std::size_t>(i)] : axisPointMotion(ocean, t_s, pose, waterline, s_m);
         const Vec3 w = normalPart(water.velocity_m_s - pose.pointVelocity_m_s(s_m), e);
         const double volume_m3 = cylinder.area_m2 * length_m;
         const Vec3 force_N = 0.5 * rho * cylinder.dragNormal * cylinder.diameter_m * length_m * w.norm() * w +
@@ -99,12 +122,11 @@ SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const Wind& wind, d
 
   for (const SparFace& face : spar.faces) {
     if (!(face.height_m < waterline_m)) continue;
-    const Vec3 point_m = pose.point_m(face.height_m);
-    const Ocean::WaterMotion water = ocean.waterMotion(point_m, t_s);
+    const Ocean::WaterMotion water = axisPointMotion(ocean, t_s, pose, waterline, face.height_m);
     const double wa = (water.velocity_m_s - pose.pointVelocity_m_s(face.height_m)).dot(e);
-    // The strips' buoyancy already carries the hydrostatic head of the instantaneous surface,
-    // rho g eta: the face adds the rest of the wave's pressure, p_d - rho g eta.
-    const double pressure_Pa = water.dynamicPressure_Pa - rho * g * ocean.elevation_m(point_m.x(), point_m.y(), t_s);
+    // The strips' buoyancy already carries the hydrostatic head of the surface where the axis
+    // pierces it, rho g eta: the face adds the rest of the wave's pressure, p_d - rho g eta.
+    const double pressure_Pa = water.dynamicPressure_Pa - rho * g * waterline.elevation_m;
     const double axialForce_N = 0.5 * rho * face.dragAxial * face.area_m2 * std::abs(wa) * wa +
                                 face.facing * pressure_Pa * face.area_m2 +
                                 face.addedMass_kg * water.acceleration_m_s2.dot(e);

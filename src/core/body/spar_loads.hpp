@@ -20,7 +20,9 @@
 // the axis pierces the surface, found by fixed-point iteration on the surface's elevation
 // there (3 steps: the surface's slope under a spar, k a < 0.2, contracts it by that much each);
 // the strip that holds it is cut there, so that the loads vary smoothly with the pose. Water
-// kinematics are the sea's at the strip's midpoint (Wheeler or clamp, as for the line).
+// kinematics are the sea's at the strip's midpoint (Wheeler or clamp, as for the line), every
+// point of the axis stretched with the elevation where the axis pierces the surface
+// (IrregularSea::axisMotions: the strips along the axis in one pass).
 #pragma once
 
 #include <Eigen/Core>

@@ -152,6 +152,65 @@ IrregularSea::Motion IrregularSea::motion(const Vec3& position_m, double t_s) co
   return motion;
 }
 
+void IrregularSea::axisMotions(const Vec3& origin_m, const Vec3& axis, double s0_m, double ds_m, double t_s,
+                               double etaRef_m, std::span<Motion> out) const {
+  const std::size_t count = out.size();
+  for (Motion& m : out) m = Motion{};
+  if (count == 0) return;
+  // Z'(s) = a + b s: Wheeler h (Z + eta) / (h + eta), or Z itself (clamp).
+  const bool wheeler = rule_ == WaveKinematics::Wheeler;
+  const double stretch = wheeler ? depth_m_ / (depth_m_ + etaRef_m) : 1.0;
+  const double a_m = ((origin_m.z() + s0_m * axis.z()) + (wheeler ? etaRef_m : 0.0)) * stretch;
+  const double b = ds_m * axis.z() * stretch;  // per point
+  const Vec3 first_m = origin_m + s0_m * axis;
+  // Points whose Z' leaves [0, h] go through motion()'s own rule, one by one.
+  std::vector<char> outside(count, 0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double z = a_m + b * static_cast<double>(i);
+    outside[i] = !(z >= 0.0 && z <= depth_m_);
+  }
+  for (std::size_t j = 0; j < components_.size(); ++j) {
+    const WaveComponent& c = components_[j];
+    const double k = k_[j], w = c.omega_rad_s, amp = c.amplitude_m;
+    const double psi0 = kx_[j] * first_m.x() + ky_[j] * first_m.y() - w * t_s + c.phase_rad;
+    const double dpsi = ds_m * (kx_[j] * axis.x() + ky_[j] * axis.y());
+    double cosPsi = std::cos(psi0), sinPsi = std::sin(psi0);
+    const double cosStep = std::cos(dpsi), sinStep = std::sin(dpsi);
+    // e^{-k Z'} / (1 - e^{-2kh}) and e^{-2k(h - Z')} at the first point, and their factors per point.
+    double decay = std::exp(-k * a_m) / (1.0 - bottom_[j]);
+    double reflect = std::exp(-2.0 * k * (depth_m_ - a_m));
+    const double decayStep = std::exp(-k * b), reflectStep = std::exp(2.0 * k * b);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!outside[i]) {
+        const double horizontal = decay * (1.0 + reflect), vertical = decay * (1.0 - reflect);
+        const double horizontalSpeed = amp * w * horizontal * cosPsi;
+        const double horizontalAcceleration = amp * w * w * horizontal * sinPsi;
+        Motion& m = out[i];
+        m.velocity_m_s += Vec3(horizontalSpeed * cosDirection_[j], horizontalSpeed * sinDirection_[j],
+                               -amp * w * vertical * sinPsi);
+        m.acceleration_m_s2 += Vec3(horizontalAcceleration * cosDirection_[j],
+                                    horizontalAcceleration * sinDirection_[j], amp * w * w * vertical * cosPsi);
+        m.pressure_m2_s2 += w * w / k * amp * horizontal * cosPsi;
+      }
+      const double nextCos = cosPsi * cosStep - sinPsi * sinStep;
+      sinPsi = sinPsi * cosStep + cosPsi * sinStep;
+      cosPsi = nextCos;
+      decay *= decayStep;
+      reflect *= reflectStep;
+    }
+  }
+  const double ramp = rampFactor(t_s);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (outside[i]) {
+      out[i] = motion(origin_m + (s0_m + static_cast<double>(i) * ds_m) * axis, t_s);
+      continue;
+    }
+    out[i].velocity_m_s *= ramp;
+    out[i].acceleration_m_s2 *= ramp;
+    out[i].pressure_m2_s2 *= ramp;
+  }
+}
+
 // eq. 32 summed: xi along each theta_j, zeta (Z down) = -eta at the surface.
 Vec3 IrregularSea::displacement_m(const Vec3& position_m, double t_s) const {
   const double depth_m = std::clamp(position_m.z(), 0.0, depth_m_);

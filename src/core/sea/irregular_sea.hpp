@@ -67,6 +67,17 @@ class IrregularSea {
     double pressure_m2_s2 = 0.0;
   };
   Motion motion(const Vec3& position_m, double t_s) const;
+  // motion() at the points p_i = origin + (s0 + i ds) axis, i < out.size(), at once: a rigid
+  // body's strips. Along the line the phase k . p and the depth factors e^{-k Z'},
+  // e^{-2k(h - Z')} change by the same factor from point to point, so each component costs a
+  // few sines and exponentials for all the points together. The kinematic depth Z' of every
+  // point is stretched with one elevation, eta_ref (the surface where the axis pierces it;
+  // Wheeler), or clamped at 0 (clamp rule), so that it is linear along the axis: motion() of a
+  // point stretches with the elevation above the point itself, which differs by the surface's
+  // slope times the horizontal offset (k a x tilt x depth: a few mm for a spar). Points whose
+  // Z' leaves [0, h] are evaluated one by one.
+  void axisMotions(const Vec3& origin_m, const Vec3& axis, double s0_m, double ds_m, double t_s, double etaRef_m,
+                   std::span<Motion> out) const;
   // The depth the kinematics are evaluated at: Wheeler h (Z + eta) / (h + eta), or Z; in [0, h].
   double kinematicDepth_m(double z_m, double elevation_m) const;
 

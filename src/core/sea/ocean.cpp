@@ -128,6 +128,22 @@ Ocean::WaterMotion Ocean::waterMotion(const Vec3& position_m, double t_s) const 
   return motion;
 }
 
+void Ocean::waterMotionsAlongAxis(const Vec3& origin_m, const Vec3& axis, double s0_m, double ds_m, double t_s,
+                                  double etaRef_m, std::span<WaterMotion> out) const {
+  if (!sea_) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = waterMotion(origin_m + (s0_m + static_cast<double>(i) * ds_m) * axis, t_s);
+    return;
+  }
+  std::vector<IrregularSea::Motion> waves(out.size());
+  sea_->axisMotions(origin_m, axis, s0_m, ds_m, t_s, etaRef_m, waves);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Vec3 point_m = origin_m + (s0_m + static_cast<double>(i) * ds_m) * axis;
+    out[i] = {current_.velocity_m_s(point_m.z()) + waves[i].velocity_m_s, waves[i].acceleration_m_s2,
+              density_kg_m3_ * waves[i].pressure_m2_s2};
+  }
+}
+
 Ocean::Orbit Ocean::orbit_m(double z_m) const {
   if (sea_ || amplitude_m_ == 0.0) return {};
   const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, z_m);
