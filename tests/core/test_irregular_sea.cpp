@@ -130,6 +130,50 @@ TEST(IrregularSea, OneComponentIsTheRegularAiryWave) {
   }
 }
 
+// One component's motion (velocity, acceleration, dynamic pressure) is the regular Airy wave's,
+// and the axis pass gives motion() point by point: exactly where the stretching is the same
+// (the clamp rule on a tilted axis; Wheeler on a vertical one, whose points share one
+// elevation), including points above the surface and at the bed, which it takes one by one.
+TEST(IrregularSea, MotionAlongAnAxisIsThePointsOwn) {
+  WaveDef airy;
+  airy.height_m = 1.2;
+  airy.period_s = 8.0;
+  airy.direction_deg = 30.0;
+  airy.ramp_s = 15.0;
+  const Ocean regular = oceanOf(airy, 0.0);
+  const WaveComponent one{0.6, 2.0 * kPi / 8.0, regular.waveNumber_rad_m(), 30.0 * kPi / 180.0, 0.0};
+  const IrregularSea single({one}, 60.0, 15.0, WaveKinematics::Clamp);
+  for (const Vec3& p : {Vec3(1.0, 2.0, 3.0), Vec3(-5.0, 0.5, 40.0)}) {
+    const IrregularSea::Motion m = single.motion(p, 11.0);
+    const Ocean::WaterMotion expected = regular.waterMotion(p, 11.0);
+    EXPECT_NEAR((m.velocity_m_s - expected.velocity_m_s).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((m.acceleration_m_s2 - expected.acceleration_m_s2).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(regular.density_kg_m3() * m.pressure_m2_s2, expected.dynamicPressure_Pa, 1e-8);
+  }
+  WaveDef storm = jonswapSea(3.0, 9.0, 8.0);
+  for (WaveKinematics rule : {WaveKinematics::Clamp, WaveKinematics::Wheeler}) {
+    storm.kinematics = rule;
+    const Ocean ocean = oceanOf(storm, 0.0);
+    const IrregularSea& sea = *ocean.irregularSea();
+    const Vec3 keel(3.0, -2.0, 7.0);
+    const Vec3 axis = rule == WaveKinematics::Clamp ? Vec3(0.3, 0.2, -0.93).normalized() : Vec3(0.0, 0.0, -1.0);
+    const double t = 41.0, s0 = -2.0, ds = 0.5;  // from 2 m below the keel to above the surface
+    const Vec3 pierce = keel + (keel.z() / -axis.z()) * axis;
+    const double eta = sea.elevation_m(pierce.x(), pierce.y(), t);
+    std::vector<IrregularSea::Motion> along(30);
+    sea.axisMotions(keel, axis, s0, ds, t, eta, along);
+    for (std::size_t i = 0; i < along.size(); ++i) {
+      const Vec3 p = keel + (s0 + static_cast<double>(i) * ds) * axis;
+      const IrregularSea::Motion direct = sea.motion(p, t);
+      const double scale = 1.0 + direct.acceleration_m_s2.norm();
+      EXPECT_NEAR((along[i].velocity_m_s - direct.velocity_m_s).norm(), 0.0, 1e-10 * scale) << "point " << i;
+      EXPECT_NEAR((along[i].acceleration_m_s2 - direct.acceleration_m_s2).norm(), 0.0, 1e-10 * scale) << "point " << i;
+      EXPECT_NEAR(along[i].pressure_m2_s2, direct.pressure_m2_s2, 1e-9 * (1.0 + std::abs(direct.pressure_m2_s2)))
+          << "point " << i;
+    }
+  }
+}
+
 TEST(IrregularSea, DirectionsFollowTheSpreadingFunction) {
   for (double s : {2.0, 8.0}) {
     WaveDef waves = jonswapSea(3.0, 9.0, s);
