@@ -21,6 +21,7 @@ add_library(buoysim_plot STATIC
   report_panels.cpp
   watch_circle_figure.cpp
   direction_text.cpp
+  direction_compass.cpp
   plan_axes.cpp
   plan_figure.cpp
   plan_inset.cpp

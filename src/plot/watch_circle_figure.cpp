@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "plot/direction_compass.hpp"
 #include "plot/direction_text.hpp"
 #include "plot/plan_axes.hpp"
 #include "plot/plot_legend.hpp"
@@ -17,17 +18,12 @@ namespace {
 // On the page the horizontal axis is east (Y) and the vertical axis north (X): every
 // point below is passed as (east, north).
 constexpr int kTrackSlot = colour_slot::kFamilyFirst;     // blue
-constexpr std::size_t kWaveColour = 1;                    // family orange
-constexpr std::size_t kCurrentColour = 2;                 // family bluish green
 constexpr int kMeanSlot = colour_slot::kFamilyFirst + 3;  // reddish purple
 constexpr int kSinkerSlot = colour_slot::kFamilyFirst + 5;  // vermillion
 constexpr double kSinkerMarkScale = 0.8;  // its start and end marks, beside the anchor's square
 constexpr double kTrackWidth = 0.4;  // of the style's line width: a dense track stays legible
 constexpr double kCircleWidth = 0.8;
 constexpr int kCircleSegments = 360;
-constexpr double kCompassExtent = 1.55;   // the compass window about its centre, in arrow lengths
-constexpr double kCompassLabel_em = 4.0;  // room right of the window for "E (+Y)"
-constexpr double kCurrentArrowLength = 0.72;  // shorter than the waves' when both point alike
 // A track that reaches less than kZoomBelow of the watch circle's radius from its mean is a
 // speck on the page: an inset shows it about the mean, holding its reach kZoomMargin times,
 // in a square of half side kZoomHalfSide radii on the side of the anchor away from the mean,
@@ -39,8 +35,6 @@ constexpr double kZoomMargin = 1.3;
 constexpr const char* kZoomTitle = "Near the mean position";
 constexpr int kZoomTicks = 3;
 constexpr int kZoomArcPoints = 200;
-
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 // Three significant figures for a few metres, whole metres beyond 100.
 std::string metresText(double metres) {
@@ -169,12 +163,12 @@ std::vector<LegendEntry> legendOf(const WatchCircleFigure& figure, const FigureS
   }
   if (figure.waveDirection_deg) {
     entries.push_back(lineEntry("Waves → " + degreesText(*figure.waveDirection_deg),
-                                palette::familySlot(kWaveColour), style.lineWidth));
+                                palette::familySlot(kCompassWaveColour), style.lineWidth));
   }
   if (figure.currentDirection_deg) {
     entries.push_back(
         lineEntry("Current → " + degreesText(*figure.currentDirection_deg) + " (surface)",
-                  palette::familySlot(kCurrentColour), style.lineWidth));
+                  palette::familySlot(kCompassCurrentColour), style.lineWidth));
   }
   return entries;
 }
@@ -209,7 +203,6 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
   const double north[] = {figure.anchorX_m - c.maxDistance_m, figure.anchorX_m + c.maxDistance_m,
                           c.meanX_m - c.radius95_m, c.meanX_m + c.radius95_m};
 
-  const double e = style.fontHeight_px;
   PlanLayout layout;
   layout.heading = planHeading(style);
   // A square frame, top left: the circle about the anchor fills it.
@@ -218,18 +211,7 @@ PlanLayout planLayout(const FigureStyle& style, const WatchCircleFigure& figure,
                                  {},
                                  legend_px,
                                  layout.heading.top_px});
-  const AxesSpec& spec = layout.axes;
-
-  if (figure.waveDirection_deg || figure.currentDirection_deg) {
-    const double left_px = spec.frame.x1 * style.width_px + 1.1 * e;  // the legend's indent
-    const double frameHeight_px = (spec.frame.y1 - spec.frame.y0) * style.height_px;
-    const double label_px = kCompassLabel_em * e;
-    const double side_px =
-        std::max(0.0, std::min(style.width_px - left_px - label_px - e, 0.42 * frameHeight_px));
-    layout.compass =
-        PageBox{left_px / style.width_px, (left_px + side_px + label_px) / style.width_px,
-                spec.frame.y0, spec.frame.y0 + side_px / style.height_px};
-  }
+  if (figure.waveDirection_deg || figure.currentDirection_deg) layout.compass = compassBox(style, layout.axes.frame);
   return layout;
 }
 
@@ -378,49 +360,15 @@ void drawZoom(PlotStream& stream, const Zoom& zoom, const WatchCircleFigure& fig
   finishAxes(stream, spec);
 }
 
-// An arrow from the compass centre towards bearing_deg (0 north, 90 east).
-void drawArrow(PlotStream& stream, double bearing_deg, double length, std::size_t colour,
-               double width_px) {
-  const double east = std::sin(radians(bearing_deg));
-  const double north = std::cos(radians(bearing_deg));
-  const double head = 0.26, halfWidth = 0.11;
-  const double baseEast = (length - head) * east, baseNorth = (length - head) * north;
-  drawSegment(stream, 0.0, 0.0, baseEast, baseNorth, palette::familySlot(colour), width_px);
-  const double headEast[] = {length * east, baseEast + halfWidth * north,
-                             baseEast - halfWidth * north};
-  const double headNorth[] = {length * north, baseNorth - halfWidth * east,
-                              baseNorth + halfWidth * east};
-  fillPolygon(stream, headEast, headNorth, palette::family(colour), 1.0);
-}
-
 // Where the waves and the surface current go, on a compass with north up.
-void drawCompass(PlotStream& stream, const PageBox& box, const WatchCircleFigure& figure) {
-  plstream& pls = stream.pls();
-  const FigureStyle& style = stream.style();
-  pls.vpor(box.x0, box.x1, box.y0, box.y1);
-  // One unit as long across as up: the label room extends the window to the right.
-  const double units_per_px = 2.0 * kCompassExtent / ((box.y1 - box.y0) * style.height_px);
-  const double right = -kCompassExtent + (box.x1 - box.x0) * style.width_px * units_per_px;
-  pls.wind(-kCompassExtent, right, -kCompassExtent, kCompassExtent);
-  const Polyline ring = circleAbout(0.0, 0.0, 1.0);
-  drawPolyline(stream, ring.east_m, ring.north_m, colour_slot::kMuted, 1.0);
-  drawSegment(stream, 0.0, -1.0, 0.0, 1.0, colour_slot::kGrid, 1.0);
-  drawSegment(stream, -1.0, 0.0, 1.0, 0.0, colour_slot::kGrid, 1.0);
-  pls.col0(colour_slot::kInk);
-  pls.ptex(0.0, 1.25, 1.0, 0.0, 0.5, "N (+X)");
-  pls.ptex(1.08, 0.0, 1.0, 0.0, 0.0, "E (+Y)");
-  if (figure.waveDirection_deg) {
-    drawArrow(stream, *figure.waveDirection_deg, 1.0, kWaveColour, style.lineWidth);
-  }
+void drawWaterCompass(PlotStream& stream, const PageBox& box, const WatchCircleFigure& figure) {
+  std::vector<CompassArrow> arrows;
+  if (figure.waveDirection_deg) arrows.push_back({*figure.waveDirection_deg, kCompassWaveColour, kCompassWaveLength});
   if (figure.currentDirection_deg) {
-    drawArrow(stream, *figure.currentDirection_deg, kCurrentArrowLength, kCurrentColour,
-              style.lineWidth);
+    arrows.push_back({*figure.currentDirection_deg, kCompassCurrentColour, kCompassCurrentLength});
   }
-  pls.col0(colour_slot::kInk);
-  const char* heading = !figure.currentDirection_deg ? "Waves go towards"
-                        : !figure.waveDirection_deg  ? "Current goes towards"
-                                                     : "Waves and current go towards";
-  pls.mtex("t", 0.8, 0.0, 0.0, heading);
+  drawCompass(stream, box, arrows,
+              compassHeading(figure.waveDirection_deg.has_value(), figure.currentDirection_deg.has_value(), false));
 }
 
 void draw(PlotStream& stream, const WatchCircleFigure& figure) {
@@ -439,7 +387,7 @@ void draw(PlotStream& stream, const WatchCircleFigure& figure) {
   if (const std::optional<Zoom> zoom = zoomOf(spec, figure)) drawZoom(stream, *zoom, figure);
 
   drawLegend(stream, spec.frame, legend, LegendPlacement::OutsideRight);
-  if (layout.compass) drawCompass(stream, *layout.compass, figure);
+  if (layout.compass) drawWaterCompass(stream, *layout.compass, figure);
   drawPlanHeading(stream, layout.heading, titleOf(figure), numbersOf(c));
 }
 
