@@ -28,6 +28,9 @@ add_library(buoysim_plot STATIC
   curve_panel.cpp
   sea_figures.cpp
   convergence_figure.cpp
+  tilt_samples.cpp
+  tilt_figures.cpp
+  tilt_rose_figure.cpp
 )
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_plot PUBLIC buoysim_io buoysim_analysis_base PkgConfig::PLPLOT Threads::Threads

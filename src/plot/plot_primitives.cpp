@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <vector>
+
+#include "plot/plot_axes.hpp"
 
 namespace buoysim {
 namespace {
@@ -72,6 +75,20 @@ void drawSegment(PlotStream& stream, double x0, double y0, double x1, double y1,
   const double px[2] = {x0, x1};
   const double py[2] = {y0, y1};
   drawPolyline(stream, px, py, colourSlot, width_px, lineStyle);
+}
+
+void drawLabelOnCard(PlotStream& stream, double x, double y, double just, std::string_view text,
+                     double xPerPixel, double yPerPixel, double cardAlpha) {
+  const double e = stream.style().fontHeight_px;
+  const double margin = 0.3 * e * xPerPixel;  // of the card beyond the text, at each end
+  const double width = textWidth_em(text) * e * xPerPixel + 2.0 * margin;
+  const double halfHeight = 0.65 * e * yPerPixel;
+  const double x0 = x - just * (width - 2.0 * margin) - margin;
+  const double cardX[] = {x0, x0 + width, x0 + width, x0};
+  const double cardY[] = {y - halfHeight, y - halfHeight, y + halfHeight, y + halfHeight};
+  fillPolygon(stream, cardX, cardY, palette::kBackground, cardAlpha);
+  stream.pls().col0(colour_slot::kInk);
+  stream.pls().ptex(x, y, 1.0, 0.0, just, plotText(text).c_str());
 }
 
 }  // namespace buoysim

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <string_view>
 
 #include "plot/plot_stream.hpp"
 
@@ -29,5 +30,10 @@ void fillRectangle(PlotStream& stream, double x0, double x1, double y0, double y
                    int colourSlot);
 void drawSegment(PlotStream& stream, double x0, double y0, double x1, double y1, int colourSlot,
                  double width_px, int lineStyle = line_style::kSolid);
+// text in ink with its reference point at (x, y): at its middle height and at its left (just 0),
+// centre (0.5) or right (1), on a white card of opacity cardAlpha that keeps it legible over the
+// data beneath; xPerPixel and yPerPixel are the window's units in one pixel of the page.
+void drawLabelOnCard(PlotStream& stream, double x, double y, double just, std::string_view text,
+                     double xPerPixel, double yPerPixel, double cardAlpha = 0.8);
 
 }  // namespace buoysim

@@ -78,6 +78,42 @@ inline SyntheticTrace syntheticTrace(double duration_s, double mean_N, double am
   return trace;
 }
 
+struct SyntheticSparRun {
+  std::vector<double> time_s;
+  std::vector<double> tilt_deg;
+  std::vector<double> heelDirection_deg;
+  std::vector<double> freeboard_m;
+};
+
+// A storm-like spar, 10 Hz over 600 s, everything ramped in over 20 s: its axis leans 3° towards
+// 60° (wind and current) and rocks with 8 s waves going towards 30°, 1.5° each way, 10.5° more in
+// three wave groups (about t = 230, 380 and 510 s) that put the deck awash; a little roll across.
+// The lean is a vector in the plan (north, east): the tilt its length, the heel direction its
+// bearing.
+inline SyntheticSparRun syntheticSparStorm() {
+  SyntheticSparRun run;
+  const auto radians = [](double degrees) { return degrees * M_PI / 180.0; };
+  for (int k = 0; k <= 6000; ++k) {
+    const double t = k / 10.0;
+    const double ramp = t < 20.0 ? 0.5 * (1.0 - std::cos(M_PI * t / 20.0)) : 1.0;
+    double group = 0.0;
+    for (double centre_s : {230.0, 380.0, 510.0}) group += std::exp(-std::pow((t - centre_s) / 7.0, 2));
+    const double rock_deg = ramp * (1.5 + 10.5 * group) * std::sin(2.0 * M_PI * t / 8.0);
+    const double roll_deg = ramp * 0.8 * std::sin(2.0 * M_PI * t / 11.0 + 1.0);
+    const double north = ramp * 3.0 * std::cos(radians(60.0)) + rock_deg * std::cos(radians(30.0)) -
+                         roll_deg * std::sin(radians(30.0));
+    const double east = ramp * 3.0 * std::sin(radians(60.0)) + rock_deg * std::sin(radians(30.0)) +
+                        roll_deg * std::cos(radians(30.0));
+    const double tilt = std::hypot(north, east);
+    run.time_s.push_back(t);
+    run.tilt_deg.push_back(tilt);
+    run.heelDirection_deg.push_back(tilt > 0.0 ? std::atan2(east, north) * 180.0 / M_PI : 0.0);
+    run.freeboard_m.push_back(0.9 - 0.05 * tilt -
+                              0.35 * ramp * (1.0 + 1.5 * group) * std::sin(2.0 * M_PI * t / 8.0 + 0.5));
+  }
+  return run;
+}
+
 inline std::filesystem::path outputDirectory(const std::string& testName) {
   const std::filesystem::path dir = std::filesystem::path("output") / "plot_tests" / testName;
   std::filesystem::remove_all(dir);
