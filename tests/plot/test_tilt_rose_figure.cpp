@@ -11,6 +11,8 @@
 #include "colour/viridis.hpp"
 #include "file_checks.hpp"
 #include "plot/csv_table.hpp"
+#include "plot/direction_compass.hpp"
+#include "plot/figure_style.hpp"
 #include "plot/tilt_rose_figure.hpp"
 #include "png_checks.hpp"
 #include "synthetic_data.hpp"
@@ -146,6 +148,29 @@ TEST(TiltRoseFigure, NorthIsUpAndEastIsRight) {
   ASSERT_GT(e.pixels, 200u);
   EXPECT_GT(e.x - n.x, 100.0) << "the east cell is to the right";
   EXPECT_GT(e.row - n.row, 100.0) << "the north cell is higher";
+}
+
+// The wind's arrow, on the compass beside the rose, in sky blue: towards 0° it points up from the
+// compass' centre, towards 90° right of it.
+TEST(TiltRoseFigure, TheWindsArrowPointsWhereTheWindGoes) {
+  TiltRoseFigure north = leaning(200.0, 3.0);
+  north.windDirection_deg = 0.0;
+  TiltRoseFigure east = north;
+  east.windDirection_deg = 90.0;
+  const auto drawn = [](const std::string& name, const TiltRoseFigure& figure) {
+    return test::readPng(
+        writeTiltRoseFigure(test::figureOutput(name, kTiltRoseFigureName, {PlotDevice::Png}), figure).images.at(0));
+  };
+  const test::Image a = drawn("tilt_rose_wind_north", north), b = drawn("tilt_rose_wind_east", east);
+  const Rgb skyBlue = palette::family(kCompassWindColour);
+  const std::vector<bool> maskA = test::maskOf(a, skyBlue, 40), maskB = test::maskOf(b, skyBlue, 40);
+  const test::Centroid onlyA = test::centroidOfDifference(a, maskA, maskB);
+  const test::Centroid onlyB = test::centroidOfDifference(b, maskB, maskA);
+  ASSERT_GT(onlyA.pixels, 50u);
+  ASSERT_GT(onlyB.pixels, 50u);
+  EXPECT_GT(onlyB.x - onlyA.x, 20.0) << "the east arrow is right of the north one";
+  EXPECT_GT(onlyB.row - onlyA.row, 20.0) << "and the north one above it";
+  EXPECT_NEAR(onlyB.x - onlyA.x, onlyB.row - onlyA.row, 6.0) << "two arrows of one length at right angles";
 }
 
 TEST(TiltRoseFigure, AnUprightSparHasNoMeanDirection) {
