@@ -21,6 +21,7 @@ constexpr int kTiltSlot = colour_slot::kFamilyFirst;           // blue
 constexpr int kFreeboardSlot = colour_slot::kFamilyFirst + 2;  // bluish green
 constexpr int kMpmSlot = colour_slot::kFamilyFirst + 3;        // reddish purple
 constexpr int kDivergenceSlot = colour_slot::kReference;       // vermillion
+constexpr int kMeanSlot = colour_slot::kInk;  // over a dense trace of a long record, which hides a line of its colour
 constexpr double kTraceWidth = 0.6;      // of the style's line width: dense traces
 constexpr double kMarkLineWidth = 0.8;   // the MPM's and the divergence's lines
 constexpr double kWaterLineWidth = 1.6;  // of the axis line width: the freeboard's 0, emphasised
@@ -120,7 +121,7 @@ std::vector<LegendEntry> tiltLegendOf(const TiltTimeSeriesFigure& figure, const 
                                       const FigureStyle& style) {
   std::vector<LegendEntry> entries = {
       lineEntry("Tilt of the axis from the vertical", kTiltSlot, kTraceWidth * style.lineWidth),
-      lineEntry("Mean " + tiltDegreesText(st.tilt_deg.mean_N), kTiltSlot, style.lineWidth, line_style::kLongDash),
+      lineEntry("Mean " + tiltDegreesText(st.tilt_deg.mean_N), kMeanSlot, style.lineWidth, line_style::kLongDash),
       symbolEntry("Max " + tiltDegreesText(st.tilt_deg.max_N) + " at " + atTimeText(st.tilt_deg.timeOfMax_s), kTiltSlot,
                   marker::kDownTriangle)};
   if (figure.mostProbableMaximumTilt_deg) {
@@ -266,7 +267,7 @@ void drawTiltPanel(PlotStream& stream, const TiltTimeSeriesFigure& figure, const
     drawDivergenceLabel(stream, figure, spec, *figure.lightDivergence_deg, *st.shareAboveDivergence);
   }
   drawPolyline(stream, figure.time_s, figure.tilt_deg, kTiltSlot, kTraceWidth * style.lineWidth);
-  drawSegment(stream, start_s, st.tilt_deg.mean_N, end_s, st.tilt_deg.mean_N, kTiltSlot, style.lineWidth,
+  drawSegment(stream, start_s, st.tilt_deg.mean_N, end_s, st.tilt_deg.mean_N, kMeanSlot, style.lineWidth,
               line_style::kLongDash);
   if (figure.mostProbableMaximumTilt_deg) {
     const double mpm_deg = *figure.mostProbableMaximumTilt_deg;
