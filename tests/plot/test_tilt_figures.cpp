@@ -44,11 +44,12 @@ bool hasRow(const CsvTable& stats, const std::string& series, const std::string&
   return false;
 }
 
-// Also the sample to look at: <tmp>/buoysim_tilt_figures/tilt_timeseries.png.
+// Also the sample to look at: <tmp>/buoysim_tilt_timeseries/tilt_timeseries.png, in a folder of its own (ctest runs
+// the tests in parallel, and one checks its folder for the other's temporaries).
 TEST(TiltTimeSeriesFigure, WritesImagesAndTheSeriesItWasGiven) {
   const TiltTimeSeriesFigure figure = storm();
   FigureOutput output;
-  output.directory = std::filesystem::temp_directory_path() / "buoysim_tilt_figures";
+  output.directory = std::filesystem::temp_directory_path() / "buoysim_tilt_timeseries";
   output.name = kTiltTimeSeriesFigureName;
   std::filesystem::remove(output.directory / "tilt_timeseries.png");
   const FigureFiles files = writeTiltTimeSeriesFigure(output, figure);

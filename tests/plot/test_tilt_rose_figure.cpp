@@ -55,11 +55,12 @@ long long totalSamples(const CsvTable& cells) {
   return static_cast<long long>(std::accumulate(samples.begin(), samples.end(), 0.0));
 }
 
-// Also the sample to look at: <tmp>/buoysim_tilt_figures/tilt_rose.png.
+// Also the sample to look at: <tmp>/buoysim_tilt_rose/tilt_rose.png, in a folder of its own (ctest runs
+// the tests in parallel, and one checks its folder for the other's temporaries).
 TEST(TiltRoseFigure, WritesImagesSectorCountsAndSummary) {
   const TiltRoseFigure figure = stormWindow();
   FigureOutput output;
-  output.directory = std::filesystem::temp_directory_path() / "buoysim_tilt_figures";
+  output.directory = std::filesystem::temp_directory_path() / "buoysim_tilt_rose";
   output.name = kTiltRoseFigureName;
   std::filesystem::remove(output.directory / "tilt_rose.png");
   const FigureFiles files = writeTiltRoseFigure(output, figure);
