@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 #include "colour/viridis.hpp"
 #include "file_checks.hpp"
@@ -130,21 +131,25 @@ TEST(TiltRoseFigure, ASeriesLeaningOneWayLandsInItsSector) {
   }
 }
 
+test::Image drawnPng(const std::string& testName, const TiltRoseFigure& figure) {
+  return test::readPng(
+      writeTiltRoseFigure(test::figureOutput(testName, kTiltRoseFigureName, {PlotDevice::Png}), figure).images.at(0));
+}
+
+// The centroids of the pixels near colour in a and not in b, and in b and not in a.
+std::pair<test::Centroid, test::Centroid> onlyInEach(const test::Image& a, const test::Image& b, const Rgb& colour) {
+  const std::vector<bool> maskA = test::maskOf(a, colour, 40), maskB = test::maskOf(b, colour, 40);
+  return {test::centroidOfDifference(a, maskA, maskB), test::centroidOfDifference(b, maskB, maskA)};
+}
+
 // The fullest cell is viridis' yellow end; a spar leaning north has it above the rose's centre,
 // one leaning east right of it, as on a chart.
 TEST(TiltRoseFigure, NorthIsUpAndEastIsRight) {
   const Rgb255 top = viridisRgb255(1.0);
   const Rgb yellow{top[0], top[1], top[2]};
-  const auto drawn = [](const std::string& name, const TiltRoseFigure& figure) {
-    return test::readPng(
-        writeTiltRoseFigure(test::figureOutput(name, kTiltRoseFigureName, {PlotDevice::Png}), figure).images.at(0));
-  };
-  const test::Image north = drawn("tilt_rose_north", leaning(0.0, 5.0));
-  const test::Image east = drawn("tilt_rose_east", leaning(90.0, 5.0));
   // What one has of yellow and the other not: its cell (the colour bars' ends cancel).
-  const std::vector<bool> northYellow = test::maskOf(north, yellow, 40), eastYellow = test::maskOf(east, yellow, 40);
-  const test::Centroid n = test::centroidOfDifference(north, northYellow, eastYellow);
-  const test::Centroid e = test::centroidOfDifference(east, eastYellow, northYellow);
+  const auto [n, e] = onlyInEach(drawnPng("tilt_rose_north", leaning(0.0, 5.0)),
+                                 drawnPng("tilt_rose_east", leaning(90.0, 5.0)), yellow);
   ASSERT_GT(n.pixels, 200u);
   ASSERT_GT(e.pixels, 200u);
   EXPECT_GT(e.x - n.x, 100.0) << "the east cell is to the right";
@@ -158,15 +163,8 @@ TEST(TiltRoseFigure, TheWindsArrowPointsWhereTheWindGoes) {
   north.windDirection_deg = 0.0;
   TiltRoseFigure east = north;
   east.windDirection_deg = 90.0;
-  const auto drawn = [](const std::string& name, const TiltRoseFigure& figure) {
-    return test::readPng(
-        writeTiltRoseFigure(test::figureOutput(name, kTiltRoseFigureName, {PlotDevice::Png}), figure).images.at(0));
-  };
-  const test::Image a = drawn("tilt_rose_wind_north", north), b = drawn("tilt_rose_wind_east", east);
-  const Rgb skyBlue = palette::family(kCompassWindColour);
-  const std::vector<bool> maskA = test::maskOf(a, skyBlue, 40), maskB = test::maskOf(b, skyBlue, 40);
-  const test::Centroid onlyA = test::centroidOfDifference(a, maskA, maskB);
-  const test::Centroid onlyB = test::centroidOfDifference(b, maskB, maskA);
+  const auto [onlyA, onlyB] = onlyInEach(drawnPng("tilt_rose_wind_north", north),
+                                         drawnPng("tilt_rose_wind_east", east), palette::family(kCompassWindColour));
   ASSERT_GT(onlyA.pixels, 50u);
   ASSERT_GT(onlyB.pixels, 50u);
   EXPECT_GT(onlyB.x - onlyA.x, 20.0) << "the east arrow is right of the north one";
