@@ -21,12 +21,16 @@ add_library(buoysim_plot STATIC
   report_panels.cpp
   watch_circle_figure.cpp
   direction_text.cpp
+  direction_compass.cpp
   plan_axes.cpp
   plan_figure.cpp
   plan_inset.cpp
   curve_panel.cpp
   sea_figures.cpp
   convergence_figure.cpp
+  tilt_samples.cpp
+  tilt_figures.cpp
+  tilt_rose_figure.cpp
 )
 target_include_directories(buoysim_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_plot PUBLIC buoysim_io buoysim_analysis_base PkgConfig::PLPLOT Threads::Threads
