@@ -51,6 +51,10 @@ bool RunAnalysis::operator()(const Frame& frame) {
 
 void RunAnalysis::add(const Frame& frame) {
   run_.add(frame);
+  if (frame.spar) {
+    if (!spar_) spar_.emplace(window_.statistics());
+    spar_->add(frame);
+  }
   if (!window_.statistics().contains(frame.time_s)) return;
 
   const std::size_t elements = frame.elementTension_N.size();

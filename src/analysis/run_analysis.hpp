@@ -7,9 +7,11 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "analysis/frame_track.hpp"
+#include "analysis/spar_track.hpp"
 #include "analysis/profile_envelope.hpp"
 #include "analysis/profile_plane.hpp"
 #include "analysis/statistics.hpp"
@@ -99,6 +101,9 @@ class RunAnalysis {
   const std::vector<double>& bottomTrackX_m() const { return track_.bottomX_m(); }
   const std::vector<double>& bottomTrackY_m() const { return track_.bottomY_m(); }
 
+  // A spar's attitude over the run (frames with Frame::spar); null for a point buoy.
+  const SparTrack* spar() const { return spar_ ? &*spar_ : nullptr; }
+
   const MooringSite& site() const { return site_; }
   // The plane through the anchor and the buoy's mean position (+X, or the site's fallback,
   // before the window) and the mean line and envelope in it; empty profiles before the window.
@@ -108,6 +113,7 @@ class RunAnalysis {
   AnalysisWindow window_;
   MooringSite site_;
   FrameTrack run_;    // every frame
+  std::optional<SparTrack> spar_;  // every frame, with a spar
   FrameTrack track_;  // the frames of the window
   std::vector<RunningStatistics> elementTension_;
   RunningStatistics topStatistics_;

@@ -12,6 +12,8 @@
 #include "plot/range_figure.hpp"
 #include "plot/tension_profile_figure.hpp"
 #include "plot/timeseries_figure.hpp"
+#include "plot/tilt_figures.hpp"
+#include "plot/tilt_rose_figure.hpp"
 #include "plot/watch_circle_figure.hpp"
 #include "study/usage_error.hpp"
 
@@ -202,6 +204,36 @@ std::vector<std::filesystem::path> writeRunFigures(const SceneDef& scene, const 
   watch.waveDirection_deg = directions.waves_deg;
   watch.currentDirection_deg = directions.surfaceCurrent_deg;
   append(images, writeWatchCircleFigure({directory, kWatchCircleFigureName, {}}, watch));
+  if (const SparTrack* spar = analysis.spar()) {
+    // The tilt over the run and its rose over the window (issue 21).
+    const SparMotion motion = spar->motion(scene.simulation.output_dt_s, scene.analysis.storm_duration_s);
+    const std::optional<double> divergence =  // a spar without a `light` has its height 0
+        model.spar.lightHeight_m != 0.0 ? std::optional<double>(scene.model.buoy.light.vertical_divergence_deg)
+                                        : std::nullopt;
+    TiltTimeSeriesFigure tilt;
+    tilt.sceneName = scene.name;
+    tilt.time_s = spar->time_s();
+    tilt.tilt_deg = spar->tilt_deg();
+    tilt.freeboard_m = spar->freeboard_m();
+    tilt.analysisStart_s = window.start_s;
+    tilt.analysisEnd_s = window.end_s;
+    if (motion.windowSamples > 0) tilt.mostProbableMaximumTilt_deg = motion.mostProbableMaximumTilt_deg;
+    tilt.lightDivergence_deg = divergence;
+    append(images, writeTiltTimeSeriesFigure({directory, kTiltTimeSeriesFigureName, {}}, tilt));
+    TiltRoseFigure rose;
+    rose.sceneName = scene.name;
+    for (std::size_t k = 0; k < spar->time_s().size(); ++k) {
+      if (!spar->window().contains(spar->time_s()[k])) continue;
+      rose.time_s.push_back(spar->time_s()[k]);
+      rose.heelDirection_deg.push_back(spar->heelDirection_deg()[k]);
+      rose.tilt_deg.push_back(spar->tilt_deg()[k]);
+    }
+    rose.waveDirection_deg = directions.waves_deg;
+    rose.currentDirection_deg = directions.surfaceCurrent_deg;
+    if (scene.model.wind.speed_m_s > 0.0) rose.windDirection_deg = normalisedDegrees(scene.model.wind.direction_deg);
+    rose.lightDivergence_deg = divergence;
+    if (!rose.time_s.empty()) append(images, writeTiltRoseFigure({directory, kTiltRoseFigureName, {}}, rose));
+  }
   const std::vector<std::filesystem::path> sea = writeSeaFigures(scene, model, analysis, directory, conditions);
   images.insert(images.end(), sea.begin(), sea.end());
 
