@@ -15,7 +15,9 @@ struct StaticsSettings {
   // chain carries 1e6 N, whose sums round off near 1e-6 N, so the floor must scale with it.
   double forceTolerance_N = 1e-6;
   double relativeForceTolerance = 1e-11;
-  int maxIterations = 2000;
+  // A long grounded chain to a sinker in a weak current (scenes/spar.yaml) takes 2084; each is
+  // cheap (a sparse solve of the line), so the cap only stops a statics that will not converge.
+  int maxIterations = 5000;
 };
 
 // The forces the statics balance, summed without sign: the buoy hull's full buoyancy
