@@ -101,6 +101,11 @@ void printStatics(const SceneDef& scene, const Model& model, const StaticsResult
   }
   fmt::print("  buoy offset     {:10.2f} m   bearing {:.1f} deg   draft {:.3f} m\n", offset.distance_m,
              offset.bearing_deg, frame.buoyDraft_m);
+  if (frame.spar)  // the draft is then the axis's wet length
+    fmt::print("  spar: tilt {:.2f} deg leaning towards {:.0f} deg, deck freeboard {:.2f} m, light {:.2f} m above the "
+               "water{}\n",
+               frame.spar->tilt_deg, frame.spar->heelDirection_deg, frame.spar->freeboard_m, frame.spar->lightHeight_m,
+               frame.spar->lightVisible ? "" : " (its beam misses the horizon)");
 }
 
 void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir) {

@@ -154,6 +154,15 @@ nlohmann::json staticsJson(const Model& model, const StaticsResult& statics) {
                          {"fairlead_force_N", fairleadForceJson(model, frame)},
                          {"problem", staticsProblemJson(staticsProblem(model, statics))}};
   if (statics.sinker) json["sinker"] = sinkerHoldingJson(*statics.sinker);
+  if (frame.spar)
+    json["spar"] = {{"tilt_deg", frame.spar->tilt_deg},
+                    {"heel_direction_deg", frame.spar->heelDirection_deg},
+                    {"roll_rad", frame.spar->angles_rad[0]},
+                    {"pitch_rad", frame.spar->angles_rad[1]},
+                    {"freeboard_m", frame.spar->freeboard_m},
+                    {"wetted_fraction", frame.spar->wettedFraction},
+                    {"light_elevation_m", frame.spar->lightHeight_m},
+                    {"light_visible", frame.spar->lightVisible}};
   return json;
 }
 
