@@ -143,6 +143,9 @@ std::vector<Case> cases() {
   damped.seabed.damping_Pa_s_m = 3.0e5;
   ModelDef dampedRatio = friction;
   dampedRatio.seabed.damping_ratio = 0.8;
+  ModelDef windy = crossing;  // the wind on the point buoy's dry side, across the current
+  windy.wind.speed_m_s = 18.0;
+  windy.wind.direction_deg = 40.0;
   const SinkerMemory draggedBack{-1.0, 0.0, 0.0};
   std::vector<Case> sinkers = {{"sinker held, per node", sinkerModelDef(false), sinkerCreeping},
                                {"sinker held, per area", sinkerModelDef(true), sinkerCreeping},
@@ -153,7 +156,8 @@ std::vector<Case> cases() {
           {"fairlead", fairlead, tautVirgin}, {"fairlead crossing", fairleadCrossing, tautVirgin},
           {"fairlead slack", fairlead, slack},       {"fairlead slack, damping always", fairleadMoorDyn, slack},
           {"seabed per area, damped", damped, intoAndOutOfTheBed},
-          {"seabed per node, damping ratio", dampedRatio, intoAndOutOfTheBed}};
+          {"seabed per node, damping ratio", dampedRatio, intoAndOutOfTheBed},
+          {"wind on the buoy", windy, tautVirgin}};
   all.insert(all.end(), sinkers.begin(), sinkers.end());
   return all;
 }

@@ -227,5 +227,29 @@ TEST(SparOnLine, OneUprightCylinderHeavesAsThePointBuoy) {
   EXPECT_GT(range, 0.05);  // it did heave
 }
 
+// The point buoy in a wind and still water (issue 21: the point model's new load): the line's
+// horizontal pull at the buoy balances 1/2 rho_air C_X D_b (H_b - s) U^2 on the dry side.
+TEST(PointBuoyWind, TheStaticPullIsTheDrySidesDrag) {
+  ModelDef def = sparOnChain(0.0, 0.0);
+  def.buoy = BuoyDef{};
+  def.buoy.mass_kg = 1500.0;
+  def.buoy.diameter_m = 1.2;
+  def.buoy.height_m = 6.0;
+  def.buoy.drag_x = 1.1;
+  def.wind.speed_m_s = 15.0;
+  def.wind.direction_deg = 30.0;
+  def.line.segments[0].length_m = 25.0;  // clear of the bed
+  const Model model(def);
+  const StaticsResult statics = solveStatics(model);
+  ASSERT_TRUE(statics.converged) << statics.residual_N;
+  const Frame& f = statics.frame;
+  const Vec3 chord(f.nodeX_m[1] - f.nodeX_m[0], f.nodeY_m[1] - f.nodeY_m[0], f.nodeZ_m[1] - f.nodeZ_m[0]);
+  const Vec3 pull_N = f.elementTension_N[0] * chord.normalized();
+  const double drag_N = 0.5 * 1.225 * 1.1 * 1.2 * (6.0 - f.buoyDraft_m) * 15.0 * 15.0;
+  // The pull's horizontal part: the wind's drag, less the half element's own (still water: none).
+  EXPECT_NEAR(std::hypot(pull_N.x(), pull_N.y()), drag_N, 1e-6 * drag_N);
+  EXPECT_NEAR(std::atan2(-pull_N.y(), -pull_N.x()) * 180.0 / std::numbers::pi, 30.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace buoysim

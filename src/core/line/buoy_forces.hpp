@@ -29,6 +29,10 @@ struct BuoyLoadDerivatives {
 BuoyLoadDerivatives buoyLoadDerivatives(const Model& model, const Ocean& ocean, double t_s, const Vec3& position_m,
                                         const Vec3& velocity_m_s, const Vec3& waterVelocity_m_s);
 
+// The wind's load on the point buoy's dry side (issue 21): 1/2 rho_air C_X D_b (H_b - s) |W| W,
+// W the horizontal wind at the dry part's centre relative to the buoy; zero without wind.
+Vec3 buoyWindForce_N(const Model& model, const Vec3& position_m, const Vec3& velocity_m_s, double draft_m);
+
 // reads: kin (node 0 position/velocity, water velocity there); adds to node 0: buoy weight
 // m_b g, buoyancy -B_Z s and drag. Returns the draft.
 double addBuoyForces(const Model& model, const Ocean& ocean, double t_s, const Kinematics& kin, NodeForces& forces);

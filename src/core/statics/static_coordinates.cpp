@@ -14,9 +14,9 @@ bool topInPlane(const Model& model, const Vec3& heading) {
   return across_m <= 1e-12 * (1.0 + horizontalLength(top_m));
 }
 
-// The wind blows a spar along its own direction: in the plane only if it blows along it.
+// The wind blows the buoy along its own direction: in the plane only if it blows along it.
 bool windInPlane(const Model& model, const Vec3& heading) {
-  if (!model.hasSpar || !model.wind.blows()) return true;
+  if (model.prescribedTop() || !model.wind.blows()) return true;
   const Vec3 wind = model.wind.velocity_m_s(Vec3(0.0, 0.0, -1.0));
   return std::abs(wind.x() * heading.y() - wind.y() * heading.x()) <= 1e-12 * horizontalLength(wind);
 }
@@ -25,7 +25,7 @@ bool windInPlane(const Model& model, const Vec3& heading) {
 
 StaticCoordinates staticCoordinatesFor(const Model& model) {
   const CurrentProfile& current = model.ocean.current();
-  if (current.isCalm() && model.hasSpar && model.wind.blows()) {
+  if (current.isCalm() && !model.prescribedTop() && model.wind.blows()) {
     // Still water under a wind: the plane of the wind.
     const Vec3 wind = model.wind.velocity_m_s(Vec3(0.0, 0.0, -1.0));
     return {true, Vec3(wind / horizontalLength(wind))};

@@ -150,7 +150,8 @@ Eigen::VectorXd initialGuess(const Model& model, const StaticCoordinates& coordi
   const double totalLength_m = model.nodeArc_m[n];
   const double rise_m = std::max(model.anchor_m.z() - freeDraft_m, 0.0);
   const bool reaches = totalLength_m > rise_m;
-  const bool stillWater = model.ocean.current().isCalm();
+  // A wind on the buoy leans the line as a current does (along the plane's heading).
+  const bool stillWater = model.ocean.current().isCalm() && !model.wind.blows();
   const double offset_m = reaches && !stillWater ? std::sqrt(totalLength_m * totalLength_m - rise_m * rise_m) : 0.0;
   const Vec3 downstream = downstreamHeading(model, coordinates);
   const double top_z_m = reaches ? freeDraft_m : model.anchor_m.z() - totalLength_m;
@@ -234,7 +235,8 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   Eigen::VectorXd q = initialGuess(model, coordinates);
   // Shooting gives the equilibrium directly when the whole line hangs free of the seabed;
   // the iteration below then only confirms it (or, with seabed contact, does the work).
-  const bool stillWater = model.ocean.current().isCalm();
+  // Still air too: a wind on the buoy pulls the line off the vertical, which the shooting finds.
+  const bool stillWater = model.ocean.current().isCalm() && !model.wind.blows();
   const auto solution = model.prescribedTop() ? std::nullopt  // shooting varies the buoy's position
                         : stillWater          ? stillWaterStaticLine(model, coordinates)
                                               : shootStaticLine(model, coordinates, q.head(coordinates.perNode()));
