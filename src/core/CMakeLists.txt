@@ -32,13 +32,14 @@ add_library(buoysim_core STATIC
   line/node_inertia.cpp
   line/dynamics.cpp
   line/jacobian.cpp
-  # body/: a spar buoy as a rigid body (its shape, pose, loads and equations of motion)
+  # body/: a spar buoy as a rigid body (its shape, pose, loads and equations of motion) and its lantern's rhythm
   body/spar_model.cpp
   body/spar_pose.cpp
   body/spar_loads.cpp
   body/spar_motion.cpp
   body/spar_attitude.cpp
   body/spar_frame.cpp
+  body/light_character.cpp
   # statics/: the static equilibrium and whether the line can carry it
   statics/statics.cpp
   statics/statics_shooting.cpp

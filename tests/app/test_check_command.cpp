@@ -50,6 +50,21 @@ TEST(CheckCommand, PrintsEachParameterWithItsUnitAndWhereItCameFrom) {
   EXPECT_TRUE(tableRow(result.out, "line.segments[0].breaking_strength_N").empty());
 }
 
+// A spar's lantern character is a word of the charts' notation, without a unit (like a type).
+TEST(CheckCommand, ListsASparsLightCharacterWithoutAUnit) {
+  const auto given = runProcess({buoysimExecutable(), "check", "scenes/spar.yaml", "--set", "buoy.light.character=VQ"});
+  ASSERT_EQ(given.exitCode, 0) << given.err;
+  EXPECT_EQ(tableRow(given.out, "buoy.light.character"),
+            (Row{"buoy.light.character", "VQ", "--set", "buoy.light.character=VQ"}));
+  const auto fixed = runProcess({buoysimExecutable(), "check", "scenes/spar.yaml"});
+  ASSERT_EQ(fixed.exitCode, 0) << fixed.err;
+  EXPECT_EQ(tableRow(fixed.out, "buoy.light.character"), (Row{"buoy.light.character", "F", "default"}));
+  // The point buoy has no lantern of its own: not listed.
+  const auto point = runProcess({buoysimExecutable(), "check", "scenes/paper.yaml"});
+  ASSERT_EQ(point.exitCode, 0) << point.err;
+  EXPECT_TRUE(tableRow(point.out, "buoy.light.character").empty());
+}
+
 TEST(CheckCommand, BadSceneIsExitCode2WithTheErrorOnStderrAndNothingOnStdout) {
   const auto result = runProcess({buoysimExecutable(), "check", "scenes/paper.yaml", "--set", "waves.heigth_m=2"});
   EXPECT_EQ(result.exitCode, 2);
@@ -80,7 +95,7 @@ TEST(CheckCommand, FullStandardOutputIsARuntimeFailureNotSuccess) {
 // --- The table itself, in process.
 
 TEST(SceneParameters, EveryParameterOfTheShippedScenesHasAKnownUnit) {
-  for (const char* scene : {"scenes/paper.yaml", "scenes/linear_wire.yaml"}) {
+  for (const char* scene : {"scenes/paper.yaml", "scenes/linear_wire.yaml", "scenes/spar.yaml"}) {
     for (const ParameterRow& row : sceneParameters(loadSceneDetailed(scene)))
       EXPECT_NE(row.unit, "?") << scene << ": " << row.keyPath
                                << " has no unit: add it to kUnitsOfPlainKeys in scene/scene_schema.hpp";

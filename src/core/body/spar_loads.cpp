@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/body/spar_waterline.hpp"
+
 namespace buoysim {
 
 namespace {
@@ -24,20 +26,6 @@ void addPointMass(Mat6& mass, const Vec3& offset_m, const Mat3& tensor_kg) {
   mass.bottomRightCorner<3, 3>() -= d * tensor_kg * d;
 }
 
-// Where the axis pierces the surface, as a height above the keel (unclamped); the surface's
-// elevation is taken where the axis is at the current estimate.
-double axisWaterline_m(const Ocean& ocean, double t_s, const SparPose& pose) {
-  const Vec3 keel_m = pose.keel_m();
-  const double rise = -pose.axis.z();  // > 0 while the spar floats upright-ish
-  if (!(rise > 1e-6)) return keel_m.z() > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
-  double s_m = keel_m.z() / rise;  // the mean surface's
-  for (int iteration = 0; iteration < 3; ++iteration) {
-    const Vec3 p = keel_m + s_m * pose.axis;
-    s_m = (keel_m.z() + ocean.elevation_m(p.x(), p.y(), t_s)) / rise;
-  }
-  return s_m;
-}
-
 Vec3 normalPart(const Vec3& v, const Vec3& axis) { return v - v.dot(axis) * axis; }
 
 }  // namespace
@@ -52,7 +40,9 @@ SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const Wind& wind, d
   const double rho = ocean.density_kg_m3(), g = ocean.gravity_m_s2();
   const Vec3& e = pose.axis;
   const Mat3 normalProjector = Mat3::Identity() - e * e.transpose();
-  const double waterline_m = axisWaterline_m(ocean, t_s, pose);
+  const double waterline_m = axisWaterline_m(pose.keel_m(), pose.axis, [&ocean, t_s](double x_m, double y_m) {
+    return ocean.elevation_m(x_m, y_m, t_s);
+  });
   result.waterline_m = std::clamp(waterline_m, 0.0, spar.length_m);
 
   addPointForce(result.load, pose.offset_m(spar.centreOfMass_m), Vec3(0.0, 0.0, spar.mass_kg * g));

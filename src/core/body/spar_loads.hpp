@@ -17,9 +17,7 @@
 //     superstructure 1/2 rho_air C_s A_s |w| w at its centre height;
 //   - the weight m g at the centre of mass.
 // A strip is wet when its axis point is below the surface at that point. The waterline is where
-// the axis pierces the surface, found by fixed-point iteration on the surface's elevation
-// there (3 steps: the surface's slope under a spar, k a < 0.2, contracts it by that much each);
-// the strip that holds it is cut there, so that the loads vary smoothly with the pose. Water
+// the axis pierces the surface (spar_waterline.hpp); the strip that holds it is cut there, so that the loads vary smoothly with the pose. Water
 // kinematics are the sea's at the strip's midpoint (Wheeler or clamp, as for the line).
 #pragma once
 

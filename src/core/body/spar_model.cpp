@@ -61,6 +61,7 @@ SparModel makeSparModel(const BuoyDef& buoy, double waterDensity_kg_m3) {
   spar.superstructureCentre_m = buoy.superstructure.centre_m;
   spar.lightHeight_m = buoy.light.height_m;
   spar.lightDivergence_rad = buoy.light.vertical_divergence_deg * std::numbers::pi / 180.0;
+  spar.lightCharacter = LightCharacter::parse(buoy.light.character);
   return spar;
 }
 

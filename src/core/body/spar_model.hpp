@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "core/body/light_character.hpp"
 #include "core/model/model_def.hpp"
 
 namespace buoysim {
@@ -40,6 +41,7 @@ struct SparModel {
   double padeye_m = 0.0;
   double superstructureArea_m2 = 0.0, superstructureDrag = 0.0, superstructureCentre_m = 0.0;
   double lightHeight_m = 0.0, lightDivergence_rad = 0.0;
+  LightCharacter lightCharacter;  // fixed unless buoy.light.character says otherwise
 };
 
 // buoy: a validated spar (validateModelDef); water density for the faces' added mass.

@@ -154,10 +154,11 @@ struct SuperstructureDef {
   double centre_m = 0.0;  // height of the centre of pressure above the keel
 };
 
-// The lantern: where it is, and the half-angle about the horizontal its beam covers.
+// The lantern: where it is, the half-angle about the horizontal its beam covers, and its rhythm.
 struct LightDef {
   double height_m = 0.0;                 // above the keel
   double vertical_divergence_deg = 10.0;  // shows at the horizon while the tilt is at most this
+  std::string character = "F";           // IALA notation, e.g. "Fl(2) 10s" (core/body/light_character.hpp); F = fixed
 };
 
 // The buoy: a vertical cylinder whose bottom is node 1 (eq. 25-28), or a spar (BuoyModelType).

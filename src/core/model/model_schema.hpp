@@ -208,6 +208,7 @@ template <class S, class Field>
 void describe(S& light, Field&& field) {
   field("height_m", light.height_m, kRequired);
   field("vertical_divergence_deg", light.vertical_divergence_deg);
+  field("character", light.character);
 }
 
 template <class S, class Field>

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/body/light_character.hpp"
 #include "core/model/line_breakpoints.hpp"
 #include "core/model/top_motion.hpp"
 #include "core/model/validation_issues.hpp"
@@ -69,6 +70,11 @@ void validateSpar(const BuoyDef& buoy, const WaterDef& water, IssueList& issues)
     issues.add(fieldRef(buoy.light.vertical_divergence_deg),
                "expected a half-angle of the beam about the horizontal, 0 < angle < 90 deg, found " +
                    number(buoy.light.vertical_divergence_deg) + hull);
+  try {
+    LightCharacter::parse(buoy.light.character);
+  } catch (const LightCharacterError& error) {
+    issues.add(fieldRef(buoy.light.character), error.what());
+  }
   if (!(massValid && shapeValid && water.density_kg_m3 > 0.0)) return;
   const double displaced_kg = water.density_kg_m3 * volume_m3;
   if (buoy.mass_kg < displaced_kg) return;
