@@ -10,12 +10,14 @@ add_library(buoysim_render STATIC
   gl_context.cpp
   gpu_mesh.cpp
   hud_overlay.cpp
+  lantern_halo.cpp
   overlay_batch.cpp
   primitive_meshes.cpp
   render_target.cpp
   procedural_textures.cpp
   shader_locator.cpp
   shader_program.cpp
+  spar_mesh.cpp
   streamed_texture.cpp
   surface_field.cpp
   surface_patch.cpp

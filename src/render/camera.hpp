@@ -41,8 +41,9 @@ struct CameraView {
 
 class CameraRig {
  public:
+  // buoyHeight_m sets the follow preset's distance (8 of it and 12 m, unless the settings give one).
   CameraRig(const CameraSettings& camera, const SystemBounds& bounds, int width_px, int height_px, double buoyHeight_m);
-  // The view of one frame; the follow preset orbits the buoy's centre.
+  // The view of one frame; the follow preset orbits the buoy's centre (a spar's waterline point).
   CameraView viewAt(const Eigen::Vector3f& buoyCentre_m) const;
 
  private:

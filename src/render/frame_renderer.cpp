@@ -13,11 +13,13 @@
 #include "render/gl.hpp"
 #include "render/gl_context.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/lantern_halo.hpp"
 #include "render/render_error.hpp"
 #include "render/render_target.hpp"
 #include "render/procedural_textures.hpp"
 #include "render/shader_locator.hpp"
 #include "render/shader_program.hpp"
+#include "render/spar_mesh.hpp"
 #include "render/streamed_texture.hpp"
 #include "render/surface_patch.hpp"
 #include "render/system_mesh.hpp"
@@ -55,6 +57,11 @@ constexpr GLint kPatternFilter = GL_LINEAR_MIPMAP_NEAREST;
 // glitter lies on the sea beyond the system and the buoy is lit from the front left.
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.875f, 0.26f, -0.41f).normalized();
 const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view's water line
+// A lit lantern's glow (lantern_halo.hpp): warm white, its radius some lantern radii or, when
+// the lantern is small in the picture, some pixels of a 720-line picture.
+const Eigen::Vector4f kHaloColour(1.00f, 0.90f, 0.55f, 0.9f);
+constexpr float kHaloLanterns = 6.0f;
+constexpr float kHaloPixels720 = 14.0f;
 
 // The pixels covered by meshes' vertices (plus a margin for the anti-aliased edges), or
 // the whole picture if a vertex lies behind the camera. One box for all: on llvmpipe each
@@ -80,6 +87,16 @@ PixelBox coveredPixels(std::initializer_list<const MeshData*> meshes, const Came
           clampTo(std::ceil(high.x() + kMargin_px), width), clampTo(std::ceil(h - low.y() + kMargin_px), height)};
 }
 
+// What sets the follow camera's distance (CameraRig): the point buoy's hull height; a spar's
+// larger part, above or below the waterline it has in the reference frame, which the camera
+// orbits.
+double followSize_m(const Model& model, const Frame& reference, const SurfaceField& sea) {
+  if (!model.hasSpar) return model.buoy.height_m;
+  const double waterline_m = std::clamp(sparWaterline_m(sparPlacement(model.spar, reference), sea, reference.time_s),
+                                        0.0, model.spar.length_m);
+  return std::max(waterline_m, sparHeight_m(model.spar) - waterline_m);
+}
+
 struct SkyVertex {
   float ndc[2];
   float direction[3];
@@ -90,14 +107,15 @@ struct SkyVertex {
 int evenPixels(int pixels) { return std::max(16, pixels - pixels % 2); }
 
 struct FrameRenderer::Gpu {
-  Gpu(const Model& model, const RenderSettings& settings, const SystemBounds& bounds, const SurfaceField& surface,
-      const TensionScale& scale, const RendererOptions& options)
+  Gpu(const RenderSettings& settings, const SystemBounds& bounds, const SurfaceField& surface, const TensionScale& scale,
+      const RendererOptions& options, double followSize_m)
       : shaderDirectory(findShaderDirectory(options.shaderDirectory)),
         sky(shaderDirectory, "sky.vert", "sky.frag"),
         water(shaderDirectory, "water.vert", "water.frag"),
         section(shaderDirectory, "scene.vert", "section.frag"),
         object(shaderDirectory, "object.vert", "object.frag"),
         overlay(shaderDirectory, "overlay.vert", "overlay.frag"),
+        halo(shaderDirectory, "halo.vert", "halo.frag"),
         upscale(shaderDirectory, "upscale.vert", "upscale.frag"),
         target(evenPixels(settings.width_px), evenPixels(settings.height_px),
                std::min(settings.msaa, context.maxSamples()), kBackgroundScale),
@@ -108,6 +126,7 @@ struct FrameRenderer::Gpu {
         solidMesh(GpuMesh::forMeshVertices()),
         ropeMesh(GpuMesh::forMeshVertices()),
         glowMesh(GpuMesh::forMeshVertices()),
+        haloMesh(GpuMesh::forMeshVertices()),
         lineMesh(GpuMesh::forMeshVertices()),
         marksMesh(GpuMesh::forMeshVertices()),
         hud(target.width(), target.height(), scale, options.fontDirectory),
@@ -116,7 +135,7 @@ struct FrameRenderer::Gpu {
         ripples(kRippleTexels, kRippleSlope, kRippleRange),
         surfaceTexture(patch.size(), GL_RGBA32F, GL_RGBA, GL_FLOAT, GL_CLAMP_TO_EDGE, GL_LINEAR_MIPMAP_LINEAR),
         rippleTexture(kRippleTexels, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_REPEAT, kPatternFilter),
-        rig(settings.camera, bounds, target.width(), target.height(), model.buoy.height_m) {
+        rig(settings.camera, bounds, target.width(), target.height(), followSize_m) {
     // The surface grid never changes: the shaders lift it to the patch's elevation.
     MeshData grid;
     waterMesh.build(grid);
@@ -200,9 +219,9 @@ struct FrameRenderer::Gpu {
 
   GlContext context;  // first: everything below needs it current
   std::filesystem::path shaderDirectory;
-  ShaderProgram sky, water, section, object, overlay, upscale;
+  ShaderProgram sky, water, section, object, overlay, halo, upscale;
   RenderTarget target;
-  GpuMesh skyMesh, screenQuad, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh, marksMesh;
+  GpuMesh skyMesh, screenQuad, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, haloMesh, lineMesh, marksMesh;
   OverlayBatch overlayBatch;
   HudOverlay hud;
   SurfacePatch patch;
@@ -212,7 +231,7 @@ struct FrameRenderer::Gpu {
   CameraRig rig;
   GLuint seabedTexture = 0;
   // Scratch, reused every frame.
-  MeshData sectionData, surfaceLine, marks;
+  MeshData sectionData, surfaceLine, marks, haloData;
   SystemMeshes system;
   std::vector<std::vector<float>> surfaceLevels;
   std::vector<std::vector<std::uint8_t>> rippleLevels;
@@ -235,7 +254,7 @@ FrameRenderer::FrameRenderer(const Model& model, const RenderSettings& settings,
     const auto& tensions = reference.elementTension_N;
     scale_ = TensionScale::automatic(tensions.empty() ? 0.0 : *std::max_element(tensions.begin(), tensions.end()));
   }
-  gpu_ = std::make_unique<Gpu>(model, settings, bounds_, surface_, scale_, options);
+  gpu_ = std::make_unique<Gpu>(settings, bounds_, surface_, scale_, options, followSize_m(model, reference, surface_));
   image_ = RgbaImage(gpu_->target.width(), gpu_->target.height());
 }
 
@@ -246,7 +265,11 @@ int FrameRenderer::height() const { return gpu_->target.height(); }
 int FrameRenderer::samples() const { return gpu_->target.samples(); }
 const PixelRect& FrameRenderer::colourBar() const { return gpu_->hud.colourBar(); }
 
-CameraView FrameRenderer::viewOf(const Frame& frame) const { return gpu_->rig.viewAt(buoyCentre(model_, frame)); }
+CameraView FrameRenderer::viewOf(const Frame& frame) const {
+  if (model_.hasSpar && !fairleadTop_)
+    return gpu_->rig.viewAt(sparWaterlinePoint(model_.spar, sparPlacement(model_.spar, frame), surface_, frame.time_s));
+  return gpu_->rig.viewAt(buoyCentre(model_, frame));
+}
 
 void FrameRenderer::draw(const Frame& frame) {
   Gpu& g = *gpu_;
@@ -261,7 +284,19 @@ void FrameRenderer::draw(const Frame& frame) {
   SystemLook look =
       systemLookFor(model_, view.metresPerPixel(ropeMiddle, g.target.height()), g.target.height(), frame.time_s);
   look.fairleadTop = fairleadTop_;
-  buildSystemMeshes(model_, frame, scale_, look, g.system);
+  buildSystemMeshes(model_, frame, scale_, look, surface_, g.system);
+  // A spar's lit lantern glows while it stands above the sea.
+  g.haloData.clear();
+  Eigen::Vector3f lantern = Eigen::Vector3f::Zero();
+  float haloRadius_m = 0.0f;
+  if (model_.hasSpar && !fairleadTop_ && look.lightOn) {
+    lantern = worldPoint(sparPlacement(model_.spar, frame).point_m(model_.spar.lightHeight_m));
+    haloRadius_m = std::max(kHaloLanterns * lanternRadius_m(look),
+                            kHaloPixels720 * view.metresPerPixel(lantern, g.target.height()) *
+                                static_cast<float>(g.target.height()) / 720.0f);
+    if (lantern.y() > surface_.elevation_m(lantern.x(), lantern.z(), frame.time_s))
+      appendHalo(lantern, haloRadius_m, view, kHaloColour, g.haloData);
+  }
   const Eigen::Vector3f anchor = nodePosition(frame, frame.nodeCount() - 1);
   const float anchorShadow_m = 2.5f * look.anchorHalfWidth_m;
 
@@ -319,7 +354,7 @@ void FrameRenderer::draw(const Frame& frame) {
   }
   const int width = g.target.width(), height = g.target.height();
   const PixelBox regions[] = {
-      coveredPixels({&g.system.solids, &g.system.rope, &g.system.glowing, &g.marks}, view, width, height),
+      coveredPixels({&g.system.solids, &g.system.rope, &g.system.glowing, &g.marks, &g.haloData}, view, width, height),
       coveredPixels({&g.surfaceLine}, view, width, height)};
   // The background, scaled up into the picture.
   g.target.bindPicture();
@@ -343,6 +378,18 @@ void FrameRenderer::draw(const Frame& frame) {
     mesh.upload(data);
     mesh.draw();
   }
+  if (!g.haloData.indices.empty()) {  // added over the solids, leaving the picture's alpha
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+    g.halo.use();
+    g.halo.set("clipFromWorld", view.clipFromWorld);
+    g.halo.set("haloCentre_m", lantern);
+    g.halo.set("haloRadius_m", haloRadius_m);
+    g.haloMesh.upload(g.haloData);
+    g.haloMesh.draw();
+    glDisable(GL_BLEND);
+  }
 
   g.target.endForeground(regions);
 
@@ -361,6 +408,7 @@ void FrameRenderer::draw(const Frame& frame) {
   readings.current_m_s = model_.ocean.current().surfaceSpeed_m_s();
   readings.currentDirection_deg = model_.ocean.current().surfaceDirection_deg();
   readings.topTension_N = frame.topTension_N();
+  if (model_.hasSpar && frame.spar) readings.tilt_deg = frame.spar->tilt_deg;
   readings.metresPerPixel = view.orthographic ? view.metresPerPixel(ropeMiddle, g.target.height()) : 0.0;
   readings.northUp = planView;
   if (planView && watchCircle_)

@@ -79,7 +79,8 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
 
   // Time and top tension, top right.
   const std::string time = fmt::format("t = {:.1f} s", readings.time_s);
-  const std::string tension = fmt::format("top tension {:.3f} kN", readings.topTension_N / 1000.0);
+  const std::string tension = fmt::format("top tension {:.3f} kN", readings.topTension_N / 1000.0) +
+                              (readings.tilt_deg ? fmt::format("   tilt {:.1f}\u00b0", *readings.tilt_deg) : "");
   const float rightWidth = std::max(font_.measure_px(kBodyBold, time), font_.measure_px(kBody, tension));
   const auto w = static_cast<float>(width_px_);
   const float rightX = w - margin - pad - rightWidth;

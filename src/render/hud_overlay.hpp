@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "render/colormap.hpp"
@@ -22,6 +23,7 @@ struct HudReadings {
   double current_m_s = 0.0;          // at the surface
   double currentDirection_deg = 0.0;
   double topTension_N = 0.0;
+  std::optional<double> tilt_deg;  // a spar's, shown beside the top tension
   double metresPerPixel = 0.0;  // > 0: draw a scale bar (the side and plan views, where the scale is uniform)
   bool northUp = false;         // the plan view: the scale bar says which way north is
   std::string planLegend;       // the plan view: what its marks on the water are, after the scale bar

@@ -28,7 +28,9 @@ SystemBounds boundsOf(std::vector<Eigen::Vector3f> points_m);
 // The rope's nodes, the anchor block, and the buoy's hull and mast top widened by the wave
 // amplitude (its surge and heave) at `reference` (normally the static equilibrium); and the
 // buoy the same way at each of buoyPositions_m (world, its node 0: e.g. the extremes of its
-// track over a video, so that a buoy swinging round its anchor stays in the picture).
+// track over a video, so that a buoy swinging round its anchor stays in the picture). A spar
+// from its keel to its top at the reference's attitude, there and with its padeye at each of
+// buoyPositions_m.
 SystemBounds systemBounds(const Model& model, const Frame& reference, double waveAmplitude_m,
                           std::span<const Eigen::Vector3f> buoyPositions_m = {});
 

@@ -5,19 +5,21 @@
 #include <vector>
 
 #include "render/primitive_meshes.hpp"
+#include "render/spar_mesh.hpp"
+#include "render/system_palette.hpp"
 #include "render/tube_mesh.hpp"
 
 namespace buoysim {
 
 namespace {
 
-const Eigen::Vector4f kHullYellow(0.96f, 0.74f, 0.10f, 1.0f);
-const Eigen::Vector4f kDarkGrey(0.16f, 0.17f, 0.19f, 1.0f);
+using palette::kDarkGrey;
+using palette::kFoam;
+using palette::kHullYellow;
+using palette::kLightOff;
+using palette::kLightOn;
 const Eigen::Vector4f kClumpSteel(0.30f, 0.31f, 0.33f, 1.0f);
 const Eigen::Vector4f kAnchorConcrete(0.86f, 0.84f, 0.79f, 1.0f);  // a fresh sinker block: it shows on the sand
-const Eigen::Vector4f kFoam(0.90f, 0.95f, 0.97f, 1.0f);
-const Eigen::Vector4f kLightOn(1.00f, 0.93f, 0.45f, 1.0f);
-const Eigen::Vector4f kLightOff(0.45f, 0.42f, 0.30f, 1.0f);
 constexpr int kTubeSides = 12;
 constexpr int kHullSides = 40;
 // Drawn rope width in pixels of a 720-line picture (resolution independent in the frame).
@@ -80,12 +82,12 @@ SystemLook systemLookFor(const Model& model, float metresPerPixel, int height_px
   look.ropeRadius_m = std::max(0.5f * static_cast<float>(ropeDiameter_m), kRopeRadiusPixels720 * metresPerPixel720);
   look.clumpRadius_m = 2.6f * look.ropeRadius_m;
   look.anchorHalfWidth_m = std::max(0.6f, 5.0f * look.ropeRadius_m);
-  look.lightOn = std::fmod(std::max(time_s, 0.0), 4.0) < 0.5;
+  look.lightOn = model.hasSpar ? model.spar.lightCharacter.isOn(time_s) : std::fmod(std::max(time_s, 0.0), 4.0) < 0.5;
   return look;
 }
 
 void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScale& scale, const SystemLook& look,
-                       SystemMeshes& meshes) {
+                       const SurfaceField& sea, SystemMeshes& meshes) {
   MeshData& solids = meshes.solids;
   MeshData& glowing = meshes.glowing;
   solids.clear();
@@ -95,6 +97,9 @@ void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScal
   if (nodes < 2) return;
   if (look.fairleadTop) {
     appendSphere(nodePosition(frame, 0), std::max(0.3f, 3.0f * look.ropeRadius_m), 20, kHullYellow, solids);
+  } else if (model.hasSpar) {
+    const SparPlacement placement = sparPlacement(model.spar, frame);
+    appendSpar(model.spar, placement, sparWaterline_m(placement, sea, frame.time_s), look, meshes);
   } else {
     appendBuoy(model.buoy, frame, look, meshes);
   }

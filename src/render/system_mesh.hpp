@@ -1,7 +1,7 @@
-// The moored system of one Frame as meshes in the world frame: buoy hull and mast, clump
-// weights and the anchor block (lit), the rope tube coloured by tension (mostly its own
-// colour, so that it can be read against the colour bar) and the buoy's light
-// (self-luminous). Physics positions (X, Y, Z down) map to the world's (x, y, z) =
+// The moored system of one Frame as meshes in the world frame: buoy hull and mast (or a
+// spar at its pose, spar_mesh.hpp), clump weights and the anchor block (lit), the rope tube
+// coloured by tension (mostly its own colour, so that it can be read against the colour bar)
+// and the buoy's light (self-luminous). Physics positions (X, Y, Z down) map to the world's (x, y, z) =
 // (X, -Z, Y): nodePosition is the one place that does it.
 #pragma once
 
@@ -12,6 +12,7 @@
 #include "core/vec3.hpp"
 #include "render/colormap.hpp"
 #include "render/mesh_data.hpp"
+#include "render/surface_field.hpp"
 
 namespace buoysim {
 
@@ -28,14 +29,15 @@ struct SystemLook {
   float ropeRadius_m = 0.2f;  // drawn radius: thicker than the real rope so that it reads
   float clumpRadius_m = 0.5f;
   float anchorHalfWidth_m = 0.8f;
-  bool lightOn = true;        // the buoy's flashing light
+  bool lightOn = true;        // the buoy's flashing light; a spar's lantern by its character
   // The top is a fairlead whose motion was prescribed (another simulator's coupled point):
   // a small marker there instead of the buoy.
   bool fairleadTop = false;
 };
 
 // A look whose rope is a few pixels wide (metresPerPixel at the rope, in a picture of
-// height_px lines), and whose light flashes (0.5 s every 4 s of simulated time, like a mark).
+// height_px lines), and whose light flashes: the point buoy's 0.5 s every 4 s of simulated
+// time, like a mark; a spar's lantern as its character says (buoy.light.character).
 SystemLook systemLookFor(const Model& model, float metresPerPixel, int height_px, double time_s);
 
 struct SystemMeshes {
@@ -44,7 +46,8 @@ struct SystemMeshes {
   MeshData glowing;
 };
 
+// sea: the drawn surface, on which a spar's foam lies where its axis pierces it.
 void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScale& scale, const SystemLook& look,
-                       SystemMeshes& meshes);
+                       const SurfaceField& sea, SystemMeshes& meshes);
 
 }  // namespace buoysim

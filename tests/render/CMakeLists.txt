@@ -7,6 +7,7 @@ buoysim_add_test(test_render
   test_colormap.cpp
   test_frame_renderer.cpp
   test_shader_errors.cpp
+  test_spar_render.cpp
   test_system_bounds.cpp
   test_water_mesh.cpp
 )
