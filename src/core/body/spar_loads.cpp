@@ -5,6 +5,8 @@
 #include <numbers>
 #include <vector>
 
+#include "core/body/spar_waterline.hpp"
+
 namespace buoysim {
 
 namespace {
@@ -23,25 +25,6 @@ void addPointMass(Mat6& mass, const Vec3& offset_m, const Mat3& tensor_kg) {
   mass.topRightCorner<3, 3>() -= tensor_kg * d;
   mass.bottomLeftCorner<3, 3>() += d * tensor_kg;
   mass.bottomRightCorner<3, 3>() -= d * tensor_kg * d;
-}
-
-// Where the axis pierces the surface: its height above the keel (unclamped) and the surface's
-// elevation there, taken where the axis is at the current estimate.
-struct AxisWaterline {
-  double height_m = 0.0;
-  double elevation_m = 0.0;
-};
-AxisWaterline axisWaterline(const Ocean& ocean, double t_s, const SparPose& pose) {
-  const Vec3 keel_m = pose.keel_m();
-  const double rise = -pose.axis.z();  // > 0 while the spar floats upright-ish
-  if (!(rise > 1e-6)) return {keel_m.z() > 0.0 ? std::numeric_limits<double>::infinity() : 0.0, 0.0};
-  AxisWaterline waterline{keel_m.z() / rise, 0.0};  // the mean surface's
-  for (int iteration = 0; iteration < 3; ++iteration) {
-    const Vec3 p = keel_m + waterline.height_m * pose.axis;
-    waterline.elevation_m = ocean.elevation_m(p.x(), p.y(), t_s);
-    waterline.height_m = (keel_m.z() + waterline.elevation_m) / rise;
-  }
-  return waterline;
 }
 
 Vec3 normalPart(const Vec3& v, const Vec3& axis) { return v - v.dot(axis) * axis; }
@@ -66,7 +49,9 @@ SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const Wind& wind, d
   const double rho = ocean.density_kg_m3(), g = ocean.gravity_m_s2();
   const Vec3& e = pose.axis;
   const Mat3 normalProjector = Mat3::Identity() - e * e.transpose();
-  const AxisWaterline waterline = axisWaterline(ocean, t_s, pose);
+  const AxisWaterline waterline = axisWaterline(pose.keel_m(), pose.axis, [&ocean, t_s](double x_m, double y_m) {
+    return ocean.elevation_m(x_m, y_m, t_s);
+  });
   const double waterline_m = waterline.height_m;
   thread_local std::vector<Ocean::WaterMotion> stripWater;  // the wet strips' (no allocation per call)
   result.waterline_m = std::clamp(waterline_m, 0.0, spar.length_m);
