@@ -57,6 +57,12 @@ NodesColumns nodesColumnsOf(const TextTable& table, int nodes) {
 }  // namespace
 
 ExternalRun readNodesCsvRun(const std::filesystem::path& nodesFile, const SceneDef& scene) {
+  // nodes.csv holds the line's nodes only: a spar's attitude is not in it, and a replay would
+  // draw the spar at a pose it never had.
+  if (scene.model.buoy.model == BuoyModelType::Spar && scene.model.top.type == TopType::Buoy)
+    throw RunFileError(nodesFile.string(), 1, 1,
+                       "a spar buoy's run cannot be replayed from nodes.csv, which holds the line's nodes but not "
+                       "the spar's attitude; render the scene itself (buoysim render SCENE)");
   const TextTable table(nodesFile);
   if (table.lineCount() < 1) table.fail(1, 1, "expected the header of a buoysim nodes.csv");
   const int nodes = scene.model.line.elements + 1;
