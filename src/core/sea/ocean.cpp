@@ -103,6 +103,47 @@ Vec3 Ocean::velocity_m_s(const Vec3& position_m, double t_s) const {
           -aw * decay.vertical * std::sin(phase)};
 }
 
+// eq. 32 and its time derivative (dpsi/dt = -omega; the ramp's slow change left out); the
+// dynamic pressure rho g a cosh(k(h - Z)) / cosh(kh) cos psi, written rho (omega^2 / k) a x the
+// horizontal decay by the dispersion relation.
+Ocean::WaterMotion Ocean::waterMotion(const Vec3& position_m, double t_s) const {
+  WaterMotion motion;
+  const Vec3 current_m_s = current_.velocity_m_s(position_m.z());
+  if (sea_) {
+    const IrregularSea::Motion waves = sea_->motion(position_m, t_s);
+    return {current_m_s + waves.velocity_m_s, waves.acceleration_m_s2, density_kg_m3_ * waves.pressure_m2_s2};
+  }
+  motion.velocity_m_s = current_m_s;
+  if (amplitude_m_ == 0.0) return motion;
+  const double a = amplitude_m(t_s);
+  const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, position_m.z());
+  const double phase = phase_rad(position_m.x(), position_m.y(), t_s);
+  const double cosPhase = std::cos(phase), sinPhase = std::sin(phase);
+  const double aw = a * omega_rad_s_, aww = aw * omega_rad_s_;
+  motion.velocity_m_s += Vec3(aw * decay.horizontal * cosPhase * heading_.x(), aw * decay.horizontal * cosPhase * heading_.y(),
+                              -aw * decay.vertical * sinPhase);
+  motion.acceleration_m_s2 = {aww * decay.horizontal * sinPhase * heading_.x(),
+                              aww * decay.horizontal * sinPhase * heading_.y(), aww * decay.vertical * cosPhase};
+  motion.dynamicPressure_Pa = density_kg_m3_ * aww / k_rad_m_ * decay.horizontal * cosPhase;
+  return motion;
+}
+
+void Ocean::waterMotionsAlongAxis(const Vec3& origin_m, const Vec3& axis, double s0_m, double ds_m, double t_s,
+                                  double etaRef_m, std::span<WaterMotion> out) const {
+  if (!sea_) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = waterMotion(origin_m + (s0_m + static_cast<double>(i) * ds_m) * axis, t_s);
+    return;
+  }
+  std::vector<IrregularSea::Motion> waves(out.size());
+  sea_->axisMotions(origin_m, axis, s0_m, ds_m, t_s, etaRef_m, waves);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Vec3 point_m = origin_m + (s0_m + static_cast<double>(i) * ds_m) * axis;
+    out[i] = {current_.velocity_m_s(point_m.z()) + waves[i].velocity_m_s, waves[i].acceleration_m_s2,
+              density_kg_m3_ * waves[i].pressure_m2_s2};
+  }
+}
+
 Ocean::Orbit Ocean::orbit_m(double z_m) const {
   if (sea_ || amplitude_m_ == 0.0) return {};
   const DepthDecay decay = depthDecay(k_rad_m_, depth_m_, bottomReflection_, z_m);
