@@ -1,10 +1,15 @@
 // Frames per second of the renderer and the video writers on the paper's system: render
-// only, + readback, + PNG sequence, + MP4 encode, at 1280x720 and 1920x1080, with and
-// without 4x MSAA, for the plain layout and the report layout (3-D view plus PLplot
-// panels; "render" is not separable there and shows "-"). Frames come from the real simulation (statics, then the dynamics
-// sampled at 30 frames/s from t = 120 s). Prints a table; `--samples DIR` also writes a
+// only, + readback, + PNG sequence, + MP4 encode as `render` and `run` do it (VideoRecorder:
+// the encoder on its own thread while the next frame is drawn), and + MP4 encoded on the
+// drawing thread after each frame ("serial", the way before the encoder had a thread), at
+// 1280x720 and 1920x1080, with and without 4x MSAA, for the plain layout and the report
+// layout (3-D view plus PLplot panels; "render" is not separable there and shows "-").
+// Frames come from the real simulation (statics, then the dynamics sampled at 30 frames/s
+// from t = 120 s). Prints a table with the machine's load; `--samples DIR` also writes a
 // few PNG frames of each camera preset to look at.
 #include <fmt/core.h>
+
+#include <unistd.h>
 
 #include <chrono>
 #include <cstring>
@@ -20,6 +25,7 @@
 #include "render/gl.hpp"
 #include "render/render_settings.hpp"
 #include "render/video_recorder.hpp"
+#include "machine_load.hpp"
 #include "report/report_compositor.hpp"
 #include "video/mp4_encoder.hpp"
 #include "video/png_sequence_writer.hpp"
@@ -49,7 +55,7 @@ std::vector<Frame> simulateFrames(const Model& model, const StaticsResult& stati
   return frames;
 }
 
-enum class Stage { Draw, Readback, Png, Mp4 };
+enum class Stage { Draw, Readback, Png, Mp4, Mp4Serial };
 enum class Layout { Plain, Report };
 constexpr double kPanelFraction = 0.4;  // the scenes' default video.panel_fraction
 
@@ -78,6 +84,13 @@ double measure(const Model& model, const Frame& reference, const std::vector<Fra
         painter->render(frame);
       }
     }
+  } else if (stage == Stage::Mp4Serial) {
+    Mp4Settings settings;
+    settings.width = painter->width();
+    settings.height = painter->height();
+    Mp4Encoder encoder(scratch / "serial.mp4", settings);
+    for (const Frame& frame : frames) encoder.write(painter->render(frame));
+    encoder.finish();
   } else {
     RecorderOutputs outputs;
     if (stage == Stage::Png) outputs.pngDirectory = scratch / "frames";
@@ -120,7 +133,8 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "bench_render: the simulation produced no frames\n");
     return 1;
   }
-  const auto scratch = std::filesystem::temp_directory_path() / "buoysim_bench_render";
+  // One folder per process: benches run side by side on a shared machine.
+  const auto scratch = std::filesystem::temp_directory_path() / fmt::format("buoysim_bench_render_{}", ::getpid());
   std::filesystem::create_directories(scratch);
   if (argc > 2 && std::strcmp(argv[1], "--samples") == 0) {
     writeSamples(model, statics.frame, frames, argv[2]);
@@ -130,8 +144,9 @@ int main(int argc, char** argv) {
   // `--only WxH` restricts the table to one size (quicker measurements while tuning).
   const std::string only = argc > 2 && std::strcmp(argv[1], "--only") == 0 ? argv[2] : "";
   fmt::print("frames/s over {} frames of the paper scene (t = 120 s on, 30 fps)\n", frames.size());
-  fmt::print("{:>10} {:>7} {:>5} {:>8} {:>10} {:>8} {:>8}\n", "size", "layout", "msaa", "render", "+readback", "+png",
-             "+mp4");
+  fmt::print("load {} at the start\n", bench::loadAverageText());
+  fmt::print("{:>10} {:>7} {:>5} {:>8} {:>10} {:>8} {:>8} {:>12}\n", "size", "layout", "msaa", "render", "+readback",
+             "+png", "+mp4", "+mp4 serial");
   for (const auto& [width, height] : {std::pair{1280, 720}, {1920, 1080}}) {
     if (!only.empty() && only != fmt::format("{}x{}", width, height)) continue;
     for (const auto& [layout, msaa] : {std::pair{Layout::Plain, 4}, {Layout::Plain, 0}, {Layout::Report, 4}}) {
@@ -141,17 +156,19 @@ int main(int argc, char** argv) {
       picture.msaa = msaa;
       fmt::print("{:>10} {:>7} {:>5}", fmt::format("{}x{}", width, height),
                  layout == Layout::Plain ? "plain" : "report", msaa);
-      for (const Stage stage : {Stage::Draw, Stage::Readback, Stage::Png, Stage::Mp4}) {
+      for (const Stage stage : {Stage::Draw, Stage::Readback, Stage::Png, Stage::Mp4, Stage::Mp4Serial}) {
         const double framesPerSecond = measure(model, statics.frame, frames, picture, layout, stage, scratch);
+        const int columnWidth = stage == Stage::Mp4Serial ? 12 : stage == Stage::Readback ? 10 : 8;
         if (framesPerSecond < 0.0)
-          fmt::print(" {:>8}", "-");
+          fmt::print(" {:>{}}", "-", columnWidth);
         else
-          fmt::print(" {:>8.1f}", framesPerSecond);
+          fmt::print(" {:>{}.1f}", framesPerSecond, columnWidth);
         std::fflush(stdout);
       }
       fmt::print("\n");
     }
   }
+  fmt::print("load {} at the end\n", bench::loadAverageText());
   std::filesystem::remove_all(scratch);
   return 0;
 }

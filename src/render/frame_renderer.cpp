@@ -373,13 +373,19 @@ void FrameRenderer::draw(const Frame& frame) {
   g.hud.bindFont(kFontUnit);
   g.overlayBatch.draw();
   glDisable(GL_BLEND);
+  glFlush();
   throwOnGlError("frame drawing");
 }
 
-const RgbaImage& FrameRenderer::render(const Frame& frame) {
-  draw(frame);  // makes the context current
+const RgbaImage& FrameRenderer::picture() {
+  gpu_->context.makeCurrent();
   gpu_->target.readInto(image_);
   return image_;
+}
+
+const RgbaImage& FrameRenderer::render(const Frame& frame) {
+  draw(frame);
+  return picture();
 }
 
 }  // namespace buoysim

@@ -51,10 +51,13 @@ class FrameRenderer final : public FramePainter {
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
-  // Renders a frame; the picture stays valid until the next call.
+  // Renders a frame (draw, then picture); the picture stays valid until the next call.
   const RgbaImage& render(const Frame& frame) override;
-  // Draws without reading the picture back (benchmarks of the GL work alone).
+  // Draws the frame and hands it to llvmpipe's rasterizer threads (glFlush), which go on
+  // while the caller does other work (the report's panels, benchmarks of the GL work alone).
   void draw(const Frame& frame);
+  // The frame drawn last, read back (once the rasterizer is done); valid until the next call.
+  const RgbaImage& picture();
 
   int width() const override;
   int height() const override;

@@ -15,7 +15,7 @@ VideoRecorder::VideoRecorder(FramePainter& painter, const RecorderOutputs& outpu
     Mp4Settings settings = outputs.mp4Settings;
     settings.width = painter.width();
     settings.height = painter.height();
-    mp4_ = std::make_unique<Mp4Encoder>(outputs.mp4, settings);
+    mp4_ = std::make_unique<Mp4EncoderThread>(outputs.mp4, settings);
   }
   if (!outputs.pngDirectory.empty()) {
     png_ = std::make_unique<PngSequenceWriter>(outputs.pngDirectory, outputs.pngThreads);

@@ -1,6 +1,8 @@
 // The frame loop of `render` and `run`: each Frame is painted once and handed to the
-// MP4 encoder and/or the PNG sequence. A stop request (Ctrl-C) is honoured after the
-// current frame has been written, and finish() then still closes a valid, shorter MP4.
+// MP4 encoder, which converts and compresses it on a thread of its own while the next frame
+// is drawn (video/mp4_encoder_thread), and/or to the PNG sequence. A stop request (Ctrl-C)
+// is honoured after the current frame has been handed over, and finish() then still
+// encodes every frame handed over and closes a valid, shorter MP4.
 #pragma once
 
 #include <chrono>
@@ -11,7 +13,7 @@
 
 #include "core/frame.hpp"
 #include "render/frame_painter.hpp"
-#include "video/mp4_encoder.hpp"
+#include "video/mp4_encoder_thread.hpp"
 #include "video/png_sequence_writer.hpp"
 
 namespace buoysim {
@@ -27,7 +29,7 @@ struct RecordingSummary {
   int frames = 0;
   bool interrupted = false;
   double wallTime_s = 0.0;   // from the recorder's creation to finish(), simulation included
-  double renderTime_s = 0.0;  // spent drawing, reading back and encoding (and draining at the end)
+  double renderTime_s = 0.0;  // spent drawing, reading back and handing over (and encoding what is queued at the end)
   double framesPerSecond() const { return renderTime_s > 0.0 ? frames / renderTime_s : 0.0; }
 };
 
@@ -45,7 +47,7 @@ class VideoRecorder {
 
  private:
   FramePainter& painter_;
-  std::unique_ptr<Mp4Encoder> mp4_;
+  std::unique_ptr<Mp4EncoderThread> mp4_;
   std::unique_ptr<PngSequenceWriter> png_;
   std::function<bool()> stopRequested_;
   std::function<void(int)> onFrame_;

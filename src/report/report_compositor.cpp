@@ -66,11 +66,8 @@ ReportCompositor::ReportCompositor(const Model& model, const RenderSettings& fra
       image_(split_.view_px + split_.panels_px, split_.height_px) {}
 
 const RgbaImage& ReportCompositor::render(const Frame& frame) {
-  const RgbaImage& view = view_.render(frame);
-  for (int row = 0; row < image_.height; ++row)
-    std::memcpy(image_.pixels.data() + row * image_.rowBytes(), view.pixels.data() + row * view.rowBytes(),
-                view.rowBytes());
-
+  // The panels are drawn on this thread while llvmpipe's threads rasterize the 3-D view.
+  view_.draw(frame);
   along_m_ = planeCoordinates(plane_, frame.nodeX_m, frame.nodeY_m).along_m;
   envelope_.include(along_m_, frame.nodeZ_m);
   ReportPanelFrame panelFrame;
@@ -92,9 +89,14 @@ const RgbaImage& ReportCompositor::render(const Frame& frame) {
   plan.anchorX_m = plane_.anchorX_m;
   plan.anchorY_m = plane_.anchorY_m;
   if (!preview_.empty()) panelFrame.plan = &plan;
-  const std::size_t viewBytes = view.rowBytes();
+  const std::size_t viewBytes = static_cast<std::size_t>(split_.view_px) * 4;
   panels_.draw(panelFrame, std::span<std::uint8_t>(image_.pixels).subspan(viewBytes),
                static_cast<int>(image_.rowBytes()), PixelLayout::Rgba8);
+
+  const RgbaImage& view = view_.picture();
+  for (int row = 0; row < image_.height; ++row)
+    std::memcpy(image_.pixels.data() + row * image_.rowBytes(), view.pixels.data() + row * view.rowBytes(),
+                view.rowBytes());
   return image_;
 }
 

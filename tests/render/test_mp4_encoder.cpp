@@ -1,14 +1,19 @@
 // An MP4 of N frames read back with libavformat/libavcodec: N frames, N / fps seconds, the
-// right size, H.264 yuv420p tagged BT.709, moov first; invalid sizes are refused.
+// right size, H.264 yuv420p tagged BT.709, moov first; invalid sizes are refused. The encoder
+// on its own thread (Mp4EncoderThread) writes the same bytes as on the caller's, and fails
+// and cleans up as it does.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "file_size_limit.hpp"
 #include "mp4_probe.hpp"
 #include "video/mp4_encoder.hpp"
+#include "video/mp4_encoder_thread.hpp"
 
 namespace buoysim {
 namespace {
@@ -73,15 +78,20 @@ TEST(Mp4Encoder, NonIntegerFrameRateKeepsTheDuration) {
 }
 
 // Without finish() the encoder belongs to a run that failed: its video is not committed.
-TEST(Mp4Encoder, DestroyedWithoutFinishLeavesNoFile) {
-  const auto path = scratch("unfinished.mp4");
+template <class Encoder>
+void expectDestroyedWithoutFinishLeavesNoFile(const std::string& name) {
+  const auto path = scratch(name);
   {
-    Mp4Encoder encoder(path, {160, 90, 10.0, 23, "ultrafast", 1});
+    Encoder encoder(path, {160, 90, 10.0, 23, "ultrafast", 1});
     for (int i = 0; i < 7; ++i) encoder.write(testImage(160, 90, i));
     EXPECT_EQ(temporariesOf(path).size(), 1u) << "the frames go to a temporary file";
   }
   EXPECT_FALSE(std::filesystem::exists(path));
   EXPECT_TRUE(temporariesOf(path).empty());
+}
+
+TEST(Mp4Encoder, DestroyedWithoutFinishLeavesNoFile) {
+  expectDestroyedWithoutFinishLeavesNoFile<Mp4Encoder>("unfinished.mp4");
 }
 
 TEST(Mp4Encoder, FullDiskIsAnErrorAndLeavesNoFile) {
@@ -105,6 +115,87 @@ TEST(Mp4Encoder, OddSizeAndWrongFramesAreRefused) {
 
 TEST(Mp4Encoder, UnknownPresetIsAnError) {
   EXPECT_THROW(Mp4Encoder(scratch("preset.mp4"), {320, 180, 25.0, 23, "warp-speed", 1}), std::runtime_error);
+}
+
+std::string bytesOf(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+// The frames go to the encoder in the order written, through the same calls: the files are
+// the same bytes, with the thread ahead by one frame or by several.
+TEST(Mp4EncoderThread, WritesTheBytesOfTheEncoderOnTheCallersThread) {
+  constexpr int kFrames = 45, kWidth = 320, kHeight = 180;
+  const Mp4Settings settings{kWidth, kHeight, 30.0, 20, "veryfast", 1};
+  const auto serialPath = scratch("serial.mp4");
+  Mp4Encoder serial(serialPath, settings);
+  for (int i = 0; i < kFrames; ++i) serial.write(testImage(kWidth, kHeight, i));
+  serial.finish();
+  const std::string expected = bytesOf(serialPath);
+  ASSERT_GT(expected.size(), 1000u);
+  for (const std::size_t maxQueued : {std::size_t{1}, std::size_t{2}, std::size_t{8}}) {
+    const auto path = scratch("threaded.mp4");
+    Mp4EncoderThread threaded(path, settings, maxQueued);
+    for (int i = 0; i < kFrames; ++i) threaded.write(testImage(kWidth, kHeight, i));
+    EXPECT_FALSE(std::filesystem::exists(path)) << "the final name appears only when complete";
+    threaded.finish();
+    EXPECT_TRUE(bytesOf(path) == expected) << "with " << maxQueued << " frames queued";
+    EXPECT_TRUE(temporariesOf(path).empty());
+  }
+}
+
+// Stopped with frames still queued: they are dropped with the temporary file.
+TEST(Mp4EncoderThread, DestroyedWithoutFinishLeavesNoFile) {
+  expectDestroyedWithoutFinishLeavesNoFile<Mp4EncoderThread>("threaded_unfinished.mp4");
+}
+
+// Noise, which lossless H.264 cannot shrink much: the first frames fill the muxer's buffer,
+// so that the file is written (and the disk found full) while frames are still coming.
+RgbaImage noiseImage(int width, int height, int index) {
+  RgbaImage image(width, height);
+  std::uint32_t state = 2654435761u * static_cast<std::uint32_t>(index + 1);
+  for (std::uint8_t& byte : image.pixels) {
+    state = state * 1664525u + 1013904223u;  // Numerical Recipes' LCG
+    byte = static_cast<std::uint8_t>(state >> 24);
+  }
+  return image;
+}
+
+// The thread's error (a write of the muxer's buffer while the frames come) comes back to the
+// caller from a later write, with its message, and the temporary file goes.
+TEST(Mp4EncoderThread, FullDiskIsAnErrorAndLeavesNoFile) {
+  const auto path = scratch("threaded_full.mp4");
+  const std::string outcome = test::outcomeUnderFileSizeLimit(4096, "File too large", [&] {
+    Mp4EncoderThread encoder(path, {320, 180, 10.0, 0, "ultrafast", 1});
+    for (int i = 0; i < 30; ++i) encoder.write(noiseImage(320, 180, i));
+    throw std::runtime_error("every frame was taken: the disk was not found full");
+  });
+  EXPECT_EQ(outcome, "the expected error");
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_TRUE(temporariesOf(path).empty()) << "the failed encoder left its temporary file";
+}
+
+// A frame the thread finds wrong is an error of the next write, or of finish when no write
+// follows (finish encodes every frame handed over first).
+TEST(Mp4EncoderThread, WrongFrameIsAnErrorOfALaterCall) {
+  const auto path = scratch("threaded_mismatch.mp4");
+  {
+    Mp4EncoderThread encoder(path, {320, 180, 25.0, 23, "ultrafast", 1});
+    encoder.write(testImage(320, 180, 0));
+    encoder.write(testImage(160, 90, 1));
+    EXPECT_THROW(encoder.finish(), std::runtime_error);
+  }
+  {
+    Mp4EncoderThread encoder(path, {320, 180, 25.0, 23, "ultrafast", 1});
+    encoder.write(testImage(160, 90, 0));
+    const auto writeOnThenFinish = [&] {
+      for (int i = 1; i < 10; ++i) encoder.write(testImage(320, 180, i));
+      encoder.finish();
+    };
+    EXPECT_THROW(writeOnThenFinish(), std::runtime_error);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_TRUE(temporariesOf(path).empty());
 }
 
 }  // namespace
