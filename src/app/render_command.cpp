@@ -53,6 +53,7 @@ int renderScene(const SceneOptions& sceneOptions, const VideoOptions& videoOptio
     const study::VideoResult video = study::renderSimulatedWindow(start, times_s, outputs, rendererOptions, control);
     if (video.run.status == RunStatus::Failed)
       fmt::print(stderr, "buoysim: simulation failed: {}\n", video.run.failure);
+    printInMemorySimulation(video.run);
     printVideoSummary(scene, outputs, video.painter, video.recording);
     return exitCodeFor(video.run);
   }

@@ -59,7 +59,6 @@ int renderExternalRun(const SceneOptions& sceneOptions, const VideoOptions& vide
   ExternalRun run = loadExternalRun(sceneOptions, videoOptions, external);
   SceneDef& scene = run.scene;
   const std::vector<double> times_s = study::recordedVideoTimes(scene.video, run.frames);
-  study::fitTensionScaleTo(scene.video, run.frames);
   const Model model(scene.model);
   const std::filesystem::path outputDir = outputDirFor(sceneOptions, scene);
   study::claimOutputDir(outputDir, sceneOptions.force);

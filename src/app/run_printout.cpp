@@ -63,6 +63,25 @@ void printCycleMaxima(const nlohmann::json& fairlead) {
              maxima.size(), period_s, fairlead["mean_cycle_maximum_N"].get<double>(), *lowest, *highest);
 }
 
+// The simulation's own speed (without the drawing and encoding beside it: study/consumer_clock).
+void printSimulationSpeed(double wall_s, double realTimeFactor) {
+  fmt::print("  simulation: {:.2f} s wall, {:.0f}x real time\n", wall_s, realTimeFactor);
+}
+
+// The rope's colour bar and what it holds: "0-2.5 kN, ...".
+void printColourScale(const study::VideoColourScale& scale) {
+  const auto kN = [](double force_N) { return kilonewtonsFromNewtons(force_N); };
+  const std::string range = fmt::format("{:g}-{:g} kN", kN(scale.range.min_N), kN(scale.range.max_N));
+  const std::string largest = kilonewtonsText(scale.largestTension_N);
+  if (!scale.fromScene) {
+    fmt::print("  colour bar: {}, the round number at or above the video's largest tension, {}\n", range, largest);
+    return;
+  }
+  const bool saturates = scale.largestTension_N > scale.range.max_N;
+  fmt::print("  colour bar: {}, the scene's (video.tension_min_N, tension_max_N); the video's largest tension {}{}\n",
+             range, largest, saturates ? ", above the bar: the rope saturates there" : "");
+}
+
 }  // namespace
 
 void printStatics(const SceneDef& scene, const Model& model, const StaticsResult& statics) {
@@ -92,10 +111,10 @@ void printStatics(const SceneDef& scene, const Model& model, const StaticsResult
 
 void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir) {
   const auto& run = summary["run"];
-  fmt::print("run '{}': {} at t = {:.2f} s, {} steps ({} rejected), {:.2f} s wall, {:.0f}x real time ({})\n",
-             scene.name, run["status"].get<std::string>(), run["end_time_s"].get<double>(),
-             run["accepted_steps"].get<long>(), run["rejected_steps"].get<long>(), run["wall_time_s"].get<double>(),
-             run["real_time_factor"].get<double>(), run["integrator"].get<std::string>());
+  fmt::print("run '{}': {} at t = {:.2f} s, {} steps ({} rejected, {})\n", scene.name,
+             run["status"].get<std::string>(), run["end_time_s"].get<double>(), run["accepted_steps"].get<long>(),
+             run["rejected_steps"].get<long>(), run["integrator"].get<std::string>());
+  printSimulationSpeed(run["wall_time_s"].get<double>(), run["real_time_factor"].get<double>());
   // Why a run stopped goes to stderr too, where pipelines and logs look for it.
   const std::string status = run["status"].get<std::string>();
   if (status == toString(RunStatus::Failed))
@@ -133,17 +152,23 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
   fmt::print("wrote {}/timeseries.csv, nodes.csv, summary.json\n", outputDir.string());
 }
 
+void printInMemorySimulation(const SimulationResult& run) {
+  fmt::print("simulated in memory for the video to t = {:.2f} s, {} steps ({} rejected)\n", run.endTime_s,
+             run.integrator.acceptedSteps, run.integrator.rejectedSteps);
+  printSimulationSpeed(run.wallTime_s, run.wallTime_s > 0.0 ? run.endTime_s / run.wallTime_s : 0.0);
+}
+
 void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const study::Painter& painter,
                        const RecordingSummary& summary) {
   const std::string layout =
       scene.video.layout == VideoLayout::Report
           ? fmt::format(", report layout: 3-D view {}x{} + panels", painter.view->width(), painter.view->height())
           : std::string();
-  fmt::print("rendered {} frames ({}x{}{}, {}x MSAA, {:g} fps = {:.1f} s of video): {:.1f} s drawing and encoding "
-             "({:.1f} frames/s), {:.1f} s wall with the simulation\n",
-             summary.frames, painter.painter->width(), painter.painter->height(), layout, painter.view->samples(),
-             scene.video.fps, summary.frames / scene.video.fps, summary.renderTime_s, summary.framesPerSecond(),
-             summary.wallTime_s);
+  fmt::print("rendered {} frames ({}x{}{}, {}x MSAA, {:g} fps = {:.1f} s of video)\n", summary.frames,
+             painter.painter->width(), painter.painter->height(), layout, painter.view->samples(), scene.video.fps,
+             summary.frames / scene.video.fps);
+  fmt::print("  drawing and encoding: {:.1f} s, {:.1f} frames/s\n", summary.renderTime_s, summary.framesPerSecond());
+  printColourScale(painter.colourScale);
   if (summary.interrupted) fmt::print("  interrupted: the video stops early but is complete and playable\n");
   if (!outputs.mp4.empty()) fmt::print("wrote {}\n", outputs.mp4.string());
   if (!outputs.pngDirectory.empty()) fmt::print("wrote {}/frame_*.png\n", outputs.pngDirectory.string());

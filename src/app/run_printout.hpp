@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/model/model.hpp"
+#include "core/simulation.hpp"
 #include "core/statics/statics.hpp"
 #include "render/video_recorder.hpp"
 #include "scene/scene_def.hpp"
@@ -21,7 +22,12 @@ void printStatics(const SceneDef& scene, const Model& model, const StaticsResult
 // largest displacement.
 void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const std::filesystem::path& outputDir);
 
-// The frames drawn, their size and speed, and the files written.
+// The simulation `render` runs in memory for its video: how far, and its own wall time and
+// real-time factor (without the drawing).
+void printInMemorySimulation(const SimulationResult& run);
+
+// The frames drawn, their size, the speed of drawing and encoding, the colour bar, and the
+// files written.
 void printVideoSummary(const SceneDef& scene, const RecorderOutputs& outputs, const study::Painter& painter,
                        const RecordingSummary& summary);
 

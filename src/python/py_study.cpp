@@ -131,7 +131,6 @@ py::dict render(const py::object& what, const std::string& path, const py::objec
     scene.simulation = run.scene.scene.simulation;  // as run (its duration)
     const py::gil_scoped_release released;
     const std::vector<double> times_s = study::recordedVideoTimes(scene.video, run.frames);
-    study::fitTensionScaleTo(scene.video, run.frames);
     outputs.mp4Settings = study::recorderOutputsFor(scene, {}).mp4Settings;
     const Model model(scene.model);
     video.emplace(study::renderRecordedFrames(scene, model, run.frames, times_s, outputs, options, control));

@@ -34,10 +34,9 @@ std::vector<double> TensionScale::ticks_N(int targetCount) const {
   return ticks;
 }
 
-TensionScale TensionScale::automatic(double referenceMaxTension_N) {
-  const double target = std::max(1.5 * referenceMaxTension_N, 10.0);
-  const double step = niceStep(target, 5);
-  return {0.0, std::ceil(target / step) * step};
+TensionScale TensionScale::covering(double largestTension_N) {
+  constexpr double kSmallestTop_N = 10.0;
+  return {0.0, roundNumberAtLeast(std::max(largestTension_N, kSmallestTop_N), true)};
 }
 
 }  // namespace buoysim

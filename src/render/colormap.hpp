@@ -19,9 +19,10 @@ struct TensionScale {
   // Round tick values (1, 2 or 5 x 10^k N) inside [min_N, max_N], about `targetCount` of them.
   std::vector<double> ticks_N(int targetCount = 5) const;
 
-  // From 0 to a round value above the reference's largest tension with head-room for the
-  // dynamics (the waves add to the static tension).
-  static TensionScale automatic(double referenceMaxTension_N);
+  // From 0 to the smallest round number (1, 2, 2.5 or 5 x 10^k N, roundNumberAtLeast) at or
+  // above the largest tension to be shown, and at least 10 N (a slack line still gets a bar):
+  // no tension drawn passes the top of the bar, and the bar's top is the next round number.
+  static TensionScale covering(double largestTension_N);
 };
 
 }  // namespace buoysim

@@ -233,7 +233,7 @@ FrameRenderer::FrameRenderer(const Model& model, const RenderSettings& settings,
     scale_ = *settings.tensionScale;
   } else {
     const auto& tensions = reference.elementTension_N;
-    scale_ = TensionScale::automatic(tensions.empty() ? 0.0 : *std::max_element(tensions.begin(), tensions.end()));
+    scale_ = TensionScale::covering(tensions.empty() ? 0.0 : *std::max_element(tensions.begin(), tensions.end()));
   }
   gpu_ = std::make_unique<Gpu>(model, settings, bounds_, surface_, scale_, options);
   image_ = RgbaImage(gpu_->target.width(), gpu_->target.height());

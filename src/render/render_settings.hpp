@@ -30,8 +30,8 @@ struct RenderSettings {
   int width_px = 1280;  // made even and at least 16 (evenPixels)
   int height_px = 720;
   int msaa = 4;         // samples; 0 or 1 = off
-  // The colour bar's tensions; none: from 0 to a round value above the reference frame's
-  // largest tension (TensionScale::automatic).
+  // The colour bar's tensions (a video's: study/video_colour_scale); none: covering the
+  // reference frame's largest tension (TensionScale::covering).
   std::optional<TensionScale> tensionScale;
   CameraSettings camera;
 };

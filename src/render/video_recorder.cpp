@@ -1,5 +1,6 @@
 #include "render/video_recorder.hpp"
 
+#include <chrono>
 #include <system_error>
 
 namespace buoysim {
@@ -8,8 +9,7 @@ VideoRecorder::VideoRecorder(FramePainter& painter, const RecorderOutputs& outpu
                              std::function<bool()> stopRequested, std::function<void(int)> onFrame)
     : painter_(painter),
       stopRequested_(std::move(stopRequested)),
-      onFrame_(std::move(onFrame)),
-      start_(std::chrono::steady_clock::now()) {
+      onFrame_(std::move(onFrame)) {
   if (!outputs.mp4.empty()) {
     std::filesystem::create_directories(outputs.mp4.parent_path().empty() ? "." : outputs.mp4.parent_path());
     Mp4Settings settings = outputs.mp4Settings;
@@ -43,9 +43,7 @@ RecordingSummary VideoRecorder::finish() {
   const auto begin = std::chrono::steady_clock::now();
   if (mp4_) mp4_->finish();
   if (png_) png_->finish();
-  const auto end = std::chrono::steady_clock::now();
-  summary_.renderTime_s += std::chrono::duration<double>(end - begin).count();
-  summary_.wallTime_s = std::chrono::duration<double>(end - start_).count();
+  summary_.renderTime_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return summary_;
 }
 

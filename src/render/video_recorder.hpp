@@ -5,7 +5,6 @@
 // encodes every frame handed over and closes a valid, shorter MP4.
 #pragma once
 
-#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -28,8 +27,10 @@ struct RecorderOutputs {
 struct RecordingSummary {
   int frames = 0;
   bool interrupted = false;
-  double wallTime_s = 0.0;   // from the recorder's creation to finish(), simulation included
-  double renderTime_s = 0.0;  // spent drawing, reading back and handing over (and encoding what is queued at the end)
+  // Spent in addFrame (drawing, reading back, handing over to the encoder, waiting for it when
+  // it is behind) and in finish (encoding what is still queued): the wall time of drawing
+  // and encoding, without the simulation between frames.
+  double renderTime_s = 0.0;
   double framesPerSecond() const { return renderTime_s > 0.0 ? frames / renderTime_s : 0.0; }
 };
 
@@ -52,7 +53,6 @@ class VideoRecorder {
   std::function<bool()> stopRequested_;
   std::function<void(int)> onFrame_;
   RecordingSummary summary_;
-  std::chrono::steady_clock::time_point start_;
   bool finished_ = false;
 };
 

@@ -20,7 +20,9 @@ constexpr double kMinTensionSpan_kN = 0.1;  // a nearly constant trace still get
 ReportPreview::ReportPreview(MooringSite site) : site_(site), frames_(TimeWindow{}, true) {}
 
 void ReportPreview::add(const Frame& frame) {
-  if (!frame.nodeX_m.empty()) frames_.add(frame);
+  if (frame.nodeX_m.empty()) return;
+  frames_.add(frame);
+  for (const double tension_N : frame.elementTension_N) largestTension_N_ = std::max(largestTension_N_, tension_N);
 }
 
 ProfilePlane ReportPreview::plane() const {

@@ -2,6 +2,7 @@
 // window before any frame is drawn, keeping only what the pictures must know in advance —
 // where the buoy goes (the extremes of its track, which the camera frames, and its watch
 // circle, which the plan view draws on the water and the report's plan inset shows), the
+// largest tension of any element (which the rope's colour scale must hold), the
 // top-tension trace of the whole window (drawn muted ahead of the cursor) and the extents
 // that fix the report panels' axes, so that they stay still for the whole video — and the
 // vertical plane the profile panel is drawn in: through the anchor and the buoy's mean
@@ -30,8 +31,8 @@ class ReportPreview {
   // site: the anchor, and the heading for a buoy on its vertical (mooringSiteOf).
   explicit ReportPreview(MooringSite site = {});
 
-  // Keeps the frame's node positions and appends its top tension to the trace (a frame
-  // without nodes is passed over).
+  // Keeps the frame's node positions, appends its top tension to the trace and widens the
+  // largest tension by its elements' (a frame without nodes is passed over).
   void add(const Frame& frame);
 
   const std::vector<double>& time_s() const { return frames_.time_s(); }
@@ -45,6 +46,8 @@ class ReportPreview {
   AxisRange along_m() const;
   // The trace's tensions with 10 % of their span either side (at least 0.05 kN).
   AxisRange tension_kN() const;
+  // The largest tension of any element in any frame (0 before any frame).
+  double largestTension_N() const { return largestTension_N_; }
   // The plan inset's extents: every node of every frame and the anchor, east (Y) and
   // north (X), with 8 % of the larger span either side.
   AxisRange planEast_m() const;
@@ -64,6 +67,7 @@ class ReportPreview {
   // Every node of every frame: s needs the plane, which the mean fixes only at the end (a
   // minute of video is about a megabyte).
   FrameTrack frames_;
+  double largestTension_N_ = 0.0;
 };
 
 // Simulates from start through the frame times and gathers the preview. Stops early, with

@@ -25,7 +25,7 @@ struct VideoDef {
   std::string preset = "veryfast";  // x264 preset
   std::string title;          // overlay title; empty = the scene's name
   double tension_min_N = 0.0;  // colour bar bottom, N
-  double tension_max_N = 0.0;  // colour bar top, N; <= tension_min_N = automatic (0 to ~1.5 x static maximum)
+  double tension_max_N = 0.0;  // colour bar top, N; <= tension_min_N = automatic (study/video_colour_scale)
   VideoLayout layout = VideoLayout::Plain;
   double panel_fraction = 0.4;  // report layout: the share of the width given to the panels
 };

@@ -23,6 +23,7 @@ add_library(buoysim_study STATIC
   sweep_file.cpp
   sweep_grid.cpp
   sweep_runner.cpp
+  video_colour_scale.cpp
   video_painter.cpp
   video_window.cpp
   vtk_export.cpp

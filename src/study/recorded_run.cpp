@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analysis/time_cursor.hpp"
+#include "study/consumer_clock.hpp"
 #include "study/run_driver.hpp"
 
 namespace buoysim::study {
@@ -25,18 +26,22 @@ RecordedRun recordRun(const RunStart& start, const std::string& scenePath, const
   }
 
   ProgressReport progress(control.progress, "simulate", scene.simulation.duration_s, "x real time");
+  ConsumerClock consumersClock;
   const FrameSink sink = [&](const Frame& frame) {
     recorder.record(frame);
-    const bool keepGoing = std::all_of(sinks.begin(), sinks.end(), [&frame](const FrameSink& consumer) {
-      return consumer(frame);
+    const bool keepGoing = consumersClock.timed([&] {
+      return std::all_of(sinks.begin(), sinks.end(), [&frame](const FrameSink& consumer) { return consumer(frame); });
     });
     progress.update(frame.time_s);
     return !control.stepStops() && keepGoing;
   };
   RecordedRun run;
   run.result = driveRun(start, times_s, sink);
+  consumersClock.takeOffFrom(run.result);
   progress.finish();
-  run.summary = recorder.finish(start.statics, run.result, adjustments);
+  nlohmann::json entries = nlohmann::json::object();
+  for (const FrameConsumer& consumer : consumers) entries.update(consumer.summaryEntries);
+  run.summary = recorder.finish(start.statics, run.result, adjustments, entries);
   const TensionWindowStatistics& window = recorder.statistics();
   run.top_N = window.top_N;
   run.anchor_N = window.anchor_N;

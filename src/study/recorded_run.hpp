@@ -24,6 +24,8 @@ namespace buoysim::study {
 struct FrameConsumer {
   std::vector<double> times_s;  // sorted
   FrameSink sink;
+  // Top-level entries it adds to the run's summary.json (a video's colour scale); none: {}.
+  nlohmann::json summaryEntries = nlohmann::json::object();
 };
 
 // A consumer of every frame of the scene's output grid.
@@ -45,7 +47,9 @@ struct RecordedRun {
 // analysis/time_window's tolerance of an earlier one's, or of the grid's, gets that frame:
 // mergedFrameTimes); control's stop is asked after each
 // sample, its progress told the simulated time ("simulate", x real time). The windows
-// --duration moved go into the summary.
+// --duration moved and the consumers' summaryEntries go into the summary. The run's wall
+// time is the simulation's and the recorder's, without the time spent in the consumers
+// (study/consumer_clock).
 RecordedRun recordRun(const RunStart& start, const std::string& scenePath, const std::filesystem::path& outputDir,
                       std::span<const FrameConsumer> consumers, const RunControl& control,
                       std::span<const WindowAdjustment> adjustments = {});

@@ -234,7 +234,7 @@ void RunRecorder::writeRows(const Frame& frame) {
 }
 
 nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run,
-                                   std::span<const WindowAdjustment> adjustments) {
+                                   std::span<const WindowAdjustment> adjustments, const nlohmann::json& entries) {
   if (timeseries_) {
     timeseries_->commit();
     nodes_->commit();
@@ -278,6 +278,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
     summary["sinker"] = sinkerJson(sinker_->motion(rest.nodeX_m.back(), rest.nodeY_m.back()));
   }
   addAdjustmentsTo(summary, adjustments);
+  summary.update(entries);
   if (!outputDir_.empty()) writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
   return summary;
 }

@@ -64,10 +64,12 @@ class RunRecorder {
 
   // The FrameSink body: writes the frame if it lies on the output grid.
   void record(const Frame& frame);
-  // Commits the CSVs and writes summary.json (with the windows --duration moved); returns the
-  // summary (also without an output folder, which writes nothing).
+  // Commits the CSVs and writes summary.json (with the windows --duration moved, and the
+  // top-level entries given, e.g. a video's colour scale); returns the summary (also without
+  // an output folder, which writes nothing).
   nlohmann::json finish(const StaticsResult& statics, const SimulationResult& run,
-                        std::span<const WindowAdjustment> adjustments = {});
+                        std::span<const WindowAdjustment> adjustments = {},
+                        const nlohmann::json& entries = nlohmann::json::object());
 
   const TensionWindowStatistics& statistics() const { return window_; }
   TensionExtremes extremes() const;

@@ -15,7 +15,9 @@ Painter makePainter(const SceneDef& scene, const Model& model, const Frame& refe
   options.watchCircle = preview.watchCircle();
   options.fairleadTop = options.fairleadTop || model.prescribedTop();  // a fairlead marker, no buoy
   Painter result;
-  const RenderSettings settings = study::renderSettingsFor(scene);
+  RenderSettings settings = study::renderSettingsFor(scene);
+  result.colourScale = videoColourScale(settings.tensionScale, preview.largestTension_N());
+  settings.tensionScale = result.colourScale.range;
   if (scene.video.layout == VideoLayout::Report) {
     auto compositor = std::make_unique<ReportCompositor>(model, settings, scene.video.panel_fraction, title,
                                                          reference, std::move(preview), options);

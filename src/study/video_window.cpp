@@ -3,14 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <iterator>
 
-#include "analysis/round_numbers.hpp"
 #include "analysis/run_analysis.hpp"
 #include "analysis/time_window.hpp"
 #include "report/report_preview.hpp"
 #include "runs/external_run.hpp"
+#include "study/consumer_clock.hpp"
 #include "study/run_driver.hpp"
 #include "study/render_settings_from_scene.hpp"
 #include "study/usage_error.hpp"
@@ -39,8 +38,12 @@ VideoResult renderSimulatedWindow(const RunStart& start, const std::vector<doubl
   VideoRecorder recorder(
       *video.painter.painter, outputs, [&control] { return control.stepStops(); },
       [&progress](int written) { progress.update(written); });
-  video.run = driveRun(start, times_s, [&recorder](const Frame& frame) { return recorder.addFrame(frame); },
-                       RunLength::ThroughLastTime);
+  ConsumerClock drawingClock;
+  video.run = driveRun(
+      start, times_s,
+      [&](const Frame& frame) { return drawingClock.timed([&] { return recorder.addFrame(frame); }); },
+      RunLength::ThroughLastTime);
+  drawingClock.takeOffFrom(video.run);
   video.recording = recorder.finish();
   progress.finish();
   return video;
@@ -54,7 +57,8 @@ VideoOfRun::VideoOfRun(const RunStart& start, std::vector<double> times_s, const
       recorder_(*painter_.painter, outputs, [control] { return control.stopAsked(); }) {}
 
 FrameConsumer VideoOfRun::consumer() {
-  return {times_s_, [this](const Frame& frame) { return recorder_.addFrame(frame); }};
+  return {times_s_, [this](const Frame& frame) { return recorder_.addFrame(frame); },
+          {{"video_colour_scale", videoColourScaleJson(painter_.colourScale)}}};
 }
 
 VideoResult VideoOfRun::finish(const SimulationResult& run) {
@@ -84,15 +88,6 @@ std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<
                                  "which was recorded from {} s to {} s",
                                  video.start_s, video.duration_s, first_s, last_s));
   return times_s;
-}
-
-void fitTensionScaleTo(VideoDef& video, const std::vector<Frame>& frames) {
-  if (video.tension_max_N > video.tension_min_N) return;
-  double largest_N = 0.0;
-  for (const Frame& frame : frames)
-    for (const double tension_N : frame.elementTension_N) largest_N = std::max(largest_N, tension_N);
-  video.tension_min_N = 0.0;
-  video.tension_max_N = roundNumberAtLeast(std::max(1.05 * largest_N, 10.0), true);
 }
 
 VideoResult renderRecordedFrames(const SceneDef& scene, const Model& model, const std::vector<Frame>& frames,

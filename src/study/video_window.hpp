@@ -29,13 +29,15 @@ struct VideoResult {
 };
 
 // `render SCENE`: simulates through the last of times_s (videoFrameTimes) and draws each,
-// its progress in frames ("render", frames/s).
+// its progress in frames ("render", frames/s); the result's run has the simulation's own wall
+// time, without the drawing (study/consumer_clock).
 VideoResult renderSimulatedWindow(const RunStart& start, const std::vector<double>& times_s,
                                   const RecorderOutputs& outputs, const RendererOptions& options,
                                   const RunControl& control);
 
 // `run SCENE`: the video window drawn from the frames of a recorded run (study/recorded_run),
-// as one of its consumers.
+// as one of its consumers, which adds its colour scale to the run's summary.json
+// ("video_colour_scale": study/video_colour_scale).
 class VideoOfRun {
  public:
   VideoOfRun(const RunStart& start, std::vector<double> times_s, const RecorderOutputs& outputs,
@@ -57,10 +59,6 @@ std::vector<double> simulatedVideoTimes(const SceneDef& scene);
 // The video's times within a recording (the frames' first to last time); throws UsageError
 // when the video window holds none of them.
 std::vector<double> recordedVideoTimes(const VideoDef& video, const std::vector<Frame>& frames);
-
-// A colour bar over the whole recorded run when the scene leaves it automatic (a simulation
-// knows only its statics; a recording knows all its tensions).
-void fitTensionScaleTo(VideoDef& video, const std::vector<Frame>& frames);
 
 // `render --nodes`, `render --moordyn`, buoysim.render(run): draws frameAt(frames, t) for t in
 // times_s, its progress in frames.

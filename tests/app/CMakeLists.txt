@@ -21,12 +21,13 @@ add_dependencies(test_cli buoysim)
 # Longer runs of the real binary, kept out of test_cli because CI runs test_cli under the
 # sanitizers too, where these would spend minutes in OSMesa, x264 and fsync: a rendered
 # video stopped by a signal and read back with FFmpeg, videos whose run fails on a full
-# disk or is shortened by --duration, and a sweep of 400 runs.
+# disk or is shortened by --duration, the video's colour bar, and a sweep of 400 runs.
 pkg_check_modules(APP_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 buoysim_add_test(test_cli_video test_interrupted_render.cpp test_failed_video.cpp test_shortened_video.cpp
-  test_render_external.cpp
+  test_render_external.cpp test_video_colour_scale.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/mp4_probe.cpp)
-target_link_libraries(test_cli_video PRIVATE buoysim_process_runner PkgConfig::APP_TEST_FFMPEG)
+target_link_libraries(test_cli_video PRIVATE buoysim_process_runner PkgConfig::APP_TEST_FFMPEG buoysim_plot
+                      nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(test_cli_video buoysim)
 
 buoysim_add_test(test_cli_load test_sweep_load.cpp)

@@ -1,9 +1,11 @@
 // The one stop/progress/failure protocol of study's runs (study/run_control, run_driver,
 // recorded_run, parallel_runs): a stop callback asked once per sample, a progress sink told
-// each task, and a consumer's exception handled alike in a run alone and on the pool.
+// each task, and a consumer's exception handled alike in a run alone and on the pool; a
+// run's wall time without its consumers'.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,6 +59,34 @@ TEST(RunControl, AConsumersExceptionStopsTheRunAndReachesTheCaller) {
   SinkLog progress;
   EXPECT_THROW(recordRun(start, "scenes/paper.yaml", {}, failing, RunControl({}, {}, &progress)), std::runtime_error);
   EXPECT_EQ(progress.events, (std::vector<std::string>{"begin simulate 2 x real time", "end stopped"}));
+}
+
+// A run's wall time is the simulation's own (and its recorder's): what its consumers take
+// beside it, as a video's drawing and encoding does, is not counted (study/consumer_clock).
+// A consumer that holds every sample 2 ms: the run's wall time and the consumer's together
+// fit in the wall time of the whole call. Counted in, the consumer's 40 ms would be there
+// twice and pass the call's time, whatever the machine's speed.
+TEST(RunControl, TheRunsWallTimeLeavesOutItsConsumers) {
+  using Clock = std::chrono::steady_clock;
+  const SceneDef scene = shortScene();
+  const RunStart start(scene);
+  double consumer_s = 0.0;
+  const std::vector<FrameConsumer> slow{onOutputGrid(scene, [&consumer_s](const Frame&) {
+    const auto begin = Clock::now();
+    while (Clock::now() - begin < std::chrono::milliseconds(2)) {
+    }
+    consumer_s += std::chrono::duration<double>(Clock::now() - begin).count();
+    return true;
+  })};
+  const auto begin = Clock::now();
+  const RecordedRun run = recordRun(start, "scenes/paper.yaml", {}, slow, {});
+  const double call_s = std::chrono::duration<double>(Clock::now() - begin).count();
+  ASSERT_EQ(run.result.status, RunStatus::Completed);
+  EXPECT_GE(consumer_s, 0.021 * 2 - 1e-9) << "21 samples";
+  EXPECT_GT(run.result.wallTime_s, 0.0);
+  EXPECT_LE(run.result.wallTime_s + consumer_s, call_s);
+  EXPECT_EQ(run.summary["run"]["wall_time_s"], run.result.wallTime_s);
+  EXPECT_EQ(run.summary["run"]["real_time_factor"], 2.0 / run.result.wallTime_s);
 }
 
 // On the pool a job that throws (here its statics, refused by the gate) fails with the

@@ -1,8 +1,10 @@
 // `buoysim run --layout report` as a user meets it: the real binary writes an MP4 of the
-// requested size whose frames hold the 3-D view and the panels, and says so.
+// requested size whose frames hold the 3-D view and the panels, and says so, with the
+// simulation's speed and the video's on lines of their own.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <regex>
 #include <string>
 
 #include "mp4_probe.hpp"
@@ -19,6 +21,14 @@ TEST(ReportVideo, RunWritesAnMp4OfTheRequestedSizeWithTheLayout) {
        "--set", "line.elements=12", "--set", "simulation.analysis_start_s=0"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_NE(result.out.find("rendered 6 frames (640x360, report layout: 3-D view 384x360 + panels"), std::string::npos)
+      << result.out;
+  // The simulation's own speed and the video's each on a line of its own.
+  const std::regex simulation(R"(\n  simulation: [0-9.]+ s wall, [0-9]+x real time\n)");
+  const std::regex video(R"(\n  drawing and encoding: [0-9.]+ s, [0-9.]+ frames/s\n)");
+  EXPECT_TRUE(std::regex_search(result.out, simulation)) << result.out;
+  EXPECT_TRUE(std::regex_search(result.out, video)) << result.out;
+  const std::regex run(R"(\nrun 'paper': completed at t = 20.00 s, [0-9]+ steps \([0-9]+ rejected, bdf2\)\n)");
+  EXPECT_TRUE(std::regex_search(result.out, run))
       << result.out;
   test::expectOurMp4(test::probeMp4(dir / "paper.mp4"), {640, 360, 6, 6.0});
   EXPECT_TRUE(std::filesystem::exists(dir / "timeseries.csv"));  // `run` still writes what simulate writes
