@@ -8,7 +8,7 @@ target_link_libraries(bench_simulation PRIVATE buoysim_core buoysim_scene buoysi
 set_target_properties(bench_simulation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Renderer and video writers, frames/s, with the encoder on its own thread and without
-# (`bench_render`, `--only 1280x720`, `--samples DIR`).
+# (`bench_render`, `--only 1280x720`, `--layout report`, `--frames N`, `--samples DIR`).
 add_executable(bench_render bench_render.cpp machine_load.cpp)
 target_link_libraries(bench_render PRIVATE buoysim_render buoysim_report buoysim_options)
 set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -11,8 +11,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -125,9 +126,26 @@ void writeSamples(const Model& model, const Frame& reference, const std::vector<
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `--only WxH` and `--layout plain|report` restrict the table (quicker measurements while
+  // tuning); `--frames N` draws N frames (default 90) a measurement; `--samples DIR` writes
+  // sample frames instead.
+  std::string only, onlyLayout, samples;
+  int frameCount = 90;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string option = argv[i], value = argv[i + 1];
+    if (option == "--only") only = value;
+    else if (option == "--layout") onlyLayout = value;
+    else if (option == "--frames") frameCount = std::max(1, std::atoi(value.c_str()));
+    else if (option == "--samples") samples = value;
+    else {
+      fmt::print(stderr, "bench_render: unknown option {} (--only WxH, --layout plain|report, --frames N, --samples DIR)\n",
+                 option);
+      return 2;
+    }
+  }
+  if (!samples.empty()) frameCount = 30;
   const Model model(paperModelDef());
   const StaticsResult statics = solveStatics(model);
-  const int frameCount = argc > 2 && std::strcmp(argv[1], "--samples") == 0 ? 30 : 90;
   const std::vector<Frame> frames = simulateFrames(model, statics, 120.0, frameCount);
   if (frames.empty()) {
     fmt::print(stderr, "bench_render: the simulation produced no frames\n");
@@ -136,13 +154,11 @@ int main(int argc, char** argv) {
   // One folder per process: benches run side by side on a shared machine.
   const auto scratch = std::filesystem::temp_directory_path() / fmt::format("buoysim_bench_render_{}", ::getpid());
   std::filesystem::create_directories(scratch);
-  if (argc > 2 && std::strcmp(argv[1], "--samples") == 0) {
-    writeSamples(model, statics.frame, frames, argv[2]);
-    fmt::print("sample frames written to {}\n", argv[2]);
+  if (!samples.empty()) {
+    writeSamples(model, statics.frame, frames, samples);
+    fmt::print("sample frames written to {}\n", samples);
     return 0;
   }
-  // `--only WxH` restricts the table to one size (quicker measurements while tuning).
-  const std::string only = argc > 2 && std::strcmp(argv[1], "--only") == 0 ? argv[2] : "";
   fmt::print("frames/s over {} frames of the paper scene (t = 120 s on, 30 fps)\n", frames.size());
   fmt::print("load {} at the start\n", bench::loadAverageText());
   fmt::print("{:>10} {:>7} {:>5} {:>8} {:>10} {:>8} {:>8} {:>12}\n", "size", "layout", "msaa", "render", "+readback",
@@ -150,6 +166,7 @@ int main(int argc, char** argv) {
   for (const auto& [width, height] : {std::pair{1280, 720}, {1920, 1080}}) {
     if (!only.empty() && only != fmt::format("{}x{}", width, height)) continue;
     for (const auto& [layout, msaa] : {std::pair{Layout::Plain, 4}, {Layout::Plain, 0}, {Layout::Report, 4}}) {
+      if (!onlyLayout.empty() && onlyLayout != (layout == Layout::Plain ? "plain" : "report")) continue;
       RenderSettings picture;
       picture.width_px = width;
       picture.height_px = height;
