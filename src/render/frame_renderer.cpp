@@ -252,7 +252,7 @@ FrameRenderer::FrameRenderer(const Model& model, const RenderSettings& settings,
     scale_ = *settings.tensionScale;
   } else {
     const auto& tensions = reference.elementTension_N;
-    scale_ = TensionScale::automatic(tensions.empty() ? 0.0 : *std::max_element(tensions.begin(), tensions.end()));
+    scale_ = TensionScale::covering(tensions.empty() ? 0.0 : *std::max_element(tensions.begin(), tensions.end()));
   }
   gpu_ = std::make_unique<Gpu>(settings, bounds_, surface_, scale_, options, followSize_m(model, reference, surface_));
   image_ = RgbaImage(gpu_->target.width(), gpu_->target.height());
@@ -421,13 +421,19 @@ void FrameRenderer::draw(const Frame& frame) {
   g.hud.bindFont(kFontUnit);
   g.overlayBatch.draw();
   glDisable(GL_BLEND);
+  glFlush();
   throwOnGlError("frame drawing");
 }
 
-const RgbaImage& FrameRenderer::render(const Frame& frame) {
-  draw(frame);  // makes the context current
+const RgbaImage& FrameRenderer::picture() {
+  gpu_->context.makeCurrent();
   gpu_->target.readInto(image_);
   return image_;
+}
+
+const RgbaImage& FrameRenderer::render(const Frame& frame) {
+  draw(frame);
+  return picture();
 }
 
 }  // namespace buoysim

@@ -279,7 +279,7 @@ void RunRecorder::writeRows(const Frame& frame) {
 }
 
 nlohmann::json RunRecorder::finish(const StaticsResult& statics, const SimulationResult& run,
-                                   std::span<const WindowAdjustment> adjustments) {
+                                   std::span<const WindowAdjustment> adjustments, const nlohmann::json& entries) {
   if (timeseries_) {
     timeseries_->commit();
     nodes_->commit();
@@ -324,6 +324,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
   }
   if (spar_) summary["spar"] = sparJson(spar_->motion(scene_.simulation.output_dt_s, scene_.analysis.storm_duration_s));
   addAdjustmentsTo(summary, adjustments);
+  summary.update(entries);
   if (!outputDir_.empty()) writeFileAtomically(outputDir_ / "summary.json", summary.dump(2) + "\n");
   return summary;
 }
