@@ -19,6 +19,8 @@ out vec3 lit;             // in the air
 out float underwaterPath_m;
 out vec3 waterTint;       // under water: lit * waterTint + waterAdded
 out vec3 waterAdded;
+out vec3 surfacePass;     // what the surface lets through (1 - Fresnel), hill-shaded: object.frag
+out vec3 surfaceGlint;    // and what it reflects, for a path under water found per fragment
 void main() {
   vec3 p = position_m;
   float depthBelow = surfaceY(p.xz) - p.y;
@@ -28,6 +30,8 @@ void main() {
   bool eyeUnder = orthographic == 0 && eyePosition_m.y < surfaceY(eyePosition_m.xz);
   vec4 surface = vec4(0.0);  // surfaceOptics where the ray crosses the surface
   float shading = 1.0;
+  surfacePass = vec3(1.0);
+  surfaceGlint = vec3(0.0);
   if (sideView == 1) {
     // The side view is a diagram: its colours stay true at depth (only a light tint).
     underwaterPath_m = depthBelow;
@@ -49,8 +53,10 @@ void main() {
       shading = hillShading(n);
     }
     vec3 transmitted = exp(-max(underwaterPath_m, 0.0) * kWaterExtinction);
-    waterTint = transmitted * shading * (1.0 - surface.a);
-    waterAdded = kWaterBody * (1.0 - transmitted) * shading * (1.0 - surface.a) + surface.rgb;
+    surfacePass = vec3(shading * (1.0 - surface.a));
+    surfaceGlint = surface.rgb;
+    waterTint = transmitted * surfacePass;
+    waterAdded = kWaterBody * (1.0 - transmitted) * surfacePass + surfaceGlint;
   }
   worldPosition = p;
   gl_Position = clipFromWorld * vec4(p, 1.0);

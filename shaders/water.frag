@@ -1,24 +1,34 @@
 #version 330 core
-// The sea surface, per fragment: the normal from the swell's (water.vert) and the wind
-// ripples' slopes, the sky's reflection by Fresnel's law and the sun's glint, over what
-// lies beneath along the view ray (the seabed fading into the water's own colour).
-// Submerged objects are drawn afterwards and apply the same optics themselves (object.vert).
+// The sea surface, per fragment: the normal from the swell's slopes (at water.vert's level
+// of a pixel's footprint) and the wind ripples', the sky's reflection by Fresnel's law and the sun's glint, over what
+// lies beneath along the view ray (the seabed fading into the water's own colour), and the
+// foam on it. Submerged objects are drawn afterwards and apply the same optics themselves
+// (object.vert, object.frag).
 #include "common.glsl"
 in vec3 worldPosition;
-in vec2 swellSlope;
-in float swellVariance;
+in float swellLevel;
+in float footprint;
+in float whitecap;
 in vec2 seabedXz;
 in vec3 seabedLit;
 in vec3 veil;
+uniform float farMeanSquare;   // the patch's mean squared slope (its top mip level)
 out vec4 fragColour;
 void main() {
   vec3 p = worldPosition;
+  // The swell's mean slopes over the pixel, and the variance of those it cannot show; beyond
+  // the patch its statistics alone.
+  vec2 uv = patchUv(p.xz);
+  float weight = patchFade(uv);
+  vec4 swell = textureLod(surfacePatch, uv, swellLevel);
+  vec2 swellSlope = swell.yz * weight;
+  float swellVariance = max(mix(farMeanSquare, swell.w, weight) - dot(swellSlope, swellSlope), 0.0) + unresolvedVariance;
   // The wind's ripples (wind_ripples.hpp): mipmapped, their slopes average out with
   // distance and their variance remains, as roughness (LEAN mapping).
   vec4 ripples = rippleRange * texture(ripplePattern, p.xz / rippleTile_m);
   vec2 windSlope = 2.0 * ripples.xy - rippleRange;
-  vec2 slope = kSlopeGain * swellSlope + windSlope;
-  // Only resolved swell is exaggerated (kSlopeGain); as roughness it counts as it is, so
+  vec2 slope = slopeGain * swellSlope + windSlope;
+  // Only resolved swell is exaggerated (slopeGain); as roughness it counts as it is, so
   // the sea does not darken where the patch's waves give way to its statistics.
   float variance = swellVariance + max(rippleRange * ripples.w - dot(windSlope, windSlope), 0.0);
   vec3 n = normalize(vec3(-slope.x, 1.0, -slope.y));
@@ -30,5 +40,7 @@ void main() {
   }
   vec3 beneath = seabedColour(seabedXz, seabedLit) + veil;
   vec4 surface = surfaceOptics(ray, n, sqrt(variance));
-  fragColour = vec4(beneath * (1.0 - surface.a) + surface.rgb, 1.0);
+  vec3 water = beneath * (1.0 - surface.a) + surface.rgb;
+  float foam = foamShown(p.xz, foamCoverAt(p.xz, whitecap), footprint);
+  fragColour = vec4(mix(water, foamLight(n), foam), 1.0);
 }

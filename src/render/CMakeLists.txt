@@ -10,6 +10,7 @@ add_library(buoysim_render STATIC
   gl_context.cpp
   gpu_mesh.cpp
   hud_overlay.cpp
+  lagrangian_surface.cpp
   overlay_batch.cpp
   primitive_meshes.cpp
   render_target.cpp
@@ -24,10 +25,15 @@ add_library(buoysim_render STATIC
   tube_mesh.cpp
   video_recorder.cpp
   water_mesh.cpp
+  water_rings.cpp
   watch_circle_marks.cpp
+  whitecap_foam.cpp
   wind_ripples.cpp
 )
 target_include_directories(buoysim_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# The waves' sums run in clones for AVX-512, AVX2 and baseline x86-64 that round alike
+# (core/sea/simd/instruction_clones.hpp): no fused multiply-adds.
+set_source_files_properties(lagrangian_surface.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # The source tree's shaders are the fallback when neither --shader-dir, BUOYSIM_SHADER_DIR
 # nor an installed copy is found.
 target_compile_definitions(buoysim_render PRIVATE BUOYSIM_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -103,16 +103,29 @@ CameraView CameraRig::orbit(const Eigen::Vector3f& target_m, double distance_m) 
   // swings the camera towards +X (counter-clockwise seen from above).
   const Eigen::Vector3f towardsEye(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
                                    std::cos(elevation) * std::cos(azimuth));
+  return lookingAt(target_m + static_cast<float>(distance_m) * towardsEye, target_m);
+}
+
+CameraView CameraRig::lookingAt(const Eigen::Vector3f& eye_m, const Eigen::Vector3f& target_m) const {
   CameraView view;
-  view.eye_m = target_m + static_cast<float>(distance_m) * towardsEye;
-  view.forward = -towardsEye;
-  view.right = view.forward.cross(Eigen::Vector3f::UnitY()).normalized();
+  view.eye_m = eye_m;
+  view.target_m = target_m;
+  view.forward = (target_m - eye_m).normalized();
+  const Eigen::Vector3f level = view.forward.cross(Eigen::Vector3f::UnitY());
+  // Looking straight down, the picture's right is the orbit's: towards its azimuth's +x.
+  const float azimuth = radians(def_.azimuth_deg);
+  view.right = level.norm() > 1e-6f ? level.normalized() : Eigen::Vector3f(std::cos(azimuth), 0.0f, -std::sin(azimuth));
   view.up = view.right.cross(view.forward);
   view.tanHalfFovY = std::tan(0.5f * radians(def_.fov_deg));
   view.aspect = aspect_;
   view.clipFromWorld = perspective(view.tanHalfFovY, aspect_, kNear_m, kFar_m) *
                        lookAt(view.eye_m, view.forward, view.right, view.up);
   return view;
+}
+
+CameraView CameraRig::raised(const CameraView& view, float eyeHeight_m) const {
+  if (view.orthographic || view.eye_m.y() >= eyeHeight_m) return view;
+  return lookingAt({view.eye_m.x(), eyeHeight_m, view.eye_m.z()}, view.target_m);
 }
 
 CameraView CameraRig::orthographicView(const Eigen::Vector3f& forward, const Eigen::Vector3f& right,

@@ -16,6 +16,7 @@ namespace buoysim {
 struct CameraView {
   Eigen::Matrix4f clipFromWorld = Eigen::Matrix4f::Identity();
   Eigen::Vector3f eye_m = Eigen::Vector3f::Zero();  // the orthographic views' eye sits at the near plane
+  Eigen::Vector3f target_m = Eigen::Vector3f::Zero();  // the point looked at (perspective)
   Eigen::Vector3f forward = -Eigen::Vector3f::UnitZ();
   Eigen::Vector3f right = Eigen::Vector3f::UnitX();
   Eigen::Vector3f up = Eigen::Vector3f::UnitY();
@@ -44,9 +45,13 @@ class CameraRig {
   CameraRig(const CameraSettings& camera, const SystemBounds& bounds, int width_px, int height_px, double buoyHeight_m);
   // The view of one frame; the follow preset orbits the buoy's centre.
   CameraView viewAt(const Eigen::Vector3f& buoyCentre_m) const;
+  // A perspective view with its eye lifted straight up to eyeHeight_m (when lower), still
+  // looking at its target: a low camera kept above a crest that passes under it.
+  CameraView raised(const CameraView& view, float eyeHeight_m) const;
 
  private:
   CameraView orbit(const Eigen::Vector3f& target_m, double distance_m) const;
+  CameraView lookingAt(const Eigen::Vector3f& eye_m, const Eigen::Vector3f& target_m) const;
   // An orthographic view along `forward` that fits the bounds' box into the free region.
   CameraView orthographicView(const Eigen::Vector3f& forward, const Eigen::Vector3f& right,
                               const Eigen::Vector3f& up) const;

@@ -23,6 +23,7 @@
 #include "render/system_mesh.hpp"
 #include "render/watch_circle_marks.hpp"
 #include "render/water_mesh.hpp"
+#include "render/water_rings.hpp"
 #include "render/wind_ripples.hpp"
 
 namespace buoysim {
@@ -30,14 +31,17 @@ namespace buoysim {
 namespace {
 
 // Texture units: 0 the font atlas, 1 the sea surface patch, 2 the seabed's sand, 3 the
-// wind ripples, 4 the background picture.
+// wind ripples, 4 the background picture, 5 the whitecaps' cover, 6 foam's texture.
 constexpr int kFontUnit = 0;
 constexpr int kSurfaceUnit = 1;
 constexpr int kSeabedUnit = 2;
 constexpr int kRippleUnit = 3;
 constexpr int kBackgroundUnit = 4;
+constexpr int kFoamCoverUnit = 5;
+constexpr int kFoamPatternUnit = 6;
 constexpr int kSeabedTexels = 256;
 constexpr int kRippleTexels = 64;
+constexpr int kFoamTexels = 256;
 // The sky and the sea are drawn at this fraction of the picture's size and scaled up: their
 // per-fragment optics are most of llvmpipe's work, and they vary smoothly.
 constexpr double kBackgroundScale = 0.4;
@@ -55,6 +59,26 @@ constexpr GLint kPatternFilter = GL_LINEAR_MIPMAP_NEAREST;
 // glitter lies on the sea beyond the system and the buoy is lit from the front left.
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.875f, 0.26f, -0.41f).normalized();
 const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view's water line
+// The swell's shading slopes are tilted until their r.m.s. reaches this (a slope that reads
+// at video resolution), by a factor of at most kMaxSlopeGain: a 1 m swell by some 3.5, a
+// storm's steeper sea not at all (its true slopes read), so the two look apart.
+constexpr double kReadableSlope = 0.15;
+constexpr double kMaxSlopeGain = 6.0;
+// A perspective eye stays this far above the sea: a follow camera above the sea under it
+// (low over a storm it would dip into a passing crest), a fixed one above the highest crest
+// (automatic framing at a low elevation can put it under the mean level).
+constexpr double kEyeClearance_m = 1.0;
+// The foam ring round a heaving hull: its strength at rest, and the speed of the hull
+// through the surface (its heave less the water's rise) that whips it up fully.
+constexpr double kHullFoamAtRest = 0.25;
+constexpr double kHullFoamSpeed_m_s = 1.2;
+// The relief fades out where the sea's significant crest (H_s / 2, a regular wave's a)
+// stands between kReliefFullPixels and kReliefGonePixels of the background picture above the
+// water around it: beyond, its outline would alias into steps.
+constexpr double kReliefFullPixels = 6.0;
+constexpr double kReliefGonePixels = 2.0;
+// The objects' test of crests between them and the eye samples the sea this often (texels).
+constexpr double kMarchTexels = 1.0;
 
 // The pixels covered by meshes' vertices (plus a margin for the anti-aliased edges), or
 // the whole picture if a vertex lies behind the camera. One box for all: on llvmpipe each
@@ -85,13 +109,44 @@ struct SkyVertex {
   float direction[3];
 };
 
+// Metres a pixel of a picture `height_px` tall spans facing the eye: x * distance + y.
+Eigen::Vector2f pixelFootprint(const CameraView& view, int height_px) {
+  const auto height = static_cast<float>(height_px);
+  return view.orthographic ? Eigen::Vector2f(0.0f, 2.0f * view.orthoHalfHeight_m / height)
+                           : Eigen::Vector2f(2.0f * view.tanHalfFovY / height, 0.0f);
+}
+
+// The waves' heading weighted by their energy (a^2), as world (x, z); +x for a calm sea.
+Eigen::Vector2f meanHeading(const SurfaceField& surface) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const SurfaceWave& wave : surface.waves) {
+    const Eigen::Vector2d k(wave.kx_rad_m, wave.ky_rad_m);
+    if (k.norm() > 0.0) sum += wave.amplitude_m * wave.amplitude_m * k.normalized();
+  }
+  if (sum.norm() == 0.0) return Eigen::Vector2f::UnitX();
+  return sum.normalized().cast<float>();
+}
+
+// Twice the r.m.s. elevation, 2 sqrt(sum a^2 / 2): H_s / 2 of an irregular sea, 1.4 a of a
+// regular wave (at least a decimetre).
+double significantCrest(const SurfaceField& surface) {
+  double m0_m2 = 0.0;
+  for (const SurfaceWave& wave : surface.waves) m0_m2 += 0.5 * wave.amplitude_m * wave.amplitude_m;
+  return std::max(2.0 * std::sqrt(m0_m2), 0.1);
+}
+
+// The foam ring's strength for a buoy moving through the surface at `speed_m_s`.
+float hullFoamStrength(double speed_m_s) {
+  return static_cast<float>(std::clamp(kHullFoamAtRest + std::abs(speed_m_s) / kHullFoamSpeed_m_s, 0.0, 1.0));
+}
+
 }  // namespace
 
 int evenPixels(int pixels) { return std::max(16, pixels - pixels % 2); }
 
 struct FrameRenderer::Gpu {
   Gpu(const Model& model, const RenderSettings& settings, const SystemBounds& bounds, const SurfaceField& surface,
-      const TensionScale& scale, const RendererOptions& options)
+      const TensionScale& scale, const RendererOptions& options, const Frame& reference)
       : shaderDirectory(findShaderDirectory(options.shaderDirectory)),
         sky(shaderDirectory, "sky.vert", "sky.frag"),
         water(shaderDirectory, "water.vert", "water.frag"),
@@ -103,7 +158,7 @@ struct FrameRenderer::Gpu {
                std::min(settings.msaa, context.maxSamples()), kBackgroundScale),
         skyMesh(sizeof(SkyVertex), {{2, offsetof(SkyVertex, ndc)}, {3, offsetof(SkyVertex, direction)}}),
         screenQuad(2 * sizeof(float), {{2, 0}}),
-        seaMesh(GpuMesh::forMeshVertices()),
+        seaMesh(sizeof(WaterVertex), {{3, 0}}),
         sectionMesh(GpuMesh::forMeshVertices()),
         solidMesh(GpuMesh::forMeshVertices()),
         ropeMesh(GpuMesh::forMeshVertices()),
@@ -116,11 +171,44 @@ struct FrameRenderer::Gpu {
         ripples(kRippleTexels, kRippleSlope, kRippleRange),
         surfaceTexture(patch.size(), GL_RGBA32F, GL_RGBA, GL_FLOAT, GL_CLAMP_TO_EDGE, GL_LINEAR_MIPMAP_LINEAR),
         rippleTexture(kRippleTexels, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_REPEAT, kPatternFilter),
-        rig(settings.camera, bounds, target.width(), target.height(), model.buoy.height_m) {
-    // The surface grid never changes: the shaders lift it to the patch's elevation.
-    MeshData grid;
-    waterMesh.build(grid);
-    seaMesh.upload(grid);
+        foamTexture(patch.size(), GL_R8, GL_RED, GL_UNSIGNED_BYTE, GL_CLAMP_TO_EDGE, GL_LINEAR_MIPMAP_LINEAR),
+        rig(settings.camera, bounds, target.width(), target.height(), model.buoy.height_m),
+        reliefScale(settings.seaRelief ? 1.0f : 0.0f),
+        slopeGain(static_cast<float>(
+            patch.resolvedSlopeVariance() > 0.0
+                ? std::clamp(kReadableSlope / std::sqrt(patch.resolvedSlopeVariance()), 1.0, kMaxSlopeGain)
+                : kMaxSlopeGain)),
+        foamAlong(meanHeading(surface)),
+        significantCrest_m(significantCrest(surface)) {
+    // The sea's mesh never changes: the shaders lift it to the patch's elevation (and a
+    // perspective view's rings move with its eye).
+    const CameraView reference_view = rig.viewAt(buoyCentre(model, reference));
+    WaterGrid grid;
+    if (reference_view.orthographic) {
+      waterMesh.build(grid);
+    } else {
+      const Eigen::Vector2d eye(reference_view.eye_m.x(), reference_view.eye_m.z());
+      const double side_m = patch.spacing_m() * (patch.size() - 1);
+      const Eigen::Vector2d far = (eye - patch.origin_m() - Eigen::Vector2d::Constant(0.5 * side_m)).cwiseAbs() +
+                                  Eigen::Vector2d::Constant(0.5 * side_m);
+      // A follow camera's eye goes where the buoy goes, anywhere over the system.
+      const bool follows = settings.camera.preset == ViewPreset::Follow;
+      const double roam_m = follows ? static_cast<double>(bounds.size_m().norm()) : 0.0;
+      rings.emplace(reference_view, patch.spacing_m(), far.norm() + roam_m, surface.amplitude_m,
+                    follows ? surface.amplitude_m : 0.0, 2.0 * reference_view.tanHalfFovY / target.backgroundHeight());
+      rings->build(grid);
+    }
+    seaMesh.upload(grid.vertices.data(), grid.vertices.size(), grid.indices);
+    glGenTextures(1, &foamPatternTexture);
+    glBindTexture(GL_TEXTURE_2D, foamPatternTexture);
+    const std::vector<std::uint8_t> foam = buoysim::foamTexture(kFoamTexels);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kFoamTexels, kFoamTexels, 0, GL_RED, GL_UNSIGNED_BYTE, foam.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kPatternFilter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     const float corners[] = {-1.0f, -1.0f, 1.0f, -1.0f, 1.0f, 1.0f, -1.0f, 1.0f};
     const std::uint32_t quad[] = {0, 1, 2, 0, 2, 3};
     screenQuad.upload(corners, 4, quad);
@@ -140,16 +228,20 @@ struct FrameRenderer::Gpu {
   ~Gpu() {
     context.makeCurrent();
     glDeleteTextures(1, &seabedTexture);
+    glDeleteTextures(1, &foamPatternTexture);
   }
 
-  // This frame's sea surface and wind ripples into their textures.
-  void uploadSea(double t_s) {
-    patch.sampleMipmapped(t_s, surfaceLevels);
-    surfaceTexture.upload(surfaceLevels, kSurfaceUnit);
+  // This frame's sea surface, foam and wind ripples into their textures.
+  void uploadSea(double t_s, const std::optional<SurfacePatch::Waterline>& waterline) {
+    patch.advance(t_s, waterline);
+    surfaceTexture.upload(patch.surfaceLevels(), kSurfaceUnit);
+    foamTexture.upload(patch.foamLevels(), kFoamCoverUnit);
     ripples.at(t_s, rippleLevels);
     rippleTexture.upload(rippleLevels, kRippleUnit);
     glActiveTexture(GL_TEXTURE0 + kSeabedUnit);
     glBindTexture(GL_TEXTURE_2D, seabedTexture);
+    glActiveTexture(GL_TEXTURE0 + kFoamPatternUnit);
+    glBindTexture(GL_TEXTURE_2D, foamPatternTexture);
   }
 
   // A screen-space grid from skyBottom (NDC) to the top; each vertex carries its view ray.
@@ -174,9 +266,18 @@ struct FrameRenderer::Gpu {
     skyMesh.upload(vertices.data(), vertices.size(), indices);
   }
 
+  // The distances from the eye out to which the relief is drawn in full, and beyond which
+  // not at all (common.glsl reliefWeight).
+  Eigen::Vector2f reliefReach(const CameraView& view) const {
+    if (view.orthographic) return {1e9f, 2e9f};
+    const double pixel_rad = 2.0 * view.tanHalfFovY / target.backgroundHeight();
+    return {static_cast<float>(significantCrest_m / (kReliefFullPixels * pixel_rad)),
+            static_cast<float>(significantCrest_m / (kReliefGonePixels * pixel_rad))};
+  }
+
   // Uniforms of common.glsl, the same for every scene program of a frame.
   void setShared(const ShaderProgram& program, const CameraView& view, double depth_m, const Eigen::Vector3f& anchor_m,
-                 float anchorShadow_m) const {
+                 float anchorShadow_m, const Eigen::Vector4f& hullFoam) const {
     program.use();
     program.set("clipFromWorld", view.clipFromWorld);
     program.set("eyePosition_m", view.eye_m);
@@ -196,6 +297,17 @@ struct FrameRenderer::Gpu {
     program.set("rippleTile_m", kRippleTile_m);
     program.set("anchorPosition_m", anchor_m);
     program.set("anchorShadow_m", anchorShadow_m);
+    program.set("reliefScale", reliefScale);
+    program.set("reliefReach_m", reliefReach(view));
+    program.set("crestTop_m", reliefScale * static_cast<float>(patch.highestElevation_m()) + 0.05f);
+    program.set("troughBottom_m", reliefScale * static_cast<float>(patch.lowestElevation_m()) - 0.05f);
+    program.set("slopeGain", slopeGain);
+    program.set("unresolvedVariance", static_cast<float>(patch.unresolvedSlopeVariance()));
+    program.set("foamCover", kFoamCoverUnit);
+    program.set("foamPattern", kFoamPatternUnit);
+    program.set("foamTile_m", kFoamTile_m);
+    program.set("foamAlong", foamAlong);
+    program.set("hullFoam", hullFoam);
   }
 
   GlContext context;  // first: everything below needs it current
@@ -208,13 +320,18 @@ struct FrameRenderer::Gpu {
   SurfacePatch patch;
   WaterMesh waterMesh;
   WindRipples ripples;
-  StreamedTexture surfaceTexture, rippleTexture;
+  StreamedTexture surfaceTexture, rippleTexture, foamTexture;
   CameraRig rig;
+  float reliefScale;
+  float slopeGain;
+  Eigen::Vector2f foamAlong;  // the waves' mean heading, world (x, z)
+  double significantCrest_m;
+  std::optional<WaterRings> rings;  // the perspective views' sea, round their eye
   GLuint seabedTexture = 0;
+  GLuint foamPatternTexture = 0;
   // Scratch, reused every frame.
   MeshData sectionData, surfaceLine, marks;
   SystemMeshes system;
-  std::vector<std::vector<float>> surfaceLevels;
   std::vector<std::vector<std::uint8_t>> rippleLevels;
 };
 
@@ -224,7 +341,8 @@ FrameRenderer::FrameRenderer(const Model& model, const RenderSettings& settings,
       title_(title),
       surface_(options.surface ? *options.surface : oceanSurface(model.ocean)),
       watchCircle_(options.watchCircle),
-      fairleadTop_(options.fairleadTop) {
+      fairleadTop_(options.fairleadTop),
+      follows_(settings.camera.preset == ViewPreset::Follow) {
   if (reference.nodeCount() < 2) throw RenderError("the reference frame has no rope nodes");
   std::vector<Eigen::Vector3f> extremes;
   for (const Vec3& bottom_m : options.buoyExtremes_m) extremes.push_back(worldPoint(bottom_m));
@@ -235,7 +353,7 @@ FrameRenderer::FrameRenderer(const Model& model, const RenderSettings& settings,
     const auto& tensions = reference.elementTension_N;
     scale_ = TensionScale::automatic(tensions.empty() ? 0.0 : *std::max_element(tensions.begin(), tensions.end()));
   }
-  gpu_ = std::make_unique<Gpu>(model, settings, bounds_, surface_, scale_, options);
+  gpu_ = std::make_unique<Gpu>(model, settings, bounds_, surface_, scale_, options, reference);
   image_ = RgbaImage(gpu_->target.width(), gpu_->target.height());
 }
 
@@ -246,7 +364,15 @@ int FrameRenderer::height() const { return gpu_->target.height(); }
 int FrameRenderer::samples() const { return gpu_->target.samples(); }
 const PixelRect& FrameRenderer::colourBar() const { return gpu_->hud.colourBar(); }
 
-CameraView FrameRenderer::viewOf(const Frame& frame) const { return gpu_->rig.viewAt(buoyCentre(model_, frame)); }
+CameraView FrameRenderer::viewOf(const Frame& frame) const {
+  const CameraView view = gpu_->rig.viewAt(buoyCentre(model_, frame));
+  if (view.orthographic) return view;
+  // The sea under the eye, in the simulation's reading (the drawn one stays within a few
+  // decimetres of it: lagrangian_surface.hpp).
+  const double below_m = follows_ ? surface_.elevation_m(view.eye_m.x(), view.eye_m.z(), frame.time_s)
+                                  : surface_.amplitude_m;
+  return gpu_->rig.raised(view, static_cast<float>(below_m + kEyeClearance_m));
+}
 
 void FrameRenderer::draw(const Frame& frame) {
   Gpu& g = *gpu_;
@@ -254,7 +380,22 @@ void FrameRenderer::draw(const Frame& frame) {
   const CameraView view = viewOf(frame);
   const double depth_m = model_.ocean.depth_m();
 
-  g.uploadSea(frame.time_s);
+  // The buoy's waterline: the drawn sea holds it on the simulated elevation, and churns a
+  // ring of foam round it as fast as the hull moves through the surface.
+  std::optional<SurfacePatch::Waterline> waterline;
+  Eigen::Vector4f hullFoam = Eigen::Vector4f::Zero();
+  if (!fairleadTop_ && frame.nodeCount() > 0) {
+    const double x_m = frame.nodeX_m[0], y_m = frame.nodeY_m.empty() ? 0.0 : frame.nodeY_m[0];
+    waterline = SurfacePatch::Waterline{x_m, y_m, frame.surfaceElevation_m};
+    constexpr double kDt_s = 0.05;
+    const double surfaceRise_m_s =
+        (surface_.elevation_m(x_m, y_m, frame.time_s + kDt_s) - surface_.elevation_m(x_m, y_m, frame.time_s - kDt_s)) /
+        (2.0 * kDt_s);
+    const double hullRise_m_s = frame.nodeVelocityZ_m_s.empty() ? surfaceRise_m_s : -frame.nodeVelocityZ_m_s[0];
+    hullFoam = {static_cast<float>(x_m), static_cast<float>(y_m), static_cast<float>(0.5 * model_.buoy.diameter_m),
+                hullFoamStrength(hullRise_m_s - surfaceRise_m_s)};
+  }
+  g.uploadSea(frame.time_s, waterline);
 
   // The system's meshes first: the seabed's anchor shadow follows the drawn anchor.
   const Eigen::Vector3f ropeMiddle = nodePosition(frame, frame.nodeCount() / 2);
@@ -275,7 +416,7 @@ void FrameRenderer::draw(const Frame& frame) {
   const float skyBottom = std::clamp(view.horizonNdcY() - 0.1f, -1.0f, 1.0f);
   if (skyBottom < 1.0f) {
     g.buildSky(view, skyBottom);
-    g.setShared(g.sky, view, depth_m, anchor, anchorShadow_m);
+    g.setShared(g.sky, view, depth_m, anchor, anchorShadow_m, hullFoam);
     g.skyMesh.draw();
   }
 
@@ -284,20 +425,24 @@ void FrameRenderer::draw(const Frame& frame) {
   if (view.section) {
     const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
     const float lowest_m = view.eye_m.y() - 1.05f * view.orthoHalfHeight_m;
-    g.waterMesh.buildSection(frame.time_s, depth_m, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m,
-                             lowest_m, -100.0f, g.sectionData);
-    g.setShared(g.section, view, depth_m, anchor, anchorShadow_m);
+    g.waterMesh.buildSection(depth_m, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m, lowest_m, -100.0f,
+                             g.sectionData);
+    g.setShared(g.section, view, depth_m, anchor, anchorShadow_m, hullFoam);
     g.sectionMesh.upload(g.sectionData);
     g.sectionMesh.draw();
   } else {
-    g.setShared(g.water, view, depth_m, anchor, anchorShadow_m);
-    const auto backgroundHeight = static_cast<float>(g.target.backgroundHeight());
-    g.water.set("pixelFootprint", view.orthographic
-                                      ? Eigen::Vector2f(0.0f, 2.0f * view.orthoHalfHeight_m / backgroundHeight)
-                                      : Eigen::Vector2f(2.0f * view.tanHalfFovY / backgroundHeight, 0.0f));
-    glEnable(GL_DEPTH_CLAMP);  // the grid's horizon ring lies beyond the far plane
+    g.setShared(g.water, view, depth_m, anchor, anchorShadow_m, hullFoam);
+    g.water.set("pixelFootprint", pixelFootprint(view, g.target.backgroundHeight()));
+    g.water.set("meshOrigin", g.rings ? Eigen::Vector2f(view.eye_m.x(), view.eye_m.z()) : Eigen::Vector2f::Zero());
+    g.water.set("farMeanSquare", g.patch.surfaceLevels().back()[3]);
+    // Nearer crests hide the water behind them; the horizon's ring lies beyond the far
+    // plane, clamped onto it.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_DEPTH_CLAMP);
     g.seaMesh.draw();
     glDisable(GL_DEPTH_CLAMP);
+    glDisable(GL_DEPTH_TEST);
   }
 
   // Foreground, anti-aliased: buoy, rope, clump, anchor (and the side view's water line).
@@ -305,8 +450,8 @@ void FrameRenderer::draw(const Frame& frame) {
   if (view.section) {
     const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
     const float lineThickness_m = 2.0f * view.metresPerPixel(ropeMiddle, g.target.height());
-    g.waterMesh.appendSurfaceLine(frame.time_s, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m,
-                                  lineThickness_m, -2.0f, kSurfaceLine, g.surfaceLine);
+    g.waterMesh.appendSurfaceLine(view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m, lineThickness_m, -2.0f,
+                                  kSurfaceLine, g.surfaceLine);
   }
   // The plan view's watch circle on the water.
   const bool planView = view.orthographic && !view.section;
@@ -331,7 +476,9 @@ void FrameRenderer::draw(const Frame& frame) {
   g.target.beginForeground(regions);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  g.setShared(g.object, view, depth_m, anchor, anchorShadow_m);
+  g.setShared(g.object, view, depth_m, anchor, anchorShadow_m, hullFoam);
+  g.object.set("pixelFootprint", pixelFootprint(view, g.target.height()));
+  g.object.set("marchStep_m", static_cast<float>(kMarchTexels * g.patch.spacing_m()));
   // (mesh, emission, shininess): lit solids; the rope mostly in its map colour; the lamp.
   const std::tuple<GpuMesh&, const MeshData&, float, float> layers[] = {
       {g.solidMesh, g.system.solids, 0.0f, 40.0f}, {g.ropeMesh, g.system.rope, 0.6f, 0.0f},

@@ -72,6 +72,7 @@ class FrameRenderer final : public FramePainter {
   SystemBounds bounds_;
   std::optional<WatchCircle> watchCircle_;
   bool fairleadTop_ = false;
+  bool follows_ = false;  // the follow preset: its eye rides the waves with the buoy
   std::unique_ptr<Gpu> gpu_;
   RgbaImage image_;
 };

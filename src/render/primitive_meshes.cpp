@@ -47,21 +47,6 @@ void appendCylinder(const Eigen::Vector3f& base_m, float radius_m, float height_
   appendDisc(base_m + Eigen::Vector3f(0.0f, height_m, 0.0f), radius_m, sides, Eigen::Vector3f::UnitY(), colour, mesh);
 }
 
-void appendRing(const Eigen::Vector3f& centre_m, float innerRadius_m, float outerRadius_m, int sides,
-                const Eigen::Vector4f& colour, MeshData& mesh) {
-  const std::uint32_t first = mesh.nextIndex();
-  for (int side = 0; side <= sides; ++side) {
-    const float angle = kTwoPi * static_cast<float>(side) / static_cast<float>(sides);
-    const Eigen::Vector3f radial(std::cos(angle), 0.0f, std::sin(angle));
-    mesh.addVertex(centre_m + innerRadius_m * radial, Eigen::Vector3f::UnitY(), colour);
-    mesh.addVertex(centre_m + outerRadius_m * radial, Eigen::Vector3f::UnitY(), colour);
-  }
-  for (std::uint32_t side = 0; side < static_cast<std::uint32_t>(sides); ++side) {
-    const std::uint32_t inner = first + 2 * side;
-    mesh.addQuad(inner, inner + 2, inner + 3, inner + 1);
-  }
-}
-
 void appendSphere(const Eigen::Vector3f& centre_m, float radius_m, int segments, const Eigen::Vector4f& colour,
                   MeshData& mesh) {
   const std::uint32_t first = mesh.nextIndex();

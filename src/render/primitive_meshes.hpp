@@ -11,9 +11,6 @@ namespace buoysim {
 // A vertical cylinder with flat caps, from base (centre of the bottom) up by height_m.
 void appendCylinder(const Eigen::Vector3f& base_m, float radius_m, float height_m, int sides,
                     const Eigen::Vector4f& colour, MeshData& mesh);
-// A flat horizontal ring (annulus) centred on centre_m, facing up.
-void appendRing(const Eigen::Vector3f& centre_m, float innerRadius_m, float outerRadius_m, int sides,
-                const Eigen::Vector4f& colour, MeshData& mesh);
 void appendSphere(const Eigen::Vector3f& centre_m, float radius_m, int segments, const Eigen::Vector4f& colour,
                   MeshData& mesh);
 // An axis-aligned box.

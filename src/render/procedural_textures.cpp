@@ -34,7 +34,51 @@ float tiledNoise(float u, float v, int cells, int octave) {
   return bottom + (top - bottom) * sy;
 }
 
+// Distance from (u, v) to the nearest of one jittered point per cell of a `cells` x `cells`
+// lattice over the unit square, tiled, in cell widths (Worley's cellular noise, F1).
+float tiledCells(float u, float v, int cells, int octave) {
+  const float x = u * static_cast<float>(cells), y = v * static_cast<float>(cells);
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  float nearest = 2.0f;
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      const int i = ((x0 + di) % cells + cells) % cells, j = ((y0 + dj) % cells + cells) % cells;
+      const float px = static_cast<float>(x0 + di) + latticeValue(i, j, octave);
+      const float py = static_cast<float>(y0 + dj) + latticeValue(i, j, octave + 1);
+      nearest = std::min(nearest, std::hypot(px - x, py - y));
+    }
+  }
+  return nearest;
+}
+
 }  // namespace
+
+std::vector<std::uint8_t> foamTexture(int size) {
+  const auto n = static_cast<std::size_t>(size);
+  std::vector<float> value(n * n);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const float u = (static_cast<float>(i) + 0.5f) / static_cast<float>(size);
+      const float v = (static_cast<float>(j) + 0.5f) / static_cast<float>(size);
+      // Patches (value noise, 3 m down to 0.2 m on a 12 m tile), laced with the rims of
+      // bubbles (cells some 0.4 m across: foam is thinnest in their middles).
+      float patches = 0.0f, weight = 0.4f;
+      for (int octave = 0; octave < 5; ++octave, weight *= 0.7f) patches += weight * tiledNoise(u, v, 4 << octave, 21 + octave);
+      const float bubbles = tiledCells(u, v, 30, 30);
+      value[j * n + i] = 0.7f * patches + 0.3f * (1.0f - bubbles);
+    }
+  }
+  // Ranks, so that a fraction c of the texels lies below c.
+  std::vector<std::size_t> order(n * n);
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&value](std::size_t a, std::size_t b) {
+    return value[a] < value[b] || (value[a] == value[b] && a < b);
+  });
+  std::vector<std::uint8_t> texels(n * n);
+  for (std::size_t rank = 0; rank < order.size(); ++rank)
+    texels[order[rank]] = static_cast<std::uint8_t>((255 * rank + order.size() / 2) / (order.size() - 1));
+  return texels;
+}
 
 std::vector<std::uint8_t> seabedTexture(int size) {
   std::vector<std::uint8_t> texels(static_cast<std::size_t>(size) * static_cast<std::size_t>(size));

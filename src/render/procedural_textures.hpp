@@ -22,4 +22,12 @@ std::vector<float> rippleSlopes(int size, float rmsSlope);
 // Its tile's side on the sea, metres: ripples of 0.4 to 4 m.
 inline constexpr float kRippleTile_m = 8.0f;
 
+// Foam's texture: per texel a threshold in [0, 1] (255 = 1), blobs and streaks of some
+// decimetres over patches of metres, spread evenly over its range (histogram-equalised), so
+// that the foam shown where the threshold lies below a cover c takes a fraction c of the
+// surface; size x size, a power of two >= 16.
+std::vector<std::uint8_t> foamTexture(int size);
+// Its tile's side on the sea, metres.
+inline constexpr float kFoamTile_m = 12.0f;
+
 }  // namespace buoysim

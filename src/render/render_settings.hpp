@@ -30,6 +30,10 @@ struct RenderSettings {
   int width_px = 1280;  // made even and at least 16 (evenPixels)
   int height_px = 720;
   int msaa = 4;         // samples; 0 or 1 = off
+  // The sea's relief: its mesh lifted to the drawn surface, so that crests hide what lies
+  // behind them and break the horizon. Off, the mesh lies at the mean level under the same
+  // shading, foam and waterlines (a comparison picture; frame_renderer.cpp).
+  bool seaRelief = true;
   // The colour bar's tensions; none: from 0 to a round value above the reference frame's
   // largest tension (TensionScale::automatic).
   std::optional<TensionScale> tensionScale;

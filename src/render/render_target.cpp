@@ -72,21 +72,25 @@ RenderTarget::RenderTarget(int width_px, int height_px, int samples, double back
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, backgroundColour_, 0);
+  backgroundDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, 1, backgroundWidth_, backgroundHeight_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, backgroundDepth_);
   checkComplete("background");
   throwOnGlError("render target creation");
 }
 
 RenderTarget::~RenderTarget() {
   const GLuint framebuffers[] = {drawFramebuffer_, resolveFramebuffer_, backgroundFramebuffer_};
-  const GLuint renderbuffers[] = {drawColour_, drawDepth_, resolveColour_};
+  const GLuint renderbuffers[] = {drawColour_, drawDepth_, resolveColour_, backgroundDepth_};
   glDeleteFramebuffers(3, framebuffers);
-  glDeleteRenderbuffers(3, renderbuffers);
+  glDeleteRenderbuffers(4, renderbuffers);
   glDeleteTextures(1, &backgroundColour_);
 }
 
 void RenderTarget::bindForBackground() const {
   glBindFramebuffer(GL_FRAMEBUFFER, backgroundFramebuffer_);
   glViewport(0, 0, backgroundWidth_, backgroundHeight_);
+  glDepthMask(GL_TRUE);
+  glClear(GL_DEPTH_BUFFER_BIT);
 }
 
 void RenderTarget::bindPicture() const {

@@ -35,7 +35,8 @@ class RenderTarget {
   int height() const { return height_; }
   int samples() const { return samples_; }
 
-  // Binds the small background picture (with its viewport).
+  // Binds the small background picture (with its viewport) and clears its depth: the sea's
+  // relief hides itself (its crests the water behind them).
   void bindForBackground() const;
   // The background picture, to draw scaled up into the picture (bound by bindPicture).
   GLuint backgroundTexture() const { return backgroundColour_; }
@@ -68,6 +69,7 @@ class RenderTarget {
   int backgroundHeight_;
   GLuint backgroundFramebuffer_ = 0;
   GLuint backgroundColour_ = 0;  // a texture
+  GLuint backgroundDepth_ = 0;
   RgbaImage bottomUp_;  // glReadPixels' row order
 };
 

@@ -15,7 +15,6 @@ const Eigen::Vector4f kHullYellow(0.96f, 0.74f, 0.10f, 1.0f);
 const Eigen::Vector4f kDarkGrey(0.16f, 0.17f, 0.19f, 1.0f);
 const Eigen::Vector4f kClumpSteel(0.30f, 0.31f, 0.33f, 1.0f);
 const Eigen::Vector4f kAnchorConcrete(0.86f, 0.84f, 0.79f, 1.0f);  // a fresh sinker block: it shows on the sand
-const Eigen::Vector4f kFoam(0.90f, 0.95f, 0.97f, 1.0f);
 const Eigen::Vector4f kLightOn(1.00f, 0.93f, 0.45f, 1.0f);
 const Eigen::Vector4f kLightOff(0.45f, 0.42f, 0.30f, 1.0f);
 constexpr int kTubeSides = 12;
@@ -23,18 +22,13 @@ constexpr int kHullSides = 40;
 // Drawn rope width in pixels of a 720-line picture (resolution independent in the frame).
 constexpr float kRopeRadiusPixels720 = 2.2f;
 
-// The buoy's hull, its waterline's foam, the mast and the lamp at node 0 of the frame.
+// The buoy's hull, the mast and the lamp at node 0 of the frame (the foam at its waterline
+// is the sea's: water.frag).
 void appendBuoy(const BuoyModel& buoy, const Frame& frame, const SystemLook& look, SystemMeshes& meshes) {
   const auto radius_m = static_cast<float>(0.5 * buoy.diameter_m);
   const auto height_m = static_cast<float>(buoy.height_m);
   const Eigen::Vector3f bottom = nodePosition(frame, 0);
   appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, meshes.solids);
-  // A collar of foam where the hull pierces the surface marks the waterline.
-  const float waterline_m = static_cast<float>(frame.surfaceElevation_m);
-  if (waterline_m > bottom.y() && waterline_m < bottom.y() + height_m) {
-    appendRing({bottom.x(), waterline_m + 0.02f, bottom.z()}, radius_m, 1.3f * radius_m + look.ropeRadius_m, kHullSides,
-               kFoam, meshes.solids);
-  }
   const Eigen::Vector3f top = bottom + Eigen::Vector3f(0.0f, height_m, 0.0f);
   const auto mast_m = static_cast<float>(buoy.mastHeight_m);
   if (mast_m > 0.0f) {

@@ -49,25 +49,34 @@ WaterMesh::WaterMesh(const SurfacePatch& patch, double dominantWavelength_m) : p
   }
 }
 
-void WaterMesh::build(MeshData& mesh) const {
-  mesh.clear();
+void WaterMesh::build(WaterGrid& grid) const {
+  grid.vertices.clear();
+  grid.indices.clear();
   const std::size_t columns = columnX_m_.size(), rows = rowZ_m_.size();
-  mesh.vertices.reserve(columns * rows);
-  for (const double z : rowZ_m_) {
-    for (const double x : columnX_m_) {
-      mesh.addVertex({static_cast<float>(x), 0.0f, static_cast<float>(z)}, Eigen::Vector3f::UnitY(), kWaterTint);
+  grid.vertices.reserve(columns * rows);
+  // A vertex's cell: the larger of its neighbours' spacings along either axis.
+  const auto spacing = [](const std::vector<double>& coordinates, std::size_t k) {
+    const double before = k > 0 ? coordinates[k] - coordinates[k - 1] : 0.0;
+    const double after = k + 1 < coordinates.size() ? coordinates[k + 1] - coordinates[k] : 0.0;
+    return std::max(before, after);
+  };
+  for (std::size_t j = 0; j < rows; ++j) {
+    for (std::size_t i = 0; i < columns; ++i) {
+      const double cell_m = std::max(spacing(columnX_m_, i), spacing(rowZ_m_, j));
+      grid.vertices.push_back({static_cast<float>(columnX_m_[i]), static_cast<float>(rowZ_m_[j]), static_cast<float>(cell_m)});
     }
   }
   const auto index = [columns](std::size_t i, std::size_t j) { return static_cast<std::uint32_t>(j * columns + i); };
   for (std::size_t j = 0; j + 1 < rows; ++j) {
     for (std::size_t i = 0; i + 1 < columns; ++i) {
-      mesh.addQuad(index(i, j), index(i, j + 1), index(i + 1, j + 1), index(i + 1, j));
+      grid.indices.insert(grid.indices.end(), {index(i, j), index(i, j + 1), index(i + 1, j + 1), index(i, j),
+                                               index(i + 1, j + 1), index(i + 1, j)});
     }
   }
 }
 
-void WaterMesh::buildSection(double t_s, double depth_m, double xMin_m, double xMax_m, double yMin_m,
-                             float behind_m, MeshData& mesh) const {
+void WaterMesh::buildSection(double depth_m, double xMin_m, double xMax_m, double yMin_m, float behind_m,
+                             MeshData& mesh) const {
   // Moderate cells, not a strip of slivers (PLATFORM.md): 64 columns by 8 rows.
   constexpr int kColumns = 64, kRows = 8;
   mesh.clear();
@@ -75,7 +84,7 @@ void WaterMesh::buildSection(double t_s, double depth_m, double xMin_m, double x
   const Eigen::Vector3f towardsViewer = Eigen::Vector3f::UnitZ();
   for (int i = 0; i <= kColumns; ++i) {
     const double x = xMin_m + (xMax_m - xMin_m) * i / kColumns;
-    const double top_m = patch_.elevation_m(x, 0.0, t_s);
+    const double top_m = patch_.drawnElevation_m(x, 0.0);
     for (int j = 0; j <= kRows; ++j) {
       const double y = top_m + (bottom_m - top_m) * j / kRows;
       mesh.addVertex({static_cast<float>(x), static_cast<float>(y), behind_m}, towardsViewer, kWaterTint);
@@ -89,14 +98,14 @@ void WaterMesh::buildSection(double t_s, double depth_m, double xMin_m, double x
   }
 }
 
-void WaterMesh::appendSurfaceLine(double t_s, double xMin_m, double xMax_m, float thickness_m, float front_m,
+void WaterMesh::appendSurfaceLine(double xMin_m, double xMax_m, float thickness_m, float front_m,
                                   const Eigen::Vector4f& colour, MeshData& mesh) const {
   constexpr int kSegments = 160;
   const std::uint32_t first = mesh.nextIndex();
   const Eigen::Vector3f towardsViewer = Eigen::Vector3f::UnitZ();
   for (int i = 0; i <= kSegments; ++i) {
     const double x_m = xMin_m + (xMax_m - xMin_m) * i / kSegments;
-    const auto x = static_cast<float>(x_m), y = static_cast<float>(patch_.elevation_m(x_m, 0.0, t_s));
+    const auto x = static_cast<float>(x_m), y = static_cast<float>(patch_.drawnElevation_m(x_m, 0.0));
     mesh.addVertex({x, y - 0.5f * thickness_m, front_m}, towardsViewer, colour);
     mesh.addVertex({x, y + 0.5f * thickness_m, front_m}, towardsViewer, colour);
   }

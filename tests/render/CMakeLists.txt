@@ -6,6 +6,7 @@ buoysim_add_test(test_render
   test_camera.cpp
   test_colormap.cpp
   test_frame_renderer.cpp
+  test_lagrangian_surface.cpp
   test_shader_errors.cpp
   test_system_bounds.cpp
   test_water_mesh.cpp

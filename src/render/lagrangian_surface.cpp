@@ -1,0 +1,189 @@
+#include "render/lagrangian_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/sea/simd/instruction_clones.hpp"
+
+namespace buoysim {
+
+namespace {
+
+// One row of labels, kBlock waves w: with A_w = a cos(rho), B_w = a sin(rho) of the row's
+// phase rho, a cos(psi) = A cos(kx X) - B sin(kx X) and a sin(psi) = A sin(kx X) + B cos(kx X),
+// added to the row's sums with the waves' weights: into eta and xi (X, Y), into d xi / d X0
+// (XX, XY, YY), as asked. Several waves a pass keep the row's sums in registers.
+constexpr int kBlock = 4;
+struct WaveBlock {
+  const float* cosX[kBlock];
+  const float* sinX[kBlock];
+  float a[kBlock], b[kBlock];
+  float weights[kBlock][5];  // xi X, xi Y, XX, XY, YY
+};
+
+template <bool kDisplacement, bool kStrain, int kWaves>
+BUOYSIM_CLONES void accumulateRow(int n, const WaveBlock& block, float* __restrict eta, float* __restrict xiX,
+                                  float* __restrict xiY, float* __restrict xx, float* __restrict xy,
+                                  float* __restrict yy) {
+  BUOYSIM_INDEPENDENT_ITERATIONS
+  for (int i = 0; i < n; ++i) {
+    float sumEta = 0.0f, sumX = 0.0f, sumY = 0.0f, sumXX = 0.0f, sumXY = 0.0f, sumYY = 0.0f;
+    for (int w = 0; w < kWaves; ++w) {
+      const float cosX = block.cosX[w][i], sinX = block.sinX[w][i];
+      const float c = block.a[w] * cosX - block.b[w] * sinX;
+      if constexpr (kDisplacement) {
+        const float s = block.a[w] * sinX + block.b[w] * cosX;
+        sumEta += c;
+        sumX += block.weights[w][0] * s;
+        sumY += block.weights[w][1] * s;
+      }
+      if constexpr (kStrain) {
+        sumXX += block.weights[w][2] * c;
+        sumXY += block.weights[w][3] * c;
+        sumYY += block.weights[w][4] * c;
+      }
+    }
+    if constexpr (kDisplacement) {
+      eta[i] += sumEta;
+      xiX[i] += sumX;
+      xiY[i] += sumY;
+    }
+    if constexpr (kStrain) {
+      xx[i] += sumXX;
+      xy[i] += sumXY;
+      yy[i] += sumYY;
+    }
+  }
+}
+
+template <bool kDisplacement, bool kStrain>
+void accumulateRowBlock(int n, int waves, const WaveBlock& block, float* eta, float* xiX, float* xiY, float* xx,
+                        float* xy, float* yy) {
+  switch (waves) {
+    case 1: return accumulateRow<kDisplacement, kStrain, 1>(n, block, eta, xiX, xiY, xx, xy, yy);
+    case 2: return accumulateRow<kDisplacement, kStrain, 2>(n, block, eta, xiX, xiY, xx, xy, yy);
+    case 3: return accumulateRow<kDisplacement, kStrain, 3>(n, block, eta, xiX, xiY, xx, xy, yy);
+    default: return accumulateRow<kDisplacement, kStrain, kBlock>(n, block, eta, xiX, xiY, xx, xy, yy);
+  }
+}
+
+}  // namespace
+
+LagrangianSurface::LagrangianSurface(std::span<const SurfaceWave> waves, const Eigen::Vector2d& origin_m,
+                                     double spacing_m, int size)
+    : size_(size), spacing_m_(spacing_m), origin_m_(origin_m) {
+  const double kLimit_rad_m = 2.0 * std::numbers::pi / (kSamplesPerWavelength * spacing_m);
+  const auto n = static_cast<std::size_t>(size);
+  for (const SurfaceWave& wave : waves) {
+    const double k = std::hypot(wave.kx_rad_m, wave.ky_rad_m);
+    if (wave.amplitude_m == 0.0 || k == 0.0) continue;
+    if (k > kLimit_rad_m) {
+      unresolvedSlopeVariance_ += 0.5 * wave.amplitude_m * wave.amplitude_m * k * k;
+      continue;
+    }
+    amplitude_m_.push_back(wave.amplitude_m);
+    omega_rad_s_.push_back(wave.omega_rad_s);
+    phase_rad_.push_back(wave.phase_rad);
+    // xi = -a coth(kh) (k / |k|) sin(psi); its gradient -a coth(kh) (k k^T / |k|) cos(psi).
+    const double ux = wave.kx_rad_m / k, uy = wave.ky_rad_m / k, h = wave.horizontal;
+    xiXWeight_.push_back(static_cast<float>(-h * ux));
+    xiYWeight_.push_back(static_cast<float>(-h * uy));
+    strainXX_.push_back(static_cast<float>(-h * ux * wave.kx_rad_m));
+    strainXY_.push_back(static_cast<float>(-h * ux * wave.ky_rad_m));
+    strainYY_.push_back(static_cast<float>(-h * uy * wave.ky_rad_m));
+    meanLevelOffset_m_ += 0.5 * k * wave.amplitude_m * wave.amplitude_m * h;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x_m = origin_m.x() + spacing_m * static_cast<double>(i);
+      const double y_m = origin_m.y() + spacing_m * static_cast<double>(i);
+      columnCos_.push_back(static_cast<float>(std::cos(wave.kx_rad_m * x_m)));
+      columnSin_.push_back(static_cast<float>(std::sin(wave.kx_rad_m * x_m)));
+      rowCos_.push_back(static_cast<float>(std::cos(wave.ky_rad_m * y_m)));
+      rowSin_.push_back(static_cast<float>(std::sin(wave.ky_rad_m * y_m)));
+    }
+  }
+}
+
+void LagrangianSurface::sample(double t_s, double ramp, LagrangianSamples& out, Fields fields) const {
+  const auto n = static_cast<std::size_t>(size_), waves = amplitude_m_.size();
+  const bool displacement = fields != Fields::Strain, strain = fields != Fields::Displacement;
+  for (auto* field : {&out.eta_m, &out.xiX_m, &out.xiY_m}) field->assign(displacement ? n * n : 0, 0.0f);
+  for (auto* field : {&out.dXiXdX, &out.dXiXdY, &out.dXiYdY}) field->assign(strain ? n * n : 0, 0.0f);
+  const auto row = [](std::vector<float>& field, std::size_t start) {
+    return field.empty() ? nullptr : field.data() + start;
+  };
+  // Each wave's row phases turned by its time phase phi - omega t: A, B per (wave, row).
+  rowA_.resize(waves * n);
+  rowB_.resize(waves * n);
+  for (std::size_t w = 0; w < waves; ++w) {
+    const double time_rad = phase_rad_[w] - omega_rad_s_[w] * t_s;
+    const double a = ramp * amplitude_m_[w], c = a * std::cos(time_rad), s = a * std::sin(time_rad);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double rowCos = rowCos_[w * n + j], rowSin = rowSin_[w * n + j];
+      rowA_[w * n + j] = static_cast<float>(rowCos * c - rowSin * s);
+      rowB_[w * n + j] = static_cast<float>(rowSin * c + rowCos * s);
+    }
+  }
+  const auto accumulate = displacement && strain ? accumulateRowBlock<true, true>
+                          : displacement          ? accumulateRowBlock<true, false>
+                                                  : accumulateRowBlock<false, true>;
+  WaveBlock block{};
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t start = j * n;
+    float *eta = row(out.eta_m, start), *xiX = row(out.xiX_m, start), *xiY = row(out.xiY_m, start);
+    float *xx = row(out.dXiXdX, start), *xy = row(out.dXiXdY, start), *yy = row(out.dXiYdY, start);
+    for (std::size_t first = 0; first < waves; first += kBlock) {
+      const int count = static_cast<int>(std::min<std::size_t>(kBlock, waves - first));
+      for (int b = 0; b < count; ++b) {
+        const std::size_t w = first + static_cast<std::size_t>(b);
+        block.cosX[b] = columnCos_.data() + w * n;
+        block.sinX[b] = columnSin_.data() + w * n;
+        block.a[b] = rowA_[w * n + j];
+        block.b[b] = rowB_[w * n + j];
+        const float weights[] = {xiXWeight_[w], xiYWeight_[w], strainXX_[w], strainXY_[w], strainYY_[w]};
+        std::copy(std::begin(weights), std::end(weights), block.weights[b]);
+      }
+      accumulate(size_, count, block, eta, xiX, xiY, xx, xy, yy);
+    }
+  }
+}
+
+float LagrangianSurface::interpolate(const std::vector<float>& field, float i, float j) const {
+  const float last = static_cast<float>(size_ - 1);
+  const float u = std::clamp(i, 0.0f, last), v = std::clamp(j, 0.0f, last);
+  const int i0 = std::min(static_cast<int>(u), size_ - 2), j0 = std::min(static_cast<int>(v), size_ - 2);
+  const float fu = u - static_cast<float>(i0), fv = v - static_cast<float>(j0);
+  const auto n = static_cast<std::size_t>(size_);
+  const float* p = field.data() + static_cast<std::size_t>(j0) * n + static_cast<std::size_t>(i0);
+  return (1.0f - fv) * ((1.0f - fu) * p[0] + fu * p[1]) + fv * ((1.0f - fu) * p[n] + fu * p[n + 1]);
+}
+
+void LagrangianSurface::invert(const LagrangianSamples& samples, std::vector<float>& labelsOut) const {
+  const auto n = static_cast<std::size_t>(size_);
+  labelsOut.resize(2 * n * n);
+  const auto toGrid = static_cast<float>(1.0 / spacing_m_);
+  const float last = static_cast<float>(size_ - 1);
+  const float* xiX = samples.xiX_m.data();
+  const float* xiY = samples.xiY_m.data();
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = j * n + i;
+      const auto x = static_cast<float>(i), y = static_cast<float>(j);
+      // The first step reads xi at the point itself; each next one at the last label found.
+      float u = x - toGrid * xiX[k], v = y - toGrid * xiY[k];
+      for (int step = 1; step < kInversionSteps; ++step) {
+        const float uc = std::clamp(u, 0.0f, last), vc = std::clamp(v, 0.0f, last);
+        const int i0 = std::min(static_cast<int>(uc), size_ - 2), j0 = std::min(static_cast<int>(vc), size_ - 2);
+        const float fu = uc - static_cast<float>(i0), fv = vc - static_cast<float>(j0);
+        const std::size_t p = static_cast<std::size_t>(j0) * n + static_cast<std::size_t>(i0);
+        const float w00 = (1.0f - fu) * (1.0f - fv), w10 = fu * (1.0f - fv), w01 = (1.0f - fu) * fv, w11 = fu * fv;
+        u = x - toGrid * (w00 * xiX[p] + w10 * xiX[p + 1] + w01 * xiX[p + n] + w11 * xiX[p + n + 1]);
+        v = y - toGrid * (w00 * xiY[p] + w10 * xiY[p + 1] + w01 * xiY[p + n] + w11 * xiY[p + n + 1]);
+      }
+      labelsOut[2 * k] = u;
+      labelsOut[2 * k + 1] = v;
+    }
+  }
+}
+
+}  // namespace buoysim

@@ -1,0 +1,120 @@
+// The Lagrangian reading of the sea's waves, against the Ocean's own particle displacements
+// (core/sea, eq. 32) and a Gerstner wave solved point by point: the labels' samples, their
+// strain, the inversion to fixed points and the mean level the picture puts back.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "render/lagrangian_surface.hpp"
+#include "render/surface_field.hpp"
+#include "render_fixtures.hpp"
+
+namespace buoysim {
+namespace {
+
+// The storm scene's sea (scenes/storm.yaml): short-crested JONSWAP, H_s 3 m, T_p 9 s.
+ModelDef stormDef() {
+  ModelDef def = test::paperModelDef();
+  def.waves.type = WaveType::Jonswap;
+  def.waves.height_m = 3.0;
+  def.waves.period_s = 9.0;
+  def.waves.peak_enhancement = 3.3;
+  def.waves.spreading = 8.0;
+  def.waves.components = 200;
+  def.waves.seed = 1;
+  def.waves.ramp_s = 20.0;
+  return def;
+}
+
+// Labels finer than the storm's shortest waves (7 m) need: every wave takes part.
+TEST(LagrangianSurface, SamplesAreTheOceansParticleDisplacements) {
+  const Model model(stormDef());
+  const SurfaceField field = oceanSurface(model.ocean);
+  const int size = 24;
+  const double spacing_m = 0.9;
+  const Eigen::Vector2d origin_m(30.0, -8.0);
+  const LagrangianSurface surface(field.waves, origin_m, spacing_m, size);
+  ASSERT_EQ(surface.sampledWaves(), 200);
+  EXPECT_EQ(surface.unresolvedSlopeVariance(), 0.0);
+  LagrangianSamples samples;
+  for (const double t_s : {12.0, 143.7}) {  // in the ramp and after it
+    surface.sample(t_s, field.rampFactor(t_s), samples);
+    for (const auto& [i, j] : {std::pair{0, 0}, {5, 17}, {23, 23}, {11, 2}}) {
+      const std::size_t k = static_cast<std::size_t>(j * size + i);
+      const double x_m = origin_m.x() + spacing_m * i, y_m = origin_m.y() + spacing_m * j;
+      const Vec3 displacement = model.ocean.displacement_m(Vec3(x_m, y_m, 0.0), t_s);
+      EXPECT_NEAR(samples.eta_m[k], model.ocean.elevation_m(x_m, y_m, t_s), 2e-5) << "label " << i << ", " << j;
+      EXPECT_NEAR(samples.eta_m[k], -displacement.z(), 2e-5);
+      EXPECT_NEAR(samples.xiX_m[k], displacement.x(), 2e-5);
+      EXPECT_NEAR(samples.xiY_m[k], displacement.y(), 2e-5);
+      // The strain against central differences of the Ocean's displacements.
+      const double h = 1e-3;
+      const auto xi = [&](double dx, double dy) { return model.ocean.displacement_m(Vec3(x_m + dx, y_m + dy, 0.0), t_s); };
+      EXPECT_NEAR(samples.dXiXdX[k], (xi(h, 0).x() - xi(-h, 0).x()) / (2 * h), 2e-4);
+      EXPECT_NEAR(samples.dXiXdY[k], (xi(0, h).x() - xi(0, -h).x()) / (2 * h), 2e-4);
+      EXPECT_NEAR(samples.dXiXdY[k], (xi(h, 0).y() - xi(-h, 0).y()) / (2 * h), 2e-4);
+      EXPECT_NEAR(samples.dXiYdY[k], (xi(0, h).y() - xi(0, -h).y()) / (2 * h), 2e-4);
+    }
+  }
+}
+
+// Waves shorter than four labels are left to the shading, their slopes' variance counted.
+TEST(LagrangianSurface, WavesTooShortForTheGridGoToTheRoughness) {
+  const Model model(stormDef());
+  const SurfaceField field = oceanSurface(model.ocean);
+  const double spacing_m = 4.0;
+  const LagrangianSurface surface(field.waves, Eigen::Vector2d::Zero(), spacing_m, 16);
+  double unresolved = 0.0;
+  int resolved = 0;
+  for (const SurfaceWave& wave : field.waves) {
+    const double k = std::hypot(wave.kx_rad_m, wave.ky_rad_m);
+    if (2.0 * std::numbers::pi / k < 4.0 * spacing_m)
+      unresolved += 0.5 * wave.amplitude_m * wave.amplitude_m * k * k;
+    else
+      ++resolved;
+  }
+  EXPECT_EQ(surface.sampledWaves(), resolved);
+  EXPECT_GT(resolved, 100);
+  EXPECT_LT(resolved, 200);
+  EXPECT_NEAR(surface.unresolvedSlopeVariance(), unresolved, 1e-12);
+}
+
+// A Gerstner wave drawn at fixed points: X = X0 - a coth(kh) sin(k X0 - omega t) solved by
+// Newton at each point, the height a cos(k X0 - omega t) there. Crests are sharper and
+// troughs wider than the linear wave's, and the mean level lies k a^2 coth(kh) / 2 low.
+TEST(LagrangianSurface, InvertedToFixedPointsItIsGerstnersWave) {
+  const double a = 2.0, wavelength_m = 40.0, k = 2.0 * std::numbers::pi / wavelength_m, omega = 1.24, t_s = 3.1;
+  const double coth = 1.0 / std::tanh(k * 30.0);
+  const std::vector<SurfaceWave> waves{{a, k, 0.0, omega, 0.0, coth}};
+  const int size = 128;
+  const double spacing_m = 0.5;
+  const LagrangianSurface surface(waves, Eigen::Vector2d::Zero(), spacing_m, size);
+  LagrangianSamples samples;
+  surface.sample(t_s, 1.0, samples);
+  std::vector<float> labels;
+  surface.invert(samples, labels);
+  double sum_m = 0.0;
+  int count = 0;
+  // One whole wavelength (80 labels of 0.5 m), clear of the grid's edges.
+  for (int i = 16; i < 96; ++i) {
+    const double x_m = spacing_m * i;
+    double x0 = x_m;
+    for (int it = 0; it < 50; ++it) {
+      const double phase = k * x0 - omega * t_s;
+      x0 -= (x0 - a * coth * std::sin(phase) - x_m) / (1.0 - a * coth * k * std::cos(phase));
+    }
+    const double expected_m = a * std::cos(k * x0 - omega * t_s);
+    const std::size_t p = static_cast<std::size_t>(40 * size + i);  // a row of labels; the wave runs along X
+    const double drawn_m = surface.interpolate(samples.eta_m, labels[2 * p], labels[2 * p + 1]);
+    EXPECT_NEAR(labels[2 * p + 1], 40.0f, 1e-4f) << "no displacement across the crests";
+    EXPECT_NEAR(drawn_m, expected_m, 0.01 * a) << "at X = " << x_m;
+    sum_m += drawn_m;
+    ++count;
+  }
+  EXPECT_NEAR(surface.meanLevelOffset_m(), 0.5 * k * a * a * coth, 1e-12);
+  EXPECT_NEAR(sum_m / count, -surface.meanLevelOffset_m(), 0.05 * surface.meanLevelOffset_m());
+}
+
+}  // namespace
+}  // namespace buoysim
