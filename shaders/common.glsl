@@ -114,15 +114,20 @@ float foamCoverAt(vec2 xz, float whitecap) {
 // with a soft edge, so that fading foam breaks up into lace and patches before it goes, and
 // thin foam (a low cover) lets the water show through; seen from afar (footprint_m, a
 // pixel's size there, beyond the pattern's scale) the pattern averages out and the cover
-// itself is the foam's share of the pixel.
+// itself is the foam's share of the pixel. The threshold is the mean of two readings of the
+// pattern, at scales and turns that never tile together, so that the same marks do not
+// repeat across the sea; c is mapped through the inverse of that mean's (triangular)
+// distribution, so that a cover c still whitens a share c of the surface.
 float foamShown(vec2 xz, float c, float footprint_m) {
   if (c <= 0.0) return 0.0;
   // Streaks: the pattern drawn out kFoamStreak times along the waves' heading.
-  vec2 streaked = vec2(dot(xz, foamAlong) / kFoamStreak, dot(xz, vec2(-foamAlong.y, foamAlong.x)));
-  float threshold = texture(foamPattern, streaked / foamTile_m).r;
+  vec2 streaked = vec2(dot(xz, foamAlong) / kFoamStreak, dot(xz, vec2(-foamAlong.y, foamAlong.x))) / foamTile_m;
+  vec2 turned = mat2(0.825, 0.565, -0.565, 0.825) * streaked * 1.41 + vec2(0.37, 0.71);
+  float threshold = 0.5 * (texture(foamPattern, streaked).r + texture(foamPattern, turned).r);
   // Thick foam is white; as it thins (its cover falls) it turns to lace, then goes.
   float shown = c * c;
-  float near = smoothstep(threshold - 0.15, threshold + 0.05, shown) * (0.5 + 0.45 * c);
+  float below = shown < 0.5 ? sqrt(0.5 * shown) : 1.0 - sqrt(0.5 * (1.0 - shown));
+  float near = smoothstep(threshold - 0.1, threshold + 0.04, below) * (0.5 + 0.45 * c);
   return mix(near, shown * (0.5 + 0.45 * c), smoothstep(0.5, 4.0, footprint_m / kFoamFeature_m));
 }
 

@@ -138,9 +138,10 @@ void WaterRings::build(WaterGrid& grid) const {
     previous = count;
     const double sector = static_cast<double>(layout_.sectors) / count;  // in outer sectors
     const auto cell = static_cast<float>(std::min(depth_m, std::max(r_m * span_rad / count, layout_.minCell_m)));
-    // Every other ring of a wedge is turned by half a sector, so that no edge runs straight
-    // out from the eye: seen from near the water such edges stand upright in the picture,
-    // and a crest's outline would step along them.
+    // Every other ring of a wedge is turned by a quarter of its sector (a half would line up
+    // with the next ring's vertices where it has twice as many), so that no edge runs
+    // straight out from the eye but at the wedge's sides: seen from near the water such
+    // edges stand upright in the picture, and a crest's outline would step along them.
     const bool turned = !fullTurn && k % 2 == 1;
     Ring& ring = rings[k];
     const auto add = [&](double azimuth) {
@@ -150,7 +151,7 @@ void WaterRings::build(WaterGrid& grid) const {
       grid.vertices.push_back({static_cast<float>(r_m * std::cos(angle_rad)), static_cast<float>(r_m * std::sin(angle_rad)), cell});
     };
     if (turned) add(0.0);
-    for (int s = 0; s < count; ++s) add(sector * (s + (turned ? 0.5 : 0.0)));
+    for (int s = 0; s < count; ++s) add(sector * (s + (turned ? 0.25 : 0.0)));
     if (fullTurn) {
       ring.index.push_back(ring.index.front());
       ring.azimuth.push_back(layout_.sectors);

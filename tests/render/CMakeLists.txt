@@ -7,9 +7,12 @@ buoysim_add_test(test_render
   test_colormap.cpp
   test_frame_renderer.cpp
   test_lagrangian_surface.cpp
+  test_sea_relief.cpp
   test_shader_errors.cpp
   test_system_bounds.cpp
   test_water_mesh.cpp
+  test_water_rings.cpp
+  test_whitecap_foam.cpp
 )
 target_link_libraries(test_render PRIVATE buoysim_render PkgConfig::RENDER_TEST_STB)
 

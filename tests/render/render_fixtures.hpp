@@ -19,6 +19,21 @@ inline ModelDef paperModelDef() {
   return def;
 }
 
+// The storm scene's sea (scenes/storm.yaml) over the paper's system: a short-crested
+// JONSWAP sea, H_s 3 m, T_p 9 s, gamma 3.3, spreading s = 8, 200 components, seed 1.
+inline ModelDef stormModelDef() {
+  ModelDef def = paperModelDef();
+  def.waves.type = WaveType::Jonswap;
+  def.waves.height_m = 3.0;
+  def.waves.period_s = 9.0;
+  def.waves.peak_enhancement = 3.3;
+  def.waves.spreading = 8.0;
+  def.waves.components = 200;
+  def.waves.seed = 1;
+  def.waves.ramp_s = 20.0;
+  return def;
+}
+
 // A catenary-like profile from the buoy at x = 55 m down to the anchor at (0, h), the buoy
 // floating with a 0.45 m draft on the wave, tension growing linearly from the buoy down.
 inline Frame syntheticFrame(const Model& model, double time_s, double topTension_N = 600.0,

@@ -13,23 +13,9 @@
 namespace buoysim {
 namespace {
 
-// The storm scene's sea (scenes/storm.yaml): short-crested JONSWAP, H_s 3 m, T_p 9 s.
-ModelDef stormDef() {
-  ModelDef def = test::paperModelDef();
-  def.waves.type = WaveType::Jonswap;
-  def.waves.height_m = 3.0;
-  def.waves.period_s = 9.0;
-  def.waves.peak_enhancement = 3.3;
-  def.waves.spreading = 8.0;
-  def.waves.components = 200;
-  def.waves.seed = 1;
-  def.waves.ramp_s = 20.0;
-  return def;
-}
-
 // Labels finer than the storm's shortest waves (7 m) need: every wave takes part.
 TEST(LagrangianSurface, SamplesAreTheOceansParticleDisplacements) {
-  const Model model(stormDef());
+  const Model model(test::stormModelDef());
   const SurfaceField field = oceanSurface(model.ocean);
   const int size = 24;
   const double spacing_m = 0.9;
@@ -61,7 +47,7 @@ TEST(LagrangianSurface, SamplesAreTheOceansParticleDisplacements) {
 
 // Waves shorter than four labels are left to the shading, their slopes' variance counted.
 TEST(LagrangianSurface, WavesTooShortForTheGridGoToTheRoughness) {
-  const Model model(stormDef());
+  const Model model(test::stormModelDef());
   const SurfaceField field = oceanSurface(model.ocean);
   const double spacing_m = 4.0;
   const LagrangianSurface surface(field.waves, Eigen::Vector2d::Zero(), spacing_m, 16);

@@ -103,12 +103,7 @@ TEST_F(WaterMeshTest, PatchCoversTheSystemAndResolvesTheWave) {
 // An irregular sea's texels resolve its waves down to an eighth of the dominant wavelength,
 // the crests' relief near a camera; shorter ones are left to the shading's roughness.
 TEST(SurfacePatch, AStormsTexelsResolveItsShorterWaves) {
-  ModelDef def = test::paperModelDef();
-  def.waves.type = WaveType::Jonswap;
-  def.waves.height_m = 3.0;
-  def.waves.period_s = 9.0;
-  def.waves.spreading = 8.0;
-  const Model model(def);
+  const Model model(test::stormModelDef());
   const SurfaceField field = oceanSurface(model.ocean);
   const SurfacePatch patch(field, systemBounds(model, test::syntheticFrame(model, 0.0), field.amplitude_m));
   EXPECT_LE(patch.spacing_m(), model.ocean.wavelength_m() / 32.0 * std::sqrt(2.0));
