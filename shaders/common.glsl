@@ -14,13 +14,10 @@ uniform float reliefScale;        // 1: the sea's mesh is lifted to the surface;
 uniform vec2 reliefReach_m;       // from the eye: the relief in full out to x, gone beyond y
 uniform float crestTop_m;         // the highest drawn crest (above it no ray meets the water)
 uniform float troughBottom_m;     // the lowest drawn trough (below it all is water)
+uniform float steepestSlope;      // of the sea's mesh: a ray rising more steeply never meets it again
 uniform float slopeGain;          // how much the resolved swell's shading slopes are tilted (>= 1)
 uniform float unresolvedVariance; // slope variance of the waves too short for the patch
-uniform sampler2D foamCover;      // the whitecaps' cover of the surface, 0 to 1 (whitecap_foam.hpp)
-uniform sampler2D foamPattern;    // foam's texture: thresholds spread evenly over [0, 1] (procedural_textures.hpp)
-uniform float foamTile_m;         // its tile's side
-uniform vec2 foamAlong;           // the waves' mean heading (world x, z): foam streaks along it
-uniform vec4 hullFoam;            // the ring round a hull: world x, z of its axis, its radius (0: none), its strength
+uniform sampler2D foamCover;      // the whitecaps' cover of the surface, 0 to 1 (whitecap_foam.hpp; foam.glsl)
 uniform sampler2D seabedPattern;  // grey sand, 1 = bright (procedural_textures.hpp)
 uniform float seabedTile_m;       // its tile's side on the seabed
 uniform sampler2D ripplePattern;  // wind ripples' slopes and squared slope, coded (wind_ripples.hpp)
@@ -47,10 +44,6 @@ const vec3 kSand = vec3(0.86, 0.80, 0.64);
 // light coming up out of the water follows their tilt towards the sun, as hill shading
 // does on a map (hillShading).
 const float kSlopeShading = 1.8;
-// Foam: white, lit by the sky and the sun (a diffuse scatterer).
-const vec3 kFoamAlbedo = vec3(0.92, 0.95, 0.97);
-const float kFoamFeature_m = 0.3;  // the scale of its texture's bubbles and rims
-const float kFoamStreak = 2.5;
 // The glint of the sun on a smooth facet: its angular width (radians, the sun's disc
 // blurred) and peak brightness per unit of Fresnel reflectance.
 const float kGlintWidth = 0.035;
@@ -97,42 +90,6 @@ float meshY(vec2 xz) { return reliefWeight(xz) * surfaceY(xz); }
 // The shading normal of a surface sample (eta, d eta/dX, d eta/dY); world z is Y.
 vec3 surfaceNormal(vec3 sample) { return normalize(vec3(-slopeGain * sample.y, 1.0, -slopeGain * sample.z)); }
 
-// The foam's cover at world (x, z): the whitecaps' (`whitecap`, from the foamCover texture
-// at the pixel's scale) and the ring a heaving hull churns up round itself (falling off
-// over a width that grows with its strength).
-float foamCoverAt(vec2 xz, float whitecap) {
-  float ring = 0.0;
-  if (hullFoam.z > 0.0) {
-    float width = hullFoam.z * (0.3 + 0.9 * hullFoam.w);
-    float beyond = max(distance(xz, hullFoam.xy) - hullFoam.z, 0.0) / width;
-    ring = hullFoam.w * max(1.0 - beyond, 0.0) * max(1.0 - beyond, 0.0);
-  }
-  return max(whitecap, ring);
-}
-
-// The foam shown at world (x, z) of cover c: where the pattern's threshold lies below c,
-// with a soft edge, so that fading foam breaks up into lace and patches before it goes, and
-// thin foam (a low cover) lets the water show through; seen from afar (footprint_m, a
-// pixel's size there, beyond the pattern's scale) the pattern averages out and the cover
-// itself is the foam's share of the pixel. The threshold is the mean of two readings of the
-// pattern, at scales and turns that never tile together, so that the same marks do not
-// repeat across the sea; c is mapped through the inverse of that mean's (triangular)
-// distribution, so that a cover c still whitens a share c of the surface.
-float foamShown(vec2 xz, float c, float footprint_m) {
-  if (c <= 0.0) return 0.0;
-  // Streaks: the pattern drawn out kFoamStreak times along the waves' heading.
-  vec2 streaked = vec2(dot(xz, foamAlong) / kFoamStreak, dot(xz, vec2(-foamAlong.y, foamAlong.x))) / foamTile_m;
-  vec2 turned = mat2(0.825, 0.565, -0.565, 0.825) * streaked * 1.41 + vec2(0.37, 0.71);
-  float threshold = 0.5 * (texture(foamPattern, streaked).r + texture(foamPattern, turned).r);
-  // Thick foam is white; as it thins (its cover falls) it turns to lace, then goes.
-  float shown = c * c;
-  float below = shown < 0.5 ? sqrt(0.5 * shown) : 1.0 - sqrt(0.5 * (1.0 - shown));
-  float near = smoothstep(threshold - 0.1, threshold + 0.04, below) * (0.5 + 0.45 * c);
-  return mix(near, shown * (0.5 + 0.45 * c), smoothstep(0.5, 4.0, footprint_m / kFoamFeature_m));
-}
-
-// Foam lit by the sky and the sun on a surface of normal n.
-vec3 foamLight(vec3 n) { return kFoamAlbedo * (0.62 + 0.45 * max(dot(n, sunDirection), 0.0)); }
 
 // Unit direction of the view ray from the eye through p.
 vec3 viewRay(vec3 p) { return orthographic == 1 ? viewForward : normalize(p - eyePosition_m); }

@@ -5,8 +5,10 @@
 // at the vertex's depth); under water, what reaches the eye is the light attenuated along
 // the ray's path under the surface and veiled by the water's glow, then passed through the
 // surface where the ray crosses it, under its reflection of the sky, as the open water
-// around them is drawn (water.frag). The path is signed (negative above the water): it
-// interpolates linearly, so its sign marks the waterline across a triangle.
+// around them is drawn (water.frag). The depth below the surface is signed (negative above
+// the water) and linear along the hull's vertical edges, so its interpolated sign marks the
+// waterline across a triangle (the path along a perspective ray, depth over the ray's
+// steepness, is not: near the eye's height the ray's steepness goes to 0).
 #include "common.glsl"
 layout(location = 0) in vec3 position_m;
 layout(location = 1) in vec3 normal;
@@ -16,6 +18,7 @@ uniform float emission;   // 0 = lit, 1 = glows in its own colour (the buoy's li
 uniform float shininess;  // Phong exponent; 0 = matte
 out vec3 worldPosition;
 out vec3 lit;             // in the air
+out float depthBelow_m;     // under the surface, > 0 under water
 out float underwaterPath_m;
 out vec3 waterTint;       // under water: lit * waterTint + waterAdded
 out vec3 waterAdded;
@@ -24,6 +27,7 @@ out vec3 surfaceGlint;    // and what it reflects, for a path under water found 
 void main() {
   vec3 p = position_m;
   float depthBelow = surfaceY(p.xz) - p.y;
+  depthBelow_m = depthBelow;
   vec3 sunlit = sideView == 1 ? vec3(1.0) : sunlightAt(depthBelow);
   lit = mix(sunlit * shade(colour.rgb, p, normalize(normal), shininess), colour.rgb, emission);
   vec3 ray = viewRay(p);

@@ -1,28 +1,22 @@
 #version 330 core
-// The sea surface, per fragment: the normal from the swell's slopes (at water.vert's level
-// of a pixel's footprint) and the wind ripples', the sky's reflection by Fresnel's law and the sun's glint, over what
+// The sea surface, per fragment: the normal from the swell's (water.vert) and the wind
+// ripples' slopes, the sky's reflection by Fresnel's law and the sun's glint, over what
 // lies beneath along the view ray (the seabed fading into the water's own colour), and the
 // foam on it. Submerged objects are drawn afterwards and apply the same optics themselves
 // (object.vert, object.frag).
 #include "common.glsl"
+#include "foam.glsl"
 in vec3 worldPosition;
-in float swellLevel;
+in vec2 swellSlope;
+in float swellVariance;
 in float footprint;
 in float whitecap;
 in vec2 seabedXz;
 in vec3 seabedLit;
 in vec3 veil;
-uniform float farMeanSquare;   // the patch's mean squared slope (its top mip level)
 out vec4 fragColour;
 void main() {
   vec3 p = worldPosition;
-  // The swell's mean slopes over the pixel, and the variance of those it cannot show; beyond
-  // the patch its statistics alone.
-  vec2 uv = patchUv(p.xz);
-  float weight = patchFade(uv);
-  vec4 swell = textureLod(surfacePatch, uv, swellLevel);
-  vec2 swellSlope = swell.yz * weight;
-  float swellVariance = max(mix(farMeanSquare, swell.w, weight) - dot(swellSlope, swellSlope), 0.0) + unresolvedVariance;
   // The wind's ripples (wind_ripples.hpp): mipmapped, their slopes average out with
   // distance and their variance remains, as roughness (LEAN mapping).
   vec4 ripples = rippleRange * texture(ripplePattern, p.xz / rippleTile_m);

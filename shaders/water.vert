@@ -3,20 +3,22 @@
 // surface's elevation, and what varies slowly over it, evaluated here rather than per
 // fragment (llvmpipe pays for every fragment). Distant water hands its detail on without
 // aliasing: a vertex takes the relief its cells can carry (the patch's mip level of the
-// cell's size: the mean elevation over the cell), the level of the swell's slopes a pixel's
-// footprint calls for (water.frag reads them there: far out they average into roughness, as
-// LEAN mapping does), and beyond the patch only the sea's statistics remain. Also here: the
-// light from beneath, hill-shaded by the slopes at the vertex; where the view ray meets the
-// seabed (beneath a flat sea the ray to the seabed is a fixed multiple of the ray to the
-// surface, so its end interpolates linearly over the mesh), the water's attenuation and
-// veil along that ray, the seabed's light, and the whitecaps' cover.
+// cell's size: the mean elevation over the cell, and none where a crest would stand less
+// than a few pixels tall: reliefWeight), the swell's slopes at the level a pixel's footprint
+// calls for (far out they average into roughness, as LEAN mapping does), and beyond the
+// patch only the sea's statistics remain. Also here: where the view ray meets the seabed
+// (beneath a flat sea the ray to the seabed is a fixed multiple of the ray to the surface,
+// so its end interpolates linearly over the mesh), the water's attenuation and veil along
+// that ray, the seabed's light, and the whitecaps' cover.
 #include "common.glsl"
 layout(location = 0) in vec3 vertex;  // x, z relative to meshOrigin; the size of its cells
 uniform mat4 clipFromWorld;
 uniform vec2 meshOrigin;       // world (x, z) of the mesh's origin: the eye's ground point, or 0
 uniform vec2 pixelFootprint;   // metres a pixel spans facing the eye: x * distance + y
+uniform float farMeanSquare;   // the patch's mean squared slope (its top mip level)
 out vec3 worldPosition;
-out float swellLevel;      // the patch's mip level of a pixel's footprint here
+out vec2 swellSlope;       // resolved, true (not yet slopeGain) slopes
+out float swellVariance;   // of the slopes too small to resolve here
 out float footprint;       // a pixel's size on the water here, metres
 out float whitecap;        // the whitecaps' cover at the pixel's scale
 out vec2 seabedXz;         // where the view ray meets the seabed
@@ -32,8 +34,9 @@ void main() {
   vec3 ray = viewRay(p);
   footprint = (pixelFootprint.x * length(p - eyePosition_m) + pixelFootprint.y) / max(-ray.y, 0.002);
   float level = log2(max(footprint / texel_m, 1.0));
-  swellLevel = level;
-  vec2 swellSlope = textureLod(surfacePatch, uv, level).yz * weight;
+  vec4 swell = textureLod(surfacePatch, uv, level);
+  swellSlope = swell.yz * weight;
+  swellVariance = max(mix(farMeanSquare, swell.w, weight) - dot(swellSlope, swellSlope), 0.0) + unresolvedVariance;
   whitecap = textureLod(foamCover, uv, level).r * weight;
   float toBed = (p.y + depth_m) / max(-ray.y, 1e-3);
   seabedXz = p.xz + toBed * ray.xz;

@@ -150,8 +150,10 @@ struct FrameRenderer::Gpu {
       : shaderDirectory(findShaderDirectory(options.shaderDirectory)),
         sky(shaderDirectory, "sky.vert", "sky.frag"),
         water(shaderDirectory, "water.vert", "water.frag"),
+        foamingWater(shaderDirectory, "water.vert", "water.frag", {"WHITECAPS"}),
         section(shaderDirectory, "scene.vert", "section.frag"),
         object(shaderDirectory, "object.vert", "object.frag"),
+        hiddenObject(shaderDirectory, "object.vert", "object.frag", {"CREST_MARCH"}),
         overlay(shaderDirectory, "overlay.vert", "overlay.frag"),
         upscale(shaderDirectory, "upscale.vert", "upscale.frag"),
         target(evenPixels(settings.width_px), evenPixels(settings.height_px),
@@ -275,6 +277,23 @@ struct FrameRenderer::Gpu {
             static_cast<float>(significantCrest_m / (kReliefGonePixels * pixel_rad))};
   }
 
+  // Whether a crest may stand between the eye and some point of the system's meshes: the
+  // sight line from a point below the highest crest rises no more steeply than the sea's
+  // steepest slope (with object.frag's margin) somewhere (a gentle swell seen from above
+  // hides nothing: its objects' fragments need not sample the sea).
+  bool crestsMayHide(const CameraView& view, const SystemMeshes& meshes) const {
+    if (view.orthographic || reliefScale == 0.0f) return false;
+    const double crest_m = patch.highestElevation_m(), steepest = 1.25 * patch.steepestSlope();
+    for (const MeshData* mesh : {&meshes.solids, &meshes.rope, &meshes.glowing}) {
+      for (const MeshVertex& v : mesh->vertices) {
+        if (v.position[1] > crest_m) continue;
+        const double across_m = std::hypot(view.eye_m.x() - v.position[0], view.eye_m.z() - v.position[2]);
+        if (view.eye_m.y() - crest_m <= steepest * across_m) return true;
+      }
+    }
+    return false;
+  }
+
   // Uniforms of common.glsl, the same for every scene program of a frame.
   void setShared(const ShaderProgram& program, const CameraView& view, double depth_m, const Eigen::Vector3f& anchor_m,
                  float anchorShadow_m, const Eigen::Vector4f& hullFoam) const {
@@ -301,6 +320,8 @@ struct FrameRenderer::Gpu {
     program.set("reliefReach_m", reliefReach(view));
     program.set("crestTop_m", reliefScale * static_cast<float>(patch.highestElevation_m()) + 0.05f);
     program.set("troughBottom_m", reliefScale * static_cast<float>(patch.lowestElevation_m()) - 0.05f);
+    // Central differences round a sharp crest off: some margin.
+    program.set("steepestSlope", reliefScale * 1.25f * static_cast<float>(patch.steepestSlope()));
     program.set("slopeGain", slopeGain);
     program.set("unresolvedVariance", static_cast<float>(patch.unresolvedSlopeVariance()));
     program.set("foamCover", kFoamCoverUnit);
@@ -312,7 +333,9 @@ struct FrameRenderer::Gpu {
 
   GlContext context;  // first: everything below needs it current
   std::filesystem::path shaderDirectory;
-  ShaderProgram sky, water, section, object, overlay, upscale;
+  // The variants: foamingWater when the sea breaks somewhere, hiddenObject when a crest may
+  // hide part of the system (the work of each is left out of the others: shader_program.hpp).
+  ShaderProgram sky, water, foamingWater, section, object, hiddenObject, overlay, upscale;
   RenderTarget target;
   GpuMesh skyMesh, screenQuad, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh, marksMesh;
   OverlayBatch overlayBatch;
@@ -431,10 +454,11 @@ void FrameRenderer::draw(const Frame& frame) {
     g.sectionMesh.upload(g.sectionData);
     g.sectionMesh.draw();
   } else {
-    g.setShared(g.water, view, depth_m, anchor, anchorShadow_m, hullFoam);
-    g.water.set("pixelFootprint", pixelFootprint(view, g.target.backgroundHeight()));
-    g.water.set("meshOrigin", g.rings ? Eigen::Vector2f(view.eye_m.x(), view.eye_m.z()) : Eigen::Vector2f::Zero());
-    g.water.set("farMeanSquare", g.patch.surfaceLevels().back()[3]);
+    const ShaderProgram& water = g.patch.foaming() ? g.foamingWater : g.water;
+    g.setShared(water, view, depth_m, anchor, anchorShadow_m, hullFoam);
+    water.set("pixelFootprint", pixelFootprint(view, g.target.backgroundHeight()));
+    water.set("meshOrigin", g.rings ? Eigen::Vector2f(view.eye_m.x(), view.eye_m.z()) : Eigen::Vector2f::Zero());
+    water.set("farMeanSquare", g.patch.surfaceLevels().back()[3]);
     // Nearer crests hide the water behind them; the horizon's ring lies beyond the far
     // plane, clamped onto it.
     glEnable(GL_DEPTH_TEST);
@@ -476,17 +500,18 @@ void FrameRenderer::draw(const Frame& frame) {
   g.target.beginForeground(regions);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  g.setShared(g.object, view, depth_m, anchor, anchorShadow_m, hullFoam);
-  g.object.set("pixelFootprint", pixelFootprint(view, g.target.height()));
-  g.object.set("marchStep_m", static_cast<float>(kMarchTexels * g.patch.spacing_m()));
+  const ShaderProgram& object = g.crestsMayHide(view, g.system) ? g.hiddenObject : g.object;
+  g.setShared(object, view, depth_m, anchor, anchorShadow_m, hullFoam);
+  object.set("pixelFootprint", pixelFootprint(view, g.target.height()));
+  object.set("marchStep_m", static_cast<float>(kMarchTexels * g.patch.spacing_m()));
   // (mesh, emission, shininess): lit solids; the rope mostly in its map colour; the lamp.
   const std::tuple<GpuMesh&, const MeshData&, float, float> layers[] = {
       {g.solidMesh, g.system.solids, 0.0f, 40.0f}, {g.ropeMesh, g.system.rope, 0.6f, 0.0f},
       {g.glowMesh, g.system.glowing, 1.0f, 0.0f}, {g.lineMesh, g.surfaceLine, 1.0f, 0.0f},
       {g.marksMesh, g.marks, 1.0f, 0.0f}};
   for (const auto& [mesh, data, emission, shininess] : layers) {
-    g.object.set("emission", emission);
-    g.object.set("shininess", shininess);
+    object.set("emission", emission);
+    object.set("shininess", shininess);
     mesh.upload(data);
     mesh.draw();
   }

@@ -29,7 +29,8 @@ std::string readFile(const std::filesystem::path& path) {
   return text.str();
 }
 
-void expandInto(ExpandedSource& out, const std::filesystem::path& path, int depth) {
+void expandInto(ExpandedSource& out, const std::filesystem::path& path, int depth,
+                const std::vector<std::string>& defines = {}) {
   if (depth > 8) throw RenderError(fmt::format("{}: #include nested too deeply", path.string()));
   const int sourceNumber = static_cast<int>(out.files.size());
   out.files.push_back(path);
@@ -48,6 +49,11 @@ void expandInto(ExpandedSource& out, const std::filesystem::path& path, int dept
     } else {
       out.text += line;
       out.text += '\n';
+      // The variant's defines go right after the #version line, which must come first.
+      if (lineNumber == 1 && !defines.empty()) {
+        for (const std::string& name : defines) out.text += fmt::format("#define {} 1\n", name);
+        out.text += fmt::format("#line 2 {}\n", sourceNumber);
+      }
     }
   }
 }
@@ -87,9 +93,9 @@ std::optional<std::string> failureLog(GLuint object, GLenum status, GetParameter
   return std::string(log.c_str());  // up to the terminating NUL
 }
 
-GLuint compile(GLenum stage, const std::filesystem::path& path) {
+GLuint compile(GLenum stage, const std::filesystem::path& path, const std::vector<std::string>& defines) {
   ExpandedSource source;
-  expandInto(source, path, 0);
+  expandInto(source, path, 0, defines);
   const GLuint shader = glCreateShader(stage);
   const char* text = source.text.c_str();
   glShaderSource(shader, 1, &text, nullptr);
@@ -104,11 +110,11 @@ GLuint compile(GLenum stage, const std::filesystem::path& path) {
 }  // namespace
 
 ShaderProgram::ShaderProgram(const std::filesystem::path& directory, const std::string& vertexFile,
-                             const std::string& fragmentFile) {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, directory / vertexFile);
+                             const std::string& fragmentFile, const std::vector<std::string>& defines) {
+  const GLuint vertex = compile(GL_VERTEX_SHADER, directory / vertexFile, defines);
   GLuint fragment = 0;
   try {
-    fragment = compile(GL_FRAGMENT_SHADER, directory / fragmentFile);
+    fragment = compile(GL_FRAGMENT_SHADER, directory / fragmentFile, defines);
   } catch (...) {
     glDeleteShader(vertex);
     throw;

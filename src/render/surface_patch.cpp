@@ -189,6 +189,10 @@ void SurfacePatch::finishLevels() {
       foamLevels_[0][j * n + i] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(foamCover_[j * n + i], 0.0f, 1.0f)));
     }
   }
+  float steepest2 = 0.0f;
+  for (std::size_t k = 0; k < n * n; ++k) steepest2 = std::max(steepest2, texels[kChannels * k + 3]);
+  steepest_ = std::sqrt(steepest2);
+  foaming_ = std::any_of(foamLevels_[0].begin(), foamLevels_[0].end(), [](std::uint8_t cover) { return cover > 0; });
   const auto [lowest, highest] = std::minmax_element(elevation_m_.begin(), elevation_m_.end());
   highest_m_ = std::max(0.0f, *highest);
   lowest_m_ = std::min(0.0f, *lowest);

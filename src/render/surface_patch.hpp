@@ -69,6 +69,9 @@ class SurfacePatch {
   // The highest and the lowest drawn elevation of advance's time (0 for a calm sea).
   double highestElevation_m() const { return highest_m_; }
   double lowestElevation_m() const { return lowest_m_; }
+  // The steepest slope of advance's texels; whether any of them holds foam.
+  double steepestSlope() const { return steepest_; }
+  bool foaming() const { return foaming_; }
   // The variance of the slopes of the waves too short for the texels (their roughness).
   double unresolvedSlopeVariance() const { return lagrangian_ ? lagrangian_->unresolvedSlopeVariance() : 0.0; }
   // The mean squared slope of the resolved waves: sum a^2 k^2 / 2.
@@ -100,7 +103,8 @@ class SurfacePatch {
   double spacing_m_ = 1.0;
   Eigen::Vector2d origin_m_ = Eigen::Vector2d::Zero();
   double resolvedSlopeVariance_ = 0.0;
-  double highest_m_ = 0.0, lowest_m_ = 0.0;
+  double highest_m_ = 0.0, lowest_m_ = 0.0, steepest_ = 0.0;
+  bool foaming_ = false;
   std::unique_ptr<LagrangianSurface> lagrangian_;  // null: the field has no waves to read
   WhitecapFoam foam_;
   // Per frame, reused.
