@@ -1,6 +1,6 @@
-// Foam on the sea, for the fragment shaders that draw the surface or look through it
-// (water.frag, object.frag): the whitecaps (whitecap_foam.hpp) and the ring round a heaving
-// hull, shown through foam's texture. Included after common.glsl.
+// Foam on the sea, for the shaders that draw the surface or look through it (water.frag,
+// object.vert): the whitecaps (whitecap_foam.hpp) and the ring round a heaving hull, shown
+// through foam's texture. Included after common.glsl.
 
 uniform sampler2D foamPattern;    // foam's texture: thresholds spread evenly over [0, 1] (procedural_textures.hpp)
 uniform float foamTile_m;         // its tile's side
@@ -29,27 +29,22 @@ float foamCoverAt(vec2 xz, float whitecap) {
 // with a soft edge, so that fading foam breaks up into lace and patches before it goes, and
 // thin foam (a low cover) lets the water show through; seen from afar (footprint_m, a
 // pixel's size there, beyond the pattern's scale) the pattern averages out and the cover
-// itself is the foam's share of the pixel. The threshold is the mean of two readings of the
-// pattern, at scales and turns that never tile together, so that the same marks do not
-// repeat across the sea; c is mapped through the inverse of that mean's (triangular)
-// distribution, so that a cover c still whitens a share c of the surface. Without
-// WHITECAPS (the variant for a frame in which the sea breaks nowhere, and the objects' view
-// of the surface above them) the foam is drawn without its texture, which spares llvmpipe
-// the pattern's two reads for every pixel of the sea.
-float foamShown(vec2 xz, float c, float footprint_m) {
+// itself is the foam's share of the pixel. Without WHITECAPS (the variant for a frame in
+// which the sea breaks nowhere, and the objects' view of the surface above them) the foam
+// is drawn without its texture, which spares llvmpipe a read for every pixel of the sea.
+float foamShownSmooth(float c) {
   float shown = c * c;  // thick foam is white; as it thins (its cover falls) it turns to lace, then goes
-  float far = shown * (0.5 + 0.45 * c);
-  float foam = far;
+  return shown * (0.5 + 0.45 * c);
+}
+
+float foamShown(vec2 xz, float c, float footprint_m) {
+  float foam = foamShownSmooth(c);
 #ifdef WHITECAPS
-  {
-    // Streaks: the pattern drawn out kFoamStreak times along the waves' heading.
-    vec2 streaked = vec2(dot(xz, foamAlong) / kFoamStreak, dot(xz, vec2(-foamAlong.y, foamAlong.x))) / foamTile_m;
-    vec2 turned = mat2(0.825, 0.565, -0.565, 0.825) * streaked * 1.41 + vec2(0.37, 0.71);
-    float threshold = 0.5 * (texture(foamPattern, streaked).r + texture(foamPattern, turned).r);
-    float below = shown < 0.5 ? sqrt(0.5 * shown) : 1.0 - sqrt(0.5 * (1.0 - shown));
-    float near = smoothstep(threshold - 0.1, threshold + 0.04, below) * (0.5 + 0.45 * c);
-    foam = mix(near, far, smoothstep(0.5, 4.0, footprint_m / kFoamFeature_m));
-  }
+  // Streaks: the pattern drawn out kFoamStreak times along the waves' heading.
+  vec2 streaked = vec2(dot(xz, foamAlong) / kFoamStreak, dot(xz, vec2(-foamAlong.y, foamAlong.x))) / foamTile_m;
+  float threshold = texture(foamPattern, streaked).r;
+  float near = smoothstep(threshold - 0.1, threshold + 0.04, c * c) * (0.5 + 0.45 * c);
+  foam = mix(near, foam, smoothstep(0.5, 4.0, footprint_m / kFoamFeature_m));
 #endif
   return foam;
 }

@@ -41,7 +41,7 @@ constexpr int kFoamCoverUnit = 5;
 constexpr int kFoamPatternUnit = 6;
 constexpr int kSeabedTexels = 256;
 constexpr int kRippleTexels = 64;
-constexpr int kFoamTexels = 256;
+constexpr int kFoamTexels = 512;
 // The sky and the sea are drawn at this fraction of the picture's size and scaled up: their
 // per-fragment optics are most of llvmpipe's work, and they vary smoothly.
 constexpr double kBackgroundScale = 0.4;
@@ -78,7 +78,10 @@ constexpr double kHullFoamSpeed_m_s = 1.2;
 constexpr double kReliefFullPixels = 6.0;
 constexpr double kReliefGonePixels = 2.0;
 // The objects' test of crests between them and the eye samples the sea this often (texels).
-constexpr double kMarchTexels = 1.0;
+constexpr double kMarchTexels = 0.5;
+// A crest's line across the hull is drawn through the vertices of this many bands up its
+// side (object.vert decides what is hidden per vertex), when a crest may hide it.
+constexpr int kHullRows = 16;
 
 // The pixels covered by meshes' vertices (plus a margin for the anti-aliased edges), or
 // the whole picture if a vertex lies behind the camera. One box for all: on llvmpipe each
@@ -125,6 +128,21 @@ Eigen::Vector2f meanHeading(const SurfaceField& surface) {
   }
   if (sum.norm() == 0.0) return Eigen::Vector2f::UnitX();
   return sum.normalized().cast<float>();
+}
+
+// A grey pattern (size x size bytes) as a tiling, mipmapped texture.
+GLuint patternTexture(const std::vector<std::uint8_t>& texels, int size) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, size, size, 0, GL_RED, GL_UNSIGNED_BYTE, texels.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kPatternFilter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  return texture;
 }
 
 // Twice the r.m.s. elevation, 2 sqrt(sum a^2 / 2): H_s / 2 of an irregular sea, 1.4 a of a
@@ -201,29 +219,11 @@ struct FrameRenderer::Gpu {
       rings->build(grid);
     }
     seaMesh.upload(grid.vertices.data(), grid.vertices.size(), grid.indices);
-    glGenTextures(1, &foamPatternTexture);
-    glBindTexture(GL_TEXTURE_2D, foamPatternTexture);
-    const std::vector<std::uint8_t> foam = buoysim::foamTexture(kFoamTexels);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kFoamTexels, kFoamTexels, 0, GL_RED, GL_UNSIGNED_BYTE, foam.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kPatternFilter);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    foamPatternTexture = patternTexture(buoysim::foamTexture(kFoamTexels), kFoamTexels);
     const float corners[] = {-1.0f, -1.0f, 1.0f, -1.0f, 1.0f, 1.0f, -1.0f, 1.0f};
     const std::uint32_t quad[] = {0, 1, 2, 0, 2, 3};
     screenQuad.upload(corners, 4, quad);
-    glGenTextures(1, &seabedTexture);
-    glBindTexture(GL_TEXTURE_2D, seabedTexture);
-    const std::vector<std::uint8_t> sand = buoysim::seabedTexture(kSeabedTexels);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kSeabedTexels, kSeabedTexels, 0, GL_RED, GL_UNSIGNED_BYTE, sand.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kPatternFilter);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    seabedTexture = patternTexture(buoysim::seabedTexture(kSeabedTexels), kSeabedTexels);
     throwOnGlError("renderer set-up");
   }
   // The members' GL objects are deleted after this body, in this context.
@@ -277,21 +277,22 @@ struct FrameRenderer::Gpu {
             static_cast<float>(significantCrest_m / (kReliefGonePixels * pixel_rad))};
   }
 
-  // Whether a crest may stand between the eye and some point of the system's meshes: the
-  // sight line from a point below the highest crest rises no more steeply than the sea's
-  // steepest slope (with object.frag's margin) somewhere (a gentle swell seen from above
-  // hides nothing: its objects' fragments need not sample the sea).
-  bool crestsMayHide(const CameraView& view, const SystemMeshes& meshes) const {
+  // Whether a crest may stand between the eye and some point of the system (its nodes and
+  // the buoy's hull): the sight line from a point below the highest crest rises no more
+  // steeply than the sea's steepest slope (with object.vert's margin) somewhere. A gentle
+  // swell seen from above hides nothing: its objects need not sample the sea.
+  bool crestsMayHide(const CameraView& view, const Model& model, const Frame& frame) const {
     if (view.orthographic || reliefScale == 0.0f) return false;
     const double crest_m = patch.highestElevation_m(), steepest = 1.25 * patch.steepestSlope();
-    for (const MeshData* mesh : {&meshes.solids, &meshes.rope, &meshes.glowing}) {
-      for (const MeshVertex& v : mesh->vertices) {
-        if (v.position[1] > crest_m) continue;
-        const double across_m = std::hypot(view.eye_m.x() - v.position[0], view.eye_m.z() - v.position[2]);
-        if (view.eye_m.y() - crest_m <= steepest * across_m) return true;
-      }
+    const auto mayHide = [&](const Eigen::Vector3f& point) {
+      if (point.y() > crest_m) return false;
+      const double across_m = std::hypot(view.eye_m.x() - point.x(), view.eye_m.z() - point.z());
+      return view.eye_m.y() - crest_m <= steepest * across_m;
+    };
+    for (int node = 0; node < frame.nodeCount(); ++node) {
+      if (mayHide(nodePosition(frame, node))) return true;
     }
-    return false;
+    return mayHide(nodePosition(frame, 0) + Eigen::Vector3f(0.0f, static_cast<float>(model.buoy.height_m), 0.0f));
   }
 
   // Uniforms of common.glsl, the same for every scene program of a frame.
@@ -425,6 +426,8 @@ void FrameRenderer::draw(const Frame& frame) {
   SystemLook look =
       systemLookFor(model_, view.metresPerPixel(ropeMiddle, g.target.height()), g.target.height(), frame.time_s);
   look.fairleadTop = fairleadTop_;
+  const bool crestsMayHide = g.crestsMayHide(view, model_, frame);
+  look.hullRows = crestsMayHide ? kHullRows : 1;
   buildSystemMeshes(model_, frame, scale_, look, g.system);
   const Eigen::Vector3f anchor = nodePosition(frame, frame.nodeCount() - 1);
   const float anchorShadow_m = 2.5f * look.anchorHalfWidth_m;
@@ -500,9 +503,8 @@ void FrameRenderer::draw(const Frame& frame) {
   g.target.beginForeground(regions);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  const ShaderProgram& object = g.crestsMayHide(view, g.system) ? g.hiddenObject : g.object;
+  const ShaderProgram& object = crestsMayHide ? g.hiddenObject : g.object;
   g.setShared(object, view, depth_m, anchor, anchorShadow_m, hullFoam);
-  object.set("pixelFootprint", pixelFootprint(view, g.target.height()));
   object.set("marchStep_m", static_cast<float>(kMarchTexels * g.patch.spacing_m()));
   // (mesh, emission, shininess): lit solids; the rope mostly in its map colour; the lamp.
   const std::tuple<GpuMesh&, const MeshData&, float, float> layers[] = {

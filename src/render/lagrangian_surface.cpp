@@ -148,23 +148,29 @@ void LagrangianSurface::sample(double t_s, double ramp, LagrangianSamples& out, 
   }
 }
 
-float LagrangianSurface::interpolate(const std::vector<float>& field, float i, float j) const {
-  const float last = static_cast<float>(size_ - 1);
-  const float u = std::clamp(i, 0.0f, last), v = std::clamp(j, 0.0f, last);
-  const int i0 = std::min(static_cast<int>(u), size_ - 2), j0 = std::min(static_cast<int>(v), size_ - 2);
-  const float fu = u - static_cast<float>(i0), fv = v - static_cast<float>(j0);
+void LagrangianSurface::atFixedPoints(const LagrangianSamples& samples, const std::vector<float>& carried,
+                                      std::vector<float>& eta_m, std::vector<float>& carriedOut) const {
   const auto n = static_cast<std::size_t>(size_);
-  const float* p = field.data() + static_cast<std::size_t>(j0) * n + static_cast<std::size_t>(i0);
-  return (1.0f - fv) * ((1.0f - fu) * p[0] + fu * p[1]) + fv * ((1.0f - fu) * p[n] + fu * p[n + 1]);
-}
-
-void LagrangianSurface::invert(const LagrangianSamples& samples, std::vector<float>& labelsOut) const {
-  const auto n = static_cast<std::size_t>(size_);
-  labelsOut.resize(2 * n * n);
+  eta_m.resize(n * n);
+  carriedOut.resize(n * n);
   const auto toGrid = static_cast<float>(1.0 / spacing_m_);
   const float last = static_cast<float>(size_ - 1);
-  const float* xiX = samples.xiX_m.data();
-  const float* xiY = samples.xiY_m.data();
+  const float *xiX = samples.xiX_m.data(), *xiY = samples.xiY_m.data();
+  // The four labels round grid coordinates (u, v), clamped to the grid, and their weights.
+  struct Corners {
+    std::size_t p;
+    float w00, w10, w01, w11;
+  };
+  const auto corners = [&](float u, float v) {
+    const float uc = std::clamp(u, 0.0f, last), vc = std::clamp(v, 0.0f, last);
+    const int i0 = std::min(static_cast<int>(uc), size_ - 2), j0 = std::min(static_cast<int>(vc), size_ - 2);
+    const float fu = uc - static_cast<float>(i0), fv = vc - static_cast<float>(j0);
+    return Corners{static_cast<std::size_t>(j0) * n + static_cast<std::size_t>(i0), (1.0f - fu) * (1.0f - fv),
+                   fu * (1.0f - fv), (1.0f - fu) * fv, fu * fv};
+  };
+  const auto at = [n](const float* field, const Corners& c) {
+    return c.w00 * field[c.p] + c.w10 * field[c.p + 1] + c.w01 * field[c.p + n] + c.w11 * field[c.p + n + 1];
+  };
   for (std::size_t j = 0; j < n; ++j) {
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = j * n + i;
@@ -172,16 +178,13 @@ void LagrangianSurface::invert(const LagrangianSamples& samples, std::vector<flo
       // The first step reads xi at the point itself; each next one at the last label found.
       float u = x - toGrid * xiX[k], v = y - toGrid * xiY[k];
       for (int step = 1; step < kInversionSteps; ++step) {
-        const float uc = std::clamp(u, 0.0f, last), vc = std::clamp(v, 0.0f, last);
-        const int i0 = std::min(static_cast<int>(uc), size_ - 2), j0 = std::min(static_cast<int>(vc), size_ - 2);
-        const float fu = uc - static_cast<float>(i0), fv = vc - static_cast<float>(j0);
-        const std::size_t p = static_cast<std::size_t>(j0) * n + static_cast<std::size_t>(i0);
-        const float w00 = (1.0f - fu) * (1.0f - fv), w10 = fu * (1.0f - fv), w01 = (1.0f - fu) * fv, w11 = fu * fv;
-        u = x - toGrid * (w00 * xiX[p] + w10 * xiX[p + 1] + w01 * xiX[p + n] + w11 * xiX[p + n + 1]);
-        v = y - toGrid * (w00 * xiY[p] + w10 * xiY[p + 1] + w01 * xiY[p + n] + w11 * xiY[p + n + 1]);
+        const Corners c = corners(u, v);
+        u = x - toGrid * at(xiX, c);
+        v = y - toGrid * at(xiY, c);
       }
-      labelsOut[2 * k] = u;
-      labelsOut[2 * k + 1] = v;
+      const Corners c = corners(u, v);
+      eta_m[k] = at(samples.eta_m.data(), c);
+      carriedOut[k] = at(carried.data(), c);
     }
   }
 }

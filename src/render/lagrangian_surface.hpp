@@ -57,13 +57,12 @@ class LagrangianSurface {
   enum class Fields { Displacement, Strain, Both };
   void sample(double t_s, double ramp, LagrangianSamples& out, Fields fields = Fields::Both) const;
 
-  // For each point of the same grid taken as fixed points X, the label whose particle is at
-  // X, as fractional grid coordinates (i, j) into labelsOut[2 k], [2 k + 1]: the inverse of
-  // X0 -> X0 + xi(X0), with xi interpolated bilinearly between the labels.
-  void invert(const LagrangianSamples& samples, std::vector<float>& labelsOut) const;
-
-  // A label field sampled bilinearly at fractional grid coordinates (i, j), clamped to the grid.
-  float interpolate(const std::vector<float>& field, float i, float j) const;
+  // Each point of the same grid taken as a fixed point X: the label whose particle is at X
+  // (the inverse of X0 -> X0 + xi(X0), with xi interpolated bilinearly between the labels),
+  // and there the particle's height and a field `carried` by the labels (the foam),
+  // bilinearly, into eta_m and carriedOut (point k = j size + i).
+  void atFixedPoints(const LagrangianSamples& samples, const std::vector<float>& carried, std::vector<float>& eta_m,
+                     std::vector<float>& carriedOut) const;
 
   // sum k_j a_j^2 coth(k_j h) / 2 over the sampled waves at full amplitude (times ramp^2 at a
   // ramp): the Eulerian mean of the Lagrangian surface lies this far below the mean level.
@@ -75,7 +74,7 @@ class LagrangianSurface {
   double spacing_m() const { return spacing_m_; }
 
   static constexpr double kSamplesPerWavelength = 4.0;
-  // Fixed-point steps of invert: the error shrinks by |d xi / d X0| <= ~0.3 each step, from
+  // Fixed-point steps of atFixedPoints: the error shrinks by |d xi / d X0| <= ~0.3 each step, from
   // ~0.3 |xi| after the first (on the storm scene, to some 4 cm, a few millimetres of height).
   static constexpr int kInversionSteps = 3;
 

@@ -31,17 +31,21 @@ void appendDisc(const Eigen::Vector3f& centre, float radius, int sides, const Ei
 }  // namespace
 
 void appendCylinder(const Eigen::Vector3f& base_m, float radius_m, float height_m, int sides,
-                    const Eigen::Vector4f& colour, MeshData& mesh) {
-  const std::uint32_t first = mesh.nextIndex();
+                    const Eigen::Vector4f& colour, MeshData& mesh, int rows) {
+  const std::uint32_t first = mesh.nextIndex(), column = static_cast<std::uint32_t>(rows) + 1;
   for (int side = 0; side <= sides; ++side) {
     const float angle = kTwoPi * static_cast<float>(side) / static_cast<float>(sides);
     const Eigen::Vector3f radial(std::cos(angle), 0.0f, std::sin(angle));
-    mesh.addVertex(base_m + radius_m * radial, radial, colour);
-    mesh.addVertex(base_m + radius_m * radial + Eigen::Vector3f(0.0f, height_m, 0.0f), radial, colour);
+    for (int row = 0; row <= rows; ++row) {
+      const float up_m = height_m * static_cast<float>(row) / static_cast<float>(rows);
+      mesh.addVertex(base_m + radius_m * radial + Eigen::Vector3f(0.0f, up_m, 0.0f), radial, colour);
+    }
   }
   for (std::uint32_t side = 0; side < static_cast<std::uint32_t>(sides); ++side) {
-    const std::uint32_t bottom = first + 2 * side;
-    mesh.addQuad(bottom, bottom + 1, bottom + 3, bottom + 2);
+    for (std::uint32_t row = 0; row < column - 1; ++row) {
+      const std::uint32_t bottom = first + column * side + row;
+      mesh.addQuad(bottom, bottom + 1, bottom + column + 1, bottom + column);
+    }
   }
   appendDisc(base_m, radius_m, sides, -Eigen::Vector3f::UnitY(), colour, mesh);
   appendDisc(base_m + Eigen::Vector3f(0.0f, height_m, 0.0f), radius_m, sides, Eigen::Vector3f::UnitY(), colour, mesh);

@@ -8,9 +8,10 @@
 
 namespace buoysim {
 
-// A vertical cylinder with flat caps, from base (centre of the bottom) up by height_m.
+// A vertical cylinder with flat caps, from base (centre of the bottom) up by height_m, its
+// side cut into `rows` bands (the shaders decide what hides the buoy's hull per vertex).
 void appendCylinder(const Eigen::Vector3f& base_m, float radius_m, float height_m, int sides,
-                    const Eigen::Vector4f& colour, MeshData& mesh);
+                    const Eigen::Vector4f& colour, MeshData& mesh, int rows = 1);
 void appendSphere(const Eigen::Vector3f& centre_m, float radius_m, int segments, const Eigen::Vector4f& colour,
                   MeshData& mesh);
 // An axis-aligned box.

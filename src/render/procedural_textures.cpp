@@ -60,11 +60,11 @@ std::vector<std::uint8_t> foamTexture(int size) {
     for (std::size_t i = 0; i < n; ++i) {
       const float u = (static_cast<float>(i) + 0.5f) / static_cast<float>(size);
       const float v = (static_cast<float>(j) + 0.5f) / static_cast<float>(size);
-      // Patches (value noise, 3 m down to 0.2 m on a 12 m tile), laced with the rims of
+      // Patches (value noise, 3 m down to 0.2 m on a 24 m tile), laced with the rims of
       // bubbles (cells some 0.4 m across: foam is thinnest in their middles).
       float patches = 0.0f, weight = 0.4f;
-      for (int octave = 0; octave < 5; ++octave, weight *= 0.7f) patches += weight * tiledNoise(u, v, 4 << octave, 21 + octave);
-      const float bubbles = tiledCells(u, v, 30, 30);
+      for (int octave = 0; octave < 5; ++octave, weight *= 0.7f) patches += weight * tiledNoise(u, v, 8 << octave, 21 + octave);
+      const float bubbles = tiledCells(u, v, 60, 30);
       value[j * n + i] = 0.7f * patches + 0.3f * (1.0f - bubbles);
     }
   }

@@ -27,7 +27,7 @@ inline constexpr float kRippleTile_m = 8.0f;
 // that the foam shown where the threshold lies below a cover c takes a fraction c of the
 // surface; size x size, a power of two >= 16.
 std::vector<std::uint8_t> foamTexture(int size);
-// Its tile's side on the sea, metres.
-inline constexpr float kFoamTile_m = 12.0f;
+// Its tile's side on the sea, metres: large, so that the same marks do not repeat close by.
+inline constexpr float kFoamTile_m = 24.0f;
 
 }  // namespace buoysim

@@ -99,15 +99,9 @@ void SurfacePatch::sampleLagrangian(double t_s) {
   });
   // Each fixed point takes the height and the foam of the particle above it, the mean
   // level put back.
-  lagrangian_->invert(samples_, labels_);
+  lagrangian_->atFixedPoints(samples_, foam_.cover(), elevation_m_, foamCover_);
   const auto meanLevel_m = static_cast<float>(ramp * ramp * lagrangian_->meanLevelOffset_m());
-  elevation_m_.resize(n * n);
-  foamCover_.resize(n * n);
-  for (std::size_t k = 0; k < n * n; ++k) {
-    const float i = labels_[2 * k], j = labels_[2 * k + 1];
-    elevation_m_[k] = lagrangian_->interpolate(samples_.eta_m, i, j) + meanLevel_m;
-    foamCover_[k] = lagrangian_->interpolate(foam_.cover(), i, j);
-  }
+  for (float& elevation_m : elevation_m_) elevation_m += meanLevel_m;
 }
 
 void SurfacePatch::sampleField(double t_s) {

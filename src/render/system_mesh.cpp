@@ -28,7 +28,7 @@ void appendBuoy(const BuoyModel& buoy, const Frame& frame, const SystemLook& loo
   const auto radius_m = static_cast<float>(0.5 * buoy.diameter_m);
   const auto height_m = static_cast<float>(buoy.height_m);
   const Eigen::Vector3f bottom = nodePosition(frame, 0);
-  appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, meshes.solids);
+  appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, meshes.solids, look.hullRows);
   const Eigen::Vector3f top = bottom + Eigen::Vector3f(0.0f, height_m, 0.0f);
   const auto mast_m = static_cast<float>(buoy.mastHeight_m);
   if (mast_m > 0.0f) {

@@ -29,6 +29,7 @@ struct SystemLook {
   float clumpRadius_m = 0.5f;
   float anchorHalfWidth_m = 0.8f;
   bool lightOn = true;        // the buoy's flashing light
+  int hullRows = 1;           // bands up the hull's side (a crest's line across it runs through their vertices)
   // The top is a fairlead whose motion was prescribed (another simulator's coupled point):
   // a small marker there instead of the buoy.
   bool fairleadTop = false;

@@ -61,6 +61,20 @@ inline Frame syntheticFrame(const Model& model, double time_s, double topTension
   return frame;
 }
 
+// A regular wave's Lagrangian reading (Gerstner's wave) drawn at a fixed point X, the truth
+// the renderer's surface is tested against: the label X0 whose particle is at X solves
+// X0 - a coth(kh) sin(k X0 - omega t) = X (Newton's method here), and the surface there
+// stands at a cos(k X0 - omega t), raised by meanLevel_m (what the picture puts back).
+inline double gerstnerElevation_m(double a_m, double k_rad_m, double omega_rad_s, double coth, double x_m, double t_s,
+                                  double meanLevel_m = 0.0) {
+  double x0 = x_m;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const double phase = k_rad_m * x0 - omega_rad_s * t_s;
+    x0 -= (x0 - a_m * coth * std::sin(phase) - x_m) / (1.0 - a_m * coth * k_rad_m * std::cos(phase));
+  }
+  return a_m * std::cos(k_rad_m * x0 - omega_rad_s * t_s) + meanLevel_m;
+}
+
 // The picture of a small, fast test render: a fixed colour scale, the default camera.
 inline RenderSettings testPicture(int width = 640, int height = 360, int msaa = 4,
                                   ViewPreset preset = ViewPreset::Perspective) {

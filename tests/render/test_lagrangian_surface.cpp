@@ -66,8 +66,7 @@ TEST(LagrangianSurface, WavesTooShortForTheGridGoToTheRoughness) {
   EXPECT_NEAR(surface.unresolvedSlopeVariance(), unresolved, 1e-12);
 }
 
-// A Gerstner wave drawn at fixed points: X = X0 - a coth(kh) sin(k X0 - omega t) solved by
-// Newton at each point, the height a cos(k X0 - omega t) there. Crests are sharper and
+// A Gerstner wave drawn at fixed points (test::gerstnerElevation_m). Crests are sharper and
 // troughs wider than the linear wave's, and the mean level lies k a^2 coth(kh) / 2 low.
 TEST(LagrangianSurface, InvertedToFixedPointsItIsGerstnersWave) {
   const double a = 2.0, wavelength_m = 40.0, k = 2.0 * std::numbers::pi / wavelength_m, omega = 1.24, t_s = 3.1;
@@ -78,22 +77,22 @@ TEST(LagrangianSurface, InvertedToFixedPointsItIsGerstnersWave) {
   const LagrangianSurface surface(waves, Eigen::Vector2d::Zero(), spacing_m, size);
   LagrangianSamples samples;
   surface.sample(t_s, 1.0, samples);
-  std::vector<float> labels;
-  surface.invert(samples, labels);
+  std::vector<float> drawn, carried;
+  const std::vector<float> labelRows = [&] {  // each label's row index, carried to the fixed points
+    std::vector<float> rows(static_cast<std::size_t>(size * size));
+    for (int label = 0; label < size * size; ++label) rows[static_cast<std::size_t>(label)] = static_cast<float>(label / size);
+    return rows;
+  }();
+  surface.atFixedPoints(samples, labelRows, drawn, carried);
   double sum_m = 0.0;
   int count = 0;
   // One whole wavelength (80 labels of 0.5 m), clear of the grid's edges.
   for (int i = 16; i < 96; ++i) {
     const double x_m = spacing_m * i;
-    double x0 = x_m;
-    for (int it = 0; it < 50; ++it) {
-      const double phase = k * x0 - omega * t_s;
-      x0 -= (x0 - a * coth * std::sin(phase) - x_m) / (1.0 - a * coth * k * std::cos(phase));
-    }
-    const double expected_m = a * std::cos(k * x0 - omega * t_s);
-    const std::size_t p = static_cast<std::size_t>(40 * size + i);  // a row of labels; the wave runs along X
-    const double drawn_m = surface.interpolate(samples.eta_m, labels[2 * p], labels[2 * p + 1]);
-    EXPECT_NEAR(labels[2 * p + 1], 40.0f, 1e-4f) << "no displacement across the crests";
+    const double expected_m = test::gerstnerElevation_m(a, k, omega, coth, x_m, t_s);
+    const std::size_t p = static_cast<std::size_t>(40 * size + i);  // a row of points; the wave runs along X
+    const double drawn_m = drawn[p];
+    EXPECT_NEAR(carried[p], 40.0f, 1e-4f) << "no displacement across the crests";
     EXPECT_NEAR(drawn_m, expected_m, 0.01 * a) << "at X = " << x_m;
     sum_m += drawn_m;
     ++count;

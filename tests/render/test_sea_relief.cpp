@@ -63,21 +63,33 @@ std::pair<double, double> buoyColumns(const Model& model, const Frame& frame, co
 
 double horizonRow(const CameraView& view, int height) { return 0.5 * (1.0 - view.horizonNdcY()) * height; }
 
+// A frame drawn with the sea's relief and without it, the view of the first, and the
+// pictures' paths (saved for inspection under `name`).
+struct ReliefPair {
+  RgbaImage relief, flat;
+  CameraView view;
+  std::string pictures;
+};
+ReliefPair withAndWithoutRelief(const Model& model, RenderSettings picture, const Frame& frame, const std::string& name) {
+  FrameRenderer relief(model, picture, "test", frame);
+  picture.seaRelief = false;
+  FrameRenderer flat(model, picture, "test", frame);
+  ReliefPair pair{relief.render(frame), flat.render(frame), relief.viewOf(frame), ""};
+  pair.pictures = test::savedForInspection(pair.relief, name + "_relief") + " and " +
+                  test::savedForInspection(pair.flat, name + "_flat");
+  return pair;
+}
+
 // A low camera over a storm, the buoy in a trough: the crests around stand above the eye,
 // so the sea covers rows above the mean surface's horizon (where the flat sea ends) in many
 // columns; with the relief switched off it covers none, and the band below differs.
 TEST(SeaRelief, CrestsRiseAboveTheMeanSurfacesHorizon) {
   const Model model(test::stormModelDef());
   const Frame frame = test::syntheticFrame(model, lowestTroughAtTheBuoy(model, 100.0, 200.0));
-  RenderSettings picture = followPicture(640, 360, 1.0, 40.0);
-  FrameRenderer relief(model, picture, "test", frame);
-  picture.seaRelief = false;
-  FrameRenderer flat(model, picture, "test", frame);
-  const RgbaImage reliefImage = relief.render(frame);
-  const RgbaImage flatImage = flat.render(frame);
-  const std::string pictures =
-      test::savedForInspection(reliefImage, "relief_on") + " and " + test::savedForInspection(flatImage, "relief_off");
-  const CameraView view = relief.viewOf(frame);
+  const ReliefPair pair = withAndWithoutRelief(model, followPicture(640, 360, 1.0, 40.0), frame, "horizon");
+  const RgbaImage &reliefImage = pair.relief, &flatImage = pair.flat;
+  const CameraView& view = pair.view;
+  const std::string& pictures = pair.pictures;
   const int w = reliefImage.width, h = reliefImage.height;
   const double horizon = horizonRow(view, h);
   ASSERT_GT(horizon, 40.0);
@@ -197,22 +209,13 @@ TEST(SeaRelief, ACrestHidesTheHullBehindIt) {
   const Frame frame = test::syntheticFrame(model, t_s);
   RenderSettings picture = followPicture(640, 360, 3.0, 40.0);
   picture.camera.azimuth_deg = 90.0;  // the camera at +X of the buoy
-  FrameRenderer relief(model, picture, "test", frame);
-  picture.seaRelief = false;
-  FrameRenderer flat(model, picture, "test", frame);
-  const RgbaImage reliefImage = relief.render(frame);
-  const RgbaImage flatImage = flat.render(frame);
-  const std::string pictures =
-      test::savedForInspection(reliefImage, "crest_hides") + " and " + test::savedForInspection(flatImage, "crest_flat");
-  const CameraView view = relief.viewOf(frame);
+  const ReliefPair pair = withAndWithoutRelief(model, picture, frame, "crest");
+  const RgbaImage &reliefImage = pair.relief, &flatImage = pair.flat;
+  const CameraView& view = pair.view;
+  const std::string& pictures = pair.pictures;
   // The Gerstner surface's height above X (its mean level put back, as drawn).
   const auto surface = [&](double x_m) {
-    double x0 = x_m;
-    for (int it = 0; it < 50; ++it) {
-      const double phase = k * x0 - omega * t_s;
-      x0 -= (x0 - a * coth * std::sin(phase) - x_m) / (1.0 - a * coth * k * std::cos(phase));
-    }
-    return a * std::cos(k * x0 - omega * t_s) + 0.5 * k * a * a * coth;
+    return test::gerstnerElevation_m(a, k, omega, coth, x_m, t_s, 0.5 * k * a * a * coth);
   };
   // How far the sight line from the eye to p passes above the water at its lowest (< 0: under).
   const auto clearance = [&](const Eigen::Vector3f& p) {

@@ -34,8 +34,7 @@ class WaterMeshTest : public ::testing::Test {
   }
 };
 
-// The paper's regular wave drawn by its particles: above X, the particle of label X0 with
-// X0 - a coth(kh) sin(k X0 - omega t) = X (solved here by Newton), at a cos(k X0 - omega t),
+// The paper's regular wave drawn by its particles (Gerstner's wave, test::gerstnerElevation_m),
 // raised by the mean level k a^2 coth(kh) / 2 its crowding under the crests lowers.
 TEST_F(WaterMeshTest, PatchHoldsTheWaveParticlesSurfaceAndItsSlopes) {
   const double k = model.ocean.waveNumber_rad_m(), omega = model.ocean.angularFrequency_rad_s();
@@ -46,12 +45,7 @@ TEST_F(WaterMeshTest, PatchHoldsTheWaveParticlesSurfaceAndItsSlopes) {
     ASSERT_EQ(patch.surfaceLevels().front().size(), static_cast<std::size_t>(SurfacePatch::kChannels * n * n));
     const double a = model.ocean.amplitude_m(t_s);
     const auto drawn = [&](double x_m) {
-      double x0 = x_m;
-      for (int it = 0; it < 50; ++it) {
-        const double phase = k * x0 - omega * t_s;
-        x0 -= (x0 - a * coth * std::sin(phase) - x_m) / (1.0 - a * coth * k * std::cos(phase));
-      }
-      return a * std::cos(k * x0 - omega * t_s) + 0.5 * k * a * a * coth;
+      return test::gerstnerElevation_m(a, k, omega, coth, x_m, t_s, 0.5 * k * a * a * coth);
     };
     for (const auto& [i, j] : {std::pair{0, 0}, {17, 40}, {n / 2, n / 2}, {n - 2, 3}, {n - 1, n - 1}}) {
       const Eigen::Vector2d at = texelPoint(i, j);
