@@ -215,7 +215,8 @@ struct FrameRenderer::Gpu {
       const bool follows = settings.camera.preset == ViewPreset::Follow;
       const double roam_m = follows ? static_cast<double>(bounds.size_m().norm()) : 0.0;
       rings.emplace(reference_view, patch.spacing_m(), far.norm() + roam_m, surface.amplitude_m,
-                    follows ? surface.amplitude_m : 0.0, 2.0 * reference_view.tanHalfFovY / target.backgroundHeight());
+                    follows ? surface.amplitude_m : 0.0, 2.0 * reference_view.tanHalfFovY / target.backgroundHeight(),
+                    reliefReach(reference_view).y());
       rings->build(grid);
     }
     seaMesh.upload(grid.vertices.data(), grid.vertices.size(), grid.indices);

@@ -12,59 +12,41 @@ namespace {
 
 // One row of labels, kBlock waves w: with A_w = a cos(rho), B_w = a sin(rho) of the row's
 // phase rho, a cos(psi) = A cos(kx X) - B sin(kx X) and a sin(psi) = A sin(kx X) + B cos(kx X),
-// added to the row's sums with the waves' weights: into eta and xi (X, Y), into d xi / d X0
-// (XX, XY, YY), as asked. Several waves a pass keep the row's sums in registers.
+// added to the row's sums with the waves' weights: eta, and xi along X and Y. Several waves
+// a pass keep the row's sums in registers.
 constexpr int kBlock = 4;
 struct WaveBlock {
   const float* cosX[kBlock];
   const float* sinX[kBlock];
   float a[kBlock], b[kBlock];
-  float weights[kBlock][5];  // xi X, xi Y, XX, XY, YY
+  float weightX[kBlock], weightY[kBlock];
 };
 
-template <bool kDisplacement, bool kStrain, int kWaves>
+template <int kWaves>
 BUOYSIM_CLONES void accumulateRow(int n, const WaveBlock& block, float* __restrict eta, float* __restrict xiX,
-                                  float* __restrict xiY, float* __restrict xx, float* __restrict xy,
-                                  float* __restrict yy) {
+                                  float* __restrict xiY) {
   BUOYSIM_INDEPENDENT_ITERATIONS
   for (int i = 0; i < n; ++i) {
-    float sumEta = 0.0f, sumX = 0.0f, sumY = 0.0f, sumXX = 0.0f, sumXY = 0.0f, sumYY = 0.0f;
+    float sumEta = 0.0f, sumX = 0.0f, sumY = 0.0f;
     for (int w = 0; w < kWaves; ++w) {
       const float cosX = block.cosX[w][i], sinX = block.sinX[w][i];
-      const float c = block.a[w] * cosX - block.b[w] * sinX;
-      if constexpr (kDisplacement) {
-        const float s = block.a[w] * sinX + block.b[w] * cosX;
-        sumEta += c;
-        sumX += block.weights[w][0] * s;
-        sumY += block.weights[w][1] * s;
-      }
-      if constexpr (kStrain) {
-        sumXX += block.weights[w][2] * c;
-        sumXY += block.weights[w][3] * c;
-        sumYY += block.weights[w][4] * c;
-      }
+      const float s = block.a[w] * sinX + block.b[w] * cosX;
+      sumEta += block.a[w] * cosX - block.b[w] * sinX;
+      sumX += block.weightX[w] * s;
+      sumY += block.weightY[w] * s;
     }
-    if constexpr (kDisplacement) {
-      eta[i] += sumEta;
-      xiX[i] += sumX;
-      xiY[i] += sumY;
-    }
-    if constexpr (kStrain) {
-      xx[i] += sumXX;
-      xy[i] += sumXY;
-      yy[i] += sumYY;
-    }
+    eta[i] += sumEta;
+    xiX[i] += sumX;
+    xiY[i] += sumY;
   }
 }
 
-template <bool kDisplacement, bool kStrain>
-void accumulateRowBlock(int n, int waves, const WaveBlock& block, float* eta, float* xiX, float* xiY, float* xx,
-                        float* xy, float* yy) {
+void accumulateRowBlock(int n, int waves, const WaveBlock& block, float* eta, float* xiX, float* xiY) {
   switch (waves) {
-    case 1: return accumulateRow<kDisplacement, kStrain, 1>(n, block, eta, xiX, xiY, xx, xy, yy);
-    case 2: return accumulateRow<kDisplacement, kStrain, 2>(n, block, eta, xiX, xiY, xx, xy, yy);
-    case 3: return accumulateRow<kDisplacement, kStrain, 3>(n, block, eta, xiX, xiY, xx, xy, yy);
-    default: return accumulateRow<kDisplacement, kStrain, kBlock>(n, block, eta, xiX, xiY, xx, xy, yy);
+    case 1: return accumulateRow<1>(n, block, eta, xiX, xiY);
+    case 2: return accumulateRow<2>(n, block, eta, xiX, xiY);
+    case 3: return accumulateRow<3>(n, block, eta, xiX, xiY);
+    default: return accumulateRow<kBlock>(n, block, eta, xiX, xiY);
   }
 }
 
@@ -85,13 +67,10 @@ LagrangianSurface::LagrangianSurface(std::span<const SurfaceWave> waves, const E
     amplitude_m_.push_back(wave.amplitude_m);
     omega_rad_s_.push_back(wave.omega_rad_s);
     phase_rad_.push_back(wave.phase_rad);
-    // xi = -a coth(kh) (k / |k|) sin(psi); its gradient -a coth(kh) (k k^T / |k|) cos(psi).
+    // xi = -a coth(kh) (k / |k|) sin(psi).
     const double ux = wave.kx_rad_m / k, uy = wave.ky_rad_m / k, h = wave.horizontal;
     xiXWeight_.push_back(static_cast<float>(-h * ux));
     xiYWeight_.push_back(static_cast<float>(-h * uy));
-    strainXX_.push_back(static_cast<float>(-h * ux * wave.kx_rad_m));
-    strainXY_.push_back(static_cast<float>(-h * ux * wave.ky_rad_m));
-    strainYY_.push_back(static_cast<float>(-h * uy * wave.ky_rad_m));
     meanLevelOffset_m_ += 0.5 * k * wave.amplitude_m * wave.amplitude_m * h;
     for (std::size_t i = 0; i < n; ++i) {
       const double x_m = origin_m.x() + spacing_m * static_cast<double>(i);
@@ -104,14 +83,9 @@ LagrangianSurface::LagrangianSurface(std::span<const SurfaceWave> waves, const E
   }
 }
 
-void LagrangianSurface::sample(double t_s, double ramp, LagrangianSamples& out, Fields fields) const {
+void LagrangianSurface::sample(double t_s, double ramp, LagrangianSamples& out) const {
   const auto n = static_cast<std::size_t>(size_), waves = amplitude_m_.size();
-  const bool displacement = fields != Fields::Strain, strain = fields != Fields::Displacement;
-  for (auto* field : {&out.eta_m, &out.xiX_m, &out.xiY_m}) field->assign(displacement ? n * n : 0, 0.0f);
-  for (auto* field : {&out.dXiXdX, &out.dXiXdY, &out.dXiYdY}) field->assign(strain ? n * n : 0, 0.0f);
-  const auto row = [](std::vector<float>& field, std::size_t start) {
-    return field.empty() ? nullptr : field.data() + start;
-  };
+  for (auto* field : {&out.eta_m, &out.xiX_m, &out.xiY_m}) field->assign(n * n, 0.0f);
   // Each wave's row phases turned by its time phase phi - omega t: A, B per (wave, row).
   rowA_.resize(waves * n);
   rowB_.resize(waves * n);
@@ -124,14 +98,9 @@ void LagrangianSurface::sample(double t_s, double ramp, LagrangianSamples& out, 
       rowB_[w * n + j] = static_cast<float>(rowSin * c + rowCos * s);
     }
   }
-  const auto accumulate = displacement && strain ? accumulateRowBlock<true, true>
-                          : displacement          ? accumulateRowBlock<true, false>
-                                                  : accumulateRowBlock<false, true>;
   WaveBlock block{};
   for (std::size_t j = 0; j < n; ++j) {
     const std::size_t start = j * n;
-    float *eta = row(out.eta_m, start), *xiX = row(out.xiX_m, start), *xiY = row(out.xiY_m, start);
-    float *xx = row(out.dXiXdX, start), *xy = row(out.dXiXdY, start), *yy = row(out.dXiYdY, start);
     for (std::size_t first = 0; first < waves; first += kBlock) {
       const int count = static_cast<int>(std::min<std::size_t>(kBlock, waves - first));
       for (int b = 0; b < count; ++b) {
@@ -140,10 +109,28 @@ void LagrangianSurface::sample(double t_s, double ramp, LagrangianSamples& out, 
         block.sinX[b] = columnSin_.data() + w * n;
         block.a[b] = rowA_[w * n + j];
         block.b[b] = rowB_[w * n + j];
-        const float weights[] = {xiXWeight_[w], xiYWeight_[w], strainXX_[w], strainXY_[w], strainYY_[w]};
-        std::copy(std::begin(weights), std::end(weights), block.weights[b]);
+        block.weightX[b] = xiXWeight_[w];
+        block.weightY[b] = xiYWeight_[w];
       }
-      accumulate(size_, count, block, eta, xiX, xiY, xx, xy, yy);
+      accumulateRowBlock(size_, count, block, out.eta_m.data() + start, out.xiX_m.data() + start,
+                         out.xiY_m.data() + start);
+    }
+  }
+}
+
+void LagrangianSurface::jacobians(const LagrangianSamples& samples, std::vector<float>& out) const {
+  const auto n = static_cast<std::size_t>(size_);
+  out.resize(n * n);
+  const float *xiX = samples.xiX_m.data(), *xiY = samples.xiY_m.data();
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t j0 = j > 0 ? j - 1 : j, j1 = j + 1 < n ? j + 1 : j;
+    const auto dy = static_cast<float>(spacing_m_ * static_cast<double>(j1 - j0));
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t i0 = i > 0 ? i - 1 : i, i1 = i + 1 < n ? i + 1 : i;
+      const auto dx = static_cast<float>(spacing_m_ * static_cast<double>(i1 - i0));
+      const float xx = (xiX[j * n + i1] - xiX[j * n + i0]) / dx, xy = (xiX[j1 * n + i] - xiX[j0 * n + i]) / dy;
+      const float yx = (xiY[j * n + i1] - xiY[j * n + i0]) / dx, yy = (xiY[j1 * n + i] - xiY[j0 * n + i]) / dy;
+      out[j * n + i] = (1.0f + xx) * (1.0f + yy) - xy * yx;
     }
   }
 }

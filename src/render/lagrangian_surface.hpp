@@ -7,7 +7,8 @@
 // particles instead of at fixed points. The particles crowd together under the crests and
 // spread apart in the troughs, so crests sharpen and troughs widen, as in a real sea; the
 // surface's area shrinks by the Jacobian J = det(I + d xi / d X0), which is < 1 under the
-// crests (whitecap_foam.hpp breaks the sea where it falls low enough).
+// crests (whitecap_foam.hpp breaks the sea where it falls low enough; here from central
+// differences of the sampled displacement, the displacement the picture draws).
 //
 // Drawn as a height field, the surface's elevation above a fixed point X is eta at the
 // label X0 whose particle is there: X0 + xi(X0) = X, solved by fixed-point iteration
@@ -35,16 +36,9 @@
 namespace buoysim {
 
 // Per label (row-major, j n + i for label (i along X, j along Y)): the particle's height
-// and horizontal displacement, and the displacement's gradient d xi / d X0 (symmetric: the
-// waves' particles move along their wave numbers). Each sample fills the fields it is asked for.
+// and horizontal displacement.
 struct LagrangianSamples {
   std::vector<float> eta_m, xiX_m, xiY_m;
-  std::vector<float> dXiXdX, dXiXdY, dXiYdY;
-
-  // det(I + d xi / d X0) at label k: the surface's local area over its mean area.
-  float jacobian(std::size_t k) const {
-    return (1.0f + dXiXdX[k]) * (1.0f + dXiYdY[k]) - dXiXdY[k] * dXiXdY[k];
-  }
 };
 
 class LagrangianSurface {
@@ -52,10 +46,12 @@ class LagrangianSurface {
   // Labels X0 = origin + spacing (i, j), 0 <= i, j < size.
   LagrangianSurface(std::span<const SurfaceWave> waves, const Eigen::Vector2d& origin_m, double spacing_m, int size);
 
-  // The samples at time t, the waves scaled by `ramp` (the start-up ramp): the heights and
-  // displacements, the strain d xi / d X0, or both.
-  enum class Fields { Displacement, Strain, Both };
-  void sample(double t_s, double ramp, LagrangianSamples& out, Fields fields = Fields::Both) const;
+  // The samples at time t, the waves scaled by `ramp` (the start-up ramp).
+  void sample(double t_s, double ramp, LagrangianSamples& out) const;
+
+  // det(I + d xi / d X0) per label, the surface's local area over its mean area, by central
+  // differences of the samples (one-sided at the grid's edges).
+  void jacobians(const LagrangianSamples& samples, std::vector<float>& out) const;
 
   // Each point of the same grid taken as a fixed point X: the label whose particle is at X
   // (the inverse of X0 -> X0 + xi(X0), with xi interpolated bilinearly between the labels),
@@ -83,9 +79,9 @@ class LagrangianSurface {
   double spacing_m_;
   Eigen::Vector2d origin_m_;
   // Per sampled wave: amplitude, omega, phase and the weights of the sums: xi = xiWeight *
-  // a sin(psi), d xi / d X0 = strainWeight * a cos(psi).
+  // a sin(psi).
   std::vector<double> amplitude_m_, omega_rad_s_, phase_rad_;
-  std::vector<float> xiXWeight_, xiYWeight_, strainXX_, strainXY_, strainYY_;
+  std::vector<float> xiXWeight_, xiYWeight_;
   // cos and sin of kx X0_i (wave-major: [w size + i]) and of ky Y0_j (the same).
   std::vector<float> columnCos_, columnSin_, rowCos_, rowSin_;
   double meanLevelOffset_m_ = 0.0;

@@ -91,11 +91,11 @@ SurfacePatch::SurfacePatch(const SurfaceField& field, const SystemBounds& bounds
 void SurfacePatch::sampleLagrangian(double t_s) {
   const auto n = static_cast<std::size_t>(size_);
   const double ramp = field_.rampFactor(t_s);
-  // The foam's past needs the strain alone; time t everything (the last call).
-  foam_.advance(t_s, n * n, [this, t_s](double at_s) -> const LagrangianSamples& {
-    lagrangian_->sample(at_s, field_.rampFactor(at_s), samples_,
-                        at_s == t_s ? LagrangianSurface::Fields::Both : LagrangianSurface::Fields::Strain);
-    return samples_;
+  // The samples of time t are the foam memory's last (advance's contract).
+  foam_.advance(t_s, n * n, [this](double at_s) -> const std::vector<float>& {
+    lagrangian_->sample(at_s, field_.rampFactor(at_s), samples_);
+    lagrangian_->jacobians(samples_, jacobians_);
+    return jacobians_;
   });
   // Each fixed point takes the height and the foam of the particle above it, the mean
   // level put back.

@@ -109,6 +109,7 @@ class SurfacePatch {
   WhitecapFoam foam_;
   // Per frame, reused.
   LagrangianSamples samples_;
+  std::vector<float> jacobians_;
   std::vector<float> elevation_m_;  // level 0's elevations before the slopes
   std::vector<float> foamCover_;
   std::vector<std::vector<float>> surfaceLevels_;

@@ -24,8 +24,8 @@ double wrapped(double angle_rad) { return std::remainder(angle_rad, kTwoPi); }  
 }  // namespace
 
 WaterRings::WaterRings(const CameraView& view, double patchSpacing_m, double reliefReach_m, double amplitude_m,
-                       double heave_m, double pixel_rad)
-    : pixel_rad_(pixel_rad) {
+                       double heave_m, double pixel_rad, double flatBeyond_m)
+    : pixel_rad_(pixel_rad), flatBeyond_m_(flatBeyond_m) {
   eyeHeight_m_ = std::max(static_cast<double>(view.eye_m.y()), 0.0);
   const double lowEye_m = eyeHeight_m_ - heave_m;
   layout_.minCell_m = 0.5 * patchSpacing_m;
@@ -91,7 +91,8 @@ double WaterRings::depthAt(double r_m) const {
 }
 
 double WaterRings::arcAt(double r_m) const {
-  return std::max(layout_.minCell_m, kArcPerDistance * std::hypot(r_m, eyeHeight_m_));
+  const double perDistance = r_m < flatBeyond_m_ ? kArcPerDistance : kFlatArcPerDistance;
+  return std::max(layout_.minCell_m, perDistance * std::hypot(r_m, eyeHeight_m_));
 }
 
 std::vector<double> WaterRings::radii() const {
@@ -130,11 +131,11 @@ void WaterRings::build(WaterGrid& grid) const {
   for (std::size_t k = 0; k < radii.size(); ++k) {
     const double r_m = radii[k];
     const double depth_m = k + 1 < radii.size() ? radii[k + 1] - radii[k] : radii[k] - radii[k - 1];
-    // The fewest sectors (the outer count halved at most kHalvings times) whose arc is no
-    // wider than wanted; from one ring to the next at most twice as many.
+    // The fewest sectors (the most, halved at most kHalvings times) whose arc is no wider
+    // than wanted; from one ring to the next at most twice as many or half as many.
     int count = layout_.sectors;
     for (int h = 0; h < kHalvings && count % 2 == 0 && r_m * span_rad / (count / 2) <= arcAt(r_m); ++h) count /= 2;
-    if (k > 0) count = std::clamp(count, previous, 2 * previous);
+    if (k > 0) count = std::clamp(count, previous / 2, 2 * previous);
     previous = count;
     const double sector = static_cast<double>(layout_.sectors) / count;  // in outer sectors
     const auto cell = static_cast<float>(std::min(depth_m, std::max(r_m * span_rad / count, layout_.minCell_m)));

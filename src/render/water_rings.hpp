@@ -3,7 +3,8 @@
 // (as a pixel's footprint grows) but never below half a texel of the surface patch near the
 // eye, where the crests are resolved. Across the view the cells span kArcPerDistance of
 // their distance (half a degree: a crest's outline against the horizon steps by under a
-// pixel from one to the next), along it kDepthPerDistance (seen at a grazing angle, depth
+// pixel from one to the next) where the relief is drawn, kFlatArcPerDistance beyond it
+// (common.glsl reliefWeight: the sea's mesh is flat there), along it kDepthPerDistance (seen at a grazing angle, depth
 // shrinks on the screen; it need only resolve the waves), and never less than a pixel of the
 // picture tall: near the horizon the rings would crowd into a few rows of pixels, each
 // triangle smaller than a pixel, and llvmpipe pays for every triangle it sets up. Out to the
@@ -38,9 +39,10 @@ class WaterRings {
   // For `view` (the reference frame's), around a patch of `patch`'s spacing that lies within
   // reliefReach_m of the eye's ground point wherever the eye goes; the eye may sink up to
   // heave_m below the reference's (a follow camera's buoy in a trough) and crests rise up to
-  // amplitude_m; the picture's pixels span pixel_rad.
+  // amplitude_m; the picture's pixels span pixel_rad; beyond flatBeyond_m from the eye the
+  // mesh carries no relief.
   WaterRings(const CameraView& view, double patchSpacing_m, double reliefReach_m, double amplitude_m, double heave_m,
-             double pixel_rad);
+             double pixel_rad, double flatBeyond_m);
 
   const WaterRingsLayout& layout() const { return layout_; }
   // The mesh, relative to the eye's ground point.
@@ -49,6 +51,7 @@ class WaterRings {
   // A cell's depth and its width over its distance from the eye.
   static constexpr double kDepthPerDistance = 0.05;
   static constexpr double kArcPerDistance = 0.01;
+  static constexpr double kFlatArcPerDistance = 0.03;
   static constexpr double kFarGrowth = 1.5;
   static constexpr double kHorizonReach_m = 30000.0;
   static constexpr double kHorizonRing_m = 2.0e6;
@@ -63,6 +66,7 @@ class WaterRings {
   WaterRingsLayout layout_;
   double eyeHeight_m_ = 0.0;
   double pixel_rad_ = 0.0;
+  double flatBeyond_m_ = 0.0;
 };
 
 }  // namespace buoysim

@@ -2,16 +2,17 @@
 // seconds.
 //
 // Where it breaks: the Jacobian J of the surface's horizontal displacement
-// (lagrangian_surface.hpp), the surface's area over its mean area, falls below
-// kOnsetJacobian. In a deep, long-crested sea J = 1 + a_z / g exactly (a_z the surface
+// (lagrangian_surface.hpp: central differences of the sampled displacement), the surface's
+// area over its mean area, falls below kOnsetJacobian. In a deep, long-crested sea J = 1 + a_z / g exactly (a_z the surface
 // particle's vertical acceleration, d xi / d X = -sum k a cos psi = a_z / g since omega^2 = g k),
 // so the criterion is the downward-acceleration criterion of breaking (Longuet-Higgins,
 // 1963; Snyder & Kennedy, 1983: a crest breaks when its particles fall faster than a
 // fraction of g) read for a directional sea in any depth. A linear sea's crests are blunter
-// than real ones, and the waves shorter than the surface patch resolves are left out, so
-// the accelerations come out lower: the onset 0.87 (0.13 g) is set so that the storm scene
+// than real ones, the waves shorter than the surface patch resolves are left out and the
+// differences across a few metres round the shorter ones' strain down, so the
+// accelerations come out lower: the onset 0.88 (0.12 g) is set so that the storm scene
 // (H_s 3 m, T_p 9 s: the sea a wind of ~12 m/s raises) keeps about 2 % of its surface white
-// (2.2 % over its video window), as Monahan & O'Muircheartaigh's (1980) W = 3.84e-6 U^3.41
+// (2.0 % over its video window), as Monahan & O'Muircheartaigh's (1980) W = 3.84e-6 U^3.41
 // gives for that wind (1.7 %; measured coverages scatter by a factor of two about it); the
 // paper's 1 m swell (J >= 0.98) never breaks.
 //
@@ -26,7 +27,6 @@
 #include <functional>
 #include <vector>
 
-#include "render/lagrangian_surface.hpp"
 
 namespace buoysim {
 
@@ -35,21 +35,21 @@ class WhitecapFoam {
   // The foam a label takes at Jacobian J: 0 from kOnsetJacobian up, 1 at kFullJacobian and below.
   static float breaking(float jacobian);
 
-  // Brings the memory to t: `sampleAt(t')` fills the samples of time t' (called for t itself
-  // last, after the times the memory has to replay). labels: the grid's size squared.
-  void advance(double t_s, std::size_t labels, const std::function<const LagrangianSamples&(double)>& sampleAt);
+  // Brings the memory to t: `jacobiansAt(t')` gives each label's Jacobian at time t' (called
+  // for t itself last, after the times the memory has to replay). labels: how many.
+  void advance(double t_s, std::size_t labels, const std::function<const std::vector<float>&(double)>& jacobiansAt);
 
   // Per label, 0 to 1.
   const std::vector<float>& cover() const { return cover_; }
 
-  static constexpr float kOnsetJacobian = 0.87f;
-  static constexpr float kFullJacobian = 0.75f;
+  static constexpr float kOnsetJacobian = 0.88f;
+  static constexpr float kFullJacobian = 0.76f;
   static constexpr double kFade_s = 2.5;
   static constexpr double kMemory_s = 3.0 * kFade_s;
   static constexpr double kStep_s = 0.25;
 
  private:
-  void renew(double dt_s, const LagrangianSamples& samples);
+  void renew(double dt_s, const std::vector<float>& jacobians);
 
   std::vector<float> cover_;
   double time_s_ = 0.0;

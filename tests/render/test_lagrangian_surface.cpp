@@ -13,20 +13,23 @@
 namespace buoysim {
 namespace {
 
-// Labels finer than the storm's shortest waves (7 m) need: every wave takes part.
+// Labels finer than the storm's shortest waves (7 m) need: every wave takes part, and
+// central differences resolve them (to a percent of the Jacobian's deviation from 1).
 TEST(LagrangianSurface, SamplesAreTheOceansParticleDisplacements) {
   const Model model(test::stormModelDef());
   const SurfaceField field = oceanSurface(model.ocean);
-  const int size = 24;
-  const double spacing_m = 0.9;
+  const int size = 64;
+  const double spacing_m = 0.25;
   const Eigen::Vector2d origin_m(30.0, -8.0);
   const LagrangianSurface surface(field.waves, origin_m, spacing_m, size);
   ASSERT_EQ(surface.sampledWaves(), 200);
   EXPECT_EQ(surface.unresolvedSlopeVariance(), 0.0);
   LagrangianSamples samples;
+  std::vector<float> jacobians;
   for (const double t_s : {12.0, 143.7}) {  // in the ramp and after it
     surface.sample(t_s, field.rampFactor(t_s), samples);
-    for (const auto& [i, j] : {std::pair{0, 0}, {5, 17}, {23, 23}, {11, 2}}) {
+    surface.jacobians(samples, jacobians);
+    for (const auto& [i, j] : {std::pair{0, 0}, {5, 17}, {63, 63}, {11, 2}, {40, 33}}) {
       const std::size_t k = static_cast<std::size_t>(j * size + i);
       const double x_m = origin_m.x() + spacing_m * i, y_m = origin_m.y() + spacing_m * j;
       const Vec3 displacement = model.ocean.displacement_m(Vec3(x_m, y_m, 0.0), t_s);
@@ -34,13 +37,14 @@ TEST(LagrangianSurface, SamplesAreTheOceansParticleDisplacements) {
       EXPECT_NEAR(samples.eta_m[k], -displacement.z(), 2e-5);
       EXPECT_NEAR(samples.xiX_m[k], displacement.x(), 2e-5);
       EXPECT_NEAR(samples.xiY_m[k], displacement.y(), 2e-5);
-      // The strain against central differences of the Ocean's displacements.
+      // The Jacobian against the Ocean's displacements' own derivatives (differences over a
+      // millimetre); the grid's edges differ one-sidedly over a whole label.
       const double h = 1e-3;
       const auto xi = [&](double dx, double dy) { return model.ocean.displacement_m(Vec3(x_m + dx, y_m + dy, 0.0), t_s); };
-      EXPECT_NEAR(samples.dXiXdX[k], (xi(h, 0).x() - xi(-h, 0).x()) / (2 * h), 2e-4);
-      EXPECT_NEAR(samples.dXiXdY[k], (xi(0, h).x() - xi(0, -h).x()) / (2 * h), 2e-4);
-      EXPECT_NEAR(samples.dXiXdY[k], (xi(h, 0).y() - xi(-h, 0).y()) / (2 * h), 2e-4);
-      EXPECT_NEAR(samples.dXiYdY[k], (xi(0, h).y() - xi(0, -h).y()) / (2 * h), 2e-4);
+      const double xx = (xi(h, 0).x() - xi(-h, 0).x()) / (2 * h), xy = (xi(0, h).x() - xi(0, -h).x()) / (2 * h);
+      const double yx = (xi(h, 0).y() - xi(-h, 0).y()) / (2 * h), yy = (xi(0, h).y() - xi(0, -h).y()) / (2 * h);
+      const bool edge = i == 0 || j == 0 || i == size - 1 || j == size - 1;
+      EXPECT_NEAR(jacobians[k], (1.0 + xx) * (1.0 + yy) - xy * yx, edge ? 0.03 : 0.004) << "label " << i << ", " << j;
     }
   }
 }

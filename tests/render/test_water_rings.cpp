@@ -50,7 +50,7 @@ bool covered(const WaterGrid& grid, const Eigen::Vector2d& point) {
 TEST(WaterRings, CoverTheSeaThePictureShowsAtEveryElevation) {
   for (const double elevation_deg : {2.0, 5.0, 10.0, 30.0, 60.0, 90.0}) {
     const CameraView view = viewAt(elevation_deg, 40.0);
-    const WaterRings rings(view, kPatchSpacing_m, 900.0, kAmplitude_m, kAmplitude_m, kPixel_rad);
+    const WaterRings rings(view, kPatchSpacing_m, 900.0, kAmplitude_m, kAmplitude_m, kPixel_rad, 300.0);
     WaterGrid grid;
     rings.build(grid);
     ASSERT_FALSE(grid.indices.empty());
@@ -80,7 +80,7 @@ TEST(WaterRings, CoverTheSeaThePictureShowsAtEveryElevation) {
 
 TEST(WaterRings, CellsAreFineNearTheEyeAndGrowAwayFromIt) {
   const CameraView view = viewAt(4.0, 40.0);
-  const WaterRings rings(view, kPatchSpacing_m, 900.0, kAmplitude_m, kAmplitude_m, kPixel_rad);
+  const WaterRings rings(view, kPatchSpacing_m, 900.0, kAmplitude_m, kAmplitude_m, kPixel_rad, 300.0);
   WaterGrid grid;
   rings.build(grid);
   // The rings' radii and the steps between them.

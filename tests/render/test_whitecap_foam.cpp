@@ -16,15 +16,6 @@
 namespace buoysim {
 namespace {
 
-// Samples whose Jacobian is J(t) at every label: a uniform compression dxi/dX = dxi/dY.
-LagrangianSamples uniformlyStrained(float jacobian, std::size_t labels) {
-  const float strain = std::sqrt(jacobian) - 1.0f;
-  LagrangianSamples samples;
-  samples.dXiXdX.assign(labels, strain);
-  samples.dXiYdY.assign(labels, strain);
-  samples.dXiXdY.assign(labels, 0.0f);
-  return samples;
-}
 
 TEST(WhitecapFoam, BreaksBelowTheOnsetAndFullyAtTheFullJacobian) {
   EXPECT_EQ(WhitecapFoam::breaking(1.0f), 0.0f);
@@ -32,16 +23,15 @@ TEST(WhitecapFoam, BreaksBelowTheOnsetAndFullyAtTheFullJacobian) {
   EXPECT_GT(WhitecapFoam::breaking(WhitecapFoam::kOnsetJacobian - 0.02f), 0.0f);
   EXPECT_EQ(WhitecapFoam::breaking(WhitecapFoam::kFullJacobian), 1.0f);
   EXPECT_EQ(WhitecapFoam::breaking(0.2f), 1.0f);
-  EXPECT_NEAR(uniformlyStrained(0.81f, 1).jacobian(0), 0.81f, 1e-6f);
 }
 
 // Foam made at t0 and no breaking since: e^{-(t - t0) / kFade_s} of it left at t; where the
 // sea breaks again, renewed.
 TEST(WhitecapFoam, FadesOverSecondsAndIsRenewedWhereTheSeaBreaksAgain) {
-  const LagrangianSamples breakingSea = uniformlyStrained(0.7f, 4), calmSea = uniformlyStrained(1.0f, 4);
+  const std::vector<float> breakingSea(4, 0.7f), calmSea(4, 1.0f);
   WhitecapFoam foam;
   const auto sea = [&](double breaksUntil_s) {
-    return [&, breaksUntil_s](double t_s) -> const LagrangianSamples& { return t_s <= breaksUntil_s ? breakingSea : calmSea; };
+    return [&, breaksUntil_s](double t_s) -> const std::vector<float>& { return t_s <= breaksUntil_s ? breakingSea : calmSea; };
   };
   foam.advance(10.0, 4, sea(10.0));
   ASSERT_FLOAT_EQ(foam.cover()[0], 1.0f);
@@ -55,8 +45,8 @@ TEST(WhitecapFoam, FadesOverSecondsAndIsRenewedWhereTheSeaBreaksAgain) {
 // Without a past (a first frame, a step back, a jump) the memory replays kMemory_s before t:
 // the same cover, within its coarser steps, as frame after frame at 30 frames/s.
 TEST(WhitecapFoam, AMemoryWithNoPastReplaysTheSecondsBefore) {
-  const LagrangianSamples breakingSea = uniformlyStrained(0.7f, 2), calmSea = uniformlyStrained(1.0f, 2);
-  const auto sea = [&](double t_s) -> const LagrangianSamples& { return t_s <= 20.4 ? breakingSea : calmSea; };
+  const std::vector<float> breakingSea(2, 0.7f), calmSea(2, 1.0f);
+  const auto sea = [&](double t_s) -> const std::vector<float>& { return t_s <= 20.4 ? breakingSea : calmSea; };
   WhitecapFoam framed, replayed, jumped;
   for (int frame = 0; frame <= 120; ++frame) framed.advance(19.0 + frame / 30.0, 2, sea);
   replayed.advance(23.0, 2, sea);
