@@ -3,6 +3,7 @@
 // strain, the inversion to fixed points and the mean level the picture puts back.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -47,6 +48,32 @@ TEST(LagrangianSurface, SamplesAreTheOceansParticleDisplacements) {
       EXPECT_NEAR(jacobians[k], (1.0 + xx) * (1.0 + yy) - xy * yx, edge ? 0.03 : 0.004) << "label " << i << ", " << j;
     }
   }
+}
+
+// A steep long-crested wave towards 45 degrees: the surface's Jacobian is exactly
+// 1 - k a coth(kh) cos psi (the displacement's gradient has rank one), whose cross terms the
+// differences must carry.
+TEST(LagrangianSurface, TheJacobianOfAnObliqueWave) {
+  const double a = 1.5, k = 2.0 * std::numbers::pi / 40.0, omega = 1.24, t_s = 7.0, coth = 1.0 / std::tanh(k * 30.0);
+  const double kx = k / std::sqrt(2.0), ky = kx;
+  const std::vector<SurfaceWave> waves{{a, kx, ky, omega, 0.3, coth}};
+  const int size = 96;
+  const double spacing_m = 0.5;
+  const LagrangianSurface surface(waves, Eigen::Vector2d::Zero(), spacing_m, size);
+  LagrangianSamples samples;
+  surface.sample(t_s, 1.0, samples);
+  std::vector<float> jacobians;
+  surface.jacobians(samples, jacobians);
+  double lowest = 1.0;
+  for (int j = 1; j + 1 < size; j += 5) {
+    for (int i = 1; i + 1 < size; i += 3) {
+      const double psi = kx * spacing_m * i + ky * spacing_m * j - omega * t_s + 0.3;
+      const double expected = 1.0 - k * a * coth * std::cos(psi);
+      EXPECT_NEAR(jacobians[static_cast<std::size_t>(j * size + i)], expected, 0.002) << "label " << i << ", " << j;
+      lowest = std::min(lowest, expected);
+    }
+  }
+  EXPECT_LT(lowest, 0.8) << "steep enough that the cross terms count";
 }
 
 // Waves shorter than four labels are left to the shading, their slopes' variance counted.
