@@ -10,6 +10,14 @@ uniform float depth_m;            // h: the seabed is the plane y = -h
 uniform sampler2D surfacePatch;   // (eta, d eta/dX, d eta/dY, slope^2) of the sea, metres up (SurfacePatch)
 uniform vec2 surfaceUvScale;      // its texture coordinates: world (x, z) * scale + offset
 uniform vec2 surfaceUvOffset;
+uniform float reliefScale;        // 1: the sea's mesh is lifted to the surface; 0: it lies at the mean level
+uniform vec2 reliefReach_m;       // from the eye: the relief in full out to x, gone beyond y
+uniform float crestTop_m;         // the highest drawn crest (above it no ray meets the water)
+uniform float troughBottom_m;     // the lowest drawn trough (below it all is water)
+uniform float steepestSlope;      // of the sea's mesh: a ray rising more steeply never meets it again
+uniform float slopeGain;          // how much the resolved swell's shading slopes are tilted (>= 1)
+uniform float unresolvedVariance; // slope variance of the waves too short for the patch
+uniform sampler2D foamCover;      // the whitecaps' cover of the surface, 0 to 1 (whitecap_foam.hpp; foam.glsl)
 uniform sampler2D seabedPattern;  // grey sand, 1 = bright (procedural_textures.hpp)
 uniform float seabedTile_m;       // its tile's side on the seabed
 uniform sampler2D ripplePattern;  // wind ripples' slopes and squared slope, coded (wind_ripples.hpp)
@@ -31,10 +39,10 @@ const vec3 kSectionShallow = vec3(0.36, 0.62, 0.70);
 const vec3 kSectionDeep = vec3(0.13, 0.33, 0.45);
 const vec3 kSand = vec3(0.86, 0.80, 0.64);
 // Swell of a degree or two of slope would not read at video resolution: the shading
-// normals tilt this many times the true slope (the surface's height itself is true), and
-// the light coming up out of the water follows their tilt towards the sun, as hill
-// shading does on a map (hillShading).
-const float kSlopeGain = 6.0;
+// normals tilt slopeGain times the true slope (up to 6 for a gentle swell, 1 for a sea
+// steep enough to read: frame_renderer.cpp; the surface's height itself is true), and the
+// light coming up out of the water follows their tilt towards the sun, as hill shading
+// does on a map (hillShading).
 const float kSlopeShading = 1.8;
 // The glint of the sun on a smooth facet: its angular width (radians, the sun's disc
 // blurred) and peak brightness per unit of Fresnel reflectance.
@@ -67,8 +75,21 @@ vec3 surfaceExact(vec2 xz) {
 
 float surfaceY(vec2 xz) { return surfaceExact(xz).x; }
 
+// How much of the relief the sea's mesh carries at world (x, z): all of it near the eye; far
+// away, where a crest stands less than a few pixels above the water round it, none (its
+// outline would alias into steps along the horizon: the slopes carry the waves there).
+float reliefWeight(vec2 xz) {
+  float distance_m = orthographic == 1 ? 0.0 : length(xz - eyePosition_m.xz);
+  return reliefScale * (1.0 - smoothstep(reliefReach_m.x, reliefReach_m.y, distance_m));
+}
+
+// The height of the sea's mesh where it is drawn finest (water.vert): what hides what lies
+// behind a crest.
+float meshY(vec2 xz) { return reliefWeight(xz) * surfaceY(xz); }
+
 // The shading normal of a surface sample (eta, d eta/dX, d eta/dY); world z is Y.
-vec3 surfaceNormal(vec3 sample) { return normalize(vec3(-kSlopeGain * sample.y, 1.0, -kSlopeGain * sample.z)); }
+vec3 surfaceNormal(vec3 sample) { return normalize(vec3(-slopeGain * sample.y, 1.0, -slopeGain * sample.z)); }
+
 
 // Unit direction of the view ray from the eye through p.
 vec3 viewRay(vec3 p) { return orthographic == 1 ? viewForward : normalize(p - eyePosition_m); }

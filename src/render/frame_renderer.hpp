@@ -64,6 +64,9 @@ class FrameRenderer final : public FramePainter {
   int samples() const;
   const TensionScale& tensionScale() const { return scale_; }
   CameraView viewOf(const Frame& frame) const;
+  // The point the camera rig frames and the follow camera orbits: the buoy's centre, or where
+  // a spar's axis meets the sea.
+  Eigen::Vector3f followTarget(const Frame& frame) const;
   const PixelRect& colourBar() const;
 
  private:
@@ -75,6 +78,7 @@ class FrameRenderer final : public FramePainter {
   SystemBounds bounds_;
   std::optional<WatchCircle> watchCircle_;
   bool fairleadTop_ = false;
+  bool follows_ = false;  // the follow preset: its eye rides the waves with the buoy
   std::unique_ptr<Gpu> gpu_;
   RgbaImage image_;
 };

@@ -64,9 +64,9 @@ void appendCylinderWall(const Eigen::Vector3f& base_m, const Eigen::Vector3f& al
 }
 
 void appendCylinder(const Eigen::Vector3f& base_m, float radius_m, float height_m, int sides,
-                    const Eigen::Vector4f& colour, MeshData& mesh) {
+                    const Eigen::Vector4f& colour, MeshData& mesh, int rows) {
   const Eigen::Vector3f up = Eigen::Vector3f::UnitY();
-  appendCylinderWall(base_m, up, kHorizontalU, kHorizontalV, radius_m, height_m, sides, 1, colour, mesh);
+  appendCylinderWall(base_m, up, kHorizontalU, kHorizontalV, radius_m, height_m, sides, rows, colour, mesh);
   appendDisc(base_m, kHorizontalU, kHorizontalV, radius_m, sides, -up, colour, mesh);
   appendDisc(base_m + Eigen::Vector3f(0.0f, height_m, 0.0f), kHorizontalU, kHorizontalV, radius_m, sides, up, colour,
              mesh);

@@ -9,9 +9,10 @@
 
 namespace buoysim {
 
-// A vertical cylinder with flat caps, from base (centre of the bottom) up by height_m.
+// A vertical cylinder with flat caps, from base (centre of the bottom) up by height_m, its
+// side cut into `rows` bands (the shaders decide what hides the buoy's hull per vertex).
 void appendCylinder(const Eigen::Vector3f& base_m, float radius_m, float height_m, int sides,
-                    const Eigen::Vector4f& colour, MeshData& mesh);
+                    const Eigen::Vector4f& colour, MeshData& mesh, int rows = 1);
 // The wall of a cylinder about the unit axis `along`, from base_m (the axis point at its bottom)
 // along it by length_m, in `segments` rings along its length (per-vertex shading under the
 // water wants short ones); u and v are unit vectors across the axis with u x v = -along (as

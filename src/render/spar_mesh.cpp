@@ -14,14 +14,12 @@ namespace buoysim {
 namespace {
 
 using palette::kDarkGrey;
-using palette::kFoam;
 using palette::kHullYellow;
 
 constexpr int kHullSides = 40;
 constexpr int kFittingSides = 12;
 constexpr float kRingLength_m = 0.25f;     // the longest ring of a wall along the hull
 constexpr float kLanternRadius_m = 0.15f;  // a small marine lantern's lens, ~0.3 m across
-constexpr float kFoamLift_m = 0.02f;       // above the water, as the point buoy's collar
 
 // The body's axes in the world frame: x, y and e (up the hull).
 struct WorldAxes {
@@ -98,26 +96,6 @@ void appendPadeye(const SparModel& spar, const SparPlacement& placement, const W
   appendSphere(padeye, 1.4f * look.ropeRadius_m, kFittingSides, kDarkGrey, solids);
 }
 
-// Foam on the water round the cylinder the axis's waterline cuts: the section of its wall by
-// the level plane there is an ellipse, R / cos(tilt) along the heel and R across it.
-void appendFoam(const SparModel& spar, const SparPlacement& placement, const WorldAxes& axes, double waterline_m,
-                const SystemLook& look, MeshData& solids) {
-  const float cosTilt = axes.along.y();
-  if (!(waterline_m > 0.0 && waterline_m < spar.length_m) || cosTilt < 0.2f) return;
-  const auto cut = std::find_if(spar.cylinders.begin(), spar.cylinders.end(),
-                                [waterline_m](const SparCylinder& c) { return waterline_m < c.top_m; });
-  const auto radius_m = static_cast<float>(0.5 * cut->diameter_m);
-  // Upright, any level direction will do: the body's x.
-  Eigen::Vector3f heel(axes.along.x(), 0.0f, axes.along.z());
-  if (heel.norm() < 1e-4f) heel = Eigen::Vector3f(axes.across.x(), 0.0f, axes.across.z());
-  heel.normalize();
-  const Eigen::Vector3f acrossHeel = Eigen::Vector3f::UnitY().cross(heel);
-  const Eigen::Vector2f inner_m(radius_m / cosTilt, radius_m);
-  const Eigen::Vector2f outer_m = 1.3f * inner_m + Eigen::Vector2f::Constant(look.ropeRadius_m);
-  const Eigen::Vector3f centre = worldPoint(placement.point_m(waterline_m)) + Eigen::Vector3f(0.0f, kFoamLift_m, 0.0f);
-  appendRing(centre, heel, acrossHeel, inner_m, outer_m, kHullSides, Eigen::Vector3f::UnitY(), kFoam, solids);
-}
-
 }  // namespace
 
 SparPlacement sparPlacement(const SparModel& spar, const Frame& frame) {
@@ -151,13 +129,11 @@ double sparHeight_m(const SparModel& spar) {
 
 float lanternRadius_m(const SystemLook& look) { return std::max(kLanternRadius_m, 1.2f * look.ropeRadius_m); }
 
-void appendSpar(const SparModel& spar, const SparPlacement& placement, double waterline_m, const SystemLook& look,
-                SystemMeshes& meshes) {
+void appendSpar(const SparModel& spar, const SparPlacement& placement, const SystemLook& look, SystemMeshes& meshes) {
   const WorldAxes axes = worldAxes(placement);
   appendHull(spar, placement, axes, meshes.solids);
   appendTopside(spar, placement, axes, look, meshes);
   appendPadeye(spar, placement, axes, look, meshes.solids);
-  appendFoam(spar, placement, axes, waterline_m, look, meshes.solids);
 }
 
 }  // namespace buoysim

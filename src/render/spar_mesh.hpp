@@ -7,8 +7,8 @@
 // the axis and the body's x axis, so that it turns with the yaw; where the board or the lantern
 // stands above the hull a mast carries it. The lantern sits at light.height_m, lit or dark as
 // its character says (SystemLook::lightOn); the padeye, where the line leaves (node 0), is a
-// shackle, with a bridle rod from the keel when it hangs below it; foam rings the hull where its
-// axis pierces the drawn sea.
+// shackle, with a bridle rod from the keel when it hangs below it. The foam round the hull where
+// its axis pierces the sea is the sea's (frame_renderer.cpp, foam.glsl), as the point buoy's.
 #pragma once
 
 #include <Eigen/Core>
@@ -48,8 +48,6 @@ double sparHeight_m(const SparModel& spar);
 // The lantern's drawn radius: a marine lantern's, or a few pixels when that would be less.
 float lanternRadius_m(const SystemLook& look);
 
-// waterline_m: sparWaterline_m's (the foam is drawn while it lies within the hull).
-void appendSpar(const SparModel& spar, const SparPlacement& placement, double waterline_m, const SystemLook& look,
-                SystemMeshes& meshes);
+void appendSpar(const SparModel& spar, const SparPlacement& placement, const SystemLook& look, SystemMeshes& meshes);
 
 }  // namespace buoysim

@@ -14,7 +14,6 @@ namespace buoysim {
 namespace {
 
 using palette::kDarkGrey;
-using palette::kFoam;
 using palette::kHullYellow;
 using palette::kLightOff;
 using palette::kLightOn;
@@ -25,18 +24,13 @@ constexpr int kHullSides = 40;
 // Drawn rope width in pixels of a 720-line picture (resolution independent in the frame).
 constexpr float kRopeRadiusPixels720 = 2.2f;
 
-// The buoy's hull, its waterline's foam, the mast and the lamp at node 0 of the frame.
+// The buoy's hull, the mast and the lamp at node 0 of the frame (the foam at its waterline
+// is the sea's: water.frag).
 void appendBuoy(const BuoyModel& buoy, const Frame& frame, const SystemLook& look, SystemMeshes& meshes) {
   const auto radius_m = static_cast<float>(0.5 * buoy.diameter_m);
   const auto height_m = static_cast<float>(buoy.height_m);
   const Eigen::Vector3f bottom = nodePosition(frame, 0);
-  appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, meshes.solids);
-  // A collar of foam where the hull pierces the surface marks the waterline.
-  const float waterline_m = static_cast<float>(frame.surfaceElevation_m);
-  if (waterline_m > bottom.y() && waterline_m < bottom.y() + height_m) {
-    appendRing({bottom.x(), waterline_m + 0.02f, bottom.z()}, radius_m, 1.3f * radius_m + look.ropeRadius_m, kHullSides,
-               kFoam, meshes.solids);
-  }
+  appendCylinder(bottom, radius_m, height_m, kHullSides, kHullYellow, meshes.solids, look.hullRows);
   const Eigen::Vector3f top = bottom + Eigen::Vector3f(0.0f, height_m, 0.0f);
   const auto mast_m = static_cast<float>(buoy.mastHeight_m);
   if (mast_m > 0.0f) {
@@ -87,7 +81,7 @@ SystemLook systemLookFor(const Model& model, float metresPerPixel, int height_px
 }
 
 void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScale& scale, const SystemLook& look,
-                       const SurfaceField& sea, SystemMeshes& meshes) {
+                       SystemMeshes& meshes) {
   MeshData& solids = meshes.solids;
   MeshData& glowing = meshes.glowing;
   solids.clear();
@@ -98,8 +92,7 @@ void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScal
   if (look.fairleadTop) {
     appendSphere(nodePosition(frame, 0), std::max(0.3f, 3.0f * look.ropeRadius_m), 20, kHullYellow, solids);
   } else if (model.hasSpar) {
-    const SparPlacement placement = sparPlacement(model.spar, frame);
-    appendSpar(model.spar, placement, sparWaterline_m(placement, sea, frame.time_s), look, meshes);
+    appendSpar(model.spar, sparPlacement(model.spar, frame), look, meshes);
   } else {
     appendBuoy(model.buoy, frame, look, meshes);
   }

@@ -12,7 +12,6 @@
 #include "core/vec3.hpp"
 #include "render/colormap.hpp"
 #include "render/mesh_data.hpp"
-#include "render/surface_field.hpp"
 
 namespace buoysim {
 
@@ -30,6 +29,7 @@ struct SystemLook {
   float clumpRadius_m = 0.5f;
   float anchorHalfWidth_m = 0.8f;
   bool lightOn = true;        // the buoy's flashing light; a spar's lantern by its character
+  int hullRows = 1;           // bands up the hull's side (a crest's line across it runs through their vertices)
   // The top is a fairlead whose motion was prescribed (another simulator's coupled point):
   // a small marker there instead of the buoy.
   bool fairleadTop = false;
@@ -46,8 +46,7 @@ struct SystemMeshes {
   MeshData glowing;
 };
 
-// sea: the drawn surface, on which a spar's foam lies where its axis pierces it.
 void buildSystemMeshes(const Model& model, const Frame& frame, const TensionScale& scale, const SystemLook& look,
-                       const SurfaceField& sea, SystemMeshes& meshes);
+                       SystemMeshes& meshes);
 
 }  // namespace buoysim

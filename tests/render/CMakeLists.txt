@@ -6,10 +6,14 @@ buoysim_add_test(test_render
   test_camera.cpp
   test_colormap.cpp
   test_frame_renderer.cpp
+  test_lagrangian_surface.cpp
+  test_sea_relief.cpp
   test_shader_errors.cpp
   test_spar_render.cpp
   test_system_bounds.cpp
   test_water_mesh.cpp
+  test_water_rings.cpp
+  test_whitecap_foam.cpp
 )
 target_link_libraries(test_render PRIVATE buoysim_render PkgConfig::RENDER_TEST_STB)
 

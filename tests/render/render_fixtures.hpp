@@ -19,6 +19,21 @@ inline ModelDef paperModelDef() {
   return def;
 }
 
+// The storm scene's sea (scenes/storm.yaml) over the paper's system: a short-crested
+// JONSWAP sea, H_s 3 m, T_p 9 s, gamma 3.3, spreading s = 8, 200 components, seed 1.
+inline ModelDef stormModelDef() {
+  ModelDef def = paperModelDef();
+  def.waves.type = WaveType::Jonswap;
+  def.waves.height_m = 3.0;
+  def.waves.period_s = 9.0;
+  def.waves.peak_enhancement = 3.3;
+  def.waves.spreading = 8.0;
+  def.waves.components = 200;
+  def.waves.seed = 1;
+  def.waves.ramp_s = 20.0;
+  return def;
+}
+
 // A catenary-like profile from the buoy at x = 55 m down to the anchor at (0, h), the buoy
 // floating with a 0.45 m draft on the wave, tension growing linearly from the buoy down.
 inline Frame syntheticFrame(const Model& model, double time_s, double topTension_N = 600.0,
@@ -44,6 +59,20 @@ inline Frame syntheticFrame(const Model& model, double time_s, double topTension
   frame.buoyDraft_m = draft_m;
   frame.surfaceElevation_m = eta_m;
   return frame;
+}
+
+// A regular wave's Lagrangian reading (Gerstner's wave) drawn at a fixed point X, the truth
+// the renderer's surface is tested against: the label X0 whose particle is at X solves
+// X0 - a coth(kh) sin(k X0 - omega t) = X (Newton's method here), and the surface there
+// stands at a cos(k X0 - omega t), raised by meanLevel_m (what the picture puts back).
+inline double gerstnerElevation_m(double a_m, double k_rad_m, double omega_rad_s, double coth, double x_m, double t_s,
+                                  double meanLevel_m = 0.0) {
+  double x0 = x_m;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const double phase = k_rad_m * x0 - omega_rad_s * t_s;
+    x0 -= (x0 - a_m * coth * std::sin(phase) - x_m) / (1.0 - a_m * coth * k_rad_m * std::cos(phase));
+  }
+  return a_m * std::cos(k_rad_m * x0 - omega_rad_s * t_s) + meanLevel_m;
 }
 
 // The picture of a small, fast test render: a fixed colour scale, the default camera.
