@@ -621,6 +621,11 @@ void FrameRenderer::draw(const Frame& frame) {
       bearing_deg(std::cos(model_.ocean.waveDirection_rad()), std::sin(model_.ocean.waveDirection_rad()));
   readings.current_m_s = model_.ocean.current().surfaceSpeed_m_s();
   readings.currentDirection_deg = model_.ocean.current().surfaceDirection_deg();
+  if (model_.wind.blows()) {
+    readings.wind_m_s = model_.wind.referenceSpeed_m_s();
+    readings.windHeight_m = model_.wind.growsWithHeight() ? model_.wind.referenceHeight_m() : 0.0;
+    readings.windDirection_deg = model_.wind.direction_deg();
+  }
   readings.topTension_N = frame.topTension_N();
   if (model_.hasSpar && frame.spar) readings.tilt_deg = frame.spar->tilt_deg;
   readings.metresPerPixel = view.orthographic ? view.metresPerPixel(ropeMiddle, g.target.height()) : 0.0;

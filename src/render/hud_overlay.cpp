@@ -68,14 +68,26 @@ void HudOverlay::build(const HudReadings& readings, OverlayBatch& batch) const {
                                                                         readings.current_m_s, readings.currentDirection_deg)
                                                           : std::string("no current");
   const std::string seaState = waves + "     " + current;
-  const float leftWidth = std::max(font_.measure_px(kTitle, readings.title), font_.measure_px(kBody, seaState));
+  // The wind, when it blows, on a line of its own (the sea state's would not fit a report
+  // layout's narrower view).
+  const std::string wind = readings.wind_m_s > 0.0
+                               ? fmt::format("wind {:.1f} m/s{} towards {:.0f}\u00b0", readings.wind_m_s,
+                                             readings.windHeight_m > 0.0
+                                                 ? fmt::format(" at {:g} m", readings.windHeight_m)
+                                                 : std::string(),
+                                             readings.windDirection_deg)
+                               : std::string();
+  const float leftWidth = std::max({font_.measure_px(kTitle, readings.title), font_.measure_px(kBody, seaState),
+                                    font_.measure_px(kBody, wind)});
   const float titleBaseline = margin + pad + font_.ascent_px(kTitle);
   const float stateBaseline = titleBaseline + font_.lineHeight_px(kBody) + 6.0f * u;
+  const float windBaseline = stateBaseline + (wind.empty() ? 0.0f : font_.lineHeight_px(kBody) + 4.0f * u);
   const float leftRight = margin + leftWidth + 2.0f * pad;
-  const float leftBottom = stateBaseline + pad + 5.0f * u;
+  const float leftBottom = windBaseline + pad + 5.0f * u;
   batch.addRectangle({margin, margin}, {leftRight, leftBottom}, kPanel);
   textWithShadow(kTitle, margin + pad, titleBaseline, readings.title, batch);
   textWithShadow(kBody, margin + pad, stateBaseline, seaState, batch);
+  if (!wind.empty()) textWithShadow(kBody, margin + pad, windBaseline, wind, batch);
 
   // Time and top tension, top right.
   const std::string time = fmt::format("t = {:.1f} s", readings.time_s);

@@ -22,6 +22,9 @@ struct HudReadings {
   double waveDirection_deg = 0.0;  // towards, from north (+X) clockwise seen from above
   double current_m_s = 0.0;          // at the surface
   double currentDirection_deg = 0.0;
+  double wind_m_s = 0.0;             // at its reference height; 0: no wind line
+  double windHeight_m = 0.0;         // that height, for a profile that grows with it; 0: uniform
+  double windDirection_deg = 0.0;    // towards, as the current's
   double topTension_N = 0.0;
   std::optional<double> tilt_deg;  // a spar's, shown beside the top tension
   double metresPerPixel = 0.0;  // > 0: draw a scale bar (the side and plan views, where the scale is uniform)

@@ -29,6 +29,15 @@ inline double distance(const Rgb& a, const Rgb& b) {
   return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
 }
 
+// The first row from fromRow down to toRow (exclusive) at column x whose colour is unlike
+// `dry`'s (the hull's above its waterline) by more than 60 in the sum of channels; -1 if none.
+inline double firstRowUnlike(const RgbaImage& image, double x, double fromRow, double toRow, const Rgb& dry) {
+  for (double row = fromRow; row < toRow; row += 1.0) {
+    if (distance(pixelAt(image, x, row), dry) > 60.0) return row;
+  }
+  return -1.0;
+}
+
 inline Rgb toRgb(const Eigen::Vector3f& unit) { return {255.0 * unit.x(), 255.0 * unit.y(), 255.0 * unit.z()}; }
 
 // Saves a test's picture under the temporary directory and returns its path, for the

@@ -153,13 +153,7 @@ TEST(SeaRelief, TheHullsWaterlineIsTheSimulatedElevation) {
   const Rgb dry = pixelAt(image, expected.x(), expected.y() - 25.0);
   ASSERT_GT(dry.r, 150.0) << picture;
   ASSERT_LT(dry.b, 0.6 * dry.r) << picture;
-  double waterline = -1.0;
-  for (double row = expected.y() - 25.0; row < expected.y() + 25.0; row += 1.0) {
-    if (test::distance(pixelAt(image, expected.x(), row), dry) > 60.0) {
-      waterline = row;
-      break;
-    }
-  }
+  const double waterline = test::firstRowUnlike(image, expected.x(), expected.y() - 25.0, expected.y() + 25.0, dry);
   EXPECT_NEAR(waterline, expected.y(), 1.5) << "offset of the readings " << largest_m << " m at t = " << t_s
                                             << " s, a pixel " << metresPerPixel << " m, in " << picture;
 }

@@ -1,4 +1,5 @@
-// A spar buoy drawn at the pose its frame records (render/spar_mesh.hpp): the lit lantern where
+// A spar buoy drawn at the pose its frame records (render/spar_mesh.hpp): the drawn storm sea
+// meeting its float where the simulated elevation at its axis says, the lit lantern where
 // the camera projects the posed lantern, a tilted frame differing from an upright one only
 // where the spar leans (and in the HUD's tilt), the tilt in the HUD for a spar only, and the
 // lantern lit and dark as its character says over a period. The frames are made by hand, with
@@ -14,6 +15,7 @@
 
 #include "pixel_checks.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/surface_patch.hpp"
 #include "render/system_mesh.hpp"
 #include "render_fixtures.hpp"
 
@@ -267,6 +269,31 @@ TEST(SparRender, HudShowsTheTiltOfASparOnly) {
   EXPECT_TRUE(pointRenderer.render(pointFrame).pixels == pointThree.pixels);
 }
 
+// A scene with wind says so under the sea state, on a line of its own in the title's panel:
+// the frame with wind differs from the one without there, and nowhere else (the wind moves
+// nothing in a frame given by hand).
+TEST(SparRender, HudShowsTheWindWhenItBlows) {
+  ModelDef windy = sparModelDef("F");
+  windy.wind.speed_m_s = 20.0;
+  windy.wind.direction_deg = 45.0;
+  const Model still(sparModelDef("F")), blown(windy);
+  const Frame frame = sparFrame(still, 3.0, 0.0, 0.0, 0.0, 0.0);
+  FrameRenderer stillRenderer(still, test::testPicture(960, 540), "test", frame);
+  FrameRenderer blownRenderer(blown, test::testPicture(960, 540), "test", frame);
+  const RgbaImage calm = stillRenderer.render(frame);
+  const RgbaImage& windyImage = blownRenderer.render(frame);
+  int inTitlePanel = 0, elsewhere = 0;
+  for (int y = 0; y < calm.height; ++y) {
+    for (int x = 0; x < calm.width; ++x) {
+      if (changed(calm, windyImage, x, y)) ++(x < calm.width / 2 && y < calm.height / 4 ? inTitlePanel : elsewhere);
+    }
+  }
+  const std::string pictures =
+      test::savedForInspection(calm, "spar_hud_calm") + " and " + test::savedForInspection(windyImage, "spar_hud_wind");
+  EXPECT_GT(inTitlePanel, 200) << pictures;
+  EXPECT_EQ(elsewhere, 0) << pictures;
+}
+
 // Fl(2) 10s: flashes over [0, 0.5) and [1.5, 2) s of each 10 s (light_character.hpp's lengths);
 // the lamp and its glow show then, and only then.
 TEST(SparRender, LanternFollowsItsCharacterOverAPeriod) {
@@ -303,6 +330,54 @@ TEST(SparRender, LanternFollowsItsCharacterOverAPeriod) {
     }
   }
   for (const double luminance : litBeside) EXPECT_GT(luminance, darkBeside + 40.0) << "the glow beside the lamp";
+}
+
+// In a storm the drawn sea (the Lagrangian reading of the waves, lagrangian_surface.hpp) and the
+// simulated elevation differ by decimetres; the renderer holds the drawn sea on the simulation's
+// where the spar's axis meets it, as it does at the point buoy's node. The float's waterline in
+// the picture, down its face towards the camera, is the simulated elevation within a pixel and a
+// half, at a time when the two readings differ there by many pixels and the sea stands on the
+// float (its 1.6 m from 0.7 m below the mean surface).
+TEST(SparRender, TheDrawnSeaMeetsTheFloatWhereTheSimulationSays) {
+  ModelDef def = sparModelDef("F");
+  def.waves = test::stormModelDef().waves;
+  const Model model(def);
+  const Frame reference = sparFrame(model, 0.0, 0.0, 0.0, 0.0, 0.0);
+  const SurfaceField field = oceanSurface(model.ocean);
+  SurfacePatch free(field, systemBounds(model, reference, field.amplitude_m));
+  double t_s = -1.0, largest_m = 0.0;
+  for (double at_s = 100.0; at_s <= 200.0; at_s += 1.0) {
+    free.advance(at_s);
+    const double eta_m = model.ocean.elevation_m(kKeelX_m, 0.0, at_s);
+    const double offset_m = std::abs(free.drawnElevation_m(kKeelX_m, 0.0) - eta_m);
+    if (eta_m > -0.4 && eta_m < 0.6 && offset_m > largest_m) largest_m = offset_m, t_s = at_s;
+  }
+  ASSERT_GT(t_s, 0.0) << "a time when the sea stands on the float";
+  const Frame frame = sparFrame(model, t_s, 0.0, 0.0, 0.0, 0.0);
+  RenderSettings picture = test::testPicture(1280, 720, 4, ViewPreset::Follow);
+  picture.camera.elevation_deg = 10.0;
+  picture.camera.distance_m = 12.0;
+  picture.camera.fov_deg = 40.0;
+  picture.camera.azimuth_deg = -60.0;
+  FrameRenderer renderer(model, picture, "test", reference);
+  const RgbaImage& image = renderer.render(frame);
+  const std::string saved = test::savedForInspection(image, "spar_waterline");
+  const CameraView view = renderer.viewOf(frame);
+  const Eigen::Vector2f towardsEye =
+      Eigen::Vector2f(view.eye_m.x() - static_cast<float>(kKeelX_m), view.eye_m.z()).normalized();
+  const float floatRadius_m = 0.6f;
+  Eigen::Vector3f front(static_cast<float>(kKeelX_m) + floatRadius_m * towardsEye.x(), 0.0f,
+                        floatRadius_m * towardsEye.y());
+  front.y() = static_cast<float>(model.ocean.elevation_m(front.x(), front.z(), t_s));
+  const Eigen::Vector2f expected = view.toPixel(front, image.width, image.height);
+  const float metresPerPixel = view.metresPerPixel(front, image.height);
+  ASSERT_GT(largest_m, 5.0 * metresPerPixel) << "a time when a wrong waterline would show";
+  const Rgb dry = pixelAt(image, expected.x(), expected.y() - 12.0);
+  ASSERT_GT(dry.r, 150.0) << saved;
+  ASSERT_LT(dry.b, 0.6 * dry.r) << saved;
+  const double waterline = test::firstRowUnlike(image, expected.x(), expected.y() - 12.0, expected.y() + 25.0, dry);
+  EXPECT_NEAR(waterline, expected.y(), 1.5) << "offset of the readings " << largest_m << " m at t = " << t_s
+                                            << " s, a pixel " << metresPerPixel << " m, in " << saved;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/bearing.hpp"
+
 namespace buoysim {
 
 Wind::Wind(const WindDef& def)
@@ -12,6 +14,8 @@ Wind::Wind(const WindDef& def)
       power_(def.profile == WindProfileType::Power),
       exponent_(def.power_exponent),
       airDensity_kg_m3_(def.air_density_kg_m3) {}
+
+double Wind::direction_deg() const { return bearing_deg(heading_.x(), heading_.y()); }
 
 Vec3 Wind::velocity_m_s(const Vec3& position_m) const {
   const double height_m = -position_m.z();

@@ -14,6 +14,12 @@ class Wind {
   explicit Wind(const WindDef& def);
 
   bool blows() const { return speed_m_s_ > 0.0; }
+  // At the reference height (the profile's speed_m_s), and where it blows to, as a bearing
+  // from north (+X) towards east (+Y), as the current's (core/bearing.hpp).
+  double referenceSpeed_m_s() const { return speed_m_s_; }
+  double referenceHeight_m() const { return referenceHeight_m_; }
+  bool growsWithHeight() const { return power_; }  // the power law; uniform otherwise
+  double direction_deg() const;
   double airDensity_kg_m3() const { return airDensity_kg_m3_; }
   // The air's velocity at a point (Z down): 0 at and below the mean surface.
   Vec3 velocity_m_s(const Vec3& position_m) const;
