@@ -131,6 +131,9 @@ std::vector<LegendEntry> tiltLegendOf(const TiltTimeSeriesFigure& figure, const 
   if (figure.lightDivergence_deg) {
     entries.push_back(lineEntry("Light's vertical divergence " + tiltDegreesText(*figure.lightDivergence_deg),
                                 kDivergenceSlot, kMarkLineWidth * style.lineWidth));
+    // Said here rather than on the line: a storm's trace crosses it every few seconds and
+    // leaves no room there for a label.
+    entries.push_back(noteEntry("Tilt above it " + shareText(*st.shareAboveDivergence) + " of the window"));
   }
   entries.push_back(boxEntry("Analysis window", colour_slot::kWindow));
   return entries;
@@ -211,50 +214,6 @@ void drawCardLabel(PlotStream& stream, const AxesSpec& spec, double x, double y,
                   kLabelCardAlpha);
 }
 
-// The divergence's line labelled above it: in one line where the frame is wide enough, else in
-// two, both above it where the headroom holds them, else one above and one below. The label goes
-// where it covers the fewest samples, and is drawn before the trace, which stays on top.
-void drawDivergenceLabel(PlotStream& stream, const TiltTimeSeriesFigure& figure, const AxesSpec& spec,
-                         double divergence_deg, double shareAbove) {
-  const FigureStyle& style = stream.style();
-  const double e = style.fontHeight_px, em_deg = e * yPerPixel(style, spec), em_s = e * xPerPixel(style, spec);
-  const std::string name = "light's vertical divergence " + tiltDegreesText(divergence_deg);
-  const std::string share = "the tilt is above it " + shareText(shareAbove) + " of the window";
-  const double room_em = (spec.frame.x1 - spec.frame.x0) * style.width_px / e - 1.2;
-  std::vector<std::string> lines = {name + ": " + share};
-  std::vector<double> offsets_em = {0.8};
-  if (textWidth_em(lines[0]) > room_em) {
-    lines = {name, share};
-    const bool bothAbove = divergence_deg + 2.75 * em_deg <= spec.y.high();
-    offsets_em = bothAbove ? std::vector{2.1, 0.8} : std::vector{0.8, -0.8};
-  }
-  double width_em = 0.0;
-  for (const std::string& line : lines) width_em = std::max(width_em, textWidth_em(line) + 0.6);
-  const auto [lowest, highest] = std::minmax_element(offsets_em.begin(), offsets_em.end());
-  const double bottom_deg = divergence_deg + (*lowest - 0.65) * em_deg;
-  const double top_deg = divergence_deg + (*highest + 0.65) * em_deg;
-  // Of 40 places from the frame's left edge to its right, the first that covers the fewest samples.
-  const double first_s = spec.x.low() + 0.6 * em_s;
-  const double last_s = std::max(first_s, spec.x.high() - (width_em + 0.3) * em_s);
-  double best_s = first_s;
-  std::size_t fewest = figure.time_s.size() + 1;
-  for (int k = 0; k <= 40; ++k) {
-    const double x_s = first_s + (last_s - first_s) * k / 40.0;
-    std::size_t covered = 0;
-    for (std::size_t i = 0; i < figure.time_s.size(); ++i) {
-      const double t = figure.time_s[i], tilt = figure.tilt_deg[i];
-      if (t >= x_s - 0.3 * em_s && t <= x_s + width_em * em_s && tilt >= bottom_deg && tilt <= top_deg) ++covered;
-    }
-    if (covered < fewest) {
-      fewest = covered;
-      best_s = x_s;
-    }
-  }
-  for (std::size_t line = 0; line < lines.size(); ++line) {
-    drawCardLabel(stream, spec, best_s, divergence_deg + offsets_em[line] * em_deg, 0.0, lines[line]);
-  }
-}
-
 void drawTiltPanel(PlotStream& stream, const TiltTimeSeriesFigure& figure, const TiltWindowStatistics& st,
                    const AxesSpec& spec) {
   const FigureStyle& style = stream.style();
@@ -263,9 +222,6 @@ void drawTiltPanel(PlotStream& stream, const TiltTimeSeriesFigure& figure, const
   beginAxes(stream, spec);
   fillRectangle(stream, start_s, end_s, spec.y.low(), spec.y.high(), colour_slot::kWindow);
   beginAxes(stream, spec);  // grid again, over the shading
-  if (figure.lightDivergence_deg) {
-    drawDivergenceLabel(stream, figure, spec, *figure.lightDivergence_deg, *st.shareAboveDivergence);
-  }
   drawPolyline(stream, figure.time_s, figure.tilt_deg, kTiltSlot, kTraceWidth * style.lineWidth);
   drawSegment(stream, start_s, st.tilt_deg.mean_N, end_s, st.tilt_deg.mean_N, kMeanSlot, style.lineWidth,
               line_style::kLongDash);
