@@ -16,6 +16,7 @@
 #include "render/surface_patch.hpp"
 #include "render/system_mesh.hpp"
 #include "render_fixtures.hpp"
+#include "waterline_check.hpp"
 
 namespace buoysim {
 namespace {
@@ -142,20 +143,8 @@ TEST(SeaRelief, TheHullsWaterlineIsTheSimulatedElevation) {
   const std::string picture = test::savedForInspection(image, "waterline");
   const CameraView view = renderer.viewOf(frame);
   const Eigen::Vector3f axis = nodePosition(frame, 0);
-  const Eigen::Vector2f towardsEye = Eigen::Vector2f(view.eye_m.x() - axis.x(), view.eye_m.z() - axis.z()).normalized();
-  const auto radius_m = static_cast<float>(0.5 * model.buoy.diameter_m);
-  Eigen::Vector3f front(axis.x() + radius_m * towardsEye.x(), 0.0f, axis.z() + radius_m * towardsEye.y());
-  front.y() = static_cast<float>(model.ocean.elevation_m(front.x(), front.z(), t_s));
-  const Eigen::Vector2f expected = view.toPixel(front, image.width, image.height);
-  const float metresPerPixel = view.metresPerPixel(front, image.height);
-  ASSERT_GT(largest_m, 5.0 * metresPerPixel) << "a time when a wrong waterline would show";
-  // Down the column through the hull's face, from the dry hull above the waterline.
-  const Rgb dry = pixelAt(image, expected.x(), expected.y() - 25.0);
-  ASSERT_GT(dry.r, 150.0) << picture;
-  ASSERT_LT(dry.b, 0.6 * dry.r) << picture;
-  const double waterline = test::firstRowUnlike(image, expected.x(), expected.y() - 25.0, expected.y() + 25.0, dry);
-  EXPECT_NEAR(waterline, expected.y(), 1.5) << "offset of the readings " << largest_m << " m at t = " << t_s
-                                            << " s, a pixel " << metresPerPixel << " m, in " << picture;
+  test::expectWaterlineIsSimulated(model, view, image, {axis.x(), axis.z()},
+                                   static_cast<float>(0.5 * model.buoy.diameter_m), t_s, 25.0, largest_m, picture);
 }
 
 // The horizon's band (from a little above the mean surface's horizon to a tenth of the

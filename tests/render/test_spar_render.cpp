@@ -18,6 +18,7 @@
 #include "render/surface_patch.hpp"
 #include "render/system_mesh.hpp"
 #include "render_fixtures.hpp"
+#include "waterline_check.hpp"
 
 namespace buoysim {
 namespace {
@@ -363,21 +364,8 @@ TEST(SparRender, TheDrawnSeaMeetsTheFloatWhereTheSimulationSays) {
   const RgbaImage& image = renderer.render(frame);
   const std::string saved = test::savedForInspection(image, "spar_waterline");
   const CameraView view = renderer.viewOf(frame);
-  const Eigen::Vector2f towardsEye =
-      Eigen::Vector2f(view.eye_m.x() - static_cast<float>(kKeelX_m), view.eye_m.z()).normalized();
-  const float floatRadius_m = 0.6f;
-  Eigen::Vector3f front(static_cast<float>(kKeelX_m) + floatRadius_m * towardsEye.x(), 0.0f,
-                        floatRadius_m * towardsEye.y());
-  front.y() = static_cast<float>(model.ocean.elevation_m(front.x(), front.z(), t_s));
-  const Eigen::Vector2f expected = view.toPixel(front, image.width, image.height);
-  const float metresPerPixel = view.metresPerPixel(front, image.height);
-  ASSERT_GT(largest_m, 5.0 * metresPerPixel) << "a time when a wrong waterline would show";
-  const Rgb dry = pixelAt(image, expected.x(), expected.y() - 12.0);
-  ASSERT_GT(dry.r, 150.0) << saved;
-  ASSERT_LT(dry.b, 0.6 * dry.r) << saved;
-  const double waterline = test::firstRowUnlike(image, expected.x(), expected.y() - 12.0, expected.y() + 25.0, dry);
-  EXPECT_NEAR(waterline, expected.y(), 1.5) << "offset of the readings " << largest_m << " m at t = " << t_s
-                                            << " s, a pixel " << metresPerPixel << " m, in " << saved;
+  test::expectWaterlineIsSimulated(model, view, image, {static_cast<float>(kKeelX_m), 0.0f}, 0.6f, t_s, 12.0,
+                                   largest_m, saved);
 }
 
 }  // namespace
