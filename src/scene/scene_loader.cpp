@@ -24,6 +24,7 @@ LoadedScene finish(SceneDef scene, const std::string& sourceName, const std::vec
   LoadedScene loaded;
   loaded.scene = std::move(scene);
   for (const std::string& argument : overrides) applyOverride(argument, loaded.scene, log);
+  refuseKeysThatNoLongerApply(loaded.scene, log);
   if (adjust) adjust(loaded.scene, log.origins());
   readWaveTableFile(loaded.scene, sourceName, log);
   readTopTableFile(loaded.scene, sourceName, log);

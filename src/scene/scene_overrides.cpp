@@ -1,9 +1,11 @@
 #include "scene/scene_overrides.hpp"
 
+#include <optional>
 #include <span>
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -76,7 +78,54 @@ class OverrideWalk {
   YAML::Mark keyMark_;
 };
 
+// The first key along `steps` (from `target`, at `path`) that does not apply to the record
+// holding it, with that record's path; none if every key applies or the path no longer names
+// a member (a list that a --set shortened).
+struct KeyNotApplying {
+  std::string key, recordPath;
+  std::string_view why;
+};
+
+template <class T>
+std::optional<KeyNotApplying> keyNotApplying(T&& target, std::span<const PathStep> steps, const std::string& path) {
+  using Member = std::remove_cvref_t<T>;
+  if (steps.empty()) return std::nullopt;
+  const PathStep& step = steps.front();
+  std::optional<KeyNotApplying> found;
+  if constexpr (SceneRecord<Member>) {
+    if (step.index) return std::nullopt;
+    describe(target, [&](std::string_view key, auto&& member, Need need = kOptional) {
+      if (key != step.key) return;
+      if (need.kind == Need::NotUsed) {
+        found = KeyNotApplying{std::string(key), path, need.why};
+      } else {
+        found = keyNotApplying(std::forward<decltype(member)>(member), steps.subspan(1), childKey(path, key));
+      }
+    });
+  } else if constexpr (SceneList<Member>) {
+    if (step.index && *step.index < target.size())
+      found = keyNotApplying(target[*step.index], steps.subspan(1), childIndex(path, *step.index));
+  }
+  return found;
+}
+
 }  // namespace
+
+void refuseKeysThatNoLongerApply(const SceneDef& scene, ReadLog& log) {
+  SceneDef walked = scene;  // describe() takes its records as they are written to
+  std::vector<std::pair<SourceLocation, std::string>> refused;
+  for (const auto& [path, where] : log.origins()) {
+    std::string problem;
+    const auto steps = parsePath(path, problem);
+    if (!steps) continue;
+    const auto notApplying = keyNotApplying(walked, *steps, "");
+    // Reported once, at the key itself (not again for every key written below it).
+    if (!notApplying || childKey(notApplying->recordPath, notApplying->key) != path) continue;
+    refused.emplace_back(where, fmt::format("key '{}' does not apply {} once the --set overrides are applied: {}",
+                                            notApplying->key, placeOf(notApplying->recordPath), notApplying->why));
+  }
+  for (auto& [where, message] : refused) log.error(where, std::move(message));
+}
 
 void applyOverride(std::string_view argument, SceneDef& scene, ReadLog& log) {
   TreeReader reader(NodeSource::argument(fmt::format("--set {}", argument)), log);

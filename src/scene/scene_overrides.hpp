@@ -23,4 +23,10 @@ void applyOverride(std::string_view argument, SceneDef& scene, ReadLog& log);
 void applyOverrideNode(std::string_view keyPath, const YAML::Mark& keyMark, const YAML::Node& value,
                        const std::string& sourcePath, SceneDef& scene, ReadLog& log);
 
+// After the overrides: every key the file (or an earlier --set) wrote must still apply to the
+// scene they leave. `--set buoy.model=point` over a file's spar keys, or `--set
+// anchor.type=fixed` over its sinker's mass, would otherwise drop those keys silently; each is
+// refused at the line and column where it was written.
+void refuseKeysThatNoLongerApply(const SceneDef& scene, ReadLog& log);
+
 }  // namespace buoysim

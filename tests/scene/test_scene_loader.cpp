@@ -376,6 +376,45 @@ TEST_F(SceneFiles, OverrideOfTheLawThenNeedsItsStiffness) {
   EXPECT_TRUE(scene.model.line.segments[0].chain);
 }
 
+// A --set that changes what the file's keys belong to (a sinker made a fixed anchor, a spar
+// made the point buoy) leaves them meaningless: each is refused where the file wrote its value,
+// as it would be had the file said so itself, and nothing is dropped silently.
+TEST_F(SceneFiles, OverrideThatLeavesTheFilesKeysMeaninglessIsRefusedAtThem) {
+  const std::string sinker = write(R"(name: test
+water: {depth_m: 60}
+anchor: {type: sinker, mass_kg: 2000, friction: 0.6}
+line:
+  segments:
+    - {type: synthetic, length_m: 80}
+)");
+  const std::string fixed = " does not apply in anchor once the --set overrides are applied: a 'fixed' anchor is a "
+                            "point; the block's keys are for 'type: sinker'";
+  EXPECT_EQ(errorsOf(sinker, {"anchor.type=fixed"}), sinker + ":3:33: error: key 'mass_kg'" + fixed + "\n" + sinker +
+                                                         ":3:49: error: key 'friction'" + fixed);
+  const std::string spar = write(R"(name: test
+water: {depth_m: 60}
+buoy:
+  model: spar
+  mass_kg: 1000
+  cylinders:
+    - {length_m: 4, diameter_m: 0.35}
+    - {length_m: 1.6, diameter_m: 1.2}
+  centre_of_mass_m: 1.8
+  radius_of_gyration_m: 2.2
+  yaw_radius_of_gyration_m: 0.3
+line:
+  segments:
+    - {type: synthetic, length_m: 80}
+)", "spar.yaml");
+  const std::string point = " does not apply in buoy once the --set overrides are applied: this key is for 'model: "
+                           "spar'; the point buoy is one cylinder (diameter_m, height_m)";
+  EXPECT_EQ(errorsOf(spar, {"buoy.model=point"}),
+            spar + ":7:5: error: key 'cylinders'" + point + "\n" + spar + ":9:21: error: key 'centre_of_mass_m'" + point +
+                "\n" + spar + ":10:25: error: key 'radius_of_gyration_m'" + point + "\n" + spar +
+                ":11:29: error: key 'yaw_radius_of_gyration_m'" + point);
+  EXPECT_EQ(errorsOf(spar), "loaded");
+}
+
 // --- Suggestions.
 
 TEST(Suggest, EditDistanceCountsSwapsAsOne) {
