@@ -35,6 +35,7 @@ add_library(buoysim_core STATIC
   # body/: a spar buoy as a rigid body (its shape, pose, loads and equations of motion) and its lantern's rhythm
   body/spar_model.cpp
   body/spar_pose.cpp
+  body/spar_water.cpp
   body/spar_loads.cpp
   body/spar_motion.cpp
   body/spar_attitude.cpp

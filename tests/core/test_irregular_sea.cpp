@@ -133,7 +133,8 @@ TEST(IrregularSea, OneComponentIsTheRegularAiryWave) {
 // One component's motion (velocity, acceleration, dynamic pressure) is the regular Airy wave's,
 // and the axis pass gives motion() point by point: exactly where the stretching is the same
 // (the clamp rule on a tilted axis; Wheeler on a vertical one, whose points share one
-// elevation), including points above the surface and at the bed, which it takes one by one.
+// elevation), including points above the surface and below the bed, whose kinematic depth is
+// clamped, and wherever the spacing of the points changes.
 TEST(IrregularSea, MotionAlongAnAxisIsThePointsOwn) {
   WaveDef airy;
   airy.height_m = 1.2;
@@ -155,21 +156,30 @@ TEST(IrregularSea, MotionAlongAnAxisIsThePointsOwn) {
     storm.kinematics = rule;
     const Ocean ocean = oceanOf(storm, 0.0);
     const IrregularSea& sea = *ocean.irregularSea();
-    const Vec3 keel(3.0, -2.0, 7.0);
-    const Vec3 axis = rule == WaveKinematics::Clamp ? Vec3(0.3, 0.2, -0.93).normalized() : Vec3(0.0, 0.0, -1.0);
-    const double t = 41.0, s0 = -2.0, ds = 0.5;  // from 2 m below the keel to above the surface
-    const Vec3 pierce = keel + (keel.z() / -axis.z()) * axis;
-    const double eta = sea.elevation_m(pierce.x(), pierce.y(), t);
-    std::vector<IrregularSea::Motion> along(30);
-    sea.axisMotions(keel, axis, s0, ds, t, eta, along);
-    for (std::size_t i = 0; i < along.size(); ++i) {
-      const Vec3 p = keel + (s0 + static_cast<double>(i) * ds) * axis;
-      const IrregularSea::Motion direct = sea.motion(p, t);
-      const double scale = 1.0 + direct.acceleration_m_s2.norm();
-      EXPECT_NEAR((along[i].velocity_m_s - direct.velocity_m_s).norm(), 0.0, 1e-10 * scale) << "point " << i;
-      EXPECT_NEAR((along[i].acceleration_m_s2 - direct.acceleration_m_s2).norm(), 0.0, 1e-10 * scale) << "point " << i;
-      EXPECT_NEAR(along[i].pressure_m2_s2, direct.pressure_m2_s2, 1e-9 * (1.0 + std::abs(direct.pressure_m2_s2)))
-          << "point " << i;
+    for (const Vec3& keel : {Vec3(3.0, -2.0, 7.0), Vec3(3.0, -2.0, 59.0)}) {  // near the surface, at the bed
+      SCOPED_TRACE(keel.z());
+      const Vec3 axis = rule == WaveKinematics::Clamp ? Vec3(0.3, 0.2, -0.93).normalized() : Vec3(0.0, 0.0, -1.0);
+      const double t = 41.0;
+      const Vec3 pierce = keel + (keel.z() / -axis.z()) * axis;
+      const double eta = sea.elevation_m(pierce.x(), pierce.y(), t);
+      // From 2 m below the keel to above the surface, in runs of equal spacing (a hull's strips,
+      // one of them rounded differently) between single points (faces, a cut strip).
+      std::vector<double> heights = {-2.0};
+      for (double step_m : {0.5, 0.5, 0.5, 0.13, 0.25, 0.25, 0.25 + 1e-15, 0.25, 0.7, 0.2, 0.2, 0.2, 0.2, 0.45, 0.05})
+        heights.push_back(heights.back() + step_m);
+      while (heights.back() < 12.0) heights.push_back(heights.back() + 0.5);
+      std::vector<IrregularSea::Motion> along(heights.size());
+      SeaAxisScratch scratch;
+      sea.axisMotions(keel, axis, heights, t, eta, along, scratch);
+      for (std::size_t i = 0; i < along.size(); ++i) {
+        const Vec3 p = keel + heights[i] * axis;
+        const IrregularSea::Motion direct = sea.motion(p, t);
+        const double scale = 1.0 + direct.acceleration_m_s2.norm();
+        EXPECT_NEAR((along[i].velocity_m_s - direct.velocity_m_s).norm(), 0.0, 1e-10 * scale) << "point " << i;
+        EXPECT_NEAR((along[i].acceleration_m_s2 - direct.acceleration_m_s2).norm(), 0.0, 1e-10 * scale) << "point " << i;
+        EXPECT_NEAR(along[i].pressure_m2_s2, direct.pressure_m2_s2, 1e-9 * (1.0 + std::abs(direct.pressure_m2_s2)))
+            << "point " << i;
+      }
     }
   }
 }

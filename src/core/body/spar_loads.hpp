@@ -16,16 +16,23 @@
 //   - per dry strip, the wind's normal drag 1/2 rho_air C_dn D |w_n| w_n ds, and on the
 //     superstructure 1/2 rho_air C_s A_s |w| w at its centre height;
 //   - the weight m g at the centre of mass.
-// A strip is wet when its axis point is below the surface at that point. The waterline is where
-// the axis pierces the surface (spar_waterline.hpp); the strip that holds it is cut there, so that the loads vary smoothly with the pose. Water
-// kinematics are the sea's at the strip's midpoint (Wheeler or clamp, as for the line), every
-// point of the axis stretched with the elevation where the axis pierces the surface
-// (IrregularSea::axisMotions: the strips along the axis in one pass).
+// The waterline is where the axis pierces the surface (spar_waterline.hpp): the strips below it
+// are wet, and the strip that holds it is cut there, so that the loads vary smoothly with the
+// pose. Water kinematics are the sea's at the wet part's midpoint (Wheeler or clamp, as for the
+// line), every point of the axis stretched with the elevation where the axis pierces the surface
+// (spar_water.hpp: the strips and faces along the axis in one pass).
+// The sums: every point force F at height s adds F and (s - s_P) F, whose cross product with e
+// is its moment about the padeye; a strip's added mass mu (I - e e^T) at arm l = s - s_P adds
+// mu, mu l and mu l^2, and a face's mu_a e e^T (its arm along the axis gives it no moment):
+//   A = [sum mu (I - e e^T) + sum mu_a e e^T,  -(sum mu l) [e]x;  (sum mu l) [e]x,  (sum mu l^2) (I - e e^T)],
+// the strips' point masses [T, -T [d]x; [d]x T, -[d]x T [d]x] at d = l e summed, with
+// (I - e e^T) [e]x = [e]x and [e]x [e]x = e e^T - I.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "core/body/spar_pose.hpp"
+#include "core/body/spar_water.hpp"
 #include "core/sea/ocean.hpp"
 #include "core/sea/wind.hpp"
 
@@ -41,9 +48,12 @@ struct SparLoad {
   double submergedVolume_m3 = 0.0;     // of the hull, by strips on the axis
 };
 
+// The loads at `pose` with the sea's motion at the hull as `water` holds it (sampled at this pose,
+// or held from a nearby one: spar_water.hpp); the ocean gives the water's density and gravity,
+// and the waterline is cut at the elevation water holds.
+SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const SparWater& water, const Wind& wind,
+                  const SparPose& pose);
+// The same with the sea sampled at this pose and time (statics, tests).
 SparLoad sparLoad(const SparModel& spar, const Ocean& ocean, const Wind& wind, double t_s, const SparPose& pose);
-
-// Adds a force at the axis point of offset d from the padeye to a load about the padeye.
-void addPointForce(Vec6& load, const Vec3& offset_m, const Vec3& force_N);
 
 }  // namespace buoysim

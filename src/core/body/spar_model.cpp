@@ -39,6 +39,8 @@ SparModel makeSparModel(const BuoyDef& buoy, double waterDensity_kg_m3) {
     cylinder.dragNormal = def.drag_normal;
     cylinder.addedMassNormal = def.added_mass_normal;
     cylinder.strips = std::max(1, static_cast<int>(std::ceil(def.length_m / buoy.strip_length_m - 1e-9)));
+    cylinder.firstStrip = spar.stripCount;
+    spar.stripCount += cylinder.strips;
     if (def.diameter_m != belowDiameter_m) {
       const CylinderDef& wider = below == nullptr || def.diameter_m > belowDiameter_m ? def : *below;
       spar.faces.push_back(stepFace(base_m, belowDiameter_m, def.diameter_m, wider, waterDensity_kg_m3));

@@ -18,6 +18,7 @@ struct SparCylinder {
   double dragNormal = 0.0;       // C_dn
   double addedMassNormal = 0.0;  // C_an
   int strips = 1;                // equal strips of at most the spar's strip length
+  int firstStrip = 0;            // the hull's strips numbered from the keel up: this cylinder's first
 };
 
 // A face normal to the axis: the keel, the annulus where the diameter steps, the top.
@@ -31,7 +32,8 @@ struct SparFace {
 
 struct SparModel {
   std::vector<SparCylinder> cylinders;
-  std::vector<SparFace> faces;
+  std::vector<SparFace> faces;  // in height order, the keel first
+  int stripCount = 0;           // of the whole hull
   double length_m = 0.0;   // of the hull
   double volume_m3 = 0.0;  // of the hull
   double mass_kg = 0.0;

@@ -20,16 +20,24 @@ struct AxisWaterline {
   double elevation_m = 0.0;
 };
 
+// The height above the keel at which the axis crosses the level Z = -elevation_m, unclamped as
+// AxisWaterline's (what axisWaterline iterates on; the loads cut the strips there from the
+// elevation it found).
+inline double axisHeightAtElevation_m(const Vec3& keel_m, const Vec3& axis, double elevation_m) {
+  const double rise = -axis.z();  // > 0 while the spar floats upright-ish
+  if (!(rise > 1e-6)) return keel_m.z() > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+  return (keel_m.z() + elevation_m) / rise;
+}
+
 // elevation_m(X, Y): the surface's height above the mean level at a horizontal position.
 template <class Elevation>
 AxisWaterline axisWaterline(const Vec3& keel_m, const Vec3& axis, Elevation&& elevation_m) {
-  const double rise = -axis.z();  // > 0 while the spar floats upright-ish
-  if (!(rise > 1e-6)) return {keel_m.z() > 0.0 ? std::numeric_limits<double>::infinity() : 0.0, 0.0};
-  AxisWaterline waterline{keel_m.z() / rise, 0.0};  // the mean surface's
+  if (!(-axis.z() > 1e-6)) return {axisHeightAtElevation_m(keel_m, axis, 0.0), 0.0};
+  AxisWaterline waterline{keel_m.z() / -axis.z(), 0.0};  // the mean surface's
   for (int iteration = 0; iteration < 3; ++iteration) {
     const Vec3 p = keel_m + waterline.height_m * axis;
     waterline.elevation_m = elevation_m(p.x(), p.y());
-    waterline.height_m = (keel_m.z() + waterline.elevation_m) / rise;
+    waterline.height_m = axisHeightAtElevation_m(keel_m, axis, waterline.elevation_m);
   }
   return waterline;
 }

@@ -75,7 +75,8 @@ const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std
 double Dynamics::addSparLoads(double t_s, std::span<const double> y) {
   sparPose_ = buoysim::sparPose(model_.spar, y.subspan(0, SparStateLayout::kSize), kin_.position_m[0],
                                 kin_.velocity_m_s[0]);
-  sparLoad_ = buoysim::sparLoad(model_.spar, ocean_, model_.wind, t_s, sparPose_);
+  sampleSparWater(model_.spar, ocean_, t_s, sparPose_, sparWater_);
+  sparLoad_ = buoysim::sparLoad(model_.spar, ocean_, sparWater_, model_.wind, sparPose_);
   const Vec3 linePull_N = forces_.force_N[0];
   const SparAcceleration acceleration =
       sparAcceleration(model_.spar, sparPose_, sparLoad_, linePull_N, model_.nodeMass_kg[0]);

@@ -67,6 +67,7 @@ class Dynamics {
   std::vector<Vec3> acceleration_m_s2_;  // per free node of the last netForces (M a = F)
   double draft_m_ = 0.0;
   SparPose sparPose_;
+  SparWater sparWater_;  // the sea at the hull, sampled by netForces
   SparLoad sparLoad_;
   Vec3 sparAngleAcceleration_rad_s2_ = Vec3::Zero();
   SinkerMemory sinkerMemory_;

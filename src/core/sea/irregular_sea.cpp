@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace buoysim {
@@ -39,14 +40,18 @@ IrregularSea::IrregularSea(std::vector<WaveComponent> components, double depth_m
     bottom_.push_back(bottom);
     // cosh(k(h - Z)) / sinh(kh) = e^{-kZ} (1 + e^{-2k(h - Z)}) / (1 - e^{-2kh}) (see Ocean's depthDecay)
     velocityScale_.push_back(c.amplitude_m * c.omega_rad_s / (1.0 - bottom));
+    accelerationScale_.push_back(c.amplitude_m * c.omega_rad_s * c.omega_rad_s / (1.0 - bottom));
+    // p_d / rho = (omega^2 / k) a cosh(k(h - Z')) / sinh(kh) cos psi (see motion())
+    pressureScale_.push_back(c.k_rad_m > 0.0 ? accelerationScale_.back() / c.k_rad_m : 0.0);
+    phase_rad_.push_back(c.phase_rad);
     omega_.push_back(c.omega_rad_s);
     kMax_rad_m = std::max(kMax_rad_m, c.k_rad_m);
     omegaMax_rad_s = std::max(omegaMax_rad_s, c.omega_rad_s);
   }
   // Padding for the kernel's lanes: zero amplitude and wave number, which add exactly nothing.
   const size_t padded = seaLanesPadded(components_.size());
-  for (auto* field :
-       {&amplitude_m_, &k_, &kx_, &ky_, &velocityScale_, &cosDirection_, &sinDirection_, &bottom_, &omega_})
+  for (auto* field : {&amplitude_m_, &k_, &kx_, &ky_, &velocityScale_, &cosDirection_, &sinDirection_, &bottom_,
+                      &omega_, &accelerationScale_, &pressureScale_, &phase_rad_})
     field->resize(padded, 0.0);
   gridStep_m_ = kMax_rad_m > 0.0 ? kGridPhase / kMax_rad_m : 1.0;
   knotGridStep_m_ = kMax_rad_m > 0.0 ? kKnotGridPhase / kMax_rad_m : 1.0;
@@ -152,62 +157,63 @@ IrregularSea::Motion IrregularSea::motion(const Vec3& position_m, double t_s) co
   return motion;
 }
 
-void IrregularSea::axisMotions(const Vec3& origin_m, const Vec3& axis, double s0_m, double ds_m, double t_s,
-                               double etaRef_m, std::span<Motion> out) const {
-  const std::size_t count = out.size();
-  for (Motion& m : out) m = Motion{};
-  if (count == 0) return;
+void IrregularSea::axisMotions(const Vec3& origin_m, const Vec3& axis, std::span<const double> heights_m, double t_s,
+                               double etaRef_m, std::span<Motion> out, SeaAxisScratch& scratch) const {
+  const std::size_t points = out.size();
+  if (points == 0) return;
+  const std::size_t count = k_.size();  // padded
+  for (auto* field : {&scratch.angle, &scratch.cosPsi, &scratch.sinPsi, &scratch.decay, &scratch.reflect,
+                      &scratch.cosStep, &scratch.sinStep, &scratch.decayStep, &scratch.reflectStep})
+    field->resize(count);
+  double* angle = scratch.angle.data();
   // Z'(s) = a + b s: Wheeler h (Z + eta) / (h + eta), or Z itself (clamp).
   const bool wheeler = rule_ == WaveKinematics::Wheeler;
   const double stretch = wheeler ? depth_m_ / (depth_m_ + etaRef_m) : 1.0;
-  const double a_m = ((origin_m.z() + s0_m * axis.z()) + (wheeler ? etaRef_m : 0.0)) * stretch;
-  const double b = ds_m * axis.z() * stretch;  // per point
-  const Vec3 first_m = origin_m + s0_m * axis;
-  // Points whose Z' leaves [0, h] go through motion()'s own rule, one by one.
-  std::vector<char> outside(count, 0);
-  for (std::size_t i = 0; i < count; ++i) {
-    const double z = a_m + b * static_cast<double>(i);
-    outside[i] = !(z >= 0.0 && z <= depth_m_);
-  }
-  for (std::size_t j = 0; j < components_.size(); ++j) {
-    const WaveComponent& c = components_[j];
-    const double k = k_[j], w = c.omega_rad_s, amp = c.amplitude_m;
-    const double psi0 = kx_[j] * first_m.x() + ky_[j] * first_m.y() - w * t_s + c.phase_rad;
-    const double dpsi = ds_m * (kx_[j] * axis.x() + ky_[j] * axis.y());
-    double cosPsi = std::cos(psi0), sinPsi = std::sin(psi0);
-    const double cosStep = std::cos(dpsi), sinStep = std::sin(dpsi);
-    // e^{-k Z'} / (1 - e^{-2kh}) and e^{-2k(h - Z')} at the first point, and their factors per point.
-    double decay = std::exp(-k * a_m) / (1.0 - bottom_[j]);
-    double reflect = std::exp(-2.0 * k * (depth_m_ - a_m));
-    const double decayStep = std::exp(-k * b), reflectStep = std::exp(2.0 * k * b);
-    for (std::size_t i = 0; i < count; ++i) {
-      if (!outside[i]) {
-        const double horizontal = decay * (1.0 + reflect), vertical = decay * (1.0 - reflect);
-        const double horizontalSpeed = amp * w * horizontal * cosPsi;
-        const double horizontalAcceleration = amp * w * w * horizontal * sinPsi;
-        Motion& m = out[i];
-        m.velocity_m_s += Vec3(horizontalSpeed * cosDirection_[j], horizontalSpeed * sinDirection_[j],
-                               -amp * w * vertical * sinPsi);
-        m.acceleration_m_s2 += Vec3(horizontalAcceleration * cosDirection_[j],
-                                    horizontalAcceleration * sinDirection_[j], amp * w * w * vertical * cosPsi);
-        m.pressure_m2_s2 += w * w / k * amp * horizontal * cosPsi;
-      }
-      const double nextCos = cosPsi * cosStep - sinPsi * sinStep;
-      sinPsi = sinPsi * cosStep + cosPsi * sinStep;
-      cosPsi = nextCos;
-      decay *= decayStep;
-      reflect *= reflectStep;
-    }
-  }
+  const double a_m = (origin_m.z() + (wheeler ? etaRef_m : 0.0)) * stretch, b = axis.z() * stretch;
+  const SeaMotionArrays arrays{velocityScale_.data(), accelerationScale_.data(), pressureScale_.data(),
+                               cosDirection_.data(), sinDirection_.data(), count};
   const double ramp = rampFactor(t_s);
-  for (std::size_t i = 0; i < count; ++i) {
-    if (outside[i]) {
-      out[i] = motion(origin_m + (s0_m + static_cast<double>(i) * ds_m) * axis, t_s);
-      continue;
+
+  const Vec3 first_m = origin_m + heights_m[0] * axis;
+  for (std::size_t j = 0; j < count; ++j) angle[j] = kx_[j] * first_m.x() + ky_[j] * first_m.y() - omega_[j] * t_s + phase_rad_[j];
+  sinCosMany(angle, count, scratch.sinPsi.data(), scratch.cosPsi.data());
+  double spacing_m = std::numeric_limits<double>::quiet_NaN();  // that of the steps held
+  bool depthHeld = false;  // decay and reflect hold the previous point's factors, at heldDepth_m
+  double heldDepth_m = 0.0;
+  for (std::size_t i = 0; i < points; ++i) {
+    if (i > 0) {
+      const double ds_m = heights_m[i] - heights_m[i - 1];
+      if (!(std::abs(ds_m - spacing_m) <= 1e-12 * std::abs(ds_m))) {
+        spacing_m = ds_m;
+        for (std::size_t j = 0; j < count; ++j) angle[j] = ds_m * (kx_[j] * axis.x() + ky_[j] * axis.y());
+        sinCosMany(angle, count, scratch.sinStep.data(), scratch.cosStep.data());
+        for (std::size_t j = 0; j < count; ++j) angle[j] = -k_[j] * b * ds_m;
+        expMany(angle, count, scratch.decayStep.data());
+        for (std::size_t j = 0; j < count; ++j)  // e^{+2 k b ds}
+          scratch.reflectStep[j] = 1.0 / (scratch.decayStep[j] * scratch.decayStep[j]);
+      }
+      seaRotatePhases(count, scratch.cosStep.data(), scratch.sinStep.data(), scratch.cosPsi.data(),
+                      scratch.sinPsi.data());
     }
-    out[i].velocity_m_s *= ramp;
-    out[i].acceleration_m_s2 *= ramp;
-    out[i].pressure_m2_s2 *= ramp;
+    const double unclamped_m = a_m + b * heights_m[i];
+    const double depth_m = std::clamp(unclamped_m, 0.0, depth_m_);
+    const bool interior = depth_m == unclamped_m && depth_m > 0.0 && depth_m < depth_m_;
+    if (depthHeld && depth_m == heldDepth_m) {
+      // both at one end of the water column: the same factors
+    } else if (depthHeld && interior && heldDepth_m > 0.0 && heldDepth_m < depth_m_) {
+      seaScale(count, scratch.decayStep.data(), scratch.decay.data());
+      seaScale(count, scratch.reflectStep.data(), scratch.reflect.data());
+    } else {
+      for (std::size_t j = 0; j < count; ++j) angle[j] = -k_[j] * depth_m;
+      expMany(angle, count, scratch.decay.data());
+      for (std::size_t j = 0; j < count; ++j) angle[j] = -2.0 * k_[j] * (depth_m_ - depth_m);
+      expMany(angle, count, scratch.reflect.data());
+    }
+    depthHeld = true;
+    heldDepth_m = depth_m;
+    const SeaMotionSums sums = seaMotionSums(arrays, scratch.cosPsi.data(), scratch.sinPsi.data(),
+                                             scratch.decay.data(), scratch.reflect.data());
+    out[i] = {ramp * sums.velocity_m_s, ramp * sums.acceleration_m_s2, ramp * sums.pressure_m2_s2};
   }
 }
 

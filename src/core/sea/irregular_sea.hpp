@@ -42,6 +42,8 @@ struct SeaCache {
   SeaKnotCache knots;                  // the interpolated kinematics' knots (sea_knots.hpp)
 };
 
+struct SeaAxisScratch;
+
 class IrregularSea {
  public:
   // interpolate: waterVelocities_m_s from knots (sea_knots.hpp), not the exact sums.
@@ -67,17 +69,21 @@ class IrregularSea {
     double pressure_m2_s2 = 0.0;
   };
   Motion motion(const Vec3& position_m, double t_s) const;
-  // motion() at the points p_i = origin + (s0 + i ds) axis, i < out.size(), at once: a rigid
-  // body's strips. Along the line the phase k . p and the depth factors e^{-k Z'},
-  // e^{-2k(h - Z')} change by the same factor from point to point, so each component costs a
-  // few sines and exponentials for all the points together. The kinematic depth Z' of every
-  // point is stretched with one elevation, eta_ref (the surface where the axis pierces it;
-  // Wheeler), or clamped at 0 (clamp rule), so that it is linear along the axis: motion() of a
-  // point stretches with the elevation above the point itself, which differs by the surface's
-  // slope times the horizontal offset (k a x tilt x depth: a few mm for a spar). Points whose
-  // Z' leaves [0, h] are evaluated one by one.
-  void axisMotions(const Vec3& origin_m, const Vec3& axis, double s0_m, double ds_m, double t_s, double etaRef_m,
-                   std::span<Motion> out) const;
+  // motion() at the axis points p_i = origin + s_i axis for the heights s_i (out[i]), at once: a
+  // rigid body's strips and faces. Along the axis the phase k . p and the depth factors
+  // e^{-k Z'}, e^{-2k(h - Z')} change by the same factors from point to point for equal
+  // spacings, so each component costs a few sines and exponentials (vectorised, vector_trig.hpp)
+  // at the first point and wherever the spacing changes, and a few products per point (the
+  // sums in sea_kernel.hpp's fixed lanes). The kinematic depth Z' of every point is stretched
+  // with one elevation, eta_ref (the surface where the axis pierces it; Wheeler), or not at all
+  // (clamp rule), and clamped to [0, h] as kinematicDepth_m does: motion() of a point stretches
+  // with the elevation above the point itself, which differs by the surface's slope times the
+  // horizontal offset (k a x tilt x depth: a few mm for a spar); the clamp rule's is the same.
+  // Spacings within 1e-12 of each other count as equal (a cylinder's equal strips, whose heights
+  // round differently). heights_m and out have one size; `scratch` is the caller's (no
+  // allocation once it has grown).
+  void axisMotions(const Vec3& origin_m, const Vec3& axis, std::span<const double> heights_m, double t_s,
+                   double etaRef_m, std::span<Motion> out, SeaAxisScratch& scratch) const;
   // The depth the kinematics are evaluated at: Wheeler h (Z + eta) / (h + eta), or Z; in [0, h].
   double kinematicDepth_m(double z_m, double elevation_m) const;
 
@@ -122,11 +128,19 @@ class IrregularSea {
   // Per component (structure of arrays for the batched kernel, sea_kernel.hpp; padded to a
   // multiple of its lanes).
   std::vector<double> amplitude_m_, kx_, ky_, k_, cosDirection_, sinDirection_, velocityScale_, bottom_;
+  std::vector<double> accelerationScale_, pressureScale_, phase_rad_;  // axisMotions' (SeaMotionArrays)
   std::vector<double> omega_;  // omega_j, padded
   double gridStep_m_ = 1.0;  // kGridPhase / k_max
   bool interpolate_ = false;
   double knotStep_s_ = 0.1;     // kKnotTimePhase / omega_max
   double knotGridStep_m_ = 0.1; // kKnotGridPhase / k_max
+};
+
+// Per-caller scratch of IrregularSea::axisMotions: per component (padded), the phases' and depth
+// factors' values at the current point and their steps to the next; and Ocean's motions.
+struct SeaAxisScratch {
+  std::vector<double> angle, cosPsi, sinPsi, decay, reflect, cosStep, sinStep, decayStep, reflectStep;
+  std::vector<IrregularSea::Motion> motions;  // Ocean::waterMotionsAlongAxis's
 };
 
 }  // namespace buoysim

@@ -128,19 +128,20 @@ Ocean::WaterMotion Ocean::waterMotion(const Vec3& position_m, double t_s) const 
   return motion;
 }
 
-void Ocean::waterMotionsAlongAxis(const Vec3& origin_m, const Vec3& axis, double s0_m, double ds_m, double t_s,
-                                  double etaRef_m, std::span<WaterMotion> out) const {
+void Ocean::waterMotionsAlongAxis(const Vec3& origin_m, const Vec3& axis, std::span<const double> heights_m,
+                                  double t_s, double etaRef_m, std::span<WaterMotion> out,
+                                  SeaAxisScratch& scratch) const {
   if (!sea_) {
-    for (std::size_t i = 0; i < out.size(); ++i)
-      out[i] = waterMotion(origin_m + (s0_m + static_cast<double>(i) * ds_m) * axis, t_s);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = waterMotion(origin_m + heights_m[i] * axis, t_s);
     return;
   }
-  std::vector<IrregularSea::Motion> waves(out.size());
-  sea_->axisMotions(origin_m, axis, s0_m, ds_m, t_s, etaRef_m, waves);
+  scratch.motions.resize(out.size());
+  sea_->axisMotions(origin_m, axis, heights_m, t_s, etaRef_m, scratch.motions, scratch);
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const Vec3 point_m = origin_m + (s0_m + static_cast<double>(i) * ds_m) * axis;
-    out[i] = {current_.velocity_m_s(point_m.z()) + waves[i].velocity_m_s, waves[i].acceleration_m_s2,
-              density_kg_m3_ * waves[i].pressure_m2_s2};
+    const Vec3 point_m = origin_m + heights_m[i] * axis;
+    const IrregularSea::Motion& waves = scratch.motions[i];
+    out[i] = {current_.velocity_m_s(point_m.z()) + waves.velocity_m_s, waves.acceleration_m_s2,
+              density_kg_m3_ * waves.pressure_m2_s2};
   }
 }
 

@@ -64,11 +64,11 @@ class Ocean {
     double dynamicPressure_Pa = 0.0;
   };
   WaterMotion waterMotion(const Vec3& position_m, double t_s) const;
-  // waterMotion at the points origin + (s0 + i ds) axis, i < out.size(): an irregular sea's
-  // through IrregularSea::axisMotions (stretched with eta_ref, the surface where the axis
-  // pierces it), a regular wave's point by point.
-  void waterMotionsAlongAxis(const Vec3& origin_m, const Vec3& axis, double s0_m, double ds_m, double t_s,
-                             double etaRef_m, std::span<WaterMotion> out) const;
+  // waterMotion at the axis points origin + s_i axis for the heights s_i (out[i]): an irregular
+  // sea's through IrregularSea::axisMotions (stretched with eta_ref, the surface where the axis
+  // pierces it; `scratch` its), a regular wave's point by point.
+  void waterMotionsAlongAxis(const Vec3& origin_m, const Vec3& axis, std::span<const double> heights_m, double t_s,
+                             double etaRef_m, std::span<WaterMotion> out, SeaAxisScratch& scratch) const;
 
   // Water particle displacement about its mean position, Z down.
   Vec3 displacement_m(const Vec3& position_m, double t_s) const;

@@ -78,4 +78,45 @@ Vec3 seaVelocitySum_m_s(const SeaComponentArrays& sea, double dz_m, const double
   return Vec3(laneTotal(ux), laneTotal(uy), laneTotal(uz));
 }
 
+BUOYSIM_CLONES
+SeaMotionSums seaMotionSums(const SeaMotionArrays& sea, const double* cosPsi, const double* sinPsi, const double* decay,
+                            const double* reflect) {
+  double ux[kSeaLanes] = {}, uy[kSeaLanes] = {}, uz[kSeaLanes] = {};
+  double ax[kSeaLanes] = {}, ay[kSeaLanes] = {}, az[kSeaLanes] = {}, p[kSeaLanes] = {};
+  for (std::size_t block = 0; block < sea.count; block += kSeaLanes) {
+    BUOYSIM_INDEPENDENT_ITERATIONS
+    for (std::size_t lane = 0; lane < kSeaLanes; ++lane) {
+      const std::size_t j = block + lane;
+      const double horizontal = decay[j] * (1.0 + reflect[j]), vertical = decay[j] * (1.0 - reflect[j]);
+      const double speed = sea.velocityScale[j] * horizontal * cosPsi[j];
+      const double acceleration = sea.accelerationScale[j] * horizontal * sinPsi[j];
+      ux[lane] += speed * sea.cosDirection[j];
+      uy[lane] += speed * sea.sinDirection[j];
+      uz[lane] -= sea.velocityScale[j] * vertical * sinPsi[j];
+      ax[lane] += acceleration * sea.cosDirection[j];
+      ay[lane] += acceleration * sea.sinDirection[j];
+      az[lane] += sea.accelerationScale[j] * vertical * cosPsi[j];
+      p[lane] += sea.pressureScale[j] * horizontal * cosPsi[j];
+    }
+  }
+  return {Vec3(laneTotal(ux), laneTotal(uy), laneTotal(uz)), Vec3(laneTotal(ax), laneTotal(ay), laneTotal(az)),
+          laneTotal(p)};
+}
+
+BUOYSIM_CLONES
+void seaRotatePhases(std::size_t count, const double* cosStep, const double* sinStep, double* cosPsi, double* sinPsi) {
+  BUOYSIM_INDEPENDENT_ITERATIONS
+  for (std::size_t j = 0; j < count; ++j) {
+    const double c = cosPsi[j] * cosStep[j] - sinPsi[j] * sinStep[j];
+    sinPsi[j] = sinPsi[j] * cosStep[j] + cosPsi[j] * sinStep[j];
+    cosPsi[j] = c;
+  }
+}
+
+BUOYSIM_CLONES
+void seaScale(std::size_t count, const double* factor, double* values) {
+  BUOYSIM_INDEPENDENT_ITERATIONS
+  for (std::size_t j = 0; j < count; ++j) values[j] *= factor[j];
+}
+
 }  // namespace buoysim

@@ -36,6 +36,35 @@ struct SeaComponentArrays {
   std::size_t count = 0;                  // a multiple of kSeaLanes
 };
 
+// Per component (padded) for an axis point's motion (IrregularSea::axisMotions): the velocity's,
+// acceleration's and dynamic pressure's amplitudes with cosh(k(h - Z')) / sinh(kh) =
+// e^{-kZ'} (1 + e^{-2k(h - Z')}) / (1 - e^{-2kh}) and sinh likewise: the divisions' 1 / (1 - e^{-2kh})
+// folded in; and the directions.
+struct SeaMotionArrays {
+  const double* velocityScale = nullptr;      // a_j omega_j / (1 - e^{-2 k_j h})
+  const double* accelerationScale = nullptr;  // a_j omega_j^2 / (1 - e^{-2 k_j h})
+  const double* pressureScale = nullptr;      // a_j omega_j^2 / (k_j (1 - e^{-2 k_j h})) (p_d / rho, m^2/s^2)
+  const double* cosDirection = nullptr;
+  const double* sinDirection = nullptr;
+  std::size_t count = 0;                      // a multiple of kSeaLanes
+};
+
+// The sums over the components of an axis point's velocity, acceleration and dynamic pressure
+// over the density (IrregularSea::Motion before the ramp), from cos, sin psi_j and the depth
+// factors e^{-k_j Z'}, e^{-2 k_j (h - Z')} at its kinematic depth Z'.
+struct SeaMotionSums {
+  Vec3 velocity_m_s = Vec3::Zero();
+  Vec3 acceleration_m_s2 = Vec3::Zero();
+  double pressure_m2_s2 = 0.0;
+};
+SeaMotionSums seaMotionSums(const SeaMotionArrays& sea, const double* cosPsi, const double* sinPsi, const double* decay,
+                            const double* reflect);
+
+// From one axis point to the next: psi_j += the step's angle (its cos, sin), by angle addition.
+void seaRotatePhases(std::size_t count, const double* cosStep, const double* sinStep, double* cosPsi, double* sinPsi);
+// values_j *= factor_j (the depth factors' steps).
+void seaScale(std::size_t count, const double* factor, double* values);
+
 // Phases: cos, sin of psi_j = k_j . X - omega_j t + phi_j into cosPsi, sinPsi, from the
 // anchor's cos0, sin0 (of k_j . X0), the horizontal offset (dx, dy) = X - X0 (|k_j . offset|
 // <= 0.0708, angle-addition series) and the time phases timeCos, timeSin (of phi_j - omega_j t).
