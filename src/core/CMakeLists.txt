@@ -38,6 +38,7 @@ add_library(buoysim_core STATIC
   body/spar_water.cpp
   body/spar_loads.cpp
   body/spar_motion.cpp
+  body/spar_jacobian.cpp
   body/spar_attitude.cpp
   body/spar_frame.cpp
   body/light_character.cpp

@@ -142,11 +142,9 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   problem.rhs = [&](double t_s, std::span<const double> y, std::span<double> dydt) {
     dynamics.derivatives(t_s, y, maxStrain, dydt);
   };
-  // A spar's Jacobian is formed by differences of the whole right-hand side (3 x 6 calls).
-  if (!model.hasSpar)
-    problem.kinematicJacobian = [&](double t_s, std::span<const double> y, KinematicMatrix& jacobian) {
-      dynamics.jacobian(t_s, y, maxStrain, jacobian);
-    };
+  problem.kinematicJacobian = [&](double t_s, std::span<const double> y, KinematicMatrix& jacobian) {
+    dynamics.jacobian(t_s, y, maxStrain, jacobian);
+  };
   // Hysteresis memory changes on accepted steps only. At the step's end the tension is
   // unchanged by the update (the elastic line meets the virgin curve at the new maximum).
   const StepCallback onStep = [&](double t_s, std::span<const double> y) {

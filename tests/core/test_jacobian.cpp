@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "core/solver/difference_jacobian.hpp"
 #include "core/line/dynamics.hpp"
 #include "core/solver/kinematic_matrix.hpp"
 #include "core/model/state.hpp"
 #include "core/statics/statics.hpp"
+#include "dynamics_differences.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {
@@ -183,12 +183,7 @@ TEST(AnalyticJacobian, MatchesDifferenceQuotientsOnEveryStage) {
     analytic.qv = 1.0;
     dynamics.jacobian(t_s, y, maxStrain, analytic);
 
-    const RhsFunction rhs = [&](double t, std::span<const double> state, std::span<double> dydt) {
-      dynamics.derivatives(t, state, maxStrain, dydt);
-    };
-    std::vector<double> f0(y.size()), perturbed(y.size()), f1(y.size());
-    rhs(t_s, y, f0);
-    ASSERT_TRUE(differenceKinematicJacobian(rhs, t_s, y, f0, difference, perturbed, f1));
+    ASSERT_TRUE(testing::differencesOfDynamics(dynamics, t_s, y, maxStrain, difference));
     if (model.hasSinker) {  // the state is in the branch the case names
       const int s = model.sinkerNode();
       const bool dragged = c.sinker.holdX_m != 0.0;

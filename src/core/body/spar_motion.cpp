@@ -17,6 +17,13 @@ Mat3 inertiaAboutCentre_kg_m2(const SparModel& spar, const Vec3& axis) {
   return spar.transverseInertia_kg_m2 * (Mat3::Identity() - axial) + spar.axialInertia_kg_m2 * axial;
 }
 
+// M_rb + A + m_0 [I 0; 0 0] from the rigid body's own M_rb.
+Mat6 equationsMass(const Mat6& rigid, const SparLoad& load, double lineNodeMass_kg) {
+  Mat6 mass = rigid + load.addedMass;
+  mass.topLeftCorner<3, 3>() += lineNodeMass_kg * Mat3::Identity();
+  return mass;
+}
+
 }  // namespace
 
 Mat6 sparRigidMass(const SparModel& spar, const SparPose& pose) {
@@ -35,8 +42,7 @@ Mat6 sparRigidMass(const SparModel& spar, const SparPose& pose) {
 SparAcceleration sparAcceleration(const SparModel& spar, const SparPose& pose, const SparLoad& load,
                                   const Vec3& lineForce_N, double lineNodeMass_kg) {
   const Mat6 rigid = sparRigidMass(spar, pose);
-  Mat6 mass = rigid + load.addedMass;
-  mass.topLeftCorner<3, 3>() += lineNodeMass_kg * Mat3::Identity();
+  const Mat6 mass = equationsMass(rigid, load, lineNodeMass_kg);
   const Vec3& omega = pose.angularVelocity_rad_s;
   const Vec3 c = pose.offset_m(spar.centreOfMass_m);
   Vec6 rhs = load.load;
@@ -48,6 +54,15 @@ SparAcceleration sparAcceleration(const SparModel& spar, const SparPose& pose, c
   result.angular_rad_s2 = alpha.tail<3>();
   result.angles_rad_s2 = pose.rateMatrix.partialPivLu().solve(result.angular_rad_s2 - pose.rateBias_rad_s2);
   return result;
+}
+
+Eigen::Matrix<double, 6, 3> sparAccelerationByLinePull(const SparModel& spar, const SparPose& pose,
+                                                       const SparLoad& load, double lineNodeMass_kg) {
+  Eigen::Matrix<double, 6, 3> unit = Eigen::Matrix<double, 6, 3>::Zero();
+  unit.topRows<3>() = Mat3::Identity();
+  Eigen::Matrix<double, 6, 3> response = equationsMass(sparRigidMass(spar, pose), load, lineNodeMass_kg).ldlt().solve(unit);
+  response.bottomRows<3>() = pose.rateMatrix.partialPivLu().solve(response.bottomRows<3>());
+  return response;
 }
 
 double sparKineticEnergy_J(const SparModel& spar, const SparPose& pose) {

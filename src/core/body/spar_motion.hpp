@@ -23,6 +23,12 @@ Mat6 sparRigidMass(const SparModel& spar, const SparPose& pose);
 SparAcceleration sparAcceleration(const SparModel& spar, const SparPose& pose, const SparLoad& load,
                                   const Vec3& lineForce_N, double lineNodeMass_kg);
 
+// How the accelerations answer the line's pull, which enters the equations linearly: the
+// padeye's (rows 0-2) and the angles' second derivatives (rows 3-5) by F_line, the first three
+// columns of the mass matrix's inverse with the angular rows through W^-1.
+Eigen::Matrix<double, 6, 3> sparAccelerationByLinePull(const SparModel& spar, const SparPose& pose,
+                                                       const SparLoad& load, double lineNodeMass_kg);
+
 // The rigid body's kinetic energy (J), the water's added mass excluded.
 double sparKineticEnergy_J(const SparModel& spar, const SparPose& pose);
 

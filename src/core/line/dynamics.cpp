@@ -1,9 +1,9 @@
 #include "core/line/dynamics.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
 #include "core/body/spar_frame.hpp"
+#include "core/body/spar_jacobian.hpp"
 #include "core/line/buoy_forces.hpp"
 #include "core/line/drag.hpp"
 #include "core/line/node_inertia.hpp"
@@ -58,11 +58,12 @@ const NodeForces& Dynamics::netForces(double t_s, std::span<const double> y, std
   addClumpDrag(model_, kin_, forces_);
   // The buoy's draft follows the sea's surface even when the line's drag ignores the waves.
   if (model_.hasSpar) {
+    addSeabedContact(model_, kin_, forces_);  // node 0's, were it on the bed, is a pull on the padeye
     draft_m_ = addSparLoads(t_s, y);
   } else {
     draft_m_ = model_.prescribedTop() ? 0.0 : addBuoyForces(model_, ocean_, t_s, kin_, forces_);
+    addSeabedContact(model_, kin_, forces_);
   }
-  addSeabedContact(model_, kin_, forces_);
   if (model_.hasSinker) {
     const int s = model_.sinkerNode();
     addSinkerContact(model_, sinkerMemory_, sinkerFriction_, kin_.position_m[s], kin_.velocity_m_s[s], forces_);
@@ -77,9 +78,9 @@ double Dynamics::addSparLoads(double t_s, std::span<const double> y) {
                                 kin_.velocity_m_s[0]);
   sampleSparWater(model_.spar, ocean_, t_s, sparPose_, sparWater_);
   sparLoad_ = buoysim::sparLoad(model_.spar, ocean_, sparWater_, model_.wind, sparPose_);
-  const Vec3 linePull_N = forces_.force_N[0];
+  sparLinePull_N_ = forces_.force_N[0];
   const SparAcceleration acceleration =
-      sparAcceleration(model_.spar, sparPose_, sparLoad_, linePull_N, model_.nodeMass_kg[0]);
+      sparAcceleration(model_.spar, sparPose_, sparLoad_, sparLinePull_N_, model_.nodeMass_kg[0]);
   acceleration_m_s2_[0] = acceleration.padeye_m_s2;
   sparAngleAcceleration_rad_s2_ = acceleration.angles_rad_s2;
   forces_.force_N[0] += sparLoad_.load.head<3>();
@@ -157,10 +158,9 @@ void Dynamics::derivatives(double t_s, std::span<const double> y, std::span<cons
 
 void Dynamics::jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain,
                         KinematicMatrix& matrix) {
-  if (model_.hasSpar)
-    throw std::logic_error("Dynamics::jacobian: a spar's Jacobian is formed by differences (simulation.cpp)");
-  if (model_.anyDirectionalMass) {
-    netForces(t_s, y, maxStrain);  // the accelerations, for the directional mass's derivative
+  if (model_.anyDirectionalMass || model_.hasSpar) {
+    // The accelerations, for the directional mass's derivative; a spar's pull and the sea at its hull.
+    netForces(t_s, y, maxStrain);
   } else {
     computeKinematics(model_, lineOcean_, t_s, y, kin_);
     computeTensions(model_, kin_, maxStrain, tension_N_);
@@ -172,8 +172,20 @@ void Dynamics::jacobian(double t_s, std::span<const double> y, std::span<const d
         model_, sinkerMemory_, kin_.position_m[s], kin_.velocity_m_s[s], sinkerFriction_);
     forceJacobian_.add(s, s, sinker.byPosition, sinker.byVelocity);
   }
+  LinePullDerivatives pull;  // node 0's forces before the line's inertia terms: the pull on a padeye
+  if (model_.hasSpar) {
+    pull.byPadeyePosition = forceJacobian_.byPosition[1];
+    pull.byPadeyeVelocity = forceJacobian_.byVelocity[1];
+    pull.byNextPosition = forceJacobian_.byPosition[2];
+    pull.byNextVelocity = forceJacobian_.byVelocity[2];
+  }
   if (model_.anyDirectionalMass) addDirectionalInertiaDerivatives(model_, kin_, acceleration_m_s2_, forceJacobian_);
   writeAccelerationJacobian(model_, kin_, forceJacobian_, matrix);
+  if (model_.hasSpar) {
+    const SparStageState state{y.subspan(0, SparStateLayout::kSize), kin_.position_m[0], kin_.velocity_m_s[0],
+                               sparLinePull_N_, model_.nodeMass_kg[0]};
+    writeSparJacobianRows(model_.spar, ocean_, model_.wind, sparWater_, state, pull, matrix);
+  }
 }
 
 }  // namespace buoysim

@@ -29,7 +29,8 @@ class Dynamics {
   void derivatives(double t_s, std::span<const double> y, std::span<const double> maxStrain, std::span<double> dydt);
 
   // The v rows of d(dy/dt)/dy at the same point, analytically (jacobian.hpp), into a
-  // zeroed KinematicMatrix of the state's nodes (k = 3).
+  // zeroed KinematicMatrix of the state's nodes (k = 3); a spar's rows (its head block's and
+  // its padeye's, node 0) as spar_jacobian.hpp says, with the sea at its hull held.
   void jacobian(double t_s, std::span<const double> y, std::span<const double> maxStrain, KinematicMatrix& matrix);
 
   // Net force on every node (N), inertia excluded; node n holds the load on the anchor. With a
@@ -69,6 +70,7 @@ class Dynamics {
   SparPose sparPose_;
   SparWater sparWater_;  // the sea at the hull, sampled by netForces
   SparLoad sparLoad_;
+  Vec3 sparLinePull_N_ = Vec3::Zero();  // the line's pull on the padeye at the last netForces
   Vec3 sparAngleAcceleration_rad_s2_ = Vec3::Zero();
   SinkerMemory sinkerMemory_;
   SinkerFriction sinkerFriction_ = SinkerFriction::Limited;

@@ -8,6 +8,7 @@
 #include "core/line/seabed_contact.hpp"
 #include "core/line/node_inertia.hpp"
 #include "core/line/tension_law.hpp"
+#include "core/model/state.hpp"
 
 namespace buoysim {
 
@@ -81,7 +82,8 @@ void addNodeDerivatives(const Model& model, const Ocean& ocean, double t_s, cons
         seabedContactDerivatives(model, i, kin.position_m[i], kin.velocity_m_s[i]);
     jacobian.add(i, i, seabed.byPosition, seabed.byVelocity);
   }
-  if (model.prescribedTop()) return;  // no buoy; node 0's rows are inert
+  // No buoy (node 0's rows are inert), or a spar's, whose rows are its own (spar_jacobian.hpp).
+  if (model.prescribedTop() || model.hasSpar) return;
   const BuoyLoadDerivatives buoy =
       buoyLoadDerivatives(model, ocean, t_s, kin.position_m[0], kin.velocity_m_s[0], kin.waterVelocity_m_s[0]);
   jacobian.add(0, 0, buoy.byPosition, buoy.byVelocity);
@@ -122,7 +124,9 @@ void writeAccelerationJacobian(const Model& model, const Kinematics& kin, const 
                                KinematicMatrix& matrix) {
   using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
   const int n = model.freeNodeCount();
-  for (int i = model.firstFreeNode(); i < n; ++i) {
+  // A spar's head block comes first (block 0), node i in block i + 1; its padeye's rows are its own.
+  const int block0 = model.lineStateOffset() / StateLayout::kPerNode;
+  for (int i = model.hasSpar ? 1 : model.firstFreeNode(); i < n; ++i) {
     const bool directional = model.directionalMass[i] != 0;
     const Mat3 inverseMass = directional ? inverseNodeMass_1_kg(model, kin, i) : Mat3::Identity();
     const double inverseScalarMass = model.inverseNodeMass_1_kg[i];
@@ -131,11 +135,11 @@ void writeAccelerationJacobian(const Model& model, const Kinematics& kin, const 
       if (j < model.firstFreeNode() || j >= n) continue;
       const std::size_t block = static_cast<std::size_t>(3 * i + o);
       if (directional) {
-        Eigen::Map<RowMajor3>(matrix.vq(i, o)) = inverseMass * forces.byPosition[block];
-        Eigen::Map<RowMajor3>(matrix.vv(i, o)) = inverseMass * forces.byVelocity[block];
+        Eigen::Map<RowMajor3>(matrix.vq(block0 + i, o)) = inverseMass * forces.byPosition[block];
+        Eigen::Map<RowMajor3>(matrix.vv(block0 + i, o)) = inverseMass * forces.byVelocity[block];
       } else {
-        Eigen::Map<RowMajor3>(matrix.vq(i, o)) = inverseScalarMass * forces.byPosition[block];
-        Eigen::Map<RowMajor3>(matrix.vv(i, o)) = inverseScalarMass * forces.byVelocity[block];
+        Eigen::Map<RowMajor3>(matrix.vq(block0 + i, o)) = inverseScalarMass * forces.byPosition[block];
+        Eigen::Map<RowMajor3>(matrix.vv(block0 + i, o)) = inverseScalarMass * forces.byVelocity[block];
       }
     }
   }

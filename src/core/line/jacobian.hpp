@@ -40,7 +40,9 @@ void computeForceJacobian(const Model& model, const Ocean& ocean, double t_s, co
                           ForceJacobian& jacobian);
 
 // The accelerations' Jacobian M_i^-1 dF into the v rows of a KinematicMatrix (k = 3); a
-// prescribed top's rows stay zero (its equations are d(state)/dt = 0: identity Newton rows).
+// prescribed top's rows stay zero (its equations are d(state)/dt = 0: identity Newton rows). With
+// a spar, node i's rows are block i + 1's (after its head block) and node 0's are not written
+// (the spar's: spar_jacobian.hpp).
 void writeAccelerationJacobian(const Model& model, const Kinematics& kin, const ForceJacobian& forces,
                                KinematicMatrix& matrix);
 
