@@ -141,7 +141,9 @@ std::vector<Frame> run(const Model& model, double duration_s, double rtol) {
 // Rotating the waves, the current and the wind about the anchor's vertical rotates the motion:
 // the padeye's track turns with them, its depth and the line's tension stay (to the integration's
 // tolerance: the Euler angles themselves differ, the tilt's error group does not). At rtol 1e-8
-// this run's BDF2 steps collapse at t = 3.6 s (the Jacobian by differences; noted).
+// this run's BDF2 steps collapse at t = 9.3 s, where the chain's element 13 goes taut: its
+// damping, which acts only while taut (eq. 14), switches on with the strain rate's 2.7 kN, a
+// jump no step of min_step_s passes at that tolerance (with damping_acts: always it completes).
 TEST(SparOnLine, RotatingTheSceneRotatesTheResults) {
   ModelDef def = sparOnChain(0.5, 1.0);
   def.line.segments[0].length_m = 25.0;  // none of it on the bed, where a frictionless chain has no lateral stiffness
