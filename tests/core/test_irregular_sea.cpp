@@ -184,37 +184,6 @@ TEST(IrregularSea, MotionAlongAnAxisIsThePointsOwn) {
   }
 }
 
-// The ocean's water along an axis (a spar's strips and faces) is waterMotion's point by point:
-// a regular wave's, carried along the axis as the sea of its one component, with the current
-// added at each point's depth; through the ramp, above the surface and below the bed.
-TEST(IrregularSea, OceansMotionAlongAnAxisIsWaterMotionsForARegularWave) {
-  WaveDef airy;
-  airy.height_m = 1.6;
-  airy.period_s = 7.0;
-  airy.direction_deg = -35.0;
-  airy.ramp_s = 20.0;
-  CurrentDef current;
-  current.speed_m_s = 0.8;
-  current.direction_deg = 60.0;
-  current.profile = CurrentProfileType::Power;
-  const Ocean ocean(WaterDef{}, airy, current);
-  const Vec3 keel(-4.0, 6.0, 55.0), axis = Vec3(-0.2, 0.35, -0.91).normalized();
-  std::vector<double> heights = {-6.0};  // from below the bed to above the surface
-  while (heights.back() < 65.0) heights.push_back(heights.back() + (heights.size() % 7 == 0 ? 0.9 : 0.6));
-  std::vector<Ocean::WaterMotion> along(heights.size());
-  SeaAxisScratch scratch;
-  for (double t_s : {7.5, 31.0}) {
-    ocean.waterMotionsAlongAxis(keel, axis, heights, t_s, 0.3, along, scratch);
-    for (std::size_t i = 0; i < along.size(); ++i) {
-      const Ocean::WaterMotion direct = ocean.waterMotion(keel + heights[i] * axis, t_s);
-      EXPECT_NEAR((along[i].velocity_m_s - direct.velocity_m_s).norm(), 0.0, 1e-12) << "t " << t_s << " point " << i;
-      EXPECT_NEAR((along[i].acceleration_m_s2 - direct.acceleration_m_s2).norm(), 0.0, 1e-12)
-          << "t " << t_s << " point " << i;
-      EXPECT_NEAR(along[i].dynamicPressure_Pa, direct.dynamicPressure_Pa, 1e-8) << "t " << t_s << " point " << i;
-    }
-  }
-}
-
 TEST(IrregularSea, DirectionsFollowTheSpreadingFunction) {
   for (double s : {2.0, 8.0}) {
     WaveDef waves = jonswapSea(3.0, 9.0, s);

@@ -39,9 +39,6 @@ Ocean::Ocean(const WaterDef& water, const WaveDef& waves, const CurrentDef& curr
     omega_rad_s_ = 2.0 * std::numbers::pi / period_s_;
     k_rad_m_ = solveDispersion(omega_rad_s_, depth_m_, gravity_m_s2_);
     bottomReflection_ = std::exp(-2.0 * k_rad_m_ * depth_m_);
-    const WaveComponent wave{amplitude_m_, omega_rad_s_, k_rad_m_, direction_rad_, 0.0};
-    regularAsSea_ = std::make_shared<const IrregularSea>(std::vector<WaveComponent>{wave}, depth_m_, ramp_s_,
-                                                         WaveKinematics::Clamp);
   }
   if (waves.type == WaveType::Jonswap || waves.type == WaveType::Spectrum || waves.type == WaveType::Record)
     sea_ = std::make_shared<const IrregularSea>(seaComponents(waves, water), depth_m_, waves.ramp_s,
@@ -134,14 +131,17 @@ Ocean::WaterMotion Ocean::waterMotion(const Vec3& position_m, double t_s) const 
 void Ocean::waterMotionsAlongAxis(const Vec3& origin_m, const Vec3& axis, std::span<const double> heights_m,
                                   double t_s, double etaRef_m, std::span<WaterMotion> out,
                                   SeaAxisScratch& scratch) const {
-  const IrregularSea* waves = sea_ ? sea_.get() : regularAsSea_.get();
-  scratch.motions.assign(out.size(), IrregularSea::Motion{});
-  if (waves) waves->axisMotions(origin_m, axis, heights_m, t_s, etaRef_m, scratch.motions, scratch);
+  if (!sea_) {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = waterMotion(origin_m + heights_m[i] * axis, t_s);
+    return;
+  }
+  scratch.motions.resize(out.size());
+  sea_->axisMotions(origin_m, axis, heights_m, t_s, etaRef_m, scratch.motions, scratch);
   for (std::size_t i = 0; i < out.size(); ++i) {
     const Vec3 point_m = origin_m + heights_m[i] * axis;
-    const IrregularSea::Motion& wave = scratch.motions[i];
-    out[i] = {current_.velocity_m_s(point_m.z()) + wave.velocity_m_s, wave.acceleration_m_s2,
-              density_kg_m3_ * wave.pressure_m2_s2};
+    const IrregularSea::Motion& waves = scratch.motions[i];
+    out[i] = {current_.velocity_m_s(point_m.z()) + waves.velocity_m_s, waves.acceleration_m_s2,
+              density_kg_m3_ * waves.pressure_m2_s2};
   }
 }
 
@@ -185,7 +185,6 @@ Ocean Ocean::withoutWaves() const {
   Ocean calm = *this;
   calm.amplitude_m_ = 0.0;
   calm.sea_.reset();
-  calm.regularAsSea_.reset();
   return calm;
 }
 

@@ -64,10 +64,9 @@ class Ocean {
     double dynamicPressure_Pa = 0.0;
   };
   WaterMotion waterMotion(const Vec3& position_m, double t_s) const;
-  // waterMotion at the axis points origin + s_i axis for the heights s_i (out[i]), through
-  // IrregularSea::axisMotions (`scratch` its): an irregular sea's stretched with eta_ref, the
-  // surface where the axis pierces it; a regular wave's as the sea of its one component, with
-  // the clamp rule and its ramp (waterMotion's formula to round-off).
+  // waterMotion at the axis points origin + s_i axis for the heights s_i (out[i]): an irregular
+  // sea's through IrregularSea::axisMotions (stretched with eta_ref, the surface where the axis
+  // pierces it; `scratch` its), a regular wave's point by point.
   void waterMotionsAlongAxis(const Vec3& origin_m, const Vec3& axis, std::span<const double> heights_m, double t_s,
                              double etaRef_m, std::span<WaterMotion> out, SeaAxisScratch& scratch) const;
 
@@ -109,7 +108,6 @@ class Ocean {
   double k_rad_m_ = 0.0;
   double bottomReflection_ = 0.0;  // e^{-2 k h}
   std::shared_ptr<const IrregularSea> sea_;  // immutable, shared by copies
-  std::shared_ptr<const IrregularSea> regularAsSea_;  // a regular wave as one component (axis motions)
 };
 
 }  // namespace buoysim
