@@ -2,9 +2,10 @@
 """The spar scenes' targets (issue 21): each scene's real-time factor at its own tolerances, and
 every statistic of its summary.json against the same run at tolerances FACTOR (default 100) times
 tighter. Runs the real binary (`buoysim simulate`), as a user does: the real-time factor is the
-summary's (simulated seconds over the dynamics' wall seconds, statics excluded), the median of
-REPEATS runs (default 3) with their range, beside the machine's load. A benchmark: it prints
-numbers and never fails on them.
+summary's (simulated seconds over the run's wall seconds: the dynamics and the writing of every
+sample of timeseries.csv and nodes.csv, the statics excluded; `bench_simulation` times the
+dynamics alone, per wall and per CPU second), the median of REPEATS runs (default 3) with their
+range, beside the machine's load. A benchmark: it prints numbers and never fails on them.
 
 What is compared: every number in summary.json outside `parameters`, `run` (wall time, step
 counts) and `statics` (the equilibrium, which the dynamics' tolerance does not touch):
