@@ -19,5 +19,5 @@ add_library(buoysim_scene STATIC
 target_include_directories(buoysim_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_scene
   PUBLIC buoysim_core yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE buoysim_options)
+  PRIVATE buoysim_analysis_base buoysim_options)  # the standard T-N curves' names
 buoysim_cold_library(buoysim_scene)

@@ -13,7 +13,11 @@ nlohmann::json jsonOf(const T& value) {
   if constexpr (SceneRecord<T>) {
     nlohmann::json object = nlohmann::json::object();
     describe(value, [&object](std::string_view key, const auto& member, Need = kOptional) {
-      object[std::string(key)] = jsonOf(member);
+      if constexpr (OptionalMember<decltype(member)>) {
+        if (member) object[std::string(key)] = jsonOf(*member);  // a key not given is left out
+      } else {
+        object[std::string(key)] = jsonOf(member);
+      }
     });
     return object;
   } else if constexpr (SceneList<T>) {

@@ -29,6 +29,13 @@ class OverrideWalk {
   template <class T>
   void apply(T&& target, std::span<const PathStep> rest, const std::string& path) {
     using Member = std::remove_cvref_t<T>;
+    if constexpr (OptionalMember<Member>) {
+      if (!rest.empty()) {  // a key inside a record not given yet: the --set gives it
+        if (!target) target.emplace();
+        apply(*target, rest, path);
+        return;
+      }
+    }
     if (rest.empty()) {
       if constexpr (SceneList<Member>) log_.forget(path);  // the file's entries are gone
       reader_.read(value_, keyMark_, std::forward<T>(target), path, Fill::Update);

@@ -216,7 +216,8 @@ inline constexpr std::array kUnitsOfPlainKeys{
     KeyUnit{"components", "count"}, KeyUnit{"seed", ""},         KeyUnit{"kinematics", ""},
     KeyUnit{"on_line", ""},       KeyUnit{"kinematics_grid", ""},  KeyUnit{"motion", ""},           KeyUnit{"drag_model", ""},   KeyUnit{"damping_acts", ""},
     KeyUnit{"drag_axial", "-"},   KeyUnit{"added_mass_normal", "-"}, KeyUnit{"added_mass_axial", "-"},
-    KeyUnit{"model", ""},         KeyUnit{"character", ""},
+    KeyUnit{"model", ""},         KeyUnit{"character", ""},        KeyUnit{"standard", ""},
+    KeyUnit{"M", "-"},            KeyUnit{"K", "-"},
 
 };
 

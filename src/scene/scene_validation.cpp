@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/tn_curve.hpp"
 #include "core/model/validation_issues.hpp"
 #include "scene/scene_schema.hpp"
 #include "scene/suggest.hpp"
@@ -125,6 +126,20 @@ void validateCamera(const CameraDef& camera, SceneIssues& issues) {
   issues.finite(camera.target_z_m);
 }
 
+// A segment's named T-N curve must be one of the standard curves (analysis/tn_curve.hpp).
+void validateTnCurveNames(const LineDef& line, SceneIssues& issues) {
+  for (const SegmentDef& segment : line.segments) {
+    if (!segment.tn_curve || segment.tn_curve->standard.empty()) continue;
+    const std::string& name = segment.tn_curve->standard;
+    if (findStandardTnCurve(name)) continue;
+    std::string message =
+        fmt::format("unknown T-N curve '{}': expected M and K, or one of {}", name, joinWords(standardTnCurveKeys()));
+    if (auto suggestion = closestMatch(name, standardTnCurveKeys()))
+      message += fmt::format(" (did you mean '{}'?)", *suggestion);
+    issues.add(fieldRef(segment.tn_curve->standard), std::move(message));
+  }
+}
+
 // Only once the simulation's own checks pass: the counts divide by its times.
 void validateRunSize(const SceneDef& scene, SceneIssues& issues) {
   const SimulationDef& simulation = scene.simulation;
@@ -160,6 +175,7 @@ std::vector<DefIssue> validateSceneDef(const SceneDef& scene) {
   if (!(std::isfinite(scene.analysis.storm_duration_s) && scene.analysis.storm_duration_s > 0.0))
     issues.add(fieldRef(scene.analysis.storm_duration_s),
                fmt::format("expected a storm duration > 0, found {}", scene.analysis.storm_duration_s));
+  validateTnCurveNames(scene.model.line, issues);
   validateVideo(scene.video, issues);
   validateCamera(scene.camera, issues);
   validateRunSize(scene, issues);

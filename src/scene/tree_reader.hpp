@@ -38,6 +38,19 @@ class TreeReader {
   void read(const YAML::Node& node, const YAML::Mark& keyMark, T&& target, const std::string& path,
             Fill fill = Fill::Whole) {
     using Member = std::remove_cvref_t<T>;
+    if constexpr (OptionalMember<Member>) {
+      // Written: it is given, from this value (a --set into one already given updates it).
+      if (!target) target.emplace();
+      read(node, keyMark, *target, path, fill);
+    } else {
+      readGiven(node, keyMark, std::forward<T>(target), path, fill);
+    }
+  }
+
+ private:
+  template <class T>
+  void readGiven(const YAML::Node& node, const YAML::Mark& keyMark, T&& target, const std::string& path, Fill fill) {
+    using Member = std::remove_cvref_t<T>;
     const SourceLocation at = source_.at(node.IsNull() ? keyMark : node.Mark());
     log_.place(path, at);
     if constexpr (SceneRecord<Member>)
@@ -48,7 +61,6 @@ class TreeReader {
       readLeaf(node, at, std::forward<T>(target), path);
   }
 
- private:
   struct Entry {
     std::string key;
     YAML::Node keyNode;
@@ -64,6 +76,9 @@ class TreeReader {
   template <class Record>
   void readRecord(const YAML::Node& node, const SourceLocation& at, Record& record,
                   const std::string& path, Fill fill) {
+    if constexpr (WordRecord<Record>) {
+      if (node.IsScalar()) return readWord(node, record, path, fill);
+    }
     if (!node.IsMap()) {
       log_.error(at, fmt::format("{}: expected a mapping, found {}", path, describeNode(node)), path);
       return;
@@ -83,6 +98,15 @@ class TreeReader {
         return;
       }
       read(entry->value, entry->keyNode.Mark(), std::forward<decltype(member)>(member), memberPath, fill);
+    });
+  }
+
+  // The one word of a WordRecord: its key Record::kWordKey, the others left to their defaults.
+  template <class Record>
+  void readWord(const YAML::Node& node, Record& record, const std::string& path, Fill fill) {
+    describe(record, [&](std::string_view key, auto&& member, Need = kOptional) {
+      if (key == Record::kWordKey)
+        read(node, node.Mark(), std::forward<decltype(member)>(member), childKey(path, key), fill);
     });
   }
 

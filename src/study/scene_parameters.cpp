@@ -45,7 +45,14 @@ class ParameterWalk {
   void visit(const T& member, const std::string& path, std::string_view key) {
     if constexpr (SceneRecord<T>) {
       describe(member, [&](std::string_view childName, const auto& child, Need need = kOptional) {
-        if (need.kind != Need::NotUsed) visit(child, childKey(path, childName), childName);
+        const std::string childPath = childKey(path, childName);
+        if (need.kind == Need::NotUsed) return;
+        if (need.kind == Need::NoDefault && !origins_.contains(childPath)) return;  // a placeholder, not given
+        if constexpr (OptionalMember<decltype(child)>) {
+          if (child) visit(*child, childPath, childName);  // a key not given has no row
+        } else {
+          visit(child, childPath, childName);
+        }
       });
     } else if constexpr (SceneList<T>) {
       if (member.empty()) add(path, "[]", "");

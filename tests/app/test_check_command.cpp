@@ -46,7 +46,7 @@ TEST(CheckCommand, PrintsEachParameterWithItsUnitAndWhereItCameFrom) {
             (Row{"line.segments[0].axial_stiffness_N", "5000000", "N", "scenes/linear_wire.yaml:26:26"}));
   EXPECT_EQ(tableRow(result.out, "line.segments[0].type"),
             (Row{"line.segments[0].type", "wire", "scenes/linear_wire.yaml:21:13"}));
-  // A synthetic rope's breaking strength does not apply to a wire: not listed.
+  // A wire's breaking strength has no default (the synthetic rope's does not apply): listed only when given.
   EXPECT_TRUE(tableRow(result.out, "line.segments[0].breaking_strength_N").empty());
 }
 

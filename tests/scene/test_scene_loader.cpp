@@ -123,9 +123,9 @@ const BadScene kBadScenes[] = {
     {"MissingStiffnessOfAWire", "name: test\nline:\n  segments:\n    - {type: wire, length_m: 80}\n",
      "4:7: error: missing required key 'axial_stiffness_N' in line.segments[0]"},
     {"KeyThatDoesNotApply",
-     "name: test\nline:\n  segments:\n    - {type: chain, length_m: 80, axial_stiffness_N: 1e8, breaking_strength_N: 1e5}\n",
-     "4:59: error: key 'breaking_strength_N' does not apply in line.segments[0]: B_s is for synthetic segments; "
-     "chain and wire use axial_stiffness_N"},
+     "name: test\nline:\n  segments:\n    - {type: synthetic, length_m: 80, axial_stiffness_N: 1e8}\n",
+     "4:39: error: key 'axial_stiffness_N' does not apply in line.segments[0]: EA is for chain and wire segments; "
+     "a synthetic rope's stiffness follows from breaking_strength_N"},
     {"NegativeLength", "name: test\nline:\n  segments:\n    - type: synthetic\n      length_m: -80\n",
      "5:17: error: line.segments[0].length_m: expected a value > 0, found -80"},
     {"ZeroElements", "name: test\nline:\n  elements: 0\n  segments: [{type: synthetic, length_m: 80}]\n",

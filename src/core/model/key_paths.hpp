@@ -45,7 +45,10 @@ class KeyPathFinder {
   template <class T>
   void visit(const std::string& path, const T& member) {
     if (found_) return;
-    if constexpr (FieldProxy<T>) {
+    if constexpr (OptionalMember<T>) {
+      if (matches(member)) found_ = path;
+      else if (member) visit(path, *member);  // a given value is named by the optional's key
+    } else if constexpr (FieldProxy<T>) {
       // The segment's 'type' stands for its law (and the chain flag beside it).
       if (matches(member.segment.law) || matches(member.segment.chain)) found_ = path;
     } else {

@@ -4,7 +4,9 @@
 // into a Model once. The words of its enums are in model_names.hpp.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/model/model_names.hpp"
@@ -236,6 +238,17 @@ enum class DampingActs {
   Always      // as MoorDyn's: at every strain, slack or taut (T = max(0, T_K + T_D) under both)
 };
 
+// A segment's fatigue curve (API RP 2SK 3rd ed., 2005: N R^M = K, R the tension range over the
+// breaking strength): a standard curve by its name (the keys of analysis/tn_curve.hpp, e.g.
+// "studless_chain", with the values documented there), or M and K given. A scene may write the
+// name alone (`tn_curve: studless_chain`) or the mapping (`tn_curve: {M: 3, K: 316}`).
+struct TnCurveDef {
+  static constexpr std::string_view kWordKey = "standard";  // the key a lone word sets
+  std::string standard;   // a standard curve's name; empty when M and K are given
+  double slope_M = 0.0;   // M > 0 (required without a name)
+  double constant_K = 0.0;  // K > 0 (required without a name)
+};
+
 // One segment of the line, listed from the buoy down to the anchor.
 struct SegmentDef {
   std::string name;                     // optional, for reports
@@ -244,7 +257,13 @@ struct SegmentDef {
   double diameter_m = 0.036;            // hydrodynamic diameter d
   double mass_per_length_kg_m = 0.60;   // in air
   double specific_gravity = 0.89;       // sigma_sw, relative to seawater (< 1 floats)
-  double breaking_strength_N = 1.0e5;   // B_s (Synthetic only)
+  // B_s, the minimum breaking load (MBL). Synthetic: its default sets the rope's stiffness
+  // (eq. 4-10). Chain and wire: no default (their stiffness is EA); the value here is only a
+  // placeholder unless the scene gives it, which the scene's origins record (the assessment's
+  // checks that need it say so at the segment when it is missing).
+  double breaking_strength_N = 1.0e5;
+  std::optional<double> proof_load_N;   // the proof load of the component, when given (> 0)
+  std::optional<TnCurveDef> tn_curve;   // the fatigue curve, when given
   double axial_stiffness_N = 0.0;       // EA (Linear only; required there)
   DragModel drag_model = DragModel::LoadingFunctions;
   double drag_normal = 1.5;             // C_n (eq. 15-18); Morison: C_dn, on the area d per unit length

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <concepts>
+#include <optional>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -20,7 +21,9 @@ struct Need {
   enum Kind {
     Optional,  // the def's default applies when the key is absent
     Required,  // the key must be written
-    NotUsed    // meaningless for this record (EA of a synthetic rope): writing it is an error
+    NotUsed,   // meaningless for this record (EA of a synthetic rope): writing it is an error
+    NoDefault  // may be written; when it is not, the def's value is a placeholder, not a default
+               // (a chain's breaking strength): `check` lists it only when given
   };
   Kind kind = Optional;
   std::string_view why = {};  // for NotUsed: why the key does not apply
@@ -290,8 +293,8 @@ void describe(S& segment, Field&& field) {
   field("mass_per_length_kg_m", segment.mass_per_length_kg_m);
   field("specific_gravity", segment.specific_gravity);
   field("breaking_strength_N", segment.breaking_strength_N,
-        linear ? Need{Need::NotUsed, "B_s is for synthetic segments; chain and wire use axial_stiffness_N"}
-               : kOptional);
+        linear ? Need{Need::NoDefault, "a chain or wire segment's breaking strength has no default"} : kOptional);
+  field("proof_load_N", segment.proof_load_N);
   field("axial_stiffness_N", segment.axial_stiffness_N,
         linear ? kRequired
                : Need{Need::NotUsed, "EA is for chain and wire segments; a synthetic rope's "
@@ -308,6 +311,18 @@ void describe(S& segment, Field&& field) {
   field("added_mass_axial", segment.added_mass_axial, morison ? kOptional : Need{Need::NotUsed, kMorisonOnly});
   field("damping_Ns", segment.damping_Ns);
   field("damping_acts", segment.damping_acts);
+  field("tn_curve", segment.tn_curve);
+}
+
+template <class S, class Field>
+  requires RecordOf<S, TnCurveDef>
+void describe(S& curve, Field&& field) {
+  field(TnCurveDef::kWordKey, curve.standard);
+  // Read after 'standard', so a reader knows whether M and K are the file's to give.
+  constexpr std::string_view kNamed = "a standard curve has its own M and K; give either its name or M and K";
+  const Need own = curve.standard.empty() ? kRequired : Need{Need::NotUsed, kNamed};
+  field("M", curve.slope_M, own);
+  field("K", curve.constant_K, own);
 }
 
 template <class S, class Field>
@@ -384,6 +399,20 @@ struct IgnoreFields {
 
 template <class T>
 concept SceneRecord = requires(T& record) { describe(record, IgnoreFields{}); };
+
+// A key that may be absent with no default (std::optional): readers fill it when written,
+// writers leave it out when it is not.
+template <class T>
+struct IsOptionalMember : std::false_type {};
+template <class T>
+struct IsOptionalMember<std::optional<T>> : std::true_type {};
+template <class T>
+concept OptionalMember = IsOptionalMember<std::remove_cvref_t<T>>::value;
+
+// A record that may also be written as one word, which sets its key Record::kWordKey
+// (`tn_curve: studless_chain` for `tn_curve: {standard: studless_chain}`).
+template <class T>
+concept WordRecord = requires { T::kWordKey; };
 
 template <class T>
 struct IsRecordList : std::false_type {};

@@ -175,10 +175,17 @@ bool validateSegment(const SegmentDef& segment, IssueList& issues) {
       issues.add(fieldRef(segment.breaking_strength_N),
                  "a synthetic segment needs a breaking strength > 0, found " +
                      number(segment.breaking_strength_N));
-  } else if (!(std::isfinite(segment.axial_stiffness_N) && segment.axial_stiffness_N > 0.0)) {
-    issues.add(fieldRef(segment.axial_stiffness_N),
-               "a chain or wire segment needs an axial stiffness EA > 0, found " +
-                   number(segment.axial_stiffness_N));
+  } else {
+    if (!(std::isfinite(segment.axial_stiffness_N) && segment.axial_stiffness_N > 0.0))
+      issues.add(fieldRef(segment.axial_stiffness_N),
+                 "a chain or wire segment needs an axial stiffness EA > 0, found " +
+                     number(segment.axial_stiffness_N));
+    issues.positive(segment.breaking_strength_N);  // when given; its placeholder passes
+  }
+  if (segment.proof_load_N) issues.positive(*segment.proof_load_N);
+  if (segment.tn_curve && segment.tn_curve->standard.empty()) {  // a named curve is checked by its name
+    issues.positive(segment.tn_curve->slope_M);
+    issues.positive(segment.tn_curve->constant_K);
   }
   return lengthValid;
 }
