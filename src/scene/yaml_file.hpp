@@ -1,4 +1,4 @@
-// The one strict reader of the project's YAML files: scenes, sweep files and fit files.
+// The one strict reader of the project's YAML files: scenes, sweep, fit and assessment files.
 //
 //   const YAML::Node root = readYamlFile("scenes/fig7_current.sweep.yaml", kSweepFile);
 //
@@ -34,6 +34,9 @@ inline constexpr YamlFileKind kSweepFile{"sweep file", "a sweep file", "'name', 
                                          "'name', 'scene' and 'vary'", true};
 inline constexpr YamlFileKind kFitFile{"fit file", "a fit file", "'name', 'scene', 'parameters', 'cases', ...",
                                        "'name', 'scene', 'parameters' and 'cases'", true};
+inline constexpr YamlFileKind kAssessmentFile{"assessment file", "an assessment file",
+                                              "'name', 'scene', 'conditions', 'checks', ...",
+                                              "'name', 'scene', 'design_life_years', 'conditions' and 'checks'", true};
 
 // Refuses a file with one problem: the readers' single way out when they cannot go on.
 [[noreturn]] void failWith(const SourceLocation& where, std::string message);

@@ -34,4 +34,5 @@ target_link_libraries(buoysim_study PUBLIC buoysim_core buoysim_scene buoysim_io
 
 add_subdirectory(fit)
 add_subdirectory(paper)
+add_subdirectory(assessment)
 buoysim_cold_library(buoysim_study)

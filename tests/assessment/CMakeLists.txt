@@ -1,0 +1,2 @@
+buoysim_add_test(test_assessment_file test_assessment_file.cpp)
+target_link_libraries(test_assessment_file PRIVATE buoysim_study_assessment)
