@@ -5,6 +5,7 @@
 # statistics of sampled signals; the maxima of a signal per cycle of a periodic excitation.
 # Round numbers for scale bars and ticks (the renderer's and the figures').
 # Fatigue: rainflow counting (ASTM E1049-85), T-N curves (API RP 2SK) and Miner's damage.
+# A design assessment's checks (checks/): pure functions of runs' records (checks/mooring_record.hpp).
 add_library(buoysim_analysis_base STATIC
   statistics.cpp
   profile_plane.cpp
@@ -17,6 +18,11 @@ add_library(buoysim_analysis_base STATIC
   rainflow.cpp
   tn_curve.cpp
   fatigue_damage.cpp
+  checks/check_verdict.cpp
+  checks/line_tension_check.cpp
+  checks/anchor_checks.cpp
+  checks/buoy_checks.cpp
+  checks/fatigue_check.cpp
 )
 target_include_directories(buoysim_analysis_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_analysis_base PRIVATE buoysim_options PkgConfig::FFTW3 fmt::fmt)

@@ -1,11 +1,12 @@
 # Computations on plain numbers (no core, no plotting): the watch circle, the profiles' plane,
-# round numbers; rainflow counting, T-N curves and Miner's damage.
+# round numbers; rainflow counting, T-N curves and Miner's damage; a design assessment's checks.
 buoysim_add_test(analysis_tests
   test_watch_circle.cpp
   test_profile_plane.cpp
   test_round_numbers.cpp
   test_rainflow.cpp
   test_fatigue_damage.cpp
+  test_design_checks.cpp
 )
 target_link_libraries(analysis_tests PRIVATE buoysim_analysis_base)
 buoysim_add_test(test_extreme_statistics test_extreme_statistics.cpp)
