@@ -40,6 +40,7 @@ add_library(buoysim_analysis STATIC
   sinker_track.cpp
   spar_track.cpp
   top_motion_period.cpp
+  checks/mooring_recorder.cpp
 )
 target_include_directories(buoysim_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_analysis PUBLIC buoysim_analysis_base buoysim_core PRIVATE buoysim_options)

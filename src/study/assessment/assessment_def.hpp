@@ -96,18 +96,22 @@ struct SinkerHoldingCheckDef {
 };
 
 // Uplift at the anchor: the share of the analysis window during which the line pulls the
-// anchor upwards must not exceed maximum_share. Default 0: a drag anchor or a sinker must
-// not be lifted (API RP 2SK 3rd ed., 2005, for drag anchors: no uplift in the intact design).
+// anchor upwards by more than tolerance_deg must not exceed maximum_share. Default 0: a drag
+// anchor or a sinker must not be lifted (API RP 2SK 3rd ed., 2005, for drag anchors: no uplift
+// in the intact design). The tolerance, 1 deg by default, is a numerical allowance (a grounded
+// node sits a little into the seabed spring), not a design allowance.
 struct AnchorUpliftCheckDef {
   double maximum_share = 0.0;
+  double tolerance_deg = 1.0;
 };
 
-// Chain on the seabed at the sinker: at the instant of the run's largest anchor load, at least
-// minimum_length_m of line lies on the seabed next to the sinker (nodes in seabed contact
-// counted from the anchor). Default 0 m: the check then only asks that the line meets the
-// sinker horizontally enough that some of it is still grounded; give a length for a margin.
+// Chain on the seabed at the sinker: at the instant of each run's largest horizontal pull on
+// the anchor, at least minimum_length_m of line lies on the seabed next to it (elements whose
+// upper node is in seabed contact, counted from the anchor), so that the anchor is pulled
+// along the bed (IALA G1066's rule for a sinker's ground chain). Default 1 m: some chain left
+// on the bed; the number is this project's, a site's own length replaces it.
 struct ChainOnSeabedCheckDef {
-  double minimum_length_m = 0.0;
+  double minimum_length_m = 1.0;
 };
 
 // Reserve buoyancy: the buoy's smallest freeboard (its top above the local surface) is at
@@ -203,6 +207,7 @@ template <class S, class Field>
   requires RecordOf<S, AnchorUpliftCheckDef>
 void describe(S& check, Field&& field) {
   field("maximum_share", check.maximum_share);
+  field("tolerance_deg", check.tolerance_deg);
 }
 
 template <class S, class Field>

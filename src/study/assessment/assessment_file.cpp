@@ -86,7 +86,13 @@ void validateChecks(const ChecksDef& checks, std::size_t written, AssessmentIssu
   if (checks.line_safety) issues.positive("checks.line_safety.minimum_factor", checks.line_safety->minimum_factor);
   if (checks.sinker_holding)
     issues.positive("checks.sinker_holding.minimum_factor", checks.sinker_holding->minimum_factor);
-  if (checks.anchor_uplift) issues.share("checks.anchor_uplift.maximum_share", checks.anchor_uplift->maximum_share);
+  if (checks.anchor_uplift) {
+    issues.share("checks.anchor_uplift.maximum_share", checks.anchor_uplift->maximum_share);
+    const double tolerance_deg = checks.anchor_uplift->tolerance_deg;
+    if (!(std::isfinite(tolerance_deg) && tolerance_deg >= 0.0 && tolerance_deg < 90.0))
+      issues.at("checks.anchor_uplift.tolerance_deg",
+                fmt::format("expected an angle from 0 to below 90, found {}", tolerance_deg));
+  }
   if (checks.chain_on_seabed && !(std::isfinite(checks.chain_on_seabed->minimum_length_m) &&
                                   checks.chain_on_seabed->minimum_length_m >= 0.0))
     issues.at("checks.chain_on_seabed.minimum_length_m",
