@@ -19,5 +19,6 @@ void addRenderCommands(CLI::App& app, int& exitCode);  // render and run
 void addFiguresCommand(CLI::App& app, int& exitCode);
 void addSweepCommand(CLI::App& app, int& exitCode);
 void addFitCommand(CLI::App& app, int& exitCode);
+void addAssessCommand(CLI::App& app, int& exitCode);
 
 }  // namespace buoysim::app

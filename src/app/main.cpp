@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   addFiguresCommand(app, exitCode);
   addSweepCommand(app, exitCode);
   addFitCommand(app, exitCode);
+  addAssessCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -144,8 +144,9 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
                                                [](const SegmentDef& s) { return s.law == TensionLaw::Synthetic; });
   if (anyBreakingStrength)
     fmt::print("  max utilisation T/B_s = {:.3f}\n", summary["max_utilisation"].get<double>());
-  else  // chain and wire segments carry EA, not a breaking strength: no utilisation to give
-    fmt::print("  max utilisation T/B_s: none (no segment has a breaking strength)\n");
+  else  // a run checks only synthetic rope against B_s; chain and wire are the assessment's (buoysim assess)
+    fmt::print("  max utilisation T/B_s: none (no synthetic segment: a run checks only synthetic rope against its "
+               "breaking strength)\n");
   if (summary.contains("sinker")) printSinkerRun(summary["sinker"]);
   if (summary.contains("spar")) printSparRun(summary["spar"]);
   for (const auto& warning : summary["warnings"]) fmt::print("  WARNING: {}\n", warning.get<std::string>());

@@ -27,6 +27,7 @@ RunOutcome executeRun(const RunJob& job, const RunControl& control) {
     analysis = std::make_shared<RunAnalysis>(runAnalysisFor(*job.scene, runStart.model));
     consumers.push_back(onOutputGrid(*job.scene, [&analysis](const Frame& frame) { return (*analysis)(frame); }));
   }
+  if (job.frameSink) consumers.push_back(onOutputGrid(*job.scene, job.frameSink(runStart.model)));
   // Each run's own progress would garble the pool's; the pool counts runs.
   const RunControl runControl{control.stopAfterStep, control.stopRequested, nullptr};
   const RecordedRun run = recordRun(runStart, job.scenePath, job.outputDir, consumers, runControl);
@@ -91,6 +92,14 @@ std::vector<RunOutcome> runInParallel(const std::vector<RunJob>& jobs, unsigned 
         } catch (const std::exception& error) {
           outcome.status = RunStatus::Failed;
           outcome.failure = error.what();
+        }
+        if (jobs[index].finished) {
+          try {
+            jobs[index].finished(outcome);
+          } catch (const std::exception& error) {
+            outcome.status = RunStatus::Failed;
+            outcome.failure = error.what();
+          }
         }
       }
       const std::lock_guard lock(progressMutex);

@@ -9,17 +9,21 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "analysis/run_analysis.hpp"
+#include "core/model/model.hpp"
 #include "core/simulation.hpp"
 #include "analysis/statistics.hpp"
 #include "scene/scene_def.hpp"
 #include "study/run_control.hpp"
 
 namespace buoysim::study {
+
+struct RunOutcome;
 
 struct RunJob {
   const SceneDef* scene = nullptr;      // outlives the pool
@@ -29,6 +33,14 @@ struct RunJob {
   // per sample (150-300 kB for 600 s at 0.1 s). Off for sweeps, whose memory must not grow
   // with the run count.
   bool keepAnalysis = false;
+  // Also fed every frame of the output grid, after the recorder: a sink made for the run's
+  // model once its statics pass (the assessment's record of the run, study/assessment/). It
+  // may write only state of its own job's.
+  std::function<FrameSink(const Model& model)> frameSink = nullptr;
+  // Called on the run's thread as soon as the run ends, whatever its status, before the next
+  // starts: an assessment keeps each finished run in its cache at once (resumable after a
+  // Ctrl-C or a kill). It may write only state of its own job's; what it throws marks the run failed.
+  std::function<void(const RunOutcome& outcome)> finished = nullptr;
 };
 
 struct RunOutcome {

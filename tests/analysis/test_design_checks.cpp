@@ -32,15 +32,15 @@ MooringRecord recordOf(std::size_t samples, std::size_t elements = 1) {
 }
 
 TEST(CheckVerdict, TheLimitItselfPassesAndTheMarginIsRelative) {
-  const CheckVerdict atFive = verdictOf(5.0, CriterionSense::AtLeast, 5.0);
+  const CriterionVerdict atFive = verdictOf(5.0, CriterionSense::AtLeast, 5.0);
   EXPECT_TRUE(atFive.pass);
   EXPECT_EQ(atFive.margin, 0.0);
-  const CheckVerdict six = verdictOf(6.0, CriterionSense::AtLeast, 5.0);
+  const CriterionVerdict six = verdictOf(6.0, CriterionSense::AtLeast, 5.0);
   EXPECT_DOUBLE_EQ(six.margin, 0.2);
-  const CheckVerdict far = verdictOf(30.0, CriterionSense::AtMost, 25.0);
+  const CriterionVerdict far = verdictOf(30.0, CriterionSense::AtMost, 25.0);
   EXPECT_FALSE(far.pass);
   EXPECT_DOUBLE_EQ(far.margin, -0.2);
-  const CheckVerdict none = verdictOf(0.01, CriterionSense::AtMost, 0.0);  // a limit of 0: the difference
+  const CriterionVerdict none = verdictOf(0.01, CriterionSense::AtMost, 0.0);  // a limit of 0: the difference
   EXPECT_FALSE(none.pass);
   EXPECT_DOUBLE_EQ(none.margin, -0.01);
   EXPECT_THROW(verdictOf(std::nan(""), CriterionSense::AtLeast, 1.0), std::invalid_argument);
@@ -141,6 +141,9 @@ TEST(AnchorUplift, ShareOfTheSamplesThePullPointsUpBeyondTheTolerance) {
   EXPECT_TRUE(checkAnchorUplift(runs, 0.25).verdict.pass);
   EXPECT_FALSE(checkAnchorUplift(runs, 0.2499).verdict.pass);
   EXPECT_EQ(checkAnchorUplift(runs, 0.2499).where.time_s, 2.0);
+  const std::vector<AnchorLoadSummary> never{summariseAnchorLoads(recordOf(4), 0.0, 0.0, 1.0)};
+  EXPECT_TRUE(checkAnchorUplift(never, 0.0).verdict.pass);
+  EXPECT_EQ(checkAnchorUplift(never, 0.0).where.run, -1);
 }
 
 // The grounded length at the largest horizontal pull (t = 2 s: 4.2 m), not the least overall.
@@ -167,10 +170,21 @@ TEST(ReserveBuoyancy, LeastFreeboardAndTimeAwash) {
   const ReserveBuoyancy inside = checkReserveBuoyancy(runs, -0.1, 0.4);
   EXPECT_TRUE(inside.governing.verdict.pass);
   EXPECT_FALSE(checkReserveBuoyancy(runs, -0.099, 0.4).freeboard.verdict.pass);
+  EXPECT_EQ(inside.governing.verdict.value, -0.1);  // the freeboard is the check's number
   const ReserveBuoyancy tooLong = checkReserveBuoyancy(runs, -0.1, 0.39);
   EXPECT_TRUE(tooLong.freeboard.verdict.pass);
   EXPECT_FALSE(tooLong.awash.verdict.pass);
   EXPECT_FALSE(tooLong.governing.verdict.pass);
+  EXPECT_EQ(tooLong.governing.verdict.value, 0.4);  // the time awash, which alone fails
+}
+
+TEST(ReserveBuoyancy, NeverAwashPointsNowhere) {
+  const std::vector<BuoySummary> runs{summariseBuoy(recordOf(3))};  // freeboard 1 m throughout
+  const ReserveBuoyancy reserve = checkReserveBuoyancy(runs, 0.5, 0.0);
+  EXPECT_TRUE(reserve.awash.verdict.pass);
+  EXPECT_EQ(reserve.awash.where.run, -1);
+  EXPECT_EQ(reserve.governing.verdict.value, 1.0);
+  EXPECT_EQ(reserve.governing.where.run, 0);
 }
 
 // The buoy at (3, 4) m from an anchor at the origin at t = 1 s: 5 m.

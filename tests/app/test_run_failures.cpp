@@ -157,14 +157,16 @@ TEST(StaticsStrength, SoundStaticsSayNoProblem) {
   EXPECT_TRUE(nlohmann::json::parse(readFile(out / "statics.json"))["statics"]["problem"].is_null());
 }
 
-// Utilisation is tension over breaking strength; a line of wire or chain (EA only) has none to
-// report, and saying 0.000 would read as "unloaded".
+// Utilisation is tension over breaking strength, which a run checks on synthetic rope only; a
+// line of wire or chain has none to report, and saying 0.000 would read as "unloaded".
 TEST(RunSummary, UtilisationOnlyWhereASegmentHasABreakingStrength) {
   const fs::path out = test::freshTestDirectory();
   const auto wire = runProcess({buoysimExecutable(), "simulate", "scenes/fairlead_airy.yaml", "-o",
                                 (out / "wire").string(), "--duration", "1"});
   EXPECT_EQ(wire.exitCode, 0) << wire.err;
-  EXPECT_NE(wire.out.find("max utilisation T/B_s: none (no segment has a breaking strength)"), std::string::npos)
+  EXPECT_NE(wire.out.find("max utilisation T/B_s: none (no synthetic segment: a run checks only synthetic rope "
+                          "against its breaking strength)"),
+            std::string::npos)
       << wire.out;
   const auto rope = runProcess({buoysimExecutable(), "simulate", "scenes/paper.yaml", "-o", (out / "rope").string(),
                                 "--duration", "1"});

@@ -73,6 +73,8 @@ CheckResult checkAnchorUplift(std::span<const AnchorLoadSummary> runs, double ma
   std::size_t worst = 0;
   for (std::size_t r = 1; r < runs.size(); ++r)
     if (runs[r].upliftShare > runs[worst].upliftShare) worst = r;
+  if (runs[worst].upliftShare == 0.0)  // never lifted: nowhere to point at
+    return {verdictOf(0.0, CriterionSense::AtMost, maximumShare), {}};
   return {verdictOf(runs[worst].upliftShare, CriterionSense::AtMost, maximumShare),
           {static_cast<int>(worst), -1, -1, runs[worst].firstUpliftTime_s}};
 }

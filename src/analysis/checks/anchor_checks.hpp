@@ -39,7 +39,7 @@ AnchorLoadSummary summariseAnchorLoads(const MooringRecord& record, double subme
 
 // Least holding factor over the runs, AtLeast minimumFactor.
 CheckResult checkSinkerHolding(std::span<const AnchorLoadSummary> runs, double minimumFactor);
-// Largest uplift share over the runs, AtMost maximumShare.
+// Largest uplift share over the runs, AtMost maximumShare; no location when no run lifts the anchor.
 CheckResult checkAnchorUplift(std::span<const AnchorLoadSummary> runs, double maximumShare);
 // Least grounded length at the largest pull over the runs, AtLeast minimumLength_m.
 CheckResult checkChainOnSeabed(std::span<const AnchorLoadSummary> runs, double minimumLength_m);

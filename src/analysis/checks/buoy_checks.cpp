@@ -73,7 +73,9 @@ ReserveBuoyancy checkReserveBuoyancy(std::span<const BuoySummary> runs, double m
                        {static_cast<int>(least), -1, -1, runs[least].leastFreeboardTime_s}};
   reserve.awash = {verdictOf(runs[mostAwash].awashShare, CriterionSense::AtMost, maximumAwashShare),
                    {static_cast<int>(mostAwash), -1, -1, runs[mostAwash].firstAwashTime_s}};
-  reserve.governing = reserve.awash.verdict.margin < reserve.freeboard.verdict.margin ? reserve.awash : reserve.freeboard;
+  // The freeboard is the check's number; the time awash governs only when it alone fails.
+  reserve.governing = !reserve.awash.verdict.pass && reserve.freeboard.verdict.pass ? reserve.awash : reserve.freeboard;
+  if (runs[mostAwash].awashShare == 0.0) reserve.awash.where = {};  // never awash: nowhere to point at
   return reserve;
 }
 

@@ -4,7 +4,7 @@
 // - reserve buoyancy: the least freeboard (the buoy's top above the water beside it) over every
 //   run, at least minimum_freeboard_m; and the share of the samples with the top awash
 //   (freeboard <= 0), its largest over the runs, at most maximum_awash_share. The check holds
-//   when both do; its margin is the smaller of the two.
+//   when both do; it is governed by the freeboard unless only the time awash fails.
 // - watch circle: the largest horizontal distance of the buoy from where the anchor lay at the
 //   window's start (analysis/watch_circle.hpp), over the runs, at most the allowed radius.
 // - light tilt: a spar's largest tilt from the vertical over the runs, at most the allowed
@@ -36,7 +36,7 @@ BuoySummary summariseBuoy(const MooringRecord& record);
 struct ReserveBuoyancy {
   CheckResult freeboard;  // AtLeast minimumFreeboard_m
   CheckResult awash;      // AtMost maximumAwashShare
-  CheckResult governing;  // the one of least margin
+  CheckResult governing;  // the freeboard, or the time awash when it alone fails
 };
 // Throws std::invalid_argument for no runs or a run without freeboard samples.
 ReserveBuoyancy checkReserveBuoyancy(std::span<const BuoySummary> runs, double minimumFreeboard_m,

@@ -7,12 +7,12 @@
 
 namespace buoysim {
 
-CheckVerdict verdictOf(double value, CriterionSense sense, double limit) {
+CriterionVerdict verdictOf(double value, CriterionSense sense, double limit) {
   if (std::isnan(value) || !std::isfinite(limit))
     throw std::invalid_argument(fmt::format("a check's value {} against a limit {}: expected a number and a finite "
                                             "limit",
                                             value, limit));
-  CheckVerdict verdict{false, value, limit, sense, 0.0};
+  CriterionVerdict verdict{false, value, limit, sense, 0.0};
   const double reserve = sense == CriterionSense::AtLeast ? value - limit : limit - value;
   verdict.pass = reserve >= 0.0;
   verdict.margin = limit == 0.0 ? reserve : reserve / std::abs(limit);

@@ -13,7 +13,7 @@ enum class CriterionSense {
   AtMost    // value <= limit passes (a radius, a tilt, a share of time)
 };
 
-struct CheckVerdict {
+struct CriterionVerdict {
   bool pass = false;
   double value = 0.0;   // the governing value, in the criterion's unit
   double limit = 0.0;   // the criterion
@@ -26,7 +26,7 @@ struct CheckVerdict {
 
 // value exactly at the limit passes (">= 5" holds at 5). Throws std::invalid_argument for a
 // value or limit that is NaN (an infinite value, a life with no damage, is allowed).
-CheckVerdict verdictOf(double value, CriterionSense sense, double limit);
+CriterionVerdict verdictOf(double value, CriterionSense sense, double limit);
 
 // Where a governing value occurs; -1 (and NaN) for what does not apply.
 struct CheckLocation {
@@ -37,7 +37,7 @@ struct CheckLocation {
 };
 
 struct CheckResult {
-  CheckVerdict verdict;
+  CriterionVerdict verdict;
   CheckLocation where;
 };
 

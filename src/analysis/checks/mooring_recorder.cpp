@@ -8,14 +8,18 @@
 namespace buoysim {
 
 MooringRecorder::MooringRecorder(const Model& model, TimeWindow window, double sampleInterval_s)
-    : model_(model), window_(window) {
+    : restLength_m_(model.restLength_m),
+      depth_m_(model.ocean.depth_m()),
+      buoyHeight_m_(model.buoy.height_m),
+      buoyTop_(!model.prescribedTop()),
+      window_(window) {
   record_.sampleInterval_s = sampleInterval_s;
-  record_.elementTension_N.resize(static_cast<std::size_t>(model.elementCount()));
+  record_.elementTension_N.resize(restLength_m_.size());
 }
 
 void MooringRecorder::add(const Frame& frame) {
   if (!window_.contains(frame.time_s)) return;
-  const int elements = model_.elementCount();
+  const int elements = static_cast<int>(restLength_m_.size());
   if (static_cast<int>(frame.elementTension_N.size()) != elements || frame.nodeCount() != elements + 1 ||
       frame.nodeY_m.size() != frame.nodeX_m.size() || frame.nodeZ_m.size() != frame.nodeX_m.size())
     throw std::invalid_argument(fmt::format("mooring record: a frame of {} elements and {} nodes for a line of {} "
@@ -40,10 +44,9 @@ void MooringRecorder::add(const Frame& frame) {
   record_.anchorUpward_N.push_back(length_m > 0.0 ? -tension_N * dz / length_m : 0.0);
 
   // The seabed's contact rule (core/line/seabed_contact.cpp): a node below the bed, penetration > 0.
-  const double depth_m = model_.ocean.depth_m();
   double grounded_m = 0.0;
-  for (int e = elements - 1; e >= 0 && frame.nodeZ_m[static_cast<std::size_t>(e)] - depth_m > 0.0; --e)
-    grounded_m += model_.restLength_m[static_cast<std::size_t>(e)];
+  for (int e = elements - 1; e >= 0 && frame.nodeZ_m[static_cast<std::size_t>(e)] - depth_m_ > 0.0; --e)
+    grounded_m += restLength_m_[static_cast<std::size_t>(e)];
   record_.groundedLength_m.push_back(grounded_m);
 
   record_.buoyX_m.push_back(frame.nodeX_m.front());
@@ -51,8 +54,8 @@ void MooringRecorder::add(const Frame& frame) {
   if (frame.spar) {
     record_.freeboard_m.push_back(frame.spar->freeboard_m);
     record_.tilt_deg.push_back(frame.spar->tilt_deg);
-  } else if (!model_.prescribedTop()) {
-    record_.freeboard_m.push_back(model_.buoy.height_m - frame.buoyDraft_m);  // draft clamped to [0, H_b]
+  } else if (buoyTop_) {
+    record_.freeboard_m.push_back(buoyHeight_m_ - frame.buoyDraft_m);  // draft clamped to [0, H_b]
   }
 }
 

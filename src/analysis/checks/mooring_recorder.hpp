@@ -5,6 +5,8 @@
 // tilt). Nothing of it goes into the run's existing outputs.
 #pragma once
 
+#include <vector>
+
 #include "analysis/checks/mooring_record.hpp"
 #include "analysis/time_window.hpp"
 #include "core/frame.hpp"
@@ -14,7 +16,8 @@ namespace buoysim {
 
 class MooringRecorder {
  public:
-  // model outlives the recorder; sampleInterval_s is the run's output step.
+  // Keeps what it needs of the model (the recorder may outlive it); sampleInterval_s is the
+  // run's output step.
   MooringRecorder(const Model& model, TimeWindow window, double sampleInterval_s);
 
   // Every frame of the run, in time order; those outside the window are skipped. Throws
@@ -25,7 +28,10 @@ class MooringRecorder {
   MooringRecord take() { return std::move(record_); }
 
  private:
-  const Model& model_;
+  std::vector<double> restLength_m_;  // of each element
+  double depth_m_ = 0.0;               // the seabed's Z
+  double buoyHeight_m_ = 0.0;          // H_b of the point buoy
+  bool buoyTop_ = true;                // a free buoy, not a prescribed top
   TimeWindow window_;
   MooringRecord record_;
 };

@@ -129,8 +129,9 @@ struct WatchCircleCheckDef {
 };
 
 // A spar's tilt against its light's vertical divergence: the largest tilt stays within
-// allowed_tilt_deg; 0 (the default) takes half the light's vertical divergence
-// (buoy.light.vertical_divergence_deg), within which the beam still reaches the horizon.
+// allowed_tilt_deg; 0 (the default) takes the light's vertical divergence
+// (buoy.light.vertical_divergence_deg), within which the beam still reaches the horizon (the
+// model's own rule for the light's visibility, core/frame.hpp lightVisible).
 struct LightTiltCheckDef {
   double allowed_tilt_deg = 0.0;
 };

@@ -106,7 +106,7 @@ void validateChecks(const ChecksDef& checks, std::size_t written, AssessmentIssu
   if (checks.light_tilt && !(std::isfinite(checks.light_tilt->allowed_tilt_deg) &&
                              checks.light_tilt->allowed_tilt_deg >= 0.0 && checks.light_tilt->allowed_tilt_deg < 90.0))
     issues.at("checks.light_tilt.allowed_tilt_deg",
-              fmt::format("expected 0 (half the light's vertical divergence) or an angle below 90, found {}",
+              fmt::format("expected 0 (the light's vertical divergence) or an angle below 90, found {}",
                           checks.light_tilt->allowed_tilt_deg));
   if (checks.fatigue) issues.positive("checks.fatigue.life_factor", checks.fatigue->life_factor);
 }

@@ -1,0 +1,106 @@
+// `buoysim assess FILE.assess.yaml [-o DIR] [--threads K] [--set key=value] [--force]`: every
+// condition and design storm x seed run on all cores with one progress bar, each finished run
+// kept in DIR/assessment_cache/ (Ctrl-C, then the same command resumes), then the checks, and
+// report.html (verdicts first) and assessment.json written.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "app/scene_options.hpp"
+#include "console/progress_bar.hpp"
+#include "io/atomic_file.hpp"
+#include "report/report_document.hpp"
+#include "study/assessment/assessment_file.hpp"
+#include "study/assessment/assessment_report.hpp"
+#include "study/assessment/assessment_runs.hpp"
+#include "study/assessment/assessment_verdicts.hpp"
+#include "study/output_folder.hpp"
+
+namespace buoysim::app {
+
+namespace {
+
+struct AssessOptions {
+  std::string path;
+  std::vector<std::string> overrides;
+  std::string outputDir;
+  unsigned threads = 0;
+  bool force = false;
+};
+
+constexpr std::string_view kReportName = "report.html";
+constexpr std::string_view kVerdictsName = "assessment.json";
+
+int runAssess(const AssessOptions& options) {
+  const study::Assessment assessment = study::loadAssessment(options.path, options.overrides);
+  const std::filesystem::path outputDir = options.outputDir.empty() ? std::filesystem::path("output") / assessment.name
+                                                                    : std::filesystem::path(options.outputDir);
+  const std::array<std::string_view, 2> outputs{kReportName, kVerdictsName};
+  study::claimOutputDir(outputDir, options.force, outputs);
+  installInterruptHandlers();
+  console::ProgressBar progress;
+  const auto started = std::chrono::steady_clock::now();
+  const study::AssessmentRuns runs =
+      study::runAssessment(assessment, outputDir, options.threads, signalRunControl(&progress));
+  const double runs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::filesystem::path cache = outputDir / study::kAssessmentCacheFolder;
+  if (runs.fromCache > 0)
+    fmt::print(stderr, "buoysim: note: {} of {} runs read back from {}\n", runs.fromCache, assessment.runs.size(),
+               cache.string());
+  std::size_t unfinished = 0;
+  for (std::size_t r = 0; r < runs.runs.size(); ++r) {
+    if (runs.runs[r].status == RunStatus::Completed) continue;
+    ++unfinished;
+    if (runs.runs[r].status == RunStatus::Failed)
+      fmt::print(stderr, "{}: failed: {}\n", assessment.runs[r].id, runs.runs[r].failure);
+  }
+  if (interruptRequested() || runs.interrupted) {
+    fmt::print(stderr, "buoysim: assessment '{}' stopped with {} of {} runs finished; {} keeps them: the same command "
+                       "resumes\n",
+               assessment.name, assessment.runs.size() - unfinished, assessment.runs.size(), cache.string());
+    return interruptRequested() ? interruptExitCode() : kExitRuntimeFailure;
+  }
+  if (unfinished > 0) {
+    fmt::print(stderr, "buoysim: error: {} of {} runs failed: no verdicts without them\n", unfinished,
+               assessment.runs.size());
+    return kExitRuntimeFailure;
+  }
+  const auto reportStarted = std::chrono::steady_clock::now();
+  const std::vector<study::AssessmentCheck> checks = study::assessmentChecks(assessment, runs);
+  writeReport(study::assessmentReport(assessment, runs, checks), outputDir / kReportName);
+  writeFileAtomically(outputDir / kVerdictsName, study::assessmentJson(assessment, checks).dump(2) + "\n");
+  const double report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStarted).count();
+  std::size_t failed = 0;
+  for (const study::AssessmentCheck& check : checks) {
+    failed += check.governing.verdict.pass ? 0 : 1;
+    fmt::print("  {:<34} {}  {}\n", check.title, check.governing.verdict.pass ? "pass" : "FAIL", check.criterion);
+  }
+  fmt::print("assessment '{}': {} of {} checks pass; {} runs ({} from the cache) in {:.1f} s, report in {:.2f} s\n"
+             "wrote {}\nwrote {}\n",
+             assessment.name, checks.size() - failed, checks.size(), assessment.runs.size(), runs.fromCache, runs_s,
+             report_s, (outputDir / kReportName).string(), (outputDir / kVerdictsName).string());
+  return kExitOk;
+}
+
+}  // namespace
+
+void addAssessCommand(CLI::App& app, int& exitCode) {
+  auto options = std::make_shared<AssessOptions>();
+  CLI::App* command = app.add_subcommand(
+      "assess", "Assess a mooring (an assessment file): its checks over the site's conditions and design storms, in "
+                "parallel and resumable, into report.html and assessment.json");
+  command->add_option("assessment", options->path, "Assessment file (YAML), e.g. scenes/harbour_entrance.assess.yaml")
+      ->required();
+  command->add_option("-o,--output", options->outputDir, "Output folder (default: output/<assessment name>)");
+  command->add_option("--set", options->overrides,
+                      "Override a parameter of the assessment's scene, e.g. --set simulation.duration_s=300 "
+                      "(repeatable)");
+  command->add_option("--threads", options->threads, "Runs at once (default: all cores)")->check(CLI::PositiveNumber);
+  addForceOption(*command, options->force);
+  command->callback([options, &exitCode] { exitCode = runAssess(*options); });
+}
+
+}  // namespace buoysim::app

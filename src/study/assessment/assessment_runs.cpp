@@ -1,0 +1,243 @@
+#include "study/assessment/assessment_runs.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "analysis/checks/mooring_recorder.hpp"
+#include "io/atomic_file.hpp"
+#include "report/content_digest.hpp"
+#include "report/software_version.hpp"
+#include "study/parallel_runs.hpp"
+
+namespace buoysim::study {
+
+namespace {
+
+constexpr int kCacheFormat = 1;
+
+// JSON has no infinity or NaN (a life without damage, a time that does not apply): as words.
+nlohmann::json numberJson(double value) {
+  if (std::isfinite(value)) return value;
+  if (std::isnan(value)) return "nan";
+  return value > 0.0 ? "inf" : "-inf";
+}
+double numberFrom(const nlohmann::json& json) {
+  if (!json.is_string()) return json.get<double>();
+  const std::string word = json.get<std::string>();
+  if (word == "nan") return std::numeric_limits<double>::quiet_NaN();
+  if (word == "inf") return std::numeric_limits<double>::infinity();
+  if (word == "-inf") return -std::numeric_limits<double>::infinity();
+  throw std::runtime_error(fmt::format("expected a number, found '{}'", word));
+}
+nlohmann::json numbersJson(const std::vector<double>& values) {
+  nlohmann::json array = nlohmann::json::array();
+  for (double value : values) array.push_back(numberJson(value));
+  return array;
+}
+std::vector<double> numbersFrom(const nlohmann::json& json) {
+  std::vector<double> values;
+  for (const nlohmann::json& value : json) values.push_back(numberFrom(value));
+  return values;
+}
+
+TnCurve curveOf(const TnCurveDef& def) {
+  if (!def.standard.empty()) {
+    const std::optional<StandardTnCurve> standard = findStandardTnCurve(def.standard);
+    if (!standard) throw std::invalid_argument(fmt::format("unknown T-N curve '{}'", def.standard));  // the loader refused it
+    return standardTnCurve(*standard);
+  }
+  return tnCurve(def.slope_M, def.constant_K, fmt::format("N R^{} = {}", def.slope_M, def.constant_K));
+}
+
+// What a run's reduction needs of its model, taken when its statics pass.
+struct RunSlot {
+  std::unique_ptr<MooringRecorder> recorder;
+  std::vector<int> segmentOfElement;
+  std::vector<TnCurve> curveOfElement;
+  std::vector<double> strengthOfElement_N;
+  double sinkerWeight_N = 0.0;
+  double sinkerFriction = 0.0;
+  AssessedRun result;
+};
+
+void reduce(const Assessment& assessment, const AssessmentRun& run, RunSlot& slot, const RunOutcome& outcome) {
+  AssessedRun& result = slot.result;
+  result.status = outcome.status;
+  result.failure = outcome.failure;
+  result.wallTime_s = outcome.wallTime_s;
+  if (outcome.status != RunStatus::Completed || !slot.recorder) {
+    slot.recorder.reset();
+    return;
+  }
+  const MooringRecord record = slot.recorder->take();
+  slot.recorder.reset();
+  result.topMean_N = outcome.top_N.mean();
+  result.topMax_N = outcome.top_N.max();
+  result.topStd_N = outcome.top_N.standardDeviation();
+  result.anchorMax_N = outcome.anchor_N.max();
+  result.segmentOfElement = slot.segmentOfElement;
+  const int segments = static_cast<int>(run.scene.model.line.segments.size());
+  result.segments = segmentTensionExtremes(record, slot.segmentOfElement, segments, run.scene.analysis.storm_duration_s);
+  const double tolerance_deg = assessment.checks.anchor_uplift ? assessment.checks.anchor_uplift->tolerance_deg
+                                                               : AnchorUpliftCheckDef{}.tolerance_deg;
+  result.anchor = summariseAnchorLoads(record, slot.sinkerWeight_N, slot.sinkerFriction, tolerance_deg);
+  result.buoy = summariseBuoy(record);
+  if (assessment.checks.fatigue) result.damage = runDamage(record, slot.curveOfElement, slot.strengthOfElement_N);
+}
+
+nlohmann::json segmentJson(const SegmentTensionExtreme& segment) {
+  return {{"max_N", segment.max_N}, {"max_time_s", segment.maxTime_s}, {"max_element", segment.maxElement},
+          {"mpm_N", segment.mostProbableMaximum_N}, {"mpm_element", segment.mpmElement}};
+}
+
+}  // namespace
+
+std::string assessedRunKey(const Assessment& assessment, const AssessmentRun& run) {
+  const double tolerance_deg = assessment.checks.anchor_uplift ? assessment.checks.anchor_uplift->tolerance_deg
+                                                               : AnchorUpliftCheckDef{}.tolerance_deg;
+  const nlohmann::json basis = {{"format", kCacheFormat},
+                                {"software", std::string(buoysimVersion())},
+                                {"scene", sceneToJson(run.scene)},
+                                {"uplift_tolerance_deg", tolerance_deg},
+                                {"fatigue", assessment.checks.fatigue.has_value()}};
+  return sha256Hex(basis.dump());
+}
+
+nlohmann::json assessedRunJson(const AssessedRun& run, const std::string& key) {
+  nlohmann::json segments = nlohmann::json::array();
+  for (const SegmentTensionExtreme& segment : run.segments) segments.push_back(segmentJson(segment));
+  const AnchorLoadSummary& anchor = run.anchor;
+  const BuoySummary& buoy = run.buoy;
+  return {{"key", key},
+          {"top_tension", {{"mean_N", run.topMean_N}, {"max_N", run.topMax_N}, {"std_N", run.topStd_N}}},
+          {"anchor_max_N", run.anchorMax_N},
+          {"segment_of_element", run.segmentOfElement},
+          {"segments", segments},
+          {"anchor",
+           {{"least_holding", numberJson(anchor.leastHolding)},
+            {"least_holding_time_s", anchor.leastHoldingTime_s},
+            {"uplift_share", anchor.upliftShare},
+            {"first_uplift_time_s", numberJson(anchor.firstUpliftTime_s)},
+            {"max_horizontal_N", anchor.maxHorizontal_N},
+            {"max_horizontal_time_s", anchor.maxHorizontalTime_s},
+            {"grounded_at_max_horizontal_m", anchor.groundedAtMaxHorizontal_m}}},
+          {"buoy",
+           {{"least_freeboard_m", numberJson(buoy.leastFreeboard_m)},
+            {"least_freeboard_time_s", buoy.leastFreeboardTime_s},
+            {"awash_share", buoy.awashShare},
+            {"first_awash_time_s", numberJson(buoy.firstAwashTime_s)},
+            {"max_offset_m", buoy.maxOffset_m},
+            {"max_offset_time_s", buoy.maxOffsetTime_s},
+            {"max_tilt_deg", numberJson(buoy.maxTilt_deg)},
+            {"max_tilt_time_s", buoy.maxTiltTime_s}}},
+          {"damage", {{"element_damage", numbersJson(run.damage.elementDamage)}, {"duration_s", run.damage.duration_s}}}};
+}
+
+AssessedRun assessedRunFromJson(const nlohmann::json& json) {
+  try {
+    AssessedRun run;
+    run.status = RunStatus::Completed;
+    run.fromCache = true;
+    run.topMean_N = json.at("top_tension").at("mean_N").get<double>();
+    run.topMax_N = json.at("top_tension").at("max_N").get<double>();
+    run.topStd_N = json.at("top_tension").at("std_N").get<double>();
+    run.anchorMax_N = json.at("anchor_max_N").get<double>();
+    run.segmentOfElement = json.at("segment_of_element").get<std::vector<int>>();
+    for (const nlohmann::json& segment : json.at("segments"))
+      run.segments.push_back({segment.at("max_N").get<double>(), segment.at("max_time_s").get<double>(),
+                              segment.at("max_element").get<int>(), segment.at("mpm_N").get<double>(),
+                              segment.at("mpm_element").get<int>()});
+    const nlohmann::json& anchor = json.at("anchor");
+    run.anchor = {numberFrom(anchor.at("least_holding")),       anchor.at("least_holding_time_s").get<double>(),
+                  anchor.at("uplift_share").get<double>(),       numberFrom(anchor.at("first_uplift_time_s")),
+                  anchor.at("max_horizontal_N").get<double>(),   anchor.at("max_horizontal_time_s").get<double>(),
+                  anchor.at("grounded_at_max_horizontal_m").get<double>()};
+    const nlohmann::json& buoy = json.at("buoy");
+    run.buoy = {numberFrom(buoy.at("least_freeboard_m")), buoy.at("least_freeboard_time_s").get<double>(),
+                buoy.at("awash_share").get<double>(),     numberFrom(buoy.at("first_awash_time_s")),
+                buoy.at("max_offset_m").get<double>(),    buoy.at("max_offset_time_s").get<double>(),
+                numberFrom(buoy.at("max_tilt_deg")),      buoy.at("max_tilt_time_s").get<double>()};
+    run.damage.elementDamage = numbersFrom(json.at("damage").at("element_damage"));
+    run.damage.duration_s = json.at("damage").at("duration_s").get<double>();
+    return run;
+  } catch (const nlohmann::json::exception& error) {
+    throw std::runtime_error(fmt::format("not an assessed run: {}", error.what()));
+  }
+}
+
+AssessmentRuns runAssessment(const Assessment& assessment, const std::filesystem::path& outputDir, unsigned threads,
+                             const RunControl& control) {
+  AssessmentRuns runs;
+  runs.runs.resize(assessment.runs.size());
+  const std::filesystem::path cacheDir = outputDir / kAssessmentCacheFolder;
+  std::filesystem::create_directories(cacheDir);
+  std::vector<RunSlot> slots(assessment.runs.size());
+  std::vector<RunJob> jobs;
+  std::vector<std::size_t> jobRun;
+  for (std::size_t r = 0; r < assessment.runs.size(); ++r) {
+    const AssessmentRun& run = assessment.runs[r];
+    const std::string key = assessedRunKey(assessment, run);
+    const std::filesystem::path cacheFile = cacheDir / (run.id + ".json");
+    if (std::filesystem::is_regular_file(cacheFile)) {
+      try {
+        const nlohmann::json cached = nlohmann::json::parse(std::ifstream(cacheFile));
+        if (cached.value("key", std::string()) == key) {
+          runs.runs[r] = assessedRunFromJson(cached);
+          ++runs.fromCache;
+          continue;
+        }
+      } catch (const std::exception&) {
+        // A file this version cannot read is no cache: the run is made again and replaces it.
+      }
+    }
+    RunSlot& slot = slots[r];
+    RunJob job;
+    job.scene = &run.scene;
+    job.scenePath = assessment.scenePath;
+    job.frameSink = [&slot, &run](const Model& model) -> FrameSink {
+      const SimulationDef& simulation = run.scene.simulation;
+      slot.recorder = std::make_unique<MooringRecorder>(
+          model, TimeWindow{simulation.analysis_start_s, simulation.duration_s}, simulation.output_dt_s);
+      slot.segmentOfElement = model.segmentIndex;
+      for (int s : model.segmentIndex) {
+        const SegmentDef& segment = run.scene.model.line.segments[static_cast<std::size_t>(s)];
+        if (segment.tn_curve) slot.curveOfElement.push_back(curveOf(*segment.tn_curve));
+        slot.strengthOfElement_N.push_back(segment.breaking_strength_N);
+      }
+      if (model.hasSinker) {
+        slot.sinkerWeight_N = model.sinker.netWeight_N;
+        slot.sinkerFriction = model.sinker.friction;
+      }
+      MooringRecorder* recorder = slot.recorder.get();
+      return [recorder](const Frame& frame) {
+        recorder->add(frame);
+        return true;
+      };
+    };
+    job.finished = [&assessment, &run, &slot, cacheFile, key](const RunOutcome& outcome) {
+      reduce(assessment, run, slot, outcome);
+      if (slot.result.status == RunStatus::Completed)
+        writeFileAtomically(cacheFile, assessedRunJson(slot.result, key).dump(1) + "\n");
+    };
+    jobs.push_back(std::move(job));
+    jobRun.push_back(r);
+  }
+  const std::vector<RunOutcome> outcomes = runInParallel(jobs, threads, control, "assess " + assessment.name);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    AssessedRun& result = runs.runs[jobRun[j]];
+    result = std::move(slots[jobRun[j]].result);
+    // A failure in the reduction or the cache (finished threw) is the outcome's.
+    result.status = outcomes[j].status;
+    if (outcomes[j].status != RunStatus::Completed) result.failure = outcomes[j].failure;
+    if (outcomes[j].status == RunStatus::Interrupted) runs.interrupted = true;
+    if (outcomes[j].status == RunStatus::Completed) ++runs.ran;
+  }
+  return runs;
+}
+
+}  // namespace buoysim::study

@@ -1,0 +1,72 @@
+// An assessment's runs (buoysim assess): every condition and design storm x seed an ordinary
+// run on the sweeps' thread pool (study/parallel_runs.hpp), each recorded for the checks
+// (analysis/checks/mooring_recorder.hpp) and reduced to what the checks and the report read.
+// Each finished run's reduction is kept at once in the output folder,
+//
+//   <out>/assessment_cache/<run id>.json   its reduction, under a key of its scene and the software's version
+//
+// so that an assessment stopped by Ctrl-C (or killed) resumes from the runs it finished: a run
+// whose file holds the same key is read back, bit for bit, instead of run again. The runs
+// write no time series (nothing of them is needed beyond the reduction).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/checks/anchor_checks.hpp"
+#include "analysis/checks/buoy_checks.hpp"
+#include "analysis/checks/fatigue_check.hpp"
+#include "analysis/checks/line_tension_check.hpp"
+#include "core/simulation.hpp"
+#include "study/assessment/assessment_file.hpp"
+#include "study/run_control.hpp"
+
+namespace buoysim::study {
+
+// Not one of the output names a folder is claimed for (study/output_folder.hpp): an
+// interrupted assessment's folder holds only its cache, and the same command resumes into it.
+inline constexpr const char* kAssessmentCacheFolder = "assessment_cache";
+
+// One run, reduced.
+struct AssessedRun {
+  RunStatus status = RunStatus::Failed;
+  std::string failure;
+  bool fromCache = false;
+  double wallTime_s = 0.0;  // of the run (0 from the cache)
+  // Over the analysis window, for the report's statistics per condition.
+  double topMean_N = 0.0;
+  double topMax_N = 0.0;
+  double topStd_N = 0.0;
+  double anchorMax_N = 0.0;
+  std::vector<int> segmentOfElement;
+  std::vector<SegmentTensionExtreme> segments;
+  AnchorLoadSummary anchor;
+  BuoySummary buoy;
+  RunDamage damage;  // empty without a fatigue check
+};
+
+// The key of a run's cache file: its scene as summary.json writes it, the uplift tolerance the
+// reduction used and the software's version.
+std::string assessedRunKey(const Assessment& assessment, const AssessmentRun& run);
+
+nlohmann::json assessedRunJson(const AssessedRun& run, const std::string& key);
+// Throws std::runtime_error when the JSON is not such a file.
+AssessedRun assessedRunFromJson(const nlohmann::json& json);
+
+struct AssessmentRuns {
+  std::vector<AssessedRun> runs;  // one per Assessment::runs entry, in its order
+  std::size_t fromCache = 0;
+  std::size_t ran = 0;
+  bool interrupted = false;       // a stop left runs unfinished (not cached)
+};
+
+// Runs (or reads back) every run of the assessment into outputDir on threads (0 = all cores);
+// control as runInParallel's, its progress labelled "assess <name>" over the runs still to do.
+AssessmentRuns runAssessment(const Assessment& assessment, const std::filesystem::path& outputDir, unsigned threads,
+                             const RunControl& control);
+
+}  // namespace buoysim::study
