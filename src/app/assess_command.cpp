@@ -70,7 +70,7 @@ int runAssess(const AssessOptions& options) {
   }
   const auto reportStarted = std::chrono::steady_clock::now();
   const std::vector<study::AssessmentCheck> checks = study::assessmentChecks(assessment, runs);
-  writeReport(study::assessmentReport(assessment, runs, checks), outputDir / kReportName);
+  writeReport(study::assessmentReport(assessment, runs, checks, outputDir / "figures"), outputDir / kReportName);
   writeFileAtomically(outputDir / kVerdictsName, study::assessmentJson(assessment, checks).dump(2) + "\n");
   const double report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStarted).count();
   std::size_t failed = 0;

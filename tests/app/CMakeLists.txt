@@ -21,10 +21,11 @@ add_dependencies(test_cli buoysim)
 # Longer runs of the real binary, kept out of test_cli because CI runs test_cli under the
 # sanitizers too, where these would spend minutes in OSMesa, x264 and fsync: a rendered
 # video stopped by a signal and read back with FFmpeg, videos whose run fails on a full
-# disk or is shortened by --duration, and a sweep of 400 runs.
+# disk or is shortened by --duration, and a sweep of 400 runs; a small assessment, interrupted
+# and resumed.
 pkg_check_modules(APP_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 buoysim_add_test(test_cli_video test_interrupted_render.cpp test_failed_video.cpp test_shortened_video.cpp
-  test_render_external.cpp
+  test_render_external.cpp test_assess_command.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/mp4_probe.cpp)
 target_link_libraries(test_cli_video PRIVATE buoysim_process_runner PkgConfig::APP_TEST_FFMPEG)
 add_dependencies(test_cli_video buoysim)

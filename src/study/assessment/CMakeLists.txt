@@ -6,8 +6,9 @@ add_library(buoysim_study_assessment STATIC
   assessment_runs.cpp
   assessment_verdicts.cpp
   assessment_report.cpp
+  assessment_figures.cpp
 )
 target_include_directories(buoysim_study_assessment PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(buoysim_study_assessment PUBLIC buoysim_study buoysim_scene buoysim_analysis
+target_link_libraries(buoysim_study_assessment PUBLIC buoysim_study buoysim_scene buoysim_analysis buoysim_plot
                       buoysim_report_document fmt::fmt nlohmann_json::nlohmann_json PRIVATE buoysim_options)
 buoysim_cold_library(buoysim_study_assessment)

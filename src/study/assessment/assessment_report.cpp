@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "report/software_version.hpp"
+#include "study/assessment/assessment_figures.hpp"
 #include "study/scene_parameters.hpp"
 
 namespace buoysim::study {
@@ -75,7 +76,8 @@ const AssessmentRun& firstRunOf(const Assessment& assessment, std::size_t caseIn
   throw std::logic_error("a case without runs");
 }
 
-void addCheckSections(ReportDocument& document, const Assessment& assessment, const std::vector<AssessmentCheck>& checks) {
+void addCheckSections(ReportDocument& document, const Assessment& assessment, const std::vector<AssessmentCheck>& checks,
+                      const std::filesystem::path& figureDirectory) {
   ReportSection& section = document.addSection("The checks");
   for (const AssessmentCheck& check : checks) {
     section.subheading(check.title);
@@ -87,6 +89,7 @@ void addCheckSections(ReportDocument& document, const Assessment& assessment, co
                                   marginText(governing.verdict, check.unit, check.displayScale),
                                   governing.verdict.pass ? "passes" : "fails",
                                   whereText(assessment, governing.where)));
+    section.figure(assessmentCheckFigure(assessment, check, figureDirectory));
     if (check.key == "line_safety") {
       ReportTable table{"Line safety factor per segment",
                         {{"Segment", "", false},
@@ -250,7 +253,7 @@ void addSceneSection(ReportDocument& document, const Assessment& assessment) {
 }  // namespace
 
 ReportDocument assessmentReport(const Assessment& assessment, const AssessmentRuns& runs,
-                                const std::vector<AssessmentCheck>& checks) {
+                                const std::vector<AssessmentCheck>& checks, const std::filesystem::path& figureDirectory) {
   ReportDocument document;
   document.title = fmt::format("Design assessment: {}", assessment.name);
   std::size_t failed = 0;
@@ -271,7 +274,7 @@ ReportDocument assessmentReport(const Assessment& assessment, const AssessmentRu
                                  check.governing.verdict.pass,
                                  whereText(assessment, check.governing.where)});
   }
-  addCheckSections(document, assessment, checks);
+  addCheckSections(document, assessment, checks, figureDirectory);
   for (const AssessmentCheck& check : checks)
     if (check.key == "fatigue") addFatigueSection(document, assessment, runs, check);
   addConditionSections(document, assessment, runs);

@@ -17,8 +17,9 @@
 
 namespace buoysim::study {
 
+// The checks' figures are written into figureDirectory (study/assessment/assessment_figures.hpp).
 ReportDocument assessmentReport(const Assessment& assessment, const AssessmentRuns& runs,
-                                const std::vector<AssessmentCheck>& checks);
+                                const std::vector<AssessmentCheck>& checks, const std::filesystem::path& figureDirectory);
 
 // One entry per check: key, title, criterion, pass, value, limit, margin, where (run id,
 // condition, seed, segment, element, time_s).

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "analysis/fatigue_damage.hpp"
+
 namespace buoysim::study {
 
 namespace {
@@ -19,6 +21,13 @@ std::vector<Summary> summariesOf(const AssessmentRuns& runs, Member member) {
   std::vector<Summary> summaries;
   for (const AssessedRun& run : runs.runs) summaries.push_back(run.*member);
   return summaries;
+}
+
+template <class Summary>
+std::vector<double> perRunOf(const std::vector<Summary>& summaries, double Summary::*member) {
+  std::vector<double> values;
+  for (const Summary& summary : summaries) values.push_back(summary.*member);
+  return values;
 }
 
 AssessmentCheck lineSafety(const Assessment& assessment, const AssessmentRuns& runs, const LineSafetyCheckDef& def) {
@@ -38,6 +47,11 @@ AssessmentCheck lineSafety(const Assessment& assessment, const AssessmentRuns& r
   check.source = "IALA Guideline G1066 and IALA's CALMAR (chain: 5 on the proof load)";
   check.governing = safety.governing;
   check.segments = safety.segments;
+  for (const AssessedRun& run : runs.runs) {
+    const std::vector<std::vector<SegmentTensionExtreme>> one{run.segments};
+    const LineTensionStatistic statistic = mpm ? LineTensionStatistic::MostProbableMaximum : LineTensionStatistic::Max;
+    check.perRun.push_back(checkLineSafety(one, strength_N, def.minimum_factor, statistic).governing.verdict.value);
+  }
   return check;
 }
 
@@ -65,11 +79,14 @@ AssessmentCheck fatigue(const Assessment& assessment, const AssessmentRuns& runs
     check.segments.push_back(segment.check);
     check.segmentAnnualDamage.push_back(segment.annualDamage);
   }
+  const std::size_t element = static_cast<std::size_t>(fatigue.governing.where.element);
+  for (const FatigueRun& run : fatigueRuns)
+    check.perRun.push_back(annualDamage({run.damage->elementDamage[element], run.damage->duration_s, run.hoursPerYear}));
   return check;
 }
 
 AssessmentCheck single(std::string key, std::string title, std::string criterion, std::string source, std::string unit,
-                       const CheckResult& result, double displayScale = 1.0) {
+                       const CheckResult& result, std::vector<double> perRun, double displayScale = 1.0) {
   AssessmentCheck check;
   check.key = std::move(key);
   check.title = std::move(title);
@@ -78,6 +95,7 @@ AssessmentCheck single(std::string key, std::string title, std::string criterion
   check.unit = std::move(unit);
   check.displayScale = displayScale;
   check.governing = result;
+  check.perRun = std::move(perRun);
   return check;
 }
 
@@ -99,39 +117,45 @@ std::vector<AssessmentCheck> assessmentChecks(const Assessment& assessment, cons
                             fmt::format("friction x (submerged weight - upward pull) / horizontal pull >= {:g}",
                                         def->minimum_factor),
                             "IALA Guideline G1066 (1.5 with the seabed's friction)", "",
-                            checkSinkerHolding(anchors, def->minimum_factor)));
+                            checkSinkerHolding(anchors, def->minimum_factor),
+                            perRunOf(anchors, &AnchorLoadSummary::leastHolding)));
   if (const auto& def = checks.anchor_uplift)
     result.push_back(single("anchor_uplift", "Uplift at the anchor",
                             fmt::format("share of the time the pull on the anchor points up by more than {:g} deg <= "
                                         "{:g} %",
                                         def->tolerance_deg, 100.0 * def->maximum_share),
                             "API RP 2SK 3rd ed. (2005): no uplift of a drag anchor", "% of the time",
-                            checkAnchorUplift(anchors, def->maximum_share), 100.0));
+                            checkAnchorUplift(anchors, def->maximum_share),
+                            perRunOf(anchors, &AnchorLoadSummary::upliftShare), 100.0));
   if (const auto& def = checks.chain_on_seabed)
     result.push_back(single("chain_on_seabed", "Chain on the seabed at the anchor",
                             fmt::format("line grounded next to the anchor under the largest pull >= {:g} m",
                                         def->minimum_length_m),
                             "IALA Guideline G1066 (the sinker pulled along the bed)", "m",
-                            checkChainOnSeabed(anchors, def->minimum_length_m)));
+                            checkChainOnSeabed(anchors, def->minimum_length_m),
+                            perRunOf(anchors, &AnchorLoadSummary::groundedAtMaxHorizontal_m)));
   if (const auto& def = checks.reserve_buoyancy) {
     const ReserveBuoyancy reserve = checkReserveBuoyancy(buoys, def->minimum_freeboard_m, def->maximum_awash_share);
     AssessmentCheck check = single(
         "reserve_buoyancy", "Reserve buoyancy",
         fmt::format("least freeboard >= {:g} m and the top awash <= {:g} % of the time", def->minimum_freeboard_m,
                     100.0 * def->maximum_awash_share),
-        "the buoy's top must stay above the water", "m", reserve.freeboard);
+        "the buoy's top must stay above the water", "m", reserve.freeboard,
+        perRunOf(buoys, &BuoySummary::leastFreeboard_m));
     check.parts = {reserve.freeboard, reserve.awash};
     check.governing = reserve.governing;
     if (reserve.governing.verdict.sense == CriterionSense::AtMost) {  // the time awash governs
       check.unit = "% of the time";
       check.displayScale = 100.0;
+      check.perRun = perRunOf(buoys, &BuoySummary::awashShare);
     }
     result.push_back(std::move(check));
   }
   if (const auto& def = checks.watch_circle)
     result.push_back(single("watch_circle", "Watch circle",
                             fmt::format("largest distance of the buoy from its anchor <= {:g} m", def->allowed_radius_m),
-                            "the site's allowed radius", "m", checkWatchCircle(buoys, def->allowed_radius_m)));
+                            "the site's allowed radius", "m", checkWatchCircle(buoys, def->allowed_radius_m),
+                            perRunOf(buoys, &BuoySummary::maxOffset_m)));
   if (const auto& def = checks.light_tilt) {
     const double allowed_deg = def->allowed_tilt_deg > 0.0
                                    ? def->allowed_tilt_deg
@@ -139,7 +163,8 @@ std::vector<AssessmentCheck> assessmentChecks(const Assessment& assessment, cons
     result.push_back(single("light_tilt", "Tilt of the light",
                             fmt::format("largest tilt of the spar <= {:g} deg{}", allowed_deg,
                                         def->allowed_tilt_deg > 0.0 ? "" : " (the light's vertical divergence)"),
-                            "the beam must still reach the horizon", "deg", checkLightTilt(buoys, allowed_deg)));
+                            "the beam must still reach the horizon", "deg", checkLightTilt(buoys, allowed_deg),
+                            perRunOf(buoys, &BuoySummary::maxTilt_deg)));
   }
   if (checks.fatigue) result.push_back(fatigue(assessment, runs, *checks.fatigue));
   return result;

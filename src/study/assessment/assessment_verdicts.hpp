@@ -23,6 +23,10 @@ struct AssessmentCheck {
   std::vector<CheckResult> segments;  // line safety and fatigue: one per segment
   std::vector<double> segmentAnnualDamage;  // fatigue: of each segment's worst element
   std::vector<CheckResult> parts;     // reserve buoyancy: the freeboard, then the time awash
+  // Each run's own value of the check (the report's figure), in the governing value's unit
+  // before displayScale: its least factor, largest offset, ...; fatigue: the annual damage the
+  // run adds to the governing element (the runs' values sum to its annual damage).
+  std::vector<double> perRun;
 };
 
 // Throws std::invalid_argument when a run did not complete (its verdicts would be missing).

@@ -1,0 +1,122 @@
+// `buoysim assess` as a user meets it: a small assessment of the worked example's scene runs
+// its conditions as ordinary runs (the same numbers as `simulate` with the condition's keys),
+// writes the report and the verdicts, resumes after Ctrl-C from the runs it kept to the same
+// report, byte for byte, and refuses bad input at its line and column.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "process_runner.hpp"
+
+namespace buoysim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runProcess;
+
+// Four runs of 60 s of the harbour scene on 10 elements: two conditions, a storm of two seeds.
+std::string tinyAssessment(const std::string& checks) {
+  const std::string scene = fs::absolute("scenes/harbour_entrance.yaml").string();
+  return "name: tiny\n"
+         "scene: " + scene + "\n"
+         "set: {simulation.duration_s: 60, simulation.analysis_start_s: 20, line.elements: 10}\n"
+         "design_life_years: 20\n"
+         "conditions:\n"
+         "  - {name: calm, probability: 0.6, waves: {height_m: 0.5, period_s: 4}}\n"
+         "  - {name: rough, probability: 0.4, waves: {height_m: 1.5, period_s: 6}, current: {direction_deg: 270}}\n"
+         "design_storms:\n"
+         "  - {name: storm, return_period_years: 50, seeds: 2, waves: {height_m: 2.5, period_s: 7.5}}\n"
+         "checks:\n" + checks;
+}
+const std::string kAllChecks =
+    "  line_safety: {}\n  sinker_holding: {}\n  anchor_uplift: {}\n  chain_on_seabed: {}\n"
+    "  reserve_buoyancy: {}\n  watch_circle: {allowed_radius_m: 42}\n  fatigue: {}\n";
+
+fs::path writeAssessment(const fs::path& dir, const std::string& text) {
+  const fs::path path = dir / "tiny.assess.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+nlohmann::json readJson(const fs::path& path) { return nlohmann::json::parse(test::readFile(path)); }
+
+TEST(AssessCommand, WritesTheReportAndOneVerdictPerCheck) {
+  const fs::path dir = test::freshTestDirectory();
+  const fs::path file = writeAssessment(dir, tinyAssessment(kAllChecks));
+  const auto result = runProcess({test::buoysimExecutable(), "assess", file.string(), "-o", (dir / "out").string(),
+                                  "--threads", "2"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  ASSERT_TRUE(fs::is_regular_file(dir / "out" / "report.html"));
+  const nlohmann::json verdicts = readJson(dir / "out" / "assessment.json");
+  ASSERT_EQ(verdicts["checks"].size(), 7u);
+  EXPECT_EQ(verdicts["checks"][0]["check"], "line_safety");
+  EXPECT_EQ(verdicts["checks"][6]["check"], "fatigue");
+  EXPECT_EQ(verdicts["runs"], 4);
+  for (const char* run : {"calm_s1", "rough_s1", "storm_s1", "storm_s2"})
+    EXPECT_TRUE(fs::is_regular_file(dir / "out" / "assessment_cache" / (std::string(run) + ".json"))) << run;
+  EXPECT_NE(result.out.find("assessment 'tiny':"), std::string::npos) << result.out;
+}
+
+// A condition is the scene with its keys set: `simulate` with them as --set gives the run's
+// statistics bit for bit, and the assessment's own record of the run (its buoy track) the
+// same watch circle as the run's summary (the sinker barely moves: within 1 mm).
+TEST(AssessCommand, AConditionIsAnOrdinaryRunOfTheScene) {
+  const fs::path dir = test::freshTestDirectory();
+  const fs::path file = writeAssessment(dir, tinyAssessment("  watch_circle: {allowed_radius_m: 42}\n"));
+  ASSERT_EQ(runProcess({test::buoysimExecutable(), "assess", file.string(), "-o", (dir / "out").string()}).exitCode, 0);
+  const auto simulate = runProcess(
+      {test::buoysimExecutable(), "simulate", "scenes/harbour_entrance.yaml", "-o", (dir / "rough").string(), "--set",
+       "simulation.duration_s=60", "--set", "simulation.analysis_start_s=20", "--set", "line.elements=10", "--set",
+       "waves.height_m=1.5", "--set", "waves.period_s=6", "--set", "current.direction_deg=270"});
+  ASSERT_EQ(simulate.exitCode, 0) << simulate.err;
+  const nlohmann::json summary = readJson(dir / "rough" / "summary.json");
+  const nlohmann::json run = readJson(dir / "out" / "assessment_cache" / "rough_s1.json");
+  EXPECT_EQ(run["top_tension"]["max_N"].get<double>(), summary["top_tension"]["max_N"].get<double>());
+  EXPECT_EQ(run["top_tension"]["mean_N"].get<double>(), summary["top_tension"]["mean_N"].get<double>());
+  EXPECT_NEAR(run["buoy"]["max_offset_m"].get<double>(), summary["watch_circle"]["max_distance_m"].get<double>(), 1e-3);
+}
+
+TEST(AssessCommand, ResumesAfterAnInterruptToTheSameReport) {
+  const fs::path dir = test::freshTestDirectory();
+  const fs::path file = writeAssessment(dir, tinyAssessment(kAllChecks));
+  const std::vector<std::string> whole{test::buoysimExecutable(), "assess", file.string(), "-o",
+                                       (dir / "whole").string(), "--threads", "1"};
+  ASSERT_EQ(runProcess(whole).exitCode, 0);
+
+  const std::vector<std::string> resumed{test::buoysimExecutable(), "assess", file.string(), "-o",
+                                         (dir / "resumed").string(), "--threads", "1"};
+  test::ProcessOptions interrupt;
+  interrupt.environment = {"BUOYSIM_TEST_RAISE_SIGNAL_AFTER_FRAMES=1000"};  // in the second run of 601 samples
+  const auto stopped = runProcess(resumed, interrupt);
+  EXPECT_EQ(stopped.exitCode, 130) << stopped.err;
+  EXPECT_NE(stopped.err.find("the same command resumes"), std::string::npos) << stopped.err;
+  EXPECT_FALSE(fs::exists(dir / "resumed" / "report.html"));
+  std::size_t kept = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "resumed" / "assessment_cache"))
+    kept += entry.path().extension() == ".json" ? 1 : 0;
+  EXPECT_EQ(kept, 1u);
+
+  const auto finished = runProcess(resumed);
+  ASSERT_EQ(finished.exitCode, 0) << finished.err;
+  EXPECT_NE(finished.err.find("1 of 4 runs read back"), std::string::npos) << finished.err;
+  EXPECT_EQ(test::readFile(dir / "resumed" / "report.html"), test::readFile(dir / "whole" / "report.html"));
+  EXPECT_EQ(test::readFile(dir / "resumed" / "assessment.json"), test::readFile(dir / "whole" / "assessment.json"));
+}
+
+TEST(AssessCommand, RefusesAnUnknownCheckAtItsLineAndColumn) {
+  const fs::path dir = test::freshTestDirectory();
+  const fs::path file = writeAssessment(dir, tinyAssessment("  fatigu: {}\n"));
+  const auto result = runProcess({test::buoysimExecutable(), "assess", file.string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find(file.string() + ":11:3: error: unknown key 'fatigu' in checks (did you mean 'fatigue'?)"),
+            std::string::npos)
+      << result.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "report.html"));
+}
+
+}  // namespace
+}  // namespace buoysim
