@@ -18,36 +18,14 @@ namespace {
 namespace fs = std::filesystem;
 using test::runProcess;
 
-// Four runs of 60 s of the harbour scene on 10 elements: two conditions, a storm of two seeds.
-std::string tinyAssessment(const std::string& checks) {
-  const std::string scene = fs::absolute("scenes/harbour_entrance.yaml").string();
-  return "name: tiny\n"
-         "scene: " + scene + "\n"
-         "set: {simulation.duration_s: 60, simulation.analysis_start_s: 20, line.elements: 10}\n"
-         "design_life_years: 20\n"
-         "conditions:\n"
-         "  - {name: calm, probability: 0.6, waves: {height_m: 0.5, period_s: 4}}\n"
-         "  - {name: rough, probability: 0.4, waves: {height_m: 1.5, period_s: 6}, current: {direction_deg: 270}}\n"
-         "design_storms:\n"
-         "  - {name: storm, return_period_years: 50, seeds: 2, waves: {height_m: 2.5, period_s: 7.5}}\n"
-         "checks:\n" + checks;
-}
-const std::string kAllChecks =
-    "  line_safety: {}\n  sinker_holding: {}\n  anchor_uplift: {}\n  chain_on_seabed: {}\n"
-    "  reserve_buoyancy: {}\n  watch_circle: {allowed_radius_m: 42}\n  fatigue: {}\n";
-
-fs::path writeAssessment(const fs::path& dir, const std::string& text) {
-  const fs::path path = dir / "tiny.assess.yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+// Four runs of 60 s of the harbour scene on 10 elements, every check of a point buoy on a sinker.
+const std::string kTiny = "tests/assessment/data/tiny.assess.yaml";
 
 nlohmann::json readJson(const fs::path& path) { return nlohmann::json::parse(test::readFile(path)); }
 
 TEST(AssessCommand, WritesTheReportAndOneVerdictPerCheck) {
   const fs::path dir = test::freshTestDirectory();
-  const fs::path file = writeAssessment(dir, tinyAssessment(kAllChecks));
-  const auto result = runProcess({test::buoysimExecutable(), "assess", file.string(), "-o", (dir / "out").string(),
+  const auto result = runProcess({test::buoysimExecutable(), "assess", kTiny, "-o", (dir / "out").string(),
                                   "--threads", "2"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
   ASSERT_TRUE(fs::is_regular_file(dir / "out" / "report.html"));
@@ -66,8 +44,7 @@ TEST(AssessCommand, WritesTheReportAndOneVerdictPerCheck) {
 // same watch circle as the run's summary (the sinker barely moves: within 1 mm).
 TEST(AssessCommand, AConditionIsAnOrdinaryRunOfTheScene) {
   const fs::path dir = test::freshTestDirectory();
-  const fs::path file = writeAssessment(dir, tinyAssessment("  watch_circle: {allowed_radius_m: 42}\n"));
-  ASSERT_EQ(runProcess({test::buoysimExecutable(), "assess", file.string(), "-o", (dir / "out").string()}).exitCode, 0);
+  ASSERT_EQ(runProcess({test::buoysimExecutable(), "assess", kTiny, "-o", (dir / "out").string()}).exitCode, 0);
   const auto simulate = runProcess(
       {test::buoysimExecutable(), "simulate", "scenes/harbour_entrance.yaml", "-o", (dir / "rough").string(), "--set",
        "simulation.duration_s=60", "--set", "simulation.analysis_start_s=20", "--set", "line.elements=10", "--set",
@@ -82,12 +59,11 @@ TEST(AssessCommand, AConditionIsAnOrdinaryRunOfTheScene) {
 
 TEST(AssessCommand, ResumesAfterAnInterruptToTheSameReport) {
   const fs::path dir = test::freshTestDirectory();
-  const fs::path file = writeAssessment(dir, tinyAssessment(kAllChecks));
-  const std::vector<std::string> whole{test::buoysimExecutable(), "assess", file.string(), "-o",
+  const std::vector<std::string> whole{test::buoysimExecutable(), "assess", kTiny, "-o",
                                        (dir / "whole").string(), "--threads", "1"};
   ASSERT_EQ(runProcess(whole).exitCode, 0);
 
-  const std::vector<std::string> resumed{test::buoysimExecutable(), "assess", file.string(), "-o",
+  const std::vector<std::string> resumed{test::buoysimExecutable(), "assess", kTiny, "-o",
                                          (dir / "resumed").string(), "--threads", "1"};
   test::ProcessOptions interrupt;
   interrupt.environment = {"BUOYSIM_TEST_RAISE_SIGNAL_AFTER_FRAMES=1000"};  // in the second run of 601 samples
@@ -109,10 +85,12 @@ TEST(AssessCommand, ResumesAfterAnInterruptToTheSameReport) {
 
 TEST(AssessCommand, RefusesAnUnknownCheckAtItsLineAndColumn) {
   const fs::path dir = test::freshTestDirectory();
-  const fs::path file = writeAssessment(dir, tinyAssessment("  fatigu: {}\n"));
+  const fs::path file = dir / "typo.assess.yaml";
+  std::ofstream(file) << "name: typo\nscene: site.yaml\ndesign_life_years: 20\nconditions: [{name: a, probability: 1}]\n"
+                         "checks:\n  fatigu: {}\n";
   const auto result = runProcess({test::buoysimExecutable(), "assess", file.string(), "-o", (dir / "out").string()});
   EXPECT_EQ(result.exitCode, 2);
-  EXPECT_NE(result.err.find(file.string() + ":11:3: error: unknown key 'fatigu' in checks (did you mean 'fatigue'?)"),
+  EXPECT_NE(result.err.find(file.string() + ":6:3: error: unknown key 'fatigu' in checks (did you mean 'fatigue'?)"),
             std::string::npos)
       << result.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "report.html"));

@@ -1,5 +1,5 @@
 """An assessment's report in a real browser: `buoysim assess` on a small assessment of the worked
-example's scene (four runs of 60 s), then headless Chromium loads its report.html from disk
+example's scene (tests/assessment/data/tiny.assess.yaml: four runs of 60 s), then headless Chromium loads its report.html from disk
 (tests/report/report_browser_check.py): no console error, no request over the network, every
 figure (one per check) of a rendered size above zero, and the verdict table with one row per
 check. The screenshot stays in the build tree's artefacts/ for a reviewer to look at.
@@ -15,23 +15,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "report"))
 from report_browser_check import check_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-CHECKS = {"line_safety": "{}", "sinker_holding": "{}", "anchor_uplift": "{}", "chain_on_seabed": "{}",
-          "reserve_buoyancy": "{}", "watch_circle": "{allowed_radius_m: 42}", "fatigue": "{}"}
-
-
-def tiny_assessment(path):
-    checks = "".join(f"  {key}: {value}\n" for key, value in CHECKS.items())
-    path.write_text(
-        "name: tiny\n"
-        f"scene: {ROOT / 'scenes' / 'harbour_entrance.yaml'}\n"
-        "set: {simulation.duration_s: 60, simulation.analysis_start_s: 20, line.elements: 10}\n"
-        "design_life_years: 20\n"
-        "conditions:\n"
-        "  - {name: calm, probability: 0.6, waves: {height_m: 0.5, period_s: 4}}\n"
-        "  - {name: rough, probability: 0.4, waves: {height_m: 1.5, period_s: 6}, current: {direction_deg: 270}}\n"
-        "design_storms:\n"
-        "  - {name: storm, return_period_years: 50, seeds: 2, waves: {height_m: 2.5, period_s: 7.5}}\n"
-        "checks:\n" + checks)
+TINY = Path("tests/assessment/data/tiny.assess.yaml")  # from the project root, as ctest runs it
+CHECKS = ["line_safety", "sinker_holding", "anchor_uplift", "chain_on_seabed", "reserve_buoyancy", "watch_circle",
+          "fatigue"]
 
 
 def test_assessment_report_in_chromium(tmp_path):
@@ -39,10 +25,8 @@ def test_assessment_report_in_chromium(tmp_path):
     assert program, "BUOYSIM_EXE must name the buoysim binary (ctest sets it)"
     artefacts = Path(os.environ.get("BUOYSIM_ASSESS_ARTEFACTS") or tmp_path / "artefacts")
     artefacts.mkdir(parents=True, exist_ok=True)
-    assessment = tmp_path / "tiny.assess.yaml"
-    tiny_assessment(assessment)
     out = tmp_path / "out"
-    subprocess.run([program, "assess", str(assessment), "-o", str(out), "--threads", "2"], check=True)
+    subprocess.run([program, "assess", str(TINY), "-o", str(out), "--threads", "2"], check=True, cwd=ROOT)
     verdicts = json.loads((out / "assessment.json").read_text())
     assert [check["check"] for check in verdicts["checks"]] == list(CHECKS)
 

@@ -1,5 +1,7 @@
 #include "analysis/checks/anchor_checks.hpp"
 
+#include "analysis/checks/worst_run.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -61,18 +63,14 @@ AnchorLoadSummary summariseAnchorLoads(const MooringRecord& record, double subme
 
 CheckResult checkSinkerHolding(std::span<const AnchorLoadSummary> runs, double minimumFactor) {
   requireRuns(runs, "sinker holding");
-  std::size_t worst = 0;
-  for (std::size_t r = 1; r < runs.size(); ++r)
-    if (runs[r].leastHolding < runs[worst].leastHolding) worst = r;
+  const std::size_t worst = worstRun(runs, &AnchorLoadSummary::leastHolding, CriterionSense::AtLeast);
   return {verdictOf(runs[worst].leastHolding, CriterionSense::AtLeast, minimumFactor),
           {static_cast<int>(worst), -1, -1, runs[worst].leastHoldingTime_s}};
 }
 
 CheckResult checkAnchorUplift(std::span<const AnchorLoadSummary> runs, double maximumShare) {
   requireRuns(runs, "anchor uplift");
-  std::size_t worst = 0;
-  for (std::size_t r = 1; r < runs.size(); ++r)
-    if (runs[r].upliftShare > runs[worst].upliftShare) worst = r;
+  const std::size_t worst = worstRun(runs, &AnchorLoadSummary::upliftShare, CriterionSense::AtMost);
   if (runs[worst].upliftShare == 0.0)  // never lifted: nowhere to point at
     return {verdictOf(0.0, CriterionSense::AtMost, maximumShare), {}};
   return {verdictOf(runs[worst].upliftShare, CriterionSense::AtMost, maximumShare),
@@ -81,9 +79,7 @@ CheckResult checkAnchorUplift(std::span<const AnchorLoadSummary> runs, double ma
 
 CheckResult checkChainOnSeabed(std::span<const AnchorLoadSummary> runs, double minimumLength_m) {
   requireRuns(runs, "chain on the seabed");
-  std::size_t worst = 0;
-  for (std::size_t r = 1; r < runs.size(); ++r)
-    if (runs[r].groundedAtMaxHorizontal_m < runs[worst].groundedAtMaxHorizontal_m) worst = r;
+  const std::size_t worst = worstRun(runs, &AnchorLoadSummary::groundedAtMaxHorizontal_m, CriterionSense::AtLeast);
   return {verdictOf(runs[worst].groundedAtMaxHorizontal_m, CriterionSense::AtLeast, minimumLength_m),
           {static_cast<int>(worst), -1, -1, runs[worst].maxHorizontalTime_s}};
 }

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/checks/worst_run.hpp"
 #include "analysis/watch_circle.hpp"
 
 namespace buoysim {
@@ -60,14 +61,11 @@ BuoySummary summariseBuoy(const MooringRecord& record) {
 ReserveBuoyancy checkReserveBuoyancy(std::span<const BuoySummary> runs, double minimumFreeboard_m,
                                      double maximumAwashShare) {
   requireRuns(runs, "reserve buoyancy");
-  std::size_t least = 0;
-  std::size_t mostAwash = 0;
-  for (std::size_t r = 0; r < runs.size(); ++r) {
+  for (std::size_t r = 0; r < runs.size(); ++r)
     if (std::isnan(runs[r].leastFreeboard_m))
       throw std::invalid_argument(fmt::format("reserve buoyancy: run {} has no freeboard samples", r));
-    if (runs[r].leastFreeboard_m < runs[least].leastFreeboard_m) least = r;
-    if (runs[r].awashShare > runs[mostAwash].awashShare) mostAwash = r;
-  }
+  const std::size_t least = worstRun(runs, &BuoySummary::leastFreeboard_m, CriterionSense::AtLeast);
+  const std::size_t mostAwash = worstRun(runs, &BuoySummary::awashShare, CriterionSense::AtMost);
   ReserveBuoyancy reserve;
   reserve.freeboard = {verdictOf(runs[least].leastFreeboard_m, CriterionSense::AtLeast, minimumFreeboard_m),
                        {static_cast<int>(least), -1, -1, runs[least].leastFreeboardTime_s}};
@@ -81,21 +79,17 @@ ReserveBuoyancy checkReserveBuoyancy(std::span<const BuoySummary> runs, double m
 
 CheckResult checkWatchCircle(std::span<const BuoySummary> runs, double allowedRadius_m) {
   requireRuns(runs, "watch circle");
-  std::size_t worst = 0;
-  for (std::size_t r = 1; r < runs.size(); ++r)
-    if (runs[r].maxOffset_m > runs[worst].maxOffset_m) worst = r;
+  const std::size_t worst = worstRun(runs, &BuoySummary::maxOffset_m, CriterionSense::AtMost);
   return {verdictOf(runs[worst].maxOffset_m, CriterionSense::AtMost, allowedRadius_m),
           {static_cast<int>(worst), -1, -1, runs[worst].maxOffsetTime_s}};
 }
 
 CheckResult checkLightTilt(std::span<const BuoySummary> runs, double allowedTilt_deg) {
   requireRuns(runs, "light tilt");
-  std::size_t worst = 0;
-  for (std::size_t r = 0; r < runs.size(); ++r) {
+  for (std::size_t r = 0; r < runs.size(); ++r)
     if (std::isnan(runs[r].maxTilt_deg))
       throw std::invalid_argument(fmt::format("light tilt: run {} has no tilt samples", r));
-    if (runs[r].maxTilt_deg > runs[worst].maxTilt_deg) worst = r;
-  }
+  const std::size_t worst = worstRun(runs, &BuoySummary::maxTilt_deg, CriterionSense::AtMost);
   return {verdictOf(runs[worst].maxTilt_deg, CriterionSense::AtMost, allowedTilt_deg),
           {static_cast<int>(worst), -1, -1, runs[worst].maxTiltTime_s}};
 }
