@@ -33,16 +33,25 @@ CheckSeries seriesOf(const Assessment& assessment, const AssessmentCheck& check)
     const double value = check.perRun[r] * check.displayScale;
     if (!std::isfinite(value)) continue;
     const bool storm = assessment.cases[assessment.runs[r].caseIndex].designStorm;
+    if (storm && check.key == "fatigue") continue;  // a design storm adds no damage to the year
     (storm ? series.stormRun : series.conditionRun).push_back(static_cast<double>(r + 1));
     (storm ? series.stormValue : series.conditionValue).push_back(value);
   }
   return series;
 }
 
+// The quantity each check's runs are plotted by, with its unit.
 std::string axisLabel(const AssessmentCheck& check) {
   if (check.key == "fatigue") return "Annual damage added by the run (1/year)";
-  if (check.unit.empty()) return check.title;
-  return fmt::format("{} ({})", check.title, check.unit == "% of the time" ? "% of the time" : check.unit);
+  if (check.key == "line_safety") return "Least safety factor of the segments";
+  if (check.key == "sinker_holding") return "Least holding factor";
+  if (check.key == "anchor_uplift") return "Time the anchor is pulled up (%)";
+  if (check.key == "chain_on_seabed") return "Chain grounded at the largest pull (m)";
+  if (check.key == "reserve_buoyancy")
+    return check.unit == "m" ? "Least freeboard (m)" : "Time with the top awash (%)";
+  if (check.key == "watch_circle") return "Largest distance from the anchor (m)";
+  if (check.key == "light_tilt") return "Largest tilt (deg)";
+  return check.title;
 }
 
 void draw(PlotStream& stream, const AssessmentCheck& check, const CheckSeries& series, std::size_t runs) {
