@@ -1,7 +1,9 @@
-// `buoysim assess FILE.assess.yaml [-o DIR] [--threads K] [--set key=value] [--force]`: every
-// condition and design storm x seed run on all cores with one progress bar, each finished run
-// kept in DIR/assessment_cache/ (Ctrl-C, then the same command resumes), then the checks, and
-// report.html (verdicts first) and assessment.json written.
+// `buoysim assess FILE.assess.yaml [-o DIR] [--threads K] [--set key=value] [--pdf] [--force]`:
+// every condition and design storm x seed run on all cores with one progress bar, each
+// finished run kept in DIR/assessment_cache/ (Ctrl-C, then the same command resumes), then the
+// checks, and report.html (verdicts first), assessment.json (and report.pdf) written.
+// `--shard i/N` runs a slice of the runs into its folder's cache only; `--merge DIR...` gathers
+// the shards' caches into the output folder and writes the report from them.
 #include <fmt/core.h>
 
 #include <chrono>
@@ -12,12 +14,14 @@
 #include "app/scene_options.hpp"
 #include "console/progress_bar.hpp"
 #include "io/atomic_file.hpp"
+#include "report/pdf_printer.hpp"
 #include "report/report_document.hpp"
 #include "study/assessment/assessment_file.hpp"
 #include "study/assessment/assessment_report.hpp"
 #include "study/assessment/assessment_runs.hpp"
 #include "study/assessment/assessment_verdicts.hpp"
 #include "study/output_folder.hpp"
+#include "study/sweep_runner.hpp"
 
 namespace buoysim::app {
 
@@ -28,30 +32,48 @@ struct AssessOptions {
   std::vector<std::string> overrides;
   std::string outputDir;
   unsigned threads = 0;
+  std::string shard = "1/1";
+  std::vector<std::string> mergeDirs;
+  bool pdf = false;
   bool force = false;
 };
 
 constexpr std::string_view kReportName = "report.html";
+constexpr std::string_view kPdfName = "report.pdf";
 constexpr std::string_view kVerdictsName = "assessment.json";
 
 int runAssess(const AssessOptions& options) {
+  const study::Shard shard = study::parseShard(options.shard);
   const study::Assessment assessment = study::loadAssessment(options.path, options.overrides);
   const std::filesystem::path outputDir = options.outputDir.empty() ? std::filesystem::path("output") / assessment.name
                                                                     : std::filesystem::path(options.outputDir);
-  const std::array<std::string_view, 2> outputs{kReportName, kVerdictsName};
+  const std::array<std::string_view, 3> outputs{kReportName, kPdfName, kVerdictsName};
   study::claimOutputDir(outputDir, options.force, outputs);
+  if (!options.mergeDirs.empty()) {
+    study::mergeAssessmentShards({options.mergeDirs.begin(), options.mergeDirs.end()}, outputDir);
+    const std::vector<std::string> missing = study::uncachedRuns(assessment, outputDir);
+    if (!missing.empty()) {
+      fmt::print(stderr, "buoysim: error: {} of {} runs are in none of the merged folders (the first: {}); run their "
+                         "shards first\n",
+                 missing.size(), assessment.runs.size(), missing.front());
+      return kExitRuntimeFailure;
+    }
+  }
   installInterruptHandlers();
   console::ProgressBar progress;
   const auto started = std::chrono::steady_clock::now();
   const study::AssessmentRuns runs =
-      study::runAssessment(assessment, outputDir, options.threads, signalRunControl(&progress));
+      study::runAssessment(assessment, outputDir, options.threads, signalRunControl(&progress), shard);
   const double runs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const std::filesystem::path cache = outputDir / study::kAssessmentCacheFolder;
   if (runs.fromCache > 0)
     fmt::print(stderr, "buoysim: note: {} of {} runs read back from {}\n", runs.fromCache, assessment.runs.size(),
                cache.string());
   std::size_t unfinished = 0;
+  std::size_t shardRuns = 0;
   for (std::size_t r = 0; r < runs.runs.size(); ++r) {
+    if (!runs.inShard[r]) continue;
+    ++shardRuns;
     if (runs.runs[r].status == RunStatus::Completed) continue;
     ++unfinished;
     if (runs.runs[r].status == RunStatus::Failed)
@@ -60,18 +82,24 @@ int runAssess(const AssessOptions& options) {
   if (interruptRequested() || runs.interrupted) {
     fmt::print(stderr, "buoysim: assessment '{}' stopped with {} of {} runs finished; {} keeps them: the same command "
                        "resumes\n",
-               assessment.name, assessment.runs.size() - unfinished, assessment.runs.size(), cache.string());
+               assessment.name, shardRuns - unfinished, shardRuns, cache.string());
     return interruptRequested() ? interruptExitCode() : kExitRuntimeFailure;
   }
   if (unfinished > 0) {
-    fmt::print(stderr, "buoysim: error: {} of {} runs failed: no verdicts without them\n", unfinished,
-               assessment.runs.size());
+    fmt::print(stderr, "buoysim: error: {} of {} runs failed: no verdicts without them\n", unfinished, shardRuns);
     return kExitRuntimeFailure;
+  }
+  if (shard.count > 1) {
+    fmt::print("assessment '{}', shard {}: {} of {} runs ({} from the cache) in {:.1f} s, kept in {}; merge the "
+               "shards' folders with --merge for the report\n",
+               assessment.name, options.shard, shardRuns, assessment.runs.size(), runs.fromCache, runs_s, cache.string());
+    return kExitOk;
   }
   const auto reportStarted = std::chrono::steady_clock::now();
   const std::vector<study::AssessmentCheck> checks = study::assessmentChecks(assessment, runs);
   writeReport(study::assessmentReport(assessment, runs, checks, outputDir / "figures"), outputDir / kReportName);
   writeFileAtomically(outputDir / kVerdictsName, study::assessmentJson(assessment, checks).dump(2) + "\n");
+  if (options.pdf) printHtmlToPdf(outputDir / kReportName, outputDir / kPdfName);
   const double report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStarted).count();
   std::size_t failed = 0;
   for (const study::AssessmentCheck& check : checks) {
@@ -82,6 +110,7 @@ int runAssess(const AssessOptions& options) {
              "wrote {}\nwrote {}\n",
              assessment.name, checks.size() - failed, checks.size(), assessment.runs.size(), runs.fromCache, runs_s,
              report_s, (outputDir / kReportName).string(), (outputDir / kVerdictsName).string());
+  if (options.pdf) fmt::print("wrote {}\n", (outputDir / kPdfName).string());
   return kExitOk;
 }
 
@@ -99,8 +128,23 @@ void addAssessCommand(CLI::App& app, int& exitCode) {
                       "Override a parameter of the assessment's scene, e.g. --set simulation.duration_s=300 "
                       "(repeatable)");
   command->add_option("--threads", options->threads, "Runs at once (default: all cores)")->check(CLI::PositiveNumber);
+  command->add_option("--shard", options->shard,
+                      "Run only slice i of N (1-based: runs with index = i-1 mod N) into the folder's cache, no report");
+  command->add_option("--merge", options->mergeDirs,
+                      "Merge the caches of the shards' folders into the output folder, then write the report")
+      ->expected(1, -1);
+  command->add_flag("--pdf", options->pdf, "Also print report.pdf with headless Chromium");
   addForceOption(*command, options->force);
-  command->callback([options, &exitCode] { exitCode = runAssess(*options); });
+  command->callback([options, &exitCode] {
+    try {
+      (void)study::parseShard(options->shard);
+    } catch (const std::invalid_argument& error) {
+      throw CLI::ValidationError(error.what());
+    }
+    if (!options->mergeDirs.empty() && options->shard != "1/1")
+      throw CLI::ValidationError("assess", "give either --shard i/N or --merge DIR..., not both");
+    exitCode = runAssess(*options);
+  });
 }
 
 }  // namespace buoysim::app

@@ -1,7 +1,8 @@
 // `buoysim assess` as a user meets it: a small assessment of the worked example's scene runs
 // its conditions as ordinary runs (the same numbers as `simulate` with the condition's keys),
-// writes the report and the verdicts, resumes after Ctrl-C from the runs it kept to the same
-// report, byte for byte, and refuses bad input at its line and column.
+// writes the report and the verdicts (and the PDF), resumes after Ctrl-C from the runs it kept
+// to the same report, byte for byte, gives it again from two shards merged, and refuses bad
+// input at its line and column.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -81,6 +82,37 @@ TEST(AssessCommand, ResumesAfterAnInterruptToTheSameReport) {
   EXPECT_NE(finished.err.find("1 of 4 runs read back"), std::string::npos) << finished.err;
   EXPECT_EQ(test::readFile(dir / "resumed" / "report.html"), test::readFile(dir / "whole" / "report.html"));
   EXPECT_EQ(test::readFile(dir / "resumed" / "assessment.json"), test::readFile(dir / "whole" / "assessment.json"));
+}
+
+// Two shards (as a Slurm job array or GNU parallel runs them) and their merge give the report of
+// the whole assessment byte for byte; a merge that lacks a shard is refused.
+TEST(AssessCommand, ShardsMergeIntoTheSameReport) {
+  const fs::path dir = test::freshTestDirectory();
+  const std::string exe = test::buoysimExecutable();
+  ASSERT_EQ(runProcess({exe, "assess", kTiny, "-o", (dir / "whole").string(), "--threads", "2"}).exitCode, 0);
+  for (const char* shard : {"1/2", "2/2"}) {
+    const auto result = runProcess({exe, "assess", kTiny, "-o", (dir / (std::string("shard") + shard[0])).string(),
+                                    "--shard", shard, "--threads", "1"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("2 of 4 runs"), std::string::npos) << result.out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "shard1" / "report.html"));
+  const auto partial =
+      runProcess({exe, "assess", kTiny, "-o", (dir / "partial").string(), "--merge", (dir / "shard1").string()});
+  EXPECT_EQ(partial.exitCode, 1);
+  EXPECT_NE(partial.err.find("2 of 4 runs are in none of the merged folders"), std::string::npos) << partial.err;
+  const auto merged = runProcess({exe, "assess", kTiny, "-o", (dir / "merged").string(), "--merge",
+                                  (dir / "shard1").string(), (dir / "shard2").string()});
+  ASSERT_EQ(merged.exitCode, 0) << merged.err;
+  EXPECT_NE(merged.err.find("4 of 4 runs read back"), std::string::npos) << merged.err;
+  EXPECT_EQ(test::readFile(dir / "merged" / "report.html"), test::readFile(dir / "whole" / "report.html"));
+}
+
+TEST(AssessCommand, PrintsThePdfWhenAsked) {
+  const fs::path dir = test::freshTestDirectory();
+  const auto result = runProcess({test::buoysimExecutable(), "assess", kTiny, "-o", (dir / "out").string(), "--pdf"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(test::readFile(dir / "out" / "report.pdf").substr(0, 5), "%PDF-");
 }
 
 TEST(AssessCommand, RefusesAnUnknownCheckAtItsLineAndColumn) {

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -170,30 +171,72 @@ AssessedRun assessedRunFromJson(const nlohmann::json& json) {
   }
 }
 
+namespace {
+
+std::filesystem::path cacheFileOf(const std::filesystem::path& outputDir, const AssessmentRun& run) {
+  return outputDir / kAssessmentCacheFolder / (run.id + ".json");
+}
+
+// The run's reduction read back from its cache file, when it holds this key.
+std::optional<AssessedRun> cachedRun(const std::filesystem::path& cacheFile, const std::string& key) {
+  if (!std::filesystem::is_regular_file(cacheFile)) return std::nullopt;
+  try {
+    const nlohmann::json cached = nlohmann::json::parse(std::ifstream(cacheFile));
+    if (cached.value("key", std::string()) == key) return assessedRunFromJson(cached);
+  } catch (const std::exception&) {
+    // A file this version cannot read is no cache: the run is made again and replaces it.
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<std::string> uncachedRuns(const Assessment& assessment, const std::filesystem::path& outputDir) {
+  std::vector<std::string> missing;
+  for (const AssessmentRun& run : assessment.runs)
+    if (!cachedRun(cacheFileOf(outputDir, run), assessedRunKey(assessment, run))) missing.push_back(run.id);
+  return missing;
+}
+
+void mergeAssessmentShards(const std::vector<std::filesystem::path>& shardDirs, const std::filesystem::path& outputDir) {
+  const std::filesystem::path target = outputDir / kAssessmentCacheFolder;
+  std::filesystem::create_directories(target);
+  for (const std::filesystem::path& dir : shardDirs) {
+    const std::filesystem::path source = dir / kAssessmentCacheFolder;
+    if (!std::filesystem::is_directory(source))
+      throw std::runtime_error(fmt::format("--merge {}: no {}/ in it: not an assessment's (or a shard's) folder",
+                                           dir.string(), kAssessmentCacheFolder));
+    if (std::filesystem::equivalent(source, target)) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(source)) {
+      if (entry.path().extension() != ".json") continue;
+      writeFileAtomically(target / entry.path().filename(), readFileBytes(entry.path()));
+    }
+  }
+}
+
 AssessmentRuns runAssessment(const Assessment& assessment, const std::filesystem::path& outputDir, unsigned threads,
-                             const RunControl& control) {
+                             const RunControl& control, Shard shard) {
   AssessmentRuns runs;
   runs.runs.resize(assessment.runs.size());
-  const std::filesystem::path cacheDir = outputDir / kAssessmentCacheFolder;
-  std::filesystem::create_directories(cacheDir);
+  runs.inShard.assign(assessment.runs.size(), false);
+  std::filesystem::create_directories(outputDir / kAssessmentCacheFolder);
   std::vector<RunSlot> slots(assessment.runs.size());
   std::vector<RunJob> jobs;
   std::vector<std::size_t> jobRun;
   for (std::size_t r = 0; r < assessment.runs.size(); ++r) {
     const AssessmentRun& run = assessment.runs[r];
+    if (!shard.contains(run.index)) {
+      runs.runs[r].status = RunStatus::Interrupted;
+      runs.runs[r].failure = "in another shard";
+      continue;
+    }
+    runs.inShard[r] = true;
     const std::string key = assessedRunKey(assessment, run);
-    const std::filesystem::path cacheFile = cacheDir / (run.id + ".json");
-    if (std::filesystem::is_regular_file(cacheFile)) {
-      try {
-        const nlohmann::json cached = nlohmann::json::parse(std::ifstream(cacheFile));
-        if (cached.value("key", std::string()) == key) {
-          runs.runs[r] = assessedRunFromJson(cached);
-          ++runs.fromCache;
-          continue;
-        }
-      } catch (const std::exception&) {
-        // A file this version cannot read is no cache: the run is made again and replaces it.
-      }
+    const std::filesystem::path cacheFile = cacheFileOf(outputDir, run);
+    if (std::optional<AssessedRun> cached = cachedRun(cacheFile, key)) {
+      runs.runs[r] = std::move(*cached);
+      ++runs.fromCache;
+      continue;
     }
     RunSlot& slot = slots[r];
     RunJob job;

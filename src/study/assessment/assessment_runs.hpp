@@ -7,7 +7,9 @@
 //
 // so that an assessment stopped by Ctrl-C (or killed) resumes from the runs it finished: a run
 // whose file holds the same key is read back, bit for bit, instead of run again. The runs
-// write no time series (nothing of them is needed beyond the reduction).
+// write no time series (nothing of them is needed beyond the reduction). The same files let
+// an assessment be split into shards (a Slurm job array, GNU parallel: --shard i/N, as sweeps
+// are) whose folders are merged before the report, which then reads every run from them.
 #pragma once
 
 #include <cstddef>
@@ -24,6 +26,7 @@
 #include "core/simulation.hpp"
 #include "study/assessment/assessment_file.hpp"
 #include "study/run_control.hpp"
+#include "study/sweep_runner.hpp"
 
 namespace buoysim::study {
 
@@ -59,14 +62,26 @@ AssessedRun assessedRunFromJson(const nlohmann::json& json);
 
 struct AssessmentRuns {
   std::vector<AssessedRun> runs;  // one per Assessment::runs entry, in its order
+  std::vector<bool> inShard;      // whether the shard holds the run (all of them unsharded)
   std::size_t fromCache = 0;
   std::size_t ran = 0;
   bool interrupted = false;       // a stop left runs unfinished (not cached)
 };
 
-// Runs (or reads back) every run of the assessment into outputDir on threads (0 = all cores);
-// control as runInParallel's, its progress labelled "assess <name>" over the runs still to do.
+// Runs (or reads back) the shard's runs of the assessment (run index = i - 1 mod N; every run
+// for the default 1/1) into outputDir on threads (0 = all cores); control as runInParallel's,
+// its progress labelled "assess <name>" over the runs still to do. Runs outside the shard are
+// neither run nor read (status Interrupted, not in inShard).
 AssessmentRuns runAssessment(const Assessment& assessment, const std::filesystem::path& outputDir, unsigned threads,
-                             const RunControl& control);
+                             const RunControl& control, Shard shard = {});
+
+// The runs whose cache file in outputDir is missing or holds another key (another scene or
+// software), by id: what the shards merged into outputDir still lack.
+std::vector<std::string> uncachedRuns(const Assessment& assessment, const std::filesystem::path& outputDir);
+
+// Copies the cache files of shard folders into outputDir's (a file already there is replaced
+// only by one of another content: the same run made twice is the same bytes). Throws
+// std::runtime_error naming a folder that holds no assessment cache.
+void mergeAssessmentShards(const std::vector<std::filesystem::path>& shardDirs, const std::filesystem::path& outputDir);
 
 }  // namespace buoysim::study
