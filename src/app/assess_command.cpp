@@ -20,6 +20,7 @@
 #include "study/assessment/assessment_report.hpp"
 #include "study/assessment/assessment_runs.hpp"
 #include "study/assessment/assessment_verdicts.hpp"
+#include "study/assessment/assessment_video.hpp"
 #include "study/output_folder.hpp"
 #include "study/sweep_runner.hpp"
 
@@ -35,6 +36,7 @@ struct AssessOptions {
   std::string shard = "1/1";
   std::vector<std::string> mergeDirs;
   bool pdf = false;
+  bool noVideo = false;
   bool force = false;
 };
 
@@ -47,7 +49,7 @@ int runAssess(const AssessOptions& options) {
   const study::Assessment assessment = study::loadAssessment(options.path, options.overrides);
   const std::filesystem::path outputDir = options.outputDir.empty() ? std::filesystem::path("output") / assessment.name
                                                                     : std::filesystem::path(options.outputDir);
-  const std::array<std::string_view, 3> outputs{kReportName, kPdfName, kVerdictsName};
+  const std::array<std::string_view, 4> outputs{kReportName, kPdfName, kVerdictsName, "video"};
   study::claimOutputDir(outputDir, options.force, outputs);
   if (!options.mergeDirs.empty()) {
     study::mergeAssessmentShards({options.mergeDirs.begin(), options.mergeDirs.end()}, outputDir);
@@ -95,9 +97,14 @@ int runAssess(const AssessOptions& options) {
                assessment.name, options.shard, shardRuns, assessment.runs.size(), runs.fromCache, runs_s, cache.string());
     return kExitOk;
   }
+  std::optional<study::AssessmentVideo> video;
+  if (!options.noVideo) {
+    video = study::renderDesignStormVideo(assessment, runs, outputDir / "video", signalRunControl(&progress));
+    if (interruptRequested()) return interruptExitCode();
+  }
   const auto reportStarted = std::chrono::steady_clock::now();
   const std::vector<study::AssessmentCheck> checks = study::assessmentChecks(assessment, runs);
-  writeReport(study::assessmentReport(assessment, runs, checks, outputDir / "figures"), outputDir / kReportName);
+  writeReport(study::assessmentReport(assessment, runs, checks, outputDir / "figures", video), outputDir / kReportName);
   writeFileAtomically(outputDir / kVerdictsName, study::assessmentJson(assessment, checks).dump(2) + "\n");
   if (options.pdf) printHtmlToPdf(outputDir / kReportName, outputDir / kPdfName);
   const double report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStarted).count();
@@ -134,6 +141,8 @@ void addAssessCommand(CLI::App& app, int& exitCode) {
                       "Merge the caches of the shards' folders into the output folder, then write the report")
       ->expected(1, -1);
   command->add_flag("--pdf", options->pdf, "Also print report.pdf with headless Chromium");
+  command->add_flag("--no-video", options->noVideo,
+                    "Embed no video of the design storm (by default its seed of the largest tension is drawn)");
   addForceOption(*command, options->force);
   command->callback([options, &exitCode] {
     try {

@@ -37,6 +37,11 @@ TEST(AssessCommand, WritesTheReportAndOneVerdictPerCheck) {
   EXPECT_EQ(verdicts["runs"], 4);
   for (const char* run : {"calm_s1", "rough_s1", "storm_s1", "storm_s2"})
     EXPECT_TRUE(fs::is_regular_file(dir / "out" / "assessment_cache" / (std::string(run) + ".json"))) << run;
+  // The storm's video: one of its two seeds (the one of the larger tension), embedded.
+  std::size_t videos = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "out" / "video")) videos += entry.path().extension() == ".mp4";
+  EXPECT_EQ(videos, 1u);
+  EXPECT_NE(test::readFile(dir / "out" / "report.html").find("data:video/mp4;base64,"), std::string::npos);
   EXPECT_NE(result.out.find("assessment 'tiny':"), std::string::npos) << result.out;
 }
 
@@ -45,7 +50,8 @@ TEST(AssessCommand, WritesTheReportAndOneVerdictPerCheck) {
 // same watch circle as the run's summary (the sinker barely moves: within 1 mm).
 TEST(AssessCommand, AConditionIsAnOrdinaryRunOfTheScene) {
   const fs::path dir = test::freshTestDirectory();
-  ASSERT_EQ(runProcess({test::buoysimExecutable(), "assess", kTiny, "-o", (dir / "out").string()}).exitCode, 0);
+  ASSERT_EQ(runProcess({test::buoysimExecutable(), "assess", kTiny, "-o", (dir / "out").string(), "--no-video"}).exitCode,
+            0);
   const auto simulate = runProcess(
       {test::buoysimExecutable(), "simulate", "scenes/harbour_entrance.yaml", "-o", (dir / "rough").string(), "--set",
        "simulation.duration_s=60", "--set", "simulation.analysis_start_s=20", "--set", "line.elements=10", "--set",
@@ -61,11 +67,11 @@ TEST(AssessCommand, AConditionIsAnOrdinaryRunOfTheScene) {
 TEST(AssessCommand, ResumesAfterAnInterruptToTheSameReport) {
   const fs::path dir = test::freshTestDirectory();
   const std::vector<std::string> whole{test::buoysimExecutable(), "assess", kTiny, "-o",
-                                       (dir / "whole").string(), "--threads", "1"};
+                                       (dir / "whole").string(), "--threads", "1", "--no-video"};
   ASSERT_EQ(runProcess(whole).exitCode, 0);
 
   const std::vector<std::string> resumed{test::buoysimExecutable(), "assess", kTiny, "-o",
-                                         (dir / "resumed").string(), "--threads", "1"};
+                                         (dir / "resumed").string(), "--threads", "1", "--no-video"};
   test::ProcessOptions interrupt;
   interrupt.environment = {"BUOYSIM_TEST_RAISE_SIGNAL_AFTER_FRAMES=1000"};  // in the second run of 601 samples
   const auto stopped = runProcess(resumed, interrupt);
@@ -89,7 +95,8 @@ TEST(AssessCommand, ResumesAfterAnInterruptToTheSameReport) {
 TEST(AssessCommand, ShardsMergeIntoTheSameReport) {
   const fs::path dir = test::freshTestDirectory();
   const std::string exe = test::buoysimExecutable();
-  ASSERT_EQ(runProcess({exe, "assess", kTiny, "-o", (dir / "whole").string(), "--threads", "2"}).exitCode, 0);
+  ASSERT_EQ(runProcess({exe, "assess", kTiny, "-o", (dir / "whole").string(), "--threads", "2", "--no-video"}).exitCode,
+            0);
   for (const char* shard : {"1/2", "2/2"}) {
     const auto result = runProcess({exe, "assess", kTiny, "-o", (dir / (std::string("shard") + shard[0])).string(),
                                     "--shard", shard, "--threads", "1"});
@@ -101,7 +108,7 @@ TEST(AssessCommand, ShardsMergeIntoTheSameReport) {
       runProcess({exe, "assess", kTiny, "-o", (dir / "partial").string(), "--merge", (dir / "shard1").string()});
   EXPECT_EQ(partial.exitCode, 1);
   EXPECT_NE(partial.err.find("2 of 4 runs are in none of the merged folders"), std::string::npos) << partial.err;
-  const auto merged = runProcess({exe, "assess", kTiny, "-o", (dir / "merged").string(), "--merge",
+  const auto merged = runProcess({exe, "assess", kTiny, "-o", (dir / "merged").string(), "--no-video", "--merge",
                                   (dir / "shard1").string(), (dir / "shard2").string()});
   ASSERT_EQ(merged.exitCode, 0) << merged.err;
   EXPECT_NE(merged.err.find("4 of 4 runs read back"), std::string::npos) << merged.err;
@@ -110,7 +117,8 @@ TEST(AssessCommand, ShardsMergeIntoTheSameReport) {
 
 TEST(AssessCommand, PrintsThePdfWhenAsked) {
   const fs::path dir = test::freshTestDirectory();
-  const auto result = runProcess({test::buoysimExecutable(), "assess", kTiny, "-o", (dir / "out").string(), "--pdf"});
+  const auto result =
+      runProcess({test::buoysimExecutable(), "assess", kTiny, "-o", (dir / "out").string(), "--pdf", "--no-video"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(test::readFile(dir / "out" / "report.pdf").substr(0, 5), "%PDF-");
 }

@@ -1,8 +1,8 @@
 """An assessment's report in a real browser: `buoysim assess` on a small assessment of the worked
 example's scene (tests/assessment/data/tiny.assess.yaml: four runs of 60 s), then headless Chromium loads its report.html from disk
 (tests/report/report_browser_check.py): no console error, no request over the network, every
-figure (one per check) of a rendered size above zero, and the verdict table with one row per
-check. The screenshot stays in the build tree's artefacts/ for a reviewer to look at.
+figure (one per check) of a rendered size above zero, the design storm's video loading with
+its duration and playing to its end, and the verdict table with one row per check. The screenshot stays in the build tree's artefacts/ for a reviewer to look at.
 """
 
 import json
@@ -31,10 +31,14 @@ def test_assessment_report_in_chromium(tmp_path):
     assert [check["check"] for check in verdicts["checks"]] == list(CHECKS)
 
     screenshot = artefacts / "assessment_report_screenshot.png"
-    page = check_report(out / "report.html", len(CHECKS), figures=len(CHECKS), screenshot=screenshot)
+    page = check_report(out / "report.html", len(CHECKS), video_duration_s=2.0, figures=len(CHECKS),
+                        screenshot=screenshot)
     assert page["failures"] == []
     assert page["verdict_rows"] == len(CHECKS)
-    assert [figure["kind"] for figure in page["figures"]] == ["svg"] * len(CHECKS)
+    # A figure per check, then the design storm's video (2 s at 12 frames a second, as the file sets it).
+    assert [figure["kind"] for figure in page["figures"]] == ["svg"] * len(CHECKS) + ["video"]
     for figure in page["figures"]:
-        assert figure["width"] > 600 and figure["height"] > 300, figure
+        assert figure["width"] > 400 and figure["height"] > 200, figure
+    assert page["videos"][0]["duration_s"] == 2.0 and page["videos"][0]["ended"]
+    assert (page["videos"][0]["width"], page["videos"][0]["height"]) == (480, 270)
     assert screenshot.stat().st_size > 0

@@ -186,7 +186,8 @@ void addFatigueSection(ReportDocument& document, const Assessment& assessment, c
   section.table(std::move(perCondition));
 }
 
-void addConditionSections(ReportDocument& document, const Assessment& assessment, const AssessmentRuns& runs) {
+void addConditionSections(ReportDocument& document, const Assessment& assessment, const AssessmentRuns& runs,
+                          const std::optional<AssessmentVideo>& video) {
   ReportSection& section = document.addSection("The site's conditions and design storms");
   section.paragraph("Each condition and design storm is a run of the scene with its sea, current and wind; a sea drawn "
                     "at random is run once per seed. Directions are where the waves, the current and the wind go to, "
@@ -216,6 +217,7 @@ void addConditionSections(ReportDocument& document, const Assessment& assessment
                                entry.designStorm ? shown(entry.returnPeriod_years) : "", fmt::format("{}", entry.seeds)});
   }
   section.table(std::move(conditions));
+  if (video) section.video(reportVideoFromFile(video->mp4, video->duration_s, video->caption));
 
   ReportTable statistics{"Statistics per run, over its analysis window",
                          {{"Run", "", false},
@@ -253,7 +255,8 @@ void addSceneSection(ReportDocument& document, const Assessment& assessment) {
 }  // namespace
 
 ReportDocument assessmentReport(const Assessment& assessment, const AssessmentRuns& runs,
-                                const std::vector<AssessmentCheck>& checks, const std::filesystem::path& figureDirectory) {
+                                const std::vector<AssessmentCheck>& checks, const std::filesystem::path& figureDirectory,
+                                const std::optional<AssessmentVideo>& video) {
   ReportDocument document;
   document.title = fmt::format("Design assessment: {}", assessment.name);
   std::size_t failed = 0;
@@ -277,7 +280,7 @@ ReportDocument assessmentReport(const Assessment& assessment, const AssessmentRu
   addCheckSections(document, assessment, checks, figureDirectory);
   for (const AssessmentCheck& check : checks)
     if (check.key == "fatigue") addFatigueSection(document, assessment, runs, check);
-  addConditionSections(document, assessment, runs);
+  addConditionSections(document, assessment, runs, video);
   addSceneSection(document, assessment);
   document.softwareVersion = std::string(buoysimVersion());
   document.inputs.push_back(reportInputOf("Assessment file", assessment.path, assessment.path));

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,12 +15,15 @@
 #include "study/assessment/assessment_file.hpp"
 #include "study/assessment/assessment_runs.hpp"
 #include "study/assessment/assessment_verdicts.hpp"
+#include "study/assessment/assessment_video.hpp"
 
 namespace buoysim::study {
 
-// The checks' figures are written into figureDirectory (study/assessment/assessment_figures.hpp).
+// The checks' figures are written into figureDirectory (study/assessment/assessment_figures.hpp);
+// the design storm's video, when there is one, is embedded in the section on the conditions.
 ReportDocument assessmentReport(const Assessment& assessment, const AssessmentRuns& runs,
-                                const std::vector<AssessmentCheck>& checks, const std::filesystem::path& figureDirectory);
+                                const std::vector<AssessmentCheck>& checks, const std::filesystem::path& figureDirectory,
+                                const std::optional<AssessmentVideo>& video);
 
 // One entry per check: key, title, criterion, pass, value, limit, margin, where (run id,
 // condition, seed, segment, element, time_s).

@@ -1,0 +1,49 @@
+#include "study/assessment/assessment_video.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "study/render_settings_from_scene.hpp"
+#include "study/run_start.hpp"
+#include "study/video_window.hpp"
+
+namespace buoysim::study {
+
+std::optional<AssessmentVideo> renderDesignStormVideo(const Assessment& assessment, const AssessmentRuns& runs,
+                                                      const std::filesystem::path& directory, const RunControl& control) {
+  std::optional<std::size_t> chosen;
+  for (std::size_t r = 0; r < assessment.runs.size(); ++r) {
+    if (!assessment.cases[assessment.runs[r].caseIndex].designStorm || runs.runs[r].segments.empty()) continue;
+    if (!chosen || runs.runs[r].segments.front().max_N > runs.runs[*chosen].segments.front().max_N) chosen = r;
+  }
+  if (!chosen) return std::nullopt;
+  const AssessmentRun& run = assessment.runs[*chosen];
+  SceneDef scene = run.scene;
+  if (!scene.video.mp4) return std::nullopt;
+  // The window of the scene's video length, centred on the peak and kept within the run.
+  const double peak_s = runs.runs[*chosen].segments.front().maxTime_s;
+  const double length_s = scene.video.duration_s > 0.0 ? std::min(scene.video.duration_s, scene.simulation.duration_s)
+                                                       : scene.simulation.duration_s;
+  scene.video.start_s = std::clamp(peak_s - 0.5 * length_s, 0.0, scene.simulation.duration_s - length_s);
+  scene.video.duration_s = length_s;
+
+  std::filesystem::create_directories(directory);
+  const RunStart start(scene);
+  const RecorderOutputs outputs = recorderOutputsFor(scene, directory);
+  const VideoResult video = renderSimulatedWindow(start, simulatedVideoTimes(scene), outputs, RendererOptions{}, control);
+  if (video.run.status == RunStatus::Failed || video.recording.interrupted)
+    throw std::runtime_error(fmt::format("the design storm's video of run {} {}", run.id,
+                                         video.recording.interrupted ? "was stopped" : "failed: " + video.run.failure));
+  const AssessmentCase& storm = assessment.cases[run.caseIndex];
+  AssessmentVideo result;
+  result.mp4 = outputs.mp4;
+  result.duration_s = video.recording.frames / scene.video.fps;
+  result.caption = fmt::format("The {}-year design storm '{}', seed {}: {:.0f} s around the largest tension at the "
+                               "buoy's end of the line (t = {:.1f} s), the line coloured by its tension.",
+                               storm.returnPeriod_years, storm.name, run.seedNumber, result.duration_s, peak_s);
+  return result;
+}
+
+}  // namespace buoysim::study
