@@ -50,6 +50,25 @@ TEST(CheckCommand, PrintsEachParameterWithItsUnitAndWhereItCameFrom) {
   EXPECT_TRUE(tableRow(result.out, "line.segments[0].breaking_strength_N").empty());
 }
 
+// An assessment file is checked as `assess` reads it; its own parameters with their units
+// (the years, hours and counts the file's keys name) and where each came from.
+TEST(CheckCommand, ListsAnAssessmentFilesParametersWithTheirUnits) {
+  const auto result = runProcess({buoysimExecutable(), "check", "scenes/harbour_entrance.assess.yaml"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.out.rfind("scenes/harbour_entrance.assess.yaml: valid assessment 'harbour_entrance_assessment' "
+                             "of scene 'harbour_entrance'",
+                             0),
+            0u)
+      << result.out;
+  EXPECT_EQ(tableRow(result.out, "design_life_years"),
+            (Row{"design_life_years", "20", "years", "scenes/harbour_entrance.assess.yaml:30:20"}));
+  EXPECT_EQ(tableRow(result.out, "design_storms[0].seeds"),
+            (Row{"design_storms[0].seeds", "5", "count", "scenes/harbour_entrance.assess.yaml:85:12"}));
+  EXPECT_EQ(tableRow(result.out, "checks.anchor_uplift.tolerance_deg"),
+            (Row{"checks.anchor_uplift.tolerance_deg", "1", "deg", "default"}));
+  EXPECT_TRUE(tableRow(result.out, "checks.light_tilt.allowed_tilt_deg").empty());  // a check not asked for
+}
+
 // A spar's lantern character is a word of the charts' notation, without a unit (like a type).
 TEST(CheckCommand, ListsASparsLightCharacterWithoutAUnit) {
   const auto given = runProcess({buoysimExecutable(), "check", "scenes/spar.yaml", "--set", "buoy.light.character=VQ"});

@@ -46,6 +46,8 @@ struct SceneYaml {
 };
 // Takes any mapping; what its keys mean is for the scene's reader when it is applied.
 std::optional<std::string> parseLeaf(const YAML::Node& node, SceneYaml& value);
+// As the file wrote it, in flow style ({height_m: 1.5, period_s: 6}), for `check`'s table.
+std::string parameterText(const SceneYaml& value);
 
 // One of the site's conditions (a sea state with its current and wind), or a design storm.
 struct ConditionDef {

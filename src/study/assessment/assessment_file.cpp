@@ -1,6 +1,7 @@
 #include "study/assessment/assessment_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -26,6 +27,23 @@ std::optional<std::string> parseLeaf(const YAML::Node& node, SceneYaml& value) {
   if (!node.IsMap()) return fmt::format("expected a mapping of the scene's keys, found {}", describeNode(node));
   value.node = node;
   return std::nullopt;
+}
+
+std::string parameterText(const SceneYaml& value) {
+  YAML::Emitter emitter;
+  emitter << YAML::Flow << value.node;
+  return emitter.c_str();
+}
+
+std::string assessmentUnitOf(std::string_view key) {
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 18> kUnits{{
+      {"name", ""}, {"description", ""}, {"scene", ""}, {"set", ""}, {"waves", ""}, {"current", ""}, {"wind", ""},
+      {"against", ""}, {"statistic", ""}, {"probability", "-"}, {"hours_per_year", "h"},
+      {"design_life_years", "years"}, {"return_period_years", "years"}, {"seeds", "count"},
+      {"minimum_factor", "-"}, {"maximum_share", "-"}, {"maximum_awash_share", "-"}, {"life_factor", "-"}}};
+  for (const auto& [known, unit] : kUnits)
+    if (known == key) return std::string(unit);
+  return std::string(unitOfKey(key).value_or("?"));  // the suffixes: _m, _deg
 }
 
 namespace {
@@ -227,6 +245,8 @@ Assessment loadAssessment(const std::string& path, const std::vector<std::string
   TreeReader(source, log).read(root, root.Mark(), def, "");
   AssessmentIssues issues(path, log);
   Assessment assessment;
+  assessment.def = def;
+  assessment.origins = log.origins();
   assessment.path = path;
   assessment.name = def.name;
   assessment.description = def.description;

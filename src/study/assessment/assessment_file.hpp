@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/scene_loader.hpp"
@@ -44,6 +45,8 @@ struct AssessmentRun {
 };
 
 struct Assessment {
+  AssessmentDef def;         // as read, with where each of its values was written (origins)
+  ValueOrigins origins;
   std::string path;          // the file as given
   std::string name;
   std::string description;
@@ -58,5 +61,9 @@ struct Assessment {
 // Reads and checks the assessment file; sceneOverrides (--set) apply to the scene before the
 // file's `set`. Throws SceneError listing every problem.
 Assessment loadAssessment(const std::string& path, const std::vector<std::string>& sceneOverrides = {});
+
+// The unit of an assessment file's key (its last path step): "years", "h", "m", "deg", "-"
+// for a number without one, "" for a word or a section; "?" for a key it does not know.
+std::string assessmentUnitOf(std::string_view key);
 
 }  // namespace buoysim::study
