@@ -2,7 +2,8 @@
 # The worked example's assessment from scratch (scenes/harbour_entrance.assess.yaml: 16
 # conditions and a 50-year storm of 5 seeds, 21 runs of 900 s), on 2 threads into a fresh
 # folder: the wall time of the whole command, of its runs and of its report (the command's
-# own last line), then once more from its cache (the report alone). A benchmark: it prints
+# own last line; the wall time also holds the design storm's video), then once more from its
+# cache (the video and the report alone). A benchmark: it prints
 # numbers and never fails on them.
 #
 #   bench/bench_assess.sh      (from the project root, after scripts/build.sh buoysim)
