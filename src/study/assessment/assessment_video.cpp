@@ -1,6 +1,7 @@
 #include "study/assessment/assessment_video.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -28,6 +29,13 @@ std::optional<AssessmentVideo> renderDesignStormVideo(const Assessment& assessme
                                                        : scene.simulation.duration_s;
   scene.video.start_s = std::clamp(peak_s - 0.5 * length_s, 0.0, scene.simulation.duration_s - length_s);
   scene.video.duration_s = length_s;
+  // A colour bar the scene leaves automatic is made to hold the peak (to the next kN): the
+  // peak is what the video is of, and a snatch lasts a frame or two.
+  const double peak_N = runs.runs[*chosen].segments.front().max_N;
+  if (!(scene.video.tension_max_N > scene.video.tension_min_N) && peak_N > 0.0) {
+    scene.video.tension_min_N = 0.0;
+    scene.video.tension_max_N = 1000.0 * std::ceil(peak_N / 1000.0);
+  }
 
   std::filesystem::create_directories(directory);
   const RunStart start(scene);

@@ -1,7 +1,7 @@
 // The design storm's video for the report (issue 23, item 6): the storm seed whose top segment
 // carries the largest tension, simulated again (the same run, bit for bit) and drawn as
 // `buoysim render` draws a scene, its video window (the scene's video: size, length, frame
-// rate) centred on that peak:
+// rate) centred on that peak, its colour bar (unless the scene sets one) from 0 to the peak:
 //
 //   <directory>/<run id>.mp4
 #pragma once
