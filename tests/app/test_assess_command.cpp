@@ -38,10 +38,18 @@ TEST(AssessCommand, WritesTheReportAndOneVerdictPerCheck) {
   for (const char* run : {"calm_s1", "rough_s1", "storm_s1", "storm_s2"})
     EXPECT_TRUE(fs::is_regular_file(dir / "out" / "assessment_cache" / (std::string(run) + ".json"))) << run;
   // The storm's video: one of its two seeds (the one of the larger tension), embedded.
-  std::size_t videos = 0;
-  for (const auto& entry : fs::directory_iterator(dir / "out" / "video")) videos += entry.path().extension() == ".mp4";
-  EXPECT_EQ(videos, 1u);
-  EXPECT_NE(test::readFile(dir / "out" / "report.html").find("data:video/mp4;base64,"), std::string::npos);
+  std::vector<fs::path> videos;
+  for (const auto& entry : fs::directory_iterator(dir / "out" / "video"))
+    if (entry.path().extension() == ".mp4") videos.push_back(entry.path());
+  ASSERT_EQ(videos.size(), 1u);
+  const std::string report = test::readFile(dir / "out" / "report.html");
+  EXPECT_NE(report.find("data:video/mp4;base64,"), std::string::npos);
+  // Again (--force): the runs and the video are read back, not made again; the same report.
+  const auto drawn = fs::last_write_time(videos.front());
+  const auto again = runProcess({test::buoysimExecutable(), "assess", kTiny, "-o", (dir / "out").string(), "--force"});
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_EQ(fs::last_write_time(videos.front()), drawn);
+  EXPECT_EQ(test::readFile(dir / "out" / "report.html"), report);
   EXPECT_NE(result.out.find("assessment 'tiny':"), std::string::npos) << result.out;
 }
 

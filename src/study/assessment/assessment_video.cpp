@@ -1,11 +1,18 @@
 #include "study/assessment/assessment_video.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "report/content_digest.hpp"
+#include "report/software_version.hpp"
+#include "scene/scene_loader.hpp"
 #include "study/render_settings_from_scene.hpp"
 #include "study/run_start.hpp"
 #include "study/video_window.hpp"
@@ -38,16 +45,35 @@ std::optional<AssessmentVideo> renderDesignStormVideo(const Assessment& assessme
   }
 
   std::filesystem::create_directories(directory);
-  const RunStart start(scene);
   const RecorderOutputs outputs = recorderOutputsFor(scene, directory);
-  const VideoResult video = renderSimulatedWindow(start, simulatedVideoTimes(scene), outputs, RendererOptions{}, control);
-  if (video.run.status == RunStatus::Failed || video.recording.interrupted)
-    throw std::runtime_error(fmt::format("the design storm's video of run {} {}", run.id,
-                                         video.recording.interrupted ? "was stopped" : "failed: " + video.run.failure));
-  const AssessmentCase& storm = assessment.cases[run.caseIndex];
   AssessmentVideo result;
   result.mp4 = outputs.mp4;
-  result.duration_s = video.recording.frames / scene.video.fps;
+  // Kept as the runs are: a video of this scene and window by this software is not drawn again.
+  const std::filesystem::path keyFile = std::filesystem::path(outputs.mp4).replace_extension(".json");
+  const std::string key = sha256Hex(nlohmann::json{{"software", std::string(buoysimVersion())},
+                                                   {"scene", sceneToJson(scene)}}
+                                        .dump());
+  std::optional<double> kept_s;
+  if (std::filesystem::is_regular_file(keyFile) && std::filesystem::is_regular_file(outputs.mp4)) {
+    try {
+      const nlohmann::json kept = nlohmann::json::parse(readFileBytes(keyFile));
+      if (kept.value("key", std::string()) == key) kept_s = kept.at("duration_s").get<double>();
+    } catch (const std::exception&) {
+      // Not a file this version wrote: the video is drawn again.
+    }
+  }
+  if (kept_s) {
+    result.duration_s = *kept_s;
+  } else {
+    const RunStart start(scene);
+    const VideoResult video = renderSimulatedWindow(start, simulatedVideoTimes(scene), outputs, RendererOptions{}, control);
+    if (video.run.status == RunStatus::Failed || video.recording.interrupted)
+      throw std::runtime_error(fmt::format("the design storm's video of run {} {}", run.id,
+                                           video.recording.interrupted ? "was stopped" : "failed: " + video.run.failure));
+    result.duration_s = video.recording.frames / scene.video.fps;
+    writeFileAtomically(keyFile, nlohmann::json{{"key", key}, {"duration_s", result.duration_s}}.dump() + "\n");
+  }
+  const AssessmentCase& storm = assessment.cases[run.caseIndex];
   result.caption = fmt::format("The {}-year design storm '{}', seed {}: {:.0f} s around the largest tension at the "
                                "buoy's end of the line (t = {:.1f} s), the line coloured by its tension.",
                                storm.returnPeriod_years, storm.name, run.seedNumber, result.duration_s, peak_s);

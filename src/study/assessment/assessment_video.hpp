@@ -3,7 +3,9 @@
 // `buoysim render` draws a scene, its video window (the scene's video: size, length, frame
 // rate) centred on that peak, its colour bar (unless the scene sets one) from 0 to the peak:
 //
-//   <directory>/<run id>.mp4
+//   <directory>/<run id>.mp4    the video
+//   <directory>/<run id>.json   its key (the scene and window drawn, the software's version) and
+//                               duration: a video of the same key is not drawn again
 #pragma once
 
 #include <filesystem>
