@@ -5,6 +5,28 @@ function(buoysim_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# A pytest file that loads a report in headless Chromium (tests/report/report_browser_check.py)
+# as the ctest entry NAME, with ENVIRONMENT ("VAR=value;..."), run from the project root; its
+# screenshots go where the environment says. Reported as skipped in the sanitizer and fuzz
+# builds, which build only their own suites. Debian's python3, whose python3-pytest the
+# packages install, as the top level chooses it.
+function(buoysim_add_browser_test name file environment)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter)
+  if(BUOYSIM_SANITIZE OR BUOYSIM_FUZZ)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "skipped: not in a sanitizer or fuzz build")
+    set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+  elseif(Python3_Interpreter_FOUND)
+    add_test(NAME ${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/${file} -q -p no:cacheprovider
+                     --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_${name}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${environment}" TIMEOUT 300)
+  endif()
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(io)

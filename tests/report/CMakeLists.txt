@@ -26,21 +26,5 @@ target_link_libraries(sample_report PRIVATE buoysim_sample_report nlohmann_json:
 # The report in a real browser: headless Chromium, driven over its DevTools pipe by
 # report_browser_check.py, loads the sample report from disk (and hand-made reports that each
 # break one assertion); the screenshot stays in artefacts/.
-# Debian's python3, whose python3-pytest the packages install, as the top level chooses it.
-if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
-endif()
-find_package(Python3 COMPONENTS Interpreter)
-if(BUOYSIM_SANITIZE OR BUOYSIM_FUZZ)
-  # The sanitizer job builds only its own suites, not sample_report: reported as skipped.
-  add_test(NAME report.browser COMMAND ${CMAKE_COMMAND} -E echo "skipped: not in a sanitizer or fuzz build")
-  set_tests_properties(report.browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
-elseif(Python3_Interpreter_FOUND)
-  add_test(NAME report.browser
-           COMMAND ${Python3_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/test_report_browser.py -q
-                   -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_browser
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(report.browser PROPERTIES
-                       ENVIRONMENT "BUOYSIM_SAMPLE_REPORT=$<TARGET_FILE:sample_report>;BUOYSIM_REPORT_ARTEFACTS=${CMAKE_CURRENT_BINARY_DIR}/artefacts"
-                       TIMEOUT 300)
-endif()
+buoysim_add_browser_test(report.browser test_report_browser.py
+  "BUOYSIM_SAMPLE_REPORT=$<TARGET_FILE:sample_report>;BUOYSIM_REPORT_ARTEFACTS=${CMAKE_CURRENT_BINARY_DIR}/artefacts")
