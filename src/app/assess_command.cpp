@@ -1,0 +1,159 @@
+// `buoysim assess FILE.assess.yaml [-o DIR] [--threads K] [--set key=value] [--pdf] [--force]`:
+// every condition and design storm x seed run on all cores with one progress bar, each
+// finished run kept in DIR/assessment_cache/ (Ctrl-C, then the same command resumes), then the
+// checks, and report.html (verdicts first), assessment.json (and report.pdf) written.
+// `--shard i/N` runs a slice of the runs into its folder's cache only; `--merge DIR...` gathers
+// the shards' caches into the output folder and writes the report from them.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "app/scene_options.hpp"
+#include "console/progress_bar.hpp"
+#include "io/atomic_file.hpp"
+#include "report/pdf_printer.hpp"
+#include "report/report_document.hpp"
+#include "study/assessment/assessment_file.hpp"
+#include "study/assessment/assessment_report.hpp"
+#include "study/assessment/assessment_runs.hpp"
+#include "study/assessment/assessment_verdicts.hpp"
+#include "study/assessment/assessment_video.hpp"
+#include "study/output_folder.hpp"
+#include "study/sweep_runner.hpp"
+
+namespace buoysim::app {
+
+namespace {
+
+struct AssessOptions {
+  std::string path;
+  std::vector<std::string> overrides;
+  std::string outputDir;
+  unsigned threads = 0;
+  std::string shard = "1/1";
+  std::vector<std::string> mergeDirs;
+  bool pdf = false;
+  bool noVideo = false;
+  bool force = false;
+};
+
+constexpr std::string_view kReportName = "report.html";
+constexpr std::string_view kPdfName = "report.pdf";
+constexpr std::string_view kVerdictsName = "assessment.json";
+
+int runAssess(const AssessOptions& options) {
+  const study::Shard shard = study::parseShard(options.shard);
+  const study::Assessment assessment = study::loadAssessment(options.path, options.overrides);
+  const std::filesystem::path outputDir = options.outputDir.empty() ? std::filesystem::path("output") / assessment.name
+                                                                    : std::filesystem::path(options.outputDir);
+  const std::array<std::string_view, 4> outputs{kReportName, kPdfName, kVerdictsName, "video"};
+  study::claimOutputDir(outputDir, options.force, outputs);
+  if (!options.mergeDirs.empty()) {
+    study::mergeAssessmentShards({options.mergeDirs.begin(), options.mergeDirs.end()}, outputDir);
+    const std::vector<std::string> missing = study::uncachedRuns(assessment, outputDir);
+    if (!missing.empty()) {
+      fmt::print(stderr, "buoysim: error: {} of {} runs are in none of the merged folders (the first: {}); run their "
+                         "shards first\n",
+                 missing.size(), assessment.runs.size(), missing.front());
+      return kExitRuntimeFailure;
+    }
+  }
+  installInterruptHandlers();
+  console::ProgressBar progress;
+  const auto started = std::chrono::steady_clock::now();
+  const study::AssessmentRuns runs =
+      study::runAssessment(assessment, outputDir, options.threads, signalRunControl(&progress), shard);
+  const double runs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::filesystem::path cache = outputDir / study::kAssessmentCacheFolder;
+  if (runs.fromCache > 0)
+    fmt::print(stderr, "buoysim: note: {} of {} runs read back from {}\n", runs.fromCache, assessment.runs.size(),
+               cache.string());
+  std::size_t unfinished = 0;
+  std::size_t shardRuns = 0;
+  for (std::size_t r = 0; r < runs.runs.size(); ++r) {
+    if (!runs.inShard[r]) continue;
+    ++shardRuns;
+    if (runs.runs[r].status == RunStatus::Completed) continue;
+    ++unfinished;
+    if (runs.runs[r].status == RunStatus::Failed)
+      fmt::print(stderr, "{}: failed: {}\n", assessment.runs[r].id, runs.runs[r].failure);
+  }
+  if (interruptRequested() || runs.interrupted) {
+    fmt::print(stderr, "buoysim: assessment '{}' stopped with {} of {} runs finished; {} keeps them: the same command "
+                       "resumes\n",
+               assessment.name, shardRuns - unfinished, shardRuns, cache.string());
+    return interruptRequested() ? interruptExitCode() : kExitRuntimeFailure;
+  }
+  if (unfinished > 0) {
+    fmt::print(stderr, "buoysim: error: {} of {} runs failed: no verdicts without them\n", unfinished, shardRuns);
+    return kExitRuntimeFailure;
+  }
+  if (shard.count > 1) {
+    fmt::print("assessment '{}', shard {}: {} of {} runs ({} from the cache) in {:.1f} s, kept in {}; merge the "
+               "shards' folders with --merge for the report\n",
+               assessment.name, options.shard, shardRuns, assessment.runs.size(), runs.fromCache, runs_s, cache.string());
+    return kExitOk;
+  }
+  std::optional<study::AssessmentVideo> video;
+  if (!options.noVideo) {
+    video = study::renderDesignStormVideo(assessment, runs, outputDir / "video", signalRunControl(&progress));
+    if (interruptRequested()) return interruptExitCode();
+  }
+  const auto reportStarted = std::chrono::steady_clock::now();
+  const std::vector<study::AssessmentCheck> checks = study::assessmentChecks(assessment, runs);
+  writeReport(study::assessmentReport(assessment, runs, checks, outputDir / "figures", video), outputDir / kReportName);
+  writeFileAtomically(outputDir / kVerdictsName, study::assessmentJson(assessment, checks).dump(2) + "\n");
+  if (options.pdf) printHtmlToPdf(outputDir / kReportName, outputDir / kPdfName);
+  const double report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStarted).count();
+  std::size_t failed = 0;
+  for (const study::AssessmentCheck& check : checks) {
+    failed += check.governing.verdict.pass ? 0 : 1;
+    fmt::print("  {:<34} {}  {}\n", check.title, check.governing.verdict.pass ? "pass" : "FAIL", check.criterion);
+  }
+  fmt::print("assessment '{}': {} of {} checks pass; {} runs ({} from the cache) in {:.1f} s, report in {:.2f} s\n"
+             "wrote {}\nwrote {}\n",
+             assessment.name, checks.size() - failed, checks.size(), assessment.runs.size(), runs.fromCache, runs_s,
+             report_s, (outputDir / kReportName).string(), (outputDir / kVerdictsName).string());
+  if (options.pdf) fmt::print("wrote {}\n", (outputDir / kPdfName).string());
+  return kExitOk;
+}
+
+}  // namespace
+
+void addAssessCommand(CLI::App& app, int& exitCode) {
+  auto options = std::make_shared<AssessOptions>();
+  CLI::App* command = app.add_subcommand(
+      "assess", "Assess a mooring (an assessment file): its checks over the site's conditions and design storms, in "
+                "parallel and resumable, into report.html and assessment.json");
+  command->add_option("assessment", options->path, "Assessment file (YAML), e.g. scenes/harbour_entrance.assess.yaml")
+      ->required();
+  command->add_option("-o,--output", options->outputDir, "Output folder (default: output/<assessment name>)");
+  command->add_option("--set", options->overrides,
+                      "Override a parameter of the assessment's scene, e.g. --set simulation.duration_s=300 "
+                      "(repeatable)");
+  command->add_option("--threads", options->threads, "Runs at once (default: all cores)")->check(CLI::PositiveNumber);
+  command->add_option("--shard", options->shard,
+                      "Run only slice i of N (1-based: runs with index = i-1 mod N) into the folder's cache, no report");
+  command->add_option("--merge", options->mergeDirs,
+                      "Merge the caches of the shards' folders into the output folder, then write the report")
+      ->expected(1, -1);
+  command->add_flag("--pdf", options->pdf, "Also print report.pdf with headless Chromium");
+  command->add_flag("--no-video", options->noVideo,
+                    "Embed no video of the design storm (by default its seed of the largest tension is drawn)");
+  addForceOption(*command, options->force);
+  command->callback([options, &exitCode] {
+    try {
+      (void)study::parseShard(options->shard);
+    } catch (const std::invalid_argument& error) {
+      throw CLI::ValidationError(error.what());
+    }
+    if (!options->mergeDirs.empty() && options->shard != "1/1")
+      throw CLI::ValidationError("assess", "give either --shard i/N or --merge DIR..., not both");
+    exitCode = runAssess(*options);
+  });
+}
+
+}  // namespace buoysim::app
