@@ -66,7 +66,7 @@ class ParameterWalk {
       describe(member, [&](std::string_view childName, const auto& child, Need need = kOptional) {
         const std::string childPath = childKey(path, childName);
         if (need.kind == Need::NotUsed) return;
-        if (need.kind == Need::NoDefault && !origins_.contains(childPath)) return;  // a placeholder, not given
+        if (need.kind == Need::NoDefault && !origins_.contains(childPath)) return;  // not given: unread
         if constexpr (OptionalMember<decltype(child)>) {
           if (child) visit(*child, childPath, childName);  // a key not given has no row
         } else {

@@ -258,9 +258,9 @@ struct SegmentDef {
   double mass_per_length_kg_m = 0.60;   // in air
   double specific_gravity = 0.89;       // sigma_sw, relative to seawater (< 1 floats)
   // B_s, the minimum breaking load (MBL). Synthetic: its default sets the rope's stiffness
-  // (eq. 4-10). Chain and wire: no default (their stiffness is EA); the value here is only a
-  // placeholder unless the scene gives it, which the scene's origins record (the assessment's
-  // checks that need it say so at the segment when it is missing).
+  // (eq. 4-10). Chain and wire: no default (their stiffness is EA); the value here is unread
+  // unless the scene gives it, which the scene's origins record (the assessment's checks that
+  // need it say so at the segment when it is missing).
   double breaking_strength_N = 1.0e5;
   std::optional<double> proof_load_N;   // the proof load of the component, when given (> 0)
   std::optional<TnCurveDef> tn_curve;   // the fatigue curve, when given

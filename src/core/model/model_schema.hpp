@@ -22,7 +22,7 @@ struct Need {
     Optional,  // the def's default applies when the key is absent
     Required,  // the key must be written
     NotUsed,   // meaningless for this record (EA of a synthetic rope): writing it is an error
-    NoDefault  // may be written; when it is not, the def's value is a placeholder, not a default
+    NoDefault  // may be written; when it is not, the def's value is unread, not a default
                // (a chain's breaking strength): `check` lists it only when given
   };
   Kind kind = Optional;

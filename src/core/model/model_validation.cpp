@@ -180,7 +180,7 @@ bool validateSegment(const SegmentDef& segment, IssueList& issues) {
       issues.add(fieldRef(segment.axial_stiffness_N),
                  "a chain or wire segment needs an axial stiffness EA > 0, found " +
                      number(segment.axial_stiffness_N));
-    issues.positive(segment.breaking_strength_N);  // when given; its placeholder passes
+    issues.positive(segment.breaking_strength_N);  // when given; the unread value passes
   }
   if (segment.proof_load_N) issues.positive(*segment.proof_load_N);
   if (segment.tn_curve && segment.tn_curve->standard.empty()) {  // a named curve is checked by its name
