@@ -10,6 +10,7 @@ add_library(buoysim_render STATIC
   gl_context.cpp
   gpu_mesh.cpp
   hud_overlay.cpp
+  hull_at_sea.cpp
   lagrangian_surface.cpp
   lantern_halo.cpp
   overlay_batch.cpp
