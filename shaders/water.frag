@@ -14,6 +14,7 @@ in float whitecap;
 in vec2 seabedXz;
 in vec3 seabedLit;
 in vec3 veil;
+in float eyeUnderSea;
 out vec4 fragColour;
 void main() {
   vec3 p = worldPosition;
@@ -27,8 +28,9 @@ void main() {
   float variance = swellVariance + max(rippleRange * ripples.w - dot(windSlope, windSlope), 0.0);
   vec3 n = normalize(vec3(-slope.x, 1.0, -slope.y));
   vec3 ray = viewRay(p);
-  if (orthographic == 0 && eyePosition_m.y < p.y) {
-    // Seen from below: the bright underside of the surface through the water.
+  if (eyeUnderSea > 0.5) {
+    // The eye under the sea: the bright underside of the surface through the water. (A crest
+    // standing higher than an eye in the air is its face towards the eye, lit as any water.)
     fragColour = vec4(waterPath(1.8 * kWaterBody + 0.3 * kSkyHorizon, length(p - eyePosition_m)), 1.0);
     return;
   }

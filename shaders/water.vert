@@ -24,6 +24,7 @@ out float whitecap;        // the whitecaps' cover at the pixel's scale
 out vec2 seabedXz;         // where the view ray meets the seabed
 out vec3 seabedLit;        // seabedLight there, hill-shaded and attenuated along the ray
 out vec3 veil;             // the water's own glow along the ray, hill-shaded
+out float eyeUnderSea;     // 1: the eye is below the drawn sea above it (the same at every vertex)
 void main() {
   vec2 xz = meshOrigin + vertex.xy;
   vec2 uv = patchUv(xz);
@@ -44,6 +45,7 @@ void main() {
   float shading = hillShading(surfaceNormal(vec3(0.0, swellSlope)));
   seabedLit = seabedLight(seabedXz) * transmitted * shading;
   veil = kWaterBody * (1.0 - transmitted) * shading;
+  eyeUnderSea = orthographic == 0 && eyePosition_m.y < meshY(eyePosition_m.xz) ? 1.0 : 0.0;
   worldPosition = p;
   gl_Position = clipFromWorld * vec4(p, 1.0);
 }

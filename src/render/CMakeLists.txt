@@ -11,6 +11,8 @@ add_library(buoysim_render STATIC
   gpu_mesh.cpp
   hud_overlay.cpp
   hull_at_sea.cpp
+  skyline_band.cpp
+  skyline_smoothing.cpp
   lagrangian_surface.cpp
   lantern_halo.cpp
   overlay_batch.cpp

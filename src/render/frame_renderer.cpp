@@ -20,6 +20,7 @@
 #include "render/procedural_textures.hpp"
 #include "render/shader_locator.hpp"
 #include "render/shader_program.hpp"
+#include "render/skyline_smoothing.hpp"
 #include "render/spar_mesh.hpp"
 #include "render/streamed_texture.hpp"
 #include "render/surface_patch.hpp"
@@ -185,6 +186,7 @@ struct FrameRenderer::Gpu {
         upscale(shaderDirectory, "upscale.vert", "upscale.frag"),
         target(evenPixels(settings.width_px), evenPixels(settings.height_px),
                std::min(settings.msaa, context.maxSamples()), kBackgroundScale),
+        skylineSmoothing(shaderDirectory),
         skyMesh(sizeof(SkyVertex), {{2, offsetof(SkyVertex, ndc)}, {3, offsetof(SkyVertex, direction)}}),
         screenQuad(2 * sizeof(float), {{2, 0}}),
         seaMesh(sizeof(WaterVertex), {{3, 0}}),
@@ -349,6 +351,7 @@ struct FrameRenderer::Gpu {
   // hide part of the system (the work of each is left out of the others: shader_program.hpp).
   ShaderProgram sky, water, foamingWater, section, object, hiddenObject, overlay, halo, upscale;
   RenderTarget target;
+  SkylineSmoothing skylineSmoothing;
   GpuMesh skyMesh, screenQuad, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh, marksMesh, haloMesh;
   OverlayBatch overlayBatch;
   HudOverlay hud;
@@ -524,13 +527,18 @@ void FrameRenderer::draw(const Frame& frame) {
   const PixelBox regions[] = {
       coveredPixels({&g.system.solids, &g.system.rope, &g.system.glowing, &g.marks, &g.haloData}, view, width, height),
       coveredPixels({&g.surfaceLine}, view, width, height)};
-  // The background, scaled up into the picture.
+  // The background, scaled up into the picture; where the sea's outline stands against the
+  // sky, from its copy with the edges smoothed (skyline_band.hpp).
+  smoothedRows_ = skylineRows(view, g.patch, 4.0f / static_cast<float>(g.target.backgroundHeight()));
+  const NdcRows& skyline = smoothedRows_;
+  if (!skyline.empty()) g.skylineSmoothing.smooth(g.target, skyline, kBackgroundUnit);
   g.target.bindPicture();
   g.upscale.use();
   g.upscale.set("background", kBackgroundUnit);
   glActiveTexture(GL_TEXTURE0 + kBackgroundUnit);
   glBindTexture(GL_TEXTURE_2D, g.target.backgroundTexture());
   g.screenQuad.draw();
+  if (!skyline.empty()) g.skylineSmoothing.drawRows(g.target, skyline, kBackgroundUnit);
   g.target.beginForeground(regions);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

@@ -18,6 +18,7 @@
 #include "render/frame_painter.hpp"
 #include "render/hud_overlay.hpp"
 #include "render/render_settings.hpp"
+#include "render/skyline_band.hpp"
 #include "render/surface_field.hpp"
 #include "render/system_bounds.hpp"
 #include "video/rgba_image.hpp"
@@ -68,6 +69,9 @@ class FrameRenderer final : public FramePainter {
   // a spar's axis meets the sea.
   Eigen::Vector3f followTarget(const Frame& frame) const;
   const PixelRect& colourBar() const;
+  // The picture's rows whose background the last draw smoothed, where the sea's outline can
+  // stand against the sky (skyline_band.hpp); empty: none.
+  const NdcRows& smoothedRows() const { return smoothedRows_; }
 
  private:
   struct Gpu;  // context, programs, meshes: everything that needs GL headers
@@ -77,6 +81,7 @@ class FrameRenderer final : public FramePainter {
   SurfaceField surface_;
   SystemBounds bounds_;
   std::optional<WatchCircle> watchCircle_;
+  NdcRows smoothedRows_;
   bool fairleadTop_ = false;
   bool follows_ = false;  // the follow preset: its eye rides the waves with the buoy
   std::unique_ptr<Gpu> gpu_;

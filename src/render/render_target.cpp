@@ -24,6 +24,19 @@ GLuint makeRenderbuffer(GLenum format, int samples, int width, int height) {
   return renderbuffer;
 }
 
+// A colour texture read bilinearly, clamped at its edges.
+GLuint makeColourTexture(int width, int height) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return texture;
+}
+
 void checkComplete(const char* which) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -64,26 +77,26 @@ RenderTarget::RenderTarget(int width_px, int height_px, int samples, double back
   }
   glGenFramebuffers(1, &backgroundFramebuffer_);
   glBindFramebuffer(GL_FRAMEBUFFER, backgroundFramebuffer_);
-  glGenTextures(1, &backgroundColour_);
-  glBindTexture(GL_TEXTURE_2D, backgroundColour_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, backgroundWidth_, backgroundHeight_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  backgroundColour_ = makeColourTexture(backgroundWidth_, backgroundHeight_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, backgroundColour_, 0);
   backgroundDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, 1, backgroundWidth_, backgroundHeight_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, backgroundDepth_);
   checkComplete("background");
+  glGenFramebuffers(1, &smoothedFramebuffer_);
+  glBindFramebuffer(GL_FRAMEBUFFER, smoothedFramebuffer_);
+  smoothedColour_ = makeColourTexture(backgroundWidth_, backgroundHeight_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, smoothedColour_, 0);
+  checkComplete("smoothed background");
   throwOnGlError("render target creation");
 }
 
 RenderTarget::~RenderTarget() {
-  const GLuint framebuffers[] = {drawFramebuffer_, resolveFramebuffer_, backgroundFramebuffer_};
+  const GLuint framebuffers[] = {drawFramebuffer_, resolveFramebuffer_, backgroundFramebuffer_, smoothedFramebuffer_};
   const GLuint renderbuffers[] = {drawColour_, drawDepth_, resolveColour_, backgroundDepth_};
-  glDeleteFramebuffers(3, framebuffers);
+  const GLuint textures[] = {backgroundColour_, smoothedColour_};
+  glDeleteFramebuffers(4, framebuffers);
   glDeleteRenderbuffers(4, renderbuffers);
-  glDeleteTextures(1, &backgroundColour_);
+  glDeleteTextures(2, textures);
 }
 
 void RenderTarget::bindForBackground() const {
@@ -91,6 +104,11 @@ void RenderTarget::bindForBackground() const {
   glViewport(0, 0, backgroundWidth_, backgroundHeight_);
   glDepthMask(GL_TRUE);
   glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+void RenderTarget::bindForSmoothing() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, smoothedFramebuffer_);
+  glViewport(0, 0, backgroundWidth_, backgroundHeight_);
 }
 
 void RenderTarget::bindPicture() const {

@@ -2,7 +2,8 @@
 // multisampled when asked, resolved into a single-sample one and read back to the CPU.
 // The full-screen background (sky and sea: smooth, nearly edge-free, and per-fragment
 // optics that llvmpipe pays dearly for) is drawn into a texture of a fraction of the size,
-// which the caller draws scaled up into the picture (a textured quad: llvmpipe's scaled
+// its few edges (the horizon, crests against the sky) smoothed into a second one, which the
+// caller draws scaled up into the picture (a textured quad: llvmpipe's scaled
 // glBlitFramebuffer costs several times as much); only the regions holding foreground
 // objects are then copied into the multisampled buffer, drawn anti-aliased and resolved back: on
 // llvmpipe multisampled work (fragments, copies, resolve) costs several times the
@@ -38,8 +39,13 @@ class RenderTarget {
   // Binds the small background picture (with its viewport) and clears its depth: the sea's
   // relief hides itself (its crests the water behind them).
   void bindForBackground() const;
-  // The background picture, to draw scaled up into the picture (bound by bindPicture).
+  // The background picture as drawn.
   GLuint backgroundTexture() const { return backgroundColour_; }
+  // Binds (with the background's viewport) the background picture with its edges smoothed
+  // (smooth_edges.frag draws it from backgroundTexture), to draw scaled up into the picture
+  // (bound by bindPicture).
+  void bindForSmoothing() const;
+  GLuint smoothedBackgroundTexture() const { return smoothedColour_; }
   // Binds the full-size single-sampled picture.
   void bindPicture() const;
   // Copies the picture's `regions` into the multisampled buffer, clears their depth and
@@ -70,6 +76,8 @@ class RenderTarget {
   GLuint backgroundFramebuffer_ = 0;
   GLuint backgroundColour_ = 0;  // a texture
   GLuint backgroundDepth_ = 0;
+  GLuint smoothedFramebuffer_ = 0;
+  GLuint smoothedColour_ = 0;  // a texture
   RgbaImage bottomUp_;  // glReadPixels' row order
 };
 

@@ -9,6 +9,7 @@ buoysim_add_test(test_render
   test_lagrangian_surface.cpp
   test_sea_relief.cpp
   test_shader_errors.cpp
+  test_skyline_smoothing.cpp
   test_spar_render.cpp
   test_system_bounds.cpp
   test_water_mesh.cpp

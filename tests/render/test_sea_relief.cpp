@@ -69,13 +69,14 @@ double horizonRow(const CameraView& view, int height) { return 0.5 * (1.0 - view
 struct ReliefPair {
   RgbaImage relief, flat;
   CameraView view;
+  NdcRows smoothed;  // the relief picture's
   std::string pictures;
 };
 ReliefPair withAndWithoutRelief(const Model& model, RenderSettings picture, const Frame& frame, const std::string& name) {
   FrameRenderer relief(model, picture, "test", frame);
   picture.seaRelief = false;
   FrameRenderer flat(model, picture, "test", frame);
-  ReliefPair pair{relief.render(frame), flat.render(frame), relief.viewOf(frame), ""};
+  ReliefPair pair{relief.render(frame), flat.render(frame), relief.viewOf(frame), relief.smoothedRows(), ""};
   pair.pictures = test::savedForInspection(pair.relief, name + "_relief") + " and " +
                   test::savedForInspection(pair.flat, name + "_flat");
   return pair;
@@ -96,10 +97,10 @@ TEST(SeaRelief, CrestsRiseAboveTheMeanSurfacesHorizon) {
   ASSERT_GT(horizon, 40.0);
   ASSERT_LT(horizon, h - 40.0);
   const auto [buoy0, buoy1] = buoyColumns(model, frame, view, w, h);
-  // Sea above the horizon: a pixel 4 to 12 rows above it much darker than the sky there in
-  // the flat picture.
+  // Sea above the horizon: a pixel 3 to 12 rows above it (beyond the horizon's own blend)
+  // much darker than the sky there in the flat picture.
   const auto seaAbove = [&](const RgbaImage& image, int x) {
-    for (double row = horizon - 12.0; row <= horizon - 4.0; row += 1.0) {
+    for (double row = horizon - 12.0; row <= horizon - 3.0; row += 1.0) {
       if (pixelAt(image, x, row).luminance() < pixelAt(flatImage, x, row).luminance() - 30.0) return true;
     }
     return false;
@@ -120,6 +121,57 @@ TEST(SeaRelief, CrestsRiseAboveTheMeanSurfacesHorizon) {
   EXPECT_GT(crestColumns, columns / 10) << crestColumns << " of " << columns << " in " << pictures;
   EXPECT_EQ(flatCrestColumns, 0) << pictures;
   EXPECT_GT(bandDifference / bandPixels, 20.0) << "the band below the horizon, in " << pictures;
+}
+
+// The low camera's storm again. Every crest that stands above the mean surface's horizon
+// lies within the rows whose background is smoothed (its outline against the sky would
+// otherwise step in whole background pixels), which reach from under the horizon to no
+// more than a few rows above the highest crest; crests that stand higher than the eye are
+// lit as the sea in front of them is (their faces towards the eye, seen from the air), not
+// coloured as the surface's underside seen from under water. An eye high above the sea
+// smooths no rows.
+TEST(SeaRelief, CrestsAboveTheHorizonAreSmoothedAndLitAsTheSeaBelowThem) {
+  const Model model(test::stormModelDef());
+  const Frame frame = test::syntheticFrame(model, lowestTroughAtTheBuoy(model, 100.0, 200.0));
+  const ReliefPair pair = withAndWithoutRelief(model, followPicture(1280, 720, 1.0, 40.0), frame, "skyline");
+  const int w = pair.relief.width, h = pair.relief.height;
+  const double horizon = horizonRow(pair.view, h);
+  const auto [buoy0, buoy1] = buoyColumns(model, frame, pair.view, w, h);
+  double highestCrest = horizon;
+  Eigen::Vector3d crestColour = Eigen::Vector3d::Zero(), seaColour = Eigen::Vector3d::Zero();
+  int crestPixels = 0, seaPixels = 0;
+  const auto colour = [](const Rgb& c) { return Eigen::Vector3d(c.r, c.g, c.b); };
+  for (int x = 4; x < static_cast<int>(0.85 * w); ++x) {
+    if (x >= buoy0 && x <= buoy1) continue;
+    for (double row = 2.0; row < horizon - 3.0; row += 1.0) {
+      if (pixelAt(pair.relief, x, row).luminance() < pixelAt(pair.flat, x, row).luminance() - 30.0) {
+        highestCrest = std::min(highestCrest, row);
+        // Wholly inside the crest (not on its outline): the pixel above is crest too.
+        if (pixelAt(pair.relief, x, row - 1.0).luminance() < pixelAt(pair.flat, x, row - 1.0).luminance() - 30.0) {
+          crestColour += colour(pixelAt(pair.relief, x, row));
+          ++crestPixels;
+        }
+      }
+    }
+    for (double row = horizon + 2.0; row < horizon + 6.0; row += 1.0) {
+      seaColour += colour(pixelAt(pair.relief, x, row));
+      ++seaPixels;
+    }
+  }
+  ASSERT_LT(highestCrest, horizon - 3.0) << pair.pictures;
+  ASSERT_GT(crestPixels, 100) << crestPixels << " in " << pair.pictures;
+  ASSERT_FALSE(pair.smoothed.empty()) << pair.pictures;
+  const double bandTop = 0.5 * (1.0 - pair.smoothed.top) * h, bandBottom = 0.5 * (1.0 - pair.smoothed.bottom) * h;
+  EXPECT_LE(bandTop, highestCrest) << pair.pictures;
+  EXPECT_GE(bandTop, highestCrest - 16.0) << pair.pictures;  // its margin: 2 background rows, 5 pixels
+  EXPECT_GT(bandBottom, horizon) << pair.pictures;
+  const double difference = (crestColour / crestPixels - seaColour / seaPixels).norm();
+  EXPECT_LT(difference, 20.0) << "crests " << (crestColour / crestPixels).transpose() << ", sea "
+                              << (seaColour / seaPixels).transpose() << " in " << pair.pictures;
+
+  FrameRenderer high(model, followPicture(320, 180, 30.0, 40.0), "test", frame);
+  high.render(frame);
+  EXPECT_TRUE(high.smoothedRows().empty());
 }
 
 // The hull's waterline in the picture, where its yellow gives way down the hull's face
