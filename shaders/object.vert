@@ -14,7 +14,8 @@
 // frame_renderer.cpp), the ray from the vertex to the eye samples the sea's mesh on its
 // way: a vertex behind a crest is hidden (object.frag discards the part of a triangle
 // nearer its hidden vertices: the hull is cut into rows for it), and a submerged one is
-// seen through the water the ray passes, to where it leaves the water, with the foam there. Per vertex, not per fragment: the system has some thousand vertices and llvmpipe
+// seen through the water the ray passes, to where it leaves the water, with the foam there.
+// Per vertex, not per fragment: the system has some thousand vertices and llvmpipe
 // would pay for the samples at every one of tens of thousands of fragments.
 #include "common.glsl"
 #include "foam.glsl"
@@ -34,7 +35,7 @@ out vec3 waterAdded;
 
 #ifdef CREST_MARCH
 const int kMarchSteps = 48;
-const float kThroughCrest_m = 1.0;
+const float kThroughCrest = 2.0, kThroughCrest_m = 1.0;
 
 // Along the ray from p towards the eye, between the lowest trough and the highest crest
 // (below, all is water; above, none): the distance at which it last leaves the water (0 for
@@ -98,10 +99,14 @@ void main() {
     } else {
       path_m = max(depthBelow / max(-ray.y, 1e-3), 0.0);
 #ifdef CREST_MARCH
-      // Hidden too: a submerged vertex whose ray stays in the water through a crest in front
-      // (leaves it metres beyond its own water column): the crest's face is what shows.
+      // Hidden too: a submerged vertex whose ray is mostly in a crest's water, not its own
+      // (it leaves the water more than twice as far as through the water column above the
+      // vertex, and a metre more): the crest's face is what shows, as over the dry hull
+      // behind the same crest. Deeper down (a spar's tail seen from a low eye), the ray's
+      // path is mostly the water above the vertex, however the waves in front lengthen it:
+      // clear water (kWaterExtinction) shows it through them, dimmed and blued.
       float marched_m = orthographic == 0 ? waterLeftAt(p, path_m) : path_m;
-      hidden = marched_m < 0.0 || marched_m > path_m + kThroughCrest_m ? 1.0 : 0.0;
+      hidden = marched_m < 0.0 || marched_m > kThroughCrest * path_m + kThroughCrest_m ? 1.0 : 0.0;
       path_m = max(marched_m, 0.0);
 #endif
       crossing = p - path_m * ray;

@@ -368,5 +368,57 @@ TEST(SparRender, TheDrawnSeaMeetsTheFloatWhereTheSimulationSays) {
                                    largest_m, saved);
 }
 
+// A spar heeled in a storm, seen from a low follow camera: its submerged tail shows along
+// its whole length, unlike the water either side of it (at 80 % of the points along it at
+// least: the old rule showed 41 % at the worst time), at every time of a minute of
+// waves (crests in front lengthen the rays' paths through the water; only a ray that mostly
+// passes through a crest's water, not the tail's own, is hidden, as the dry hull behind that
+// crest is).
+TEST(SparRender, TheSubmergedTailShowsAlongItsLengthFromALowCamera) {
+  ModelDef def = sparModelDef("F");
+  def.waves = test::stormModelDef().waves;
+  const Model model(def);
+  const Frame reference = sparFrame(model, 0.0, 0.0, 0.0, 0.0, 0.0);
+  RenderSettings picture = test::testPicture(640, 360, 4, ViewPreset::Follow);
+  picture.camera.elevation_deg = 8.0;
+  picture.camera.distance_m = 18.0;
+  picture.camera.fov_deg = 40.0;
+  picture.camera.azimuth_deg = -60.0;
+  FrameRenderer renderer(model, picture, "test", reference);
+  constexpr double kTailLength_m = 4.0;
+  constexpr float kTailRadius_m = 0.175f;
+  double leastShown = 1.0, leastAt_s = 0.0;
+  std::string leastPicture;
+  for (double t_s = 100.0; t_s < 160.0; t_s += 4.0) {
+    const Frame frame = sparFrame(model, t_s, 6.0, 8.0, 0.0, tiltOf(6.0, 8.0));
+    const RgbaImage& image = renderer.render(frame);
+    const CameraView view = renderer.viewOf(frame);
+    const Frame::Spar& spar = *frame.spar;
+    const Vec3 keel(spar.keel_m[0], spar.keel_m[1], spar.keel_m[2]), axis(spar.axis[0], spar.axis[1], spar.axis[2]);
+    int samples = 0, shown = 0;
+    // From half a metre above the keel (clear of the chain leaving it) to under the float.
+    for (double s_m = 0.5; s_m <= kTailLength_m - 0.3; s_m += 0.1) {
+      const Eigen::Vector3f onAxis = worldPoint(keel + s_m * axis);
+      if (onAxis.y() > model.ocean.elevation_m(onAxis.x(), onAxis.z(), t_s) - 0.3) continue;  // submerged only
+      const Eigen::Vector2f at = view.toPixel(onAxis, image.width, image.height);
+      const Eigen::Vector2f along = (view.toPixel(worldPoint(keel + (s_m + 0.1) * axis), image.width, image.height) - at).normalized();
+      const float radius_px = kTailRadius_m / view.metresPerPixel(onAxis, image.height);
+      const Eigen::Vector2f beside = Eigen::Vector2f(-along.y(), along.x()) * std::max(4.0f * radius_px, 5.0f);
+      const Rgb tail = pixelAt(image, at.x(), at.y());
+      const Rgb left = pixelAt(image, at.x() - beside.x(), at.y() - beside.y());
+      const Rgb right = pixelAt(image, at.x() + beside.x(), at.y() + beside.y());
+      ++samples;
+      if (std::min(test::distance(tail, left), test::distance(tail, right)) > 12.0) ++shown;
+    }
+    ASSERT_GT(samples, 20) << "at t = " << t_s;
+    const double share = static_cast<double>(shown) / samples;
+    if (share < leastShown) {
+      leastShown = share, leastAt_s = t_s;
+      leastPicture = test::savedForInspection(image, "spar_tail");
+    }
+  }
+  EXPECT_GT(leastShown, 0.8) << "at t = " << leastAt_s << " s, in " << leastPicture;
+}
+
 }  // namespace
 }  // namespace buoysim
