@@ -42,7 +42,10 @@ float foamShown(vec2 xz, float c, float footprint_m) {
 #ifdef WHITECAPS
   // Streaks: the pattern drawn out kFoamStreak times along the waves' heading.
   vec2 streaked = vec2(dot(xz, foamAlong) / kFoamStreak, dot(xz, vec2(-foamAlong.y, foamAlong.x))) / foamTile_m;
-  float threshold = texture(foamPattern, streaked).r;
+  // The thresholds start above the soft edge's reach (0.1), so that water without cover
+  // shows none: spread from 0, the pattern's lowest tenth would show as pale blotches
+  // metres wide wherever the sea breaks somewhere in the frame.
+  float threshold = 0.1 + 0.9 * texture(foamPattern, streaked).r;
   float near = smoothstep(threshold - 0.1, threshold + 0.04, c * c) * (0.5 + 0.45 * c);
   foam = mix(near, foam, smoothstep(0.5, 4.0, footprint_m / kFoamFeature_m));
 #endif

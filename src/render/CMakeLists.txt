@@ -16,6 +16,7 @@ add_library(buoysim_render STATIC
   lagrangian_surface.cpp
   lantern_halo.cpp
   overlay_batch.cpp
+  pattern_texture.cpp
   primitive_meshes.cpp
   render_target.cpp
   procedural_textures.cpp

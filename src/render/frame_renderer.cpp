@@ -15,6 +15,7 @@
 #include "render/gpu_mesh.hpp"
 #include "render/hull_at_sea.hpp"
 #include "render/lantern_halo.hpp"
+#include "render/pattern_texture.hpp"
 #include "render/render_error.hpp"
 #include "render/render_target.hpp"
 #include "render/procedural_textures.hpp"
@@ -55,9 +56,6 @@ constexpr double kBackgroundScale = 0.4;
 // sea's reflections soft.
 constexpr float kRippleSlope = 0.06f;
 constexpr float kRippleRange = 0.2f;  // the largest slope the ripple texture holds
-// The sand's and the ripples' mip levels are not blended: it halves the texels fetched, and
-// under the water's veil and the ripples' motion the level changes do not show.
-constexpr GLint kPatternFilter = GL_LINEAR_MIPMAP_NEAREST;
 // A low afternoon sun (15 degrees up) in the south-south-west (-x, -z): the default camera
 // looks from the buoy's side with the sun 20 degrees to the left of its view, so the sun's
 // glitter lies on the sea beyond the system and the buoy is lit from the front left.
@@ -137,21 +135,6 @@ Eigen::Vector2f meanHeading(const SurfaceField& surface) {
   }
   if (sum.norm() == 0.0) return Eigen::Vector2f::UnitX();
   return sum.normalized().cast<float>();
-}
-
-// A grey pattern (size x size bytes) as a tiling, mipmapped texture.
-GLuint patternTexture(const std::vector<std::uint8_t>& texels, int size) {
-  GLuint texture = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, size, size, 0, GL_RED, GL_UNSIGNED_BYTE, texels.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kPatternFilter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  return texture;
 }
 
 // Twice the r.m.s. elevation, 2 sqrt(sum a^2 / 2): H_s / 2 of an irregular sea, 1.4 a of a

@@ -5,6 +5,7 @@ pkg_check_modules(RENDER_TEST_STB REQUIRED IMPORTED_TARGET stb)
 buoysim_add_test(test_render
   test_camera.cpp
   test_colormap.cpp
+  test_foam_law.cpp
   test_frame_renderer.cpp
   test_lagrangian_surface.cpp
   test_sea_relief.cpp
