@@ -1,5 +1,7 @@
 buoysim_add_test(test_scene_loader test_scene_loader.cpp)
 target_link_libraries(test_scene_loader PRIVATE buoysim_scene)
+buoysim_add_test(test_scene_overrides test_scene_overrides.cpp)
+target_link_libraries(test_scene_overrides PRIVATE buoysim_scene)
 buoysim_add_test(test_sea_scene_errors test_sea_scene_errors.cpp)
 target_link_libraries(test_sea_scene_errors PRIVATE buoysim_scene)
 buoysim_add_test(test_top_scene_errors test_top_scene_errors.cpp)

@@ -1,5 +1,6 @@
-// Scene files: every documented error message with its exact line and column, the
-// --set overrides, and the shipped scenes (they load cleanly and round-trip to JSON).
+// Scene files: every documented error message with its exact line and column, and the
+// shipped scenes (they load cleanly and round-trip to JSON). The --set overrides:
+// test_scene_overrides.cpp.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +12,7 @@
 
 #include "scene/scene_loader.hpp"
 #include "scene/suggest.hpp"
+#include "scene_test_dir.hpp"
 
 namespace buoysim {
 namespace {
@@ -18,47 +20,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // Each test writes its scenes into a directory of its own.
-class SceneFiles : public ::testing::Test {
+class SceneFiles : public testing::SceneDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name)
-      if (c == '/') c = '_';
-    dir_ = fs::temp_directory_path() / ("buoysim_scene_test_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& text, const std::string& file = "scene.yaml") const {
-    const std::string path = (dir_ / file).string();
-    std::ofstream(path) << text;
-    return path;
-  }
-
-  fs::path dir_;
+  SceneFiles() : SceneDirectoryTest("buoysim_scene_test_") {}
 };
-
-// What loading says: SceneError's text, or "loaded" when there was no error.
-std::string errorsOf(const std::string& path, const std::vector<std::string>& overrides = {}) {
-  try {
-    loadScene(path, overrides);
-  } catch (const SceneError& error) {
-    return error.what();
-  }
-  return "loaded";
-}
-
-// A valid scene, for the override tests and as a base.
-const char* const kValidScene = R"(name: test
-water: {depth_m: 60}
-line:
-  segments:
-    - {type: synthetic, length_m: 80}
-  clumps:
-    - {at_m: 22, mass_kg: 54}
-)";
 
 // --- One problem per file: the file, the expected message after "<file>:".
 struct BadScene {
@@ -71,7 +36,7 @@ class BadSceneMessage : public SceneFiles, public ::testing::WithParamInterface<
 
 TEST_P(BadSceneMessage, SaysWhatAndWhere) {
   const std::string path = write(GetParam().yaml);
-  EXPECT_EQ(errorsOf(path), path + ":" + GetParam().expected);
+  EXPECT_EQ(testing::loadingSays(path), path + ":" + GetParam().expected);
 }
 
 const BadScene kBadScenes[] = {
@@ -254,7 +219,7 @@ TEST_F(SceneFiles, EveryProblemIsReportedInFileOrder) {
       "  segments:\n"
       "    - {type: synthetic, length_m: -80, diamter: 1}\n"
       "waves: {height_m: abc}\n");
-  EXPECT_EQ(errorsOf(path), path + ":3:13: error: line.elements: expected between 1 and 2000 elements, found 0\n" +
+  EXPECT_EQ(testing::loadingSays(path), path + ":3:13: error: line.elements: expected between 1 and 2000 elements, found 0\n" +
                                 path + ":5:35: error: line.segments[0].length_m: expected a value > 0, found -80\n" +
                                 path + ":5:40: error: unknown key 'diamter' in line.segments[0] (did you mean "
                                        "'diameter_m'?)\n" +
@@ -263,7 +228,7 @@ TEST_F(SceneFiles, EveryProblemIsReportedInFileOrder) {
 
 TEST_F(SceneFiles, FailedValueDoesNotHideUnrelatedChecks) {
   const std::string path = write("name: test\nline:\n  segments:\n    - {type: synthetic, length_m: 50, diameter_m: x}\n");
-  EXPECT_EQ(errorsOf(path), path + ":4:5: error: line.segments: the line is 50 m long (unstretched), shorter than "
+  EXPECT_EQ(testing::loadingSays(path), path + ":4:5: error: line.segments: the line is 50 m long (unstretched), shorter than "
                                    "water.depth_m - buoy.height_m = 60 - 4 = 56 m: the buoy could not reach the surface\n" +
                                 path + ":4:51: error: line.segments[0].diameter_m: expected a number, found 'x'");
 }
@@ -283,136 +248,16 @@ TEST_F(SceneFiles, ErrorsListOneDiagnosticPerProblem) {
 
 TEST_F(SceneFiles, MissingFile) {
   const std::string path = (dir_ / "absent.yaml").string();
-  EXPECT_EQ(errorsOf(path), path + ": error: cannot open the scene file: No such file or directory");
+  EXPECT_EQ(testing::loadingSays(path), path + ": error: cannot open the scene file: No such file or directory");
 }
 
 TEST_F(SceneFiles, DirectoryIsNotAScene) {
-  EXPECT_EQ(errorsOf(dir_.string()), dir_.string() + ": error: this is a directory, not a scene file");
+  EXPECT_EQ(testing::loadingSays(dir_.string()), dir_.string() + ": error: this is a directory, not a scene file");
 }
 
 TEST_F(SceneFiles, EmptyFile) {
   const std::string path = write("# nothing yet\n");
-  EXPECT_EQ(errorsOf(path), path + ": error: the file is empty; a scene needs at least 'name' and 'line'");
-}
-
-// --- --set overrides.
-
-TEST_F(SceneFiles, OverrideChangesALeaf) {
-  const SceneDef scene =
-      loadScene(write(kValidScene), {"waves.height_m=2", "line.segments[0].damping_Ns=500", "name=other"});
-  EXPECT_EQ(scene.model.waves.height_m, 2.0);
-  EXPECT_EQ(scene.model.line.segments[0].damping_Ns, 500.0);
-  EXPECT_EQ(scene.name, "other");
-}
-
-TEST_F(SceneFiles, OverrideReplacesAListAndUpdatesASection) {
-  const SceneDef scene = loadScene(write(kValidScene), {"line.clumps=[]", "waves={type: none, period_s: 8}"});
-  EXPECT_TRUE(scene.model.line.clumps.empty());
-  EXPECT_EQ(scene.model.waves.type, WaveType::None);
-  EXPECT_EQ(scene.model.waves.period_s, 8.0);
-  EXPECT_EQ(scene.model.waves.height_m, WaveDef{}.height_m);  // not named: kept
-}
-
-TEST_F(SceneFiles, OverrideUnknownKey) {
-  EXPECT_EQ(errorsOf(write(kValidScene), {"waves.heigth_m=2"}),
-            "--set waves.heigth_m=2: error: unknown key 'heigth_m' in waves (did you mean 'height_m'?)");
-}
-
-TEST_F(SceneFiles, OverrideBadValue) {
-  EXPECT_EQ(errorsOf(write(kValidScene), {"waves.height_m=1,5"}),
-            "--set waves.height_m=1,5: error: waves.height_m: expected a number, found '1,5' (the decimal "
-            "separator is '.')");
-}
-
-TEST_F(SceneFiles, OverrideIndexOutOfRange) {
-  EXPECT_EQ(errorsOf(write(kValidScene), {"line.segments[1].length_m=5"}),
-            "--set line.segments[1].length_m=5: error: index 1 is out of range: line.segments has 1 entry");
-}
-
-TEST_F(SceneFiles, OverrideMalformed) {
-  const std::string path = write(kValidScene);
-  EXPECT_EQ(errorsOf(path, {"waves.height_m"}),
-            "--set waves.height_m: error: expected key.path=value, e.g. --set waves.height_m=2");
-  EXPECT_EQ(errorsOf(path, {"waves..height_m=2"}),
-            "--set waves..height_m=2: error: malformed key path: expected a key at character 7");
-  EXPECT_EQ(errorsOf(path, {"line.segments.length_m=5"}),
-            "--set line.segments.length_m=5: error: line.segments is a list: choose an entry with [i], e.g. "
-            "line.segments[0]");
-  EXPECT_EQ(errorsOf(path, {"waves.height_m.x=5"}),
-            "--set waves.height_m.x=5: error: waves.height_m is a single value: it has no key 'x'");
-  EXPECT_EQ(errorsOf(path, {"waves.height_m=[1"}),
-            "--set waves.height_m=[1: error: the value is not valid YAML: end of sequence flow not found");
-}
-
-TEST_F(SceneFiles, OverrideWithADuplicateKeyIsRefused) {
-  EXPECT_EQ(errorsOf(write(kValidScene), {"waves={height_m: 1, height_m: 2}"}),
-            "--set waves={height_m: 1, height_m: 2}: error: duplicate key 'height_m' in waves");
-  EXPECT_EQ(errorsOf(write(kValidScene), {"line.segments=[{type: chain, type: wire, length_m: 80}]"}),
-            "--set line.segments=[{type: chain, type: wire, length_m: 80}]: error: duplicate key 'type' in "
-            "line.segments[0]");
-}
-
-TEST_F(SceneFiles, OverrideIsValidatedWhereItWasGiven) {
-  EXPECT_EQ(errorsOf(write(kValidScene), {"line.clumps[0].at_m=100"}),
-            "--set line.clumps[0].at_m=100: error: line.clumps[0].at_m: the clump at 100 m is beyond the end of "
-            "the line, which is 80 m long; expected 0 <= at_m < 80");
-}
-
-// A section the file does not have, made by --set: its problems are placed at that --set.
-TEST_F(SceneFiles, OverrideThatMakesASinkerIsValidatedWhereItWasGiven) {
-  EXPECT_EQ(errorsOf(write(kValidScene), {"anchor.type=sinker"}),
-            "--set anchor.type=sinker: error: anchor.mass_kg: expected a value > 0, found 0");
-  const SceneDef scene = loadScene(write(kValidScene), {"anchor.type=sinker", "anchor.mass_kg=2000", "anchor.friction=0.6"});
-  EXPECT_EQ(scene.model.anchor.type, AnchorType::Sinker);
-}
-
-TEST_F(SceneFiles, OverrideOfTheLawThenNeedsItsStiffness) {
-  const std::string path = write(kValidScene);
-  EXPECT_EQ(errorsOf(path, {"line.segments[0].type=chain"}),
-            path + ":5:7: error: line.segments[0].axial_stiffness_N: a chain or wire segment needs an axial "
-                   "stiffness EA > 0, found 0");
-  const SceneDef scene = loadScene(path, {"line.segments[0].type=chain", "line.segments[0].axial_stiffness_N=1e8"});
-  EXPECT_EQ(scene.model.line.segments[0].law, TensionLaw::Linear);
-  EXPECT_TRUE(scene.model.line.segments[0].chain);
-}
-
-// A --set that changes what the file's keys belong to (a sinker made a fixed anchor, a spar
-// made the point buoy) leaves them meaningless: each is refused where the file wrote its value,
-// as it would be had the file said so itself, and nothing is dropped silently.
-TEST_F(SceneFiles, OverrideThatLeavesTheFilesKeysMeaninglessIsRefusedAtThem) {
-  const std::string sinker = write(R"(name: test
-water: {depth_m: 60}
-anchor: {type: sinker, mass_kg: 2000, friction: 0.6}
-line:
-  segments:
-    - {type: synthetic, length_m: 80}
-)");
-  const std::string fixed = " does not apply in anchor once the --set overrides are applied: a 'fixed' anchor is a "
-                            "point; the block's keys are for 'type: sinker'";
-  EXPECT_EQ(errorsOf(sinker, {"anchor.type=fixed"}), sinker + ":3:33: error: key 'mass_kg'" + fixed + "\n" + sinker +
-                                                         ":3:49: error: key 'friction'" + fixed);
-  const std::string spar = write(R"(name: test
-water: {depth_m: 60}
-buoy:
-  model: spar
-  mass_kg: 1000
-  cylinders:
-    - {length_m: 4, diameter_m: 0.35}
-    - {length_m: 1.6, diameter_m: 1.2}
-  centre_of_mass_m: 1.8
-  radius_of_gyration_m: 2.2
-  yaw_radius_of_gyration_m: 0.3
-line:
-  segments:
-    - {type: synthetic, length_m: 80}
-)", "spar.yaml");
-  const std::string point = " does not apply in buoy once the --set overrides are applied: this key is for 'model: "
-                           "spar'; the point buoy is one cylinder (diameter_m, height_m)";
-  EXPECT_EQ(errorsOf(spar, {"buoy.model=point"}),
-            spar + ":7:5: error: key 'cylinders'" + point + "\n" + spar + ":9:21: error: key 'centre_of_mass_m'" + point +
-                "\n" + spar + ":10:25: error: key 'radius_of_gyration_m'" + point + "\n" + spar +
-                ":11:29: error: key 'yaw_radius_of_gyration_m'" + point);
-  EXPECT_EQ(errorsOf(spar), "loaded");
+  EXPECT_EQ(testing::loadingSays(path), path + ": error: the file is empty; a scene needs at least 'name' and 'line'");
 }
 
 // --- Suggestions.

@@ -18,14 +18,8 @@ class SeaScene : public testing::SceneDirectoryTest {
   SeaScene() : SceneDirectoryTest("buoysim_sea_scene_") {}
   // A scene whose waves section is `waves`; returns the error text, or "loaded".
   std::string errorsOf(const std::string& waves) const {
-    const std::string path =
-        write("name: t\nwaves: " + waves + "\nline:\n  segments: [{type: synthetic, length_m: 80}]\n", "scene.yaml");
-    try {
-      loadScene(path);
-    } catch (const SceneError& error) {
-      return error.what();
-    }
-    return "loaded";
+    return testing::loadingSays(
+        write("name: t\nwaves: " + waves + "\nline:\n  segments: [{type: synthetic, length_m: 80}]\n"));
   }
 };
 
