@@ -38,6 +38,11 @@ SourceLocation ReadLog::locate(std::string_view keyPath, const std::string& fall
   }
 }
 
+void ReadLog::append(const ReadLog& other) {
+  diagnostics_.insert(diagnostics_.end(), other.diagnostics_.begin(), other.diagnostics_.end());
+  failedPaths_.insert(failedPaths_.end(), other.failedPaths_.begin(), other.failedPaths_.end());
+}
+
 bool ReadLog::failedAt(std::string_view keyPath) const {
   return std::any_of(failedPaths_.begin(), failedPaths_.end(), [keyPath](const std::string& failed) {
     return failed.size() <= keyPath.size() && pathsOverlap(failed, keyPath);

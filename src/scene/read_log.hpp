@@ -15,6 +15,12 @@ namespace buoysim {
 
 class ReadLog {
  public:
+  ReadLog() = default;
+  // A log that starts knowing where a scene read earlier wrote its keys (its origins()):
+  // for overrides written over it elsewhere (a sweep's runs, a fit's cases, an assessment's
+  // conditions), so that refuseKeysThatNoLongerApply can place the scene's keys.
+  explicit ReadLog(std::map<std::string, SourceLocation, std::less<>> origins) : origins_(std::move(origins)) {}
+
   // A problem with the value at keyPath (empty when it concerns no value, e.g. a syntax error).
   void error(SourceLocation where, std::string message, std::string_view keyPath = {});
 
@@ -30,6 +36,8 @@ class ReadLog {
   const std::map<std::string, SourceLocation, std::less<>>& origins() const { return origins_; }
 
   bool empty() const { return diagnostics_.empty(); }
+  // Takes over other's problems (and the key paths that failed), as if logged here.
+  void append(const ReadLog& other);
   // File positions in order of line and column, then everything without a position.
   std::vector<Diagnostic> sortedDiagnostics() const;
 

@@ -118,7 +118,7 @@ std::optional<KeyNotApplying> keyNotApplying(T&& target, std::span<const PathSte
 
 }  // namespace
 
-void refuseKeysThatNoLongerApply(const SceneDef& scene, ReadLog& log) {
+void refuseKeysThatNoLongerApply(const SceneDef& scene, ReadLog& log, std::string_view overrides) {
   SceneDef walked = scene;  // describe() takes its records as they are written to
   std::vector<std::pair<SourceLocation, std::string>> refused;
   for (const auto& [path, where] : log.origins()) {
@@ -128,8 +128,8 @@ void refuseKeysThatNoLongerApply(const SceneDef& scene, ReadLog& log) {
     const auto notApplying = keyNotApplying(walked, *steps, "");
     // Reported once, at the key itself (not again for every key written below it).
     if (!notApplying || childKey(notApplying->recordPath, notApplying->key) != path) continue;
-    refused.emplace_back(where, fmt::format("key '{}' does not apply {} once the --set overrides are applied: {}",
-                                            notApplying->key, placeOf(notApplying->recordPath), notApplying->why));
+    refused.emplace_back(where, fmt::format("key '{}' does not apply {} once {} are applied: {}", notApplying->key,
+                                            placeOf(notApplying->recordPath), overrides, notApplying->why));
   }
   for (auto& [where, message] : refused) log.error(where, std::move(message));
 }

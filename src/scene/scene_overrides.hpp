@@ -27,6 +27,8 @@ void applyOverrideNode(std::string_view keyPath, const YAML::Mark& keyMark, cons
 // scene they leave. `--set buoy.model=point` over a file's spar keys, or `--set
 // anchor.type=fixed` over its sinker's mass, would otherwise drop those keys silently; each is
 // refused at the line and column where it was written.
-void refuseKeysThatNoLongerApply(const SceneDef& scene, ReadLog& log);
+// `overrides` names them in the message ("the --set overrides", "the sweep's set and vary").
+void refuseKeysThatNoLongerApply(const SceneDef& scene, ReadLog& log,
+                                 std::string_view overrides = "the --set overrides");
 
 }  // namespace buoysim

@@ -151,19 +151,22 @@ SweepDef loadSweep(const std::string& path, const std::vector<std::string>& scen
   sweep.scenePath = scenePath.empty() ? resolveScenePath(path, scene) : scenePath;
   if (!std::filesystem::is_regular_file(sweep.scenePath))
     failWith(source.at(root["scene"].Mark()), fmt::format("scene: no scene file at '{}'", sweep.scenePath));
-  const SceneDef base = loadScene(sweep.scenePath, sceneOverrides);
+  const LoadedScene base = loadSceneDetailed(sweep.scenePath, sceneOverrides);
 
   sweep.runs = sweepGrid(sweep.name, sweep.axes, [&](const std::vector<std::size_t>& positions,
                                                      const std::string& runName) {
-    SceneDef runScene = base;
+    SceneDef runScene = base.scene;
+    ReadLog runLog(base.origins);
     for (const KeyedNode& entry : setEntries)
-      applyOverrideNode(entry.keyPath, entry.keyMark, entry.value, path, runScene, log);
+      applyOverrideNode(entry.keyPath, entry.keyMark, entry.value, path, runScene, runLog);
     for (std::size_t a = 0; a < sweep.axes.size(); ++a)
       applyOverrideNode(varyEntries[a].keyPath, varyEntries[a].keyMark, varyEntries[a].value[positions[a]], path,
-                        runScene, log);
+                        runScene, runLog);
+    refuseKeysThatNoLongerApply(runScene, runLog, "the sweep's set and vary");
     runScene.name = runName;
     for (const DefIssue& issue : validateSceneDef(runScene))
-      log.error(log.locate(issue.keyPath, path), fmt::format("{}: {}", issue.keyPath, issue.message));
+      runLog.error(runLog.locate(issue.keyPath, path), fmt::format("{}: {}", issue.keyPath, issue.message));
+    log.append(runLog);
     return runScene;
   });
   if (!log.empty()) {

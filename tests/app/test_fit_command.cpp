@@ -97,6 +97,30 @@ INSTANTIATE_TEST_SUITE_P(
                "11:12", "constraints[0].case: no case named 'clam' (did you mean 'calm'?)"}),
     [](const ::testing::TestParamInfo<BadFit>& param) { return param.param.name; });
 
+// A case's `set` that makes the scene's sinker a fixed anchor leaves the scene file's sinker
+// keys meaningless: each is refused where the scene file wrote its value, once (not once per
+// case), before any run.
+TEST(FitCommand, ACaseSetThatLeavesTheScenesKeysMeaninglessIsRefusedAtThem) {
+  const fs::path dir = test::freshTestDirectory();
+  const fs::path path = dir / "sinker.fit.yaml";
+  const std::string scene = fs::absolute("scenes/sinker_storm.yaml").string();
+  std::ofstream(path) << "name: cli_fit\nscene: " << scene
+                      << "\nparameters:\n  - {key: buoy.mass_kg, bounds: [500, 3000]}\ncases:\n"
+                         "  - name: a\n    set: {anchor.type: fixed}\n    targets:\n"
+                         "      - {output: top_tension, statistic: mean, value: 100}\n"
+                         "  - name: b\n    set: {anchor.type: fixed, current.speed_m_s: 0.5}\n    targets:\n"
+                         "      - {output: top_tension, statistic: mean, value: 120}\n";
+  const fs::path out = dir / "out";
+  const test::ProcessResult result =
+      test::runProcess({test::buoysimExecutable(), "fit", path.string(), "-o", out.string()});
+  EXPECT_EQ(result.exitCode, 2) << result.err;
+  const std::string expected = scene + ":50:12: error: key 'mass_kg' does not apply in anchor once the fit's and the "
+                                       "case's set are applied: a 'fixed' anchor is a point";
+  EXPECT_NE(result.err.find(expected), std::string::npos) << result.err;
+  EXPECT_EQ(result.err.find(scene + ":50:12:"), result.err.rfind(scene + ":50:12:")) << result.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 nlohmann::json readJson(const fs::path& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);

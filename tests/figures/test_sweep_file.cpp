@@ -1,6 +1,8 @@
 // Sweep files: the grid they describe, and every problem reported at its line and column.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "study/sweep_file.hpp"
 #include "scene/scene_error.hpp"
 #include "sweep_fixture.hpp"
@@ -79,6 +81,24 @@ TEST(SweepFile, InvalidValueFromValidationPointsAtTheSweepFile) {
   const auto dir = scratchDir("validation");
   const std::string message = errorOf(writeSweepFile(dir, "set:\n  waves.period_s: -5\nvary:\n  current.speed_m_s: [0.5]\n"));
   EXPECT_NE(message.find("test.sweep.yaml:4:"), std::string::npos) << message;
+}
+
+// A sweep's `set` that makes the scene's sinker a fixed anchor leaves the scene file's
+// sinker keys meaningless: each is refused where the scene file wrote its value, as after a
+// --set.
+TEST(SweepFile, SetThatLeavesTheScenesKeysMeaninglessIsRefusedAtThem) {
+  const auto dir = scratchDir("keys_no_longer_apply");
+  const std::filesystem::path path = dir / "test.sweep.yaml";
+  const std::string scene = std::filesystem::absolute("scenes/sinker_storm.yaml").string();
+  std::ofstream(path) << "name: test_sweep\nscene: " << scene
+                      << "\nset:\n  anchor.type: fixed\nvary:\n  current.speed_m_s: [0.5, 1.0]\n";
+  const std::string message = errorOf(path);
+  const std::string why = " does not apply in anchor once the sweep's set and vary are applied: a 'fixed' anchor is "
+                          "a point; the block's keys are for 'type: sinker'";
+  EXPECT_NE(message.find(scene + ":50:12: error: key 'mass_kg'" + why), std::string::npos) << message;
+  EXPECT_NE(message.find(scene + ":52:13: error: key 'friction'" + why), std::string::npos) << message;
+  // Once per place, not once per run.
+  EXPECT_EQ(message.find(scene + ":50:12:"), message.rfind(scene + ":50:12:")) << message;
 }
 
 TEST(SweepFile, DuplicateKeyPathIsRefusedAtItsSecondPlace) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <span>
 #include <sstream>
 #include <string_view>
@@ -448,16 +449,28 @@ FitDef loadFit(const std::string& path, const std::vector<std::string>& sceneOve
     throw SceneError(log.sortedDiagnostics());
   }
   fit.sceneText = readText(fit.scenePath);
-  fit.baseScene = loadScene(fit.scenePath, sceneOverrides);
+  const LoadedScene loaded = loadSceneDetailed(fit.scenePath, sceneOverrides);
+  fit.baseScene = loaded.scene;
+  // Each override knows where the scene wrote its keys, so that one that leaves them
+  // meaningless (a case's `anchor.type: fixed` over the scene's sinker) is refused at them.
+  ReadLog baseLog(loaded.origins);
   for (const FitOverride& entry : fit.set)
-    applyOverrideNode(entry.keyPath, entry.keyMark, entry.value, path, fit.baseScene, log);
+    applyOverrideNode(entry.keyPath, entry.keyMark, entry.value, path, fit.baseScene, baseLog);
+  refuseKeysThatNoLongerApply(fit.baseScene, baseLog, "the fit's set");
+  log.append(baseLog);
+  std::set<std::string> refusedPlaces;  // once per place, not once per case
+  for (const Diagnostic& diagnostic : baseLog.sortedDiagnostics()) refusedPlaces.insert(diagnostic.format());
   fit.fittedName = fit.baseScene.name + "_fitted";
   reader.read(root, "fitted_name", "the top level", fit.fittedName, false);
   fit.parameters = readParameters(reader, root, fit.baseScene, fit.sceneText, fit.scenePath);
   for (FitCase& fitCase : cases) {
     fitCase.scene = fit.baseScene;
+    ReadLog caseLog(baseLog.origins());
     for (const FitOverride& entry : fitCase.set)
-      applyOverrideNode(entry.keyPath, entry.keyMark, entry.value, path, fitCase.scene, log);
+      applyOverrideNode(entry.keyPath, entry.keyMark, entry.value, path, fitCase.scene, caseLog);
+    refuseKeysThatNoLongerApply(fitCase.scene, caseLog, "the fit's and the case's set");
+    for (const Diagnostic& diagnostic : caseLog.sortedDiagnostics())
+      if (refusedPlaces.insert(diagnostic.format()).second) log.error(diagnostic.where, diagnostic.message);
     for (const FitParameter& parameter : fit.parameters)
       for (const FitOverride& entry : fitCase.set)
         if (pathsOverlap(entry.keyPath, parameter.keyPath))
