@@ -133,6 +133,7 @@ class StepObserver {
   }
 
   void printEvents(const char* kind, const EventLog& log, double start_s, double end_s) const;
+  void printErrorLeaders(const std::vector<long>& leaderSteps) const;
 
   const Model& model_;
   double previousTime_s_;
@@ -180,6 +181,41 @@ void StepObserver::printEvents(const char* kind, const EventLog& log, double sta
   }
 }
 
+// What the step control resolves: the state component whose weighted local error led each
+// accepted step (IntegratorStats::errorLeaderSteps), by kind of component and along the line.
+void StepObserver::printErrorLeaders(const std::vector<long>& leaderSteps) const {
+  const long total = std::accumulate(leaderSteps.begin(), leaderSteps.end(), 0L);
+  if (total == 0) {
+    fmt::print("  the local error's largest component: not recorded (BDF only)\n");
+    return;
+  }
+  constexpr int kAlongLine = 5;
+  std::array<long, 5> byKind{};  // horizontal, vertical position; horizontal, vertical velocity; a spar's attitude
+  std::array<long, kAlongLine> byArc{};
+  const int offset = model_.lineStateOffset(), nodes = model_.freeNodeCount();
+  for (std::size_t m = 0; m < leaderSteps.size(); ++m) {
+    const long steps = leaderSteps[m];
+    if (steps == 0) continue;
+    if (static_cast<int>(m) < offset) {
+      byKind[4] += steps;
+      continue;
+    }
+    const int node = (static_cast<int>(m) - offset) / StateLayout::kPerNode;
+    const int c = (static_cast<int>(m) - offset) % StateLayout::kPerNode;
+    const bool velocity = c >= StateLayout::kVX, vertical = c == StateLayout::kZ || c == StateLayout::kVZ;
+    byKind[(velocity ? 2 : 0) + (vertical ? 1 : 0)] += steps;
+    byArc[std::min(kAlongLine - 1, node * kAlongLine / std::max(1, nodes))] += steps;
+  }
+  const auto share = [&](long steps) { return 100.0 * static_cast<double>(steps) / static_cast<double>(total); };
+  fmt::print("  the local error's largest component after each accepted step: horizontal velocities {:.1f} %, vertical "
+             "velocities {:.1f} %, horizontal positions {:.1f} %, vertical positions {:.1f} %{}\n",
+             share(byKind[2]), share(byKind[3]), share(byKind[0]), share(byKind[1]),
+             offset > 0 ? fmt::format(", the spar's attitude {:.1f} %", share(byKind[4])) : std::string());
+  fmt::print("      along the line (free nodes from the top, in fifths):");
+  for (int k = 0; k < kAlongLine; ++k) fmt::print(" {:.1f} %", share(byArc[k]));
+  fmt::print("\n");
+}
+
 void StepObserver::print(const SceneDef& scene, const MeasuredRun& run, double start_s) const {
   const IntegratorStats& s = run.integrator;
   const double end_s = run.simulated_s, simulated_s = end_s - start_s;
@@ -195,8 +231,10 @@ void StepObserver::print(const SceneDef& scene, const MeasuredRun& run, double s
   fmt::print("  Newton iterations {} ({:.2f} per attempt); Jacobians {} (one per {:.1f} accepted steps); f-evals {}\n",
              s.linearSolves, static_cast<double>(s.linearSolves) / attempts, s.jacobianEvaluations,
              accepted / static_cast<double>(std::max(1L, s.jacobianEvaluations)), s.rhsEvaluations);
-  fmt::print("  Newton failures: not counted apart (IntegratorStats' rejected steps are the error-test and the "
-             "nonlinear-solver failures together); order changes: not observed\n");
+  fmt::print("  rejected by the error test {}, by Newton's iteration {} (Newton convergence failures {}, with those a "
+             "fresh Jacobian recovered at the same step); order changes: not observed\n",
+             s.errorTestFailures, s.nonlinearSolveFailures, s.newtonConvergenceFailures);
+  printErrorLeaders(s.errorLeaderSteps);
   // A fixed-step code at the axial CFL limit of the stiffest element, for scale.
   double cflStep_s = 0.0;
   for (int e = 0; e < model_.elementCount(); ++e) {
@@ -269,6 +307,7 @@ void printStepProfile(const SceneDef& scene) {
   StepObserver observer(model, statics);
   SimulationHooks hooks;
   hooks.onAcceptedStep = [&observer](const StepProbe& probe) { observer(probe); };
+  hooks.recordErrorLeaders = true;
   const MeasuredRun run = measureRun(model, statics, scene.simulation, hooks);
   observer.print(scene, run, statics.state.time_s);
   fmt::print("  load {} at the end\n", loadAverageText());

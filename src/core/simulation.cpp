@@ -170,7 +170,9 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
     if (t >= initial.time_s && t <= simulation.duration_s + 1e-9) times.push_back(t);
 
   SimulationResult result;
-  std::unique_ptr<Integrator> integrator = makeIntegrator(problem, settingsFor(simulation.integrator));
+  IntegratorSettings settings = settingsFor(simulation.integrator);
+  settings.recordErrorLeaders = hooks.recordErrorLeaders;
+  std::unique_ptr<Integrator> integrator = makeIntegrator(problem, settings);
   const double lastTime_s = times.empty() ? initial.time_s : times.back();
   try {
     result.endTime_s = integrator->integrate(initial.time_s, initial.y, times, onStep, onOutput);

@@ -42,6 +42,9 @@ struct StepProbe {
 // run, they do not steer it: a run with them takes the same steps as without.
 struct SimulationHooks {
   std::function<void(const StepProbe&)> onAcceptedStep;  // after the step's divergence check
+  // Count the components that lead the step's local error estimate (IntegratorSettings::
+  // recordErrorLeaders; SimulationResult::integrator.errorLeaderSteps): CVODE BDF only.
+  bool recordErrorLeaders = false;
 };
 
 // Output times k * output_dt_s for k = 0 .. duration/output_dt (the time-series grid).

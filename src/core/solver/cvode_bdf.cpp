@@ -20,10 +20,12 @@
 #include <exception>
 #include <iomanip>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace buoysim {
 
@@ -191,7 +193,7 @@ void checkSetup(int flag, const char* call, const CallbackContext& context) {
 
 IntegratorStats readStats(void* memory) {
   long steps = 0, rhsCalls = 0, rhsCallsForJacobian = 0, jacobians = 0, newtonIterations = 0,
-       errorTestFails = 0, solveFails = 0;
+       errorTestFails = 0, solveFails = 0, convergenceFails = 0;
   sunrealtype lastStep_s = 0.0;
   CVodeGetNumSteps(memory, &steps);
   CVodeGetNumRhsEvals(memory, &rhsCalls);
@@ -200,6 +202,7 @@ IntegratorStats readStats(void* memory) {
   CVodeGetNumNonlinSolvIters(memory, &newtonIterations);  // one linear solve per iteration
   CVodeGetNumErrTestFails(memory, &errorTestFails);
   CVodeGetNumStepSolveFails(memory, &solveFails);
+  CVodeGetNumNonlinSolvConvFails(memory, &convergenceFails);
   CVodeGetLastStep(memory, &lastStep_s);
   IntegratorStats stats;
   stats.acceptedSteps = steps;
@@ -208,17 +211,48 @@ IntegratorStats readStats(void* memory) {
   stats.jacobianEvaluations = jacobians;
   stats.linearSolves = newtonIterations;
   stats.lastStep_s = lastStep_s;
+  stats.errorTestFailures = errorTestFails;
+  stats.nonlinearSolveFailures = solveFails;
+  stats.newtonConvergenceFailures = convergenceFails;
   return stats;
 }
+
+// Which component's weighted local error estimate |e_m| w_m is the largest after each accepted
+// step (IntegratorSettings::recordErrorLeaders), in vectors of its own.
+class ErrorLeaderCounter {
+ public:
+  ErrorLeaderCounter(N_Vector like, size_t n) : error_(N_VClone(like)), weights_(N_VClone(like)), steps_(n, 0) {
+    if (!error_ || !weights_) throw std::runtime_error("CVODE BDF: N_VClone failed");
+  }
+  void count(void* memory) {
+    if (CVodeGetEstLocalErrors(memory, error_.get()) < 0 || CVodeGetErrWeights(memory, weights_.get()) < 0) return;
+    const double* e = N_VGetArrayPointer(error_.get());
+    const double* w = N_VGetArrayPointer(weights_.get());
+    size_t leader = 0;
+    double largest = -1.0;
+    for (size_t m = 0; m < steps_.size(); ++m) {
+      const double weighted = std::abs(e[m] * w[m]);
+      if (weighted > largest) largest = weighted, leader = m;
+    }
+    ++steps_[leader];
+  }
+  const std::vector<long>& steps() const { return steps_; }
+
+ private:
+  VectorHandle error_, weights_;
+  std::vector<long> steps_;
+};
 
 // Copies CVODE's counters into the integrator's stats however integrate() is left.
 class StatsRecorder {
  public:
-  StatsRecorder(void* memory, const CallbackContext& context, IntegratorStats& stats)
-      : memory_(memory), context_(context), stats_(stats) {}
+  StatsRecorder(void* memory, const CallbackContext& context, IntegratorStats& stats,
+                const std::optional<ErrorLeaderCounter>& leaders)
+      : memory_(memory), context_(context), stats_(stats), leaders_(leaders) {}
   ~StatsRecorder() {
     stats_ = readStats(memory_);
     stats_.rhsEvaluations += context_.jacobianRhsCalls;  // our own Jacobian's, unseen by CVODE
+    if (leaders_) stats_.errorLeaderSteps = leaders_->steps();
   }
   StatsRecorder(const StatsRecorder&) = delete;
   StatsRecorder& operator=(const StatsRecorder&) = delete;
@@ -227,6 +261,7 @@ class StatsRecorder {
   void* memory_;
   const CallbackContext& context_;
   IntegratorStats& stats_;
+  const std::optional<ErrorLeaderCounter>& leaders_;
 };
 
 }  // namespace
@@ -303,7 +338,9 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
   CvodeHandle cvode(CVodeCreate(CV_BDF, sundials.get()));
   if (!cvode) throw std::runtime_error(prefix + "CVodeCreate failed");
   void* memory = cvode.get();
-  StatsRecorder recorder(memory, context, stats_);
+  std::optional<ErrorLeaderCounter> leaders;
+  if (settings_.recordErrorLeaders) leaders.emplace(y.get(), n);
+  StatsRecorder recorder(memory, context, stats_, leaders);
   checkSetup(CVodeSetErrHandlerFn(memory, cvodeErrorHandler, &context), "CVodeSetErrHandlerFn", context);
   checkSetup(CVodeInit(memory, cvodeRhs, t0_s, y.get()), "CVodeInit", context);
   checkSetup(CVodeSetUserData(memory, &context), "CVodeSetUserData", context);
@@ -352,6 +389,7 @@ double CvodeBdf::integrate(double t0_s, std::span<const double> y0, std::span<co
                               formatNumber(kCollapseFactor * settings_.minStep_s) + " s, at t = " + formatNumber(t_s) +
                               " s (step " + formatNumber(lastStep_s) + " s)",
                           t_s);
+    if (leaders) leaders->count(memory);
     if (onStep) onStep(t_s, std::span<const double>(yData, n));
 
     while (next < outputTimes_s.size() && outputTimes_s[next] <= t_s) {

@@ -311,6 +311,7 @@ double ExplicitRungeKutta::integrate(double t0_s, std::span<const double> y0,
                           t_s);
     if (settings_.adaptive && !(err <= 1.0)) {
       ++stats_.rejectedSteps;
+      ++stats_.errorTestFailures;
       const double shrink = std::isfinite(err)
                                 ? std::max(controller_.maxShrink,
                                            controller_.safety * std::pow(err, -controller_.shrinkExponent))

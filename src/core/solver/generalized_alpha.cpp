@@ -203,6 +203,8 @@ double GeneralizedAlpha::integrate(double t0_s, std::span<const double> y0, std:
     if (last) h_s = tEnd_s - t_s;
     while (!attemptStep(ws, t_s, h_s)) {
       ++stats_.rejectedSteps;
+      ++stats_.nonlinearSolveFailures;
+      ++stats_.newtonConvergenceFailures;
       h_s *= 0.5;
       if (h_s < settings_.minStep_s || t_s + h_s == t_s)
         throw StepSizeError(prefix + fmt::format("Newton's iteration did not converge at t = {} s even with a step "

@@ -90,6 +90,10 @@ struct IntegratorSettings {
   // accepted without error control, through the same step code; explicit methods only
   // (convergence-order tests). Bdf2 rejects it.
   bool adaptive = true;
+  // Count, for every component, the accepted steps whose weighted local error estimate is
+  // largest there (IntegratorStats::errorLeaderSteps): which part of the state the step control
+  // resolves. CVODE BDF only (the others leave the counts empty); it observes, it does not steer.
+  bool recordErrorLeaders = false;
 };
 
 struct IntegratorStats {
@@ -99,6 +103,16 @@ struct IntegratorStats {
   long jacobianEvaluations = 0;
   long linearSolves = 0;
   double lastStep_s = 0.0;
+  // The rejected steps by cause (they add up to rejectedSteps): the error test failed, or
+  // Newton's iteration did not converge (generalised-alpha: its halvings).
+  long errorTestFailures = 0;
+  long nonlinearSolveFailures = 0;
+  // CVODE: every Newton iteration that did not converge, also those it recovered from with a
+  // fresh Jacobian at the same step (so >= nonlinearSolveFailures).
+  long newtonConvergenceFailures = 0;
+  // With IntegratorSettings::recordErrorLeaders: per component, the accepted steps whose
+  // weighted local error |e_m| w_m was the largest of the state's at that step.
+  std::vector<long> errorLeaderSteps;
 };
 
 // The step size collapsed, or too many steps were needed.
