@@ -2,7 +2,7 @@
 # Real-time factors and convergence tables (`bench_simulation --help`), and where one run's
 # steps go (`--profile`).
 add_executable(bench_simulation bench_simulation.cpp convergence_table.cpp measured_run.cpp step_profile.cpp
-               machine_load.cpp)
+               peak_table.cpp machine_load.cpp)
 target_link_libraries(bench_simulation PRIVATE buoysim_core buoysim_scene buoysim_analysis CLI11::CLI11 fmt::fmt
                       buoysim_options)
 set_target_properties(bench_simulation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

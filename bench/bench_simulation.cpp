@@ -6,10 +6,12 @@
 // block states the machine's load. Prints numbers; asserts nothing.
 //
 //   build/bench_simulation [--quick] [--implicit-only] [--tol RTOL ATOL] [--set KEY=VALUE ...] [--newtons]
-//                          [--repeat N] [--profile] [scene.yaml ...]
+//                          [--repeat N] [--profile] [--peak-table [--elements N ...] [--tolerances TOL ...]]
+//                          [scene.yaml ...]
 //   e.g. the paper buoy in a 200-component JONSWAP sea (issue 10's target, >= 500x):
 //   build/bench_simulation --quick --implicit-only --tol 7e-6 7e-6 --set 'waves={type: jonswap, height_m: 1, period_s: 10}' scenes/paper.yaml
 //   build/bench_simulation --profile --set line.elements=40 scenes/snap_chain.yaml
+//   build/bench_simulation --peak-table scenes/snap_chain.yaml   (issue 22: the snap load against elements and rtol)
 //   (default: the paper, Table 1, crossing, twisted and fairlead_airy scenes, BDF2 at 7e-6 (the scenes' default)
 //   and 1e-6, Dopri5 at 1e-8; the element scaling on the paper scene). --implicit-only leaves
 //   out the Dopri5 runs (for quick A/B comparisons of the implicit method); --set overrides a
@@ -17,7 +19,8 @@
 //   statistics in N to 17 digits (for convergence checks); --repeat N times the loose run N
 //   times and prints the median real-time factors with the range (a shared or virtual
 //   machine's speed wanders by 20 % from run to run); --profile runs one scene at its own
-//   integrator and tolerances (or --tol's) and prints the breakdown of its steps.
+//   integrator and tolerances (or --tol's) and prints the breakdown of its steps; --peak-table
+//   runs each scene at every --elements and --tolerances and prints its snap load (peak_table.hpp).
 // Exit codes as buoysim's: 0 done (a failed run is a result, printed as FAILED), 1 a runtime
 // error, 2 a bad option or scene (with the scene's file, line and column).
 #include <fmt/core.h>
@@ -38,6 +41,7 @@
 #include "measured_run.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_loader.hpp"
+#include "peak_table.hpp"
 #include "step_profile.hpp"
 
 namespace {
@@ -89,6 +93,9 @@ struct Options {
   bool quick = false;
   bool implicitOnly = false;
   bool profile = false;
+  bool peakTable = false;
+  std::vector<int> elements{20, 40, 80, 165};
+  std::vector<double> tolerances{1e-4, 1e-5, 1e-6};
   std::vector<std::string> overrides;
   std::pair<double, double> tolerance{0.0, 0.0};
   ConvergenceOptions convergence;
@@ -111,6 +118,13 @@ int run(const Options& options, bool toleranceGiven) {
       overrides.push_back(fmt::format("simulation.integrator.atol={}", options.tolerance.second));
     }
     printStepProfile(loadScene(scenes.front(), overrides));
+    return kExitOk;
+  }
+  if (options.peakTable) {
+    if (options.scenes.empty())
+      throw CLI::ValidationError("--peak-table", "tabulates one or more scenes with a periodic prescribed top: give them");
+    for (const std::string& path : scenes) loadScene(path, overrides);
+    for (const std::string& path : scenes) printPeakTable(path, overrides, options.elements, options.tolerances);
     return kExitOk;
   }
   // Every scene and --set is checked before the first run, not minutes into the table.
@@ -154,6 +168,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_flag("--profile", options.profile,
                "Run one scene (its own integrator and tolerances, or --tol's) and print where its steps go");
+  app.add_flag("--peak-table", options.peakTable,
+               "For each scene (a periodic prescribed top, e.g. scenes/snap_chain.yaml): the mean cycle maximum and "
+               "the largest fairlead force at each of --elements and --tolerances (BDF2)");
+  app.add_option("--elements", options.elements, "With --peak-table: the element counts (default 20 40 80 165)")
+      ->type_name("N ...")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--tolerances", options.tolerances, "With --peak-table: rtol = atol of each run (default 1e-4 1e-5 1e-6)")
+      ->type_name("TOL ...")
+      ->check(kPositiveTolerance);
   app.add_option("scenes", options.scenes, "Scene files (default: the paper's scenes)")->type_name("SCENE.yaml");
   try {
     app.parse(argc, argv);

@@ -74,4 +74,46 @@ inline ModelDef fairleadModelDef(int elements = 40) {
   return def;
 }
 
+// scenes/snap_chain.yaml in code: a 66 m studless chain (0.327 kg/m, volume-equivalent d
+// 7.31 mm, SG 7.8, EA 8e4 N, no internal damping, Morison C_dn 1.5, C_dt 0.096, C_an 3.8,
+// C_at 0) in 6 m of fresh water on a bed of 1.778e9 Pa/m (1.3e7 N/m per metre of chain),
+// critically damped, friction 0.3 with v_c 0.01 m/s; its top at (65.1, 0, -0.6) driven on a
+// vertical circle of radius 0.4 m at 2.5 s, ramped in over three periods.
+inline ModelDef snapChainModelDef(int elements = 165) {
+  ModelDef def;
+  def.water.depth_m = 6.0;
+  def.water.density_kg_m3 = 1000.0;
+  def.waves.type = WaveType::None;
+  def.waves.height_m = 0.0;
+  def.current.speed_m_s = 0.0;
+  def.seabed.stiffness_Pa_m = 1.778e9;
+  def.seabed.damping_ratio = 1.0;
+  def.seabed.friction = 0.3;
+  def.seabed.friction_velocity_m_s = 0.01;
+  def.top.type = TopType::Prescribed;
+  def.top.motion = TopMotionType::Sinusoid;
+  def.top.mean_x_m = 65.1;
+  def.top.mean_z_m = -0.6;
+  def.top.x = {0.4, 2.5, 90.0};  // R cos(w t)
+  def.top.z = {0.4, 2.5, 0.0};   // R sin(w t), Z down
+  def.top.ramp_s = 7.5;
+  SegmentDef chain;
+  chain.name = "chain";
+  chain.law = TensionLaw::Linear;
+  chain.length_m = 66.0;
+  chain.diameter_m = 0.00731;
+  chain.mass_per_length_kg_m = 0.327;
+  chain.specific_gravity = 7.8;
+  chain.axial_stiffness_N = 8.0e4;
+  chain.drag_model = DragModel::Morison;
+  chain.drag_normal = 1.5;
+  chain.drag_axial = 0.096;
+  chain.added_mass_normal = 3.8;
+  chain.added_mass_axial = 0.0;
+  chain.damping_Ns = 0.0;
+  def.line.elements = elements;
+  def.line.segments = {chain};
+  return def;
+}
+
 }  // namespace buoysim::testing
