@@ -16,21 +16,14 @@
 #include "core/model/state.hpp"
 #include "core/statics/statics.hpp"
 #include "core/model/top_motion.hpp"
+#include "run_frames.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {
 namespace {
 
-std::vector<Frame> run(const Model& model, SimulationDef simulation) {
-  const StaticsResult statics = solveStatics(model);
-  EXPECT_TRUE(statics.converged);
-  std::vector<Frame> frames;
-  const SimulationResult result = simulate(model, simulation, statics.state, outputGrid(simulation), [&](const Frame& f) {
-    frames.push_back(f);
-    return true;
-  });
-  EXPECT_EQ(result.status, RunStatus::Completed) << result.failure;
-  return frames;
+std::vector<Frame> run(const Model& model, const SimulationDef& simulation) {
+  return testing::framesFromStatics(model, simulation);
 }
 
 SimulationDef simulationOf(double duration_s, double rtol, IntegratorMethod method = IntegratorMethod::Bdf2) {

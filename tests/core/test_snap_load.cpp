@@ -16,22 +16,11 @@
 #include "core/model/top_motion.hpp"
 #include "core/simulation.hpp"
 #include "core/statics/statics.hpp"
+#include "run_frames.hpp"
 #include "test_models.hpp"
 
 namespace buoysim {
 namespace {
-
-std::vector<Frame> run(const Model& model, const SimulationDef& simulation) {
-  const StaticsResult statics = solveStatics(model);
-  EXPECT_TRUE(statics.converged);
-  std::vector<Frame> frames;
-  const SimulationResult result = simulate(model, simulation, statics.state, outputGrid(simulation), [&](const Frame& f) {
-    frames.push_back(f);
-    return true;
-  });
-  EXPECT_EQ(result.status, RunStatus::Completed) << result.failure;
-  return frames;
-}
 
 SimulationDef bdf2(double duration_s, double output_dt_s, double rtol) {
   SimulationDef simulation;
@@ -87,7 +76,7 @@ TEST(SnapLoad, FrontTravelsAtTheTautStringWaveSpeed) {
     def.top.table.velocity_m_s.push_back(v_m_s * along);
   }
   const Model model(def);
-  const std::vector<Frame> frames = run(model, bdf2(0.2, 1e-4, 1e-8));
+  const std::vector<Frame> frames = testing::framesFromStatics(model, bdf2(0.2, 1e-4, 1e-8));
   ASSERT_FALSE(frames.empty());
   const double ea_N = chain.axial_stiffness_N, m_kg_m = chain.mass_per_length_kg_m;
   const double wave_m_s = std::sqrt(ea_N / m_kg_m), jump_N = std::sqrt(ea_N * m_kg_m) * speed_m_s;
@@ -141,7 +130,7 @@ TEST(SnapLoad, EnergyOfTheUndampedFrictionlessChainIsBounded) {
   def.top.mean_z_m = 0.0;
   const Model model(def);
   const double duration_s = 9.0;
-  const std::vector<Frame> frames = run(model, bdf2(duration_s, 5e-4, 1e-7));
+  const std::vector<Frame> frames = testing::framesFromStatics(model, bdf2(duration_s, 5e-4, 1e-7));
   ASSERT_GT(frames.size(), 100u);
   const double depth_m = def.water.depth_m;
   const auto energy_J = [&](const Frame& f) {
@@ -234,7 +223,7 @@ Snatch snatchOf(int elements, double rtol) {
   const Model model(singleSnatchDef(elements));
   Snatch snatch;
   constexpr double kOutput_s = 1e-3;
-  for (const Frame& f : run(model, bdf2(3.0, kOutput_s, rtol))) {
+  for (const Frame& f : testing::framesFromStatics(model, bdf2(3.0, kOutput_s, rtol))) {
     const double force_N = std::hypot(f.fairleadForce_N[0], f.fairleadForce_N[1], f.fairleadForce_N[2]);
     if (f.time_s > 2.0) snatch.peak_N = std::max(snatch.peak_N, force_N);
     if (f.time_s > 1.0 && f.time_s < 2.2 && f.elementTension_N[0] == 0.0) snatch.slack_s += kOutput_s;

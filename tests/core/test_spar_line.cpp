@@ -12,6 +12,7 @@
 #include "core/model/state.hpp"
 #include "core/simulation.hpp"
 #include "core/statics/statics.hpp"
+#include "run_frames.hpp"
 
 namespace buoysim {
 namespace {
@@ -121,21 +122,13 @@ TEST(SparOnLine, RunsInWavesAndPitchesWithThem) {
 }
 
 std::vector<Frame> run(const Model& model, double duration_s, double rtol) {
-  const StaticsResult statics = solveStatics(model);
-  EXPECT_TRUE(statics.converged) << statics.residual_N;
   SimulationDef simulation;
   simulation.duration_s = duration_s;
   simulation.output_dt_s = 0.5;
   simulation.integrator.method = IntegratorMethod::Bdf2;
   simulation.integrator.rtol = rtol;
   simulation.integrator.atol = rtol;
-  std::vector<Frame> frames;
-  const SimulationResult result = simulate(model, simulation, statics.state, outputGrid(simulation), [&](const Frame& f) {
-    frames.push_back(f);
-    return true;
-  });
-  EXPECT_EQ(result.status, RunStatus::Completed) << result.failure;
-  return frames;
+  return testing::framesFromStatics(model, simulation);
 }
 
 // Rotating the waves, the current and the wind about the anchor's vertical rotates the motion:
