@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "machine_load.hpp"
 #include "measured_run.hpp"
@@ -61,6 +62,14 @@ Difference difference(const NamedStatistic& value, const NamedStatistic& referen
 std::string differenceText(const std::optional<Difference>& d) {
   if (!d) return fmt::format("{:>17}", "n/a");
   return fmt::format("{:11.2e} %{:<4}", 100.0 * d->share, d->ofMaximum ? " max" : "");
+}
+
+// tolerance / factor as the decimal a reader would write: 1e-4 / 1000 is 1.0000000000000001e-07
+// in binary, one unit in the last place from 1e-7, and a snapping chain's run at the one differs
+// from the run at the other by 0.2-0.3 % in its mean cycle maximum (bench/snap_loads.md). Rounded
+// to 12 digits, the tighter run of one table is the run that --tol or --peak-table give.
+double tighter(double tolerance, double factor) {
+  return std::stod(fmt::format("{:.12g}", tolerance / factor));
 }
 
 // Runs and their statistics are comparable when they cover the same window, i.e. completed.
@@ -119,8 +128,8 @@ bool printConvergenceTable(const std::string& path, const std::vector<std::strin
   // A failed run has nothing to compare; a failed 100x run leaves the 1000x one nothing either.
   for (const double factor : {100.0, 1000.0}) {
     if (!runs.back().run.completed()) break;
-    runs.push_back({fmt::format("{:g}x", factor), rtol / factor, atol / factor,
-                    measureRun(sceneAt(rtol / factor, atol / factor))});
+    const double r = tighter(rtol, factor), a = tighter(atol, factor);
+    runs.push_back({fmt::format("{:g}x", factor), r, a, measureRun(sceneAt(r, a))});
     printRunLine(runs.back(), options, {});
   }
   const bool completed = runs.front().run.completed();
