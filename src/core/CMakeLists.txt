@@ -70,3 +70,7 @@ target_link_libraries(buoysim_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE buoysim
 # The clones of the sea kernels and of the vector sines for AVX-512 and AVX2 must round as the
 # baseline does: no fused multiply-adds (instruction_clones.hpp).
 set_source_files_properties(sea/sea_kernel.cpp sea/sea_knots.cpp sea/simd/vector_exp.cpp sea/simd/vector_trig.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The error weights take one square root and one division per group at every step (12 % of a
+# 165-element chain's run): without errno for sqrt (its argument, a sum of squares, is never
+# negative) the loop vectorises, with the same correctly rounded results.
+set_source_files_properties(solver/ode.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
