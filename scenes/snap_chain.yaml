@@ -61,7 +61,7 @@ simulation:
   output_dt_s: 0.01
   analysis_start_s: 17.5         # the last five periods
   # 1e-4 keeps the mean cycle maximum within 0.05 % of runs at 1e-6 and 1e-7, at 40 and 165
-  # elements, for a quarter to a ninth of their steps; 3e-4 is 1 % off (bench/snap_loads.md).
+  # elements, for a quarter to a thirteenth of their steps; 3e-4 is 1 % off (bench/snap_loads.md).
   integrator: {method: bdf2, rtol: 1.0e-4, atol: 1.0e-4}
 
 video:  {start_s: 17.5, duration_s: 12.5, fps: 30, width: 1280, height: 720, tension_max_N: 600}  # the snatches reach ~520 N
