@@ -19,6 +19,7 @@ add_library(buoysim_render STATIC
   pattern_texture.cpp
   primitive_meshes.cpp
   render_target.cpp
+  sea_drawing.cpp
   procedural_textures.cpp
   shader_locator.cpp
   shader_program.cpp

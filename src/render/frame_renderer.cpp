@@ -15,47 +15,27 @@
 #include "render/gpu_mesh.hpp"
 #include "render/hull_at_sea.hpp"
 #include "render/lantern_halo.hpp"
-#include "render/pattern_texture.hpp"
 #include "render/render_error.hpp"
 #include "render/render_target.hpp"
-#include "render/procedural_textures.hpp"
+#include "render/sea_drawing.hpp"
 #include "render/shader_locator.hpp"
 #include "render/shader_program.hpp"
 #include "render/skyline_smoothing.hpp"
 #include "render/spar_mesh.hpp"
-#include "render/streamed_texture.hpp"
-#include "render/surface_patch.hpp"
 #include "render/system_mesh.hpp"
 #include "render/watch_circle_marks.hpp"
-#include "render/water_mesh.hpp"
-#include "render/water_rings.hpp"
-#include "render/wind_ripples.hpp"
 
 namespace buoysim {
 
 namespace {
 
-// Texture units: 0 the font atlas, 1 the sea surface patch, 2 the seabed's sand, 3 the
-// wind ripples, 4 the background picture, 5 the whitecaps' cover, 6 foam's texture.
+// Texture units: 0 the font atlas, 4 the background picture; the sea's take 1 to 3, 5 and 6
+// (SeaDrawing).
 constexpr int kFontUnit = 0;
-constexpr int kSurfaceUnit = 1;
-constexpr int kSeabedUnit = 2;
-constexpr int kRippleUnit = 3;
 constexpr int kBackgroundUnit = 4;
-constexpr int kFoamCoverUnit = 5;
-constexpr int kFoamPatternUnit = 6;
-constexpr int kSeabedTexels = 256;
-constexpr int kRippleTexels = 64;
-constexpr int kFoamTexels = 512;
 // The sky and the sea are drawn at this fraction of the picture's size and scaled up: their
 // per-fragment optics are most of llvmpipe's work, and they vary smoothly.
 constexpr double kBackgroundScale = 0.4;
-// The r.m.s. slope of the wind's ripples, which no field of swell holds: those of a light
-// air (Cox and Munk, 1954: slope variance 0.003 + 0.005 U for a wind of U m/s). They give
-// the surface its texture, spread the sun's glint into a glitter path and keep the far
-// sea's reflections soft.
-constexpr float kRippleSlope = 0.06f;
-constexpr float kRippleRange = 0.2f;  // the largest slope the ripple texture holds
 // A low afternoon sun (15 degrees up) in the south-south-west (-x, -z): the default camera
 // looks from the buoy's side with the sun 20 degrees to the left of its view, so the sun's
 // glitter lies on the sea beyond the system and the buoy is lit from the front left.
@@ -66,11 +46,6 @@ const Eigen::Vector4f kSurfaceLine(0.80f, 0.90f, 0.94f, 1.0f);  // the side view
 const Eigen::Vector4f kHaloColour(1.00f, 0.90f, 0.55f, 0.9f);
 constexpr float kHaloLanterns = 6.0f;
 constexpr float kHaloPixels720 = 14.0f;
-// The swell's shading slopes are tilted until their r.m.s. reaches this (a slope that reads
-// at video resolution), by a factor of at most kMaxSlopeGain: a 1 m swell by some 3.5, a
-// storm's steeper sea not at all (its true slopes read), so the two look apart.
-constexpr double kReadableSlope = 0.15;
-constexpr double kMaxSlopeGain = 6.0;
 // A perspective eye stays this far above the sea: a follow camera above the sea under it
 // (low over a storm it would dip into a passing crest), a fixed one above the highest crest
 // (automatic framing at a low elevation can put it under the mean level).
@@ -79,11 +54,6 @@ constexpr double kEyeClearance_m = 1.0;
 // through the surface (its heave less the water's rise) that whips it up fully.
 constexpr double kHullFoamAtRest = 0.25;
 constexpr double kHullFoamSpeed_m_s = 1.2;
-// The relief fades out where the sea's significant crest (H_s / 2, a regular wave's a)
-// stands between kReliefFullPixels and kReliefGonePixels of the background picture above the
-// water around it: beyond, its outline would alias into steps.
-constexpr double kReliefFullPixels = 6.0;
-constexpr double kReliefGonePixels = 2.0;
 // The objects' test of crests between them and the eye samples the sea this often (texels).
 constexpr double kMarchTexels = 0.5;
 // A crest's line across the hull is drawn through the vertices of this many bands up its
@@ -127,25 +97,6 @@ Eigen::Vector2f pixelFootprint(const CameraView& view, int height_px) {
 }
 
 // The waves' heading weighted by their energy (a^2), as world (x, z); +x for a calm sea.
-Eigen::Vector2f meanHeading(const SurfaceField& surface) {
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (const SurfaceWave& wave : surface.waves) {
-    const Eigen::Vector2d k(wave.kx_rad_m, wave.ky_rad_m);
-    if (k.norm() > 0.0) sum += wave.amplitude_m * wave.amplitude_m * k.normalized();
-  }
-  if (sum.norm() == 0.0) return Eigen::Vector2f::UnitX();
-  return sum.normalized().cast<float>();
-}
-
-// Twice the r.m.s. elevation, 2 sqrt(sum a^2 / 2): H_s / 2 of an irregular sea, 1.4 a of a
-// regular wave (at least a decimetre).
-double significantCrest(const SurfaceField& surface) {
-  double m0_m2 = 0.0;
-  for (const SurfaceWave& wave : surface.waves) m0_m2 += 0.5 * wave.amplitude_m * wave.amplitude_m;
-  return std::max(2.0 * std::sqrt(m0_m2), 0.1);
-}
-
-// The foam ring's strength for a buoy moving through the surface at `speed_m_s`.
 float hullFoamStrength(double speed_m_s) {
   return static_cast<float>(std::clamp(kHullFoamAtRest + std::abs(speed_m_s) / kHullFoamSpeed_m_s, 0.0, 1.0));
 }
@@ -172,7 +123,6 @@ struct FrameRenderer::Gpu {
         skylineSmoothing(shaderDirectory),
         skyMesh(sizeof(SkyVertex), {{2, offsetof(SkyVertex, ndc)}, {3, offsetof(SkyVertex, direction)}}),
         screenQuad(2 * sizeof(float), {{2, 0}}),
-        seaMesh(sizeof(WaterVertex), {{3, 0}}),
         sectionMesh(GpuMesh::forMeshVertices()),
         solidMesh(GpuMesh::forMeshVertices()),
         ropeMesh(GpuMesh::forMeshVertices()),
@@ -181,66 +131,16 @@ struct FrameRenderer::Gpu {
         marksMesh(GpuMesh::forMeshVertices()),
         haloMesh(GpuMesh::forMeshVertices()),
         hud(target.width(), target.height(), scale, options.fontDirectory),
-        patch(surface, bounds),
-        waterMesh(patch, surface.dominantWavelength_m),
-        ripples(kRippleTexels, kRippleSlope, kRippleRange),
-        surfaceTexture(patch.size(), GL_RGBA32F, GL_RGBA, GL_FLOAT, GL_CLAMP_TO_EDGE, GL_LINEAR_MIPMAP_LINEAR),
-        rippleTexture(kRippleTexels, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_REPEAT, kPatternFilter),
-        foamTexture(patch.size(), GL_R8, GL_RED, GL_UNSIGNED_BYTE, GL_CLAMP_TO_EDGE, GL_LINEAR_MIPMAP_LINEAR),
         rig(settings.camera, bounds, target.width(), target.height(), followSize_m),
-        reliefScale(settings.seaRelief ? 1.0f : 0.0f),
-        slopeGain(static_cast<float>(
-            patch.resolvedSlopeVariance() > 0.0
-                ? std::clamp(kReadableSlope / std::sqrt(patch.resolvedSlopeVariance()), 1.0, kMaxSlopeGain)
-                : kMaxSlopeGain)),
-        foamAlong(meanHeading(surface)),
-        significantCrest_m(significantCrest(surface)) {
-    // The sea's mesh never changes: the shaders lift it to the patch's elevation (and a
-    // perspective view's rings move with its eye).
-    const CameraView reference_view = rig.viewAt(referenceTarget);
-    WaterGrid grid;
-    if (reference_view.orthographic) {
-      waterMesh.build(grid);
-    } else {
-      const Eigen::Vector2d eye(reference_view.eye_m.x(), reference_view.eye_m.z());
-      const double side_m = patch.spacing_m() * (patch.size() - 1);
-      const Eigen::Vector2d far = (eye - patch.origin_m() - Eigen::Vector2d::Constant(0.5 * side_m)).cwiseAbs() +
-                                  Eigen::Vector2d::Constant(0.5 * side_m);
-      // A follow camera's eye goes where the buoy goes, anywhere over the system.
-      const bool follows = settings.camera.preset == ViewPreset::Follow;
-      const double roam_m = follows ? static_cast<double>(bounds.size_m().norm()) : 0.0;
-      rings.emplace(reference_view, patch.spacing_m(), far.norm() + roam_m, surface.amplitude_m,
-                    follows ? surface.amplitude_m : 0.0, 2.0 * reference_view.tanHalfFovY / target.backgroundHeight(),
-                    reliefReach(reference_view).y());
-      rings->build(grid);
-    }
-    seaMesh.upload(grid.vertices.data(), grid.vertices.size(), grid.indices);
-    foamPatternTexture = patternTexture(buoysim::foamTexture(kFoamTexels), kFoamTexels);
+        sea(surface, bounds, settings.seaRelief, rig.viewAt(referenceTarget),
+            settings.camera.preset == ViewPreset::Follow, target.backgroundHeight()) {
     const float corners[] = {-1.0f, -1.0f, 1.0f, -1.0f, 1.0f, 1.0f, -1.0f, 1.0f};
     const std::uint32_t quad[] = {0, 1, 2, 0, 2, 3};
     screenQuad.upload(corners, 4, quad);
-    seabedTexture = patternTexture(buoysim::seabedTexture(kSeabedTexels), kSeabedTexels);
     throwOnGlError("renderer set-up");
   }
   // The members' GL objects are deleted after this body, in this context.
-  ~Gpu() {
-    context.makeCurrent();
-    glDeleteTextures(1, &seabedTexture);
-    glDeleteTextures(1, &foamPatternTexture);
-  }
-
-  // This frame's sea surface, foam and wind ripples into their textures.
-  void uploadSea(double t_s, const std::optional<SurfacePatch::Waterline>& waterline) {
-    patch.advance(t_s, waterline);
-    surfaceTexture.upload(patch.surfaceLevels(), kSurfaceUnit);
-    foamTexture.upload(patch.foamLevels(), kFoamCoverUnit);
-    ripples.at(t_s, rippleLevels);
-    rippleTexture.upload(rippleLevels, kRippleUnit);
-    glActiveTexture(GL_TEXTURE0 + kSeabedUnit);
-    glBindTexture(GL_TEXTURE_2D, seabedTexture);
-    glActiveTexture(GL_TEXTURE0 + kFoamPatternUnit);
-    glBindTexture(GL_TEXTURE_2D, foamPatternTexture);
-  }
+  ~Gpu() { context.makeCurrent(); }
 
   // A screen-space grid from skyBottom (NDC) to the top; each vertex carries its view ray.
   void buildSky(const CameraView& view, float skyBottom) {
@@ -264,33 +164,6 @@ struct FrameRenderer::Gpu {
     skyMesh.upload(vertices.data(), vertices.size(), indices);
   }
 
-  // The distances from the eye out to which the relief is drawn in full, and beyond which
-  // not at all (common.glsl reliefWeight).
-  Eigen::Vector2f reliefReach(const CameraView& view) const {
-    if (view.orthographic) return {1e9f, 2e9f};
-    const double pixel_rad = 2.0 * view.tanHalfFovY / target.backgroundHeight();
-    return {static_cast<float>(significantCrest_m / (kReliefFullPixels * pixel_rad)),
-            static_cast<float>(significantCrest_m / (kReliefGonePixels * pixel_rad))};
-  }
-
-  // Whether a crest may stand between the eye and some point of the system (its nodes and
-  // the buoy's hull): the sight line from a point below the highest crest rises no more
-  // steeply than the sea's steepest slope (with object.vert's margin) somewhere. A gentle
-  // swell seen from above hides nothing: its objects need not sample the sea.
-  bool crestsMayHide(const CameraView& view, const Model& model, const Frame& frame) const {
-    if (view.orthographic || reliefScale == 0.0f) return false;
-    const double crest_m = patch.highestElevation_m(), steepest = 1.25 * patch.steepestSlope();
-    const auto mayHide = [&](const Eigen::Vector3f& point) {
-      if (point.y() > crest_m) return false;
-      const double across_m = std::hypot(view.eye_m.x() - point.x(), view.eye_m.z() - point.z());
-      return view.eye_m.y() - crest_m <= steepest * across_m;
-    };
-    for (int node = 0; node < frame.nodeCount(); ++node) {
-      if (mayHide(nodePosition(frame, node))) return true;
-    }
-    return mayHide(floatTop(model, frame));
-  }
-
   // Uniforms of common.glsl, the same for every scene program of a frame.
   void setShared(const ShaderProgram& program, const CameraView& view, double depth_m, const Eigen::Vector3f& anchor_m,
                  float anchorShadow_m, const Eigen::Vector4f& hullFoam) const {
@@ -302,30 +175,10 @@ struct FrameRenderer::Gpu {
     program.set("sideView", view.section ? 1 : 0);
     program.set("sunDirection", kSunDirection);
     program.set("depth_m", static_cast<float>(depth_m));
-    program.set("surfacePatch", kSurfaceUnit);
-    program.set("surfaceUvScale", patch.uvScale());
-    program.set("surfaceUvOffset", patch.uvOffset());
-    program.set("seabedPattern", kSeabedUnit);
-    program.set("seabedTile_m", kSeabedTile_m);
-    program.set("ripplePattern", kRippleUnit);
-    program.set("rippleSlope", kRippleSlope);
-    program.set("rippleRange", kRippleRange);
-    program.set("rippleTile_m", kRippleTile_m);
     program.set("anchorPosition_m", anchor_m);
     program.set("anchorShadow_m", anchorShadow_m);
-    program.set("reliefScale", reliefScale);
-    program.set("reliefReach_m", reliefReach(view));
-    program.set("crestTop_m", reliefScale * static_cast<float>(patch.highestElevation_m()) + 0.05f);
-    program.set("troughBottom_m", reliefScale * static_cast<float>(patch.lowestElevation_m()) - 0.05f);
-    // Central differences round a sharp crest off: some margin.
-    program.set("steepestSlope", reliefScale * 1.25f * static_cast<float>(patch.steepestSlope()));
-    program.set("slopeGain", slopeGain);
-    program.set("unresolvedVariance", static_cast<float>(patch.unresolvedSlopeVariance()));
-    program.set("foamCover", kFoamCoverUnit);
-    program.set("foamPattern", kFoamPatternUnit);
-    program.set("foamTile_m", kFoamTile_m);
-    program.set("foamAlong", foamAlong);
     program.set("hullFoam", hullFoam);
+    sea.setUniforms(program, view);
   }
 
   GlContext context;  // first: everything below needs it current
@@ -335,25 +188,14 @@ struct FrameRenderer::Gpu {
   ShaderProgram sky, water, foamingWater, section, object, hiddenObject, overlay, halo, upscale;
   RenderTarget target;
   SkylineSmoothing skylineSmoothing;
-  GpuMesh skyMesh, screenQuad, seaMesh, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh, marksMesh, haloMesh;
+  GpuMesh skyMesh, screenQuad, sectionMesh, solidMesh, ropeMesh, glowMesh, lineMesh, marksMesh, haloMesh;
   OverlayBatch overlayBatch;
   HudOverlay hud;
-  SurfacePatch patch;
-  WaterMesh waterMesh;
-  WindRipples ripples;
-  StreamedTexture surfaceTexture, rippleTexture, foamTexture;
   CameraRig rig;
-  float reliefScale;
-  float slopeGain;
-  Eigen::Vector2f foamAlong;  // the waves' mean heading, world (x, z)
-  double significantCrest_m;
-  std::optional<WaterRings> rings;  // the perspective views' sea, round their eye
-  GLuint seabedTexture = 0;
-  GLuint foamPatternTexture = 0;
+  SeaDrawing sea;
   // Scratch, reused every frame.
   MeshData sectionData, surfaceLine, marks, haloData;
   SystemMeshes system;
-  std::vector<std::vector<std::uint8_t>> rippleLevels;
 };
 
 FrameRenderer::FrameRenderer(const Model& model, const RenderSettings& settings, const std::string& title,
@@ -424,14 +266,14 @@ void FrameRenderer::draw(const Frame& frame) {
     hullFoam = {static_cast<float>(x_m), static_cast<float>(y_m), static_cast<float>(cut.radius_m),
                 hullFoamStrength(hullRise_m_s - surfaceRise_m_s)};
   }
-  g.uploadSea(frame.time_s, waterline);
+  g.sea.advance(frame.time_s, waterline);
 
   // The system's meshes first: the seabed's anchor shadow follows the drawn anchor.
   const Eigen::Vector3f ropeMiddle = nodePosition(frame, frame.nodeCount() / 2);
   SystemLook look =
       systemLookFor(model_, view.metresPerPixel(ropeMiddle, g.target.height()), g.target.height(), frame.time_s);
   look.fairleadTop = fairleadTop_;
-  const bool crestsMayHide = g.crestsMayHide(view, model_, frame);
+  const bool crestsMayHide = g.sea.crestsMayHide(view, model_, frame);
   look.hullRows = crestsMayHide ? kHullRows : 1;
   buildSystemMeshes(model_, frame, scale_, look, g.system);
   // A spar's lit lantern glows while it stands above the sea.
@@ -468,23 +310,21 @@ void FrameRenderer::draw(const Frame& frame) {
   if (view.section) {
     const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
     const float lowest_m = view.eye_m.y() - 1.05f * view.orthoHalfHeight_m;
-    g.waterMesh.buildSection(depth_m, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m, lowest_m, -100.0f,
+    g.sea.waterMesh().buildSection(depth_m, view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m, lowest_m, -100.0f,
                              g.sectionData);
     g.setShared(g.section, view, depth_m, anchor, anchorShadow_m, hullFoam);
     g.sectionMesh.upload(g.sectionData);
     g.sectionMesh.draw();
   } else {
-    const ShaderProgram& water = g.patch.foaming() ? g.foamingWater : g.water;
+    const ShaderProgram& water = g.sea.patch().foaming() ? g.foamingWater : g.water;
     g.setShared(water, view, depth_m, anchor, anchorShadow_m, hullFoam);
     water.set("pixelFootprint", pixelFootprint(view, g.target.backgroundHeight()));
-    water.set("meshOrigin", g.rings ? Eigen::Vector2f(view.eye_m.x(), view.eye_m.z()) : Eigen::Vector2f::Zero());
-    water.set("farMeanSquare", g.patch.surfaceLevels().back()[3]);
     // Nearer crests hide the water behind them; the horizon's ring lies beyond the far
     // plane, clamped onto it.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glEnable(GL_DEPTH_CLAMP);
-    g.seaMesh.draw();
+    g.sea.drawSurface(water, view);
     glDisable(GL_DEPTH_CLAMP);
     glDisable(GL_DEPTH_TEST);
   }
@@ -494,7 +334,7 @@ void FrameRenderer::draw(const Frame& frame) {
   if (view.section) {
     const float halfWidth_m = view.orthoHalfHeight_m * view.aspect * 1.05f;
     const float lineThickness_m = 2.0f * view.metresPerPixel(ropeMiddle, g.target.height());
-    g.waterMesh.appendSurfaceLine(view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m, lineThickness_m, -2.0f,
+    g.sea.waterMesh().appendSurfaceLine(view.eye_m.x() - halfWidth_m, view.eye_m.x() + halfWidth_m, lineThickness_m, -2.0f,
                                   kSurfaceLine, g.surfaceLine);
   }
   // The plan view's watch circle on the water.
@@ -512,7 +352,7 @@ void FrameRenderer::draw(const Frame& frame) {
       coveredPixels({&g.surfaceLine}, view, width, height)};
   // The background, scaled up into the picture; where the sea's outline stands against the
   // sky, from its copy with the edges smoothed (skyline_band.hpp).
-  smoothedRows_ = skylineRows(view, g.patch, 4.0f / static_cast<float>(g.target.backgroundHeight()));
+  smoothedRows_ = skylineRows(view, g.sea.patch(), 4.0f / static_cast<float>(g.target.backgroundHeight()));
   const NdcRows& skyline = smoothedRows_;
   if (!skyline.empty()) g.skylineSmoothing.smooth(g.target, skyline, kBackgroundUnit);
   g.target.bindPicture();
@@ -527,7 +367,7 @@ void FrameRenderer::draw(const Frame& frame) {
   glDepthFunc(GL_LESS);
   const ShaderProgram& object = crestsMayHide ? g.hiddenObject : g.object;
   g.setShared(object, view, depth_m, anchor, anchorShadow_m, hullFoam);
-  object.set("marchStep_m", static_cast<float>(kMarchTexels * g.patch.spacing_m()));
+  object.set("marchStep_m", static_cast<float>(kMarchTexels * g.sea.patch().spacing_m()));
   // (mesh, emission, shininess): lit solids; the rope mostly in its map colour; the lamp.
   const std::tuple<GpuMesh&, const MeshData&, float, float> layers[] = {
       {g.solidMesh, g.system.solids, 0.0f, 40.0f}, {g.ropeMesh, g.system.rope, 0.6f, 0.0f},
