@@ -87,6 +87,16 @@ inline RenderSettings testPicture(int width = 640, int height = 360, int msaa = 
   return settings;
 }
 
+// A follow camera's picture: 4x MSAA, a 40 degree field, looking from azimuth -60 degrees.
+inline RenderSettings followPicture(int width, int height, double elevation_deg, double distance_m) {
+  RenderSettings picture = testPicture(width, height, 4, ViewPreset::Follow);
+  picture.camera.elevation_deg = elevation_deg;
+  picture.camera.distance_m = distance_m;
+  picture.camera.fov_deg = 40.0;
+  picture.camera.azimuth_deg = -60.0;
+  return picture;
+}
+
 // The frame rate of the test videos.
 inline constexpr double kTestFps = 10.0;
 

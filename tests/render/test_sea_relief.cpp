@@ -35,15 +35,6 @@ double lowestTroughAtTheBuoy(const Model& model, double from_s, double to_s) {
   return lowest_s;
 }
 
-RenderSettings followPicture(int width, int height, double elevation_deg, double distance_m) {
-  RenderSettings picture = test::testPicture(width, height, 4, ViewPreset::Follow);
-  picture.camera.elevation_deg = elevation_deg;
-  picture.camera.distance_m = distance_m;
-  picture.camera.fov_deg = 40.0;
-  picture.camera.azimuth_deg = -60.0;
-  return picture;
-}
-
 // The picture's columns [x0, x1) that the buoy (hull and mast, with a margin) covers.
 std::pair<double, double> buoyColumns(const Model& model, const Frame& frame, const CameraView& view, int width,
                                       int height) {
@@ -88,7 +79,7 @@ ReliefPair withAndWithoutRelief(const Model& model, RenderSettings picture, cons
 TEST(SeaRelief, CrestsRiseAboveTheMeanSurfacesHorizon) {
   const Model model(test::stormModelDef());
   const Frame frame = test::syntheticFrame(model, lowestTroughAtTheBuoy(model, 100.0, 200.0));
-  const ReliefPair pair = withAndWithoutRelief(model, followPicture(640, 360, 1.0, 40.0), frame, "horizon");
+  const ReliefPair pair = withAndWithoutRelief(model, test::followPicture(640, 360, 1.0, 40.0), frame, "horizon");
   const RgbaImage &reliefImage = pair.relief, &flatImage = pair.flat;
   const CameraView& view = pair.view;
   const std::string& pictures = pair.pictures;
@@ -133,7 +124,7 @@ TEST(SeaRelief, CrestsRiseAboveTheMeanSurfacesHorizon) {
 TEST(SeaRelief, CrestsAboveTheHorizonAreSmoothedAndLitAsTheSeaBelowThem) {
   const Model model(test::stormModelDef());
   const Frame frame = test::syntheticFrame(model, lowestTroughAtTheBuoy(model, 100.0, 200.0));
-  const ReliefPair pair = withAndWithoutRelief(model, followPicture(1280, 720, 1.0, 40.0), frame, "skyline");
+  const ReliefPair pair = withAndWithoutRelief(model, test::followPicture(1280, 720, 1.0, 40.0), frame, "skyline");
   const int w = pair.relief.width, h = pair.relief.height;
   const double horizon = horizonRow(pair.view, h);
   const auto [buoy0, buoy1] = buoyColumns(model, frame, pair.view, w, h);
@@ -169,7 +160,7 @@ TEST(SeaRelief, CrestsAboveTheHorizonAreSmoothedAndLitAsTheSeaBelowThem) {
   EXPECT_LT(difference, 20.0) << "crests " << (crestColour / crestPixels).transpose() << ", sea "
                               << (seaColour / seaPixels).transpose() << " in " << pair.pictures;
 
-  FrameRenderer high(model, followPicture(320, 180, 30.0, 40.0), "test", frame);
+  FrameRenderer high(model, test::followPicture(320, 180, 30.0, 40.0), "test", frame);
   high.render(frame);
   EXPECT_TRUE(high.smoothedRows().empty());
 }
@@ -190,7 +181,7 @@ TEST(SeaRelief, TheHullsWaterlineIsTheSimulatedElevation) {
     if (offset_m > largest_m) largest_m = offset_m, t_s = at_s;
   }
   const Frame frame = test::syntheticFrame(model, t_s);
-  FrameRenderer renderer(model, followPicture(1280, 720, 10.0, 12.0), "test", reference);
+  FrameRenderer renderer(model, test::followPicture(1280, 720, 10.0, 12.0), "test", reference);
   const RgbaImage& image = renderer.render(frame);
   const std::string picture = test::savedForInspection(image, "waterline");
   const CameraView view = renderer.viewOf(frame);
@@ -206,7 +197,7 @@ TEST(SeaRelief, NoPixelAlongTheHorizonIsDarkerThanTheSeaBelowIt) {
   const Model model(test::stormModelDef());
   const Frame frame = test::syntheticFrame(model, 150.0);
   for (const double elevation_deg : {2.0, 5.0, 10.0}) {
-    FrameRenderer renderer(model, followPicture(640, 360, elevation_deg, 40.0), "test", frame);
+    FrameRenderer renderer(model, test::followPicture(640, 360, elevation_deg, 40.0), "test", frame);
     const RgbaImage& image = renderer.render(frame);
     const CameraView view = renderer.viewOf(frame);
     const int w = image.width, h = image.height;
@@ -242,7 +233,7 @@ TEST(SeaRelief, ACrestHidesTheHullBehindIt) {
   const double crestX_m = kBuoyX_m + 0.25 * 2.0 * std::numbers::pi / k;
   const double t_s = (k * crestX_m + 2.0 * std::numbers::pi * 10.0) / omega;
   const Frame frame = test::syntheticFrame(model, t_s);
-  RenderSettings picture = followPicture(640, 360, 3.0, 40.0);
+  RenderSettings picture = test::followPicture(640, 360, 3.0, 40.0);
   picture.camera.azimuth_deg = 90.0;  // the camera at +X of the buoy
   const ReliefPair pair = withAndWithoutRelief(model, picture, frame, "crest");
   const RgbaImage &reliefImage = pair.relief, &flatImage = pair.flat;
@@ -330,7 +321,7 @@ TEST(SeaRelief, TheHullsFoamRingGrowsWithItsHeaveThroughTheSurface) {
 TEST(SeaRelief, ALowCameraStaysAboveTheSea) {
   const Model model(test::stormModelDef());
   const Frame reference = test::syntheticFrame(model, 0.0);
-  FrameRenderer renderer(model, followPicture(320, 180, 0.5, 40.0), "test", reference);
+  FrameRenderer renderer(model, test::followPicture(320, 180, 0.5, 40.0), "test", reference);
   int lifted = 0;
   for (double t_s = 100.0; t_s < 200.0; t_s += 0.5) {
     const Frame frame = test::syntheticFrame(model, t_s);

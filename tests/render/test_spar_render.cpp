@@ -355,12 +355,7 @@ TEST(SparRender, TheDrawnSeaMeetsTheFloatWhereTheSimulationSays) {
   }
   ASSERT_GT(t_s, 0.0) << "a time when the sea stands on the float";
   const Frame frame = sparFrame(model, t_s, 0.0, 0.0, 0.0, 0.0);
-  RenderSettings picture = test::testPicture(1280, 720, 4, ViewPreset::Follow);
-  picture.camera.elevation_deg = 10.0;
-  picture.camera.distance_m = 12.0;
-  picture.camera.fov_deg = 40.0;
-  picture.camera.azimuth_deg = -60.0;
-  FrameRenderer renderer(model, picture, "test", reference);
+  FrameRenderer renderer(model, test::followPicture(1280, 720, 10.0, 12.0), "test", reference);
   const RgbaImage& image = renderer.render(frame);
   const std::string saved = test::savedForInspection(image, "spar_waterline");
   const CameraView view = renderer.viewOf(frame);
@@ -379,12 +374,7 @@ TEST(SparRender, TheSubmergedTailShowsAlongItsLengthFromALowCamera) {
   def.waves = test::stormModelDef().waves;
   const Model model(def);
   const Frame reference = sparFrame(model, 0.0, 0.0, 0.0, 0.0, 0.0);
-  RenderSettings picture = test::testPicture(640, 360, 4, ViewPreset::Follow);
-  picture.camera.elevation_deg = 8.0;
-  picture.camera.distance_m = 18.0;
-  picture.camera.fov_deg = 40.0;
-  picture.camera.azimuth_deg = -60.0;
-  FrameRenderer renderer(model, picture, "test", reference);
+  FrameRenderer renderer(model, test::followPicture(640, 360, 8.0, 18.0), "test", reference);
   constexpr double kTailLength_m = 4.0;
   constexpr float kTailRadius_m = 0.175f;
   double leastShown = 1.0, leastAt_s = 0.0;
