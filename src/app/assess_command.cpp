@@ -13,14 +13,10 @@
 #include "app/interrupt.hpp"
 #include "app/scene_options.hpp"
 #include "console/progress_bar.hpp"
-#include "io/atomic_file.hpp"
-#include "report/pdf_printer.hpp"
-#include "report/report_document.hpp"
 #include "study/assessment/assessment_file.hpp"
-#include "study/assessment/assessment_report.hpp"
+#include "study/assessment/assessment_outputs.hpp"
 #include "study/assessment/assessment_runs.hpp"
 #include "study/assessment/assessment_verdicts.hpp"
-#include "study/assessment/assessment_video.hpp"
 #include "study/output_folder.hpp"
 #include "study/sweep_runner.hpp"
 
@@ -40,17 +36,12 @@ struct AssessOptions {
   bool force = false;
 };
 
-constexpr std::string_view kReportName = "report.html";
-constexpr std::string_view kPdfName = "report.pdf";
-constexpr std::string_view kVerdictsName = "assessment.json";
-
 int runAssess(const AssessOptions& options) {
   const study::Shard shard = study::parseShard(options.shard);
   const study::Assessment assessment = study::loadAssessment(options.path, options.overrides);
-  const std::filesystem::path outputDir = options.outputDir.empty() ? std::filesystem::path("output") / assessment.name
+  const std::filesystem::path outputDir = options.outputDir.empty() ? study::defaultAssessmentOutputDir(assessment)
                                                                     : std::filesystem::path(options.outputDir);
-  const std::array<std::string_view, 4> outputs{kReportName, kPdfName, kVerdictsName, "video"};
-  study::claimOutputDir(outputDir, options.force, outputs);
+  study::claimOutputDir(outputDir, options.force, study::kAssessmentOutputNames);
   if (!options.mergeDirs.empty()) {
     study::mergeAssessmentShards({options.mergeDirs.begin(), options.mergeDirs.end()}, outputDir);
     const std::vector<std::string> missing = study::uncachedRuns(assessment, outputDir);
@@ -97,17 +88,10 @@ int runAssess(const AssessOptions& options) {
                assessment.name, options.shard, shardRuns, assessment.runs.size(), runs.fromCache, runs_s, cache.string());
     return kExitOk;
   }
-  std::optional<study::AssessmentVideo> video;
-  if (!options.noVideo) {
-    video = study::renderDesignStormVideo(assessment, runs, outputDir / "video", signalRunControl(&progress));
-    if (interruptRequested()) return interruptExitCode();
-  }
-  const auto reportStarted = std::chrono::steady_clock::now();
-  const std::vector<study::AssessmentCheck> checks = study::assessmentChecks(assessment, runs);
-  writeReport(study::assessmentReport(assessment, runs, checks, outputDir / "figures", video), outputDir / kReportName);
-  writeFileAtomically(outputDir / kVerdictsName, study::assessmentJson(assessment, checks).dump(2) + "\n");
-  if (options.pdf) printHtmlToPdf(outputDir / kReportName, outputDir / kPdfName);
-  const double report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - reportStarted).count();
+  const std::optional<study::AssessmentOutputs> outputs = study::writeAssessmentOutputs(
+      assessment, runs, outputDir, {.video = !options.noVideo, .pdf = options.pdf}, signalRunControl(&progress));
+  if (!outputs) return interruptExitCode();
+  const std::vector<study::AssessmentCheck>& checks = outputs->checks;
   std::size_t failed = 0;
   for (const study::AssessmentCheck& check : checks) {
     failed += check.governing.verdict.pass ? 0 : 1;
@@ -116,8 +100,8 @@ int runAssess(const AssessOptions& options) {
   fmt::print("assessment '{}': {} of {} checks pass; {} runs ({} from the cache) in {:.1f} s, report in {:.2f} s\n"
              "wrote {}\nwrote {}\n",
              assessment.name, checks.size() - failed, checks.size(), assessment.runs.size(), runs.fromCache, runs_s,
-             report_s, (outputDir / kReportName).string(), (outputDir / kVerdictsName).string());
-  if (options.pdf) fmt::print("wrote {}\n", (outputDir / kPdfName).string());
+             outputs->report_s, outputs->report.string(), outputs->verdicts.string());
+  if (outputs->pdf) fmt::print("wrote {}\n", outputs->pdf->string());
   return kExitOk;
 }
 

@@ -5,17 +5,18 @@ set(BUOYSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 
 pybind11_add_module(_buoysim MODULE
   module.cpp
+  py_assess.cpp
   py_fit.cpp
   py_scene.cpp
   py_run.cpp
   py_study.cpp
   python_interrupt.cpp
 )
-target_link_libraries(_buoysim PRIVATE buoysim_study buoysim_study_fit buoysim_console buoysim_options)
+target_link_libraries(_buoysim PRIVATE buoysim_study buoysim_study_assessment buoysim_study_fit buoysim_console buoysim_options)
 set_target_properties(_buoysim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${BUOYSIM_PYTHON_DIR}/buoysim)
 
 # The pure-Python part, copied beside the extension at build time.
-set(BUOYSIM_PYTHON_SOURCES __init__.py)
+set(BUOYSIM_PYTHON_SOURCES __init__.py assessment.py)
 foreach(file ${BUOYSIM_PYTHON_SOURCES})
   configure_file(buoysim/${file} ${BUOYSIM_PYTHON_DIR}/buoysim/${file} COPYONLY)
 endforeach()

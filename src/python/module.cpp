@@ -1,6 +1,7 @@
 // The extension module buoysim._buoysim; the package buoysim (buoysim/__init__.py) is its face.
 #include <pybind11/pybind11.h>
 
+#include "python/py_assess.hpp"
 #include "python/py_fit.hpp"
 #include "python/py_run.hpp"
 #include "python/py_scene.hpp"
@@ -15,4 +16,5 @@ PYBIND11_MODULE(_buoysim, module) {
   buoysim::python::bindRun(module);
   buoysim::python::bindStudy(module);
   buoysim::python::bindFit(module);
+  buoysim::python::bindAssess(module);
 }

@@ -156,11 +156,14 @@ class TableReader {
 
 }  // namespace
 
+std::filesystem::path dataFilePath(const std::string& given, const std::string& sceneSource) {
+  const std::filesystem::path givenPath(given);
+  return givenPath.is_absolute() ? givenPath : std::filesystem::path(sceneSource).parent_path() / givenPath;
+}
+
 std::optional<DataFile> openDataFile(const std::string& given, const std::string& sceneSource,
                                      const std::string& keyPath, ReadLog& log) {
-  const std::filesystem::path givenPath(given);
-  const std::filesystem::path path =
-      givenPath.is_absolute() ? givenPath : std::filesystem::path(sceneSource).parent_path() / givenPath;
+  const std::filesystem::path path = dataFilePath(given, sceneSource);
   DataFile file;
   file.shown = path.lexically_normal().string();
   std::error_code error;

@@ -5,6 +5,7 @@
 // scene's key.
 #pragma once
 
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -29,7 +30,11 @@ struct DataFile {
   std::string shown;
 };
 
-// Opens `given` relative to the scene's folder; logs at keyPath and returns nothing if it cannot.
+// Where a data file `given` in the scene at sceneSource is: itself when absolute, else in the
+// scene file's folder (an assessment ships these files to Dask workers, study/assessment/).
+std::filesystem::path dataFilePath(const std::string& given, const std::string& sceneSource);
+
+// Opens `given` at dataFilePath; logs at keyPath and returns nothing if it cannot.
 std::optional<DataFile> openDataFile(const std::string& given, const std::string& sceneSource,
                                      const std::string& keyPath, ReadLog& log);
 

@@ -1,5 +1,6 @@
-"""buoysim from Python: the scene loader, statics, simulation, sweeps, videos, figures and
-ParaView export and fits of the buoysim command line, calling the same C++ code.
+"""buoysim from Python: the scene loader, statics, simulation, sweeps, videos, figures,
+ParaView export, fits and assessments (locally or on a Dask cluster) of the buoysim command
+line, calling the same C++ code.
 
     import buoysim
     scene = buoysim.load("scenes/paper.yaml", set={"waves.height_m": 2})
@@ -25,6 +26,7 @@ from ._buoysim import (  # noqa: F401
     statics,
     sweep,
 )
+from .assessment import assess  # noqa: F401
 
-__all__ = ["Run", "Scene", "SceneError", "Statics", "UsageError", "export_vtk", "figures", "fit", "load", "render",
+__all__ = ["Run", "Scene", "SceneError", "Statics", "UsageError", "assess", "export_vtk", "figures", "fit", "load", "render",
            "simulate", "statics", "sweep"]

@@ -8,6 +8,7 @@ add_library(buoysim_study_assessment STATIC
   assessment_report.cpp
   assessment_figures.cpp
   assessment_video.cpp
+  assessment_outputs.cpp
 )
 target_include_directories(buoysim_study_assessment PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(buoysim_study_assessment PUBLIC buoysim_study buoysim_scene buoysim_analysis buoysim_plot

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "analysis/fatigue_damage.hpp"
+#include "scene/data_table_file.hpp"
 #include "scene/read_log.hpp"
 #include "scene/scalar_parse.hpp"
 #include "scene/scene_overrides.hpp"
@@ -321,6 +322,21 @@ Assessment loadAssessment(const std::string& path, const std::vector<std::string
     throw SceneError(std::move(unique));
   }
   return assessment;
+}
+
+std::vector<std::filesystem::path> assessmentInputFiles(const Assessment& assessment) {
+  std::vector<std::filesystem::path> files{assessment.path, assessment.scenePath};
+  const auto add = [&files](const std::filesystem::path& file) {
+    if (std::find(files.begin(), files.end(), file) == files.end()) files.push_back(file);
+  };
+  for (const AssessmentRun& run : assessment.runs) {
+    const ModelDef& model = run.scene.model;
+    if (model.waves.type == WaveType::Spectrum || model.waves.type == WaveType::Record)
+      add(dataFilePath(model.waves.file, assessment.scenePath));
+    if (model.top.type == TopType::Prescribed && model.top.motion == TopMotionType::Table)
+      add(dataFilePath(model.top.file, assessment.scenePath));
+  }
+  return files;
 }
 
 }  // namespace buoysim::study

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +62,12 @@ struct Assessment {
 // Reads and checks the assessment file; sceneOverrides (--set) apply to the scene before the
 // file's `set`. Throws SceneError listing every problem.
 Assessment loadAssessment(const std::string& path, const std::vector<std::string>& sceneOverrides = {});
+
+// The files the assessment reads, each once: the assessment file, the scene file, then the data
+// tables its runs read (waves.file of a spectrum or record sea, top.file of a prescribed
+// table motion), as the loader opened them. A Dask worker is sent their bytes
+// (buoysim/assessment.py).
+std::vector<std::filesystem::path> assessmentInputFiles(const Assessment& assessment);
 
 // The unit of an assessment file's key (its last path step): "years", "h", "m", "deg", "-"
 // for a number without one, "" for a word or a section; "?" for a key it does not know.

@@ -1,6 +1,7 @@
 #include "study/assessment/assessment_runs.hpp"
 
 #include <cmath>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -214,6 +215,90 @@ void mergeAssessmentShards(const std::vector<std::filesystem::path>& shardDirs, 
   }
 }
 
+namespace {
+
+// The cache file's text of a run's reduction.
+std::string recordText(const AssessedRun& run, const std::string& key) { return assessedRunJson(run, key).dump(1) + "\n"; }
+
+// The job that makes `run` into slot and gives keep the record of each completed run, on the
+// run's thread as soon as it ends.
+RunJob assessedRunJob(const Assessment& assessment, const AssessmentRun& run, RunSlot& slot,
+                      std::function<void(const std::string& key, const std::string& record)> keep) {
+  RunJob job;
+  job.scene = &run.scene;
+  job.scenePath = assessment.scenePath;
+  job.frameSink = [&slot, &run](const Model& model) -> FrameSink {
+    const SimulationDef& simulation = run.scene.simulation;
+    slot.recorder = std::make_unique<MooringRecorder>(
+        model, TimeWindow{simulation.analysis_start_s, simulation.duration_s}, simulation.output_dt_s);
+    slot.segmentOfElement = model.segmentIndex;
+    for (int s : model.segmentIndex) {
+      const SegmentDef& segment = run.scene.model.line.segments[static_cast<std::size_t>(s)];
+      if (segment.tn_curve) slot.curveOfElement.push_back(curveOf(*segment.tn_curve));
+      slot.strengthOfElement_N.push_back(segment.breaking_strength_N);
+    }
+    if (model.hasSinker) {
+      slot.sinkerWeight_N = model.sinker.netWeight_N;
+      slot.sinkerFriction = model.sinker.friction;
+    }
+    MooringRecorder* recorder = slot.recorder.get();
+    return [recorder](const Frame& frame) {
+      recorder->add(frame);
+      return true;
+    };
+  };
+  job.finished = [&assessment, &run, &slot, keep = std::move(keep)](const RunOutcome& outcome) {
+    reduce(assessment, run, slot, outcome);
+    if (slot.result.status != RunStatus::Completed) return;
+    const std::string key = assessedRunKey(assessment, run);
+    keep(key, recordText(slot.result, key));
+  };
+  return job;
+}
+
+const AssessmentRun& runAt(const Assessment& assessment, std::size_t index) {
+  if (index >= assessment.runs.size())
+    throw std::out_of_range(fmt::format("assessment '{}' has {} runs: no run {}", assessment.name,
+                                        assessment.runs.size(), index));
+  return assessment.runs[index];
+}
+
+}  // namespace
+
+AssessedRunRecord runAssessedRun(const Assessment& assessment, std::size_t index, const RunControl& control) {
+  const AssessmentRun& run = runAt(assessment, index);
+  AssessedRunRecord made;
+  made.key = assessedRunKey(assessment, run);
+  RunSlot slot;
+  const std::vector<RunJob> jobs{assessedRunJob(assessment, run, slot, [&made](const std::string&, const std::string& record) {
+    made.record = record;
+  })};
+  // One job on one thread: the calling one.
+  const RunOutcome outcome = runInParallel(jobs, 1, control, "assess " + run.id).front();
+  made.status = outcome.status;
+  made.failure = outcome.failure;
+  if (made.status != RunStatus::Completed) made.record.clear();  // the cache would not keep it
+  return made;
+}
+
+void storeAssessedRunRecord(const Assessment& assessment, const std::filesystem::path& outputDir, std::size_t index,
+                            const std::string& record) {
+  const AssessmentRun& run = runAt(assessment, index);
+  const std::string key = assessedRunKey(assessment, run);
+  try {
+    const nlohmann::json parsed = nlohmann::json::parse(record);
+    if (parsed.value("key", std::string()) != key)
+      throw std::runtime_error(fmt::format("its key {} is not the run's {}: it was made from other inputs or by other "
+                                           "software",
+                                           parsed.value("key", std::string("(none)")), key));
+    (void)assessedRunFromJson(parsed);
+  } catch (const std::exception& error) {
+    throw std::runtime_error(fmt::format("run {}: not its record: {}", run.id, error.what()));
+  }
+  std::filesystem::create_directories(outputDir / kAssessmentCacheFolder);
+  writeFileAtomically(cacheFileOf(outputDir, run), record);
+}
+
 AssessmentRuns runAssessment(const Assessment& assessment, const std::filesystem::path& outputDir, unsigned threads,
                              const RunControl& control, Shard shard) {
   AssessmentRuns runs;
@@ -231,43 +316,15 @@ AssessmentRuns runAssessment(const Assessment& assessment, const std::filesystem
       continue;
     }
     runs.inShard[r] = true;
-    const std::string key = assessedRunKey(assessment, run);
     const std::filesystem::path cacheFile = cacheFileOf(outputDir, run);
-    if (std::optional<AssessedRun> cached = cachedRun(cacheFile, key)) {
+    if (std::optional<AssessedRun> cached = cachedRun(cacheFile, assessedRunKey(assessment, run))) {
       runs.runs[r] = std::move(*cached);
       ++runs.fromCache;
       continue;
     }
-    RunSlot& slot = slots[r];
-    RunJob job;
-    job.scene = &run.scene;
-    job.scenePath = assessment.scenePath;
-    job.frameSink = [&slot, &run](const Model& model) -> FrameSink {
-      const SimulationDef& simulation = run.scene.simulation;
-      slot.recorder = std::make_unique<MooringRecorder>(
-          model, TimeWindow{simulation.analysis_start_s, simulation.duration_s}, simulation.output_dt_s);
-      slot.segmentOfElement = model.segmentIndex;
-      for (int s : model.segmentIndex) {
-        const SegmentDef& segment = run.scene.model.line.segments[static_cast<std::size_t>(s)];
-        if (segment.tn_curve) slot.curveOfElement.push_back(curveOf(*segment.tn_curve));
-        slot.strengthOfElement_N.push_back(segment.breaking_strength_N);
-      }
-      if (model.hasSinker) {
-        slot.sinkerWeight_N = model.sinker.netWeight_N;
-        slot.sinkerFriction = model.sinker.friction;
-      }
-      MooringRecorder* recorder = slot.recorder.get();
-      return [recorder](const Frame& frame) {
-        recorder->add(frame);
-        return true;
-      };
-    };
-    job.finished = [&assessment, &run, &slot, cacheFile, key](const RunOutcome& outcome) {
-      reduce(assessment, run, slot, outcome);
-      if (slot.result.status == RunStatus::Completed)
-        writeFileAtomically(cacheFile, assessedRunJson(slot.result, key).dump(1) + "\n");
-    };
-    jobs.push_back(std::move(job));
+    jobs.push_back(assessedRunJob(assessment, run, slots[r], [cacheFile](const std::string&, const std::string& record) {
+      writeFileAtomically(cacheFile, record);
+    }));
     jobRun.push_back(r);
   }
   const std::vector<RunOutcome> outcomes = runInParallel(jobs, threads, control, "assess " + assessment.name);

@@ -9,7 +9,9 @@
 // whose file holds the same key is read back, bit for bit, instead of run again. The runs
 // write no time series (nothing of them is needed beyond the reduction). The same files let
 // an assessment be split into shards (a Slurm job array, GNU parallel: --shard i/N, as sweeps
-// are) whose folders are merged before the report, which then reads every run from them.
+// are) whose folders are merged before the report, which then reads every run from them; and
+// a Dask cluster (buoysim/assessment.py) make one run by index in a worker and hand back the
+// file's text, which the driver keeps in its cache as a run of its own would be kept.
 #pragma once
 
 #include <cstddef>
@@ -59,6 +61,25 @@ std::string assessedRunKey(const Assessment& assessment, const AssessmentRun& ru
 nlohmann::json assessedRunJson(const AssessedRun& run, const std::string& key);
 // Throws std::runtime_error when the JSON is not such a file.
 AssessedRun assessedRunFromJson(const nlohmann::json& json);
+
+// One run's cache file made without the file: what a worker hands back.
+struct AssessedRunRecord {
+  RunStatus status = RunStatus::Failed;
+  std::string failure;  // why it failed or stopped; empty when completed
+  std::string key;      // assessedRunKey
+  std::string record;   // the cache file's text; empty unless completed
+};
+
+// Makes assessment.runs[index] alone on the calling thread, with control's stop, as
+// runAssessment makes it (the same job, bit for bit); writes no file. Throws std::out_of_range
+// for an index past the runs.
+AssessedRunRecord runAssessedRun(const Assessment& assessment, std::size_t index, const RunControl& control);
+
+// Keeps a record made elsewhere (by runAssessedRun) as the run's cache file in outputDir,
+// atomically, as runAssessment keeps its own. Throws std::runtime_error naming the run when the
+// text is not such a record or holds another key (made from other inputs or by other software).
+void storeAssessedRunRecord(const Assessment& assessment, const std::filesystem::path& outputDir, std::size_t index,
+                            const std::string& record);
 
 struct AssessmentRuns {
   std::vector<AssessedRun> runs;  // one per Assessment::runs entry, in its order
