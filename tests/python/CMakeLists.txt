@@ -2,7 +2,7 @@
 # one ctest entry per file so that they run in parallel, each with the build tree's module on
 # PYTHONPATH and the CLI in BUOYSIM_BINARY for the comparisons.
 set(BUOYSIM_PYTHON_TESTS test_scene test_simulate test_threads_and_interrupts test_vtk_export test_study
-                          test_readme_example test_install test_fit)
+                          test_readme_example test_install test_fit test_assess)
 foreach(test ${BUOYSIM_PYTHON_TESTS})
   if(BUOYSIM_PYTHON_FOUND)
     add_test(NAME python.${test}

@@ -93,6 +93,7 @@ def _assess_on_dask(path, client, output_dir, overrides, no_video, pdf, force, p
     bundle = _input_bundle(plan)
     futures = {}
     failures = []
+    stored = 0
     try:
         for run in todo:
             future = client.submit(_run_in_worker, bundle, overrides, run["index"], run["key"],
@@ -108,6 +109,7 @@ def _assess_on_dask(path, client, output_dir, overrides, no_video, pdf, force, p
                     _run_label(plan.name, run), type(error).__name__, error)) from error
             if made["status"] == "completed":
                 plan.store(output_dir, run["index"], made["record"])
+                stored += 1
             else:
                 failures.append("{}: {}: {}".format(run["id"], made["status"], made["failure"]))
             done += 1
@@ -120,7 +122,7 @@ def _assess_on_dask(path, client, output_dir, overrides, no_video, pdf, force, p
             len(failures), len(runs), "\n".join(failures)))
     result = plan.write_outputs(output_dir=output_dir, no_video=no_video, pdf=pdf, progress=progress is True)
     result["from_cache"] = len(runs) - len(todo)
-    result["ran"] = len(todo)
+    result["ran"] = stored
     return result
 
 
@@ -142,9 +144,8 @@ def _run_in_worker(bundle, overrides, index, key):
     plan = _worker_assessment(bundle, overrides)
     run = plan.runs[index]
     if run["key"] != key:
-        raise RuntimeError("{}: the worker's run has the cache key {}, the driver's {}: the worker's buoysim ({}) "
-                           "is another build, or its files differ".format(
-                               _run_label(plan.name, run), run["key"], key, _buoysim.__file__))
+        raise RuntimeError("the worker's run {} has the cache key {}, the driver's {}: the worker's buoysim ({}) is "
+                           "another build, or its inputs differ".format(run["id"], run["key"], key, _buoysim.__file__))
     return plan.run(index)
 
 
