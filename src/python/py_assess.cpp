@@ -18,6 +18,7 @@
 #include "study/assessment/assessment_outputs.hpp"
 #include "study/assessment/assessment_runs.hpp"
 #include "study/output_folder.hpp"
+#include "study/parallel_runs.hpp"
 #include "study/sweep_runner.hpp"
 
 namespace py = pybind11;
@@ -152,6 +153,7 @@ py::list runList(const PyAssessment& self) {
     item["design_storm"] = entry.designStorm;
     item["seed"] = run.seedNumber;
     item["key"] = study::assessedRunKey(assessment, run);
+    item["cost"] = study::estimatedRunCost(run.scene);
     runs.append(item);
   }
   return runs;
@@ -190,8 +192,9 @@ void bindAssess(py::module_& module) {
            py::arg("path"), py::kw_only(), py::arg("set") = py::none())
       .def_property_readonly("name", [](const PyAssessment& self) { return self.assessment.name; })
       .def_property_readonly("runs", &runList,
-                             "[{index, id, case, design_storm, seed, key}]: key is the run's cache key (its scene, "
-                             "checks and the software's version)")
+                             "[{index, id, case, design_storm, seed, key, cost}]: key is the run's cache key (its "
+                             "scene, checks and the software's version), cost the pool's estimate of its wall time "
+                             "(relative)")
       .def("input_files",
            [](const PyAssessment& self) {
              std::vector<std::string> files;

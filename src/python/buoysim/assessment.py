@@ -89,15 +89,17 @@ def _assess_on_dask(path, client, output_dir, overrides, no_video, pdf, force, p
     plan.claim_output_dir(output_dir, force)
     runs = plan.runs
     missing = set(plan.uncached(output_dir))
-    todo = [run for run in runs if run["id"] in missing]
+    # Costliest first, as the local pool starts them (study/parallel_runs.hpp), so that the
+    # workers finish together.
+    todo = sorted((run for run in runs if run["id"] in missing), key=lambda run: -run["cost"])
     bundle = _input_bundle(plan)
     futures = {}
     failures = []
     stored = 0
     try:
-        for run in todo:
+        for rank, run in enumerate(todo):
             future = client.submit(_run_in_worker, bundle, overrides, run["index"], run["key"],
-                                   key=_task_key(run), pure=True)
+                                   key=_task_key(run), pure=True, priority=len(todo) - rank)
             futures[future] = run
         done = 0
         for future in as_completed(list(futures)):
