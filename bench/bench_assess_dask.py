@@ -64,7 +64,7 @@ def main():
         try:
             for workers in (1, 2):
                 clusters[workers] = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                                             dashboard_address=None)
+                                                             dashboard_address=":0")
                 clients[workers] = distributed.Client(clusters[workers])
                 clients[workers].wait_for_workers(workers)
             times = {1: [], 2: []}

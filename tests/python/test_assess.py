@@ -65,7 +65,7 @@ def site(tmp_path, repo):
 
 @pytest.fixture
 def client():
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
     client = distributed.Client(cluster, timeout=60)
     try:
         client.wait_for_workers(2, timeout=60)
@@ -173,6 +173,23 @@ def test_a_worker_killed_mid_assessment_is_replaced(site, tmp_path, binary, clie
     starts = client.run_on_scheduler(
         lambda dask_scheduler, key: [t[2] for t in dask_scheduler.story(key)].count("processing"), key=killed["key"])
     assert starts >= 2, killed
+
+
+def test_ctrl_c_keeps_the_runs_done_and_the_same_call_resumes(site, tmp_path, binary, client):
+    assessment = site / "assess" / "site.assess.yaml"
+    cli_assess(binary, assessment, tmp_path / "local", SHORT)
+
+    def ctrl_c(progress):  # once the first run is kept
+        os.kill(os.getpid(), signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt):
+        buoysim.assess(assessment, output_dir=tmp_path / "dask", client=client, set=SHORT, no_video=True,
+                       progress=ctrl_c)
+    kept = cache_files(tmp_path / "dask")
+    assert len(kept) == 1 and not (tmp_path / "dask" / "report.html").exists()
+    resumed = buoysim.assess(assessment, output_dir=tmp_path / "dask", client=client, set=SHORT, no_video=True)
+    assert resumed["from_cache"] == 1 and resumed["ran"] == 3
+    assert_same_outputs(tmp_path / "local", tmp_path / "dask")
 
 
 def test_a_failed_run_is_named_and_the_others_kept(site, tmp_path, client):
