@@ -8,6 +8,7 @@ import os
 import pathlib
 import shutil
 import signal
+import threading
 import time
 
 import distributed
@@ -32,8 +33,10 @@ design_storms:
 checks: {line_safety: {}, sinker_holding: {}, watch_circle: {allowed_radius_m: 42}, fatigue: {}}
 """
 SHORT = {"simulation.duration_s": 200, "simulation.analysis_start_s": 20}
-# About 1 s of CPU a run: long enough that a worker killed after the first result is mid-run.
+# About 0.4 s of CPU a run: long enough that a worker killed after the first result is mid-run.
 LONG = {"simulation.duration_s": 600, "simulation.analysis_start_s": 20}
+# About 0.7 s a run: Ctrl-C after 0.3 s lands in the first runs.
+LONGER = {"simulation.duration_s": 1000, "simulation.analysis_start_s": 20}
 RUNS = ["calm_s1", "swell_s1", "storm_s1", "storm_s2"]
 
 # The weak current leaves the buoy hovering over slack chain: its statics do not converge.
@@ -102,6 +105,23 @@ def test_without_a_client_it_is_the_cli(site, tmp_path, binary):
     # Again: every run read back, the same bytes.
     again = buoysim.assess(assessment, output_dir=tmp_path / "python", set=SHORT, no_video=True, force=True)
     assert again["ran"] == 0 and again["from_cache"] == 4
+    assert_same_outputs(tmp_path / "cli", tmp_path / "python")
+
+
+def test_ctrl_c_without_a_client_stops_and_the_same_call_resumes(site, tmp_path, binary):
+    assessment = site / "assess" / "site.assess.yaml"
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            buoysim.assess(assessment, output_dir=tmp_path / "python", set=LONGER, no_video=True, threads=2)
+    finally:
+        timer.cancel()
+    kept = len(cache_files(tmp_path / "python"))
+    assert kept < 4 and not (tmp_path / "python" / "report.html").exists()
+    resumed = buoysim.assess(assessment, output_dir=tmp_path / "python", set=LONGER, no_video=True, threads=2)
+    assert resumed["from_cache"] == kept and resumed["ran"] == 4 - kept
+    cli_assess(binary, assessment, tmp_path / "cli", LONGER)
     assert_same_outputs(tmp_path / "cli", tmp_path / "python")
 
 
