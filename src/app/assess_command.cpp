@@ -62,16 +62,8 @@ int runAssess(const AssessOptions& options) {
   if (runs.fromCache > 0)
     fmt::print(stderr, "buoysim: note: {} of {} runs read back from {}\n", runs.fromCache, assessment.runs.size(),
                cache.string());
-  std::size_t unfinished = 0;
-  std::size_t shardRuns = 0;
-  for (std::size_t r = 0; r < runs.runs.size(); ++r) {
-    if (!runs.inShard[r]) continue;
-    ++shardRuns;
-    if (runs.runs[r].status == RunStatus::Completed) continue;
-    ++unfinished;
-    if (runs.runs[r].status == RunStatus::Failed)
-      fmt::print(stderr, "{}: failed: {}\n", assessment.runs[r].id, runs.runs[r].failure);
-  }
+  const auto [shardRuns, unfinished, failures] = study::unfinishedRuns(assessment, runs);
+  for (const std::string& failure : failures) fmt::print(stderr, "{}\n", failure);
   if (interruptRequested() || runs.interrupted) {
     fmt::print(stderr, "buoysim: assessment '{}' stopped with {} of {} runs finished; {} keeps them: the same command "
                        "resumes\n",

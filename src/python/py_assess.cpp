@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -36,28 +37,26 @@ fs::path outputDirOf(const study::Assessment& assessment, const std::optional<st
   return outputDir ? fs::path(*outputDir) : study::defaultAssessmentOutputDir(assessment);
 }
 
-// The runs that did not complete, as the CLI lists them; raises what the CLI reports as an
-// error (exit 1): a stop that left runs unfinished, or failed runs.
+// A stop that left runs unfinished, or failed runs: what the CLI reports as an error (exit 1).
 void requireCompleted(const study::Assessment& assessment, const study::AssessmentRuns& runs, const fs::path& outputDir) {
-  std::size_t shardRuns = 0;
-  std::vector<std::string> failures;
-  std::size_t unfinished = 0;
-  for (std::size_t r = 0; r < runs.runs.size(); ++r) {
-    if (!runs.inShard[r]) continue;
-    ++shardRuns;
-    if (runs.runs[r].status == RunStatus::Completed) continue;
-    ++unfinished;
-    if (runs.runs[r].status == RunStatus::Failed)
-      failures.push_back(fmt::format("{}: failed: {}", assessment.runs[r].id, runs.runs[r].failure));
-  }
+  const study::UnfinishedRuns tally = study::unfinishedRuns(assessment, runs);
   if (runs.interrupted)
     throw std::runtime_error(fmt::format("assessment '{}' stopped with {} of {} runs finished; {} keeps them: the same "
                                          "call resumes",
-                                         assessment.name, shardRuns - unfinished, shardRuns,
+                                         assessment.name, tally.shardRuns - tally.unfinished, tally.shardRuns,
                                          (outputDir / study::kAssessmentCacheFolder).string()));
-  if (unfinished > 0)
-    throw std::runtime_error(fmt::format("{} of {} runs failed: no verdicts without them\n{}", unfinished, shardRuns,
-                                         fmt::join(failures, "\n")));
+  if (tally.unfinished > 0)
+    throw std::runtime_error(fmt::format("{} of {} runs failed: no verdicts without them\n{}", tally.unfinished,
+                                         tally.shardRuns, fmt::join(tally.failures, "\n")));
+}
+
+// RuntimeError unless every run is in directory's cache: "N of M runs are <where> (the first: id); <then>".
+void requireCached(const study::Assessment& assessment, const fs::path& directory, const std::string& where,
+                   const std::string& then) {
+  const std::vector<std::string> missing = study::uncachedRuns(assessment, directory);
+  if (!missing.empty())
+    throw std::runtime_error(fmt::format("{} of {} runs are {} (the first: {}); {}", missing.size(),
+                                         assessment.runs.size(), where, missing.front(), then));
 }
 
 py::dict resultDict(const study::Assessment& assessment, const study::AssessmentRuns& runs, const fs::path& outputDir,
@@ -74,39 +73,55 @@ py::dict resultDict(const study::Assessment& assessment, const study::Assessment
   return result;
 }
 
-// The runs read back from outputDir's cache (every one of them, or RuntimeError naming the
-// first missing) and the outputs written from them: `buoysim assess --merge`'s second half.
-py::dict writeOutputsFromCache(const PyAssessment& self, const std::optional<std::string>& outputDir, bool noVideo,
-                               bool pdf, bool progress) {
-  const study::Assessment& assessment = self.assessment;
-  const fs::path directory = outputDirOf(assessment, outputDir);
+struct AssessCall {
+  unsigned threads = 0;
+  study::Shard shard;
+  study::AssessmentOutputOptions outputs;
+  bool progress = false;
+};
+
+// `buoysim assess`'s work with the GIL released: prepare (the folder claimed, shards merged),
+// the runs made or read back into directory and, unsharded and all completed, the outputs.
+py::dict assessInto(const study::Assessment& assessment, const fs::path& directory, const AssessCall& call,
+                    const std::function<void()>& prepare) {
   PythonInterrupt interrupt;
   console::ProgressBar progressBar;
   std::optional<study::AssessmentRuns> runs;
   std::optional<study::AssessmentOutputs> outputs;
   {
     const py::gil_scoped_release released;
-    const std::vector<std::string> missing = study::uncachedRuns(assessment, directory);
-    if (!missing.empty())
-      throw std::runtime_error(fmt::format("{} of {} runs are not in {} (the first: {}): no report without them",
-                                           missing.size(), assessment.runs.size(),
-                                           (directory / study::kAssessmentCacheFolder).string(), missing.front()));
-    const study::RunControl control = interrupt.runControl(progress ? &progressBar : nullptr);
-    runs = study::runAssessment(assessment, directory, 1, control);
-    requireCompleted(assessment, *runs, directory);
-    outputs = study::writeAssessmentOutputs(assessment, *runs, directory, {.video = !noVideo, .pdf = pdf}, control);
+    prepare();
+    const study::RunControl control = interrupt.runControl(call.progress ? &progressBar : nullptr);
+    runs = study::runAssessment(assessment, directory, call.threads, control, call.shard);
+    if (!interrupt.stopRequested()) {
+      requireCompleted(assessment, *runs, directory);
+      if (call.shard.count == 1) outputs = study::writeAssessmentOutputs(assessment, *runs, directory, call.outputs, control);
+    }
   }
   interrupt.rethrowIfRaised();
   return resultDict(assessment, *runs, directory, outputs);
+}
+
+// Every run read back from outputDir's cache (RuntimeError naming the first missing) and the
+// outputs written from them: `buoysim assess --merge`'s second half.
+py::dict writeOutputsFromCache(const PyAssessment& self, const std::optional<std::string>& outputDir, bool noVideo,
+                               bool pdf, bool progress) {
+  const study::Assessment& assessment = self.assessment;
+  const fs::path directory = outputDirOf(assessment, outputDir);
+  const AssessCall call{1, {}, {.video = !noVideo, .pdf = pdf}, progress};
+  return assessInto(assessment, directory, call, [&] {
+    requireCached(assessment, directory, "not in " + (directory / study::kAssessmentCacheFolder).string(),
+                  "no report without them");
+  });
 }
 
 py::dict assessLocal(const std::string& path, const std::optional<std::string>& outputDir, const py::object& set,
                      unsigned threads, const std::optional<std::string>& shardText,
                      const std::optional<std::vector<std::string>>& mergeDirs, bool noVideo, bool pdf, bool force,
                      bool progress) {
-  study::Shard shard;
+  AssessCall call{threads, {}, {.video = !noVideo, .pdf = pdf}, progress};
   try {
-    shard = study::parseShard(shardText.value_or("1/1"));
+    call.shard = study::parseShard(shardText.value_or("1/1"));
   } catch (const std::invalid_argument& error) {
     throw py::value_error(fmt::format("assess: shard=: {}", error.what()));
   }
@@ -114,31 +129,12 @@ py::dict assessLocal(const std::string& path, const std::optional<std::string>& 
   if (mergeDirs && mergeDirs->empty()) throw py::value_error("assess: merge= names no folder");
   const study::Assessment assessment = study::loadAssessment(path, overridesFrom(set));
   const fs::path directory = outputDirOf(assessment, outputDir);
-  PythonInterrupt interrupt;
-  console::ProgressBar progressBar;
-  std::optional<study::AssessmentRuns> runs;
-  std::optional<study::AssessmentOutputs> outputs;
-  {
-    const py::gil_scoped_release released;
+  return assessInto(assessment, directory, call, [&] {
     study::claimOutputDir(directory, force, study::kAssessmentOutputNames);
-    if (mergeDirs) {
-      study::mergeAssessmentShards({mergeDirs->begin(), mergeDirs->end()}, directory);
-      const std::vector<std::string> missing = study::uncachedRuns(assessment, directory);
-      if (!missing.empty())
-        throw std::runtime_error(fmt::format("{} of {} runs are in none of the merged folders (the first: {}); run "
-                                             "their shards first",
-                                             missing.size(), assessment.runs.size(), missing.front()));
-    }
-    const study::RunControl control = interrupt.runControl(progress ? &progressBar : nullptr);
-    runs = study::runAssessment(assessment, directory, threads, control, shard);
-    if (!interrupt.stopRequested()) {
-      requireCompleted(assessment, *runs, directory);
-      if (shard.count == 1)
-        outputs = study::writeAssessmentOutputs(assessment, *runs, directory, {.video = !noVideo, .pdf = pdf}, control);
-    }
-  }
-  interrupt.rethrowIfRaised();
-  return resultDict(assessment, *runs, directory, outputs);
+    if (!mergeDirs) return;
+    study::mergeAssessmentShards({mergeDirs->begin(), mergeDirs->end()}, directory);
+    requireCached(assessment, directory, "in none of the merged folders", "run their shards first");
+  });
 }
 
 py::list runList(const PyAssessment& self) {

@@ -192,6 +192,19 @@ std::optional<AssessedRun> cachedRun(const std::filesystem::path& cacheFile, con
 
 }  // namespace
 
+UnfinishedRuns unfinishedRuns(const Assessment& assessment, const AssessmentRuns& runs) {
+  UnfinishedRuns tally;
+  for (std::size_t r = 0; r < runs.runs.size(); ++r) {
+    if (!runs.inShard[r]) continue;
+    ++tally.shardRuns;
+    if (runs.runs[r].status == RunStatus::Completed) continue;
+    ++tally.unfinished;
+    if (runs.runs[r].status == RunStatus::Failed)
+      tally.failures.push_back(fmt::format("{}: failed: {}", assessment.runs[r].id, runs.runs[r].failure));
+  }
+  return tally;
+}
+
 std::vector<std::string> uncachedRuns(const Assessment& assessment, const std::filesystem::path& outputDir) {
   std::vector<std::string> missing;
   for (const AssessmentRun& run : assessment.runs)

@@ -96,6 +96,15 @@ struct AssessmentRuns {
 AssessmentRuns runAssessment(const Assessment& assessment, const std::filesystem::path& outputDir, unsigned threads,
                              const RunControl& control, Shard shard = {});
 
+// What the front ends report of the shard's runs that did not complete: how many runs the
+// shard holds, how many of them did not complete, and "<run id>: failed: <why>" for each failed.
+struct UnfinishedRuns {
+  std::size_t shardRuns = 0;
+  std::size_t unfinished = 0;
+  std::vector<std::string> failures;
+};
+UnfinishedRuns unfinishedRuns(const Assessment& assessment, const AssessmentRuns& runs);
+
 // The runs whose cache file in outputDir is missing or holds another key (another scene or
 // software), by id: what the shards merged into outputDir still lack.
 std::vector<std::string> uncachedRuns(const Assessment& assessment, const std::filesystem::path& outputDir);
