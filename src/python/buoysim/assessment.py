@@ -18,6 +18,7 @@ then it writes the report from the cache as `buoysim assess --merge` does, the s
 local run's. The design storm's video is drawn on the driver, after the runs.
 """
 
+import atexit
 import hashlib
 import os
 import shutil
@@ -155,7 +156,7 @@ def _worker_assessment(bundle, overrides):
     identity = (bundle["digest"], repr(sorted((overrides or {}).items())))
     if identity not in _loaded:
         folder = tempfile.mkdtemp(prefix="buoysim-assess-")
-        _cleanup_at_exit(folder)
+        atexit.register(shutil.rmtree, folder, True)
         for name, content in bundle["files"].items():
             target = os.path.join(folder, name)
             os.makedirs(os.path.dirname(target), exist_ok=True)
@@ -164,8 +165,3 @@ def _worker_assessment(bundle, overrides):
         _loaded[identity] = _buoysim._Assessment(os.path.join(folder, bundle["assessment"]), set=overrides)
     return _loaded[identity]
 
-
-def _cleanup_at_exit(folder):
-    import atexit
-
-    atexit.register(shutil.rmtree, folder, True)
