@@ -162,6 +162,21 @@ def test_a_task_needs_only_the_files_it_carries(site, tmp_path, binary):
         buoysim.assessment._run_in_worker(bundle, LONG, swell["index"], swell["key"])
 
 
+def test_the_driver_keeps_only_a_runs_own_record(site, tmp_path):
+    plan = buoysim._buoysim._Assessment(str(site / "assess" / "site.assess.yaml"), set=SHORT)
+    calm = plan.run(0)
+    assert calm["status"] == "completed" and calm["key"] == plan.runs[0]["key"]
+    with pytest.raises(RuntimeError, match="run swell_s1: not its record: its key .* is not the run's"):
+        plan.store(str(tmp_path), 1, calm["record"])
+    with pytest.raises(RuntimeError, match="run calm_s1: not its record"):
+        plan.store(str(tmp_path), 0, calm["record"].replace('"top_tension"', '"top"'))
+    with pytest.raises(IndexError, match="has 4 runs: no run 4"):
+        plan.run(4)
+    assert not (tmp_path / "assessment_cache").exists()
+    plan.store(str(tmp_path), 0, calm["record"])
+    assert cache_files(tmp_path) == {"calm_s1.json": calm["record"].encode()}
+
+
 def test_a_worker_killed_mid_assessment_is_replaced(site, tmp_path, binary, client):
     assessment = site / "assess" / "site.assess.yaml"
     cli_assess(binary, assessment, tmp_path / "local", LONG)
