@@ -9,7 +9,9 @@
 // whose file holds the same key is read back, bit for bit, instead of run again. The runs
 // write no time series (nothing of them is needed beyond the reduction). The same files let
 // an assessment be split into shards (a Slurm job array, GNU parallel: --shard i/N, as sweeps
-// are) whose folders are merged before the report, which then reads every run from them.
+// are) whose folders are merged before the report, which then reads every run from them; and
+// a Dask cluster (buoysim/assessment.py) make one run by index in a worker and hand back the
+// file's text, which the driver keeps in its cache as a run of its own would be kept.
 #pragma once
 
 #include <cstddef>
@@ -60,6 +62,25 @@ nlohmann::json assessedRunJson(const AssessedRun& run, const std::string& key);
 // Throws std::runtime_error when the JSON is not such a file.
 AssessedRun assessedRunFromJson(const nlohmann::json& json);
 
+// One run's cache file made without the file: what a worker hands back.
+struct AssessedRunRecord {
+  RunStatus status = RunStatus::Failed;
+  std::string failure;  // why it failed or stopped; empty when completed
+  std::string key;      // assessedRunKey
+  std::string record;   // the cache file's text; empty unless completed
+};
+
+// Makes assessment.runs[index] alone on the calling thread, with control's stop, as
+// runAssessment makes it (the same job, bit for bit); writes no file. Throws std::out_of_range
+// for an index past the runs.
+AssessedRunRecord runAssessedRun(const Assessment& assessment, std::size_t index, const RunControl& control);
+
+// Keeps a record made elsewhere (by runAssessedRun) as the run's cache file in outputDir,
+// atomically, as runAssessment keeps its own. Throws std::runtime_error naming the run when the
+// text is not such a record or holds another key (made from other inputs or by other software).
+void storeAssessedRunRecord(const Assessment& assessment, const std::filesystem::path& outputDir, std::size_t index,
+                            const std::string& record);
+
 struct AssessmentRuns {
   std::vector<AssessedRun> runs;  // one per Assessment::runs entry, in its order
   std::vector<bool> inShard;      // whether the shard holds the run (all of them unsharded)
@@ -74,6 +95,15 @@ struct AssessmentRuns {
 // neither run nor read (status Interrupted, not in inShard).
 AssessmentRuns runAssessment(const Assessment& assessment, const std::filesystem::path& outputDir, unsigned threads,
                              const RunControl& control, Shard shard = {});
+
+// What the front ends report of the shard's runs that did not complete: how many runs the
+// shard holds, how many of them did not complete, and "<run id>: failed: <why>" for each failed.
+struct UnfinishedRuns {
+  std::size_t shardRuns = 0;
+  std::size_t unfinished = 0;
+  std::vector<std::string> failures;
+};
+UnfinishedRuns unfinishedRuns(const Assessment& assessment, const AssessmentRuns& runs);
 
 // The runs whose cache file in outputDir is missing or holds another key (another scene or
 // software), by id: what the shards merged into outputDir still lack.
