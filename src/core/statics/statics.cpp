@@ -213,6 +213,62 @@ SinkerHolding sinkerHolding(const Model& model, std::span<const double> y) {
   return holding;
 }
 
+constexpr double kMaxMove_m = 2.0;  // per node and iteration: keeps early steps physical
+
+// The pseudo-time flow itself, for where the iteration of solveStatics stalls: each step is
+// implicit Euler, (mu I - J) dq = F(q), of the over-damped motion dq/dtau = F (Kelley & Keyes
+// 1998), and is judged by how well it solved its own equation mu dq = F(q + dq), not by
+// whether |F| fell. Where a wind on the buoy nearly balances the current on hull and chain,
+// the chain on the frictionless bed is streamed downstream by the current and folds back on
+// itself under a buoy that the wind holds up-current of its touchdown. The fold's equilibrium
+// needs the right share of the chain in the buoy's leg (its drag takes up the wind's excess),
+// and chain passes from one leg to the other only by rolling the fold over a node, through an
+// element shortened to nothing; on the way |F| first grows. A rule that demands a monotone
+// decrease of |F| stops in a local minimum of |F| that is no equilibrium (harbour_entrance.yaml
+// at 9-20 m/s of wind against a 0.9 m/s ebb: 2.9-100 N left after 5000 iterations). The flow
+// goes through, and its attractors are the stable equilibria. A step whose linearisation did
+// not hold (|F(q + dq) - mu dq| above half |F(q)|), or that would move a node more than
+// kMaxMove_m, is retried with a shorter pseudo-time step (4 mu); a good one lengthens it. As the
+// flow nears the equilibrium mu goes to 0 and the steps become Newton's, each at least halving
+// |F|. Returns the iterations taken; q, force and residual_N are left at the last accepted step.
+int followPseudoTimeFlow(StaticProblem& problem, double tolerance_N, int maxIterations, Eigen::VectorXd& q,
+                         Eigen::VectorXd& force, double& residual_N) {
+  constexpr double kAcceptedMismatch = 0.5, kGoodMismatch = 0.1;  // of |F(q)|
+  Eigen::SparseMatrix<double> identity(problem.unknowns(), problem.unknowns());
+  identity.setIdentity();
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+  Eigen::VectorXd trialForce;
+  double mu_N_m = 1e2;  // the iteration's own start away from a shot line
+  int iteration = 0;
+  for (; iteration < maxIterations && residual_N > tolerance_N; ++iteration) {
+    const Eigen::SparseMatrix<double> jac = problem.jacobian(q, force);
+    const double norm_N = force.norm();
+    bool accepted = false;
+    for (int attempt = 0; attempt < 60 && !accepted; ++attempt) {
+      solver.compute(mu_N_m * identity - jac);
+      if (solver.info() == Eigen::Success) {
+        const Eigen::VectorXd step = solver.solve(force);
+        if (step.lpNorm<Eigen::Infinity>() <= kMaxMove_m) {
+          const Eigen::VectorXd trial = q + step;
+          const double trialResidual_N = problem.forces(trial, trialForce);
+          const double mismatch_N = (trialForce - mu_N_m * step).norm();
+          if (std::isfinite(mismatch_N) && mismatch_N <= kAcceptedMismatch * norm_N) {
+            mu_N_m *= mismatch_N <= kGoodMismatch * norm_N ? 0.25 : 0.7;
+            q = trial;
+            force = trialForce;
+            residual_N = trialResidual_N;
+            accepted = true;
+            continue;
+          }
+        }
+      }
+      mu_N_m = std::max(4.0 * mu_N_m, 1e-2);
+    }
+    if (!accepted) break;
+  }
+  return iteration;
+}
+
 }  // namespace
 
 double staticForceScale_N(const Model& model) {
@@ -247,7 +303,6 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   double residual_N = problem.forces(q, force);
   double norm_N = force.norm();
   double mu_N_m = shot ? 1e-3 : 1e2;
-  constexpr double kMaxMove_m = 2.0;  // per node and iteration: keeps early steps physical
   Eigen::SparseMatrix<double> identity(problem.unknowns(), problem.unknowns());
   identity.setIdentity();
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
@@ -287,6 +342,11 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
     if (!accepted) break;
   }
   residual_N = problem.forces(q, force);
+  // Only where that stalls: a result that converges above stays exactly what it was.
+  if (residual_N > result.tolerance_N) {
+    iteration += followPseudoTimeFlow(problem, result.tolerance_N, settings.maxIterations, q, force, residual_N);
+    residual_N = problem.forces(q, force);  // the problem's state at q, not at a rejected trial
+  }
 
   result.converged = residual_N <= result.tolerance_N;
   result.iterations = iteration;
