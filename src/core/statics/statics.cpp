@@ -216,24 +216,31 @@ SinkerHolding sinkerHolding(const Model& model, std::span<const double> y) {
 constexpr double kMaxMove_m = 2.0;  // per node and iteration: keeps early steps physical
 
 // The pseudo-time flow itself, for where the iteration of solveStatics stalls: each step is
-// implicit Euler, (mu I - J) dq = F(q), of the over-damped motion dq/dtau = F (Kelley & Keyes
-// 1998), and is judged by how well it solved its own equation mu dq = F(q + dq), not by
-// whether |F| fell. Where a wind on the buoy nearly balances the current on hull and chain,
-// the chain on the frictionless bed is streamed downstream by the current and folds back on
-// itself under a buoy that the wind holds up-current of its touchdown. The fold's equilibrium
-// needs the right share of the chain in the buoy's leg (its drag takes up the wind's excess),
-// and chain passes from one leg to the other only by rolling the fold over a node, through an
+// implicit Euler, mu dq = F(q + dq), of the over-damped motion dq/dtau = F (Kelley & Keyes
+// 1998), and is judged by how well it solved that equation, not by whether |F| fell.
+// Why: where a wind on the buoy nearly balances the current on hull and chain, the chain on
+// the frictionless bed is streamed down-current and folds back on itself under a buoy that the
+// wind holds up-current of the fold. The fold's equilibrium needs the right share of chain in
+// the buoy's leg (its drag takes up the wind's excess over the water's drag on the hull), and
+// chain passes from one leg to the other only by rolling the fold over a node, through an
 // element shortened to nothing; on the way |F| first grows. A rule that demands a monotone
 // decrease of |F| stops in a local minimum of |F| that is no equilibrium (harbour_entrance.yaml
-// at 9-20 m/s of wind against a 0.9 m/s ebb: 2.9-100 N left after 5000 iterations). The flow
-// goes through, and its attractors are the stable equilibria. A step whose linearisation did
-// not hold (|F(q + dq) - mu dq| above half |F(q)|), or that would move a node more than
-// kMaxMove_m, is retried with a shorter pseudo-time step (4 mu); a good one lengthens it. As the
-// flow nears the equilibrium mu goes to 0 and the steps become Newton's, each at least halving
-// |F|. Returns the iterations taken; q, force and residual_N are left at the last accepted step.
+// under 9-20 m/s of wind against a 0.9 m/s ebb: 2.9-100 N left after 5000 iterations); the flow
+// goes through, and its attractors are the stable equilibria.
+// A step starts as the linearised (mu I - J) dq = F(q) and takes up to kCorrections
+// simplified-Newton corrections dq += (mu I - J)^-1 (F(q + dq) - mu dq) on the same
+// factorisation, as an implicit integrator's step does: the touchdown node's bed force, by the
+// length of its element below the bed, is far from linear over a tenth of a millimetre, and
+// without them mu stays hundreds of times the fold's stiffness, so that the fold crawls. It is
+// accepted when |F(q + dq) - mu dq| is at most half |F(q)|; else, or when it would move a node
+// more than kMaxMove_m, it is tried again with a shorter pseudo-time step (4 mu); an accepted
+// one lengthens the next. Near the equilibrium mu goes to 0 and the steps become Newton's, each
+// at least halving |F|. Returns the iterations taken; q, force and residual_N are left at the
+// last accepted step.
 int followPseudoTimeFlow(StaticProblem& problem, double tolerance_N, int maxIterations, Eigen::VectorXd& q,
                          Eigen::VectorXd& force, double& residual_N) {
   constexpr double kAcceptedMismatch = 0.5, kGoodMismatch = 0.1;  // of |F(q)|
+  constexpr int kCorrections = 2;  // simplified-Newton corrections of a step, on its one factorisation
   Eigen::SparseMatrix<double> identity(problem.unknowns(), problem.unknowns());
   identity.setIdentity();
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
@@ -247,22 +254,26 @@ int followPseudoTimeFlow(StaticProblem& problem, double tolerance_N, int maxIter
     for (int attempt = 0; attempt < 60 && !accepted; ++attempt) {
       solver.compute(mu_N_m * identity - jac);
       if (solver.info() == Eigen::Success) {
-        const Eigen::VectorXd step = solver.solve(force);
-        if (step.lpNorm<Eigen::Infinity>() <= kMaxMove_m) {
+        Eigen::VectorXd step = solver.solve(force);
+        for (int correction = 0; correction <= kCorrections && !accepted; ++correction) {
+          if (!(step.lpNorm<Eigen::Infinity>() <= kMaxMove_m)) break;
           const Eigen::VectorXd trial = q + step;
           const double trialResidual_N = problem.forces(trial, trialForce);
-          const double mismatch_N = (trialForce - mu_N_m * step).norm();
-          if (std::isfinite(mismatch_N) && mismatch_N <= kAcceptedMismatch * norm_N) {
-            mu_N_m *= mismatch_N <= kGoodMismatch * norm_N ? 0.25 : 0.7;
+          const Eigen::VectorXd mismatch = trialForce - mu_N_m * step;
+          const double mismatch_N = mismatch.norm();
+          if (!std::isfinite(mismatch_N)) break;
+          if (mismatch_N <= kAcceptedMismatch * norm_N) {
+            mu_N_m *= (mismatch_N <= kGoodMismatch * norm_N && correction == 0) ? 0.25 : 0.7;
             q = trial;
             force = trialForce;
             residual_N = trialResidual_N;
             accepted = true;
-            continue;
+          } else {
+            step += solver.solve(mismatch);
           }
         }
       }
-      mu_N_m = std::max(4.0 * mu_N_m, 1e-2);
+      if (!accepted) mu_N_m = std::max(4.0 * mu_N_m, 1e-2);
     }
     if (!accepted) break;
   }
@@ -284,7 +295,8 @@ double staticForceScale_N(const Model& model) {
 // (mu I - J) dq = F(q), i.e. an implicit-Euler step of the over-damped motion dq/dtau = F,
 // with mu = 1/dtau. mu shrinks as the residual falls (switched evolution relaxation), so the
 // iteration turns into Newton's method near the solution while slack or folded parts of a
-// buoyant line, where J is singular, are carried along by the regularisation.
+// buoyant line, where J is singular, are carried along by the regularisation. A step must
+// lower |F| (backtracking); where no step can, followPseudoTimeFlow takes over.
 StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) {
   const StaticCoordinates coordinates = staticCoordinatesFor(model);
   StaticProblem problem(model, coordinates);

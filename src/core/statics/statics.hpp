@@ -17,6 +17,7 @@ struct StaticsSettings {
   double relativeForceTolerance = 1e-11;
   // A long grounded chain to a sinker in a weak current (scenes/spar.yaml) takes 2084; each is
   // cheap (a sparse solve of the line), so the cap only stops a statics that will not converge.
+  // Each of the two phases (solveStatics) has this many: a statics may take twice as many.
   int maxIterations = 5000;
 };
 
@@ -46,7 +47,9 @@ struct StaticsResult {
 };
 
 // Solves on the virgin (first-loading) curve, then sets each element's strain memory to its
-// static strain. Robust for slack and folded buoyant lines (pseudo-transient continuation).
+// static strain. Robust for slack and folded buoyant lines (pseudo-transient continuation);
+// where that stalls (a chain folded on the bed under a wind against the current), the
+// pseudo-time flow that follows it goes on from where it stopped. iterations counts both.
 StaticsResult solveStatics(const Model& model, const StaticsSettings& settings = {});
 
 }  // namespace buoysim
