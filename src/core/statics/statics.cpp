@@ -227,20 +227,22 @@ constexpr double kMaxMove_m = 2.0;  // per node and iteration: keeps early steps
 // decrease of |F| stops in a local minimum of |F| that is no equilibrium (harbour_entrance.yaml
 // under 9-20 m/s of wind against a 0.9 m/s ebb: 2.9-100 N left after 5000 iterations); the flow
 // goes through, and its attractors are the stable equilibria.
-// A step starts as the linearised (mu I - J) dq = F(q) and takes up to kCorrections
-// simplified-Newton corrections dq += (mu I - J)^-1 (F(q + dq) - mu dq) on the same
-// factorisation, as an implicit integrator's step does: the touchdown node's bed force, by the
-// length of its element below the bed, is far from linear over a tenth of a millimetre, and
-// without them mu stays hundreds of times the fold's stiffness, so that the fold crawls. It is
-// accepted when |F(q + dq) - mu dq| is at most half |F(q)|; else, or when it would move a node
-// more than kMaxMove_m, it is tried again with a shorter pseudo-time step (4 mu); an accepted
-// one lengthens the next. Near the equilibrium mu goes to 0 and the steps become Newton's, each
-// at least halving |F|. Returns the iterations taken; q, force and residual_N are left at the
-// last accepted step.
+// A step starts as the linearised (mu I - J) dq = F(q) and takes up to kCorrections Newton
+// corrections dq += (mu I - J(q + dq))^-1 (F(q + dq) - mu dq), as an implicit integrator's step
+// does. The chain's kinks make them needed: an element at zero strain (slack chain lying
+// straight on the bed) carries EA = 2.2e7 N per unit strain the moment it is pulled, and the
+// touchdown node's bed force (by the length of its element below the bed) is far from linear
+// over a tenth of a millimetre. Without them mu stayed hundreds to a hundred thousand times the
+// fold's stiffness and the fold crawled (0.07 N left after 5000 steps with a 1.2 m/s ebb under
+// 17 m/s of wind, 20 N with 0.3 m/s under 5 m/s). A step is accepted when |F(q + dq) - mu dq| is
+// at most half |F(q)|; else, or when it would move a node more than kMaxMove_m, it is tried
+// again with a shorter pseudo-time step (4 mu); an accepted one lengthens the next. Near the
+// equilibrium mu goes to 0 and the steps become Newton's, each at least halving |F|. Returns
+// the iterations taken; q, force and residual_N are left at the last accepted step.
 int followPseudoTimeFlow(StaticProblem& problem, double tolerance_N, int maxIterations, Eigen::VectorXd& q,
                          Eigen::VectorXd& force, double& residual_N) {
   constexpr double kAcceptedMismatch = 0.5, kGoodMismatch = 0.1;  // of |F(q)|
-  constexpr int kCorrections = 2;  // simplified-Newton corrections of a step, on its one factorisation
+  constexpr int kCorrections = 2;  // Newton corrections of a step
   Eigen::SparseMatrix<double> identity(problem.unknowns(), problem.unknowns());
   identity.setIdentity();
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
@@ -269,6 +271,10 @@ int followPseudoTimeFlow(StaticProblem& problem, double tolerance_N, int maxIter
             residual_N = trialResidual_N;
             accepted = true;
           } else {
+            // Newton on the step's equation, linearised at the trial: an element pulled taut
+            // by the step has its EA there, which J at q (the element slack) lacks.
+            solver.compute(mu_N_m * identity - problem.jacobian(trial, trialForce));
+            if (solver.info() != Eigen::Success) break;
             step += solver.solve(mismatch);
           }
         }
