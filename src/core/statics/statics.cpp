@@ -213,6 +213,79 @@ SinkerHolding sinkerHolding(const Model& model, std::span<const double> y) {
   return holding;
 }
 
+constexpr double kMaxMove_m = 2.0;  // per node and iteration: keeps early steps physical
+
+// The pseudo-time flow itself, for where the iteration of solveStatics stalls: each step is
+// implicit Euler, mu dq = F(q + dq), of the over-damped motion dq/dtau = F (Kelley & Keyes
+// 1998), and is judged by how well it solved that equation, not by whether |F| fell.
+// Why: where a wind on the buoy nearly balances the current on hull and chain, the chain on
+// the frictionless bed is streamed down-current and folds back on itself under a buoy that the
+// wind holds up-current of the fold. The fold's equilibrium needs the right share of chain in
+// the buoy's leg (its drag takes up the wind's excess over the water's drag on the hull), and
+// chain passes from one leg to the other only by rolling the fold over a node, through an
+// element shortened to nothing; on the way |F| first grows. A rule that demands a monotone
+// decrease of |F| stops in a local minimum of |F| that is no equilibrium (harbour_entrance.yaml
+// under 9-20 m/s of wind against a 0.9 m/s ebb: 2.9-100 N left after 5000 iterations); the flow
+// goes through, and its attractors are the stable equilibria.
+// A step starts as the linearised (mu I - J) dq = F(q) and takes up to kCorrections Newton
+// corrections dq += (mu I - J(q + dq))^-1 (F(q + dq) - mu dq), as an implicit integrator's step
+// does. The chain's kinks make them needed: an element at zero strain (slack chain lying
+// straight on the bed) carries EA = 2.2e7 N per unit strain the moment it is pulled, and the
+// touchdown node's bed force (by the length of its element below the bed) is far from linear
+// over a tenth of a millimetre. Without them mu stayed hundreds to a hundred thousand times the
+// fold's stiffness and the fold crawled (0.07 N left after 5000 steps with a 1.2 m/s ebb under
+// 17 m/s of wind, 20 N with 0.3 m/s under 5 m/s). A step is accepted when |F(q + dq) - mu dq| is
+// at most half |F(q)|; else, or when it would move a node more than kMaxMove_m, it is tried
+// again with a shorter pseudo-time step (4 mu); an accepted one lengthens the next. Near the
+// equilibrium mu goes to 0 and the steps become Newton's, each at least halving |F|. Returns
+// the iterations taken; q, force and residual_N are left at the last accepted step.
+int followPseudoTimeFlow(StaticProblem& problem, double tolerance_N, int maxIterations, Eigen::VectorXd& q,
+                         Eigen::VectorXd& force, double& residual_N) {
+  constexpr double kAcceptedMismatch = 0.5, kGoodMismatch = 0.1;  // of |F(q)|
+  constexpr int kCorrections = 2;  // Newton corrections of a step
+  Eigen::SparseMatrix<double> identity(problem.unknowns(), problem.unknowns());
+  identity.setIdentity();
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+  Eigen::VectorXd trialForce;
+  double mu_N_m = 1e2;  // the iteration's own start away from a shot line
+  int iteration = 0;
+  for (; iteration < maxIterations && residual_N > tolerance_N; ++iteration) {
+    const Eigen::SparseMatrix<double> jac = problem.jacobian(q, force);
+    const double norm_N = force.norm();
+    bool accepted = false;
+    for (int attempt = 0; attempt < 60 && !accepted; ++attempt) {
+      solver.compute(mu_N_m * identity - jac);
+      if (solver.info() == Eigen::Success) {
+        Eigen::VectorXd step = solver.solve(force);
+        for (int correction = 0; correction <= kCorrections && !accepted; ++correction) {
+          if (!(step.lpNorm<Eigen::Infinity>() <= kMaxMove_m)) break;
+          const Eigen::VectorXd trial = q + step;
+          const double trialResidual_N = problem.forces(trial, trialForce);
+          const Eigen::VectorXd mismatch = trialForce - mu_N_m * step;
+          const double mismatch_N = mismatch.norm();
+          if (!std::isfinite(mismatch_N)) break;
+          if (mismatch_N <= kAcceptedMismatch * norm_N) {
+            mu_N_m *= (mismatch_N <= kGoodMismatch * norm_N && correction == 0) ? 0.25 : 0.7;
+            q = trial;
+            force = trialForce;
+            residual_N = trialResidual_N;
+            accepted = true;
+          } else {
+            // Newton on the step's equation, linearised at the trial: an element pulled taut
+            // by the step has its EA there, which J at q (the element slack) lacks.
+            solver.compute(mu_N_m * identity - problem.jacobian(trial, trialForce));
+            if (solver.info() != Eigen::Success) break;
+            step += solver.solve(mismatch);
+          }
+        }
+      }
+      if (!accepted) mu_N_m = std::max(4.0 * mu_N_m, 1e-2);
+    }
+    if (!accepted) break;
+  }
+  return iteration;
+}
+
 }  // namespace
 
 double staticForceScale_N(const Model& model) {
@@ -228,7 +301,8 @@ double staticForceScale_N(const Model& model) {
 // (mu I - J) dq = F(q), i.e. an implicit-Euler step of the over-damped motion dq/dtau = F,
 // with mu = 1/dtau. mu shrinks as the residual falls (switched evolution relaxation), so the
 // iteration turns into Newton's method near the solution while slack or folded parts of a
-// buoyant line, where J is singular, are carried along by the regularisation.
+// buoyant line, where J is singular, are carried along by the regularisation. A step must
+// lower |F| (backtracking); where no step can, followPseudoTimeFlow takes over.
 StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) {
   const StaticCoordinates coordinates = staticCoordinatesFor(model);
   StaticProblem problem(model, coordinates);
@@ -247,7 +321,6 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
   double residual_N = problem.forces(q, force);
   double norm_N = force.norm();
   double mu_N_m = shot ? 1e-3 : 1e2;
-  constexpr double kMaxMove_m = 2.0;  // per node and iteration: keeps early steps physical
   Eigen::SparseMatrix<double> identity(problem.unknowns(), problem.unknowns());
   identity.setIdentity();
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
@@ -287,6 +360,11 @@ StaticsResult solveStatics(const Model& model, const StaticsSettings& settings) 
     if (!accepted) break;
   }
   residual_N = problem.forces(q, force);
+  // Only where that stalls: a result that converges above stays exactly what it was.
+  if (residual_N > result.tolerance_N) {
+    iteration += followPseudoTimeFlow(problem, result.tolerance_N, settings.maxIterations, q, force, residual_N);
+    residual_N = problem.forces(q, force);  // the problem's state at q, not at a rejected trial
+  }
 
   result.converged = residual_N <= result.tolerance_N;
   result.iterations = iteration;
