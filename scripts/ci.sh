@@ -22,7 +22,8 @@ timed() {
 sanitized_tests=(test_ocean test_tension_law test_loading_functions test_statics test_dynamics test_integrators
                  test_catenary test_kinematic_solver test_scene_loader test_atomic_file test_simulate test_cli
                  test_viridis test_three_d test_statics_validity test_light_character test_light_scene
-                 test_spar_jacobian test_segment_strength test_assessment_file test_scene_overrides)
+                 test_spar_jacobian test_segment_strength test_assessment_file test_scene_overrides
+                 test_statics_wind_against_current)
 
 sanitizer_job() {
   # No -Werror here: GCC's warnings under -fsanitize include false positives in the standard
