@@ -10,9 +10,8 @@
 #   fetch-limited sea (T_p about 4.8 sqrt(H_s) s, 3 s for the smallest); their probabilities of
 #   occurrence (0.22, 0.22, 0.18, 0.14, 0.10, 0.07, 0.05, 0.02) fall off as a scatter diagram's
 #   marginal does. The operating conditions carry no wind: the windage of the 1 m buoy is small
-#   beside the current's drag; only the storm has wind. (A condition may carry one: the statics
-#   converge where a 9-20 m/s wind against the ebb balances the current and the chain folds back
-#   on itself over the bed; README, "Assessing a mooring".)
+#   beside the current's drag; only the storm has wind (a condition may carry one: the statics
+#   converge where 9-20 m/s of wind against the ebb balances the current; README).
 # - Tide: each sea state occurs half the time on the flood (0.8 m/s towards 90 deg, into the
 #   harbour) and half on the ebb (0.9 m/s towards 270 deg, out of it, against the waves): 16
 #   conditions whose probabilities sum to 1.

@@ -39,14 +39,15 @@ LONG = {"simulation.duration_s": 600, "simulation.analysis_start_s": 20}
 LONGER = {"simulation.duration_s": 1000, "simulation.analysis_start_s": 20}
 RUNS = ["calm_s1", "swell_s1", "storm_s1", "storm_s2"]
 
-# The weak current leaves the buoy hovering over slack chain: its statics do not converge.
+# A nearly still current (0.05 m/s) leaves the buoy hovering over slack chain on a frictionless
+# bed, nearly free to move: its statics do not converge (0.1 m/s converges since the statics' flow).
 FAILING = """\
 name: failing_site
 scene: ../harbour_entrance.yaml
 set: {line.elements: 10, simulation.duration_s: 60, simulation.analysis_start_s: 20}
 design_life_years: 20
 conditions:
-  - {name: still, probability: 0.5, waves: {height_m: 0.05, period_s: 8}, current: {speed_m_s: 0.1}}
+  - {name: still, probability: 0.5, waves: {height_m: 0.05, period_s: 8}, current: {speed_m_s: 0.05}}
   - {name: rough, probability: 0.5, waves: {height_m: 1.5, period_s: 6}}
 checks: {line_safety: {}, watch_circle: {allowed_radius_m: 42}}
 """
