@@ -92,15 +92,15 @@ def _assess_on_dask(path, client, output_dir, overrides, no_video, pdf, force, p
     missing = set(plan.uncached(output_dir))
     # Costliest first, as the local pool starts them (study/parallel_runs.hpp), so that the
     # workers finish together.
-    todo = sorted((run for run in runs if run["id"] in missing), key=lambda run: -run["cost"])
+    pending = sorted((run for run in runs if run["id"] in missing), key=lambda run: -run["cost"])
     bundle = _input_bundle(plan)
     futures = {}
     failures = []
     stored = 0
     try:
-        for rank, run in enumerate(todo):
+        for rank, run in enumerate(pending):
             future = client.submit(_run_in_worker, bundle, overrides, run["index"], run["key"],
-                                   key=_task_key(run), pure=True, priority=len(todo) - rank)
+                                   key=_task_key(run), pure=True, priority=len(pending) - rank)
             futures[future] = run
         done = 0
         for future in as_completed(list(futures)):
@@ -117,14 +117,14 @@ def _assess_on_dask(path, client, output_dir, overrides, no_video, pdf, force, p
                 failures.append("{}: {}: {}".format(run["id"], made["status"], made["failure"]))
             done += 1
             future.release()
-            _report(progress, plan.name, run, made, done, len(todo))
+            _report(progress, plan.name, run, made, done, len(pending))
     finally:
         client.cancel([f for f in futures if not f.done()])
     if failures:
         raise RuntimeError("{} of {} runs failed: no verdicts without them\n{}".format(
             len(failures), len(runs), "\n".join(failures)))
     result = plan.write_outputs(output_dir=output_dir, no_video=no_video, pdf=pdf, progress=progress is True)
-    result["from_cache"] = len(runs) - len(todo)
+    result["from_cache"] = len(runs) - len(pending)
     result["ran"] = stored
     return result
 
