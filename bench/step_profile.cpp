@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/line/buoy_forces.hpp"
+#include "core/line/tension_law.hpp"
 #include "core/model/state.hpp"
 #include "machine_load.hpp"
 #include "measured_run.hpp"
@@ -39,7 +40,7 @@ struct EventLog {
 
 // Per node and element, what changes between two accepted steps.
 struct LineCondition {
-  std::vector<char> taut;      // per element: strain > 0
+  std::vector<char> taut;      // per element: carries load (stiffnessTension().taut)
   std::vector<char> virgin;    // per synthetic element: loaded on its virgin curve (strain >= its memory)
   std::vector<char> onBed;     // per line node: in the bed (Z > h, Z down)
   std::vector<char> sliding;   // per line node: on the bed and |v_h| > v_c
@@ -102,7 +103,9 @@ class StepObserver {
     c.taut.resize(strain.size());
     c.virgin.resize(strain.size());
     for (std::size_t e = 0; e < strain.size(); ++e) {
-      c.taut[e] = strain[e] > 0.0;
+      // Taut as the tension law has it: a chain or wire above zero strain, a rope above the
+      // permanent strain of its memory (MODEL.md "Tension laws"), which may be well above 0.
+      c.taut[e] = stiffnessTension(elementLaw(model_, static_cast<int>(e)), strain[e], maxStrain_[e]).taut;
       c.virgin[e] = model_.law[e] == TensionLaw::Synthetic && strain[e] > 0.0 && strain[e] >= maxStrain_[e];
     }
     if (!model_.prescribedTop()) {

@@ -17,7 +17,7 @@ void computeTensions(const Model& model, const Kinematics& kin, std::span<const 
                      std::span<double> tension_N) {
   const int n = model.elementCount();
   for (int e = 0; e < n; ++e) {
-    const ElementLaw element{model.law[e], model.breakingStrength_N[e], model.axialStiffness_N[e]};
+    const ElementLaw element = elementLaw(model, e);
     const StiffnessTension stiffness = stiffnessTension(element, kin.strain[e], maxStrain[e]);
     tension_N[e] = elementTension_N(stiffness, model.damping_Ns[e], kin.strainRate_1_s[e], model.dampingActs[e]);
   }

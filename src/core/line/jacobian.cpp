@@ -28,7 +28,7 @@ void addTensionDerivatives(const Model& model, const Kinematics& kin, std::span<
   for (int e = 0; e < n; ++e) {
     const double length_m = kin.length_m[e];
     if (!(tension_N[e] > 0.0) || !(length_m > 0.0)) continue;
-    const ElementLaw element{model.law[e], model.breakingStrength_N[e], model.axialStiffness_N[e]};
+    const ElementLaw element = elementLaw(model, e);
     const double slope_N = stiffnessSlope_N(element, kin.strain[e], maxStrain[e]);
     const double restLength_m = model.restLength_m[e];
     const double damping_Ns = model.damping_Ns[e];

@@ -1,6 +1,7 @@
 // Axial tension laws of the line's elements (eq. 3-14).
 #pragma once
 
+#include "core/model/model.hpp"
 #include "core/model/model_def.hpp"
 
 namespace buoysim {
@@ -41,6 +42,11 @@ struct ElementLaw {
   double breakingStrength_N = 0.0;  // Synthetic
   double axialStiffness_N = 0.0;    // Linear: EA
 };
+
+// Element e's law, from the model's per-element arrays.
+inline ElementLaw elementLaw(const Model& model, int e) {
+  return {model.law[e], model.breakingStrength_N[e], model.axialStiffness_N[e]};
+}
 
 StiffnessTension stiffnessTension(const ElementLaw& element, double strain, double maxStrain);
 // dT_K / d(strain) on the branch stiffnessTension takes (memory frozen): EA (eq. 3), the

@@ -84,7 +84,7 @@ Vec3 march(const Model& model, const Ocean& calm, const Vec3& top_m, std::vector
     if (e > 0) known.z() += 0.5 * model.netWeight_N[e - 1];
     known += (model.clumpDragFactor_kg_m[e] * water_m_s) * horizontalLength(water_m_s);
     if (e == 0) known += topLoad_N(model, calm, position, water_m_s);
-    const ElementLaw law{model.law[e], model.breakingStrength_N[e], model.axialStiffness_N[e]};
+    const ElementLaw law = elementLaw(model, e);
     Vec3 halfDrag = Vec3::Zero();
     Vec3 force, direction, lowerWater_m_s = water_m_s;
     double length_m = model.restLength_m[e];
