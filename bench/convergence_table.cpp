@@ -37,6 +37,10 @@ void addStatisticsOf(std::vector<NamedStatistic>& rows, const std::string& signa
 std::vector<NamedStatistic> statisticsOf(const MeasuredRun& run) {
   std::vector<NamedStatistic> rows;
   addStatisticsOf(rows, "top tension", run.top_N);
+  if (run.topAtSteps.steps > 0) {
+    rows.push_back({"top tension max at steps", run.topAtSteps.max_N, run.topAtSteps.max_N});
+    rows.push_back({"top tension min at steps", run.topAtSteps.min_N, run.topAtSteps.max_N});
+  }
   addStatisticsOf(rows, "|fairlead force|", run.fairlead_N);
   if (run.fairleadCycles && run.fairleadCycles->count() > 0)
     rows.push_back({fmt::format("|F| mean of {} cycle maxima", run.fairleadCycles->count()),

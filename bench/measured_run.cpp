@@ -45,6 +45,7 @@ MeasuredRun measureRun(const Model& model, const StaticsResult& statics, const S
   measured.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   measured.cpu_s = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   measured.integrator = result.integrator;
+  measured.topAtSteps = result.topTensionAtSteps;
   measured.simulated_s = result.endTime_s;
   measured.status = result.status;
   measured.failure = result.failure;

@@ -20,6 +20,7 @@ struct MeasuredRun {
   RunningStatistics top_N;
   RunningStatistics fairlead_N;               // |F| of a prescribed top; empty for a buoy
   std::optional<CycleMaxima> fairleadCycles;  // a periodic top motion: |F|'s maximum per period
+  LoadPeaks topAtSteps;  // the top tension at every accepted step of the window: its peaks between samples
   double wall_s = 0.0;
   double cpu_s = 0.0;  // the process's CPU time: what the run costs on a core of its own
   double simulated_s = 0.0;

@@ -145,6 +145,7 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   problem.kinematicJacobian = [&](double t_s, std::span<const double> y, KinematicMatrix& jacobian) {
     dynamics.jacobian(t_s, y, maxStrain, jacobian);
   };
+  SimulationResult result;
   // Hysteresis memory changes on accepted steps only. At the step's end the tension is
   // unchanged by the update (the elastic line meets the virgin curve at the new maximum).
   const StepCallback onStep = [&](double t_s, std::span<const double> y) {
@@ -152,6 +153,10 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
     computeStrains(model, t_s, y, strain);
     checkState(model, t_s, y, strain);
     if (hooks.onAcceptedStep) hooks.onAcceptedStep(StepProbe{t_s, y, strain});
+    if (t_s >= simulation.analysis_start_s) {  // with the memory the step was integrated with
+      result.topTensionAtSteps.add(t_s, elementTensionAt_N(model, t_s, y, maxStrain, 0));
+      result.anchorTensionAtSteps.add(t_s, elementTensionAt_N(model, t_s, y, maxStrain, n - 1));
+    }
     for (int e = 0; e < n; ++e) maxStrain[e] = std::max(maxStrain[e], strain[e]);
     if (model.hasSinker) {
       frameDynamics.setSinkerMemory(sinker);
@@ -169,7 +174,6 @@ SimulationResult simulate(const Model& model, const SimulationDef& simulation, c
   for (double t : outputTimes_s)
     if (t >= initial.time_s && t <= simulation.duration_s + 1e-9) times.push_back(t);
 
-  SimulationResult result;
   IntegratorSettings settings = settingsFor(simulation.integrator);
   settings.recordErrorLeaders = hooks.recordErrorLeaders;
   std::unique_ptr<Integrator> integrator = makeIntegrator(problem, settings);

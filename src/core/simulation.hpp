@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/frame.hpp"
+#include "core/load_peaks.hpp"
 #include "core/model/model.hpp"
 #include "core/solver/ode.hpp"
 #include "core/model/state.hpp"
@@ -23,6 +24,9 @@ struct SimulationResult {
   double endTime_s = 0.0;
   IntegratorStats integrator;
   double wallTime_s = 0.0;
+  // The top and anchor elements' tensions at every accepted step from simulation.analysis_start_s
+  // on: their peaks between the output samples.
+  LoadPeaks topTensionAtSteps, anchorTensionAtSteps;
 };
 
 // Called for every output frame, in time order. Return false to stop (the run is then

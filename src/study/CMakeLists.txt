@@ -8,6 +8,7 @@ add_library(buoysim_study STATIC
   ensemble_summary.cpp
   output_folder.cpp
   parallel_runs.cpp
+  peaks_between_samples.cpp
   recorded_run.cpp
   render_settings_from_scene.cpp
   run_control.cpp

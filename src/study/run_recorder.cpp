@@ -4,11 +4,13 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
+#include <tuple>
 
 #include "analysis/cycle_maxima.hpp"
 #include "analysis/extreme_statistics.hpp"
 #include "analysis/top_motion_period.hpp"
 #include "analysis/watch_circle.hpp"
+#include "study/peaks_between_samples.hpp"
 #include "study/statics_gate.hpp"
 #include "io/atomic_file.hpp"
 #include "scene/scene_loader.hpp"
@@ -291,9 +293,17 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
                                    maxUtilisationElement_, maxUtilisation_, maxUtilisationTime_s_));
   if (!statics.converged)
     warnings.push_back(fmt::format("statics did not converge: residual {:.3g} N", statics.residual_N));
+  const double outputInterval_s = scene_.simulation.output_dt_s;
+  for (const auto& [load, samples, steps] :
+       {std::tuple{"top tension", &window_.top_N, &run.topTensionAtSteps},
+        std::tuple{"anchor tension", &window_.anchor_N, &run.anchorTensionAtSteps}})
+    if (auto warning = missedPeakWarning(load, *samples, *steps, outputInterval_s)) warnings.push_back(*warning);
   const TimeWindow& window = window_.samples.window();
   nlohmann::json topTension = statisticsJson(window_.top_N);
   addExtremesTo(topTension, extremes());
+  addPeaksAtStepsTo(topTension, run.topTensionAtSteps);
+  nlohmann::json anchorTension = statisticsJson(window_.anchor_N);
+  addPeaksAtStepsTo(anchorTension, run.anchorTensionAtSteps);
   nlohmann::json summary = {
       {"scene", scene_.name},
       {"scene_file", scenePath_},
@@ -313,7 +323,7 @@ nlohmann::json RunRecorder::finish(const StaticsResult& statics, const Simulatio
         {"real_time_factor", run.wallTime_s > 0.0 ? simulated_s / run.wallTime_s : 0.0}}},
       {"analysis_window_s", {window.start_s, std::min(window.end_s, simulated_s)}},
       {"top_tension", topTension},
-      {"anchor_tension", statisticsJson(window_.anchor_N)},
+      {"anchor_tension", anchorTension},
       {"fairlead_force", fairleadStatisticsJson(model_, window_, simulated_s)},
       {"watch_circle", watchCircleJson(model_, window_)},
       {"max_utilisation", maxUtilisation_},

@@ -16,6 +16,7 @@
 
 #include "app/run_printout.hpp"
 #include "app/simulate_command.hpp"
+#include "study/peaks_between_samples.hpp"
 #include "study/recorded_run.hpp"
 #include "study/run_start.hpp"
 #include "core/model/model.hpp"
@@ -408,6 +409,65 @@ TEST(Simulate, PeriodicTopReportsTheFairleadForcesCycleMaxima) {
   const study::RecordedRun airyRun = study::recordRun(study::RunStart(airy), airyPath, {}, {}, {});
   ASSERT_TRUE(airyRun.summary["fairlead_force"].is_object());
   EXPECT_FALSE(airyRun.summary["fairlead_force"].contains("cycle_maxima_N"));
+}
+
+// A load's peaks between the samples: missedPeakWarning on numbers whose answers are known.
+TEST(PeaksBetweenSamples, AWarningNamesWhatTheSamplesMissedBeyondOnePercent) {
+  RunningStatistics samples;
+  for (double v : {5.0, 60.0, 100.0}) samples.add(v);
+  LoadPeaks steps;
+  EXPECT_FALSE(study::missedPeakWarning("top tension", samples, steps, 0.1)) << "no steps, no verdict";
+  steps.add(1.0, 100.9);
+  steps.add(2.0, 4.5);
+  EXPECT_FALSE(study::missedPeakWarning("top tension", samples, steps, 0.1)) << "0.9 % and 0.5 N are within 1 %";
+  steps.add(3.0, 101.5);
+  const auto high = study::missedPeakWarning("top tension", samples, steps, 0.1);
+  ASSERT_TRUE(high);
+  EXPECT_NE(high->find("top tension"), std::string::npos) << *high;
+  EXPECT_NE(high->find("it reaches 101.5 N at t = 3.000 s, 1.5 % above the sampled maximum of 100.0 N"),
+            std::string::npos) << *high;
+  EXPECT_NE(high->find("(now 0.1 s)"), std::string::npos) << *high;
+  EXPECT_EQ(high->find("falls to"), std::string::npos) << *high;
+  steps.add(4.0, 2.0);  // 3 N below the sampled 5 N: 3 % of the maximum
+  const auto both = study::missedPeakWarning("anchor tension", samples, steps, 0.5);
+  ASSERT_TRUE(both);
+  EXPECT_NE(both->find("; it falls to 2.0 N at t = 4.000 s, 3.0 N below the sampled minimum of 5.0 N"),
+            std::string::npos) << *both;
+}
+
+// snap_chain at 12 elements: sampled every 0.25 s its snatches' peaks fall between the samples
+// and summary.json warns, with the steps' peak among the top tension's keys (above the sampled
+// maximum, at a time inside the window); sampled every 2 ms the same steps' peak is caught
+// within 1 %, and there is no warning.
+TEST(Simulate, SummarySaysWhenTheSamplesMissTheSnatchesPeaks) {
+  const auto run = [](double outputInterval_s, const std::string& tag) {
+    const std::string path = "scenes/snap_chain.yaml";
+    const SceneDef scene = loadScene(path, {"line.elements=12", "simulation.duration_s=10",
+                                            "simulation.analysis_start_s=5",
+                                            fmt::format("simulation.output_dt_s={}", outputInterval_s)});
+    ShortRun result;
+    result.dir = std::filesystem::temp_directory_path() / ("buoysim_test_simulate_peaks_" + tag);
+    std::filesystem::remove_all(result.dir);
+    result.run = study::recordRun(study::RunStart(scene), path, result.dir, {}, {});
+    EXPECT_EQ(result.run.result.status, RunStatus::Completed) << result.run.result.failure;
+    return readSummary(result);
+  };
+  const nlohmann::json coarse = run(0.25, "coarse"), dense = run(0.002, "dense");
+  const auto missed = [](const nlohmann::json& summary) {
+    for (const auto& w : summary["warnings"])
+      if (w.get<std::string>().find("the output samples miss the top tension") != std::string::npos) return true;
+    return false;
+  };
+  const nlohmann::json& top = coarse["top_tension"];
+  const double peak_N = top["max_at_steps_N"].get<double>();
+  EXPECT_TRUE(missed(coarse)) << coarse["warnings"].dump(2);
+  EXPECT_GT(peak_N, 1.01 * top["max_N"].get<double>());
+  EXPECT_GE(top["max_at_steps_time_s"].get<double>(), 5.0);
+  EXPECT_LE(top["max_at_steps_time_s"].get<double>(), 10.0);
+  EXPECT_EQ(dense["top_tension"]["max_at_steps_N"].get<double>(), peak_N) << "the steps do not depend on the outputs";
+  EXPECT_FALSE(missed(dense)) << dense["warnings"].dump(2);
+  EXPECT_NEAR(dense["top_tension"]["max_N"].get<double>(), peak_N, 0.01 * peak_N);
+  EXPECT_TRUE(coarse["anchor_tension"].contains("max_at_steps_N"));
 }
 
 }  // namespace

@@ -23,6 +23,13 @@ void computeTensions(const Model& model, const Kinematics& kin, std::span<const 
   }
 }
 
+double elementTensionAt_N(const Model& model, double t_s, std::span<const double> y, std::span<const double> maxStrain,
+                          int e) {
+  const ElementStretch stretch = elementStretch(model, t_s, y, e);
+  return elementTension_N(stiffnessTension(elementLaw(model, e), stretch.strain, maxStrain[e]), model.damping_Ns[e],
+                          stretch.strainRate_1_s, model.dampingActs[e]);
+}
+
 void addTensions(const Kinematics& kin, std::span<const double> tension_N, NodeForces& forces) {
   const int n = static_cast<int>(tension_N.size());
   for (int e = 0; e < n; ++e) {

@@ -34,4 +34,12 @@ void computeKinematics(const Model& model, const Ocean& ocean, double t_s, std::
 // at t_s): the hysteresis update's input.
 void computeStrains(const Model& model, double t_s, std::span<const double> y, std::span<double> strain);
 
+// Element e's strain and strain rate at (t_s, y) from its two ends alone, with the operations of
+// computeKinematics (so the same bits): one element's tension between output frames.
+struct ElementStretch {
+  double strain = 0.0;
+  double strainRate_1_s = 0.0;
+};
+ElementStretch elementStretch(const Model& model, double t_s, std::span<const double> y, int e);
+
 }  // namespace buoysim
