@@ -150,6 +150,10 @@ void printRunSummary(const SceneDef& scene, const nlohmann::json& summary, const
                top["min_N"].get<double>(), top["std_N"].get<double>());
     fmt::print("    lbf {:10.1f} {:10.1f} {:10.1f} {:10.2f}\n", top["mean_lbf"].get<double>(),
                top["max_lbf"].get<double>(), top["min_lbf"].get<double>(), top["std_lbf"].get<double>());
+    if (top.contains("max_at_steps_N"))  // between the samples (summary.json's peaks at the steps)
+      fmt::print("    at the integrator's steps: max {:.1f} N (t = {:.2f} s), min {:.1f} N (t = {:.2f} s)\n",
+                 top["max_at_steps_N"].get<double>(), top["max_at_steps_time_s"].get<double>(),
+                 top["min_at_steps_N"].get<double>(), top["min_at_steps_time_s"].get<double>());
     if (const auto& fairlead = summary["fairlead_force"]; fairlead.is_object()) {
       const auto& size = fairlead["magnitude"];
       fmt::print("  fairlead load |F| N {:6.1f} {:10.1f} {:10.1f} {:10.2f}\n", size["mean_N"].get<double>(),

@@ -468,6 +468,13 @@ TEST(Simulate, SummarySaysWhenTheSamplesMissTheSnatchesPeaks) {
   EXPECT_FALSE(missed(dense)) << dense["warnings"].dump(2);
   EXPECT_NEAR(dense["top_tension"]["max_N"].get<double>(), peak_N, 0.01 * peak_N);
   EXPECT_TRUE(coarse["anchor_tension"].contains("max_at_steps_N"));
+
+  const SceneDef scene = loadScene("scenes/snap_chain.yaml", {});
+  const std::string text = printed([&] { printRunSummary(scene, coarse, "out"); });
+  EXPECT_NE(text.find(fmt::format("    at the integrator's steps: max {:.1f} N (t = {:.2f} s)", peak_N,
+                                  top["max_at_steps_time_s"].get<double>())),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("  WARNING: the output samples miss the top tension between them"), std::string::npos) << text;
 }
 
 }  // namespace
