@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "render/gl_context.hpp"
@@ -26,9 +28,13 @@ constexpr float kStretch_m = 60.0f;  // the side of the sea probed: 2.5 tiles of
 constexpr int kPatternUnit = 2;
 
 // A shader directory with the real foam.glsl and common.glsl and a fragment shader that
-// writes foamShown at each point of the stretch (the footprint of a pixel near the eye).
+// writes foamShown at each point of the stretch (the footprint of a pixel near the eye). One
+// per test and process: ctest runs this file's tests at once, and a shader copied over while
+// another test compiles it reads as empty.
 std::filesystem::path probeShaders() {
-  const std::filesystem::path directory = std::filesystem::temp_directory_path() / "buoysim_foam_probe";
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path directory = std::filesystem::temp_directory_path() /
+                                          ("buoysim_foam_probe_" + test + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(directory);
   for (const char* file : {"common.glsl", "foam.glsl", "upscale.vert"}) {
     std::filesystem::copy_file(findShaderDirectory() / file, directory / file,
@@ -49,7 +55,9 @@ std::filesystem::path probeShaders() {
 std::vector<std::vector<float>> foamOver(const std::vector<float>& covers) {
   GlContext context;
   const RenderTarget target(kSide, kSide, 1, 1.0);
-  const ShaderProgram probe(probeShaders(), "upscale.vert", "foam_probe.frag", {"WHITECAPS"});
+  const std::filesystem::path shaders = probeShaders();
+  const ShaderProgram probe(shaders, "upscale.vert", "foam_probe.frag", {"WHITECAPS"});
+  std::filesystem::remove_all(shaders);  // compiled: the copies are not read again
   glActiveTexture(GL_TEXTURE0 + kPatternUnit);
   const GLuint pattern = patternTexture(foamTexture(512), 512);
   GpuMesh quad(2 * sizeof(float), {{2, 0}});
