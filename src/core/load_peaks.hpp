@@ -16,8 +16,14 @@ struct LoadPeaks {
 
   void add(double t_s, double load_N) {
     ++steps;
-    if (load_N > max_N) max_N = load_N, maxTime_s = t_s;
-    if (load_N < min_N) min_N = load_N, minTime_s = t_s;
+    if (load_N > max_N) {
+      max_N = load_N;
+      maxTime_s = t_s;
+    }
+    if (load_N < min_N) {
+      min_N = load_N;
+      minTime_s = t_s;
+    }
   }
 };
 

@@ -22,9 +22,11 @@ std::optional<std::string> missedPeakWarning(const std::string& load, const Runn
   const double missedMax_N = steps.max_N - samples.max();
   const double missedMin_N = samples.min() - steps.min_N;
   std::string missed;
-  if (missedMax_N > kMissedPeakShare * samples.max())
+  if (samples.max() > 0.0 && missedMax_N > kMissedPeakShare * samples.max())
     missed = fmt::format("it reaches {:.1f} N at t = {:.3f} s, {:.1f} % above the sampled maximum of {:.1f} N",
                          steps.max_N, steps.maxTime_s, 100.0 * missedMax_N / samples.max(), samples.max());
+  else if (!(samples.max() > 0.0))  // every sample slack, the line pulled between them
+    missed = fmt::format("it reaches {:.1f} N at t = {:.3f} s where every sample is 0", steps.max_N, steps.maxTime_s);
   if (missedMin_N > kMissedPeakShare * scale_N)
     missed += fmt::format("{}it falls to {:.1f} N at t = {:.3f} s, {:.1f} N below the sampled minimum of {:.1f} N",
                           missed.empty() ? "" : "; ", steps.min_N, steps.minTime_s, missedMin_N, samples.min());

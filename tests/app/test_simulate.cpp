@@ -433,6 +433,16 @@ TEST(PeaksBetweenSamples, AWarningNamesWhatTheSamplesMissedBeyondOnePercent) {
   ASSERT_TRUE(both);
   EXPECT_NE(both->find("; it falls to 2.0 N at t = 4.000 s, 3.0 N below the sampled minimum of 5.0 N"),
             std::string::npos) << *both;
+
+  RunningStatistics slack;  // every sample slack, a snatch between two of them
+  for (int k = 0; k < 3; ++k) slack.add(0.0);
+  LoadPeaks snatch;
+  snatch.add(1.0, 0.0);
+  snatch.add(1.5, 40.0);
+  const auto between = study::missedPeakWarning("top tension", slack, snatch, 0.1);
+  ASSERT_TRUE(between);
+  EXPECT_NE(between->find("it reaches 40.0 N at t = 1.500 s where every sample is 0"), std::string::npos) << *between;
+  EXPECT_EQ(between->find("inf"), std::string::npos) << *between;
 }
 
 // snap_chain at 12 elements: sampled every 0.25 s its snatches' peaks fall between the samples

@@ -87,12 +87,12 @@ Frame captureFrame(Dynamics& dynamics, double t_s, std::span<const double> y, st
 void computeTensions(const Model& model, const Kinematics& kin, std::span<const double> maxStrain,
                      std::span<double> tension_N);
 
-// Adds each element's tension to its nodes: pulls node e towards e+1 and back (eq. 1-2).
 // Element e's tension max(0, T_K + T_D) at (t_s, y) with the memory maxStrain (eq. 3-14), from
 // its two ends alone: the number a frame at (t_s, y) gives it, for a few elements at every step.
 double elementTensionAt_N(const Model& model, double t_s, std::span<const double> y, std::span<const double> maxStrain,
                           int e);
 
+// Adds each element's tension to its nodes: pulls node e towards e+1 and back (eq. 1-2).
 void addTensions(const Kinematics& kin, std::span<const double> tension_N, NodeForces& forces);
 
 }  // namespace buoysim
